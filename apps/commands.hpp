@@ -1,0 +1,21 @@
+#pragma once
+// Subcommands of the `tandem` program. Each registers its options on the CLI11 app
+// and returns the function that runs it; the function returns the exit code.
+
+#include <functional>
+
+namespace CLI {
+class App;
+}
+
+namespace tandem::apps {
+
+/// Exit codes shared by every subcommand.
+enum ExitCode : int { kOk = 0, kFindings = 1, kUsage = 2 };
+
+using Command = std::function<int()>;
+
+Command add_check_plan(CLI::App& app);
+Command add_site_check(CLI::App& app);
+
+}  // namespace tandem::apps

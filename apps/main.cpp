@@ -1,0 +1,32 @@
+// tandem: plan, verify, rehearse and run coordinated work of construction machines.
+
+#include <iostream>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/commands.hpp"
+
+#ifndef TANDEM_VERSION
+#define TANDEM_VERSION "unknown"
+#endif
+
+int main(int argc, char** argv) {
+  using namespace tandem::apps;
+  CLI::App app{"tandem: behavior trees for coordinated construction machines"};
+  app.set_version_flag("--version", std::string("tandem ") + TANDEM_VERSION);
+  app.require_subcommand(1);
+  const std::vector<Command> commands = {add_check_plan(app), add_site_check(app)};
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    // --help and --version are successes; every other parse error is a usage error.
+    return code == 0 ? kOk : kUsage;
+  }
+  for (const Command& command : commands) {
+    const int code = command();
+    if (code >= 0) return code;
+  }
+  return kUsage;
+}

@@ -1,0 +1,40 @@
+# Helpers shared by every folder's CMakeLists.txt.
+
+# Flags for our own targets only: third-party headers come in as SYSTEM includes
+# through their imported targets, so -Werror never fires on them.
+function(tandem_target_options target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror -Wshadow=local
+                                           -Wnon-virtual-dtor -Wpedantic)
+  # GCC 12 reports false -Wrestrict on std::string concatenation at -O2/-O3
+  # (GCC bug 105329); keep the rest of -Werror.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+endfunction()
+
+if(TANDEM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# tandem_library(NAME folder SOURCES ... DEPS ...): the library of one folder,
+# named tandem_<folder>, with the repo root as include path.
+function(tandem_library folder)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(tandem_${folder} STATIC ${ARG_SOURCES})
+  tandem_target_options(tandem_${folder})
+  target_link_libraries(tandem_${folder} PUBLIC ${ARG_DEPS})
+endfunction()
+
+# tandem_test(NAME sources... DEPS ...): one GoogleTest executable, tests
+# discovered into CTest, run from the repo root so fixtures resolve by path.
+function(tandem_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  tandem_target_options(${name})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main GTest::gmock)
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       DISCOVERY_TIMEOUT 60)
+endfunction()

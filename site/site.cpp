@@ -1,0 +1,250 @@
+#include "site/site.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <utility>
+
+namespace tandem::site {
+namespace {
+
+constexpr std::array<std::pair<PlaceKind, std::string_view>, 7> kPlaceKinds{{
+    {PlaceKind::kMound, "mound"},
+    {PlaceKind::kLoadingSite, "loading_site"},
+    {PlaceKind::kDumpingSite, "dumping_site"},
+    {PlaceKind::kTemporarySite, "temporary_site"},
+    {PlaceKind::kExcavationPoint, "excavation_point"},
+    {PlaceKind::kLevelingArea, "leveling_area"},
+    {PlaceKind::kParking, "parking"},
+}};
+
+constexpr std::array<std::pair<SensingRuleKind, std::string_view>, 3> kRuleKinds{{
+    {SensingRuleKind::kObjectInZone, "object_in_zone"},
+    {SensingRuleKind::kContainerVolume, "container_volume"},
+    {SensingRuleKind::kPileVolume, "pile_volume"},
+}};
+
+template <typename Enum, std::size_t N>
+std::string_view name_of(const std::array<std::pair<Enum, std::string_view>, N>& table, Enum e) {
+  for (const auto& [value, name] : table) {
+    if (value == e) return name;
+  }
+  return "?";
+}
+
+template <typename Enum, std::size_t N>
+std::optional<Enum> value_of(const std::array<std::pair<Enum, std::string_view>, N>& table,
+                             std::string_view text) {
+  for (const auto& [value, name] : table) {
+    if (name == text) return value;
+  }
+  return std::nullopt;
+}
+
+// Lower case, with spaces, dashes and underscores folded to one '_'.
+std::string fold_word(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    if (c == ' ' || c == '_' || c == '-') {
+      if (!out.empty() && out.back() != '_') out += '_';
+    } else {
+      out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    }
+  }
+  while (!out.empty() && out.back() == '_') out.pop_back();
+  return out;
+}
+
+}  // namespace
+
+std::string_view to_string(PlaceKind kind) { return name_of(kPlaceKinds, kind); }
+std::optional<PlaceKind> parse_place_kind(std::string_view text) {
+  return value_of(kPlaceKinds, text);
+}
+
+std::string_view to_string(MachineType type) {
+  return type == MachineType::kExcavator ? "excavator" : "dump_truck";
+}
+std::optional<MachineType> parse_machine_type(std::string_view text) {
+  if (text == "excavator") return MachineType::kExcavator;
+  if (text == "dump_truck") return MachineType::kDumpTruck;
+  return std::nullopt;
+}
+
+std::string_view to_string(SensingRuleKind kind) { return name_of(kRuleKinds, kind); }
+std::optional<SensingRuleKind> parse_sensing_rule_kind(std::string_view text) {
+  return value_of(kRuleKinds, text);
+}
+
+std::string_view record_schema_name(const RecordValue& value) {
+  struct Visitor {
+    std::string_view operator()(const JointPose&) const { return "joint_pose"; }
+    std::string_view operator()(const PositionWithAngle&) const { return "position_with_angle"; }
+    std::string_view operator()(const Waypoints&) const { return "waypoints"; }
+    std::string_view operator()(const TargetAngle&) const { return "target_angle"; }
+  };
+  return std::visit(Visitor{}, value);
+}
+
+const Place* Site::find_place(std::string_view place_name) const {
+  for (const Place& p : places) {
+    if (p.name == place_name) return &p;
+  }
+  return nullptr;
+}
+
+const Place* Site::find_place_by_word(std::string_view words) const {
+  const std::string key = fold_word(words);
+  for (const Place& p : places) {
+    if (fold_word(p.name) == key) return &p;
+    for (const std::string& s : p.synonyms) {
+      if (fold_word(s) == key) return &p;
+    }
+  }
+  return nullptr;
+}
+
+const Machine* Site::find_machine(std::string_view id) const {
+  for (const Machine& m : machines) {
+    if (m.id == id) return &m;
+  }
+  return nullptr;
+}
+
+const Machine* Site::find_machine_by_model(std::string_view model_name) const {
+  for (const Machine& m : machines) {
+    if (m.model_name == model_name) return &m;
+  }
+  return nullptr;
+}
+
+const Record* Site::find_record(std::string_view model_name, std::string_view record_name) const {
+  for (const Record& r : records) {
+    if (r.model_name == model_name && r.record_name == record_name) return &r;
+  }
+  return nullptr;
+}
+
+const Path* Site::find_path(std::string_view machine, std::string_view from,
+                            std::string_view to) const {
+  for (const Path& p : paths) {
+    if (p.machine == machine && p.from == from && p.to == to) return &p;
+  }
+  return nullptr;
+}
+
+const DefaultFlag* Site::find_default_flag(std::string_view flag_name) const {
+  for (const DefaultFlag& f : default_flags) {
+    if (f.name == flag_name) return &f;
+  }
+  return nullptr;
+}
+
+std::vector<const Machine*> Site::machines_of_type(MachineType type) const {
+  std::vector<const Machine*> out;
+  for (const Machine& m : machines) {
+    if (m.type == type) out.push_back(&m);
+  }
+  return out;
+}
+
+std::optional<std::string> Site::write_refusal(std::string_view writer, std::string_view flag,
+                                               const FlagValue& value) const {
+  if (const DefaultFlag* d = find_default_flag(flag)) {
+    if (d->owner == writer) return std::nullopt;
+    return std::string(flag) + " is a default flag owned by '" + d->owner + "'; '" +
+           std::string(writer) + "' may not write it";
+  }
+  bool name_matched = false;
+  for (const WriteRule& rule : write_rules) {
+    if (rule.writer != writer) continue;
+    const bool matches = std::any_of(rule.patterns.begin(), rule.patterns.end(),
+                                     [&](const std::string& p) { return glob_match(p, flag); });
+    if (!matches) continue;
+    name_matched = true;
+    if (!rule.values ||
+        std::find(rule.values->begin(), rule.values->end(), value) != rule.values->end()) {
+      return std::nullopt;
+    }
+  }
+  if (name_matched) {
+    return "'" + std::string(writer) + "' may write " + std::string(flag) + " but not the value " +
+           to_string(value);
+  }
+  return "no write rule lets '" + std::string(writer) + "' write " + std::string(flag);
+}
+
+bool glob_match(std::string_view pattern, std::string_view text) {
+  // Iterative matcher with single-star backtracking: linear in practice.
+  std::size_t p = 0, t = 0, star = std::string_view::npos, mark = 0;
+  while (t < text.size()) {
+    if (p < pattern.size() && pattern[p] == '*') {
+      star = p++;
+      mark = t;
+    } else if (p < pattern.size() && pattern[p] == text[t]) {
+      ++p;
+      ++t;
+    } else if (star != std::string_view::npos) {
+      p = star + 1;
+      t = ++mark;
+    } else {
+      return false;
+    }
+  }
+  while (p < pattern.size() && pattern[p] == '*') ++p;
+  return p == pattern.size();
+}
+
+}  // namespace tandem::site
+
+namespace tandem::site {
+
+bool point_in_polygon(const std::vector<Point2>& polygon, Point2 p) {
+  bool inside = false;
+  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+    const Point2& a = polygon[i];
+    const Point2& b = polygon[j];
+    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) {
+      inside = !inside;
+    }
+  }
+  return inside;
+}
+
+std::optional<std::string_view> role_schema(MachineType type, std::string_view role) {
+  struct Role {
+    MachineType type;
+    std::string_view role;
+    std::string_view schema;
+  };
+  static constexpr Role kRoles[] = {
+      // Place roles, performed by an excavator at that place.
+      {MachineType::kExcavator, "excavate", "position_with_angle"},
+      {MachineType::kExcavator, "release", "joint_pose"},
+      {MachineType::kExcavator, "level", "position_with_angle"},
+      {MachineType::kExcavator, "gather", "position_with_angle"},
+      // Machine roles.
+      {MachineType::kExcavator, "initial_pose", "joint_pose"},
+      {MachineType::kExcavator, "hold_soil_while_elevating", "joint_pose"},
+      {MachineType::kExcavator, "hold_soil_while_turning", "joint_pose"},
+      {MachineType::kExcavator, "release_bucket", "target_angle"},
+      {MachineType::kDumpTruck, "dump_raise", "target_angle"},
+      {MachineType::kDumpTruck, "dump_lower", "target_angle"},
+  };
+  for (const Role& r : kRoles) {
+    if (r.type == type && r.role == role) return r.schema;
+  }
+  return std::nullopt;
+}
+
+}  // namespace tandem::site
+
+namespace tandem::site {
+
+std::string Place::record_for(std::string_view role, std::string_view stand) const {
+  auto it = records.find(std::string(role) + "@" + std::string(stand));
+  if (it == records.end()) it = records.find(std::string(role));
+  return it == records.end() ? std::string() : it->second;
+}
+
+}  // namespace tandem::site

@@ -1,0 +1,205 @@
+#pragma once
+// The site database ("system database" of the paper): what the planner may use,
+// what the executor and the twin read. Plain data; site_loader.hpp fills it from JSON.
+
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "site/flag_value.hpp"
+
+namespace tandem::site {
+
+/// A planar pose in the site frame (x east, y north, metres; theta rad from +x).
+struct Pose2 {
+  double x = 0;
+  double y = 0;
+  double theta = 0;
+};
+
+struct Point2 {
+  double x = 0;
+  double y = 0;
+};
+
+enum class PlaceKind {
+  kMound,
+  kLoadingSite,
+  kDumpingSite,
+  kTemporarySite,
+  kExcavationPoint,
+  kLevelingArea,
+  kParking,
+};
+
+[[nodiscard]] std::string_view to_string(PlaceKind kind);
+[[nodiscard]] std::optional<PlaceKind> parse_place_kind(std::string_view text);
+
+struct Place {
+  std::string name;
+  PlaceKind kind = PlaceKind::kParking;
+  Pose2 pose;
+  std::vector<Point2> zone;           ///< Polygon, counter-clockwise or not.
+  std::vector<std::string> synonyms;  ///< Other words people use for it.
+  /// Skill role ("excavate", "release", "level", "gather") -> record name, looked up
+  /// under the model_name of the machine that performs the skill. A role qualified as
+  /// "release@excavation_point_2" applies when the performer stands at that place.
+  std::map<std::string, std::string> records;
+
+  /// The record for `role` performed from `stand`: "role@stand" if given, else "role";
+  /// empty when the place has neither.
+  [[nodiscard]] std::string record_for(std::string_view role, std::string_view stand) const;
+};
+
+enum class MachineType { kExcavator, kDumpTruck };
+
+[[nodiscard]] std::string_view to_string(MachineType type);
+[[nodiscard]] std::optional<MachineType> parse_machine_type(std::string_view text);
+
+struct Machine {
+  std::string id;          ///< Site id used in Action Sequences: `excavator`, `dump_truck_1`.
+  MachineType type = MachineType::kExcavator;
+  std::string model_name;  ///< ROS2-TMS model_name: `zx200`, `mst110cr_2`.
+  std::string urdf;        ///< Path relative to the repository root.
+  Pose2 initial_pose;
+  std::string initial_place;  ///< Where it stands at the start; a place name.
+  /// Skill role -> record name under model_name. Excavator roles: initial_pose,
+  /// hold_soil_while_elevating, hold_soil_while_turning, release_bucket; dump truck roles:
+  /// dump_raise, dump_lower.
+  std::map<std::string, std::string> records;
+};
+
+/// ROS2-TMS joint pose record, radians.
+struct JointPose {
+  double swing_joint = 0;
+  double boom_joint = 0;
+  double arm_joint = 0;
+  double bucket_joint = 0;
+  std::optional<double> bucket_end_joint;
+};
+
+/// ROS2-TMS `position_with_angle`: bucket tip target in the site frame, and the
+/// bucket angle to the horizontal (theta_w, rad).
+struct PositionWithAngle {
+  double x = 0;
+  double y = 0;
+  double z = 0;
+  double theta_w = 0;
+};
+
+/// ROS2-TMS waypoint record: parallel arrays of positions and orientations.
+struct Waypoints {
+  std::vector<double> x, y, z, qx, qy, qz, qw;
+  [[nodiscard]] std::size_t size() const { return x.size(); }
+};
+
+/// ROS2-TMS angle record (`target_angle`, rad).
+struct TargetAngle {
+  double target_angle = 0;
+};
+
+using RecordValue = std::variant<JointPose, PositionWithAngle, Waypoints, TargetAngle>;
+
+[[nodiscard]] std::string_view record_schema_name(const RecordValue& value);
+
+struct Record {
+  std::string model_name;
+  std::string record_name;
+  RecordValue value;
+};
+
+/// A drivable route for one machine between two places, stored as a waypoint record.
+struct Path {
+  std::string machine;  ///< Site id.
+  std::string from;
+  std::string to;
+  std::string record;   ///< Waypoint record under the machine's model_name.
+  /// Upper-structure swing (a TargetAngle record) to apply on arrival, if any.
+  std::string swing_record;
+};
+
+enum class SensingRuleKind {
+  kObjectInZone,     ///< A machine of `machine_type` stands in `place`'s zone.
+  kContainerVolume,  ///< The container of the machine in `place` holds >= threshold m³.
+  kPileVolume,       ///< The pile at `place` holds >= threshold m³ above its reference.
+};
+
+[[nodiscard]] std::string_view to_string(SensingRuleKind kind);
+[[nodiscard]] std::optional<SensingRuleKind> parse_sensing_rule_kind(std::string_view text);
+
+/// How sensing computes a default flag from point clouds.
+struct SensingRule {
+  SensingRuleKind kind = SensingRuleKind::kObjectInZone;
+  std::string place;
+  std::optional<MachineType> machine_type;  ///< For kObjectInZone and kContainerVolume.
+  double threshold_m3 = 0;    ///< Volume threshold for the volume rules.
+  double hysteresis_m3 = 0;   ///< Flag turns false only below threshold - hysteresis.
+  int min_points = 0;         ///< For kObjectInZone: cluster size to count as present.
+  double min_height_m = 0;    ///< For kObjectInZone: cluster top height band.
+  double max_height_m = 0;
+  double rate_hz = 1;         ///< How often sensing recomputes the flag.
+  double latency_s = 0;       ///< Processing delay between the scan and the write.
+};
+
+/// A flag that exists before any plan: owned by one writer (sensing for SENSING_*).
+struct DefaultFlag {
+  std::string name;
+  FlagValue initial = false;
+  std::string owner = "sensing";
+  std::string description;
+  std::optional<SensingRule> rule;
+};
+
+/// `writer` may write flags whose names match one of `patterns` ('*' matches any
+/// run of characters); when `values` is set, only those values.
+struct WriteRule {
+  std::string writer;
+  std::vector<std::string> patterns;
+  std::optional<std::vector<FlagValue>> values;
+};
+
+class Site {
+ public:
+  std::string name;
+  std::string description;
+  std::string source;  ///< File it was loaded from, for messages.
+  std::vector<Place> places;
+  std::vector<Machine> machines;
+  std::vector<Record> records;
+  std::vector<Path> paths;
+  std::vector<DefaultFlag> default_flags;
+  std::vector<WriteRule> write_rules;
+
+  [[nodiscard]] const Place* find_place(std::string_view name) const;
+  /// By name or synonym (case-insensitive, spaces and underscores alike).
+  [[nodiscard]] const Place* find_place_by_word(std::string_view words) const;
+  [[nodiscard]] const Machine* find_machine(std::string_view id) const;
+  [[nodiscard]] const Machine* find_machine_by_model(std::string_view model_name) const;
+  [[nodiscard]] const Record* find_record(std::string_view model_name,
+                                          std::string_view record_name) const;
+  [[nodiscard]] const Path* find_path(std::string_view machine, std::string_view from,
+                                      std::string_view to) const;
+  [[nodiscard]] const DefaultFlag* find_default_flag(std::string_view name) const;
+  [[nodiscard]] std::vector<const Machine*> machines_of_type(MachineType type) const;
+
+  /// Why `writer` may not write `value` to `flag`, or nullopt when it may. Default
+  /// flags may be written only by their owner, whatever the rules say.
+  [[nodiscard]] std::optional<std::string> write_refusal(std::string_view writer,
+                                                         std::string_view flag,
+                                                         const FlagValue& value) const;
+};
+
+/// Glob match where '*' matches any run of characters (possibly empty).
+/// Whether `p` lies inside `polygon` (even-odd rule; points on an edge may go either way).
+[[nodiscard]] bool point_in_polygon(const std::vector<Point2>& polygon, Point2 p);
+
+/// The record schema each role of a place or machine must have, or nullopt for an
+/// unknown role.
+[[nodiscard]] std::optional<std::string_view> role_schema(MachineType type, std::string_view role);
+
+[[nodiscard]] bool glob_match(std::string_view pattern, std::string_view text);
+
+}  // namespace tandem::site

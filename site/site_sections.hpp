@@ -1,0 +1,32 @@
+#pragma once
+// The parts of site loading, one per section of the site file. Internal to site/.
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "site/json_reader.hpp"
+#include "site/site.hpp"
+
+namespace tandem::site {
+
+/// JSON pointer of each element kept in the Site, in the same order, so that later
+/// cross-reference checks can name the element they complain about.
+struct SitePointers {
+  std::vector<std::string> places, machines, records, paths, default_flags, write_rules;
+};
+
+void parse_places(JsonReader& in, const nlohmann::json& root, Site& site, SitePointers& where);
+void parse_machines(JsonReader& in, const nlohmann::json& root, Site& site, SitePointers& where);
+void parse_records(JsonReader& in, const nlohmann::json& root, Site& site, SitePointers& where);
+void parse_paths(JsonReader& in, const nlohmann::json& root, Site& site, SitePointers& where);
+void parse_default_flags(JsonReader& in, const nlohmann::json& root, Site& site,
+                         SitePointers& where);
+void parse_write_rules(JsonReader& in, const nlohmann::json& root, Site& site,
+                       SitePointers& where);
+
+/// Cross-references: unknown places, machines and records; duplicates; geometry.
+void check_site(JsonReader& in, const Site& site, const SitePointers& where);
+
+}  // namespace tandem::site
