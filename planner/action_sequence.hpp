@@ -31,10 +31,10 @@ struct FlagExpr {
     kOr,
   };
   Kind kind = Kind::kFlag;
-  std::string flag;               ///< kFlag, kCompare
-  bool equal = true;              ///< kCompare: `==` (true) or `!=` (false)
-  site::FlagValue value = true;   ///< kCompare
-  std::vector<FlagExpr> operands; ///< kNot: one; kAnd, kOr: two or more
+  std::string flag;                ///< kFlag, kCompare
+  bool equal = true;               ///< kCompare: `==` (true) or `!=` (false)
+  site::FlagValue value = true;    ///< kCompare
+  std::vector<FlagExpr> operands;  ///< kNot: one; kAnd, kOr: two or more
   SourceLocation location;
 
   friend bool operator==(const FlagExpr& a, const FlagExpr& b);
@@ -70,7 +70,7 @@ struct Step {
   std::vector<Effect> on_start;
   std::vector<Effect> on_done;
   std::string reasoning;
-  SourceLocation location;        ///< of the step number
+  SourceLocation location;  ///< of the step number
   SourceLocation skill_location;
 
   /// The machine that performs the step (first argument), or empty.

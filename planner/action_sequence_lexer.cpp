@@ -13,24 +13,42 @@ bool digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
 
 const char* describe(Token::Kind kind) {
   switch (kind) {
-    case Token::Kind::kIdent: return "a name";
-    case Token::Kind::kInt: return "an integer";
-    case Token::Kind::kNumber: return "a number";
-    case Token::Kind::kString: return "a string";
-    case Token::Kind::kLParen: return "'('";
-    case Token::Kind::kRParen: return "')'";
-    case Token::Kind::kComma: return "','";
-    case Token::Kind::kDot: return "'.'";
-    case Token::Kind::kEqual: return "'=='";
-    case Token::Kind::kNotEqual: return "'!='";
-    case Token::Kind::kAssign: return "'='";
-    case Token::Kind::kAndAnd: return "'&&'";
-    case Token::Kind::kOrOr: return "'||'";
-    case Token::Kind::kBang: return "'!'";
-    case Token::Kind::kColon: return "':'";
-    case Token::Kind::kComment: return "a '#' comment";
-    case Token::Kind::kError: return "an error";
-    case Token::Kind::kEnd: return "the end of the line";
+    case Token::Kind::kIdent:
+      return "a name";
+    case Token::Kind::kInt:
+      return "an integer";
+    case Token::Kind::kNumber:
+      return "a number";
+    case Token::Kind::kString:
+      return "a string";
+    case Token::Kind::kLParen:
+      return "'('";
+    case Token::Kind::kRParen:
+      return "')'";
+    case Token::Kind::kComma:
+      return "','";
+    case Token::Kind::kDot:
+      return "'.'";
+    case Token::Kind::kEqual:
+      return "'=='";
+    case Token::Kind::kNotEqual:
+      return "'!='";
+    case Token::Kind::kAssign:
+      return "'='";
+    case Token::Kind::kAndAnd:
+      return "'&&'";
+    case Token::Kind::kOrOr:
+      return "'||'";
+    case Token::Kind::kBang:
+      return "'!'";
+    case Token::Kind::kColon:
+      return "':'";
+    case Token::Kind::kComment:
+      return "a '#' comment";
+    case Token::Kind::kError:
+      return "an error";
+    case Token::Kind::kEnd:
+      return "the end of the line";
   }
   return "?";
 }
@@ -110,14 +128,29 @@ std::vector<Token> lex_line(const TextLine& line, std::size_t start) {
       } else {
         Token::Kind kind = Token::Kind::kError;
         switch (c) {
-          case '(': kind = Token::Kind::kLParen; break;
-          case ')': kind = Token::Kind::kRParen; break;
-          case ',': kind = Token::Kind::kComma; break;
-          case '.': kind = Token::Kind::kDot; break;
-          case '=': kind = Token::Kind::kAssign; break;
-          case '!': kind = Token::Kind::kBang; break;
-          case ':': kind = Token::Kind::kColon; break;
-          default: break;
+          case '(':
+            kind = Token::Kind::kLParen;
+            break;
+          case ')':
+            kind = Token::Kind::kRParen;
+            break;
+          case ',':
+            kind = Token::Kind::kComma;
+            break;
+          case '.':
+            kind = Token::Kind::kDot;
+            break;
+          case '=':
+            kind = Token::Kind::kAssign;
+            break;
+          case '!':
+            kind = Token::Kind::kBang;
+            break;
+          case ':':
+            kind = Token::Kind::kColon;
+            break;
+          default:
+            break;
         }
         if (kind == Token::Kind::kError) {
           // Show the whole UTF-8 character, not one byte of it.

@@ -26,8 +26,8 @@ struct Token {
     kOrOr,      ///< ||
     kBang,      ///< !
     kColon,
-    kComment,   ///< '#' to the end of the line; text is the comment without '#'
-    kError,     ///< text is the message
+    kComment,  ///< '#' to the end of the line; text is the comment without '#'
+    kError,    ///< text is the message
     kEnd,
   };
   Kind kind = Kind::kEnd;

@@ -13,7 +13,16 @@ namespace {
 using site::Diagnostic;
 using site::Severity;
 
-enum class LineKind { kBlank, kFence, kComment, kStep, kNumbered, kContinuation, kDescription, kOther };
+enum class LineKind {
+  kBlank,
+  kFence,
+  kComment,
+  kStep,
+  kNumbered,
+  kContinuation,
+  kDescription,
+  kOther
+};
 
 struct Classified {
   LineKind kind = LineKind::kOther;
@@ -41,8 +50,12 @@ std::size_t skip_bullet(const std::string& s, std::size_t i) {
   return i;
 }
 
+// Case-insensitive: models write AND, Depends_on, ...
 bool starts_with_word(const std::string& s, std::size_t i, std::string_view word) {
-  if (s.compare(i, word.size(), word) != 0) return false;
+  if (i + word.size() > s.size()) return false;
+  for (std::size_t k = 0; k < word.size(); ++k) {
+    if (std::tolower(static_cast<unsigned char>(s[i + k])) != word[k]) return false;
+  }
   const std::size_t e = i + word.size();
   return e >= s.size() || !is_ident(s[e]);
 }
@@ -136,10 +149,11 @@ Classified classify(const TextLine& line) {
       out.number = digits.size() > 6 ? -1 : std::stoi(digits);
       std::size_t m = skip_spaces(s, k + 1);
       while (m < s.size() && s[m] == '*') ++m;
+      m = skip_spaces(s, m);
       std::size_t n = m;
       while (n < s.size() && is_ident(s[n])) ++n;
-      const bool call = n > m && !is_digit(s[m]) && skip_spaces(s, n) < s.size() &&
-                        s[skip_spaces(s, n)] == '(';
+      const bool call =
+          n > m && !is_digit(s[m]) && skip_spaces(s, n) < s.size() && s[skip_spaces(s, n)] == '(';
       out.kind = call ? LineKind::kStep : LineKind::kNumbered;
       out.start = number_start;
       return out;
@@ -250,8 +264,8 @@ class SequenceParser {
         check_utf8(line, c.kind);
         sequence.flags.push_back({c.flag, c.text, {line.number, line.column_at(c.start)}});
         open_description = &sequence.flags.back();
-      } else if (open_description != nullptr && c.kind == LineKind::kOther &&
-                 !line.text.empty() && line.text[0] == ' ') {
+      } else if (open_description != nullptr && c.kind == LineKind::kOther && !line.text.empty() &&
+                 line.text[0] == ' ') {
         // An indented line continues the description above it.
         const std::size_t b = skip_spaces(line.text, 0);
         open_description->text += " " + line.text.substr(b);

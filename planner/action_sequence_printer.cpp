@@ -5,10 +5,14 @@ namespace {
 
 int precedence(FlagExpr::Kind kind) {
   switch (kind) {
-    case FlagExpr::Kind::kOr: return 0;
-    case FlagExpr::Kind::kAnd: return 1;
-    case FlagExpr::Kind::kNot: return 2;
-    default: return 3;
+    case FlagExpr::Kind::kOr:
+      return 0;
+    case FlagExpr::Kind::kAnd:
+      return 1;
+    case FlagExpr::Kind::kNot:
+      return 2;
+    default:
+      return 3;
   }
 }
 

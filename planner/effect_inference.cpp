@@ -27,7 +27,8 @@ Words words_of(std::string_view text) {
       continue;
     }
     const bool digit = std::isdigit(c) != 0;
-    if (!current.empty() && digit != (std::isdigit(static_cast<unsigned char>(current.back())) != 0)) {
+    if (!current.empty() &&
+        digit != (std::isdigit(static_cast<unsigned char>(current.back())) != 0)) {
       flush();  // "truck2" -> truck, 2; "mst110cr" -> mst, 110, cr
     }
     current += static_cast<char>(std::tolower(c));
@@ -65,8 +66,8 @@ const std::initializer_list<std::string_view> kDone = {
 // Index words: "2", "two", "second", "2nd".
 int index_of(const std::string& w) {
   static const std::pair<std::string_view, int> kWords[] = {
-      {"one", 1}, {"first", 1}, {"1st", 1}, {"two", 2}, {"second", 2}, {"2nd", 2},
-      {"three", 3}, {"third", 3}, {"3rd", 3}};
+      {"one", 1}, {"first", 1}, {"1st", 1},   {"two", 2}, {"second", 2},
+      {"2nd", 2}, {"three", 3}, {"third", 3}, {"3rd", 3}};
   const auto is_digit = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; };
   if (!w.empty() && w.size() < 4 && std::all_of(w.begin(), w.end(), is_digit)) {
     return std::stoi(w);
@@ -85,7 +86,7 @@ int trailing_index(const std::string& id) {
 }
 
 struct MachineMention {
-  std::set<std::string> ids;  ///< machines named unambiguously
+  std::set<std::string> ids;           ///< machines named unambiguously
   std::vector<std::string> ambiguous;  ///< type words without an index where several exist
 };
 
@@ -97,10 +98,14 @@ MachineMention find_machines(Words& words, const site::Site& site) {
     MachineType type;
   };
   static const Alias kTypeWords[] = {
-      {{"excavator"}, MachineType::kExcavator},          {{"backhoe"}, MachineType::kExcavator},
-      {{"zx"}, MachineType::kExcavator},                 {{"dump", "truck"}, MachineType::kDumpTruck},
-      {{"dumptruck"}, MachineType::kDumpTruck},          {{"truck"}, MachineType::kDumpTruck},
-      {{"crawler", "carrier"}, MachineType::kDumpTruck}, {{"carrier"}, MachineType::kDumpTruck},
+      {{"excavator"}, MachineType::kExcavator},
+      {{"backhoe"}, MachineType::kExcavator},
+      {{"zx"}, MachineType::kExcavator},
+      {{"dump", "truck"}, MachineType::kDumpTruck},
+      {{"dumptruck"}, MachineType::kDumpTruck},
+      {{"truck"}, MachineType::kDumpTruck},
+      {{"crawler", "carrier"}, MachineType::kDumpTruck},
+      {{"carrier"}, MachineType::kDumpTruck},
       {{"mst"}, MachineType::kDumpTruck},
   };
   static const std::set<std::string> kModelNumbers = {"200", "110", "cr"};
@@ -168,9 +173,10 @@ const site::Place* find_place(Words& words, const site::Site& site) {
         if (!kGeneric.count(w)) distinctive.push_back(w);
       }
       if (distinctive.empty()) continue;
-      const bool all = std::all_of(distinctive.begin(), distinctive.end(), [&](const std::string& w) {
-        return std::find(words.begin(), words.end(), w) != words.end();
-      });
+      const bool all =
+          std::all_of(distinctive.begin(), distinctive.end(), [&](const std::string& w) {
+            return std::find(words.begin(), words.end(), w) != words.end();
+          });
       if (!all) continue;
       if (distinctive.size() > best_score) {
         best = &p;
@@ -205,14 +211,22 @@ const std::string* subject(const MachineMention& m, const site::Site& site, Mach
 
 std::string FlagMeaning::phrase() const {
   switch (predicate) {
-    case Predicate::kInitialPose: return machine + " is in its initial pose";
-    case Predicate::kAt: return machine + " is at " + place;
-    case Predicate::kLeft: return machine + " has left " + place;
-    case Predicate::kLoaded: return machine + " is loaded";
-    case Predicate::kDumped: return machine + " has dumped its load";
-    case Predicate::kExcavated: return machine + " has finished excavating";
-    case Predicate::kLeveled: return machine + " has finished leveling";
-    case Predicate::kGathered: return machine + " has finished gathering";
+    case Predicate::kInitialPose:
+      return machine + " is in its initial pose";
+    case Predicate::kAt:
+      return machine + " is at " + place;
+    case Predicate::kLeft:
+      return machine + " has left " + place;
+    case Predicate::kLoaded:
+      return machine + " is loaded";
+    case Predicate::kDumped:
+      return machine + " has dumped its load";
+    case Predicate::kExcavated:
+      return machine + " has finished excavating";
+    case Predicate::kLeveled:
+      return machine + " has finished leveling";
+    case Predicate::kGathered:
+      return machine + " has finished gathering";
   }
   return "?";
 }
@@ -262,8 +276,8 @@ std::optional<FlagMeaning> read_flag_meaning(std::string_view flag, std::string_
     return need(MachineType::kExcavator, Predicate::kInitialPose);
   }
   const site::Place* place = find_place(words, site);
-  const bool left = has(words, {"left", "leave", "leaving", "departed", "departure", "away",
-                                "exited", "gone"});
+  const bool left =
+      has(words, {"left", "leave", "leaving", "departed", "departure", "away", "exited", "gone"});
   const bool at = has(words, {"at", "arrived", "arrival", "arrive", "arrives", "reached", "in",
                               "on", "parked", "stopped", "standing", "present", "there"});
   if (place == nullptr && (left || at)) {
@@ -280,8 +294,9 @@ std::optional<FlagMeaning> read_flag_meaning(std::string_view flag, std::string_
                                  : MachineType::kDumpTruck;
     return need(type, p, place->name);
   }
-  why_not = "its name and description say no state the planner knows (initial pose, at or "
-            "left a place, loaded, dumped, excavated, leveled, gathered)";
+  why_not =
+      "its name and description say no state the planner knows (initial pose, at or "
+      "left a place, loaded, dumped, excavated, leveled, gathered)";
   return std::nullopt;
 }
 
@@ -303,8 +318,10 @@ std::vector<InferredEffect> infer_effects(const ActionSequence& sequence, const 
     const std::string arg2 = s.arguments.size() > 2 ? s.arguments[2].value : "";
     switch (meaning.predicate) {
       case Predicate::kInitialPose:
-        if (mine && s.skill == "initial_pose") emit(i, false, true);
-        else if (mine) emit(i, true, false);
+        if (mine && s.skill == "initial_pose")
+          emit(i, false, true);
+        else if (mine)
+          emit(i, true, false);
         break;
       case Predicate::kAt:
         if (mine && s.skill == "move") emit(i, arg1 != meaning.place, arg1 == meaning.place);

@@ -78,7 +78,8 @@ class Checker {
     if (!is_skill_name(step.skill)) {
       std::vector<std::string> names;
       for (const SkillSpec& s : skill_table()) {
-        if (std::find(names.begin(), names.end(), s.name) == names.end()) names.emplace_back(s.name);
+        if (std::find(names.begin(), names.end(), s.name) == names.end())
+          names.emplace_back(s.name);
       }
       error(step.skill_location, "unknown skill '" + step.skill + "' (skills: " +
                                      site::join(names) + ")" + suggestion(step.skill, names));
@@ -96,8 +97,8 @@ class Checker {
         hint = "; '" + machine_arg.value + "' is a place, and the first argument is the machine";
       }
       error(machine_arg.location, "unknown machine '" + machine_arg.value +
-                                      "' (machines on this site: " +
-                                      site::join(machine_ids()) + ")" + hint);
+                                      "' (machines on this site: " + site::join(machine_ids()) +
+                                      ")" + hint);
       return;
     }
     const SkillSpec* spec = find_skill(step.skill, machine->type);
@@ -106,10 +107,9 @@ class Checker {
       for (const SkillSpec& s : skill_table()) {
         if (s.machine_type == machine->type) own.push_back(s.signature());
       }
-      error(step.skill_location, machine->id + " is a " +
-                                     std::string(site::to_string(machine->type)) +
-                                     " and has no skill " + step.skill + "; its skills are " +
-                                     site::join(own));
+      error(step.skill_location,
+            machine->id + " is a " + std::string(site::to_string(machine->type)) +
+                " and has no skill " + step.skill + "; its skills are " + site::join(own));
       return;
     }
     check_arguments(step, *spec);
@@ -118,9 +118,9 @@ class Checker {
   void check_arguments(const Step& step, const SkillSpec& spec) {
     const std::size_t expected = spec.parameters.size();
     if (step.arguments.size() != expected) {
-      error(step.skill_location,
-            spec.signature() + " takes " + std::to_string(expected) + " argument" +
-                (expected == 1 ? "" : "s") + ", found " + std::to_string(step.arguments.size()));
+      error(step.skill_location, spec.signature() + " takes " + std::to_string(expected) +
+                                     " argument" + (expected == 1 ? "" : "s") + ", found " +
+                                     std::to_string(step.arguments.size()));
       return;
     }
     for (std::size_t i = 0; i < expected; ++i) {
@@ -145,12 +145,10 @@ class Checker {
           as_machine->type == MachineType::kDumpTruck) {
         return;
       }
-      error(arg.location, what + " must be a place" +
-                              std::string(param.kind == ArgumentKind::kPlaceOrTruck
-                                              ? " or a dump truck"
-                                              : "") +
-                              "; '" + arg.value + "' is a " +
-                              std::string(site::to_string(as_machine->type)));
+      error(arg.location,
+            what + " must be a place" +
+                std::string(param.kind == ArgumentKind::kPlaceOrTruck ? " or a dump truck" : "") +
+                "; '" + arg.value + "' is a " + std::string(site::to_string(as_machine->type)));
       return;
     }
     if (place == nullptr) {
@@ -162,9 +160,8 @@ class Checker {
                               " (places on this site: " + site::join(place_names()) + ")" + hint);
       return;
     }
-    if (!param.usual_kinds.empty() &&
-        std::find(param.usual_kinds.begin(), param.usual_kinds.end(), place->kind) ==
-            param.usual_kinds.end()) {
+    if (!param.usual_kinds.empty() && std::find(param.usual_kinds.begin(), param.usual_kinds.end(),
+                                                place->kind) == param.usual_kinds.end()) {
       warning(arg.location, "unusual " + what + ": '" + place->name + "' is a " +
                                 std::string(site::to_string(place->kind)));
     }
@@ -190,10 +187,11 @@ class Checker {
                       why_not + "; add `on_done " + flag + "=true` to the step that makes it true");
         continue;
       }
-      std::vector<InferredEffect> effects = infer_effects(out.explicit_sequence, site_, flag, *meaning);
-      const bool sets_true = std::any_of(effects.begin(), effects.end(), [](const InferredEffect& e) {
-        return e.effect.value == site::FlagValue{true};
-      });
+      std::vector<InferredEffect> effects =
+          infer_effects(out.explicit_sequence, site_, flag, *meaning);
+      const bool sets_true = std::any_of(
+          effects.begin(), effects.end(),
+          [](const InferredEffect& e) { return e.effect.value == site::FlagValue{true}; });
       if (!sets_true) {
         error(at, flag + " reads as '" + meaning->phrase() +
                       "', but no step makes that true, so the step waiting on it never runs");
@@ -234,10 +232,9 @@ class Checker {
         read.insert(f);
         first_use.emplace(f, step.depends_on->location);
         if (!written.count(f) && site_.find_default_flag(f) == nullptr) {
-          error(step.depends_on->location,
-                "step " + std::to_string(step.number) + " waits on " + f +
-                    ", which no step and no default flag sets" +
-                    suggestion(f, known_flags(seq)));
+          error(step.depends_on->location, "step " + std::to_string(step.number) + " waits on " +
+                                               f + ", which no step and no default flag sets" +
+                                               suggestion(f, known_flags(seq)));
         }
       }
     }
@@ -255,8 +252,9 @@ class Checker {
       if (!described.insert(d.flag).second) {
         warning(d.location, d.flag + " is described twice");
       } else if (site_.find_default_flag(d.flag) != nullptr) {
-        warning(d.location, d.flag + " is a default flag; its meaning comes from the site's "
-                                     "sensing rule, not from this description");
+        warning(d.location, d.flag +
+                                " is a default flag; its meaning comes from the site's "
+                                "sensing rule, not from this description");
       } else if (!first_use.count(d.flag)) {
         warning(d.location, d.flag + " is described but no step uses it");
       }

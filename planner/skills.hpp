@@ -11,9 +11,9 @@
 namespace tandem::planner {
 
 enum class ArgumentKind {
-  kSelf,         ///< the machine performing the skill
-  kPlace,        ///< a place of the site
-  kPlaceOrTruck, ///< a place, or a dump truck (its bed)
+  kSelf,          ///< the machine performing the skill
+  kPlace,         ///< a place of the site
+  kPlaceOrTruck,  ///< a place, or a dump truck (its bed)
 };
 
 struct SkillParameter {

@@ -43,8 +43,8 @@ class StepParser {
         step.arguments.push_back(parse_argument(step.skill));
       } while (accept(Kind::kComma));
       if (peek().kind != Kind::kRParen) {
-        fail(peek(), "expected ',' or ')' in the arguments of " + step.skill + ", found " +
-                         shown(peek()));
+        fail(peek(),
+             "expected ',' or ')' in the arguments of " + step.skill + ", found " + shown(peek()));
       }
       next();
     }
@@ -62,8 +62,8 @@ class StepParser {
         fail(t, "expected depends_on, on_start, on_done or '#', found " + shown(t));
       }
       const std::string word = lower(t.text);
-      if (word == "depends_on" || (word == "depends" && peek(1).kind == Kind::kIdent &&
-                                   lower(peek(1).text) == "on")) {
+      if (word == "depends_on" ||
+          (word == "depends" && peek(1).kind == Kind::kIdent && lower(peek(1).text) == "on")) {
         if (step.depends_on) fail(t, "depends_on given twice; join the conditions with and/or");
         next();
         if (word == "depends") next();
@@ -130,8 +130,8 @@ class StepParser {
     }
     const Token& v = peek();
     if (v.kind != Kind::kIdent && v.kind != Kind::kString && v.kind != Kind::kInt) {
-      fail(v, "expected a machine or place name as an argument of " + skill + ", found " +
-                  shown(v));
+      fail(v,
+           "expected a machine or place name as an argument of " + skill + ", found " + shown(v));
     }
     if (v.kind == Kind::kString && v.text.empty()) fail(v, "empty argument");
     arg.value = next().text;
@@ -177,8 +177,8 @@ class StepParser {
         fail(peek(), "effects assign with '=', not '==': write " + flag.text + "=value");
       }
       if (peek().kind != Kind::kAssign) {
-        fail(peek(), "expected '=' after " + flag.text + " in " + clause + ", found " +
-                         shown(peek()));
+        fail(peek(),
+             "expected '=' after " + flag.text + " in " + clause + ", found " + shown(peek()));
       }
       next();
       Effect e{flag.text, parse_value(flag.text), flag.location};
@@ -188,8 +188,7 @@ class StepParser {
       out.push_back(std::move(e));
       if (accept(Kind::kComma)) continue;
       // "A=true and B=false" lists effects too; "and" before anything else ends the list.
-      if (keyword(peek(), "and") && peek(1).kind == Kind::kIdent &&
-          peek(2).kind == Kind::kAssign) {
+      if (keyword(peek(), "and") && peek(1).kind == Kind::kIdent && peek(2).kind == Kind::kAssign) {
         next();
         continue;
       }
@@ -249,9 +248,8 @@ class StepParser {
       next();
       return inner;
     }
-    if (t.kind != Kind::kIdent || keyword(t, "and") || keyword(t, "or") ||
-        keyword(t, "on_start") || keyword(t, "on_done") || keyword(t, "true") ||
-        keyword(t, "false")) {
+    if (t.kind != Kind::kIdent || keyword(t, "and") || keyword(t, "or") || keyword(t, "on_start") ||
+        keyword(t, "on_done") || keyword(t, "true") || keyword(t, "false")) {
       fail(t, "expected a flag name in the condition, found " + shown(t));
     }
     next();
@@ -299,8 +297,8 @@ std::optional<Step> parse_step(const std::vector<const TextLine*>& lines,
   try {
     return StepParser(std::move(tokens)).parse();
   } catch (const StepError& e) {
-    diagnostics.push_back({site::Severity::kError, file, e.location.line, e.location.column, "",
-                           e.message});
+    diagnostics.push_back(
+        {site::Severity::kError, file, e.location.line, e.location.column, "", e.message});
     return std::nullopt;
   }
 }

@@ -39,17 +39,43 @@ std::size_t decode_utf8(std::string_view s, std::size_t i, std::uint32_t& cp) {
 // The ASCII replacement of `cp`: nullptr keeps it, "" drops it.
 const char* fold(std::uint32_t cp) {
   switch (cp) {
-    case '\t': return " ";
-    case 0x00A0: case 0x202F: case 0x205F: case 0x3000: return " ";
-    case 0x200B: case 0x200C: case 0x200D: case 0x2060: case 0xFEFF: return "";
-    case 0x2018: case 0x2019: case 0x201A: case 0x201B: case 0x2032: return "'";
-    case 0x201C: case 0x201D: case 0x201E: case 0x201F: case 0x2033: return "\"";
-    case 0x2212: return "-";
-    case 0x2227: return "&&";
-    case 0x2228: return "||";
-    case 0x00AC: return "!";
-    case 0x2260: return "!=";
-    default: break;
+    case '\t':
+      return " ";
+    case 0x00A0:
+    case 0x202F:
+    case 0x205F:
+    case 0x3000:
+      return " ";
+    case 0x200B:
+    case 0x200C:
+    case 0x200D:
+    case 0x2060:
+    case 0xFEFF:
+      return "";
+    case 0x2018:
+    case 0x2019:
+    case 0x201A:
+    case 0x201B:
+    case 0x2032:
+      return "'";
+    case 0x201C:
+    case 0x201D:
+    case 0x201E:
+    case 0x201F:
+    case 0x2033:
+      return "\"";
+    case 0x2212:
+      return "-";
+    case 0x2227:
+      return "&&";
+    case 0x2228:
+      return "||";
+    case 0x00AC:
+      return "!";
+    case 0x2260:
+      return "!=";
+    default:
+      break;
   }
   if (cp >= 0x2000 && cp <= 0x200A) return " ";
   if (cp >= 0x2010 && cp <= 0x2015) return "-";

@@ -10,9 +10,9 @@
 namespace tandem::planner {
 
 struct TextLine {
-  int number = 0;            ///< 1-based line number in the original text
-  std::string text;          ///< folded text: curly quotes, dashes, odd spaces made ASCII
-  std::vector<int> columns;  ///< columns[i]: 1-based original column of text[i]
+  int number = 0;               ///< 1-based line number in the original text
+  std::string text;             ///< folded text: curly quotes, dashes, odd spaces made ASCII
+  std::vector<int> columns;     ///< columns[i]: 1-based original column of text[i]
   int invalid_utf8_column = 0;  ///< column of the first malformed UTF-8 sequence, or 0
 
   /// Original column of folded position `i` (one past the end maps past the last).

@@ -29,8 +29,9 @@ bool has_errors(const std::vector<Diagnostic>& diagnostics) {
 }
 
 int count(const std::vector<Diagnostic>& diagnostics, Severity severity) {
-  return static_cast<int>(std::count_if(diagnostics.begin(), diagnostics.end(),
-                                        [&](const Diagnostic& d) { return d.severity == severity; }));
+  return static_cast<int>(
+      std::count_if(diagnostics.begin(), diagnostics.end(),
+                    [&](const Diagnostic& d) { return d.severity == severity; }));
 }
 
 void to_json(nlohmann::json& out, const Diagnostic& d) {

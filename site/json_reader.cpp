@@ -27,26 +27,33 @@ std::string pointer_append(const std::string& base, std::size_t index) {
 
 std::string json_type_name(const json& value) {
   switch (value.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::boolean: return "a boolean";
+    case json::value_t::null:
+      return "null";
+    case json::value_t::boolean:
+      return "a boolean";
     case json::value_t::number_integer:
     case json::value_t::number_unsigned:
-    case json::value_t::number_float: return "a number";
-    case json::value_t::string: return "a string";
-    case json::value_t::array: return "an array";
-    case json::value_t::object: return "an object";
-    default: return "an unsupported value";
+    case json::value_t::number_float:
+      return "a number";
+    case json::value_t::string:
+      return "a string";
+    case json::value_t::array:
+      return "an array";
+    case json::value_t::object:
+      return "an object";
+    default:
+      return "an unsupported value";
   }
 }
 
 void JsonReader::error(const std::string& pointer, std::string message) {
-  out_.push_back({Severity::kError, file_, 0, 0, pointer.empty() ? "/" : pointer,
-                  std::move(message)});
+  out_.push_back(
+      {Severity::kError, file_, 0, 0, pointer.empty() ? "/" : pointer, std::move(message)});
 }
 
 void JsonReader::warning(const std::string& pointer, std::string message) {
-  out_.push_back({Severity::kWarning, file_, 0, 0, pointer.empty() ? "/" : pointer,
-                  std::move(message)});
+  out_.push_back(
+      {Severity::kWarning, file_, 0, 0, pointer.empty() ? "/" : pointer, std::move(message)});
 }
 
 bool JsonReader::expect_object(const json& value, const std::string& pointer) {
@@ -121,9 +128,8 @@ const json* JsonReader::array(const json& object, const std::string& pointer, co
 }
 
 std::optional<std::vector<double>> JsonReader::numbers(const json& object,
-                                                       const std::string& pointer,
-                                                       const char* key, std::size_t exact,
-                                                       bool required) {
+                                                       const std::string& pointer, const char* key,
+                                                       std::size_t exact, bool required) {
   const json* v = member(object, pointer, key, required);
   if (v == nullptr) return std::nullopt;
   const std::string here = pointer_append(pointer, key);
@@ -167,8 +173,8 @@ void JsonReader::check_keys(const json& object, const std::string& pointer,
                             std::initializer_list<const char*> known) {
   if (!object.is_object()) return;
   for (auto it = object.begin(); it != object.end(); ++it) {
-    const bool ok = std::any_of(known.begin(), known.end(),
-                                [&](const char* k) { return it.key() == k; });
+    const bool ok =
+        std::any_of(known.begin(), known.end(), [&](const char* k) { return it.key() == k; });
     if (!ok) warning(pointer_append(pointer, it.key()), "unknown member (ignored)");
   }
 }

@@ -167,11 +167,18 @@ std::optional<std::string> Site::write_refusal(std::string_view writer, std::str
       return std::nullopt;
     }
   }
+  // Name what the writer may write freely, so the message says how to fix the plan.
+  std::string own;
+  for (const WriteRule& rule : write_rules) {
+    if (rule.writer != writer || rule.values) continue;
+    for (const std::string& p : rule.patterns) own += (own.empty() ? "" : ", ") + p;
+  }
+  const std::string hint = own.empty() ? "" : " (its own flags: " + own + ")";
   if (name_matched) {
     return "'" + std::string(writer) + "' may write " + std::string(flag) + " but not the value " +
-           to_string(value);
+           to_string(value) + hint;
   }
-  return "no write rule lets '" + std::string(writer) + "' write " + std::string(flag);
+  return "no write rule lets '" + std::string(writer) + "' write " + std::string(flag) + hint;
 }
 
 bool glob_match(std::string_view pattern, std::string_view text) {

@@ -60,7 +60,7 @@ enum class MachineType { kExcavator, kDumpTruck };
 [[nodiscard]] std::optional<MachineType> parse_machine_type(std::string_view text);
 
 struct Machine {
-  std::string id;          ///< Site id used in Action Sequences: `excavator`, `dump_truck_1`.
+  std::string id;  ///< Site id used in Action Sequences: `excavator`, `dump_truck_1`.
   MachineType type = MachineType::kExcavator;
   std::string model_name;  ///< ROS2-TMS model_name: `zx200`, `mst110cr_2`.
   std::string urdf;        ///< Path relative to the repository root.
@@ -116,7 +116,7 @@ struct Path {
   std::string machine;  ///< Site id.
   std::string from;
   std::string to;
-  std::string record;   ///< Waypoint record under the machine's model_name.
+  std::string record;  ///< Waypoint record under the machine's model_name.
   /// Upper-structure swing (a TargetAngle record) to apply on arrival, if any.
   std::string swing_record;
 };
@@ -135,13 +135,13 @@ struct SensingRule {
   SensingRuleKind kind = SensingRuleKind::kObjectInZone;
   std::string place;
   std::optional<MachineType> machine_type;  ///< For kObjectInZone and kContainerVolume.
-  double threshold_m3 = 0;    ///< Volume threshold for the volume rules.
-  double hysteresis_m3 = 0;   ///< Flag turns false only below threshold - hysteresis.
-  int min_points = 0;         ///< For kObjectInZone: cluster size to count as present.
-  double min_height_m = 0;    ///< For kObjectInZone: cluster top height band.
+  double threshold_m3 = 0;                  ///< Volume threshold for the volume rules.
+  double hysteresis_m3 = 0;                 ///< Flag turns false only below threshold - hysteresis.
+  int min_points = 0;       ///< For kObjectInZone: cluster size to count as present.
+  double min_height_m = 0;  ///< For kObjectInZone: cluster top height band.
   double max_height_m = 0;
-  double rate_hz = 1;         ///< How often sensing recomputes the flag.
-  double latency_s = 0;       ///< Processing delay between the scan and the write.
+  double rate_hz = 1;    ///< How often sensing recomputes the flag.
+  double latency_s = 0;  ///< Processing delay between the scan and the write.
 };
 
 /// A flag that exists before any plan: owned by one writer (sensing for SENSING_*).

@@ -96,11 +96,12 @@ void check_paths(JsonReader& in, const Site& site, const SitePointers& where) {
       }
     }
     if (to != nullptr && !point_in_polygon(to->zone, {w->x.back(), w->y.back()})) {
-      in.error(pointer_append(here, "record"), "path '" + path.record +
-                                                   "' ends outside the zone of " + to->name);
+      in.error(pointer_append(here, "record"),
+               "path '" + path.record + "' ends outside the zone of " + to->name);
     }
-    if (from != nullptr && std::hypot(w->x.front() - from->pose.x, w->y.front() - from->pose.y) >
-                               kPathStartTolerance_m &&
+    if (from != nullptr &&
+        std::hypot(w->x.front() - from->pose.x, w->y.front() - from->pose.y) >
+            kPathStartTolerance_m &&
         !point_in_polygon(from->zone, {w->x.front(), w->y.front()})) {
       in.warning(pointer_append(here, "record"),
                  "path '" + path.record + "' starts away from " + from->name);
@@ -111,16 +112,19 @@ void check_paths(JsonReader& in, const Site& site, const SitePointers& where) {
 }  // namespace
 
 void check_site(JsonReader& in, const Site& site, const SitePointers& where) {
-  check_unique(in, site.places, where.places, [](const Place& p) { return p.name; }, "place");
-  check_unique(in, site.machines, where.machines, [](const Machine& m) { return m.id; },
-               "machine id");
-  check_unique(in, site.machines, where.machines, [](const Machine& m) { return m.model_name; },
-               "model_name");
-  check_unique(in, site.records, where.records,
-               [](const Record& r) { return "(" + r.model_name + ", " + r.record_name + ")"; },
-               "record");
-  check_unique(in, site.default_flags, where.default_flags,
-               [](const DefaultFlag& f) { return f.name; }, "default flag");
+  check_unique(
+      in, site.places, where.places, [](const Place& p) { return p.name; }, "place");
+  check_unique(
+      in, site.machines, where.machines, [](const Machine& m) { return m.id; }, "machine id");
+  check_unique(
+      in, site.machines, where.machines, [](const Machine& m) { return m.model_name; },
+      "model_name");
+  check_unique(
+      in, site.records, where.records,
+      [](const Record& r) { return "(" + r.model_name + ", " + r.record_name + ")"; }, "record");
+  check_unique(
+      in, site.default_flags, where.default_flags, [](const DefaultFlag& f) { return f.name; },
+      "default flag");
 
   std::set<std::string> models, ids;
   for (const Machine& m : site.machines) {

@@ -80,8 +80,7 @@ std::optional<RecordValue> read_target_angle(JsonReader& in, const json& o, cons
   return TargetAngle{*angle};
 }
 
-std::optional<RecordValue> read_record_value(JsonReader& in, const json& o,
-                                             const std::string& p) {
+std::optional<RecordValue> read_record_value(JsonReader& in, const json& o, const std::string& p) {
   if (o.contains("swing_joint") || o.contains("boom_joint")) {
     in.check_keys(o, p,
                   {"model_name", "record_name", "description", "swing_joint", "boom_joint",
@@ -100,9 +99,8 @@ std::optional<RecordValue> read_record_value(JsonReader& in, const json& o,
     return read_position_with_angle(in, o, p);
   }
   if (o.contains("x") || o.contains("qw")) {
-    in.check_keys(o, p,
-                  {"model_name", "record_name", "description", "x", "y", "z", "qx", "qy", "qz",
-                   "qw"});
+    in.check_keys(
+        o, p, {"model_name", "record_name", "description", "x", "y", "z", "qx", "qy", "qz", "qw"});
     return read_waypoints(in, o, p);
   }
   if (o.contains("target_angle")) {

@@ -116,8 +116,8 @@ void parse_places(JsonReader& in, const json& root, Site& site, SitePointers& wh
 void parse_machines(JsonReader& in, const json& root, Site& site, SitePointers& where) {
   for_each_object(in, root, "machines", true, [&](const json& o, const std::string& here) {
     in.check_keys(o, here,
-                  {"id", "type", "model_name", "urdf", "initial_pose", "initial_place",
-                   "records", "description"});
+                  {"id", "type", "model_name", "urdf", "initial_pose", "initial_place", "records",
+                   "description"});
     auto id = in.string(o, here, "id", true);
     auto type_text = in.string(o, here, "type", true);
     auto model = in.string(o, here, "model_name", true);
@@ -197,8 +197,7 @@ void parse_default_flags(JsonReader& in, const json& root, Site& site, SitePoint
         const bool volume = rule.kind != SensingRuleKind::kObjectInZone;
         rule.threshold_m3 = in.number(*r, rp, "threshold_m3", volume).value_or(0);
         rule.hysteresis_m3 = in.number(*r, rp, "hysteresis_m3", false).value_or(0);
-        rule.min_points =
-            static_cast<int>(in.number(*r, rp, "min_points", !volume).value_or(0));
+        rule.min_points = static_cast<int>(in.number(*r, rp, "min_points", !volume).value_or(0));
         rule.min_height_m = in.number(*r, rp, "min_height_m", false).value_or(0);
         rule.max_height_m = in.number(*r, rp, "max_height_m", false).value_or(0);
         rule.rate_hz = in.number(*r, rp, "rate_hz", true).value_or(1);
@@ -234,7 +233,8 @@ void parse_write_rules(JsonReader& in, const json& root, Site& site, SitePointer
     if (const json* values = in.array(o, here, "values", false)) {
       rule.values.emplace();
       for (std::size_t i = 0; i < values->size(); ++i) {
-        auto v = read_flag_value(in, (*values)[i], pointer_append(pointer_append(here, "values"), i));
+        auto v =
+            read_flag_value(in, (*values)[i], pointer_append(pointer_append(here, "values"), i));
         if (!v) {
           ok = false;
         } else {

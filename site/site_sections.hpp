@@ -23,8 +23,7 @@ void parse_records(JsonReader& in, const nlohmann::json& root, Site& site, SiteP
 void parse_paths(JsonReader& in, const nlohmann::json& root, Site& site, SitePointers& where);
 void parse_default_flags(JsonReader& in, const nlohmann::json& root, Site& site,
                          SitePointers& where);
-void parse_write_rules(JsonReader& in, const nlohmann::json& root, Site& site,
-                       SitePointers& where);
+void parse_write_rules(JsonReader& in, const nlohmann::json& root, Site& site, SitePointers& where);
 
 /// Cross-references: unknown places, machines and records; duplicates; geometry.
 void check_site(JsonReader& in, const Site& site, const SitePointers& where);

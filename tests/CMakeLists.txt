@@ -1,1 +1,11 @@
 add_subdirectory(site)
+add_subdirectory(planner)
+add_subdirectory(apps)
+
+# Style never drifts: every C++ file must be clang-format clean.
+find_program(CLANG_FORMAT NAMES clang-format-14 clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME format_check
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh ${CLANG_FORMAT}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()

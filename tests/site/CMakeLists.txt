@@ -1,1 +1,2 @@
-
+tandem_test(site_test SOURCES site_loader_test.cpp site_test.cpp site_geometry_test.cpp
+            DEPS tandem_site)

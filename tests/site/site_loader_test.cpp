@@ -1,0 +1,235 @@
+#include "site/site_loader.hpp"
+
+#include <filesystem>
+#include <regex>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace tandem::site {
+namespace {
+
+using nlohmann::json;
+using ::testing::HasSubstr;
+
+json paper_site_json() {
+  auto text = read_text_file("assets/sites/paper_site.json");
+  EXPECT_TRUE(text.has_value());
+  return json::parse(*text);
+}
+
+SiteLoadResult parse_json(const json& j) { return parse_site(j.dump(), "test_site.json"); }
+
+// The diagnostic at `pointer`, or a failure.
+const Diagnostic* at_pointer(const SiteLoadResult& r, const std::string& pointer) {
+  for (const Diagnostic& d : r.diagnostics) {
+    if (d.pointer == pointer) return &d;
+  }
+  ADD_FAILURE() << "no diagnostic at " << pointer;
+  for (const Diagnostic& d : r.diagnostics) ADD_FAILURE() << "  have: " << d.format();
+  return nullptr;
+}
+
+std::size_t index_of_path(const json& site, const std::string& record) {
+  for (std::size_t i = 0; i < site["paths"].size(); ++i) {
+    if (site["paths"][i]["record"] == record) return i;
+  }
+  ADD_FAILURE() << "no path " << record;
+  return 0;
+}
+
+TEST(SiteLoader, RealSitesLoadWithoutFindings) {
+  for (const char* file : {"assets/sites/paper_site.json", "assets/sites/two_trucks.json"}) {
+    SiteLoadResult r = load_site_file(file);
+    ASSERT_TRUE(r.site.has_value()) << file;
+    for (const Diagnostic& d : r.diagnostics) ADD_FAILURE() << d.format();
+  }
+}
+
+TEST(SiteLoader, PaperSiteHasTheMachinesAndPlacesTheIssueNames) {
+  SiteLoadResult r = load_site_file("assets/sites/paper_site.json");
+  ASSERT_TRUE(r.site);
+  const Site& s = *r.site;
+  for (const char* place : {"mound", "loading_site", "dumping_site", "temporary_site",
+                            "excavation_point_2", "leveling_area"}) {
+    EXPECT_NE(s.find_place(place), nullptr) << place;
+  }
+  ASSERT_NE(s.find_machine("excavator"), nullptr);
+  ASSERT_NE(s.find_machine("dump_truck"), nullptr);
+  EXPECT_EQ(s.find_machine("dump_truck")->model_name, "mst110cr_2");
+  EXPECT_EQ(s.find_machine_by_model("zx200")->id, "excavator");
+  SiteLoadResult two = load_site_file("assets/sites/two_trucks.json");
+  ASSERT_TRUE(two.site);
+  EXPECT_EQ(two.site->machines_of_type(MachineType::kDumpTruck).size(), 2u);
+}
+
+// Every (model_name, record_name) the authors' trees use must be in the paper site.
+TEST(SiteLoader, PaperSiteCoversEveryRecordOfTheAuthorsTrees) {
+  SiteLoadResult r = load_site_file("assets/sites/paper_site.json");
+  ASSERT_TRUE(r.site);
+  const std::regex leaf(R"re(model_name="([^"]+)" record_name="([^"]+)")re");
+  int checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator("tests/fixtures/ros2-tms")) {
+    if (entry.path().extension() != ".xml") continue;
+    const std::string xml = *read_text_file(entry.path());
+    for (auto it = std::sregex_iterator(xml.begin(), xml.end(), leaf); it != std::sregex_iterator();
+         ++it) {
+      EXPECT_NE(r.site->find_record((*it)[1].str(), (*it)[2].str()), nullptr)
+          << entry.path() << ": (" << (*it)[1] << ", " << (*it)[2] << ")";
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 13);  // the two trees hold 13 leaf nodes
+}
+
+TEST(SiteLoader, WrongArityNamesThePointer) {
+  json j = paper_site_json();
+  j["machines"][1]["initial_pose"] = {1.0, 2.0};
+  SiteLoadResult r = parse_json(j);
+  EXPECT_FALSE(r.site);
+  const Diagnostic* d = at_pointer(r, "/machines/1/initial_pose");
+  ASSERT_NE(d, nullptr);
+  EXPECT_THAT(d->message, HasSubstr("expected 3 numbers"));
+  EXPECT_THAT(d->format(), HasSubstr("test_site.json: /machines/1/initial_pose: error:"));
+}
+
+TEST(SiteLoader, PathToUnknownPlace) {
+  json j = paper_site_json();
+  const std::size_t i = index_of_path(j, "LOAD_PATH");
+  j["paths"][i]["to"] = "loading_zone_9";
+  SiteLoadResult r = parse_json(j);
+  EXPECT_FALSE(r.site);
+  const Diagnostic* d = at_pointer(r, "/paths/" + std::to_string(i) + "/to");
+  ASSERT_NE(d, nullptr);
+  EXPECT_THAT(d->message, HasSubstr("unknown place loading_zone_9"));
+}
+
+TEST(SiteLoader, RecordOfUnknownMachineModel) {
+  json j = paper_site_json();
+  j["records"][0]["model_name"] = "zx999";
+  SiteLoadResult r = parse_json(j);
+  EXPECT_FALSE(r.site);
+  const Diagnostic* d = at_pointer(r, "/records/0/model_name");
+  ASSERT_NE(d, nullptr);
+  EXPECT_THAT(d->message, HasSubstr("unknown machine model zx999"));
+}
+
+TEST(SiteLoader, ReportsEveryProblemNotOnlyTheFirst) {
+  json j = paper_site_json();
+  j["places"][0].erase("name");
+  j["places"][1]["kind"] = "swamp";
+  j["machines"][0]["type"] = "crane";
+  j["write_permissions"][0]["writer"] = "ghost";
+  SiteLoadResult r = parse_json(j);
+  EXPECT_FALSE(r.site);
+  EXPECT_NE(at_pointer(r, "/places/0/name"), nullptr);
+  EXPECT_NE(at_pointer(r, "/places/1/kind"), nullptr);
+  EXPECT_NE(at_pointer(r, "/machines/0/type"), nullptr);
+  EXPECT_NE(at_pointer(r, "/write_permissions/0/writer"), nullptr);
+}
+
+TEST(SiteLoader, SyntaxErrorHasLineAndColumn) {
+  SiteLoadResult r = parse_site("{\n  \"name\": \"x\",\n  \"places\": [,]\n}\n", "broken.json");
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_EQ(r.diagnostics[0].line, 3);
+  EXPECT_EQ(r.diagnostics[0].column, 14);
+  EXPECT_THAT(r.diagnostics[0].format(), HasSubstr("broken.json:3:14: error: invalid JSON"));
+}
+
+TEST(SiteLoader, UnreadableFileIsADiagnostic) {
+  SiteLoadResult r = load_site_file("no/such/site.json");
+  EXPECT_FALSE(r.site);
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_THAT(r.diagnostics[0].message, HasSubstr("cannot read"));
+}
+
+TEST(SiteLoader, TopLevelMustBeAnObject) {
+  SiteLoadResult r = parse_site("[1, 2]", "a.json");
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_EQ(r.diagnostics[0].pointer, "/");
+}
+
+TEST(SiteLoader, MisspeltKeyIsAWarningAndTheSiteStillLoads) {
+  json j = paper_site_json();
+  j["machines"][0]["intial_place"] = "mound";
+  SiteLoadResult r = parse_json(j);
+  ASSERT_TRUE(r.site);
+  const Diagnostic* d = at_pointer(r, "/machines/0/intial_place");
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(d->severity, Severity::kWarning);
+}
+
+TEST(SiteLoader, DuplicatesAreErrors) {
+  json j = paper_site_json();
+  j["places"][2]["name"] = j["places"][1]["name"];
+  SiteLoadResult r = parse_json(j);
+  EXPECT_FALSE(r.site);
+  EXPECT_THAT(at_pointer(r, "/places/2")->message, HasSubstr("duplicate place"));
+}
+
+TEST(SiteLoader, WaypointArraysMustAgreeAndQuaternionsBeUnit) {
+  json j = paper_site_json();
+  std::size_t load = 0;
+  for (std::size_t i = 0; i < j["records"].size(); ++i) {
+    if (j["records"][i]["record_name"] == "LOAD_PATH") load = i;
+  }
+  const std::string p = "/records/" + std::to_string(load);
+  json bad_length = j;
+  bad_length["records"][load]["qz"].erase(0);
+  EXPECT_THAT(at_pointer(parse_json(bad_length), p + "/qz")->message, HasSubstr("elements but x"));
+  json bad_norm = j;
+  bad_norm["records"][load]["qw"][1] = 0.5;
+  EXPECT_THAT(at_pointer(parse_json(bad_norm), p + "/qw/1")->message, HasSubstr("norm"));
+}
+
+TEST(SiteLoader, RecordWithNoKnownSchema) {
+  json j = paper_site_json();
+  j["records"].push_back({{"model_name", "zx200"}, {"record_name", "odd"}, {"speed", 3}});
+  SiteLoadResult r = parse_json(j);
+  const std::string p = "/records/" + std::to_string(j["records"].size() - 1);
+  EXPECT_THAT(at_pointer(r, p)->message, HasSubstr("matches no ROS2-TMS schema"));
+}
+
+TEST(SiteLoader, PlaceRoleNamingAMissingRecord) {
+  json j = paper_site_json();
+  j["places"][1]["records"]["excavate"] = "target_excavate_pose_typo";
+  SiteLoadResult r = parse_json(j);
+  EXPECT_FALSE(r.site);
+  EXPECT_THAT(at_pointer(r, "/places/1/records/excavate")->message,
+              HasSubstr("record 'target_excavate_pose_typo' not found for model_name zx200"));
+}
+
+TEST(SiteLoader, RoleWithTheWrongSchema) {
+  json j = paper_site_json();
+  j["machines"][0]["records"]["initial_pose"] = "release_angle";
+  SiteLoadResult r = parse_json(j);
+  EXPECT_THAT(at_pointer(r, "/machines/0/records/initial_pose")->message,
+              HasSubstr("is a target_angle, the role needs a joint_pose"));
+}
+
+TEST(SiteLoader, PathMustEndInItsDestinationZone) {
+  json j = paper_site_json();
+  const std::size_t i = index_of_path(j, "LOAD_PATH");
+  j["paths"][i]["to"] = "dumping_site";
+  SiteLoadResult r = parse_json(j);
+  EXPECT_THAT(at_pointer(r, "/paths/" + std::to_string(i) + "/record")->message,
+              HasSubstr("ends outside the zone of dumping_site"));
+}
+
+TEST(SiteLoader, SensingRuleOnUnknownPlace) {
+  json j = paper_site_json();
+  j["default_flags"][0]["rule"]["place"] = "nowhere";
+  SiteLoadResult r = parse_json(j);
+  EXPECT_NE(at_pointer(r, "/default_flags/0/rule/place"), nullptr);
+}
+
+TEST(SiteLoader, PointerEscapesSpecialCharacters) {
+  json j = paper_site_json();
+  j["places"][0]["a/b~c"] = 1;
+  SiteLoadResult r = parse_json(j);
+  EXPECT_NE(at_pointer(r, "/places/0/a~1b~0c"), nullptr);
+}
+
+}  // namespace
+}  // namespace tandem::site
