@@ -3,12 +3,13 @@
 # Flags for our own targets only: third-party headers come in as SYSTEM includes
 # through their imported targets, so -Werror never fires on them.
 function(tandem_target_options target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror -Wshadow=local
-                                           -Wnon-virtual-dtor -Wpedantic)
-  # GCC 12 reports false -Wrestrict on std::string concatenation at -O2/-O3
-  # (GCC bug 105329); keep the rest of -Werror.
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror -Wnon-virtual-dtor -Wpedantic)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    target_compile_options(${target} PRIVATE -Wno-restrict)
+    # GCC 12 reports false -Wrestrict on std::string concatenation at -O2/-O3
+    # (GCC bug 105329); keep the rest of -Werror.
+    target_compile_options(${target} PRIVATE -Wshadow=local -Wno-restrict)
+  else()
+    target_compile_options(${target} PRIVATE -Wshadow-uncaptured-local)
   endif()
   target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
 endfunction()
@@ -17,6 +18,11 @@ if(TANDEM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(TANDEM_FUZZ)
+  # Coverage instrumentation for every library the fuzzers reach, not only the targets.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # tandem_library(NAME folder SOURCES ... DEPS ...): the library of one folder,

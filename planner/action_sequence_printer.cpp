@@ -1,5 +1,8 @@
 #include "planner/action_sequence_printer.hpp"
 
+#include <algorithm>
+#include <cctype>
+
 namespace tandem::planner {
 namespace {
 
@@ -62,6 +65,15 @@ void print_effects(const char* keyword, const std::vector<Effect>& effects, std:
   }
 }
 
+// Names print bare; anything else (a quoted argument with spaces, say) stays quoted so
+// that it parses back as one argument.
+std::string print_argument(const std::string& value) {
+  const bool name = !value.empty() && !std::isdigit(static_cast<unsigned char>(value[0])) &&
+                    std::all_of(value.begin(), value.end(),
+                                [](unsigned char c) { return std::isalnum(c) || c == '_'; });
+  return name ? value : print_value(site::FlagValue{value});
+}
+
 }  // namespace
 
 std::string print_value(const site::FlagValue& value) {
@@ -87,7 +99,7 @@ std::string print_step(const Step& step) {
   for (std::size_t i = 0; i < step.arguments.size(); ++i) {
     if (i > 0) out += ", ";
     if (!step.arguments[i].keyword.empty()) out += step.arguments[i].keyword + "=";
-    out += step.arguments[i].value;
+    out += print_argument(step.arguments[i].value);
   }
   out += ")";
   if (step.depends_on) out += " depends_on " + print_expr(*step.depends_on);

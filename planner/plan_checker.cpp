@@ -185,6 +185,7 @@ class Checker {
       if (!meaning) {
         error(at, flag + " is read but no step sets it, and its meaning cannot be inferred: " +
                       why_not + "; add `on_done " + flag + "=true` to the step that makes it true");
+        reported_unset_.insert(flag);
         continue;
       }
       std::vector<InferredEffect> effects =
@@ -195,6 +196,7 @@ class Checker {
       if (!sets_true) {
         error(at, flag + " reads as '" + meaning->phrase() +
                       "', but no step makes that true, so the step waiting on it never runs");
+        reported_unset_.insert(flag);
         continue;
       }
       for (InferredEffect& e : effects) {
@@ -231,7 +233,8 @@ class Checker {
       for (const std::string& f : reads) {
         read.insert(f);
         first_use.emplace(f, step.depends_on->location);
-        if (!written.count(f) && site_.find_default_flag(f) == nullptr) {
+        if (!written.count(f) && site_.find_default_flag(f) == nullptr &&
+            !reported_unset_.count(f)) {
           error(step.depends_on->location, "step " + std::to_string(step.number) + " waits on " +
                                                f + ", which no step and no default flag sets" +
                                                suggestion(f, known_flags(seq)));
@@ -280,6 +283,7 @@ class Checker {
   const site::Site& site_;
   std::string file_;
   std::vector<Diagnostic> diagnostics_;
+  std::set<std::string> reported_unset_;  // read-but-unset flags reported by inference
 };
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 
 #include "planner/action_sequence_lexer.hpp"
 
@@ -150,15 +151,17 @@ class StepParser {
     }
     if (t.kind == Kind::kInt) {
       next();
-      try {
-        return site::FlagValue{static_cast<std::int64_t>(std::stoll(t.text))};
-      } catch (const std::out_of_range&) {
-        fail(t, "integer out of range");
-      }
+      std::int64_t i = 0;
+      const auto r = std::from_chars(t.text.data(), t.text.data() + t.text.size(), i);
+      if (r.ec != std::errc()) fail(t, "integer out of range");
+      return site::FlagValue{i};
     }
     if (t.kind == Kind::kNumber) {
       next();
-      return std::stod(t.text);
+      double d = 0;
+      const auto r = std::from_chars(t.text.data(), t.text.data() + t.text.size(), d);
+      if (r.ec != std::errc()) fail(t, "number out of range");
+      return d;
     }
     if (t.kind == Kind::kString) return next().text;
     fail(t, "expected true, false, a number or a quoted string as the value of " + flag +

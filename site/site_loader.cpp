@@ -47,6 +47,14 @@ SiteLoadResult parse_site(std::string_view text, const std::string& source) {
     d.message += colon == std::string::npos ? what : what.substr(colon + 3);
     result.diagnostics.push_back(std::move(d));
     return result;
+  } catch (const nlohmann::json::exception& e) {
+    // Numbers too large for a double, and the like: nlohmann gives no position.
+    std::string what = e.what();
+    const auto colon = what.find("] ");
+    result.diagnostics.push_back(
+        {Severity::kError, source, 0, 0, "",
+         "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2))});
+    return result;
   }
 
   JsonReader in(source, result.diagnostics);

@@ -69,7 +69,8 @@ INSTANTIATE_TEST_SUITE_P(
         MeaningCase{"DUMPTRUCK_2_AT_LOADING_SITE_FLG", "", kTwo, Predicate::kAt, "dump_truck_2",
                     "loading_site"},
         MeaningCase{"SECOND_TRUCK_LOADED_FLG", "", kTwo, Predicate::kLoaded, "dump_truck_2", ""},
-        MeaningCase{"MST110CR_1_DUMPED_FLG", "", kTwo, Predicate::kDumped, "dump_truck_1", ""}));
+        MeaningCase{"MST110CR_1_DUMPED_FLG", "", kTwo, Predicate::kDumped, "dump_truck_1", ""}),
+    [](const ::testing::TestParamInfo<MeaningCase>& p) { return std::string(p.param.flag); });
 
 TEST(FlagMeanings, ParkingOfTruckTwo) {
   std::string why;

@@ -137,6 +137,13 @@ TEST(SiteLoader, SyntaxErrorHasLineAndColumn) {
   EXPECT_THAT(r.diagnostics[0].format(), HasSubstr("broken.json:3:14: error: invalid JSON"));
 }
 
+TEST(SiteLoader, NumberTooLargeIsADiagnosticNotAnException) {
+  // Found by the fuzzer: nlohmann throws out_of_range, not parse_error, here.
+  SiteLoadResult r = parse_site("{\"name\": 1" + std::string(400, '0') + "}", "big.json");
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_THAT(r.diagnostics[0].message, HasSubstr("invalid JSON: number overflow"));
+}
+
 TEST(SiteLoader, UnreadableFileIsADiagnostic) {
   SiteLoadResult r = load_site_file("no/such/site.json");
   EXPECT_FALSE(r.site);
