@@ -33,8 +33,8 @@ INSTANTIATE_TEST_SUITE_P(
                       "1. dump_soil(dump_truck) depends_on A and (B and C) or (D or E)\n",
                       "1. move(machine=dump_truck, destination=dumping_site) on_done F=-2.5\n",
                       "```\n1) gather(excavator, mound)  #  spaced   out  \n```\nG_FLG - x\n",
-        // Found by the fuzzer: a quoted argument that is no plain name stays quoted.
-        "1. move(dump_truck, 'dum1. initial_pose(x) # y')\n"));
+                      // Found by the fuzzer: a quoted argument that is no plain name stays quoted.
+                      "1. move(dump_truck, 'dum1. initial_pose(x) # y')\n"));
 
 TEST(Printer, CanonicalForm) {
   EXPECT_EQ(reprint("1.   move( dump_truck ,loading_site )depends_on A == true   on_done B = "
