@@ -9,3 +9,10 @@ if(CLANG_FORMAT)
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh ${CLANG_FORMAT}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
+
+# Folders include only what DESIGN.md's table lets them (shared tool, when present).
+set(CHECK_LAYERS ${PROJECT_SOURCE_DIR}/../shared/tools/check-layers)
+if(EXISTS ${CHECK_LAYERS})
+  add_test(NAME layer_check COMMAND python3 ${CHECK_LAYERS} --strict
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
