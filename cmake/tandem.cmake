@@ -8,6 +8,11 @@ function(tandem_target_options target)
     # GCC 12 reports false -Wrestrict on std::string concatenation at -O2/-O3
     # (GCC bug 105329); keep the rest of -Werror.
     target_compile_options(${target} PRIVATE -Wshadow=local -Wno-restrict)
+    if(TANDEM_SANITIZE)
+      # With ASan instrumentation GCC 12 reports std::variant<..., std::string> members
+      # as maybe-uninitialized (false positives); the Release build keeps the warning.
+      target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+    endif()
   else()
     target_compile_options(${target} PRIVATE -Wshadow-uncaptured-local)
   endif()

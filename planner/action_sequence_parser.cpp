@@ -267,8 +267,11 @@ class SequenceParser {
       } else if (open_description != nullptr && c.kind == LineKind::kOther && !line.text.empty() &&
                  line.text[0] == ' ') {
         // An indented line continues the description above it.
+        check_utf8(line, c.kind);
         const std::size_t b = skip_spaces(line.text, 0);
-        open_description->text += " " + line.text.substr(b);
+        std::size_t e = line.text.size();
+        while (e > b && is_space(line.text[e - 1])) --e;
+        open_description->text += " " + line.text.substr(b, e - b);
       } else {
         open_description = nullptr;
       }

@@ -197,7 +197,13 @@ void parse_default_flags(JsonReader& in, const json& root, Site& site, SitePoint
         const bool volume = rule.kind != SensingRuleKind::kObjectInZone;
         rule.threshold_m3 = in.number(*r, rp, "threshold_m3", volume).value_or(0);
         rule.hysteresis_m3 = in.number(*r, rp, "hysteresis_m3", false).value_or(0);
-        rule.min_points = static_cast<int>(in.number(*r, rp, "min_points", !volume).value_or(0));
+        const double min_points = in.number(*r, rp, "min_points", !volume).value_or(0);
+        if (min_points < 0 || min_points > 1e9 || min_points != std::floor(min_points)) {
+          in.error(pointer_append(rp, "min_points"), "expected a whole number from 0 to 1e9");
+          rule_ok = false;
+        } else {
+          rule.min_points = static_cast<int>(min_points);
+        }
         rule.min_height_m = in.number(*r, rp, "min_height_m", false).value_or(0);
         rule.max_height_m = in.number(*r, rp, "max_height_m", false).value_or(0);
         rule.rate_hz = in.number(*r, rp, "rate_hz", true).value_or(1);

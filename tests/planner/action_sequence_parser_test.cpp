@@ -203,6 +203,8 @@ INSTANTIATE_TEST_SUITE_P(
                   "1:36: error: expected true, false, a number or a quoted string"},
         ErrorCase{"InvalidUtf8", "1. dump_soil(dump_truck) # caf\xC3\n",
                   "1:31: error: malformed UTF-8"},
+        ErrorCase{"InvalidUtf8InDescriptionContinuation",
+                  "1. dump_soil(dump_truck)\n\nA_FLG: x\n  y\xC3\n", "4:4: error: malformed UTF-8"},
         ErrorCase{"DeepNesting",
                   "1. dump_soil(dump_truck) depends_on " + std::string(5000, '(') + "A" +
                       std::string(5000, ')') + "\n",

@@ -231,6 +231,16 @@ TEST(SiteLoader, SensingRuleOnUnknownPlace) {
   EXPECT_NE(at_pointer(r, "/default_flags/0/rule/place"), nullptr);
 }
 
+TEST(SiteLoader, MinPointsMustBeAWholeNumberInRange) {
+  // Found by the fuzzer: a huge double cast to int is undefined behaviour.
+  json j = paper_site_json();
+  j["default_flags"][0]["rule"]["min_points"] = 1e300;
+  EXPECT_THAT(at_pointer(parse_json(j), "/default_flags/0/rule/min_points")->message,
+              HasSubstr("whole number"));
+  j["default_flags"][0]["rule"]["min_points"] = 2.5;
+  EXPECT_NE(at_pointer(parse_json(j), "/default_flags/0/rule/min_points"), nullptr);
+}
+
 TEST(SiteLoader, PointerEscapesSpecialCharacters) {
   json j = paper_site_json();
   j["places"][0]["a/b~c"] = 1;
