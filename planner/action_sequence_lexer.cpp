@@ -79,6 +79,16 @@ std::vector<Token> lex_line(const TextLine& line, std::size_t start) {
         ++i;
         while (i < s.size() && digit(s[i])) ++i;
       }
+      // An exponent, as doubles print: 2e-08, 1.5E+300.
+      if (i + 1 < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+        std::size_t j = i + 1;
+        if (j < s.size() && (s[j] == '+' || s[j] == '-')) ++j;
+        if (j < s.size() && digit(s[j])) {
+          real = true;
+          i = j;
+          while (i < s.size() && digit(s[i])) ++i;
+        }
+      }
       push(real ? Token::Kind::kNumber : Token::Kind::kInt, at, s.substr(at, i - at));
     } else if (c == '"' || c == '\'') {
       std::string value;

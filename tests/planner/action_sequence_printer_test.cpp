@@ -25,16 +25,19 @@ TEST_P(RoundTrip, PrintedTextIsStable) {
 
 INSTANTIATE_TEST_SUITE_P(
     Sequences, RoundTrip,
-    ::testing::Values("1. initial_pose(excavator) # Return.\n\nA_FLG: True when so.\n",
-                      "1. move(dump_truck, loading_site) depends_on (A==true or B) and not C "
-                      "on_start X=false on_done Y=true, Z=3 # r\n",
-                      "1. dump_soil(dump_truck) depends_on not (A and B) or not not C on_done "
-                      "S=\"a \\\"q\\\"\"\n",
-                      "1. dump_soil(dump_truck) depends_on A and (B and C) or (D or E)\n",
-                      "1. move(machine=dump_truck, destination=dumping_site) on_done F=-2.5\n",
-                      "```\n1) gather(excavator, mound)  #  spaced   out  \n```\nG_FLG - x\n",
-                      // Found by the fuzzer: a quoted argument that is no plain name stays quoted.
-                      "1. move(dump_truck, 'dum1. initial_pose(x) # y')\n"));
+    ::testing::Values(
+        "1. initial_pose(excavator) # Return.\n\nA_FLG: True when so.\n",
+        "1. move(dump_truck, loading_site) depends_on (A==true or B) and not C "
+        "on_start X=false on_done Y=true, Z=3 # r\n",
+        "1. dump_soil(dump_truck) depends_on not (A and B) or not not C on_done "
+        "S=\"a \\\"q\\\"\"\n",
+        "1. dump_soil(dump_truck) depends_on A and (B and C) or (D or E)\n",
+        "1. move(machine=dump_truck, destination=dumping_site) on_done F=-2.5\n",
+        "```\n1) gather(excavator, mound)  #  spaced   out  \n```\nG_FLG - x\n",
+        // Found by the fuzzer: doubles print with exponents, which must parse back.
+        "1. dump_soil(dump_truck) on_done X=2.0000000081759363e-08, Y=1E+300, Z=-3e2\n",
+        // Found by the fuzzer: a quoted argument that is no plain name stays quoted.
+        "1. move(dump_truck, 'dum1. initial_pose(x) # y')\n"));
 
 TEST(Printer, CanonicalForm) {
   EXPECT_EQ(reprint("1.   move( dump_truck ,loading_site )depends_on A == true   on_done B = "
