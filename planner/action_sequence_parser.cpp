@@ -271,7 +271,8 @@ class SequenceParser {
         const std::size_t b = skip_spaces(line.text, 0);
         std::size_t e = line.text.size();
         while (e > b && is_space(line.text[e - 1])) --e;
-        open_description->text += " " + line.text.substr(b, e - b);
+        if (!open_description->text.empty()) open_description->text += ' ';
+        open_description->text += line.text.substr(b, e - b);
       } else {
         open_description = nullptr;
       }

@@ -36,6 +36,8 @@ INSTANTIATE_TEST_SUITE_P(
         "```\n1) gather(excavator, mound)  #  spaced   out  \n```\nG_FLG - x\n",
         // Found by the fuzzer: doubles print with exponents, which must parse back.
         "1. dump_soil(dump_truck) on_done X=2.0000000081759363e-08, Y=1E+300, Z=-3e2\n",
+        // Found by the fuzzer: an empty description continued on the next line.
+        "1. dump_soil(dump_truck)\n\nA_FLG:\n  text # here\n",
         // Found by the fuzzer: a quoted argument that is no plain name stays quoted.
         "1. move(dump_truck, 'dum1. initial_pose(x) # y')\n"));
 
