@@ -1,0 +1,95 @@
+#include "executor/blackboard.hpp"
+
+#include <charconv>
+#include <cmath>
+
+namespace tandem::executor {
+
+std::optional<Blackboard::Target> Blackboard::resolve(std::string_view key) const {
+  auto* self = const_cast<Blackboard*>(this);
+  if (!key.empty() && key.front() == '@') return root().resolve(key.substr(1));
+  if (entries_.find(key) != entries_.end()) return Target{self, std::string(key)};
+  if (parent_ != nullptr) {
+    auto remap = remapping_.find(key);
+    if (remap != remapping_.end()) return parent_->resolve(remap->second);
+    if (autoremap_ && key.front() != '_') return parent_->resolve(key);
+  }
+  return std::nullopt;
+}
+
+std::optional<Value> Blackboard::get(std::string_view key) const {
+  if (key.empty()) return std::nullopt;
+  auto target = resolve(key);
+  if (!target) return std::nullopt;
+  return target->board->entries_.find(target->key)->second;
+}
+
+bool Blackboard::contains(std::string_view key) const { return !key.empty() && resolve(key); }
+
+void Blackboard::set(std::string_view key, Value value) {
+  if (key.empty()) return;
+  if (key.front() == '@') {
+    root().set(key.substr(1), std::move(value));
+    return;
+  }
+  if (auto target = resolve(key)) {
+    target->board->entries_[target->key] = std::move(value);
+    return;
+  }
+  // A new entry: created where the key is remapped to, or here.
+  if (parent_ != nullptr) {
+    auto remap = remapping_.find(key);
+    if (remap != remapping_.end()) {
+      parent_->set(remap->second, std::move(value));
+      return;
+    }
+    if (autoremap_ && key.front() != '_') {
+      parent_->set(key, std::move(value));
+      return;
+    }
+  }
+  entries_.emplace(std::string(key), std::move(value));
+}
+
+void Blackboard::add_remapping(std::string internal, std::string external) {
+  remapping_[std::move(internal)] = std::move(external);
+}
+
+Blackboard& Blackboard::root() { return parent_ == nullptr ? *this : parent_->root(); }
+const Blackboard& Blackboard::root() const { return parent_ == nullptr ? *this : parent_->root(); }
+
+std::vector<std::string> Blackboard::local_keys() const {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : entries_) out.push_back(k);
+  return out;
+}
+
+std::optional<bool> to_bool(const Value& value) {
+  if (const bool* b = std::get_if<bool>(&value)) return *b;
+  if (const auto* i = std::get_if<std::int64_t>(&value)) return *i != 0;
+  if (const double* d = std::get_if<double>(&value)) return *d != 0.0;
+  const std::string& s = std::get<std::string>(value);
+  if (s == "true" || s == "True" || s == "TRUE" || s == "1") return true;
+  if (s == "false" || s == "False" || s == "FALSE" || s == "0") return false;
+  return std::nullopt;
+}
+
+std::optional<double> to_number(const Value& value) {
+  if (const bool* b = std::get_if<bool>(&value)) return *b ? 1.0 : 0.0;
+  if (const auto* i = std::get_if<std::int64_t>(&value)) return static_cast<double>(*i);
+  if (const double* d = std::get_if<double>(&value)) return *d;
+  const std::string& s = std::get<std::string>(value);
+  double d = 0;
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), d);
+  if (r.ec != std::errc() || r.ptr != s.data() + s.size() || s.empty()) return std::nullopt;
+  return d;
+}
+
+std::optional<std::int64_t> to_integer(const Value& value) {
+  if (const auto* i = std::get_if<std::int64_t>(&value)) return *i;
+  const auto d = to_number(value);
+  if (!d || std::floor(*d) != *d || std::abs(*d) > 9.0e18) return std::nullopt;
+  return static_cast<std::int64_t>(*d);
+}
+
+}  // namespace tandem::executor

@@ -1,0 +1,57 @@
+#pragma once
+// The local blackboard of a tree or subtree (BehaviorTree.CPP semantics): typed
+// entries, SubTree port remapping to the parent, `_autoremap`, and `@key` for the
+// root blackboard. Values are the flag variant; ports convert from strings.
+
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "site/flag_value.hpp"
+
+namespace tandem::executor {
+
+using Value = site::FlagValue;
+
+class Blackboard {
+ public:
+  /// `parent` outlives this blackboard (the Tree owns both).
+  explicit Blackboard(Blackboard* parent = nullptr) : parent_(parent) {}
+
+  [[nodiscard]] std::optional<Value> get(std::string_view key) const;
+  void set(std::string_view key, Value value);
+  /// Whether `key` resolves to an existing entry (here or where it is remapped to).
+  [[nodiscard]] bool contains(std::string_view key) const;
+
+  /// SubTree port `internal` refers to the parent's `external` key.
+  void add_remapping(std::string internal, std::string external);
+  /// Keys not found here are looked up (and created) in the parent; keys starting with
+  /// '_' stay private.
+  void enable_autoremap(bool on) { autoremap_ = on; }
+
+  [[nodiscard]] Blackboard& root();
+  [[nodiscard]] const Blackboard& root() const;
+  [[nodiscard]] std::vector<std::string> local_keys() const;
+
+ private:
+  // Where `key` lives: this blackboard, or a parent through remapping.
+  struct Target {
+    Blackboard* board;
+    std::string key;
+  };
+  [[nodiscard]] std::optional<Target> resolve(std::string_view key) const;
+
+  Blackboard* parent_;
+  std::map<std::string, Value, std::less<>> entries_;
+  std::map<std::string, std::string, std::less<>> remapping_;
+  bool autoremap_ = false;
+};
+
+/// Value conversions as BehaviorTree.CPP's convertFromString does them.
+[[nodiscard]] std::optional<bool> to_bool(const Value& value);
+[[nodiscard]] std::optional<double> to_number(const Value& value);
+[[nodiscard]] std::optional<std::int64_t> to_integer(const Value& value);
+
+}  // namespace tandem::executor

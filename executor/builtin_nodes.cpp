@@ -1,0 +1,227 @@
+// The manifests of every built-in node: ports with types, defaults and descriptions.
+
+#include <stdexcept>
+
+#include "executor/node_registry.hpp"
+#include "executor/nodes/control_nodes.hpp"
+#include "executor/nodes/decorator_nodes.hpp"
+#include "executor/nodes/leaf_nodes.hpp"
+#include "executor/nodes/machine_action_node.hpp"
+#include "executor/nodes/ros2tms_nodes.hpp"
+
+namespace tandem::executor {
+namespace {
+
+PortInfo in(std::string name, std::string type, std::string description,
+            std::optional<std::string> default_value = std::nullopt) {
+  PortInfo p{std::move(name),          PortDirection::kInput,  std::move(type),
+             std::move(default_value), std::move(description), false};
+  p.required = !p.default_value.has_value();
+  return p;
+}
+PortInfo inout(std::string name, std::string type, std::string description) {
+  return {std::move(name), PortDirection::kInOut,  std::move(type),
+          std::nullopt,    std::move(description), true};
+}
+PortInfo optional_in(std::string name, std::string type, std::string description) {
+  return {std::move(name), PortDirection::kInput,  std::move(type),
+          std::nullopt,    std::move(description), false};
+}
+
+template <typename T, typename... Extra>
+std::function<std::unique_ptr<TreeNode>(NodeConfig)> make(Extra... extra) {
+  return [=](NodeConfig c) -> std::unique_ptr<TreeNode> {
+    return std::make_unique<T>(std::move(c), extra...);
+  };
+}
+
+constexpr int kAny = -1;
+
+void add_controls(NodeRegistry& r) {
+  const auto control = [&](std::string id, std::string description, auto factory,
+                           std::vector<PortInfo> ports = {}, int min = 1, int max = kAny) {
+    r.add({std::move(id), NodeKind::kControl, std::move(ports), std::move(description), min, max,
+           std::move(factory)});
+  };
+  control("Sequence", "Ticks children in order; fails at the first failure and restarts.",
+          make<SequenceNode>());
+  control("SequenceWithMemory",
+          "Ticks children in order; after a failure it resumes at the failed child.",
+          make<SequenceWithMemoryNode>());
+  control("ReactiveSequence",
+          "Re-ticks every child from the first on each tick; halts the others when one runs.",
+          make<ReactiveSequenceNode>());
+  control("Fallback", "Ticks children in order until one succeeds.", make<FallbackNode>());
+  control("ReactiveFallback", "Fallback that re-ticks from the first child on each tick.",
+          make<ReactiveFallbackNode>());
+  control("Parallel",
+          "Ticks all children; succeeds after success_count successes, fails after "
+          "failure_count failures (negative counts from the number of children).",
+          make<ParallelNode>(),
+          {in("success_count", "int", "Successes needed (-1: all)", "-1"),
+           in("failure_count", "int", "Failures that fail the node", "1"),
+           optional_in("success_threshold", "int", "BehaviorTree.CPP 3.x name of success_count"),
+           optional_in("failure_threshold", "int", "BehaviorTree.CPP 3.x name of failure_count")});
+  control("ParallelAll", "Ticks all children to completion; fails if max_failures failed.",
+          make<ParallelAllNode>(),
+          {in("max_failures", "int", "Failures that make the node fail (-1: all)", "1")});
+  control("IfThenElse", "If child 1 succeeds tick child 2, else child 3 (or fail).",
+          make<IfThenElseNode>(), {}, 2, 3);
+  control("WhileDoElse", "Reactive IfThenElse: re-checks the condition every tick.",
+          make<WhileDoElseNode>(), {}, 2, 3);
+}
+
+void add_decorators(NodeRegistry& r) {
+  const auto decorator = [&](std::string id, std::string description, auto factory,
+                             std::vector<PortInfo> ports = {}) {
+    r.add({std::move(id), NodeKind::kDecorator, std::move(ports), std::move(description), 1, 1,
+           std::move(factory)});
+  };
+  decorator("Inverter", "Swaps SUCCESS and FAILURE.", make<InverterNode>());
+  decorator("ForceSuccess", "SUCCESS whenever the child completes.",
+            make<ForceStatusNode>(NodeStatus::kSuccess));
+  decorator("ForceFailure", "FAILURE whenever the child completes.",
+            make<ForceStatusNode>(NodeStatus::kFailure));
+  decorator("Repeat", "Repeats a succeeding child num_cycles times (-1: forever).",
+            make<RepeatNode>(), {in("num_cycles", "int", "Repetitions, -1 for forever")});
+  decorator("RetryUntilSuccessful",
+            "Retries a failing child up to num_attempts times (-1: forever). In ROS2-TMS "
+            "trees it waits inside the tick, as BehaviorTree.CPP 3.8 does.",
+            make<RetryNode>(), {in("num_attempts", "int", "Attempts, -1 for forever")});
+  decorator("KeepRunningUntilFailure", "RUNNING while the child succeeds; FAILURE when it fails.",
+            make<KeepRunningUntilFailureNode>());
+  decorator("Timeout", "Halts the child and fails when it runs longer than msec.",
+            make<TimeoutNode>(), {in("msec", "unsigned", "Time limit in milliseconds")});
+  decorator("Delay", "Waits delay_msec, then ticks the child.", make<DelayNode>(),
+            {in("delay_msec", "unsigned", "Delay in milliseconds")});
+  decorator(
+      "RunOnce", "Ticks the child until it completes once; then SKIPPED or its result.",
+      make<RunOnceNode>(),
+      {in("then_skip", "bool", "After the first completion: SKIPPED, else the result", "true")});
+  decorator("Precondition", "Ticks the child while the script `if` holds, else returns `else`.",
+            make<PreconditionNode>(),
+            {in("if", "std::string", "Script condition"),
+             in("else", "NodeStatus", "Status returned when the condition is false", "FAILURE")});
+  r.add({"SubTree",
+         NodeKind::kSubTree,
+         {optional_in("_autoremap", "bool", "Look up keys not remapped in the parent")},
+         "Includes another BehaviorTree; other attributes remap its ports ({key}) or set "
+         "them (literals).",
+         0,
+         0,
+         make<SubTreeNode>()});
+  decorator("KeepRunningUntilFlgup",
+            "ROS2-TMS: re-runs the child until the local key is true, then succeeds.",
+            make<KeepRunningUntilFlgupNode>(), {in("key", "std::string", "Local blackboard key")});
+}
+
+void add_leaves(NodeRegistry& r) {
+  const auto leaf = [&](std::string id, NodeKind kind, std::string description, auto factory,
+                        std::vector<PortInfo> ports = {}) {
+    r.add(
+        {std::move(id), kind, std::move(ports), std::move(description), 0, 0, std::move(factory)});
+  };
+  leaf("AlwaysSuccess", NodeKind::kAction, "Returns SUCCESS.",
+       make<ConstantNode>(NodeStatus::kSuccess));
+  leaf("AlwaysFailure", NodeKind::kAction, "Returns FAILURE.",
+       make<ConstantNode>(NodeStatus::kFailure));
+  leaf("Script", NodeKind::kAction, "Runs a script; SUCCESS.", make<ScriptNode>(false),
+       {in("code", "std::string", "Script to run")});
+  leaf("ScriptCondition", NodeKind::kCondition, "SUCCESS when the script is true.",
+       make<ScriptNode>(true), {in("code", "std::string", "Boolean script")});
+  leaf("SetBlackboard", NodeKind::kAction, "Writes value to the entry output_key.",
+       make<SetBlackboardNode>(),
+       {in("value", "AnyTypeAllowed", "Value to write"),
+        inout("output_key", "AnyTypeAllowed", "Entry to write")});
+  leaf("Sleep", NodeKind::kAction, "RUNNING for msec, then SUCCESS.", make<SleepNode>(),
+       {in("msec", "unsigned", "Duration in milliseconds")});
+  leaf("TestAction", NodeKind::kAction,
+       "RUNNING for running_ticks ticks, then result (substitute for real actions).",
+       make<TestActionNode>(),
+       {in("running_ticks", "int", "Ticks spent RUNNING", "0"),
+        in("result", "NodeStatus", "Final status", "SUCCESS")});
+
+  const std::vector<PortInfo> reader = {
+      in("mongo_record_name", "std::string", "Record holding the flag", "GLOBAL_BLACKBOARD"),
+      in("mongo_param_name", "std::string", "Flag name"),
+      in("output_port", "std::string", "Local blackboard key to copy the flag to")};
+  const std::vector<PortInfo> writer = {
+      in("input_value", "std::string", "Value; typed as true/false, double with '.', int, text"),
+      in("mongo_record_name", "std::string", "Record holding the flag", "GLOBAL_BLACKBOARD"),
+      in("mongo_param_name", "std::string", "Flag name")};
+  leaf("BlackboardValueReaderMongo", NodeKind::kAction,
+       "ROS2-TMS: copies a Global Blackboard flag to the local blackboard; FAILURE if missing.",
+       make<FlagReaderNode>(), reader);
+  leaf("DBReader", NodeKind::kAction, "The paper's name for BlackboardValueReaderMongo.",
+       make<FlagReaderNode>(), reader);
+  leaf("MongoValueWriter", NodeKind::kAction,
+       "ROS2-TMS: writes a flag to the Global Blackboard; FAILURE if the site refuses it.",
+       make<FlagWriterNode>(), writer);
+  leaf("DBWriter", NodeKind::kAction, "The paper's name for MongoValueWriter.",
+       make<FlagWriterNode>(), writer);
+  leaf("ConditionalExpression", NodeKind::kCondition,
+       "ROS2-TMS: evaluates `A == true and B != 3 ...` over local keys (missing reads as \"\").",
+       make<ConditionalExpressionNode>(),
+       {in("conditional_expression", "std::string", "Expression with and/or and comparisons")});
+  leaf("SetLocalBlackboard", NodeKind::kAction, "ROS2-TMS: local key output_key := value.",
+       make<SetLocalBlackboardNode>(),
+       {in("value", "std::string", "Value"),
+        inout("output_key", "std::string", "Local key (name or {key})")});
+  leaf("WaitForClick", NodeKind::kAction,
+       "ROS2-TMS human gate: confirmed by the operator (by itself in rehearsal).",
+       make<WaitForClickNode>(),
+       {in("button_info", "std::string", "Button label", ""),
+        in("window_title", "std::string", "Window title", "")});
+
+  const std::vector<PortInfo> leaf_ports = {
+      in("model_name", "std::string", "Machine model_name (zx200, mst110cr_2)"),
+      inout("record_name", "std::string", "Parameter record in the site database"),
+      inout("subtask_name", "std::string", "ROS2-TMS subtask")};
+  leaf("LeafNodeZx200", NodeKind::kAction, "ROS2-TMS: runs a ZX200 subtask on its record.",
+       make<MachineActionNode>(true), leaf_ports);
+  leaf("LeafNodeMst110cr", NodeKind::kAction, "ROS2-TMS: runs an MST110CR subtask on its record.",
+       make<MachineActionNode>(true), leaf_ports);
+  leaf("MachineCommand", NodeKind::kAction,
+       "Sends a command built from a site record to a machine; RUNNING until it ends.",
+       make<MachineActionNode>(false),
+       {in("model_name", "std::string", "Machine model_name"),
+        in("record_name", "std::string", "Parameter record in the site database"),
+        in("command", "std::string",
+           "change_pose, excavate, release_bucket, follow_waypoints, swing, set_vessel_angle, "
+           "stop"),
+        in("plan_only", "bool", "Only check that the command can be carried out", "false")});
+}
+
+}  // namespace
+
+void NodeRegistry::add(NodeManifest manifest) {
+  if (find(manifest.id) != nullptr)
+    throw std::logic_error("node " + manifest.id + " registered twice");
+  manifests_.push_back(std::move(manifest));
+}
+
+const NodeManifest* NodeRegistry::find(std::string_view id) const {
+  for (const NodeManifest& m : manifests_) {
+    if (m.id == id) return &m;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> NodeRegistry::ids() const {
+  std::vector<std::string> out;
+  for (const NodeManifest& m : manifests_) out.push_back(m.id);
+  return out;
+}
+
+const NodeRegistry& builtin_registry() {
+  static const NodeRegistry kRegistry = [] {
+    NodeRegistry r;
+    add_controls(r);
+    add_decorators(r);
+    add_leaves(r);
+    return r;
+  }();
+  return kRegistry;
+}
+
+}  // namespace tandem::executor

@@ -1,0 +1,67 @@
+#pragma once
+// The Global Blackboard: flags shared by every machine's tree and by sensing. Each
+// write is versioned, stamped with simulated time and writer, checked against the
+// site's write permissions, and kept in an audit log (refused writes too).
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "executor/blackboard.hpp"
+
+namespace tandem::site {
+class Site;
+}
+
+namespace tandem::executor {
+
+struct FlagRecord {
+  Value value;
+  std::int64_t version = 0;
+  double sim_time = 0;
+  std::string writer;
+};
+
+struct AuditEntry {
+  std::string flag;
+  Value value;
+  std::int64_t version = 0;  ///< version after the write; 0 when refused
+  double sim_time = 0;
+  std::string writer;
+  bool accepted = true;
+  std::string reason;  ///< why it was refused
+};
+
+class GlobalBlackboard {
+ public:
+  virtual ~GlobalBlackboard() = default;
+  [[nodiscard]] virtual std::optional<FlagRecord> read(std::string_view flag) = 0;
+  /// nullopt when written; otherwise why the write was refused (also audited).
+  [[nodiscard]] virtual std::optional<std::string> write(std::string_view flag, const Value& value,
+                                                         std::string_view writer,
+                                                         double sim_time) = 0;
+  [[nodiscard]] virtual std::vector<AuditEntry> audit() const = 0;
+};
+
+/// In-memory backend: deterministic, for rehearsal and tests.
+class MemoryGlobalBlackboard final : public GlobalBlackboard {
+ public:
+  /// With a site: writes are checked against its permissions, and its default
+  /// flags start at their initial values (writer "site", version 1).
+  explicit MemoryGlobalBlackboard(const site::Site* site = nullptr);
+
+  [[nodiscard]] std::optional<FlagRecord> read(std::string_view flag) override;
+  [[nodiscard]] std::optional<std::string> write(std::string_view flag, const Value& value,
+                                                 std::string_view writer, double sim_time) override;
+  [[nodiscard]] std::vector<AuditEntry> audit() const override { return audit_; }
+
+ private:
+  const site::Site* site_;
+  std::map<std::string, FlagRecord, std::less<>> flags_;
+  std::vector<AuditEntry> audit_;
+};
+
+}  // namespace tandem::executor

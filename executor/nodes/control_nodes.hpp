@@ -1,0 +1,138 @@
+#pragma once
+// Control nodes with BehaviorTree.CPP 4.x semantics (3.8 where a ROS2-TMS tree needs
+// it). Each one's tick() lives in its own file.
+
+#include <set>
+
+#include "executor/tree_node.hpp"
+
+namespace tandem::executor {
+
+/// A control node that can be suspended inside a child by a 3.8 blocking wait and
+/// must resume at that child on the next tick, skipping the ones before it.
+class ResumableControl : public ControlNode {
+ public:
+  using ControlNode::ControlNode;
+
+ protected:
+  /// The index to start this tick at (0 normally), clearing the remembered one.
+  std::size_t resume_index() {
+    const std::size_t i = resume_ < 0 ? 0 : static_cast<std::size_t>(resume_);
+    resume_ = -1;
+    return i;
+  }
+  void suspend_at(std::size_t i) { resume_ = static_cast<int>(i); }
+  void halt() override {
+    resume_ = -1;
+    ControlNode::halt();
+  }
+
+ private:
+  int resume_ = -1;
+};
+
+class SequenceNode final : public ControlNode {
+ public:
+  using ControlNode::ControlNode;
+
+ protected:
+  NodeStatus tick() override;
+  void halt() override;
+
+ private:
+  std::size_t current_ = 0;
+  std::size_t skipped_ = 0;
+};
+
+class SequenceWithMemoryNode final : public ControlNode {
+ public:
+  using ControlNode::ControlNode;
+
+ protected:
+  NodeStatus tick() override;
+
+ private:
+  std::size_t current_ = 0;
+  std::size_t skipped_ = 0;
+};
+
+class ReactiveSequenceNode final : public ResumableControl {
+ public:
+  using ResumableControl::ResumableControl;
+
+ protected:
+  NodeStatus tick() override;
+};
+
+class FallbackNode final : public ControlNode {
+ public:
+  using ControlNode::ControlNode;
+
+ protected:
+  NodeStatus tick() override;
+  void halt() override;
+
+ private:
+  std::size_t current_ = 0;
+  std::size_t skipped_ = 0;
+};
+
+class ReactiveFallbackNode final : public ResumableControl {
+ public:
+  using ResumableControl::ResumableControl;
+
+ protected:
+  NodeStatus tick() override;
+};
+
+/// Parallel(success_count, failure_count); v3: success_threshold, failure_threshold.
+class ParallelNode final : public ResumableControl {
+ public:
+  using ResumableControl::ResumableControl;
+
+ protected:
+  NodeStatus tick() override;
+  void halt() override;
+
+ private:
+  [[nodiscard]] std::size_t threshold(std::int64_t value) const;
+  void clear();
+  std::set<std::size_t> completed_;
+  std::size_t successes_ = 0, failures_ = 0, skipped_ = 0;
+};
+
+/// ParallelAll(max_failures): ticks every child to completion.
+class ParallelAllNode final : public ResumableControl {
+ public:
+  using ResumableControl::ResumableControl;
+
+ protected:
+  NodeStatus tick() override;
+  void halt() override;
+
+ private:
+  std::set<std::size_t> completed_;
+  std::size_t failures_ = 0;
+};
+
+class IfThenElseNode final : public ControlNode {
+ public:
+  using ControlNode::ControlNode;
+
+ protected:
+  NodeStatus tick() override;
+  void halt() override;
+
+ private:
+  std::size_t branch_ = 0;
+};
+
+class WhileDoElseNode final : public ResumableControl {
+ public:
+  using ResumableControl::ResumableControl;
+
+ protected:
+  NodeStatus tick() override;
+};
+
+}  // namespace tandem::executor

@@ -1,0 +1,125 @@
+#pragma once
+// Decorator nodes with BehaviorTree.CPP 4.x semantics (3.8 for ROS2-TMS trees where
+// the two differ: RetryUntilSuccessful and Repeat loop inside the tick in 3.8).
+
+#include <optional>
+
+#include "executor/tree_node.hpp"
+
+namespace tandem::executor {
+
+class InverterNode final : public DecoratorNode {
+ public:
+  using DecoratorNode::DecoratorNode;
+
+ protected:
+  NodeStatus tick() override;
+};
+
+/// ForceSuccess (forced = SUCCESS) and ForceFailure (forced = FAILURE).
+class ForceStatusNode final : public DecoratorNode {
+ public:
+  ForceStatusNode(NodeConfig config, NodeStatus forced)
+      : DecoratorNode(std::move(config)), forced_(forced) {}
+
+ protected:
+  NodeStatus tick() override;
+
+ private:
+  NodeStatus forced_;
+};
+
+class RepeatNode final : public DecoratorNode {
+ public:
+  using DecoratorNode::DecoratorNode;
+
+ protected:
+  NodeStatus tick() override;
+  void halt() override;
+
+ private:
+  std::int64_t count_ = 0;
+};
+
+class RetryNode final : public DecoratorNode {
+ public:
+  using DecoratorNode::DecoratorNode;
+
+ protected:
+  NodeStatus tick() override;
+  void halt() override;
+
+ private:
+  std::int64_t tries_ = 0;
+};
+
+class KeepRunningUntilFailureNode final : public DecoratorNode {
+ public:
+  using DecoratorNode::DecoratorNode;
+
+ protected:
+  NodeStatus tick() override;
+};
+
+/// Timeout(msec): halts a child still running after msec of clock time; FAILURE.
+class TimeoutNode final : public DecoratorNode {
+ public:
+  using DecoratorNode::DecoratorNode;
+
+ protected:
+  NodeStatus tick() override;
+  void halt() override;
+
+ private:
+  std::optional<double> deadline_;
+};
+
+/// Delay(delay_msec): waits on the clock, then ticks the child.
+class DelayNode final : public DecoratorNode {
+ public:
+  using DecoratorNode::DecoratorNode;
+
+ protected:
+  NodeStatus tick() override;
+  void halt() override;
+
+ private:
+  std::optional<double> ready_at_;
+};
+
+class RunOnceNode final : public DecoratorNode {
+ public:
+  using DecoratorNode::DecoratorNode;
+
+ protected:
+  NodeStatus tick() override;
+
+ private:
+  std::optional<NodeStatus> result_;
+};
+
+/// Precondition(if, else): ticks the child while the script holds, else returns `else`.
+class PreconditionNode final : public DecoratorNode {
+ public:
+  explicit PreconditionNode(NodeConfig config);
+
+ protected:
+  NodeStatus tick() override;
+
+ private:
+  Script condition_;
+};
+
+/// The root of an included BehaviorTree, on its own (remapped) blackboard.
+class SubTreeNode final : public DecoratorNode {
+ public:
+  using DecoratorNode::DecoratorNode;
+
+ protected:
+  NodeStatus tick() override;
+};
+
+/// NodeStatus from "SUCCESS", "FAILURE", "RUNNING", "SKIPPED", "IDLE"; nullopt otherwise.
+[[nodiscard]] std::optional<NodeStatus> parse_node_status(std::string_view text);
+
+}  // namespace tandem::executor

@@ -1,0 +1,72 @@
+#pragma once
+// Built-in leaves: AlwaysSuccess/AlwaysFailure, Script, ScriptCondition,
+// SetBlackboard, Sleep, and TestAction (the substitute used to check semantics
+// against BehaviorTree.CPP trace for trace).
+
+#include <optional>
+
+#include "executor/tree_node.hpp"
+
+namespace tandem::executor {
+
+class ConstantNode final : public TreeNode {
+ public:
+  ConstantNode(NodeConfig config, NodeStatus result)
+      : TreeNode(std::move(config)), result_(result) {}
+
+ protected:
+  NodeStatus tick() override { return result_; }
+
+ private:
+  NodeStatus result_;
+};
+
+/// Script(code) runs the code and succeeds; ScriptCondition(code) succeeds when the
+/// code evaluates to true.
+class ScriptNode final : public TreeNode {
+ public:
+  ScriptNode(NodeConfig config, bool condition);
+
+ protected:
+  NodeStatus tick() override;
+
+ private:
+  Script script_;
+  bool condition_;
+};
+
+class SetBlackboardNode final : public TreeNode {
+ public:
+  using TreeNode::TreeNode;
+
+ protected:
+  NodeStatus tick() override;
+};
+
+/// Sleep(msec): RUNNING until msec of clock time have passed.
+class SleepNode final : public TreeNode {
+ public:
+  using TreeNode::TreeNode;
+
+ protected:
+  NodeStatus tick() override;
+  void halt() override { until_.reset(); }
+
+ private:
+  std::optional<double> until_;
+};
+
+/// TestAction(running_ticks, result): RUNNING for running_ticks ticks, then result.
+class TestActionNode final : public TreeNode {
+ public:
+  using TreeNode::TreeNode;
+
+ protected:
+  NodeStatus tick() override;
+  void halt() override { ticks_ = 0; }
+
+ private:
+  std::int64_t ticks_ = 0;
+};
+
+}  // namespace tandem::executor

@@ -1,0 +1,45 @@
+#pragma once
+// Records every status change and halt of one or more trees, for `tandem bt run`,
+// the multi-tree runner's JSON-lines trace and conformance tests.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "executor/tree_node.hpp"
+
+namespace tandem::executor {
+
+struct TraceEvent {
+  std::uint64_t tick = 0;
+  double time = 0;
+  std::string tree;  ///< which tree (a machine id in multi-tree runs)
+  int uid = 0;
+  std::string path;
+  bool halted = false;  ///< a HALTED event; from/to unused
+  NodeStatus from = NodeStatus::kIdle;
+  NodeStatus to = NodeStatus::kIdle;
+};
+
+class TraceRecorder final : public TreeObserver {
+ public:
+  /// `context` gives the tick count and clock of the tree observed.
+  TraceRecorder(std::string tree, const TreeContext& context)
+      : tree_(std::move(tree)), context_(context) {}
+
+  void on_status_change(const TreeNode& node, NodeStatus previous, NodeStatus next) override;
+  void on_halted(const TreeNode& node) override;
+
+  [[nodiscard]] const std::vector<TraceEvent>& events() const { return events_; }
+  void clear() { events_.clear(); }
+
+ private:
+  std::string tree_;
+  const TreeContext& context_;
+  std::vector<TraceEvent> events_;
+};
+
+/// `<tick> <uid> <path> <OLD> -> <NEW>`, or `HALTED <uid> <path>`.
+[[nodiscard]] std::string format_trace_line(const TraceEvent& event);
+
+}  // namespace tandem::executor

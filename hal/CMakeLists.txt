@@ -1,0 +1,1 @@
+tandem_library(hal SOURCES machine.cpp scripted_machine.cpp)
