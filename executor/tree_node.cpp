@@ -82,8 +82,10 @@ void TreeNode::run_script(const Script& script) const {
 }
 
 void TreeNode::halt_node() {
-  halt();
   if (context().observer != nullptr) context().observer->on_halted(*this);
+  halt();
+  // As BehaviorTree.CPP's ControlNode, DecoratorNode and StatefulActionNode do.
+  reset_status();
   if (const auto& on_halted = config_.postconditions[0]) run_script(*on_halted);
 }
 

@@ -1,5 +1,6 @@
 add_subdirectory(site)
 add_subdirectory(planner)
+add_subdirectory(executor)
 add_subdirectory(apps)
 
 # Style never drifts: every C++ file must be clang-format clean.

@@ -1,0 +1,3 @@
+tandem_test(executor_test
+  SOURCES control_nodes_test.cpp dialect_test.cpp ros2tms_fixture_test.cpp
+  DEPS tandem_executor)
