@@ -211,6 +211,7 @@ class TreeBuilder {
       children.push_back(c);
     }
     check_children(*manifest, children.size(), line, config.path);
+    config.id = manifest->id;  // the substitute's, when one was made
     config.kind = manifest->kind;
     config.ports = std::move(ports);
     config.port_info = &manifest->ports;
