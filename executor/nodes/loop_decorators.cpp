@@ -11,12 +11,20 @@
 #include "executor/nodes/decorator_nodes.hpp"
 
 namespace tandem::executor {
+namespace {
+
+// 3.8 retries a finite count inside one tick. Past this many in one tick the loop
+// yields like the -1 case instead, so that a tree with an absurd count cannot hang
+// the simulation (BehaviorTree.CPP 3.8 would spin there).
+constexpr int kMaxInTickLoops = 1000;
+
+}  // namespace
 
 NodeStatus RetryNode::tick() {
   const std::int64_t max = input_integer("num_attempts");
   const bool v38 = context().dialect == Dialect::kRos2Tms;
   set_status(NodeStatus::kRunning);
-  while (tries_ < max || max == -1) {
+  for (int loops = 1; tries_ < max || max == -1; ++loops) {
     const NodeStatus before = child().status();
     const NodeStatus s = child().execute_tick();
     if (suspended()) return NodeStatus::kRunning;
@@ -30,7 +38,7 @@ NodeStatus RetryNode::tick() {
         reset_child();
         const bool again = tries_ < max || max == -1;
         if (!again) break;
-        if (v38 && max == -1) {
+        if (v38 && (max == -1 || loops >= kMaxInTickLoops)) {
           context().suspended_at = this;
           return NodeStatus::kRunning;
         }
@@ -58,7 +66,7 @@ NodeStatus RepeatNode::tick() {
   const std::int64_t cycles = input_integer("num_cycles");
   const bool v38 = context().dialect == Dialect::kRos2Tms;
   set_status(NodeStatus::kRunning);
-  while (count_ < cycles || cycles == -1) {
+  for (int loops = 1; count_ < cycles || cycles == -1; ++loops) {
     const NodeStatus before = child().status();
     const NodeStatus s = child().execute_tick();
     if (suspended()) return NodeStatus::kRunning;
@@ -68,7 +76,7 @@ NodeStatus RepeatNode::tick() {
         reset_child();
         const bool again = count_ < cycles || cycles == -1;
         if (!again) break;
-        if (v38 && cycles == -1) {
+        if (v38 && (cycles == -1 || loops >= kMaxInTickLoops)) {
           context().suspended_at = this;
           return NodeStatus::kRunning;
         }
