@@ -23,9 +23,11 @@ struct TraceEvent {
 
 class TraceRecorder final : public TreeObserver {
  public:
-  /// `context` gives the tick count and clock of the tree observed.
-  TraceRecorder(std::string tree, const TreeContext& context)
-      : tree_(std::move(tree)), context_(context) {}
+  /// `context` gives the tick count and clock of the tree observed. Events go to
+  /// `sink` when given (several trees into one ordered trace), else to events().
+  TraceRecorder(std::string tree, const TreeContext& context,
+                std::vector<TraceEvent>* sink = nullptr)
+      : tree_(std::move(tree)), context_(context), sink_(sink != nullptr ? sink : &events_) {}
 
   void on_status_change(const TreeNode& node, NodeStatus previous, NodeStatus next) override;
   void on_halted(const TreeNode& node) override;
@@ -37,9 +39,14 @@ class TraceRecorder final : public TreeObserver {
   std::string tree_;
   const TreeContext& context_;
   std::vector<TraceEvent> events_;
+  std::vector<TraceEvent>* sink_;
 };
 
 /// `<tick> <uid> <path> <OLD> -> <NEW>`, or `HALTED <uid> <path>`.
 [[nodiscard]] std::string format_trace_line(const TraceEvent& event);
+
+/// One JSON object per line: {"t":..,"tick":..,"tree":..,"uid":..,"path":..,
+/// "from":..,"to":..}, or with "event":"halted" instead of from/to.
+[[nodiscard]] std::string format_trace_json(const TraceEvent& event);
 
 }  // namespace tandem::executor

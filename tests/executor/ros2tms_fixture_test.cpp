@@ -2,10 +2,14 @@
 // scripted machines and the in-memory Global Blackboard, with a small sensing model
 // that sets SENSING_* flags from what the machines did.
 
+#include <set>
+#include <sstream>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "executor/global_blackboard.hpp"
+#include "executor/multi_tree_runner.hpp"
 #include "executor/services.hpp"
 #include "executor/trace.hpp"
 #include "executor/xml_loader.hpp"
@@ -34,33 +38,30 @@ class Site {
     flags_ = std::make_unique<MemoryGlobalBlackboard>(&site_);
     LoadOptions options;
     options.dialect = dialect;
-    excavator_tree_ = load(kZx200, options);
-    truck_tree_ = load(kMst110cr, options);
-    wire(*excavator_tree_, excavator_services_, "excavator");
-    wire(*truck_tree_, truck_services_, "dump_truck");
-    excavator_trace_ = std::make_unique<TraceRecorder>("excavator", excavator_tree_->context());
-    excavator_tree_->context().observer = excavator_trace_.get();
+    runner_.add("excavator", load(kZx200, options), services());
+    runner_.add("dump_truck", load(kMst110cr, options), services());
   }
 
-  /// The excavator tree's last status changes, for failure messages.
-  std::string excavator_tail(std::size_t n = 40) const {
-    const auto& events = excavator_trace_->events();
+  /// The last status changes, for failure messages.
+  std::string tail(std::size_t n = 40) const {
+    const auto& events = runner_.trace();
     std::string out;
     for (std::size_t i = events.size() > n ? events.size() - n : 0; i < events.size(); ++i) {
-      out += format_trace_line(events[i]) + "\n";
+      out += events[i].tree + " " + format_trace_line(events[i]) + "\n";
     }
     return out;
   }
 
-  /// Ticks both trees at 10 Hz until both succeed or `limit_s` passes.
+  /// Ticks both trees at 10 Hz until both end or `limit_s` passes.
   void run(double limit_s) {
-    while (clock_.now() < limit_s && !(excavator_done_ && truck_done_)) {
-      if (!excavator_done_) excavator_done_ = excavator_tree_->tick() == NodeStatus::kSuccess;
-      if (!truck_done_) truck_done_ = truck_tree_->tick() == NodeStatus::kSuccess;
+    while (clock_.now() < limit_s && !runner_.step()) {
       update_sensing();
       clock_.advance(0.1);
     }
   }
+  bool excavator_done() const { return runner_.result(0) == NodeStatus::kSuccess; }
+  bool truck_done() const { return runner_.result(1) == NodeStatus::kSuccess; }
+  Tree& excavator_tree() const { return runner_.tree(0); }
 
   std::vector<std::string> machine_writes() const {
     std::vector<std::string> out;
@@ -82,24 +83,21 @@ class Site {
   hal::ManualClock clock_;
   hal::ScriptedMachine zx200_{"zx200", clock_, 2.0};
   hal::ScriptedMachine mst110cr_{"mst110cr_2", clock_, 3.0};
-  std::unique_ptr<Tree> excavator_tree_, truck_tree_;
-  std::unique_ptr<TraceRecorder> excavator_trace_;
-  bool excavator_done_ = false, truck_done_ = false;
+  MultiTreeRunner runner_{clock_, 10.0};
 
  private:
-  std::unique_ptr<Tree> load(const char* file, const LoadOptions& options) {
+  static std::unique_ptr<Tree> load(const char* file, const LoadOptions& options) {
     TreeLoadResult r = load_tree_file(file, options);
     for (const auto& d : r.diagnostics) ADD_FAILURE() << d.format();
     return std::move(r.tree);
   }
-  void wire(Tree& tree, ExecutorServices& services, const char* writer) {
-    services.flags = flags_.get();
-    services.site = &site_;
-    services.machines = {{"zx200", &zx200_}, {"mst110cr_2", &mst110cr_}};
-    services.gate = &gate_;
-    services.writer = writer;
-    tree.context().clock = &clock_;
-    tree.context().services = &services;
+  ExecutorServices services() {
+    ExecutorServices s;
+    s.flags = flags_.get();
+    s.site = &site_;
+    s.machines = {{"zx200", &zx200_}, {"mst110cr_2", &mst110cr_}};
+    s.gate = &gate_;
+    return s;
   }
 
   // The index of the last command named `name`, and whether it has ended.
@@ -141,17 +139,16 @@ class Site {
   site::Site site_;
   std::unique_ptr<MemoryGlobalBlackboard> flags_;
   AutoConfirmGate gate_;
-  ExecutorServices excavator_services_, truck_services_;
   std::optional<double> landed_at_;
 };
 
 TEST(AuthorsTrees, RunToCompletionWithFlagsInTheOrderTheTreesImply) {
   Site s(SensingModel{});
-  ASSERT_TRUE(s.excavator_tree_ && s.truck_tree_);
-  EXPECT_EQ(s.excavator_tree_->dialect(), Dialect::kRos2Tms);
+  ASSERT_EQ(s.runner_.size(), 2u);
+  EXPECT_EQ(s.excavator_tree().dialect(), Dialect::kRos2Tms);
   s.run(600);
-  EXPECT_TRUE(s.excavator_done_) << s.excavator_tail();
-  EXPECT_TRUE(s.truck_done_);
+  EXPECT_TRUE(s.excavator_done()) << s.tail();
+  EXPECT_TRUE(s.truck_done()) << s.tail();
   EXPECT_THAT(
       s.machine_writes(),
       ::testing::ElementsAre(
@@ -175,9 +172,9 @@ TEST(AuthorsTrees, RunToCompletionWithFlagsInTheOrderTheTreesImply) {
 TEST(AuthorsTrees, FastSensingBlocksTheExcavatorTreeUnder38) {
   Site s(SensingModel{0.0, true});
   s.run(300);
-  EXPECT_FALSE(s.excavator_done_);
-  EXPECT_TRUE(s.excavator_tree_->waiting());
-  EXPECT_FALSE(s.truck_done_);
+  EXPECT_FALSE(s.excavator_done());
+  EXPECT_TRUE(s.excavator_tree().waiting());
+  EXPECT_FALSE(s.truck_done());
   EXPECT_EQ(Site::commands(s.zx200_).back(), "release_bucket");
   EXPECT_EQ(s.zx200_.status(s.zx200_.received().size()).state, hal::CommandState::kSucceeded);
 }
@@ -186,10 +183,40 @@ TEST(AuthorsTrees, FastSensingBlocksTheExcavatorTreeUnder38) {
 TEST(AuthorsTrees, FastSensingHaltsTheReleaseUnder4x) {
   Site s(SensingModel{0.0, true}, Dialect::kBtcpp4);
   s.run(300);
-  EXPECT_FALSE(s.excavator_done_);
-  EXPECT_FALSE(s.excavator_tree_->waiting());
+  EXPECT_FALSE(s.excavator_done());
+  EXPECT_FALSE(s.excavator_tree().waiting());
   EXPECT_EQ(Site::commands(s.zx200_).back(), "release_bucket");
   EXPECT_EQ(s.zx200_.status(s.zx200_.received().size()).state, hal::CommandState::kCancelled);
+}
+
+}  // namespace
+}  // namespace tandem::executor
+
+namespace tandem::executor {
+namespace {
+
+TEST(AuthorsTrees, TraceIsOneOrderedJsonLinesStreamOverBothTrees) {
+  Site s(SensingModel{});
+  s.run(600);
+  std::ostringstream out;
+  s.runner_.write_json_lines(out);
+  std::istringstream lines(out.str());
+  std::string line;
+  std::set<std::string> trees;
+  double last_time = 0;
+  int count = 0;
+  while (std::getline(lines, line)) {
+    ++count;
+    ASSERT_EQ(line.front(), '{');
+    const auto t = line.find("\"t\":");
+    const double time = std::stod(line.substr(t + 4));
+    EXPECT_GE(time, last_time);
+    last_time = time;
+    const auto tree = line.find("\"tree\":\"");
+    trees.insert(line.substr(tree + 8, line.find('"', tree + 8) - tree - 8));
+  }
+  EXPECT_GT(count, 100);
+  EXPECT_EQ(trees, (std::set<std::string>{"excavator", "dump_truck"}));
 }
 
 }  // namespace

@@ -1,0 +1,52 @@
+#include "executor/multi_tree_runner.hpp"
+
+#include <stdexcept>
+
+#include "hal/clock.hpp"
+
+namespace tandem::executor {
+
+MultiTreeRunner::MultiTreeRunner(const hal::Clock& clock, double tick_rate_hz)
+    : clock_(clock), period_s_(1.0 / tick_rate_hz), next_tick_(clock.now()) {
+  if (!(tick_rate_hz > 0)) throw std::invalid_argument("tick rate must be positive");
+}
+
+void MultiTreeRunner::add(std::string machine, std::unique_ptr<Tree> tree,
+                          ExecutorServices services) {
+  auto slot = std::make_unique<Slot>();
+  slot->machine = std::move(machine);
+  slot->tree = std::move(tree);
+  slot->services = std::move(services);
+  if (slot->services.writer.empty()) slot->services.writer = slot->machine;
+  slot->recorder = std::make_unique<TraceRecorder>(slot->machine, slot->tree->context(), &trace_);
+  TreeContext& context = slot->tree->context();
+  context.clock = &clock_;
+  context.observer = slot->recorder.get();
+  context.services = &slot->services;
+  slots_.push_back(std::move(slot));
+}
+
+bool MultiTreeRunner::step() {
+  // A small tolerance so that accumulated clock steps do not skip a tick.
+  if (clock_.now() + 1e-9 < next_tick_) return finished();
+  next_tick_ += period_s_;
+  for (auto& slot : slots_) {
+    if (slot->result != NodeStatus::kIdle) continue;
+    const NodeStatus s = slot->tree->tick();
+    if (is_completed(s)) slot->result = s;
+  }
+  return finished();
+}
+
+bool MultiTreeRunner::finished() const {
+  for (const auto& slot : slots_) {
+    if (slot->result == NodeStatus::kIdle) return false;
+  }
+  return true;
+}
+
+void MultiTreeRunner::write_json_lines(std::ostream& out) const {
+  for (const TraceEvent& e : trace_) out << format_trace_json(e) << '\n';
+}
+
+}  // namespace tandem::executor
