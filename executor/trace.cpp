@@ -8,8 +8,7 @@ namespace tandem::executor {
 
 void TraceRecorder::on_status_change(const TreeNode& node, NodeStatus previous, NodeStatus next) {
   const double t = context_.clock != nullptr ? context_.clock->now() : 0.0;
-  sink_->push_back(
-      {context_.tick_count, t, tree_, node.uid(), node.path(), false, previous, next});
+  sink_->push_back({context_.tick_count, t, tree_, node.uid(), node.path(), false, previous, next});
 }
 
 void TraceRecorder::on_halted(const TreeNode& node) {
