@@ -42,6 +42,7 @@ if(TANDEM_FUZZ OR TANDEM_BUILD_TESTS)
 endif()
 
 if(TANDEM_BUILD_TESTS)
+  add_subdirectory(bench)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)

@@ -5,35 +5,39 @@
 
 namespace tandem::executor {
 
-std::optional<Blackboard::Target> Blackboard::resolve(std::string_view key) const {
-  auto* self = const_cast<Blackboard*>(this);
-  if (!key.empty() && key.front() == '@') return root().resolve(key.substr(1));
-  if (entries_.find(key) != entries_.end()) return Target{self, std::string(key)};
+const Value* Blackboard::find(std::string_view key) const {
+  return const_cast<Blackboard*>(this)->find_mutable(key);
+}
+
+Value* Blackboard::find_mutable(std::string_view key) {
+  if (key.empty()) return nullptr;
+  if (key.front() == '@') return root().find_mutable(key.substr(1));
+  if (auto it = entries_.find(key); it != entries_.end()) return &it->second;
   if (parent_ != nullptr) {
-    auto remap = remapping_.find(key);
-    if (remap != remapping_.end()) return parent_->resolve(remap->second);
-    if (autoremap_ && key.front() != '_') return parent_->resolve(key);
+    if (auto remap = remapping_.find(key); remap != remapping_.end()) {
+      return parent_->find_mutable(remap->second);
+    }
+    if (autoremap_ && key.front() != '_') return parent_->find_mutable(key);
   }
-  return std::nullopt;
+  return nullptr;
 }
 
 std::optional<Value> Blackboard::get(std::string_view key) const {
-  if (key.empty()) return std::nullopt;
-  auto target = resolve(key);
-  if (!target) return std::nullopt;
-  return target->board->entries_.find(target->key)->second;
+  const Value* v = find(key);
+  if (v == nullptr) return std::nullopt;
+  return *v;
 }
 
-bool Blackboard::contains(std::string_view key) const { return !key.empty() && resolve(key); }
+bool Blackboard::contains(std::string_view key) const { return find(key) != nullptr; }
 
 void Blackboard::set(std::string_view key, Value value) {
   if (key.empty()) return;
-  if (key.front() == '@') {
-    root().set(key.substr(1), std::move(value));
+  if (Value* existing = find_mutable(key)) {
+    *existing = std::move(value);
     return;
   }
-  if (auto target = resolve(key)) {
-    target->board->entries_[target->key] = std::move(value);
+  if (key.front() == '@') {
+    root().set(key.substr(1), std::move(value));
     return;
   }
   // A new entry: created where the key is remapped to, or here.

@@ -21,6 +21,9 @@ class Blackboard {
   explicit Blackboard(Blackboard* parent = nullptr) : parent_(parent) {}
 
   [[nodiscard]] std::optional<Value> get(std::string_view key) const;
+  /// The entry `key` resolves to (here or where it is remapped), or nullptr. No copy:
+  /// the pointer is valid until the entry is erased (entries never are).
+  [[nodiscard]] const Value* find(std::string_view key) const;
   void set(std::string_view key, Value value);
   /// Whether `key` resolves to an existing entry (here or where it is remapped to).
   [[nodiscard]] bool contains(std::string_view key) const;
@@ -36,12 +39,7 @@ class Blackboard {
   [[nodiscard]] std::vector<std::string> local_keys() const;
 
  private:
-  // Where `key` lives: this blackboard, or a parent through remapping.
-  struct Target {
-    Blackboard* board;
-    std::string key;
-  };
-  [[nodiscard]] std::optional<Target> resolve(std::string_view key) const;
+  [[nodiscard]] Value* find_mutable(std::string_view key);
 
   Blackboard* parent_;
   std::map<std::string, Value, std::less<>> entries_;

@@ -30,8 +30,10 @@ class Evaluator {
       case ScriptOp::kLiteral:
         return n.value;
       case ScriptOp::kName: {
-        if (auto e = enums_.find(n.name); e != enums_.end()) return Value{e->second};
-        if (auto v = bb_.get(n.name)) return *v;
+        if (!enums_.empty()) {
+          if (auto e = enums_.find(n.name); e != enums_.end()) return Value{e->second};
+        }
+        if (const Value* v = bb_.find(n.name)) return *v;
         throw ScriptError(n.column, "unknown blackboard key or enum '" + n.name + "'");
       }
       case ScriptOp::kAssignNew: {
@@ -51,8 +53,8 @@ class Evaluator {
       case ScriptOp::kSubAssign:
       case ScriptOp::kMulAssign:
       case ScriptOp::kDivAssign: {
-        auto current = bb_.get(n.name);
-        if (!current) throw ScriptError(n.column, "'" + n.name + "' does not exist");
+        const Value* current = bb_.find(n.name);
+        if (current == nullptr) throw ScriptError(n.column, "'" + n.name + "' does not exist");
         static constexpr ScriptOp kBinary[] = {ScriptOp::kAdd, ScriptOp::kSub, ScriptOp::kMul,
                                                ScriptOp::kDiv};
         const ScriptOp op =
@@ -174,6 +176,30 @@ class Evaluator {
   const EnumTable& enums_;
 };
 
+// Folds operators whose operands are all literals (`2*3` becomes `6`) so that ticks
+// do not redo them. Nodes come after their operands, so one forward pass folds
+// bottom-up. An operation that would fail is left for evaluation to report.
+void fold_constants(std::vector<Node>& nodes) {
+  Blackboard empty;
+  const EnumTable no_enums;
+  const auto literal = [&](int i) {
+    return i < 0 || nodes[static_cast<std::size_t>(i)].op == ScriptOp::kLiteral;
+  };
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    Node& n = nodes[i];
+    const bool foldable = n.op != ScriptOp::kLiteral && n.op != ScriptOp::kName &&
+                          n.op != ScriptOp::kTernary &&
+                          (n.op < ScriptOp::kAssignNew || n.op > ScriptOp::kDivAssign);
+    if (!foldable || n.a < 0 || !literal(n.a) || !literal(n.b)) continue;
+    try {
+      Value v = Evaluator(nodes, empty, no_enums).eval(static_cast<int>(i));
+      n.op = ScriptOp::kLiteral;
+      n.value = std::move(v);
+    } catch (const ScriptError&) {
+    }
+  }
+}
+
 }  // namespace
 
 Script::Script() = default;
@@ -187,6 +213,7 @@ Script Script::parse(std::string_view source) {
   Script s;
   s.source_ = std::string(source);
   parse_script(source, s.nodes_, s.statements_);
+  fold_constants(s.nodes_);
   return s;
 }
 

@@ -7,8 +7,8 @@
 namespace tandem::executor {
 
 void TraceRecorder::on_status_change(const TreeNode& node, NodeStatus previous, NodeStatus next) {
-  const double t = context_.clock != nullptr ? context_.clock->now() : 0.0;
-  sink_->push_back({context_.tick_count, t, tree_, node.uid(), node.path(), false, previous, next});
+  sink_->push_back({context_.tick_count, context_.tick_time, tree_, node.uid(), node.path(), false,
+                    previous, next});
 }
 
 void TraceRecorder::on_halted(const TreeNode& node) {
@@ -18,8 +18,8 @@ void TraceRecorder::on_halted(const TreeNode& node) {
 }
 
 std::string format_trace_line(const TraceEvent& e) {
-  if (e.halted) return "HALTED " + std::to_string(e.uid) + " " + e.path;
-  return std::to_string(e.tick) + " " + std::to_string(e.uid) + " " + e.path + " " +
+  if (e.halted) return "HALTED " + std::to_string(e.uid) + " " + std::string(e.path);
+  return std::to_string(e.tick) + " " + std::to_string(e.uid) + " " + std::string(e.path) + " " +
          std::string(to_string(e.from)) + " -> " + std::string(to_string(e.to));
 }
 
@@ -28,7 +28,7 @@ std::string format_trace_line(const TraceEvent& e) {
 namespace tandem::executor {
 namespace {
 
-std::string json_string(const std::string& s) {
+std::string json_string(std::string_view s) {
   std::string out = "\"";
   for (unsigned char c : s) {
     if (c == '"' || c == '\\') {

@@ -4,18 +4,21 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "executor/tree_node.hpp"
 
 namespace tandem::executor {
 
+/// Views name strings owned by the tree and the recorder: read a trace while both
+/// live (copy what must outlive them). Keeping the event small keeps tracing cheap.
 struct TraceEvent {
   std::uint64_t tick = 0;
   double time = 0;
-  std::string tree;  ///< which tree (a machine id in multi-tree runs)
+  std::string_view tree;  ///< which tree (a machine id in multi-tree runs)
   int uid = 0;
-  std::string path;
+  std::string_view path;
   bool halted = false;  ///< a HALTED event; from/to unused
   NodeStatus from = NodeStatus::kIdle;
   NodeStatus to = NodeStatus::kIdle;

@@ -42,8 +42,9 @@ struct TreeContext {
   /// loops inside the tick, so the tick must not go on. Every ancestor returns at
   /// once, remembering where it was, and the next tick resumes at that node.
   TreeNode* suspended_at = nullptr;
-  /// Ticks since the tree started, for traces.
+  /// Ticks since the tree started, and the clock time of the current tick, for traces.
   std::uint64_t tick_count = 0;
+  double tick_time = 0;
 };
 
 /// An error while ticking (bad input value, script failure): ends the run with a

@@ -47,7 +47,7 @@ class Site {
     const auto& events = runner_.trace();
     std::string out;
     for (std::size_t i = events.size() > n ? events.size() - n : 0; i < events.size(); ++i) {
-      out += events[i].tree + " " + format_trace_line(events[i]) + "\n";
+      out += std::string(events[i].tree) + " " + format_trace_line(events[i]) + "\n";
     }
     return out;
   }

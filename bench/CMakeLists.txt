@@ -1,0 +1,4 @@
+find_package(benchmark REQUIRED)
+add_executable(executor_bench executor_bench.cpp)
+tandem_target_options(executor_bench)
+target_link_libraries(executor_bench PRIVATE tandem_executor benchmark::benchmark)
