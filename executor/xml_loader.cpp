@@ -251,7 +251,10 @@ class TreeBuilder {
       ports.erase(p);
       return on;
     };
-    const bool autoremap = flag("_autoremap") | flag("__autoremap");
+    // Both spellings are taken off the port list, whichever is set.
+    const bool autoremap_v4 = flag("_autoremap");
+    const bool autoremap_v3 = flag("__autoremap");
+    const bool autoremap = autoremap_v4 || autoremap_v3;
     const bool shared = flag("__shared_blackboard");
     if (!shared) {
       tree_->blackboards_.push_back(std::make_unique<Blackboard>(&parent));
