@@ -2,6 +2,7 @@
 // tandem bt nodes --json|--groot   the node catalog
 
 #include <iostream>
+#include <istream>
 #include <memory>
 
 #include <CLI/CLI.hpp>
@@ -27,6 +28,7 @@ struct BtRunOptions {
   std::string site = "assets/sites/paper_site.json";
   std::string writer = "operator";
   std::string dialect;
+  bool interactive = false;
 };
 
 // Splits "KEY=VALUE"; false when there is no '='.
@@ -64,11 +66,12 @@ int run_bt(const BtRunOptions& o) {
 
   hal::ManualClock clock;
   executor::MemoryGlobalBlackboard flags(&*site.site);
-  executor::AutoConfirmGate gate;
+  executor::AutoConfirmGate auto_gate;
+  executor::TerminalGate terminal_gate(std::cin, std::cerr);
   executor::ExecutorServices services;
   services.flags = &flags;
   services.site = &*site.site;
-  services.gate = &gate;
+  services.gate = o.interactive ? static_cast<executor::HumanGate*>(&terminal_gate) : &auto_gate;
   services.writer = o.writer;
   std::vector<std::unique_ptr<hal::ScriptedMachine>> machines;
   for (const site::Machine& m : site.site->machines) {
@@ -152,6 +155,8 @@ Command add_bt(CLI::App& app) {
   r->add_option("--site", run->site, "Site file (records, permissions, machines)")
       ->capture_default_str();
   r->add_option("--writer", run->writer, "Who the tree writes flags as")->capture_default_str();
+  r->add_flag("--interactive", run->interactive,
+              "Ask on the terminal at every WaitForClick (default: confirm by itself)");
   r->add_option("--dialect", run->dialect, "Override the detected dialect")
       ->check(CLI::IsMember({"btcpp4", "ros2-tms"}));
 

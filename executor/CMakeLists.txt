@@ -7,5 +7,5 @@ tandem_library(executor
           nodes/parallel_node.cpp nodes/if_then_else_node.cpp nodes/simple_decorators.cpp
           nodes/loop_decorators.cpp nodes/timed_decorators.cpp nodes/leaf_nodes.cpp
           nodes/ros2tms_flag_nodes.cpp nodes/ros2tms_conditional_expression.cpp
-          nodes/machine_action_node.cpp trace.cpp multi_tree_runner.cpp
+          nodes/machine_action_node.cpp trace.cpp multi_tree_runner.cpp terminal_gate.cpp
   DEPS tandem_site tandem_hal tinyxml2::tinyxml2 SQLite::SQLite3)

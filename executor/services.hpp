@@ -3,6 +3,7 @@
 // site's records, the machines by model_name, the human gate, and a log of events
 // worth a person's attention (refused writes, confirmations, command failures).
 
+#include <iosfwd>
 #include <map>
 #include <string>
 #include <vector>
@@ -31,6 +32,19 @@ class HumanGate {
 class AutoConfirmGate final : public HumanGate {
  public:
   [[nodiscard]] bool confirm(const std::string&, const std::string&) override { return true; }
+};
+
+/// Asks a person: prints the gate to `out`, reads a line from `in`; an empty line, "y"
+/// or "yes" goes on, anything else (or the end of input) fails the node.
+class TerminalGate final : public HumanGate {
+ public:
+  TerminalGate(std::istream& in, std::ostream& out) : in_(in), out_(out) {}
+  [[nodiscard]] bool confirm(const std::string& button_info,
+                             const std::string& window_title) override;
+
+ private:
+  std::istream& in_;
+  std::ostream& out_;
 };
 
 struct ExecutorServices {

@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "executor/node_registry.hpp"
+
 namespace {
 
 using ::testing::HasSubstr;
@@ -113,6 +115,77 @@ TEST(TandemCli, BrokenSiteIsReportedWithItsPointer) {
   CliRun s = tandem("site check assets/sites/paper_site.json assets/sites/two_trucks.json");
   EXPECT_EQ(s.exit_code, 0) << s.output;
   EXPECT_THAT(s.output, HasSubstr("two_trucks.json: ok: 9 places, 3 machines"));
+}
+
+}  // namespace
+
+namespace {
+
+TEST(TandemCli, BtRunPrintsTheTraceAndResult) {
+  const std::string tree = write_temp(
+      "t.xml",
+      "<root BTCPP_format=\"4\"><BehaviorTree ID=\"Main\"><Sequence>"
+      "<ScriptCondition code=\"go == true\"/><LeafLike/></Sequence></BehaviorTree></root>");
+  CliRun r =
+      tandem("bt run " + tree + " --set go=true --substitute 'Leaf*=TestAction:running_ticks=1'");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("1 1 Main/Sequence IDLE -> RUNNING\n"
+                                  "1 2 Main/Sequence/ScriptCondition IDLE -> SUCCESS\n"
+                                  "1 3 Main/Sequence/LeafLike IDLE -> RUNNING\n"
+                                  "2 3 Main/Sequence/LeafLike RUNNING -> SUCCESS\n"));
+  EXPECT_THAT(r.output, HasSubstr("RESULT SUCCESS"));
+  CliRun no = tandem("bt run " + tree + " --set go=false --substitute 'Leaf*=TestAction'");
+  EXPECT_EQ(no.exit_code, 1);
+  EXPECT_THAT(no.output, HasSubstr("RESULT FAILURE"));
+}
+
+TEST(TandemCli, BtRunReportsLoadErrorsWithTheLine) {
+  const std::string tree = write_temp("bad.xml",
+                                      "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"M\">\n"
+                                      "<Foo/>\n</BehaviorTree></root>");
+  CliRun r = tandem("bt run " + tree);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.output, HasSubstr(tree + ":3: error: M/Foo: unknown node 'Foo'"));
+}
+
+TEST(TandemCli, BtRunsTheAuthorsTruckTreeWithFlagsGiven) {
+  CliRun r = tandem(
+      "bt run tests/fixtures/ros2-tms/0818_155923_MST110CR_BT_formed.xml "
+      "--writer dump_truck --ticks 30");
+  EXPECT_EQ(r.exit_code, 1);  // still waiting for the excavator after 30 ticks
+  EXPECT_THAT(r.output, HasSubstr("RESULT RUNNING"));
+}
+
+// The catalog `tandem bt nodes` prints is the registry, node for node, port for port.
+TEST(TandemCli, NodeCatalogMatchesTheRegistrations) {
+  CliRun r = tandem("bt nodes --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto catalog = nlohmann::json::parse(r.output);
+  const auto& registry = tandem::executor::builtin_registry();
+  ASSERT_EQ(catalog["nodes"].size(), registry.all().size());
+  for (const auto& node : catalog["nodes"]) {
+    const auto* m = registry.find(node["id"].get<std::string>());
+    ASSERT_NE(m, nullptr) << node["id"];
+    EXPECT_EQ(node["kind"], std::string(tandem::executor::to_string(m->kind)));
+    ASSERT_EQ(node["ports"].size(), m->ports.size()) << m->id;
+    for (std::size_t i = 0; i < m->ports.size(); ++i) {
+      EXPECT_EQ(node["ports"][i]["name"], m->ports[i].name);
+      EXPECT_EQ(node["ports"][i].contains("default"), m->ports[i].default_value.has_value());
+    }
+  }
+  // Every node the authors' trees use is in the catalog.
+  for (const char* id :
+       {"BlackboardValueReaderMongo", "MongoValueWriter", "ConditionalExpression",
+        "KeepRunningUntilFlgup", "SetLocalBlackboard", "WaitForClick", "LeafNodeZx200",
+        "LeafNodeMst110cr", "RetryUntilSuccessful", "Delay", "ReactiveSequence", "Sequence"}) {
+    EXPECT_NE(registry.find(id), nullptr) << id;
+  }
+  CliRun groot = tandem("bt nodes --groot");
+  ASSERT_EQ(groot.exit_code, 0);
+  EXPECT_THAT(groot.output, HasSubstr("<TreeNodesModel>"));
+  EXPECT_THAT(groot.output, HasSubstr("<Action ID=\"LeafNodeZx200\">"));
+  EXPECT_THAT(groot.output, HasSubstr("<input_port name=\"num_attempts\" type=\"int\">"));
+  EXPECT_EQ(tandem("bt nodes").exit_code, 2);
 }
 
 }  // namespace

@@ -2,11 +2,13 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <sstream>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "executor/global_blackboard.hpp"
+#include "executor/services.hpp"
 #include "executor/sqlite_global_blackboard.hpp"
 #include "site/site_loader.hpp"
 
@@ -151,6 +153,23 @@ TEST(SqliteGlobalBlackboard, UnopenableFileNamesThePath) {
   } catch (const std::runtime_error& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("/no/such/dir/flags.sqlite"));
   }
+}
+
+}  // namespace
+}  // namespace tandem::executor
+
+namespace tandem::executor {
+namespace {
+
+TEST(TerminalGate, AsksAndReadsTheAnswer) {
+  std::istringstream in("\ny\nno\n");
+  std::ostringstream out;
+  TerminalGate gate(in, out);
+  EXPECT_TRUE(gate.confirm("LOAD_PATH_待機", "LOAD_PATH_待機"));
+  EXPECT_TRUE(gate.confirm("b", "w"));
+  EXPECT_FALSE(gate.confirm("b", "w"));
+  EXPECT_FALSE(gate.confirm("b", "w"));  // end of input
+  EXPECT_NE(out.str().find("[LOAD_PATH_待機] LOAD_PATH_待機 -- go on? [Y/n]"), std::string::npos);
 }
 
 }  // namespace
