@@ -3,7 +3,7 @@ find_package(SQLite3 REQUIRED)
 tandem_library(executor
   SOURCES node_status.cpp blackboard.cpp script_parser.cpp script.cpp tree_node.cpp tree.cpp
           memory_global_blackboard.cpp sqlite_global_blackboard.cpp builtin_nodes.cpp xml_loader.cpp
-          nodes/sequence_node.cpp nodes/reactive_sequence_node.cpp nodes/fallback_node.cpp
+          nodes/sequence_node.cpp
           nodes/parallel_node.cpp nodes/if_then_else_node.cpp nodes/simple_decorators.cpp
           nodes/loop_decorators.cpp nodes/timed_decorators.cpp nodes/leaf_nodes.cpp
           nodes/ros2tms_flag_nodes.cpp nodes/ros2tms_conditional_expression.cpp

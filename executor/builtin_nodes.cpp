@@ -44,16 +44,17 @@ void add_controls(NodeRegistry& r) {
            std::move(factory)});
   };
   control("Sequence", "Ticks children in order; fails at the first failure and restarts.",
-          make<SequenceNode>());
+          make<OrderedControlNode>(NodeStatus::kFailure));
   control("SequenceWithMemory",
           "Ticks children in order; after a failure it resumes at the failed child.",
           make<SequenceWithMemoryNode>());
   control("ReactiveSequence",
           "Re-ticks every child from the first on each tick; halts the others when one runs.",
-          make<ReactiveSequenceNode>());
-  control("Fallback", "Ticks children in order until one succeeds.", make<FallbackNode>());
+          make<ReactiveControlNode>(NodeStatus::kFailure));
+  control("Fallback", "Ticks children in order until one succeeds.",
+          make<OrderedControlNode>(NodeStatus::kSuccess));
   control("ReactiveFallback", "Fallback that re-ticks from the first child on each tick.",
-          make<ReactiveFallbackNode>());
+          make<ReactiveControlNode>(NodeStatus::kSuccess));
   control("Parallel",
           "Ticks all children; succeeds after success_count successes, fails after "
           "failure_count failures (negative counts from the number of children).",

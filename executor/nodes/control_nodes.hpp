@@ -31,15 +31,21 @@ class ResumableControl : public ControlNode {
   int resume_ = -1;
 };
 
-class SequenceNode final : public ControlNode {
+/// Sequence (stop_on = FAILURE) and Fallback (stop_on = SUCCESS): tick children in
+/// order; the first child that returns stop_on ends the node with it and restarts it
+/// from the first child next time; when every child returned the other outcome, the
+/// node returns that.
+class OrderedControlNode final : public ControlNode {
  public:
-  using ControlNode::ControlNode;
+  OrderedControlNode(NodeConfig config, NodeStatus stop_on)
+      : ControlNode(std::move(config)), stop_on_(stop_on) {}
 
  protected:
   NodeStatus tick() override;
   void halt() override;
 
  private:
+  NodeStatus stop_on_;
   std::size_t current_ = 0;
   std::size_t skipped_ = 0;
 };
@@ -56,33 +62,18 @@ class SequenceWithMemoryNode final : public ControlNode {
   std::size_t skipped_ = 0;
 };
 
-class ReactiveSequenceNode final : public ResumableControl {
+/// ReactiveSequence (stop_on = FAILURE) and ReactiveFallback (stop_on = SUCCESS):
+/// every tick starts again from the first child.
+class ReactiveControlNode final : public ResumableControl {
  public:
-  using ResumableControl::ResumableControl;
+  ReactiveControlNode(NodeConfig config, NodeStatus stop_on)
+      : ResumableControl(std::move(config)), stop_on_(stop_on) {}
 
  protected:
   NodeStatus tick() override;
-};
-
-class FallbackNode final : public ControlNode {
- public:
-  using ControlNode::ControlNode;
-
- protected:
-  NodeStatus tick() override;
-  void halt() override;
 
  private:
-  std::size_t current_ = 0;
-  std::size_t skipped_ = 0;
-};
-
-class ReactiveFallbackNode final : public ResumableControl {
- public:
-  using ResumableControl::ResumableControl;
-
- protected:
-  NodeStatus tick() override;
+  NodeStatus stop_on_;
 };
 
 /// Parallel(success_count, failure_count); v3: success_threshold, failure_threshold.

@@ -1,39 +1,38 @@
 #include "executor/nodes/control_nodes.hpp"
 
 namespace tandem::executor {
+namespace {
 
-NodeStatus SequenceNode::tick() {
+NodeStatus other_outcome(NodeStatus stop_on) {
+  return stop_on == NodeStatus::kFailure ? NodeStatus::kSuccess : NodeStatus::kFailure;
+}
+
+}  // namespace
+
+NodeStatus OrderedControlNode::tick() {
+  const NodeStatus go_on = other_outcome(stop_on_);
   if (!is_active(status())) skipped_ = 0;
   set_status(NodeStatus::kRunning);
   while (current_ < child_count()) {
     const NodeStatus s = child(current_).execute_tick();
-    if (suspended()) return NodeStatus::kRunning;
-    switch (s) {
-      case NodeStatus::kRunning:
-        return s;
-      case NodeStatus::kFailure:
-        reset_children();
-        current_ = 0;
-        return s;
-      case NodeStatus::kSuccess:
-        ++current_;
-        break;
-      case NodeStatus::kSkipped:
-        ++current_;
-        ++skipped_;
-        break;
-      case NodeStatus::kIdle:
-        fail("a child returned IDLE");
+    if (suspended() || s == NodeStatus::kRunning) return NodeStatus::kRunning;
+    if (s == stop_on_) {
+      reset_children();
+      current_ = 0;
+      return s;
     }
+    if (s == NodeStatus::kIdle) fail("a child returned IDLE");
+    if (s == NodeStatus::kSkipped) ++skipped_;
+    ++current_;
   }
   const bool all_skipped = skipped_ == child_count();
   reset_children();
   current_ = 0;
   skipped_ = 0;
-  return all_skipped ? NodeStatus::kSkipped : NodeStatus::kSuccess;
+  return all_skipped ? NodeStatus::kSkipped : go_on;
 }
 
-void SequenceNode::halt() {
+void OrderedControlNode::halt() {
   current_ = 0;
   skipped_ = 0;
   ControlNode::halt();
@@ -46,28 +45,52 @@ NodeStatus SequenceWithMemoryNode::tick() {
   set_status(NodeStatus::kRunning);
   while (current_ < child_count()) {
     const NodeStatus s = child(current_).execute_tick();
-    if (suspended()) return NodeStatus::kRunning;
-    switch (s) {
-      case NodeStatus::kRunning:
-        return s;
-      case NodeStatus::kFailure:
-        for (std::size_t i = current_; i < child_count(); ++i) halt_child(i);
-        return s;
-      case NodeStatus::kSuccess:
-        ++current_;
-        break;
-      case NodeStatus::kSkipped:
-        ++current_;
-        ++skipped_;
-        break;
-      case NodeStatus::kIdle:
-        fail("a child returned IDLE");
+    if (suspended() || s == NodeStatus::kRunning) return NodeStatus::kRunning;
+    if (s == NodeStatus::kFailure) {
+      for (std::size_t i = current_; i < child_count(); ++i) halt_child(i);
+      return s;
     }
+    if (s == NodeStatus::kIdle) fail("a child returned IDLE");
+    if (s == NodeStatus::kSkipped) ++skipped_;
+    ++current_;
   }
   const bool all_skipped = skipped_ == child_count();
   reset_children();
   current_ = 0;
   return all_skipped ? NodeStatus::kSkipped : NodeStatus::kSuccess;
+}
+
+// Every tick starts again from the first child, so conditions are re-checked while a
+// later child runs. When a child is RUNNING, 4.x halts every other child; 3.8 only
+// those after it.
+NodeStatus ReactiveControlNode::tick() {
+  const NodeStatus go_on = other_outcome(stop_on_);
+  bool all_skipped = true;
+  set_status(NodeStatus::kRunning);
+  for (std::size_t i = resume_index(); i < child_count(); ++i) {
+    const NodeStatus s = child(i).execute_tick();
+    if (suspended()) {
+      suspend_at(i);
+      return NodeStatus::kRunning;
+    }
+    all_skipped = all_skipped && s == NodeStatus::kSkipped;
+    if (s == NodeStatus::kRunning) {
+      const bool v38 = context().dialect == Dialect::kRos2Tms;
+      for (std::size_t k = v38 ? i + 1 : 0; k < child_count(); ++k) {
+        if (k != i) halt_child(k);
+      }
+      return s;
+    }
+    if (s == stop_on_) {
+      reset_children();
+      return s;
+    }
+    if (s == NodeStatus::kIdle) fail("a child returned IDLE");
+    // The skipped child is reset, so that it can be skipped (or run) again.
+    if (s == NodeStatus::kSkipped) halt_child(i);
+  }
+  reset_children();
+  return all_skipped ? NodeStatus::kSkipped : go_on;
 }
 
 }  // namespace tandem::executor
