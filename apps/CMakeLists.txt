@@ -1,4 +1,4 @@
-add_executable(tandem main.cpp check_plan_command.cpp site_command.cpp bt_command.cpp
+add_executable(tandem main.cpp check_plan_command.cpp site_command.cpp bt_command.cpp compile_command.cpp
                       node_catalog.cpp diagnostics_output.cpp)
 tandem_target_options(tandem)
 target_compile_definitions(tandem PRIVATE TANDEM_VERSION="${PROJECT_VERSION}")

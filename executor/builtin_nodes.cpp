@@ -160,7 +160,7 @@ void add_leaves(NodeRegistry& r) {
        make<FlagWriterNode>(), writer);
   leaf("DBWriter", NodeKind::kAction, "The paper's name for MongoValueWriter.",
        make<FlagWriterNode>(), writer);
-  leaf("ConditionalExpression", NodeKind::kCondition,
+  leaf("ConditionalExpression", NodeKind::kAction,  // ROS2-TMS registers it as an Action
        "ROS2-TMS: evaluates `A == true and B != 3 ...` over local keys (missing reads as \"\").",
        make<ConditionalExpressionNode>(),
        {in("conditional_expression", "std::string", "Expression with and/or and comparisons")});
