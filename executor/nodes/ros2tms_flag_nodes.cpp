@@ -32,7 +32,8 @@ NodeStatus FlagReaderNode::tick() {
       flag_key(input_string("mongo_record_name"), input_string("mongo_param_name"));
   const auto record = s.flags->read(key);
   if (!record) return NodeStatus::kFailure;
-  blackboard().set(input_string("output_port"), record->value);
+  // output_port names the local key (ROS2-TMS writes the bare name; {key} works too).
+  set_output("output_port", record->value);
   return NodeStatus::kSuccess;
 }
 
