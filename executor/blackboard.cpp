@@ -1,9 +1,15 @@
 #include "executor/blackboard.hpp"
 
+#include <atomic>
 #include <charconv>
 #include <cmath>
 
 namespace tandem::executor {
+
+Blackboard::Blackboard(Blackboard* parent) : parent_(parent) {
+  static std::atomic<std::uint64_t> next_id{1};
+  id_ = next_id.fetch_add(1, std::memory_order_relaxed);
+}
 
 const Value* Blackboard::find(std::string_view key) const {
   return const_cast<Blackboard*>(this)->find_mutable(key);

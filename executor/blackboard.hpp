@@ -18,12 +18,17 @@ using Value = site::FlagValue;
 class Blackboard {
  public:
   /// `parent` outlives this blackboard (the Tree owns both).
-  explicit Blackboard(Blackboard* parent = nullptr) : parent_(parent) {}
+  explicit Blackboard(Blackboard* parent = nullptr);
 
   [[nodiscard]] std::optional<Value> get(std::string_view key) const;
   /// The entry `key` resolves to (here or where it is remapped), or nullptr. No copy:
   /// the pointer is valid until the entry is erased (entries never are).
   [[nodiscard]] const Value* find(std::string_view key) const;
+  [[nodiscard]] Value* find_mutable(std::string_view key);
+  /// Unique for the life of the process: lets callers cache find() results, which stay
+  /// valid because entries are never erased and a key, once resolved, always resolves
+  /// to the same entry.
+  [[nodiscard]] std::uint64_t id() const { return id_; }
   void set(std::string_view key, Value value);
   /// Whether `key` resolves to an existing entry (here or where it is remapped to).
   [[nodiscard]] bool contains(std::string_view key) const;
@@ -39,9 +44,8 @@ class Blackboard {
   [[nodiscard]] std::vector<std::string> local_keys() const;
 
  private:
-  [[nodiscard]] Value* find_mutable(std::string_view key);
-
   Blackboard* parent_;
+  std::uint64_t id_;
   std::map<std::string, Value, std::less<>> entries_;
   std::map<std::string, std::string, std::less<>> remapping_;
   bool autoremap_ = false;

@@ -33,34 +33,39 @@ class Evaluator {
         if (!enums_.empty()) {
           if (auto e = enums_.find(n.name); e != enums_.end()) return Value{e->second};
         }
-        if (const Value* v = bb_.find(n.name)) return *v;
+        if (const Value* v = entry(n)) return *v;
         throw ScriptError(n.column, "unknown blackboard key or enum '" + n.name + "'");
       }
       case ScriptOp::kAssignNew: {
         Value v = eval(n.a);
-        bb_.set(n.name, v);
+        if (Value* target = entry(n)) {
+          *target = v;
+        } else {
+          bb_.set(n.name, v);
+        }
         return v;
       }
       case ScriptOp::kAssign: {
-        if (!bb_.contains(n.name)) {
+        Value* target = entry(n);
+        if (target == nullptr) {
           throw ScriptError(n.column, "'" + n.name + "' does not exist; use ':=' to create it");
         }
         Value v = eval(n.a);
-        bb_.set(n.name, v);
+        *target = v;
         return v;
       }
       case ScriptOp::kAddAssign:
       case ScriptOp::kSubAssign:
       case ScriptOp::kMulAssign:
       case ScriptOp::kDivAssign: {
-        const Value* current = bb_.find(n.name);
+        Value* current = entry(n);
         if (current == nullptr) throw ScriptError(n.column, "'" + n.name + "' does not exist");
         static constexpr ScriptOp kBinary[] = {ScriptOp::kAdd, ScriptOp::kSub, ScriptOp::kMul,
                                                ScriptOp::kDiv};
         const ScriptOp op =
             kBinary[static_cast<int>(n.op) - static_cast<int>(ScriptOp::kAddAssign)];
         Value v = arithmetic(op, *current, eval(n.a), n.column);
-        bb_.set(n.name, v);
+        *current = v;
         return v;
       }
       case ScriptOp::kTernary:
@@ -107,6 +112,17 @@ class Evaluator {
   }
 
  private:
+  // The blackboard entry a name resolves to, cached in the node (see Blackboard::id).
+  Value* entry(const Node& n) {
+    if (n.cached_board == bb_.id()) return n.cached_entry;
+    Value* v = bb_.find_mutable(n.name);
+    if (v != nullptr) {
+      n.cached_board = bb_.id();
+      n.cached_entry = v;
+    }
+    return v;
+  }
+
   static bool truth(const Value& v, int column) {
     const auto b = to_bool(v);
     if (!b) throw ScriptError(column, describe(v) + " is not a boolean");

@@ -44,6 +44,9 @@ struct Script::Node {
   std::string name;  // kName and assignments
   int a = -1, b = -1, c = -1;
   int column = 0;
+  // kName and assignments: the entry last found, on the blackboard with this id.
+  mutable std::uint64_t cached_board = 0;
+  mutable Value* cached_entry = nullptr;
 };
 
 /// Parses `source` into `nodes` and the indices of its statements.
