@@ -108,6 +108,25 @@ INSTANTIATE_TEST_SUITE_P(
                       BadScript{"1 2", 3, "expected ';'"}, BadScript{"c ? 1", 6, "expected ':'"},
                       BadScript{"99999999999999999999", 1, "integer out of range"}));
 
+// A parsed script caches where its names live; on another blackboard it must look
+// them up again.
+TEST(Script, OneScriptOnSeveralBlackboards) {
+  const Script s = Script::parse("n := n + 1");
+  Blackboard one, two;
+  one.set("n", std::int64_t{10});
+  two.set("n", std::int64_t{20});
+  (void)s.evaluate(one, {});
+  (void)s.evaluate(two, {});
+  (void)s.evaluate(one, {});
+  EXPECT_EQ(one.get("n"), Value{12.0});
+  EXPECT_EQ(two.get("n"), Value{21.0});
+  // A key created after the first evaluation is found by later ones.
+  const Script late = Script::parse("m := 1; k := m + 1");
+  Blackboard three;
+  EXPECT_EQ(late.evaluate(three, {}), Value{2.0});
+  EXPECT_EQ(late.evaluate(three, {}), Value{2.0});
+}
+
 TEST(Script, DeepNestingIsAnErrorNotACrash) {
   EXPECT_THROW((void)Script::parse(std::string(100000, '(') + "1"), ScriptError);
   EXPECT_THROW((void)Script::parse(std::string(100000, '!') + "1"), ScriptError);
