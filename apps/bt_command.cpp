@@ -29,6 +29,7 @@ struct BtRunOptions {
   std::string writer = "operator";
   std::string dialect;
   bool interactive = false;
+  bool json = false;
 };
 
 // Splits "KEY=VALUE"; false when there is no '='.
@@ -111,7 +112,9 @@ int run_bt(const BtRunOptions& o) {
   std::size_t printed = 0, logged = 0;
   const auto flush = [&] {
     for (; printed < trace.events().size(); ++printed) {
-      std::cout << executor::format_trace_line(trace.events()[printed]) << "\n";
+      const executor::TraceEvent& e = trace.events()[printed];
+      std::cout << (o.json ? executor::format_trace_json(e) : executor::format_trace_line(e))
+                << "\n";
     }
     for (; logged < services.log.size(); ++logged) std::cerr << services.log[logged] << "\n";
   };
@@ -155,6 +158,7 @@ Command add_bt(CLI::App& app) {
   r->add_option("--site", run->site, "Site file (records, permissions, machines)")
       ->capture_default_str();
   r->add_option("--writer", run->writer, "Who the tree writes flags as")->capture_default_str();
+  r->add_flag("--json", run->json, "Trace as JSON lines (the RESULT line stays text)");
   r->add_flag("--interactive", run->interactive,
               "Ask on the terminal at every WaitForClick (default: confirm by itself)");
   r->add_option("--dialect", run->dialect, "Override the detected dialect")

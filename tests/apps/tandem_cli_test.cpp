@@ -134,6 +134,10 @@ TEST(TandemCli, BtRunPrintsTheTraceAndResult) {
                                   "1 3 Main/Sequence/LeafLike IDLE -> RUNNING\n"
                                   "2 3 Main/Sequence/LeafLike RUNNING -> SUCCESS\n"));
   EXPECT_THAT(r.output, HasSubstr("RESULT SUCCESS"));
+  CliRun json = tandem("bt run " + tree + " --json --set go=true --substitute 'Leaf*=TestAction'");
+  EXPECT_THAT(json.output,
+              HasSubstr("{\"t\":0,\"tick\":1,\"tree\":\"Main\",\"uid\":1,"
+                        "\"path\":\"Main/Sequence\",\"from\":\"IDLE\",\"to\":\"RUNNING\"}"));
   CliRun no = tandem("bt run " + tree + " --set go=false --substitute 'Leaf*=TestAction'");
   EXPECT_EQ(no.exit_code, 1);
   EXPECT_THAT(no.output, HasSubstr("RESULT FAILURE"));
