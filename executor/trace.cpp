@@ -23,9 +23,6 @@ std::string format_trace_line(const TraceEvent& e) {
          std::string(to_string(e.from)) + " -> " + std::string(to_string(e.to));
 }
 
-}  // namespace tandem::executor
-
-namespace tandem::executor {
 namespace {
 
 std::string json_string(std::string_view s) {

@@ -202,10 +202,6 @@ bool glob_match(std::string_view pattern, std::string_view text) {
   return p == pattern.size();
 }
 
-}  // namespace tandem::site
-
-namespace tandem::site {
-
 bool point_in_polygon(const std::vector<Point2>& polygon, Point2 p) {
   bool inside = false;
   for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
@@ -243,10 +239,6 @@ std::optional<std::string_view> role_schema(MachineType type, std::string_view r
   }
   return std::nullopt;
 }
-
-}  // namespace tandem::site
-
-namespace tandem::site {
 
 std::string Place::record_for(std::string_view role, std::string_view stand) const {
   auto it = records.find(std::string(role) + "@" + std::string(stand));
