@@ -1,4 +1,5 @@
 add_subdirectory(site)
+add_subdirectory(terrain)
 add_subdirectory(planner)
 add_subdirectory(executor)
 add_subdirectory(apps)

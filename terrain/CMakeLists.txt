@@ -1,0 +1,1 @@
+tandem_library(terrain SOURCES heightfield.cpp)

@@ -1,0 +1,165 @@
+#include "terrain/heightfield.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <stdexcept>
+
+namespace tandem::terrain {
+
+void CellWindow::include(int i, int j) {
+  if (empty()) {
+    *this = {i, j, i + 1, j + 1};
+    return;
+  }
+  i0 = std::min(i0, i);
+  j0 = std::min(j0, j);
+  i1 = std::max(i1, i + 1);
+  j1 = std::max(j1, j + 1);
+}
+
+CellWindow CellWindow::grown(int cells, int nx, int ny) const {
+  if (empty()) return *this;
+  return {std::max(0, i0 - cells), std::max(0, j0 - cells), std::min(nx, i1 + cells),
+          std::min(ny, j1 + cells)};
+}
+
+Heightfield::Heightfield(double x0, double y0, int nx, int ny, double cell_size, double height)
+    : x0_(x0), y0_(y0), nx_(nx), ny_(ny), cell_(cell_size) {
+  if (nx <= 0 || ny <= 0 || !(cell_size > 0)) {
+    throw std::invalid_argument("a heightfield needs a positive size and cell size");
+  }
+  h_.assign(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), height);
+  delta_.assign(h_.size(), 0.0);
+}
+
+void Heightfield::set_height(int i, int j, double h) {
+  h_[index(i, j)] = h;
+  dirty_.include(i, j);
+}
+
+bool Heightfield::cell_of(double x, double y, int& i, int& j) const {
+  const double fi = std::floor((x - x0_) / cell_);
+  const double fj = std::floor((y - y0_) / cell_);
+  if (fi < 0 || fj < 0 || fi >= nx_ || fj >= ny_) return false;
+  i = static_cast<int>(fi);
+  j = static_cast<int>(fj);
+  return true;
+}
+
+double Heightfield::height_at(double x, double y, double outside) const {
+  int i = 0, j = 0;
+  return cell_of(x, y, i, j) ? height(i, j) : outside;
+}
+
+double Heightfield::volume() const {
+  // Kahan summation: millions of cells must not cost the accounting its precision.
+  double sum = 0, carry = 0;
+  for (double h : h_) {
+    const double y = h - carry;
+    const double t = sum + y;
+    carry = (t - sum) - y;
+    sum = t;
+  }
+  return sum * cell_ * cell_;
+}
+
+double Heightfield::deposit(double x, double y, double radius, double volume) {
+  int ci = 0, cj = 0;
+  if (!cell_of(x, y, ci, cj)) return 0;
+  const int reach = static_cast<int>(std::ceil(radius / cell_));
+  std::vector<std::size_t> cells;
+  for (int j = std::max(0, cj - reach); j <= std::min(ny_ - 1, cj + reach); ++j) {
+    for (int i = std::max(0, ci - reach); i <= std::min(nx_ - 1, ci + reach); ++i) {
+      if (std::hypot(cell_x(i) - x, cell_y(j) - y) <= radius) cells.push_back(index(i, j));
+    }
+  }
+  if (cells.empty()) cells.push_back(index(ci, cj));
+  const double rise = volume / (static_cast<double>(cells.size()) * cell_ * cell_);
+  for (std::size_t k : cells) {
+    h_[k] += rise;
+    dirty_.include(static_cast<int>(k % static_cast<std::size_t>(nx_)),
+                   static_cast<int>(k / static_cast<std::size_t>(nx_)));
+  }
+  return volume;
+}
+
+double Heightfield::cut(double ax, double ay, double az, double bx, double by, double bz,
+                        double half_width) {
+  const double minx = std::min(ax, bx) - half_width, maxx = std::max(ax, bx) + half_width;
+  const double miny = std::min(ay, by) - half_width, maxy = std::max(ay, by) + half_width;
+  const int i0 = std::max(0, static_cast<int>(std::floor((minx - x0_) / cell_)));
+  const int j0 = std::max(0, static_cast<int>(std::floor((miny - y0_) / cell_)));
+  const int i1 = std::min(nx_ - 1, static_cast<int>(std::floor((maxx - x0_) / cell_)));
+  const int j1 = std::min(ny_ - 1, static_cast<int>(std::floor((maxy - y0_) / cell_)));
+  const double dx = bx - ax, dy = by - ay;
+  const double length2 = dx * dx + dy * dy;
+  double removed = 0;
+  for (int j = j0; j <= j1; ++j) {
+    for (int i = i0; i <= i1; ++i) {
+      const double px = cell_x(i), py = cell_y(j);
+      // Closest point of the edge's ground track to the cell centre.
+      const double t =
+          length2 > 0 ? std::clamp(((px - ax) * dx + (py - ay) * dy) / length2, 0.0, 1.0) : 0.0;
+      if (std::hypot(px - (ax + t * dx), py - (ay + t * dy)) > half_width) continue;
+      const double edge = az + t * (bz - az);
+      double& h = h_[index(i, j)];
+      if (h > edge) {
+        removed += (h - edge) * cell_ * cell_;
+        h = edge;
+        dirty_.include(i, j);
+      }
+    }
+  }
+  return removed;
+}
+
+int Heightfield::relax(double repose_rad, double tolerance_m, int max_iterations) {
+  const double slope = std::tan(repose_rad);
+  static constexpr int kDi[] = {1, 0, 1, -1};
+  static constexpr int kDj[] = {0, 1, 1, 1};
+  const double limits[] = {slope * cell_, slope * cell_, slope * cell_ * std::sqrt(2.0),
+                           slope * cell_ * std::sqrt(2.0)};
+  CellWindow window = dirty_.grown(1, nx_, ny_);
+  int passes = 0;
+  while (!window.empty() && passes < max_iterations) {
+    ++passes;
+    CellWindow moved;
+    // Jacobi step: transfers are computed from one snapshot and then applied, so the
+    // result does not depend on the order cells are visited. Each pair moves a
+    // fraction of its excess (1/16: eight neighbours, both directions) which keeps
+    // the step stable; every transfer subtracts and adds the same amount.
+    for (int j = window.j0; j < window.j1; ++j) {
+      for (int i = window.i0; i < window.i1; ++i) {
+        const std::size_t a = index(i, j);
+        for (int k = 0; k < 4; ++k) {
+          const int ni = i + kDi[k], nj = j + kDj[k];
+          if (ni < 0 || nj < 0 || ni >= nx_ || nj >= ny_) continue;
+          const std::size_t b = index(ni, nj);
+          const double diff = h_[a] - h_[b];
+          const double excess = std::abs(diff) - limits[k];
+          if (excess <= tolerance_m) continue;
+          const double amount = std::copysign(excess / 16.0, diff);
+          delta_[a] -= amount;
+          delta_[b] += amount;
+          moved.include(i, j);
+          moved.include(ni, nj);
+        }
+      }
+    }
+    if (moved.empty()) break;
+    const CellWindow apply = moved;
+    for (int j = apply.j0; j < apply.j1; ++j) {
+      for (int i = apply.i0; i < apply.i1; ++i) {
+        const std::size_t c = index(i, j);
+        h_[c] += delta_[c];
+        delta_[c] = 0;
+      }
+    }
+    window = moved.grown(1, nx_, ny_);
+  }
+  dirty_ = {};
+  return passes;
+}
+
+}  // namespace tandem::terrain

@@ -1,0 +1,74 @@
+#pragma once
+// The soil surface as a grid of heights, with the three edits the twin makes: cut
+// (a bucket edge passing under the surface), deposit (soil landing), and relaxation
+// of slopes steeper than the angle of repose. Volumes are kept in double and every
+// edit reports exactly the volume it moved, so that soil can be accounted for.
+
+#include <cstddef>
+#include <vector>
+
+namespace tandem::terrain {
+
+/// Cells [i0, i1) x [j0, j1); empty when i0 >= i1 or j0 >= j1.
+struct CellWindow {
+  int i0 = 0, j0 = 0, i1 = 0, j1 = 0;
+  [[nodiscard]] bool empty() const { return i0 >= i1 || j0 >= j1; }
+  void include(int i, int j);
+  [[nodiscard]] CellWindow grown(int cells, int nx, int ny) const;
+};
+
+class Heightfield {
+ public:
+  /// nx x ny cells of `cell_size` m whose first cell's corner is (x0, y0); all at `height`.
+  Heightfield(double x0, double y0, int nx, int ny, double cell_size, double height = 0);
+
+  [[nodiscard]] int nx() const { return nx_; }
+  [[nodiscard]] int ny() const { return ny_; }
+  [[nodiscard]] double cell_size() const { return cell_; }
+  [[nodiscard]] double height(int i, int j) const { return h_[index(i, j)]; }
+  /// Sets one cell (for building initial terrain); marks it dirty.
+  void set_height(int i, int j, double h);
+  /// Centre of cell (i, j) in the site frame.
+  [[nodiscard]] double cell_x(int i) const { return x0_ + (i + 0.5) * cell_; }
+  [[nodiscard]] double cell_y(int j) const { return y0_ + (j + 0.5) * cell_; }
+  /// Height of the cell containing (x, y); `outside` off the grid.
+  [[nodiscard]] double height_at(double x, double y, double outside = 0) const;
+
+  /// Soil volume above z = 0 (heights may be negative: cut below the datum).
+  [[nodiscard]] double volume() const;
+
+  /// Spreads `volume` m³ evenly over the cells whose centres lie within `radius` of
+  /// (x, y) (at least the cell under the point). Returns the volume added: exactly
+  /// `volume`, or 0 when the point is off the grid.
+  double deposit(double x, double y, double radius, double volume);
+
+  /// A straight bucket edge from (ax, ay, az) to (bx, by, bz): every cell whose centre
+  /// lies within `half_width` of the edge's ground track is lowered to the edge height
+  /// there, if it is above it. Returns the volume removed (>= 0).
+  double cut(double ax, double ay, double az, double bx, double by, double bz, double half_width);
+
+  /// Relaxes slopes steeper than `repose_rad` between the 8 neighbours of each cell by
+  /// mass-conserving transfer, only within the cells changed since the last relax (and
+  /// the ring they spread to), until no slope exceeds the angle by more than
+  /// `tolerance_m` or `max_iterations` passes are done. Returns the passes made.
+  int relax(double repose_rad, double tolerance_m = 1e-4, int max_iterations = 2000);
+
+  /// Cells edited since the last relax().
+  [[nodiscard]] const CellWindow& dirty() const { return dirty_; }
+
+ private:
+  [[nodiscard]] std::size_t index(int i, int j) const {
+    return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) +
+           static_cast<std::size_t>(i);
+  }
+  [[nodiscard]] bool cell_of(double x, double y, int& i, int& j) const;
+
+  double x0_, y0_;
+  int nx_, ny_;
+  double cell_;
+  std::vector<double> h_;
+  std::vector<double> delta_;  // relax() scratch, kept to avoid reallocation
+  CellWindow dirty_;
+};
+
+}  // namespace tandem::terrain
