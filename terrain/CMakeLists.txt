@@ -1,1 +1,1 @@
-tandem_library(terrain SOURCES heightfield.cpp)
+tandem_library(terrain SOURCES heightfield.cpp containers.cpp)

@@ -1,1 +1,1 @@
-tandem_test(terrain_test SOURCES heightfield_test.cpp DEPS tandem_terrain)
+tandem_test(terrain_test SOURCES heightfield_test.cpp containers_test.cpp DEPS tandem_terrain)

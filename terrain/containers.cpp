@@ -1,0 +1,74 @@
+#include "terrain/containers.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace tandem::terrain {
+
+Bucket::Bucket(double heaped_capacity_m3) : capacity_(heaped_capacity_m3) {
+  if (!(capacity_ > 0)) throw std::invalid_argument("bucket capacity must be positive");
+}
+
+double Bucket::fill(double offered) {
+  const double taken = std::clamp(offered, 0.0, capacity_ - volume_);
+  volume_ += taken;
+  return taken;
+}
+
+double Bucket::empty() {
+  const double out = volume_;
+  volume_ = 0;
+  return out;
+}
+
+Bed::Bed(double length, double width, double wall_height, double cell_size, double repose_rad)
+    : length_(length),
+      width_(width),
+      wall_(wall_height),
+      repose_(repose_rad),
+      surface_(-length / 2, -width / 2, static_cast<int>(std::lround(length / cell_size)),
+               static_cast<int>(std::lround(width / cell_size)), cell_size, 0.0) {}
+
+double Bed::receive(double x, double y, double radius, double volume) {
+  if (std::abs(x) > length_ / 2 || std::abs(y) > width_ / 2) return volume;  // missed the bed
+  surface_.deposit(x, y, radius, volume);
+  double spilled = 0;
+  // Settle, take off what stands above the walls at the rim, and settle again, until
+  // nothing more falls over.
+  for (int round = 0; round < 100; ++round) {
+    surface_.relax(repose_);
+    const double over = spill_over_walls();
+    spilled += over;
+    if (over <= 1e-12) break;
+  }
+  return spilled;
+}
+
+double Bed::spill_over_walls() {
+  const double area = surface_.cell_size() * surface_.cell_size();
+  double over = 0;
+  const int nx = surface_.nx(), ny = surface_.ny();
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const bool rim = i == 0 || j == 0 || i == nx - 1 || j == ny - 1;
+      const double h = surface_.height(i, j);
+      if (rim && h > wall_) {
+        over += (h - wall_) * area;
+        surface_.set_height(i, j, wall_);
+      }
+    }
+  }
+  return over;
+}
+
+double Bed::pour_all() {
+  const double out = surface_.volume();
+  for (int j = 0; j < surface_.ny(); ++j) {
+    for (int i = 0; i < surface_.nx(); ++i) surface_.set_height(i, j, 0.0);
+  }
+  surface_.relax(repose_);  // clears the dirty window; nothing to move
+  return out;
+}
+
+}  // namespace tandem::terrain

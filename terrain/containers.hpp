@@ -1,0 +1,52 @@
+#pragma once
+// Things that hold soil apart from the ground: a bucket (a volume up to its heaped
+// capacity) and a truck bed (its own small heightfield, bounded by walls). Every
+// operation returns the volume it moved so that the caller can put it somewhere:
+// soil is never created or lost here.
+
+#include "terrain/heightfield.hpp"
+
+namespace tandem::terrain {
+
+class Bucket {
+ public:
+  explicit Bucket(double heaped_capacity_m3);
+
+  [[nodiscard]] double capacity() const { return capacity_; }
+  [[nodiscard]] double volume() const { return volume_; }
+  /// Takes what fits of `offered` m³ and returns how much it took.
+  double fill(double offered);
+  /// Gives up everything it holds; returns that volume.
+  double empty();
+
+ private:
+  double capacity_;
+  double volume_ = 0;
+};
+
+/// A bed of length x width (bed frame: x forward, y left, origin at the bed centre)
+/// with walls `wall_height` above its floor.
+class Bed {
+ public:
+  Bed(double length, double width, double wall_height, double cell_size = 0.1,
+      double repose_rad = 0.61);
+
+  /// Drops `volume` around (x, y) in the bed frame. It settles at the angle of repose;
+  /// what would stand above the walls at the rim falls over them, and what lands off
+  /// the bed falls beside it. Returns the volume that did not stay in the bed.
+  double receive(double x, double y, double radius, double volume);
+  /// Tips everything out (the vessel raised past the angle of repose); returns it.
+  double pour_all();
+
+  [[nodiscard]] double volume() const { return surface_.volume(); }
+  [[nodiscard]] const Heightfield& surface() const { return surface_; }
+  [[nodiscard]] double wall_height() const { return wall_; }
+
+ private:
+  double spill_over_walls();
+
+  double length_, width_, wall_, repose_;
+  Heightfield surface_;
+};
+
+}  // namespace tandem::terrain
