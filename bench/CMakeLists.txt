@@ -2,3 +2,7 @@ find_package(benchmark REQUIRED)
 add_executable(executor_bench executor_bench.cpp)
 tandem_target_options(executor_bench)
 target_link_libraries(executor_bench PRIVATE tandem_executor benchmark::benchmark)
+
+add_executable(terrain_bench terrain_bench.cpp)
+tandem_target_options(terrain_bench)
+target_link_libraries(terrain_bench PRIVATE tandem_terrain benchmark::benchmark)
