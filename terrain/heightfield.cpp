@@ -30,7 +30,6 @@ Heightfield::Heightfield(double x0, double y0, int nx, int ny, double cell_size,
     throw std::invalid_argument("a heightfield needs a positive size and cell size");
   }
   h_.assign(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), height);
-  delta_.assign(h_.size(), 0.0);
 }
 
 void Heightfield::set_height(int i, int j, double h) {
@@ -123,14 +122,18 @@ int Heightfield::relax(double repose_rad, double tolerance_m, int max_iterations
   CellWindow window = dirty_.grown(1, nx_, ny_);
   int passes = 0;
   while (!window.empty() && passes < max_iterations) {
+    // Gauss-Seidel: each pair steeper than the angle is levelled to it at once (half
+    // the excess moves down), in place. Alternating the scan direction every pass
+    // keeps the result from leaning one way; the fixed order keeps it deterministic.
+    // Every transfer subtracts and adds the same amount, so volume is conserved.
+    const bool forward = passes % 2 == 0;
     ++passes;
     CellWindow moved;
-    // Jacobi step: transfers are computed from one snapshot and then applied, so the
-    // result does not depend on the order cells are visited. Each pair moves a
-    // fraction of its excess (1/16: eight neighbours, both directions) which keeps
-    // the step stable; every transfer subtracts and adds the same amount.
-    for (int j = window.j0; j < window.j1; ++j) {
-      for (int i = window.i0; i < window.i1; ++i) {
+    const int rows = window.j1 - window.j0, cols = window.i1 - window.i0;
+    for (int r = 0; r < rows; ++r) {
+      const int j = forward ? window.j0 + r : window.j1 - 1 - r;
+      for (int c = 0; c < cols; ++c) {
+        const int i = forward ? window.i0 + c : window.i1 - 1 - c;
         const std::size_t a = index(i, j);
         for (int k = 0; k < 4; ++k) {
           const int ni = i + kDi[k], nj = j + kDj[k];
@@ -139,23 +142,15 @@ int Heightfield::relax(double repose_rad, double tolerance_m, int max_iterations
           const double diff = h_[a] - h_[b];
           const double excess = std::abs(diff) - limits[k];
           if (excess <= tolerance_m) continue;
-          const double amount = std::copysign(excess / 16.0, diff);
-          delta_[a] -= amount;
-          delta_[b] += amount;
+          const double amount = std::copysign(excess / 2.0, diff);
+          h_[a] -= amount;
+          h_[b] += amount;
           moved.include(i, j);
           moved.include(ni, nj);
         }
       }
     }
     if (moved.empty()) break;
-    const CellWindow apply = moved;
-    for (int j = apply.j0; j < apply.j1; ++j) {
-      for (int i = apply.i0; i < apply.i1; ++i) {
-        const std::size_t c = index(i, j);
-        h_[c] += delta_[c];
-        delta_[c] = 0;
-      }
-    }
     window = moved.grown(1, nx_, ny_);
   }
   dirty_ = {};

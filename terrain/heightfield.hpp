@@ -67,7 +67,6 @@ class Heightfield {
   int nx_, ny_;
   double cell_;
   std::vector<double> h_;
-  std::vector<double> delta_;  // relax() scratch, kept to avoid reallocation
   CellWindow dirty_;
 };
 
