@@ -53,6 +53,10 @@ class Heightfield {
   /// `tolerance_m` or `max_iterations` passes are done. Returns the passes made.
   int relax(double repose_rad, double tolerance_m = 1e-4, int max_iterations = 2000);
 
+  /// The heights, row-major with x fastest (index j * nx + i): the twin shares this
+  /// buffer in place with Bullet's btHeightfieldTerrainShape (PHY_DOUBLE).
+  [[nodiscard]] const double* data() const { return h_.data(); }
+
   /// Cells edited since the last relax().
   [[nodiscard]] const CellWindow& dirty() const { return dirty_; }
 
