@@ -329,7 +329,8 @@ std::vector<InferredEffect> infer_effects(const ActionSequence& sequence, const 
       case Predicate::kLeft:
         if (mine && s.skill == "move") {
           if (place == meaning.place && arg1 != meaning.place) emit(i, false, true);
-          if (arg1 == meaning.place) emit(i, false, false);
+          // Heading back, the machine no longer keeps the place clear.
+          if (arg1 == meaning.place) emit(i, true, false);
         }
         break;
       case Predicate::kLoaded:

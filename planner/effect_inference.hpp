@@ -20,7 +20,7 @@ struct FlagMeaning {
   enum class Predicate {
     kInitialPose,  ///< excavator `machine` is in its initial pose
     kAt,           ///< `machine` stands at `place`
-    kLeft,         ///< `machine` has left `place`
+    kLeft,         ///< `machine` has left `place` and is not heading back to it
     kLoaded,       ///< dump truck `machine` carries a load
     kDumped,       ///< dump truck `machine` has dumped its load
     kExcavated,    ///< excavator `machine` has finished an excavate_and_release

@@ -127,7 +127,7 @@ TEST(InferEffects, FollowsTheStateThroughRepeatedCycles) {
   EXPECT_EQ(effects_of(plan, "DUMPED", {Predicate::kDumped, "dump_truck", ""}),
             (V{"4 done true", "6 start false"}));
   EXPECT_EQ(effects_of(plan, "LEFT", {Predicate::kLeft, "dump_truck", "loading_site"}),
-            (V{"3 done true", "5 done false"}));
+            (V{"3 done true", "5 start false"}));
   EXPECT_EQ(effects_of(plan, "EXC", {Predicate::kExcavated, "excavator", ""}),
             (V{"2 done true", "6 start false", "6 done true"}));
 }

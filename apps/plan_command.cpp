@@ -1,0 +1,139 @@
+// tandem plan "INSTRUCTION" [--site SITE] -o DIR [--planner offline] [--dialect ...]
+// Stage 1 (offline planner) + check + stage 2 (compiler); writes action_sequence.txt,
+// bt/<machine>.xml and plan.json.
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <set>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "apps/commands.hpp"
+#include "apps/diagnostics_output.hpp"
+#include "planner/action_sequence_printer.hpp"
+#include "planner/bt_compiler.hpp"
+#include "planner/offline_planner.hpp"
+#include "planner/plan_checker.hpp"
+#include "site/site_loader.hpp"
+
+namespace tandem::apps {
+namespace {
+
+struct PlanOptions {
+  std::string instruction;
+  std::string site = "assets/sites/paper_site.json";
+  std::string out_dir;
+  std::string planner = "offline";
+  std::string dialect = "btcpp4";
+};
+
+bool write_text(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path temp = path.string() + ".tmp";
+  {
+    std::ofstream out(temp, std::ios::binary);
+    out << text;
+    if (!out.flush()) return false;
+  }
+  std::error_code ec;
+  std::filesystem::rename(temp, path, ec);
+  return !ec;
+}
+
+int run_plan(const PlanOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  site::SiteLoadResult site = site::load_site_file(o.site);
+  print_diagnostics(std::cout, site.diagnostics);
+  if (!site.site) return kFindings;
+  planner::OfflinePlan plan = planner::plan_offline(o.instruction, *site.site);
+  print_diagnostics(std::cout, plan.diagnostics);
+  if (!plan.sequence) return kFindings;
+  planner::PlanCheck check = planner::check_plan(*plan.sequence, *site.site, "action_sequence.txt");
+  print_diagnostics(std::cout, check.diagnostics);
+  if (site::has_errors(check.diagnostics)) return kFindings;
+  planner::CompileOptions options;
+  options.dialect =
+      o.dialect == "ros2-tms" ? planner::TreeDialect::kRos2Tms : planner::TreeDialect::kBtcpp4;
+  planner::CompileResult compiled =
+      planner::compile_trees(check.explicit_sequence, *site.site, options, "action_sequence.txt");
+  print_diagnostics(std::cout, compiled.diagnostics);
+  if (site::has_errors(compiled.diagnostics)) return kFindings;
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  const std::string text = planner::print_action_sequence(check.explicit_sequence);
+  std::cout << text;
+  std::set<std::string> generated;
+  for (const planner::FlagDescription& d : check.explicit_sequence.flags) generated.insert(d.flag);
+  std::set<std::string> all_flags = generated;
+  for (const planner::Step& s : check.explicit_sequence.steps) {
+    if (s.depends_on) planner::collect_flags(*s.depends_on, all_flags);
+  }
+  nlohmann::json report = {{"instruction", o.instruction},
+                           {"site", o.site},
+                           {"planner", o.planner},
+                           {"dialect", o.dialect},
+                           {"steps", check.explicit_sequence.steps.size()},
+                           {"flags", all_flags},
+                           {"generated_flags", generated},
+                           {"seconds", seconds},
+                           {"tokens", 0}};
+  nlohmann::json trees = nlohmann::json::array();
+  int nodes = 0;
+  for (const planner::CompiledTree& t : compiled.trees) {
+    trees.push_back({{"machine", t.machine},
+                     {"model_name", t.model_name},
+                     {"file", "bt/" + t.machine + ".xml"},
+                     {"nodes", t.node_count}});
+    nodes += t.node_count;
+  }
+  report["trees"] = trees;
+  report["nodes"] = nodes;
+  if (o.out_dir.empty()) {
+    std::cout << dump_json(report) << "\n";
+    return kOk;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(std::filesystem::path(o.out_dir) / "bt", ec);
+  if (ec) {
+    std::cout << o.out_dir << ": error: cannot create the directory: " << ec.message() << "\n";
+    return kUsage;
+  }
+  const std::filesystem::path dir(o.out_dir);
+  bool ok = write_text(dir / "action_sequence.txt", text);
+  for (const planner::CompiledTree& t : compiled.trees) {
+    ok = ok && write_text(dir / "bt" / (t.machine + ".xml"), t.xml);
+  }
+  ok = ok && write_text(dir / "plan.json", dump_json(report) + "\n");
+  if (!ok) {
+    std::cout << o.out_dir << ": error: cannot write the plan files\n";
+    return kUsage;
+  }
+  std::cout << "\nwrote " << (dir / "action_sequence.txt").string() << ", " << compiled.trees.size()
+            << " trees under " << (dir / "bt").string() << " (" << nodes << " nodes), "
+            << (dir / "plan.json").string() << " in " << seconds * 1000 << " ms\n";
+  return kOk;
+}
+
+}  // namespace
+
+Command add_plan(CLI::App& app) {
+  auto o = std::make_shared<PlanOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "plan", "Plan an English instruction into an Action Sequence and behavior trees");
+  cmd->add_option("instruction", o->instruction, "The instruction, in English")->required();
+  cmd->add_option("--site", o->site, "Site file")->capture_default_str();
+  cmd->add_option("-o,--output", o->out_dir, "Directory for the plan files (else print)");
+  cmd->add_option("--planner", o->planner, "Stage 1 planner")
+      ->check(CLI::IsMember({"offline"}))
+      ->capture_default_str();
+  cmd->add_option("--dialect", o->dialect, "Tree dialect")
+      ->check(CLI::IsMember({"btcpp4", "ros2-tms"}))
+      ->capture_default_str();
+  return [o, cmd]() { return cmd->parsed() ? run_plan(*o) : -1; };
+}
+
+}  // namespace tandem::apps

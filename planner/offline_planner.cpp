@@ -1,0 +1,480 @@
+#include "planner/offline_planner.hpp"
+
+#include <algorithm>
+#include <map>
+
+#include "planner/effect_inference.hpp"
+#include "planner/instruction_reader.hpp"
+
+namespace tandem::planner {
+namespace {
+
+using site::MachineType;
+using site::PlaceKind;
+using Predicate = FlagMeaning::Predicate;
+
+// A generated flag: its name, what it means, and its description.
+struct GeneratedFlag {
+  std::string name;
+  FlagMeaning meaning;
+  std::string description;
+};
+
+class Builder {
+ public:
+  explicit Builder(const site::Site& site) : site_(site) {
+    for (const site::Machine& m : site_.machines) {
+      place_[m.id] = m.initial_place;
+      if (m.type == MachineType::kExcavator && excavator_.empty()) excavator_ = m.id;
+    }
+  }
+
+  [[nodiscard]] bool ok() const { return error_.empty(); }
+  [[nodiscard]] const std::string& error() const { return error_; }
+
+  // --- actions ---------------------------------------------------------------------
+
+  void excavate_to_place(int times, const std::string& dest) {
+    for (int k = 0; k < times; ++k) {
+      add(excavator(), "excavate_and_release", {dig_place(), dest}, std::nullopt,
+          "Excavate and release the soil at " + dest + ".");
+    }
+    in_initial_ = false;
+  }
+
+  void load(const std::string& truck, int loads) {
+    const std::string loading = place_of_kind(PlaceKind::kLoadingSite);
+    if (!ok()) return;
+    ensure_initial_pose();
+    if (place_[truck] != loading) {
+      FlagExpr gate = compare(initial_flag(), true);
+      if (!last_truck_at_loading_.empty() && last_truck_at_loading_ != truck) {
+        gate = conj(std::move(gate), compare(left_flag(last_truck_at_loading_, loading), true));
+      }
+      move(truck, loading, std::move(gate), "Move next to the excavator once it is safe.");
+    }
+    last_truck_at_loading_ = truck;
+    for (int k = 0; k < loads; ++k) {
+      add(excavator(), "excavate_and_release", {dig_place(), truck},
+          conj(compare(at_flag(truck, loading), true), compare("SENSING_ARRIVAL_FLG", true)),
+          "Excavate and load the soil onto " + truck + ".");
+      in_initial_ = false;
+    }
+    add(excavator(), "initial_pose", {}, std::nullopt,
+        "Return to the initial pose so that the truck may leave.");
+    in_initial_ = true;
+    loaded_[truck] = true;
+  }
+
+  void transport(const std::string& truck, std::string dest, bool dump) {
+    if (dest.empty()) dest = place_of_kind(PlaceKind::kDumpingSite);
+    if (!ok()) return;
+    if (!loaded_[truck]) load(truck, 1);
+    leave(truck, dest);
+    if (dump) dump_soil(truck);
+  }
+
+  void dump_at(const std::string& truck, const std::string& at) {
+    if (!at.empty() && place_[truck] != at) leave(truck, at);
+    dump_soil(truck);
+  }
+
+  void move_machine(const std::string& machine, const std::string& to) {
+    const site::Machine* m = site_.find_machine(machine);
+    if (m->type == MachineType::kExcavator) {
+      add(machine, "move", {to}, std::nullopt, "Move to " + to + ".");
+      place_[machine] = to;
+      return;
+    }
+    if (to == place_of_kind(PlaceKind::kLoadingSite)) {
+      move(machine, to, compare(initial_flag(), true), "Move to the loading site once it is safe.");
+    } else {
+      leave(machine, to);
+    }
+  }
+
+  void initial_pose() {
+    add(excavator(), "initial_pose", {}, std::nullopt, "Return to the initial pose.");
+    in_initial_ = true;
+  }
+
+  void level(const std::optional<std::string>& truck, const std::string& place) {
+    if (truck) {
+      const std::string loading = place_of_kind(PlaceKind::kLoadingSite);
+      add(excavator(), "level", {*truck}, compare(at_flag(*truck, loading), true),
+          "Level the soil on the bed of " + *truck + ".");
+    } else {
+      add(excavator(), "level", {place}, std::nullopt, "Level the soil at " + place + ".");
+    }
+    in_initial_ = false;
+    // The truck leaves only once the excavator is clear again.
+    if (truck) initial_pose();
+  }
+
+  void gather(const std::string& place) {
+    add(excavator(), "gather", {place}, std::nullopt, "Gather the soil at " + place + ".");
+    in_initial_ = false;
+  }
+
+  [[nodiscard]] const std::string& excavator() {
+    if (excavator_.empty()) fail("the site has no excavator");
+    return excavator_;
+  }
+
+  void fail(const std::string& message) {
+    if (error_.empty()) error_ = message;
+  }
+
+  /// The sequence, with effects from each generated flag's meaning.
+  ActionSequence finish() {
+    // Trucks wait for the excavator's initial pose only where the excavator works.
+    const bool excavator_works =
+        std::any_of(seq_.steps.begin(), seq_.steps.end(),
+                    [&](const Step& s) { return s.machine() == excavator_; });
+    if (!excavator_works) {
+      for (Step& s : seq_.steps) {
+        if (s.depends_on) s.depends_on = without(*s.depends_on, "EXCAVATOR_INITIAL_POSE_FLG");
+      }
+      flags_.erase(std::remove_if(flags_.begin(), flags_.end(),
+                                  [](const GeneratedFlag& f) {
+                                    return f.name == "EXCAVATOR_INITIAL_POSE_FLG";
+                                  }),
+                   flags_.end());
+    }
+    for (const GeneratedFlag& f : flags_) {
+      for (const InferredEffect& e : infer_effects(seq_, site_, f.name, f.meaning)) {
+        Step& s = seq_.steps[e.step_index];
+        (e.on_start ? s.on_start : s.on_done).push_back(e.effect);
+      }
+      seq_.flags.push_back({f.name, f.description, {}});
+    }
+    return seq_;
+  }
+
+  [[nodiscard]] std::string truck_place(const std::string& truck) const { return place_.at(truck); }
+
+ private:
+  // `e` without its comparisons on `flag` (an empty conjunction becomes nullopt).
+  static std::optional<FlagExpr> without(const FlagExpr& e, const std::string& flag) {
+    if (e.kind == FlagExpr::Kind::kCompare) {
+      if (e.flag == flag) return std::nullopt;
+      return e;
+    }
+    if (e.kind != FlagExpr::Kind::kAnd) return e;
+    FlagExpr out = e;
+    out.operands.clear();
+    for (const FlagExpr& o : e.operands) {
+      if (auto kept = without(o, flag)) out.operands.push_back(std::move(*kept));
+    }
+    if (out.operands.empty()) return std::nullopt;
+    if (out.operands.size() == 1) return out.operands.front();
+    return out;
+  }
+
+  void add(const std::string& machine, const std::string& skill, std::vector<std::string> args,
+           std::optional<FlagExpr> gate, std::string reasoning) {
+    if (!ok() || machine.empty()) return;
+    Step s;
+    s.number = static_cast<int>(seq_.steps.size()) + 1;
+    s.skill = skill;
+    s.arguments.push_back({"", machine, {}});
+    for (std::string& a : args) s.arguments.push_back({"", std::move(a), {}});
+    s.depends_on = std::move(gate);
+    s.reasoning = std::move(reasoning);
+    seq_.steps.push_back(std::move(s));
+  }
+
+  void ensure_initial_pose() {
+    if (!in_initial_) initial_pose();
+  }
+
+  void move(const std::string& truck, const std::string& to, FlagExpr gate, std::string why) {
+    add(truck, "move", {to}, std::move(gate), std::move(why));
+    place_[truck] = to;
+  }
+
+  // A loaded truck leaves the loading site once sensing sees the load and the
+  // excavator is back in its initial pose.
+  void leave(const std::string& truck, const std::string& to) {
+    const std::string loading = place_of_kind(PlaceKind::kLoadingSite);
+    std::optional<FlagExpr> gate;
+    if (place_[truck] == loading && loaded_[truck]) {
+      gate = conj(compare("SENSING_LOADED_FLG", true), compare(initial_flag(), true));
+    }
+    add(truck, "move", {to}, std::move(gate), "Carry the load to " + to + ".");
+    place_[truck] = to;
+  }
+
+  void dump_soil(const std::string& truck) {
+    add(truck, "dump_soil", {}, std::nullopt, "Dump the soil here.");
+    loaded_[truck] = false;
+  }
+
+  std::string dig_place() {
+    // Dig where the excavator stands: the place it stands at if soil is dug there,
+    // else the mound.
+    const site::Place* stand = site_.find_place(place_[excavator_]);
+    if (stand != nullptr && !stand->record_for("excavate", stand->name).empty()) return stand->name;
+    return place_of_kind(PlaceKind::kMound);
+  }
+
+  std::string place_of_kind(PlaceKind kind) {
+    for (const site::Place& p : site_.places) {
+      if (p.kind == kind) return p.name;
+    }
+    fail("the site has no " + std::string(site::to_string(kind)));
+    return "";
+  }
+
+  static FlagExpr compare(const std::string& flag, bool value) {
+    FlagExpr e;
+    e.kind = FlagExpr::Kind::kCompare;
+    e.flag = flag;
+    e.value = value;
+    return e;
+  }
+  static FlagExpr conj(FlagExpr a, FlagExpr b) {
+    FlagExpr e;
+    e.kind = FlagExpr::Kind::kAnd;
+    if (a.kind == FlagExpr::Kind::kAnd) {
+      e.operands = std::move(a.operands);
+    } else {
+      e.operands.push_back(std::move(a));
+    }
+    e.operands.push_back(std::move(b));
+    return e;
+  }
+
+  std::string machine_word(const std::string& id) const {
+    const site::Machine* m = site_.find_machine(id);
+    if (m->type == MachineType::kExcavator) return "EXCAVATOR";
+    const auto trucks = site_.machines_of_type(MachineType::kDumpTruck);
+    if (trucks.size() == 1) return "DUMPTRUCK";
+    for (std::size_t k = 0; k < trucks.size(); ++k) {
+      if (trucks[k]->id == id) return "DUMPTRUCK_" + std::to_string(k + 1);
+    }
+    return "DUMPTRUCK";
+  }
+  static std::string upper(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::toupper(c); });
+    return s;
+  }
+  std::string remember(std::string name, FlagMeaning meaning, std::string description) {
+    const bool known = std::any_of(flags_.begin(), flags_.end(),
+                                   [&](const GeneratedFlag& f) { return f.name == name; });
+    if (!known) flags_.push_back({name, std::move(meaning), std::move(description)});
+    return name;
+  }
+  std::string initial_flag() {
+    return remember("EXCAVATOR_INITIAL_POSE_FLG", {Predicate::kInitialPose, excavator_, ""},
+                    "True when the excavator is in its initial pose; False otherwise.");
+  }
+  std::string at_flag(const std::string& truck, const std::string& place) {
+    return remember(machine_word(truck) + "_AT_" + upper(place) + "_FLG",
+                    {Predicate::kAt, truck, place},
+                    "True when " + truck + " is at " + place + "; False otherwise.");
+  }
+  std::string left_flag(const std::string& truck, const std::string& place) {
+    return remember(machine_word(truck) + "_LEFT_" + upper(place) + "_FLG",
+                    {Predicate::kLeft, truck, place},
+                    "True when " + truck + " has left " + place +
+                        " and is not heading back; "
+                        "False otherwise.");
+  }
+
+  const site::Site& site_;
+  std::string excavator_;
+  std::map<std::string, std::string> place_;
+  std::map<std::string, bool> loaded_;
+  bool in_initial_ = false;
+  std::string last_truck_at_loading_;
+  std::vector<GeneratedFlag> flags_;
+  ActionSequence seq_;
+  std::string error_;
+};
+
+bool has(const Clause& c, Verb v) {
+  return std::find(c.verbs.begin(), c.verbs.end(), v) != c.verbs.end();
+}
+
+// The place a clause names of one of `kinds`, or empty.
+std::string place_in(const Clause& c, const site::Site& site,
+                     std::initializer_list<PlaceKind> kinds) {
+  for (const std::string& name : c.places) {
+    const site::Place* p = site.find_place(name);
+    if (p != nullptr && std::find(kinds.begin(), kinds.end(), p->kind) != kinds.end()) return name;
+  }
+  return "";
+}
+
+// The trucks a clause is about: those it names, else the one truck of the site, else
+// the truck the instruction spoke of last.
+std::vector<std::string> trucks_of(const Clause& c, const site::Site& site,
+                                   const std::vector<std::string>& last) {
+  if (!c.trucks.empty()) return c.trucks;
+  if (!last.empty()) return last;
+  const auto all = site.machines_of_type(MachineType::kDumpTruck);
+  if (all.size() == 1) return {all.front()->id};
+  return {};
+}
+
+}  // namespace
+
+OfflinePlan plan_offline(std::string_view instruction, const site::Site& site) {
+  OfflinePlan out;
+  ReadResult read = read_instruction(instruction, site);
+  // "Excavate once and load the soil at the temporary site": the load is where the
+  // excavated soil goes, not a second excavation. Merge such pairs.
+  for (std::size_t k = 0; k + 1 < read.clauses.size(); ++k) {
+    Clause& a = read.clauses[k];
+    const Clause& b = read.clauses[k + 1];
+    if (has(a, Verb::kExcavate) && !has(a, Verb::kLoad) && has(b, Verb::kLoad) &&
+        !has(b, Verb::kExcavate)) {
+      for (Verb v : b.verbs) {
+        if (!has(a, v)) a.verbs.push_back(v);
+      }
+      a.places.insert(a.places.end(), b.places.begin(), b.places.end());
+      a.trucks.insert(a.trucks.end(), b.trucks.begin(), b.trucks.end());
+      if (!a.count) a.count = b.count;
+      if (!a.total) a.total = b.total;
+      if (!a.per_trip) a.per_trip = b.per_trip;
+      read.clauses.erase(read.clauses.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+    }
+  }
+  if (!read.unknown_words.empty()) {
+    std::string quoted;
+    for (const std::string& w : read.unknown_words)
+      quoted += (quoted.empty() ? "'" : ", '") + w + "'";
+    out.diagnostics.push_back({site::Severity::kError, "instruction", 0, 0, "",
+                               "could not place the words " + quoted +
+                                   " (no verb, machine, place or count of the site means that)"});
+    return out;
+  }
+  const bool mentions_truck = std::any_of(
+      read.clauses.begin(), read.clauses.end(),
+      [](const Clause& c) { return !c.trucks.empty() || c.truck_bed || has(c, Verb::kTransport); });
+  Builder b(site);
+  std::vector<std::string> last_trucks;
+  // A move: to an excavation point (or with the excavator named) it is the
+  // excavator's; otherwise the trucks'.
+  const auto move_to = [&](const Clause& c, const std::vector<std::string>& trucks) {
+    if (c.places.empty()) {
+      b.fail("a move with no destination the site knows");
+      return;
+    }
+    const std::string& to = c.places.back();
+    if (site.find_place(to)->kind == PlaceKind::kExcavationPoint ||
+        (c.excavator && c.trucks.empty())) {
+      b.move_machine(b.excavator(), to);
+    } else {
+      for (const std::string& t : trucks) b.move_machine(t, to);
+    }
+  };
+  std::vector<std::size_t> todo;
+  for (std::size_t k = 0; k < read.clauses.size(); ++k) todo.push_back(k);
+  std::vector<std::size_t> consumed;  // clauses another clause has taken in
+  for (std::size_t step = 0; step < todo.size() && b.ok(); ++step) {
+    const std::size_t k = todo[step];
+    if (std::find(consumed.begin(), consumed.end(), k) != consumed.end()) continue;
+    const Clause& c = read.clauses[k];
+    if (c.truck_unspecified && c.trucks.empty() && last_trucks.empty()) {
+      b.fail("the instruction does not say which dump truck (the site has " +
+             std::to_string(site.machines_of_type(MachineType::kDumpTruck).size()) +
+             "): name it, as 'dump truck 1', 'the second truck' or 'each of the trucks'");
+      break;
+    }
+    const std::vector<std::string> trucks = trucks_of(c, site, last_trucks);
+    const bool work = has(c, Verb::kExcavate) || has(c, Verb::kLoad) || has(c, Verb::kTransport) ||
+                      has(c, Verb::kDump) || has(c, Verb::kLevel) || has(c, Verb::kGather);
+    if (has(c, Verb::kRepeat) && !work) {
+      // "move to another excavation point and repeat the same sequence once": the
+      // move first, then the work of the clauses before this one, again.
+      if (has(c, Verb::kMove) && !c.places.empty()) move_to(c, trucks);
+      std::vector<std::size_t> again;
+      for (int n = 0; n < c.count.value_or(1); ++n) {
+        for (std::size_t r = 0; r < k; ++r) {
+          const Clause& before = read.clauses[r];
+          const bool only_moves = has(before, Verb::kMove) && before.verbs.size() == 1;
+          if (!only_moves && !has(before, Verb::kRepeat)) again.push_back(r);
+        }
+      }
+      todo.insert(todo.begin() + static_cast<std::ptrdiff_t>(step) + 1, again.begin(), again.end());
+      continue;
+    }
+    if (!c.trucks.empty()) last_trucks = c.trucks;
+    const int times = c.count.value_or(1);
+    const std::string dest =
+        place_in(c, site,
+                 {PlaceKind::kDumpingSite, PlaceKind::kTemporarySite, PlaceKind::kParking,
+                  PlaceKind::kLoadingSite, PlaceKind::kLevelingArea, PlaceKind::kMound});
+    const bool excavate = has(c, Verb::kExcavate);
+    const bool load = has(c, Verb::kLoad);
+    const bool carry = has(c, Verb::kTransport);
+    const bool dump = has(c, Verb::kDump);
+    if ((excavate || load) && (carry || mentions_truck) && !trucks.empty() &&
+        place_in(c, site, {PlaceKind::kTemporarySite}).empty()) {
+      // Truck work: loads, then (if asked) trips to the destination.
+      const int trips = c.total.value_or(times);
+      // "N loads per trip" may come in a later sentence; that sentence says no more.
+      int per_trip = c.per_trip.value_or(1);
+      for (std::size_t n = k + 1; n < read.clauses.size() && !c.per_trip; ++n) {
+        if (read.clauses[n].per_trip) {
+          per_trip = *read.clauses[n].per_trip;
+          consumed.push_back(n);
+          break;
+        }
+      }
+      const bool each_truck_once = !c.total && trucks.size() > 1;
+      const int rounds = each_truck_once ? static_cast<int>(trucks.size()) : trips;
+      for (int r = 0; r < rounds && b.ok(); ++r) {
+        const std::string& t = trucks[static_cast<std::size_t>(r) % trucks.size()];
+        b.load(t, per_trip);
+        if (carry || dump) {
+          b.transport(t, place_in(c, site, {PlaceKind::kDumpingSite, PlaceKind::kTemporarySite}),
+                      true);
+        }
+      }
+    } else if (excavate || (load && !dest.empty())) {
+      const std::string to = dest.empty() ? place_in(c, site, {PlaceKind::kTemporarySite}) : dest;
+      b.excavate_to_place(times, to.empty() ? "temporary_site" : to);
+      if (c.initial_pose) b.initial_pose();
+    } else if (carry) {
+      for (const std::string& t : trucks) b.transport(t, dest, true);
+    } else if (dump) {
+      for (const std::string& t : trucks) b.dump_at(t, dest);
+    } else if (has(c, Verb::kLevel)) {
+      if (c.truck_bed && !trucks.empty()) {
+        b.level(trucks.front(), "");
+      } else {
+        b.level(std::nullopt, dest.empty() ? "leveling_area" : dest);
+      }
+    } else if (has(c, Verb::kGather)) {
+      b.gather(dest.empty() ? "mound" : dest);
+    } else if ((has(c, Verb::kReturn) || has(c, Verb::kMove)) && c.initial_pose) {
+      b.initial_pose();
+    } else if (has(c, Verb::kMove) || has(c, Verb::kReturn)) {
+      const std::string to = c.places.empty() ? "" : c.places.back();
+      if (to.empty()) {
+        b.fail("'" + c.text + "': move where?");
+      } else if (site.find_place(to)->kind == PlaceKind::kExcavationPoint ||
+                 (c.excavator && c.trucks.empty())) {
+        b.move_machine(b.excavator(), to);
+      } else {
+        for (const std::string& t : trucks) b.move_machine(t, to);
+      }
+    }
+  }
+  if (!b.ok()) {
+    out.diagnostics.push_back({site::Severity::kError, "instruction", 0, 0, "", b.error()});
+    return out;
+  }
+  out.sequence = b.finish();
+  if (out.sequence->steps.empty()) {
+    out.diagnostics.push_back({site::Severity::kError, "instruction", 0, 0, "",
+                               "found no action to plan in the instruction"});
+    out.sequence.reset();
+  }
+  return out;
+}
+
+}  // namespace tandem::planner
