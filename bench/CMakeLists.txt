@@ -6,3 +6,7 @@ target_link_libraries(executor_bench PRIVATE tandem_executor benchmark::benchmar
 add_executable(terrain_bench terrain_bench.cpp)
 tandem_target_options(terrain_bench)
 target_link_libraries(terrain_bench PRIVATE tandem_terrain benchmark::benchmark)
+
+add_executable(planner_bench planner_bench.cpp)
+tandem_target_options(planner_bench)
+target_link_libraries(planner_bench PRIVATE tandem_planner benchmark::benchmark)
