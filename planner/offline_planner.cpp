@@ -55,8 +55,13 @@ class Builder {
     }
     last_truck_at_loading_ = truck;
     for (int k = 0; k < loads; ++k) {
-      add(excavator(), "excavate_and_release", {dig_place(), truck},
-          conj(compare(at_flag(truck, loading), true), compare("SENSING_ARRIVAL_FLG", true)),
+      FlagExpr gate =
+          conj(compare(at_flag(truck, loading), true), compare("SENSING_ARRIVAL_FLG", true));
+      // The first load of a trip waits until the truck has dumped the last one: on a
+      // repeat the truck is still at the loading site, waiting to leave, when the
+      // excavator reaches the next trip's load.
+      if (k == 0) gate = conj(std::move(gate), compare(loaded_flag(truck), false));
+      add(excavator(), "excavate_and_release", {dig_place(), truck}, std::move(gate),
           "Excavate and load the soil onto " + truck + ".");
       in_initial_ = false;
     }
@@ -199,7 +204,11 @@ class Builder {
     const std::string loading = place_of_kind(PlaceKind::kLoadingSite);
     std::optional<FlagExpr> gate;
     if (place_[truck] == loading && loaded_[truck]) {
-      gate = conj(compare("SENSING_LOADED_FLG", true), compare(initial_flag(), true));
+      // SENSING_LOADED_FLG alone is not enough on a second trip: right after the truck
+      // comes back it may still hold the last trip's value. The excavator's own flag
+      // says this trip's loading is done.
+      gate = conj(conj(compare("SENSING_LOADED_FLG", true), compare(loaded_flag(truck), true)),
+                  compare(initial_flag(), true));
     }
     add(truck, "move", {to}, std::move(gate), "Carry the load to " + to + ".");
     place_[truck] = to;
@@ -273,6 +282,11 @@ class Builder {
     return remember(machine_word(truck) + "_AT_" + upper(place) + "_FLG",
                     {Predicate::kAt, truck, place},
                     "True when " + truck + " is at " + place + "; False otherwise.");
+  }
+  std::string loaded_flag(const std::string& truck) {
+    return remember(
+        "EXCAVATOR_LOADED_" + machine_word(truck) + "_FLG", {Predicate::kLoaded, truck, ""},
+        "True when the excavator has loaded " + truck + " on this trip; False once it has dumped.");
   }
   std::string left_flag(const std::string& truck, const std::string& place) {
     return remember(machine_word(truck) + "_LEFT_" + upper(place) + "_FLG",

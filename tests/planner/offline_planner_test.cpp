@@ -145,6 +145,11 @@ INSTANTIATE_TEST_SUITE_P(
                  {"dump_truck:move", "dump_truck:dump_soil", "dump_truck:move"}},
         Scenario{"flatten", "Flatten the leveling area.", kPaper, {"excavator:level"}},
         Scenario{"gather", "Gather the soil at the soil pile.", kPaper, {"excavator:gather"}},
+        Scenario{"after_that",
+                 "Dig once and put it at the temporary storage. After that, return to the initial "
+                 "position.",
+                 kPaper,
+                 {"excavator:excavate_and_release", "excavator:initial_pose"}},
         Scenario{"second_truck",
                  "Load the second dump truck once and carry it to the dumping site.",
                  kTwo,
@@ -193,23 +198,32 @@ std::string truck_place(const hal::ScriptedMachine& m, const site::Site& site,
   return place;
 }
 
-// Paper scenario 10 planned, compiled and run: one excavator, two trucks, four trips,
-// two loads per trip, on scripted machines with a sensing model that sees a truck in
-// the loading zone and the soil in its bed once the bucket has opened.
-TEST(OfflinePlanner, Scenario10RunsToCompletionOnTheExecutor) {
-  const site::Site& site = site_named(kTwo);
-  OfflinePlan plan = plan_offline(
-      "Use two dump trucks to excavate and transport soil a total of four times. Load soil onto "
-      "each dump truck twice per trip.",
-      site);
+struct RunCase {
+  const char* name;
+  const char* instruction;
+  const char* site;
+  int dumps;
+  int loads;
+};
+
+class PlannedRuns : public ::testing::TestWithParam<RunCase> {};
+
+// Planned, compiled and run on scripted machines with a sensing model that sees a
+// truck in the loading zone and the soil in its bed once the bucket has opened.
+TEST_P(PlannedRuns, RunToCompletionOnTheExecutor) {
+  const site::Site& site = site_named(GetParam().site);
+  OfflinePlan plan = plan_offline(GetParam().instruction, site);
   ASSERT_TRUE(plan.sequence);
   CompileResult compiled = compile_trees(*plan.sequence, site);
-  ASSERT_EQ(compiled.trees.size(), 3u);
+  ASSERT_FALSE(compiled.trees.empty());
   hal::ManualClock clock;
   hal::ScriptedMachine zx200("zx200", clock, 2.0);
   std::map<std::string, std::unique_ptr<hal::ScriptedMachine>> trucks;
-  trucks["dump_truck_1"] = std::make_unique<hal::ScriptedMachine>("mst110cr_1", clock, 3.0);
-  trucks["dump_truck_2"] = std::make_unique<hal::ScriptedMachine>("mst110cr_2", clock, 3.0);
+  std::map<std::string, hal::Machine*> machines = {{"zx200", &zx200}};
+  for (const site::Machine* t : site.machines_of_type(site::MachineType::kDumpTruck)) {
+    trucks[t->id] = std::make_unique<hal::ScriptedMachine>(t->model_name, clock, 3.0);
+    machines[t->model_name] = trucks[t->id].get();
+  }
   executor::MemoryGlobalBlackboard flags(&site);
   executor::AutoConfirmGate gate;
   executor::MultiTreeRunner runner(clock, 10.0);
@@ -218,9 +232,7 @@ TEST(OfflinePlanner, Scenario10RunsToCompletionOnTheExecutor) {
     s.flags = &flags;
     s.site = &site;
     s.gate = &gate;
-    s.machines = {{"zx200", &zx200},
-                  {"mst110cr_1", trucks["dump_truck_1"].get()},
-                  {"mst110cr_2", trucks["dump_truck_2"].get()}};
+    s.machines = machines;
     runner.add(t.machine, std::move(executor::load_tree_xml(t.xml, t.machine).tree), s);
   }
   std::map<std::string, int> releases_seen;  // per truck, bucket releases while in the zone
@@ -256,8 +268,14 @@ TEST(OfflinePlanner, Scenario10RunsToCompletionOnTheExecutor) {
     }
     clock.advance(0.1);
   }
+  std::string audit;
+  for (const executor::AuditEntry& a : flags.audit()) {
+    audit += std::to_string(a.sim_time) + " " + a.writer + " " + a.flag + "=" +
+             site::to_string(a.value) + (a.accepted ? "" : " REFUSED: " + a.reason) + "\n";
+  }
   for (std::size_t i = 0; i < runner.size(); ++i) {
-    EXPECT_EQ(runner.result(i), executor::NodeStatus::kSuccess) << runner.machine(i);
+    EXPECT_EQ(runner.result(i), executor::NodeStatus::kSuccess) << runner.machine(i) << "\n"
+                                                                << audit;
   }
   int dumps = 0, loads = 0;
   for (const auto& [id, m] : trucks) {
@@ -268,8 +286,8 @@ TEST(OfflinePlanner, Scenario10RunsToCompletionOnTheExecutor) {
   }
   for (const hal::Command& c : zx200.received())
     loads += std::holds_alternative<hal::ReleaseBucket>(c.body);
-  EXPECT_EQ(dumps, 4);
-  EXPECT_EQ(loads, 8);
+  EXPECT_EQ(dumps, GetParam().dumps);
+  EXPECT_EQ(loads, GetParam().loads);
   // The loading-site flags of the two trucks never say both are there.
   bool one_there = false, two_there = false;
   for (const executor::AuditEntry& a : flags.audit()) {
@@ -278,6 +296,24 @@ TEST(OfflinePlanner, Scenario10RunsToCompletionOnTheExecutor) {
     EXPECT_FALSE(one_there && two_there);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenarios, PlannedRuns,
+    ::testing::Values(
+        RunCase{"s6",
+                "Excavate the soil once and transport it to the dumping site using a dump truck.",
+                kPaper, 1, 1},
+        RunCase{"s8",
+                "Repeat the excavation and dumping sequence twice using the same "
+                "excavator and dump truck pair.",
+                kPaper, 2, 2},
+        RunCase{"s9", "Load soil onto each of the two dump trucks once and transport it.", kTwo, 2,
+                2},
+        RunCase{"s10",
+                "Use two dump trucks to excavate and transport soil a total of four times. Load "
+                "soil onto each dump truck twice per trip.",
+                kTwo, 4, 8}),
+    [](const auto& p) { return std::string(p.param.name); });
 
 }  // namespace
 }  // namespace tandem::planner
