@@ -54,6 +54,7 @@ class Builder {
       move(truck, loading, std::move(gate), "Move next to the excavator once it is safe.");
     }
     last_truck_at_loading_ = truck;
+    ++trips_[truck];
     for (int k = 0; k < loads; ++k) {
       FlagExpr gate =
           conj(compare(at_flag(truck, loading), true), compare("SENSING_ARRIVAL_FLG", true));
@@ -136,15 +137,14 @@ class Builder {
     const bool excavator_works =
         std::any_of(seq_.steps.begin(), seq_.steps.end(),
                     [&](const Step& s) { return s.machine() == excavator_; });
-    if (!excavator_works) {
-      for (Step& s : seq_.steps) {
-        if (s.depends_on) s.depends_on = without(*s.depends_on, "EXCAVATOR_INITIAL_POSE_FLG");
-      }
-      flags_.erase(std::remove_if(flags_.begin(), flags_.end(),
-                                  [](const GeneratedFlag& f) {
-                                    return f.name == "EXCAVATOR_INITIAL_POSE_FLG";
-                                  }),
-                   flags_.end());
+    if (!excavator_works) drop_flag("EXCAVATOR_INITIAL_POSE_FLG");
+    // The "loaded this trip" flags guard against a SENSING_LOADED_FLG still true from
+    // an earlier load when a truck arrives; with a single loading in the whole plan
+    // there is no earlier load, and the flags would be redundant.
+    int loadings = 0;
+    for (const auto& [truck, trips] : trips_) loadings += trips;
+    if (loadings <= 1) {
+      for (const auto& [truck, trips] : trips_) drop_flag(loaded_flag(truck));
     }
     for (const GeneratedFlag& f : flags_) {
       for (const InferredEffect& e : infer_effects(seq_, site_, f.name, f.meaning)) {
@@ -159,6 +159,16 @@ class Builder {
   [[nodiscard]] std::string truck_place(const std::string& truck) const { return place_.at(truck); }
 
  private:
+  // Removes a generated flag and every comparison on it.
+  void drop_flag(const std::string& name) {
+    for (Step& s : seq_.steps) {
+      if (s.depends_on) s.depends_on = without(*s.depends_on, name);
+    }
+    flags_.erase(std::remove_if(flags_.begin(), flags_.end(),
+                                [&](const GeneratedFlag& f) { return f.name == name; }),
+                 flags_.end());
+  }
+
   // `e` without its comparisons on `flag` (an empty conjunction becomes nullopt).
   static std::optional<FlagExpr> without(const FlagExpr& e, const std::string& flag) {
     if (e.kind == FlagExpr::Kind::kCompare) {
@@ -302,6 +312,7 @@ class Builder {
   std::map<std::string, bool> loaded_;
   bool in_initial_ = false;
   std::string last_truck_at_loading_;
+  std::map<std::string, int> trips_;  // loading visits per truck
   std::vector<GeneratedFlag> flags_;
   ActionSequence seq_;
   std::string error_;
