@@ -145,6 +145,13 @@ INSTANTIATE_TEST_SUITE_P(
                  {"dump_truck:move", "dump_truck:dump_soil", "dump_truck:move"}},
         Scenario{"flatten", "Flatten the leveling area.", kPaper, {"excavator:level"}},
         Scenario{"gather", "Gather the soil at the soil pile.", kPaper, {"excavator:gather"}},
+        Scenario{"both_trucks",
+                 "Load both trucks once and haul the soil to the dumping area.",
+                 kTwo,
+                 {"excavator:initial_pose", "dump_truck_1:move", "excavator:excavate_and_release",
+                  "excavator:initial_pose", "dump_truck_1:move", "dump_truck_1:dump_soil",
+                  "dump_truck_2:move", "excavator:excavate_and_release", "excavator:initial_pose",
+                  "dump_truck_2:move", "dump_truck_2:dump_soil"}},
         Scenario{"after_that",
                  "Dig once and put it at the temporary storage. After that, return to the initial "
                  "position.",
