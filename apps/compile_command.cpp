@@ -9,6 +9,7 @@
 
 #include "apps/commands.hpp"
 #include "apps/diagnostics_output.hpp"
+#include "apps/files.hpp"
 #include "planner/action_sequence_parser.hpp"
 #include "planner/bt_compiler.hpp"
 #include "planner/plan_checker.hpp"
@@ -24,20 +25,6 @@ struct CompileOptions {
   std::string out_dir;
   bool human_gates = false;
 };
-
-// Writes through a temporary file and a rename, so a failed write never leaves a
-// half-written tree where a good one was.
-bool write_file(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path temp = path.string() + ".tmp";
-  {
-    std::ofstream out(temp, std::ios::binary);
-    out << text;
-    if (!out.flush()) return false;
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  return !ec;
-}
 
 int run_compile(const CompileOptions& o) {
   const auto text = site::read_text_file(o.plan);
@@ -79,7 +66,7 @@ int run_compile(const CompileOptions& o) {
       continue;
     }
     const auto path = std::filesystem::path(o.out_dir) / (t.machine + ".xml");
-    if (!write_file(path, t.xml)) {
+    if (!write_file_atomically(path, t.xml)) {
       std::cout << path.string() << ": error: cannot write the file\n";
       return kUsage;
     }

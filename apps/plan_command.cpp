@@ -14,6 +14,7 @@
 
 #include "apps/commands.hpp"
 #include "apps/diagnostics_output.hpp"
+#include "apps/files.hpp"
 #include "planner/action_sequence_printer.hpp"
 #include "planner/bt_compiler.hpp"
 #include "planner/offline_planner.hpp"
@@ -30,18 +31,6 @@ struct PlanOptions {
   std::string planner = "offline";
   std::string dialect = "btcpp4";
 };
-
-bool write_text(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path temp = path.string() + ".tmp";
-  {
-    std::ofstream out(temp, std::ios::binary);
-    out << text;
-    if (!out.flush()) return false;
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  return !ec;
-}
 
 int run_plan(const PlanOptions& o) {
   const auto start = std::chrono::steady_clock::now();
@@ -103,11 +92,11 @@ int run_plan(const PlanOptions& o) {
     return kUsage;
   }
   const std::filesystem::path dir(o.out_dir);
-  bool ok = write_text(dir / "action_sequence.txt", text);
+  bool ok = write_file_atomically(dir / "action_sequence.txt", text);
   for (const planner::CompiledTree& t : compiled.trees) {
-    ok = ok && write_text(dir / "bt" / (t.machine + ".xml"), t.xml);
+    ok = ok && write_file_atomically(dir / "bt" / (t.machine + ".xml"), t.xml);
   }
-  ok = ok && write_text(dir / "plan.json", dump_json(report) + "\n");
+  ok = ok && write_file_atomically(dir / "plan.json", dump_json(report) + "\n");
   if (!ok) {
     std::cout << o.out_dir << ": error: cannot write the plan files\n";
     return kUsage;
