@@ -238,9 +238,8 @@ ReadResult read_instruction(std::string_view instruction, const site::Site& site
                                              trucks[k]->id) == clause.trucks.end()) {
               clause.trucks.push_back(trucks[k]->id);
             }
-          } else if (const auto index = number(next(p.words.size()))) {
-            // "truck 2": taken by the number rule on the next word.
-            (void)index;
+          } else if (number(next(p.words.size()))) {
+            // "truck 2": a placeholder the number rule on the next word replaces.
             clause.trucks.push_back(trucks.front()->id);
           } else {
             clause.truck_unspecified = true;

@@ -156,8 +156,6 @@ class Builder {
     return seq_;
   }
 
-  [[nodiscard]] std::string truck_place(const std::string& truck) const { return place_.at(truck); }
-
  private:
   // Removes a generated flag and every comparison on it.
   void drop_flag(const std::string& name) {

@@ -4,12 +4,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "executor/global_blackboard.hpp"
-#include "executor/multi_tree_runner.hpp"
 #include "executor/xml_loader.hpp"
-#include "hal/scripted_machine.hpp"
 #include "planner/action_sequence_parser.hpp"
 #include "planner/plan_checker.hpp"
+#include "scripted_site.hpp"
 #include "site/site_loader.hpp"
 
 namespace tandem::planner {
@@ -61,27 +59,16 @@ TEST_P(BothDialects, CompiledPaperExampleRunsToCompletion) {
   options.human_gates = true;
   CompileResult r = compile_trees(explicit_plan(fig3(), site), site, options);
   ASSERT_EQ(r.trees.size(), 2u);
-  hal::ManualClock clock;
-  hal::ScriptedMachine zx200("zx200", clock, 2.0), mst("mst110cr_2", clock, 3.0);
-  executor::MemoryGlobalBlackboard flags(&site);
-  executor::AutoConfirmGate gate;
-  executor::MultiTreeRunner runner(clock, 10.0);
-  for (const CompiledTree& t : r.trees) {
-    executor::ExecutorServices s;
-    s.flags = &flags;
-    s.site = &site;
-    s.gate = &gate;
-    s.machines = {{"zx200", &zx200}, {"mst110cr_2", &mst}};
-    runner.add(t.machine, std::move(executor::load_tree_xml(t.xml, t.machine).tree), s);
-  }
-  while (clock.now() < 300 && !runner.step()) {
+  testing::ScriptedSite run(site, r.trees);
+  const hal::ScriptedMachine& mst = run.machine("dump_truck");
+  while (run.clock.now() < 300 && !run.runner.step()) {
     const bool arrived =
         !mst.received().empty() && mst.status(1).state == hal::CommandState::kSucceeded;
-    if (arrived && flags.read("SENSING_ARRIVAL_FLG")->value != site::FlagValue{true}) {
-      EXPECT_FALSE(flags.write("SENSING_ARRIVAL_FLG", true, "sensing", clock.now()));
-    }
-    clock.advance(0.1);
+    if (arrived) run.sense("SENSING_ARRIVAL_FLG", true);
+    run.clock.advance(0.1);
   }
+  const auto& runner = run.runner;
+  const hal::ScriptedMachine& zx200 = run.machine("excavator");
   EXPECT_EQ(runner.result(0), executor::NodeStatus::kSuccess);
   EXPECT_EQ(runner.result(1), executor::NodeStatus::kSuccess);
   // initial_pose; then excavate_and_release: plan, dig, two hold poses, plan, release pose, open.

@@ -180,10 +180,7 @@ TEST(OfflinePlanner, UnknownWordsAreQuoted) {
 }  // namespace
 }  // namespace tandem::planner
 
-#include "executor/global_blackboard.hpp"
-#include "executor/multi_tree_runner.hpp"
-#include "executor/xml_loader.hpp"
-#include "hal/scripted_machine.hpp"
+#include "scripted_site.hpp"
 
 namespace tandem::planner {
 namespace {
@@ -223,32 +220,17 @@ TEST_P(PlannedRuns, RunToCompletionOnTheExecutor) {
   ASSERT_TRUE(plan.sequence);
   CompileResult compiled = compile_trees(*plan.sequence, site);
   ASSERT_FALSE(compiled.trees.empty());
-  hal::ManualClock clock;
-  hal::ScriptedMachine zx200("zx200", clock, 2.0);
-  std::map<std::string, std::unique_ptr<hal::ScriptedMachine>> trucks;
-  std::map<std::string, hal::Machine*> machines = {{"zx200", &zx200}};
+  testing::ScriptedSite run(site, compiled.trees);
+  hal::ManualClock& clock = run.clock;
+  const hal::ScriptedMachine& zx200 = run.machine("excavator");
+  auto& flags = run.flags;
+  auto& runner = run.runner;
+  std::map<std::string, const hal::ScriptedMachine*> trucks;
   for (const site::Machine* t : site.machines_of_type(site::MachineType::kDumpTruck)) {
-    trucks[t->id] = std::make_unique<hal::ScriptedMachine>(t->model_name, clock, 3.0);
-    machines[t->model_name] = trucks[t->id].get();
-  }
-  executor::MemoryGlobalBlackboard flags(&site);
-  executor::AutoConfirmGate gate;
-  executor::MultiTreeRunner runner(clock, 10.0);
-  for (const CompiledTree& t : compiled.trees) {
-    executor::ExecutorServices s;
-    s.flags = &flags;
-    s.site = &site;
-    s.gate = &gate;
-    s.machines = machines;
-    runner.add(t.machine, std::move(executor::load_tree_xml(t.xml, t.machine).tree), s);
+    trucks[t->id] = &run.machine(t->id);
   }
   std::map<std::string, int> releases_seen;  // per truck, bucket releases while in the zone
   std::size_t releases_counted = 0;
-  const auto write = [&](const char* flag, bool v) {
-    if (flags.read(flag)->value != site::FlagValue{v}) {
-      EXPECT_FALSE(flags.write(flag, v, "sensing", clock.now()));
-    }
-  };
   while (clock.now() < 2000 && !runner.step()) {
     std::string in_zone;
     for (const auto& [id, m] : trucks) {
@@ -262,10 +244,10 @@ TEST_P(PlannedRuns, RunToCompletionOnTheExecutor) {
       if (zx200.status(releases_counted + 1).state == hal::CommandState::kRunning) break;
       if (!in_zone.empty()) ++releases_seen[in_zone];
     }
-    write("SENSING_ARRIVAL_FLG", !in_zone.empty());
+    run.sense("SENSING_ARRIVAL_FLG", !in_zone.empty());
     if (!in_zone.empty()) {
       // The bed is seen: loaded once a bucket has landed in it since it arrived.
-      write("SENSING_LOADED_FLG", releases_seen[in_zone] > 0);
+      run.sense("SENSING_LOADED_FLG", releases_seen[in_zone] > 0);
     }
     for (const auto& [id, m] : trucks) {
       if (truck_place(*m, site, site.find_machine(id)->initial_place) != "loading_site") {
