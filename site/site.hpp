@@ -161,6 +161,24 @@ struct WriteRule {
   std::optional<std::vector<FlagValue>> values;
 };
 
+/// A pile of soil at the start: a cone of `height_m` over a base of `radius_m`
+/// centred on the place's pose.
+struct Pile {
+  std::string place;
+  double height_m = 0;
+  double radius_m = 0;
+};
+
+/// The ground the twin simulates: a heightfield over `min`..`max` (site frame) at
+/// z = 0, with piles on it.
+struct TerrainSpec {
+  Point2 min{-30, -30};
+  Point2 max{40, 25};
+  double cell_size_m = 0.1;
+  double repose_rad = 0.61;  ///< Angle of repose of the loose soil (35 degrees).
+  std::vector<Pile> piles;
+};
+
 class Site {
  public:
   std::string name;
@@ -172,6 +190,7 @@ class Site {
   std::vector<Path> paths;
   std::vector<DefaultFlag> default_flags;
   std::vector<WriteRule> write_rules;
+  TerrainSpec terrain;
 
   [[nodiscard]] const Place* find_place(std::string_view name) const;
   /// By name or synonym (case-insensitive, spaces and underscores alike).

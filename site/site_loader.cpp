@@ -61,7 +61,7 @@ SiteLoadResult parse_site(std::string_view text, const std::string& source) {
   if (!in.expect_object(root, "")) return result;
   in.check_keys(root, "",
                 {"name", "description", "conventions", "places", "machines", "records", "paths",
-                 "default_flags", "write_permissions"});
+                 "default_flags", "write_permissions", "terrain"});
   Site site;
   site.source = source;
   site.name = in.string(root, "", "name", true).value_or("");
@@ -73,6 +73,7 @@ SiteLoadResult parse_site(std::string_view text, const std::string& source) {
   parse_paths(in, root, site, where);
   parse_default_flags(in, root, site, where);
   parse_write_rules(in, root, site, where);
+  parse_terrain(in, root, site, where);
   check_site(in, site, where);
   if (!has_errors(result.diagnostics)) result.site = std::move(site);
   return result;

@@ -14,7 +14,7 @@ namespace tandem::site {
 /// JSON pointer of each element kept in the Site, in the same order, so that later
 /// cross-reference checks can name the element they complain about.
 struct SitePointers {
-  std::vector<std::string> places, machines, records, paths, default_flags, write_rules;
+  std::vector<std::string> places, machines, records, paths, default_flags, write_rules, piles;
 };
 
 void parse_places(JsonReader& in, const nlohmann::json& root, Site& site, SitePointers& where);
@@ -24,6 +24,8 @@ void parse_paths(JsonReader& in, const nlohmann::json& root, Site& site, SitePoi
 void parse_default_flags(JsonReader& in, const nlohmann::json& root, Site& site,
                          SitePointers& where);
 void parse_write_rules(JsonReader& in, const nlohmann::json& root, Site& site, SitePointers& where);
+/// The optional `terrain` member; piles are checked against places in check_site.
+void parse_terrain(JsonReader& in, const nlohmann::json& root, Site& site, SitePointers& where);
 
 /// Cross-references: unknown places, machines and records; duplicates; geometry.
 void check_site(JsonReader& in, const Site& site, const SitePointers& where);

@@ -62,6 +62,25 @@ double Bed::spill_over_walls() {
   return over;
 }
 
+double Bucket::take_above(double keep) {
+  if (volume_ <= keep) return 0;
+  const double out = volume_ - std::max(keep, 0.0);
+  volume_ -= out;
+  return out;
+}
+
+double Bed::pour(double volume) {
+  const double before = surface_.volume();
+  if (!(volume > 0) || before <= 0) return 0;
+  if (volume >= before) return pour_all();
+  const double keep = 1 - volume / before;
+  for (int j = 0; j < surface_.ny(); ++j) {
+    for (int i = 0; i < surface_.nx(); ++i) surface_.set_height(i, j, surface_.height(i, j) * keep);
+  }
+  surface_.relax(repose_);
+  return before - surface_.volume();
+}
+
 double Bed::pour_all() {
   const double out = surface_.volume();
   for (int j = 0; j < surface_.ny(); ++j) {

@@ -18,6 +18,8 @@ class Bucket {
   double fill(double offered);
   /// Gives up everything it holds; returns that volume.
   double empty();
+  /// Gives up what it holds beyond `keep` m³ (the bucket tilting open); returns that.
+  double take_above(double keep);
 
  private:
   double capacity_;
@@ -37,6 +39,9 @@ class Bed {
   double receive(double x, double y, double radius, double volume);
   /// Tips everything out (the vessel raised past the angle of repose); returns it.
   double pour_all();
+  /// Pours `volume` m³ (at most what it holds) off the surface, evenly thinned;
+  /// returns the volume that left, exactly what the bed lost.
+  double pour(double volume);
 
   [[nodiscard]] double volume() const { return surface_.volume(); }
   [[nodiscard]] const Heightfield& surface() const { return surface_; }

@@ -1,5 +1,6 @@
 add_subdirectory(site)
 add_subdirectory(terrain)
+add_subdirectory(twin)
 add_subdirectory(planner)
 add_subdirectory(executor)
 add_subdirectory(apps)

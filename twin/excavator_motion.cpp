@@ -1,0 +1,271 @@
+#include "twin/excavator_motion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace tandem::twin {
+namespace {
+
+// Bucket line angles: fully open pointing down past this, fully holding above this.
+constexpr double kOpenAngle = -1.5;
+constexpr double kHoldAngle = -0.2;
+constexpr double kDragEndAngle = 0.15;  // curled at the end of the drag
+constexpr double kLiftedAngle = 0.5;    // curled to carry
+constexpr double kClearance = 0.6;      // tip above the highest ground it passes over
+constexpr double kLiftHeight = 1.4;     // tip above the ground after the dig
+constexpr double kMinRadius = 3.5;      // closest the tip comes to the swing axis when digging
+constexpr double kDigSpeed = 0.6;       // m/s of the tip through soil
+constexpr double kMoveSpeed = 1.2;      // m/s of the tip in the air
+constexpr double kTrackingLag = 0.08;   // rad: the path waits for joints lagging more
+constexpr double kFull = 0.98;          // share of the capacity that ends the drag
+constexpr int kSamples = 12;            // IK checks per tip segment
+constexpr double kSwingInPlace = 0.1;   // rad: smaller swings move all joints at once
+
+Vec3 site_point(const Base& b, const Cylindrical& c) {
+  return {b.x + c.r * std::cos(c.phi), b.y + c.r * std::sin(c.phi), b.z + c.z};
+}
+
+Cylindrical cylindrical(const Base& b, const Vec3& p) {
+  return {std::atan2(p.y - b.y, p.x - b.x), std::hypot(p.x - b.x, p.y - b.y), p.z - b.z};
+}
+
+Cylindrical lerp(const Cylindrical& a, const Cylindrical& b, double s) {
+  return {a.phi + (b.phi - a.phi) * s, a.r + (b.r - a.r) * s, a.z + (b.z - a.z) * s};
+}
+
+double segment_length(const TipSegment& g) {
+  const double arc = 0.5 * (g.from.r + g.to.r) * std::abs(g.to.phi - g.from.phi);
+  return std::hypot(std::hypot(g.to.r - g.from.r, g.to.z - g.from.z), arc);
+}
+
+// Joint targets along a segment; the swing taken nearest to where it is now.
+IkSolution ik_at(const ExcavatorSpec& spec, const Base& base, const TipSegment& g, double s,
+                 double current_swing) {
+  const Cylindrical c = lerp(g.from, g.to, s);
+  IkSolution ik =
+      solve_tip(spec, base, site_point(base, c), g.theta_from + (g.theta_to - g.theta_from) * s);
+  if (ik.joints) ik.joints->swing = nearest_equivalent(ik.joints->swing, current_swing);
+  return ik;
+}
+
+double highest_ground(const SoilContext& soil, const Base& base, const Cylindrical& a,
+                      const Cylindrical& b) {
+  double h = -1e9;
+  for (int k = 0; k <= 20; ++k) {
+    const Vec3 p = site_point(base, lerp(a, b, k / 20.0));
+    h = std::max(h, soil.ground_height(p.x, p.y));
+  }
+  return h;
+}
+
+Planned plan_dig(const ExcavatorSpec& spec, const ExcavatorState& st, const hal::Excavate& e,
+                 const SoilContext& soil) {
+  const Base base = base_of(st);
+  const hal::JointTargets q = joints_of(st);
+  const Cylindrical tip_now = cylindrical(base, to_site(base, q.swing, bucket_tip(spec, q)));
+  Cylindrical start = cylindrical(base, {e.x, e.y, e.z});
+  start.phi = nearest_equivalent(start.phi, tip_now.phi);
+  if (start.r < kMinRadius) {
+    char buf[120];
+    std::snprintf(buf, sizeof buf,
+                  "dig start (%.2f, %.2f) is %.2f m from the swing axis, closer than %.1f m", e.x,
+                  e.y, start.r, kMinRadius);
+    return std::string(buf);
+  }
+  Cylindrical end = start;
+  end.r = std::max(kMinRadius, start.r - spec.dig_stroke_m);
+  // Clear everything between the bucket now and above the start, then go down.
+  Cylindrical over = start;
+  over.z = std::max(
+      {tip_now.z, highest_ground(soil, base, tip_now, start) + kClearance, start.z + kClearance});
+  Cylindrical raised = tip_now;
+  raised.z = over.z;
+  Cylindrical lifted = end;
+  lifted.z = std::max(end.z, highest_ground(soil, base, end, end)) + kLiftHeight;
+  const double theta_now = bucket_angle(q);
+  // Curl as far toward the target angle as the bucket joint allows at that point.
+  auto feasible_curl = [&](const Cylindrical& at, double wanted, double floor) {
+    for (double theta = wanted; theta > floor; theta -= 0.05) {
+      if (solve_tip(spec, base, site_point(base, at), theta).joints) return theta;
+    }
+    return floor;
+  };
+  const double drag_end = feasible_curl(end, kDragEndAngle, e.theta_w);
+  const double carried = feasible_curl(lifted, kLiftedAngle, drag_end);
+  DigMotion m;
+  if (raised.z > tip_now.z + 1e-3)
+    m.segments.push_back({tip_now, raised, theta_now, theta_now, kMoveSpeed, false});
+  m.segments.push_back({raised, over, theta_now, e.theta_w, kMoveSpeed, false});
+  m.segments.push_back({over, start, e.theta_w, e.theta_w, kDigSpeed, false});
+  m.segments.push_back({start, end, e.theta_w, drag_end, kDigSpeed, true});
+  m.segments.push_back({end, lifted, drag_end, drag_end, kMoveSpeed, false});
+  m.segments.push_back({lifted, lifted, drag_end, carried, kMoveSpeed, false});
+  static const char* kNames[] = {"raise", "reach", "penetrate", "drag", "lift", "curl"};
+  const std::size_t first_name = m.segments.size() == 6 ? 0 : 1;
+  for (std::size_t i = 0; i < m.segments.size(); ++i) {
+    for (int k = 0; k <= kSamples; ++k) {
+      IkSolution ik = ik_at(spec, base, m.segments[i], k / double(kSamples), q.swing);
+      if (!ik.joints) return std::string(kNames[i + first_name]) + " stroke: " + ik.why;
+    }
+  }
+  return ExcavatorMotion{std::move(m)};
+}
+
+// Raise before swinging, lower after: the bucket crosses what stands around the
+// machine (a truck's cab and bed) at the higher of its two heights.
+JointMotion pose_change(const ExcavatorSpec& spec, const hal::JointTargets& from,
+                        const hal::JointTargets& to) {
+  if (std::abs(to.swing - from.swing) < kSwingInPlace) return {{to}, 0};
+  hal::JointTargets mid = to;
+  if (bucket_tip(spec, to).z >= bucket_tip(spec, from).z) {
+    mid.swing = from.swing;  // arm first, then swing
+  } else {
+    mid = from;  // swing first, then arm
+    mid.swing = to.swing;
+  }
+  return {{mid, to}, 0};
+}
+
+// Moves the joints toward `target`; true when all rest there.
+bool drive_joints(const ExcavatorSpec& spec, ExcavatorState& st, const hal::JointTargets& target,
+                  double dt) {
+  bool done = step_axis(st.swing, spec.swing, target.swing, dt);
+  done = step_axis(st.boom, spec.boom_joint, target.boom, dt) && done;
+  done = step_axis(st.arm, spec.arm_joint, target.arm, dt) && done;
+  done = step_axis(st.bucket, spec.bucket_joint, target.bucket, dt) && done;
+  return done;
+}
+
+double lag(const ExcavatorState& st, const hal::JointTargets& t) {
+  return std::max({std::abs(st.swing.position - t.swing), std::abs(st.boom.position - t.boom),
+                   std::abs(st.arm.position - t.arm), std::abs(st.bucket.position - t.bucket)});
+}
+
+bool step_dig(const ExcavatorSpec& spec, ExcavatorState& st, DigMotion& m, double dt,
+              std::string& failure) {
+  const Base base = base_of(st);
+  const TipSegment& g = m.segments[m.index];
+  const bool last = m.index + 1 == m.segments.size();
+  const bool full = st.soil.volume() >= kFull * st.soil.capacity();
+  if (g.ends_when_full && full && m.s < 1) {
+    // Curl out where the bucket filled: the lift starts from here.
+    const double theta = g.theta_from + (g.theta_to - g.theta_from) * m.s;
+    TipSegment& lift = m.segments[m.index + 1];
+    lift.from = lerp(g.from, g.to, m.s);
+    lift.theta_from = lift.theta_to = theta;
+    m.segments[m.index + 2].theta_from = theta;
+    ++m.index;
+    m.s = 0;
+    return false;
+  }
+  IkSolution ik = ik_at(spec, base, g, m.s, st.swing.position);
+  if (!ik.joints) {
+    failure = ik.why;
+    return false;
+  }
+  const bool rested = drive_joints(spec, st, *ik.joints, dt);
+  if (m.s >= 1) {
+    if (!rested) return false;
+    if (last) return true;
+    ++m.index;
+    m.s = 0;
+    return false;
+  }
+  if (lag(st, *ik.joints) < kTrackingLag) {
+    const double length = std::max(segment_length(g), 1e-6);
+    m.s = std::min(1.0, m.s + g.speed * dt / length);
+  }
+  return false;
+}
+
+// Soil follows the bucket: its edge cuts what it passes under, it holds what its angle
+// lets it hold, and the rest falls from its mouth.
+void move_soil(const ExcavatorSpec& spec, ExcavatorState& st, SoilContext& soil,
+               const Vec3& tip_before) {
+  const Base base = base_of(st);
+  const hal::JointTargets q = joints_of(st);
+  const Vec3 tip = to_site(base, q.swing, bucket_tip(spec, q));
+  const Vec3 pin = to_site(base, q.swing, arm_pin(spec, q));
+  const Vec3 mouth{0.5 * (pin.x + tip.x), 0.5 * (pin.y + tip.y), 0.5 * (pin.z + tip.z)};
+  if (tip.z < soil.ground_height(tip.x, tip.y) ||
+      tip_before.z < soil.ground_height(tip_before.x, tip_before.y)) {
+    const double cut = soil.cut(tip_before, tip, spec.bucket_width_m / 2);
+    const double pushed = cut - st.soil.fill(cut);
+    if (pushed > 0) soil.drop(tip, pushed);
+  }
+  const double keep = st.soil.capacity() * bucket_retention(bucket_angle(q));
+  if (st.soil.volume() > keep) soil.drop(mouth, st.soil.take_above(keep));
+}
+
+}  // namespace
+
+double bucket_retention(double theta) {
+  return std::clamp((theta - kOpenAngle) / (kHoldAngle - kOpenAngle), 0.0, 1.0);
+}
+
+hal::JointTargets joints_of(const ExcavatorState& s) {
+  return {s.swing.position, s.boom.position, s.arm.position, s.bucket.position};
+}
+
+Base base_of(const ExcavatorState& s) { return {s.tracks.x, s.tracks.y, 0.0, s.tracks.yaw}; }
+
+Planned plan_excavator(const ExcavatorSpec& spec, const ExcavatorState& st,
+                       const hal::CommandBody& body, const SoilContext& soil) {
+  if (const auto* c = std::get_if<hal::ChangePose>(&body)) {
+    hal::JointTargets t = c->targets;
+    if (auto why = limit_violation(spec, t)) return *why;
+    t.swing = nearest_equivalent(t.swing, st.swing.position);
+    return ExcavatorMotion{pose_change(spec, joints_of(st), t)};
+  }
+  if (const auto* r = std::get_if<hal::ReleaseBucket>(&body)) {
+    hal::JointTargets t = joints_of(st);
+    t.bucket = r->bucket_angle;
+    if (auto why = limit_violation(spec, t)) return *why;
+    return ExcavatorMotion{JointMotion{{t}, 0}};
+  }
+  if (const auto* e = std::get_if<hal::Excavate>(&body)) return plan_dig(spec, st, *e, soil);
+  if (const auto* w = std::get_if<hal::FollowWaypoints>(&body)) {
+    if (w->waypoints.empty()) return std::string("no waypoints");
+    for (std::size_t i = 0; i < w->waypoints.size(); ++i) {
+      const std::string why = soil.off_site(w->waypoints[i].x, w->waypoints[i].y);
+      if (!why.empty()) return "waypoint " + std::to_string(i) + " " + why;
+    }
+    return ExcavatorMotion{TrackGoal{w->waypoints, 0, false}};
+  }
+  if (std::holds_alternative<hal::Stop>(body)) return ExcavatorMotion{BrakeMotion{}};
+  return std::string("an excavator cannot ") + std::string(hal::command_name(body));
+}
+
+bool step_excavator(const ExcavatorSpec& spec, ExcavatorState& st, SoilContext& soil, double dt,
+                    double slip, std::mt19937_64& rng, std::string& failure) {
+  const hal::JointTargets before = joints_of(st);
+  const Vec3 tip_before = to_site(base_of(st), before.swing, bucket_tip(spec, before));
+  bool done = false;
+  if (auto* j = std::get_if<JointMotion>(&st.motion)) {
+    if (drive_joints(spec, st, j->stages[j->index], dt)) done = ++j->index == j->stages.size();
+  } else if (auto* d = std::get_if<DigMotion>(&st.motion)) {
+    done = step_dig(spec, st, *d, dt, failure);
+  } else if (auto* g = std::get_if<TrackGoal>(&st.motion)) {
+    done = step_tracks(st.tracks, *g, spec.tracks, dt, slip, rng);
+  } else if (std::holds_alternative<BrakeMotion>(st.motion)) {
+    done = brake_tracks(st.tracks, spec.tracks, dt);
+    // Joints stop where they are, under their acceleration limits.
+    for (auto [axis, limits] : {std::pair{&st.swing, &spec.swing},
+                                {&st.boom, &spec.boom_joint},
+                                {&st.arm, &spec.arm_joint},
+                                {&st.bucket, &spec.bucket_joint}}) {
+      const double a = limits->max_acceleration * dt;
+      axis->velocity =
+          std::abs(axis->velocity) <= a ? 0 : axis->velocity - std::copysign(a, axis->velocity);
+      axis->position += axis->velocity * dt;
+      done = done && axis->velocity == 0;
+    }
+  } else {
+    done = brake_tracks(st.tracks, spec.tracks, dt);
+  }
+  move_soil(spec, st, soil, tip_before);
+  return done && failure.empty();
+}
+
+}  // namespace tandem::twin

@@ -1,0 +1,47 @@
+#pragma once
+// What an excavator does with each command: checks that it can be carried out (limits,
+// reach, a path on the site), turns it into a motion, and steps that motion, cutting
+// and dropping soil wherever the bucket actually goes.
+
+#include <random>
+#include <string>
+#include <variant>
+
+#include "site/site.hpp"
+#include "twin/machine_spec.hpp"
+#include "twin/world_state.hpp"
+
+namespace tandem::twin {
+
+/// The ground and the containers, as the machines see them. world.cpp implements it.
+class SoilContext {
+ public:
+  virtual ~SoilContext() = default;
+  /// Height of the ground under (x, y) (beds are not ground: a bucket never digs in one).
+  [[nodiscard]] virtual double ground_height(double x, double y) const = 0;
+  /// Cuts the ground along a bucket edge moving from a to b; returns the volume cut.
+  virtual double cut(const Vec3& a, const Vec3& b, double half_width) = 0;
+  /// Soil falling from `at`: into a bed below it, else onto the ground.
+  virtual void drop(const Vec3& at, double volume) = 0;
+  /// Why `(x, y)` is no place for a machine (off the site), or empty.
+  [[nodiscard]] virtual std::string off_site(double x, double y) const = 0;
+};
+
+/// A motion for `body`, or why it cannot be carried out.
+using Planned = std::variant<ExcavatorMotion, std::string>;
+
+[[nodiscard]] Planned plan_excavator(const ExcavatorSpec& spec, const ExcavatorState& state,
+                                     const hal::CommandBody& body, const SoilContext& soil);
+
+/// Steps the motion by `dt`. Returns true when it is complete; `failure` is set when it
+/// cannot go on (the motion is then dropped).
+bool step_excavator(const ExcavatorSpec& spec, ExcavatorState& state, SoilContext& soil, double dt,
+                    double slip, std::mt19937_64& rng, std::string& failure);
+
+/// The joints as hal reports them.
+[[nodiscard]] hal::JointTargets joints_of(const ExcavatorState& state);
+[[nodiscard]] Base base_of(const ExcavatorState& state);
+/// Share of the heaped capacity a bucket holds at line angle `theta` (1 curled, 0 open).
+[[nodiscard]] double bucket_retention(double theta);
+
+}  // namespace tandem::twin

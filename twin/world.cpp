@@ -1,0 +1,426 @@
+#include "twin/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <stdexcept>
+
+#include "twin/carrier_motion.hpp"
+#include "twin/collision_scene.hpp"
+#include "twin/excavator_motion.hpp"
+
+namespace tandem::twin {
+namespace {
+
+constexpr double kDropRadius = 0.4;       // soil falling from a bucket lands over this radius
+constexpr double kFootprintMargin = 2.5;  // half a machine: waypoints keep this off the edge
+constexpr double kGroundMin = -10, kGroundHeadroom = 15;
+
+terrain::Heightfield make_ground(const site::Site& site) {
+  const site::TerrainSpec& t = site.terrain;
+  const int nx = static_cast<int>(std::lround((t.max.x - t.min.x) / t.cell_size_m));
+  const int ny = static_cast<int>(std::lround((t.max.y - t.min.y) / t.cell_size_m));
+  terrain::Heightfield g(t.min.x, t.min.y, nx, ny, t.cell_size_m, 0.0);
+  for (const site::Pile& pile : t.piles) {
+    const site::Place* place = site.find_place(pile.place);
+    if (place == nullptr) continue;  // the site loader reports it
+    for (int j = 0; j < ny; ++j) {
+      for (int i = 0; i < nx; ++i) {
+        const double r = std::hypot(g.cell_x(i) - place->pose.x, g.cell_y(j) - place->pose.y);
+        if (r < pile.radius_m)
+          g.set_height(i, j, g.height(i, j) + pile.height_m * (1 - r / pile.radius_m));
+      }
+    }
+  }
+  g.relax(t.repose_rad);
+  return g;
+}
+
+// A machine's initial joints: its "initial_pose" record if it has one.
+hal::JointTargets initial_joints(const site::Site& site, const site::Machine& m) {
+  auto role = m.records.find("initial_pose");
+  if (role == m.records.end()) return {};
+  const site::Record* r = site.find_record(m.model_name, role->second);
+  if (r == nullptr) return {};
+  const auto* p = std::get_if<site::JointPose>(&r->value);
+  if (p == nullptr) return {};
+  return {p->swing_joint, p->boom_joint, p->arm_joint, p->bucket_joint};
+}
+
+}  // namespace
+
+// The ground and the beds as the machines see them.
+class World::Soil final : public SoilContext {
+ public:
+  Soil(World& w) : w_(w) {}
+
+  double ground_height(double x, double y) const override {
+    return w_.state_.ground.height_at(x, y, 0.0);
+  }
+
+  double cut(const Vec3& a, const Vec3& b, double half_width) override {
+    const double v = w_.state_.ground.cut(a.x, a.y, a.z, b.x, b.y, b.z, half_width);
+    if (v > 0) w_.scene_->ground_changed();
+    return v;
+  }
+
+  void drop(const Vec3& at, double volume) override {
+    if (!(volume > 0)) return;
+    for (std::size_t k = 0; k < w_.state_.carriers.size(); ++k) {
+      const CarrierSpec& spec = w_.carrier_specs_[k];
+      CarrierState& c = w_.state_.carriers[k];
+      const BedPose b = bed_pose(spec, c);
+      const double dx = at.x - b.x, dy = at.y - b.y;
+      const double lx = dx * std::cos(b.heading) + dy * std::sin(b.heading);
+      const double ly = -dx * std::sin(b.heading) + dy * std::cos(b.heading);
+      if (std::abs(lx) > spec.bed_length_m / 2 || std::abs(ly) > spec.bed_width_m / 2 ||
+          at.z < spec.bed_floor_height_m) {
+        continue;
+      }
+      const double spilled = c.bed.receive(lx, ly, kDropRadius, volume);
+      if (spilled > 0) {
+        // Over the side wall nearest to where it landed.
+        const double side = (ly >= 0 ? 1 : -1) * (spec.bed_width_m / 2 + 0.4);
+        ground({b.x + lx * std::cos(b.heading) - side * std::sin(b.heading),
+                b.y + lx * std::sin(b.heading) + side * std::cos(b.heading)},
+               spilled);
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.3f m3 over the bed walls", spilled);
+        w_.state_.events.push_back(
+            {w_.state_.time, "spill", w_.carrier_ids_[k] + "/vessel", "", buf});
+      }
+      return;
+    }
+    ground({at.x, at.y}, volume);
+  }
+
+  std::string off_site(double x, double y) const override {
+    const site::TerrainSpec& t = w_.site_.terrain;
+    if (x >= t.min.x + kFootprintMargin && x <= t.max.x - kFootprintMargin &&
+        y >= t.min.y + kFootprintMargin && y <= t.max.y - kFootprintMargin) {
+      return "";
+    }
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "(%.2f, %.2f) lies off the site (terrain %.1f..%.1f x %.1f..%.1f, less %.1f m)",
+                  x, y, t.min.x, t.max.x, t.min.y, t.max.y, kFootprintMargin);
+    return buf;
+  }
+
+ private:
+  // Clamped onto the grid: soil is never lost off its edge.
+  void ground(site::Point2 p, double volume) {
+    const terrain::Heightfield& g = w_.state_.ground;
+    const double half = g.cell_size() / 2;
+    p.x = std::clamp(p.x, g.cell_x(0) - half + 1e-9, g.cell_x(g.nx() - 1) + half - 1e-9);
+    p.y = std::clamp(p.y, g.cell_y(0) - half + 1e-9, g.cell_y(g.ny() - 1) + half - 1e-9);
+    w_.state_.ground.deposit(p.x, p.y, kDropRadius, volume);
+    w_.scene_->ground_changed();
+  }
+
+  World& w_;
+};
+
+class World::Adapter final : public hal::Machine {
+ public:
+  Adapter(World& w, std::size_t index, std::string model)
+      : w_(w), index_(index), model_(std::move(model)) {}
+  const std::string& model_name() const override { return model_; }
+  hal::CommandId send(const hal::Command& c) override { return w_.send(index_, c); }
+  hal::CommandStatus status(hal::CommandId id) const override { return w_.status(id); }
+  void cancel(hal::CommandId id) override { w_.cancel(index_, id); }
+  hal::MachineState state() const override { return w_.machine_state(index_); }
+
+ private:
+  World& w_;
+  std::size_t index_;
+  std::string model_;
+};
+
+struct World::Entry {
+  std::string id;
+  std::string model;
+  site::MachineType type;
+  std::size_t index;  // into the excavator or carrier vectors
+  int scene;
+  std::unique_ptr<Adapter> adapter;
+};
+
+World::World(const site::Site& site, TwinOptions options)
+    : site_(site), options_(std::move(options)), state_{0,  0, make_ground(site), {}, {}, {}, 1, {},
+                                                        {}, {}} {
+  if (!(options_.step_s > 0 && options_.step_s <= 0.05)) {
+    throw std::invalid_argument("twin step must be in (0, 0.05] s");
+  }
+  state_.rng.seed(options_.seed);
+  soil_ = std::make_unique<Soil>(*this);
+  double top = 0;
+  for (const site::Pile& p : site.terrain.piles) top = std::max(top, p.height_m);
+  scene_ = std::make_unique<CollisionScene>(state_.ground, kGroundMin, top + kGroundHeadroom);
+  std::map<std::string, ExcavatorSpec> excavators;
+  std::map<std::string, CarrierSpec> carriers;
+  for (const site::Machine& m : site.machines) {
+    const std::filesystem::path urdf = options_.root / m.urdf;
+    Entry e{m.id, m.model_name, m.type, 0, 0, nullptr};
+    if (m.type == site::MachineType::kExcavator) {
+      if (!excavators.count(m.urdf)) excavators.emplace(m.urdf, load_excavator(urdf));
+      const ExcavatorSpec& spec = excavators.at(m.urdf);
+      ExcavatorState s{{}, {}, {}, {}, {}, terrain::Bucket(spec.bucket_capacity_m3), {}, {}, false};
+      s.tracks = {m.initial_pose.x, m.initial_pose.y, m.initial_pose.theta, 0, 0};
+      const hal::JointTargets q = initial_joints(site, m);
+      s.swing.position = q.swing;
+      s.boom.position = q.boom;
+      s.arm.position = q.arm;
+      s.bucket.position = q.bucket;
+      e.index = state_.excavators.size();
+      e.scene = scene_->add_machine(
+          m.id, spec.chain,
+          {{"bucket", "cab"}, {"bucket", "base_link"}, {"bucket", "upper_body"}, {"arm", "cab"}});
+      state_.excavators.push_back(std::move(s));
+      excavator_specs_.push_back(spec);
+    } else {
+      if (!carriers.count(m.urdf)) carriers.emplace(m.urdf, load_carrier(urdf));
+      const CarrierSpec& spec = carriers.at(m.urdf);
+      CarrierState s{{},
+                     {},
+                     {},
+                     terrain::Bed(spec.bed_length_m, spec.bed_width_m, spec.bed_wall_m, 0.1,
+                                  site.terrain.repose_rad),
+                     {},
+                     {},
+                     false};
+      s.tracks = {m.initial_pose.x, m.initial_pose.y, m.initial_pose.theta, 0, 0};
+      e.index = state_.carriers.size();
+      e.scene = scene_->add_machine(m.id, spec.chain, {});
+      state_.carriers.push_back(std::move(s));
+      carrier_specs_.push_back(spec);
+      carrier_ids_.push_back(m.id);
+    }
+    e.adapter = std::make_unique<Adapter>(*this, machines_.size(), m.model_name);
+    machines_.push_back(std::move(e));
+  }
+  sync_scene();
+  state_.contacts.clear();
+  for (auto& pair : scene_->contacts()) state_.contacts.insert(pair);
+}
+
+World::~World() = default;
+
+hal::Machine& World::machine(std::string_view id_or_model) {
+  for (Entry& e : machines_) {
+    if (e.id == id_or_model || e.model == id_or_model) return *e.adapter;
+  }
+  throw std::out_of_range("the twin has no machine '" + std::string(id_or_model) + "'");
+}
+
+std::vector<std::string> World::machine_ids() const {
+  std::vector<std::string> out;
+  for (const Entry& e : machines_) out.push_back(e.id);
+  return out;
+}
+
+hal::MachineState World::machine_state(std::size_t machine) const {
+  const Entry& e = machines_[machine];
+  hal::MachineState out;
+  if (e.type == site::MachineType::kExcavator) {
+    const ExcavatorState& s = state_.excavators[e.index];
+    out.x = s.tracks.x;
+    out.y = s.tracks.y;
+    out.yaw = s.tracks.yaw;
+    out.joints = joints_of(s);
+    out.swing_angle = s.swing.position;
+    out.bucket_soil_m3 = s.soil.volume();
+  } else {
+    const CarrierState& s = state_.carriers[e.index];
+    out.x = s.tracks.x;
+    out.y = s.tracks.y;
+    out.yaw = s.tracks.yaw;
+    out.swing_angle = s.swing.position;
+    out.vessel_angle = s.vessel.position;
+    out.bed_soil_m3 = s.bed.volume();
+  }
+  return out;
+}
+
+hal::CommandId World::send(std::size_t machine, const hal::Command& command) {
+  const Entry& e = machines_[machine];
+  const bool excavator = e.type == site::MachineType::kExcavator;
+  std::optional<hal::CommandId>& active =
+      excavator ? state_.excavators[e.index].command : state_.carriers[e.index].command;
+  finish(active, hal::CommandState::kCancelled,
+         "replaced by " + std::string(hal::command_name(command.body)));
+  const hal::CommandId id = state_.next_command++;
+  std::string why;
+  if (excavator) {
+    ExcavatorState& s = state_.excavators[e.index];
+    Planned p = plan_excavator(excavator_specs_[e.index], s, command.body, *soil_);
+    if (auto* m = std::get_if<ExcavatorMotion>(&p); m && !command.plan_only)
+      s.motion = std::move(*m);
+    if (auto* w = std::get_if<std::string>(&p)) why = *w;
+  } else {
+    CarrierState& s = state_.carriers[e.index];
+    auto p = plan_carrier(carrier_specs_[e.index], s, command.body, *soil_);
+    if (auto* m = std::get_if<CarrierMotion>(&p); m && !command.plan_only) s.motion = std::move(*m);
+    if (auto* w = std::get_if<std::string>(&p)) why = *w;
+  }
+  if (!why.empty()) {
+    state_.commands[id] = {hal::CommandState::kFailed,
+                           std::string(hal::command_name(command.body)) + ": " + why};
+  } else if (command.plan_only) {
+    state_.commands[id] = {hal::CommandState::kSucceeded, ""};
+  } else {
+    state_.commands[id] = {hal::CommandState::kRunning, ""};
+    active = id;
+  }
+  return id;
+}
+
+hal::CommandStatus World::status(hal::CommandId id) const {
+  auto it = state_.commands.find(id);
+  if (it == state_.commands.end()) return {hal::CommandState::kFailed, "unknown command id"};
+  return it->second;
+}
+
+void World::cancel(std::size_t machine, hal::CommandId id) {
+  const Entry& e = machines_[machine];
+  const bool excavator = e.type == site::MachineType::kExcavator;
+  std::optional<hal::CommandId>& active =
+      excavator ? state_.excavators[e.index].command : state_.carriers[e.index].command;
+  if (active != id) return;
+  finish(active, hal::CommandState::kCancelled, "cancelled");
+  // The machine brakes to rest under its limits; nothing stops in an instant.
+  if (excavator) {
+    state_.excavators[e.index].motion = BrakeMotion{};
+  } else {
+    state_.carriers[e.index].motion = BrakeMotion{};
+  }
+}
+
+void World::finish(std::optional<hal::CommandId>& active, hal::CommandState st,
+                   std::string reason) {
+  if (!active) return;
+  state_.commands[*active] = {st, std::move(reason)};
+  active.reset();
+}
+
+void World::step() {
+  const double dt = options_.step_s;
+  for (std::size_t k = 0; k < state_.excavators.size(); ++k) {
+    ExcavatorState& s = state_.excavators[k];
+    std::string failure;
+    const bool done = step_excavator(excavator_specs_[k], s, *soil_, dt, options_.track_slip,
+                                     state_.rng, failure);
+    if (!failure.empty()) {
+      finish(s.command, hal::CommandState::kFailed, failure);
+      s.motion = BrakeMotion{};
+    } else if (done && !std::holds_alternative<std::monostate>(s.motion)) {
+      finish(s.command, hal::CommandState::kSucceeded, "");
+      s.motion = std::monostate{};
+    }
+  }
+  for (std::size_t k = 0; k < state_.carriers.size(); ++k) {
+    CarrierState& s = state_.carriers[k];
+    const bool done = step_carrier(carrier_specs_[k], s, *soil_, dt, options_.track_slip,
+                                   site_.terrain.repose_rad, state_.rng);
+    if (done && !std::holds_alternative<std::monostate>(s.motion)) {
+      finish(s.command, hal::CommandState::kSucceeded, "");
+      s.motion = std::monostate{};
+    }
+  }
+  if (!state_.ground.dirty().empty()) {
+    state_.ground.relax(site_.terrain.repose_rad);
+    scene_->ground_changed();
+  }
+  for (const Entry& e : machines_) {
+    const bool excavator = e.type == site::MachineType::kExcavator;
+    const TrackState& t =
+        excavator ? state_.excavators[e.index].tracks : state_.carriers[e.index].tracks;
+    bool& off = excavator ? state_.excavators[e.index].off_site : state_.carriers[e.index].off_site;
+    const std::string why = soil_->off_site(t.x, t.y);
+    if (!why.empty() && !off) state_.events.push_back({state_.time, "left_site", e.id, "", why});
+    off = !why.empty();
+  }
+  ++state_.steps;
+  state_.time = static_cast<double>(state_.steps) * dt;
+  if (options_.collision_every > 0 &&
+      state_.steps % static_cast<std::uint64_t>(options_.collision_every) == 0) {
+    check_contacts();
+  }
+}
+
+void World::run_until(double t) {
+  while (state_.time < t - 1e-12) step();
+}
+
+void World::sync_scene() {
+  for (const Entry& e : machines_) {
+    if (e.type == site::MachineType::kExcavator) {
+      const ExcavatorState& s = state_.excavators[e.index];
+      scene_->set_pose(e.scene, base_of(s),
+                       {{"swing_joint", s.swing.position},
+                        {"boom_joint", s.boom.position},
+                        {"arm_joint", s.arm.position},
+                        {"bucket_joint", s.bucket.position}});
+    } else {
+      const CarrierState& s = state_.carriers[e.index];
+      scene_->set_pose(e.scene, {s.tracks.x, s.tracks.y, 0, s.tracks.yaw},
+                       {{"swing_joint", s.swing.position}, {"vessel_joint", s.vessel.position}});
+    }
+  }
+}
+
+void World::check_contacts() {
+  sync_scene();
+  std::set<std::pair<std::string, std::string>> now;
+  for (auto& pair : scene_->contacts()) now.insert(std::move(pair));
+  for (const auto& pair : now) {
+    if (state_.contacts.count(pair)) continue;
+    const std::string ma = pair.first.substr(0, pair.first.find('/'));
+    const std::string mb = pair.second.substr(0, pair.second.find('/'));
+    state_.events.push_back(
+        {state_.time, ma == mb ? "self_collision" : "collision", pair.first, pair.second, ""});
+  }
+  state_.contacts = std::move(now);
+}
+
+SoilAccount World::soil() const {
+  SoilAccount a;
+  a.ground = state_.ground.volume();
+  for (const ExcavatorState& s : state_.excavators) a.buckets += s.soil.volume();
+  for (const CarrierState& s : state_.carriers) a.beds += s.bed.volume();
+  return a;
+}
+
+double World::ground_soil_in(std::string_view place_name) const {
+  const site::Place* place = site_.find_place(place_name);
+  if (place == nullptr) throw std::out_of_range("no place '" + std::string(place_name) + "'");
+  const terrain::Heightfield& g = state_.ground;
+  const double area = g.cell_size() * g.cell_size();
+  double v = 0;
+  for (int j = 0; j < g.ny(); ++j) {
+    for (int i = 0; i < g.nx(); ++i) {
+      if (g.height(i, j) != 0 && site::point_in_polygon(place->zone, {g.cell_x(i), g.cell_y(j)})) {
+        v += g.height(i, j) * area;
+      }
+    }
+  }
+  return v;
+}
+
+void World::restore(const WorldState& s) {
+  if (s.excavators.size() != state_.excavators.size() ||
+      s.carriers.size() != state_.carriers.size()) {
+    throw std::invalid_argument("snapshot of a different world");
+  }
+  state_ = s;
+  scene_->rebind_ground(state_.ground);
+  sync_scene();
+}
+
+std::optional<double> World::ray_test(const Vec3& from, const Vec3& to) {
+  sync_scene();
+  return scene_->ray_test(from, to);
+}
+
+}  // namespace tandem::twin

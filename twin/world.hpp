@@ -1,0 +1,108 @@
+#pragma once
+// The digital twin of a site: the ground as a deforming heightfield, machines from
+// their URDF files, soil that moves only where buckets and vessels take it, contacts
+// between machines, all stepped at a fixed time step on a simulated clock. Each
+// machine is a hal::Machine, so the executor drives the twin as it drives real machines.
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "hal/clock.hpp"
+#include "hal/machine.hpp"
+#include "site/site.hpp"
+#include "twin/world_state.hpp"
+
+namespace tandem::twin {
+
+struct TwinOptions {
+  double step_s = 0.01;              ///< physics step (100 Hz)
+  std::uint64_t seed = 1;            ///< all randomness (track slip) comes from here
+  double track_slip = 0.02;          ///< yaw-rate noise of the tracks, relative
+  int collision_every = 5;           ///< steps between contact checks (20 Hz at 100 Hz)
+  std::filesystem::path root = ".";  ///< URDF paths in the site file are relative to this
+};
+
+/// Where the soil is, m³ (ground measured above its z = 0 datum).
+struct SoilAccount {
+  double ground = 0, buckets = 0, beds = 0;
+  [[nodiscard]] double total() const { return ground + buckets + beds; }
+};
+
+class World {
+ public:
+  /// The twin of `site` at the start: terrain from its `terrain` member, each machine at
+  /// its initial pose in its initial joint pose. Throws ModelError for a bad URDF or a
+  /// machine the twin has no model for.
+  World(const site::Site& site, TwinOptions options);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// One fixed step.
+  void step();
+  /// Steps until the clock reads at least `time`.
+  void run_until(double time);
+
+  [[nodiscard]] double time() const { return state_.time; }
+  [[nodiscard]] const hal::Clock& clock() const { return clock_; }
+  [[nodiscard]] const TwinOptions& options() const { return options_; }
+
+  /// The machine with this site id or model_name; throws std::out_of_range.
+  [[nodiscard]] hal::Machine& machine(std::string_view id_or_model);
+  [[nodiscard]] std::vector<std::string> machine_ids() const;
+
+  [[nodiscard]] SoilAccount soil() const;
+  /// Soil on the ground above the datum inside a place's zone, m³.
+  [[nodiscard]] double ground_soil_in(std::string_view place) const;
+  [[nodiscard]] const terrain::Heightfield& ground() const { return state_.ground; }
+  [[nodiscard]] const std::vector<Event>& events() const { return state_.events; }
+  [[nodiscard]] const WorldState& state() const { return state_; }
+
+  [[nodiscard]] WorldState snapshot() const { return state_; }
+  void restore(const WorldState& state);
+  /// FNV-1a over every field of the state: equal inputs give equal hashes, bit for bit.
+  [[nodiscard]] std::uint64_t state_hash() const;
+
+  /// Bullet ray cast against the ground and the machines (its accelerator rebuilt after
+  /// terrain edits): the distance to the first hit.
+  [[nodiscard]] std::optional<double> ray_test(const Vec3& from, const Vec3& to);
+
+ private:
+  class Soil;
+  class Clock final : public hal::Clock {
+   public:
+    explicit Clock(const WorldState& s) : s_(s) {}
+    [[nodiscard]] double now() const override { return s_.time; }
+
+   private:
+    const WorldState& s_;
+  };
+  struct Entry;
+  class Adapter;
+
+  hal::CommandId send(std::size_t machine, const hal::Command& command);
+  [[nodiscard]] hal::CommandStatus status(hal::CommandId id) const;
+  void cancel(std::size_t machine, hal::CommandId id);
+  void finish(std::optional<hal::CommandId>& active, hal::CommandState state, std::string reason);
+  [[nodiscard]] hal::MachineState machine_state(std::size_t machine) const;
+  void check_contacts();
+  void sync_scene();
+
+  const site::Site& site_;
+  TwinOptions options_;
+  WorldState state_;
+  Clock clock_{state_};
+  std::vector<Entry> machines_;
+  std::vector<ExcavatorSpec> excavator_specs_;  // parallel to state_.excavators
+  std::vector<CarrierSpec> carrier_specs_;      // parallel to state_.carriers
+  std::vector<std::string> carrier_ids_;
+  std::unique_ptr<Soil> soil_;
+  std::unique_ptr<class CollisionScene> scene_;
+};
+
+}  // namespace tandem::twin
