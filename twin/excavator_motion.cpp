@@ -73,6 +73,9 @@ Planned plan_dig(const ExcavatorSpec& spec, const ExcavatorState& st, const hal:
                   e.y, start.r, kMinRadius);
     return std::string(buf);
   }
+  if (IkSolution at = solve_tip(spec, base, {e.x, e.y, e.z}, e.theta_w); !at.joints) {
+    return "dig start: " + at.why;
+  }
   Cylindrical end = start;
   end.r = std::max(kMinRadius, start.r - spec.dig_stroke_m);
   // Clear everything between the bucket now and above the start, then go down.

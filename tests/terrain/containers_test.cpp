@@ -66,3 +66,28 @@ TEST(SoilAccounting, TerrainBucketAndBedConserveTheTotal) {
 
 }  // namespace
 }  // namespace tandem::terrain
+
+namespace tandem::terrain {
+namespace {
+
+TEST(Bucket, TiltingOpenGivesUpWhatItCanNoLongerHold) {
+  Bucket b(0.8);
+  b.fill(0.8);
+  EXPECT_DOUBLE_EQ(b.take_above(0.5), 0.3);
+  EXPECT_DOUBLE_EQ(b.volume(), 0.5);
+  EXPECT_DOUBLE_EQ(b.take_above(0.6), 0.0);
+}
+
+TEST(Bed, PartialPourLeavesExactlyTheRest) {
+  Bed bed(3.6, 2.1, 0.85);
+  ASSERT_DOUBLE_EQ(bed.receive(0, 0, 0.4, 2.0), 0.0);
+  const double before = bed.volume();
+  const double out = bed.pour(0.75);
+  EXPECT_NEAR(out, 0.75, 1e-12);
+  EXPECT_NEAR(before - bed.volume(), out, 1e-15);
+  EXPECT_NEAR(bed.pour(10.0), before - out, 1e-12) << "at most what it holds";
+  EXPECT_EQ(bed.volume(), 0.0);
+}
+
+}  // namespace
+}  // namespace tandem::terrain

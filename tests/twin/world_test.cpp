@@ -69,3 +69,102 @@ TEST(World, FullCycleMovesSoilFromTheMoundIntoTheBedAndOntoTheDumpingSite) {
 
 }  // namespace
 }  // namespace tandem::twin
+
+namespace tandem::twin {
+namespace {
+
+using harness::TwinRun;
+
+TEST(World, ADigRecordAboveTheGroundLeavesTheBedEmpty) {
+  TwinRun run;
+  World& w = run.world();
+  const double mound = w.ground_soil_in("mound");
+  run.expect_ok(run.run("zx200", run.pose("initial_pose")));
+  run.expect_ok(run.run("mst110cr_2", run.path("mst110cr_2", "LOAD_PATH")));
+  run.expect_ok(run.run("mst110cr_2", run.swing("mst110cr_2", "SWING_ANGLE_LOADING")));
+  // A record 1.9 m up: the stroke passes over the mound's 1.6 m crest.
+  run.expect_ok(run.run("zx200", hal::Excavate{7.5, 0.0, 1.9, -0.8}));
+  EXPECT_EQ(w.machine("zx200").state().bucket_soil_m3, 0.0);
+  run.expect_ok(run.run("zx200", run.pose("target_release_pose")));
+  run.expect_ok(run.run("zx200", run.release()));
+  EXPECT_EQ(w.machine("mst110cr_2").state().bed_soil_m3, 0.0);
+  EXPECT_EQ(w.ground_soil_in("mound"), mound) << "not a grain moved";
+}
+
+TEST(World, AReleaseWithTheTruckElsewherePutsTheSoilOnTheGround) {
+  TwinRun run;
+  World& w = run.world();
+  const double total = w.soil().total();
+  run.expect_ok(run.run("zx200", run.pose("initial_pose")));
+  run.expect_ok(run.run("zx200", run.excavate("target_excavate_pose")));
+  const double held = w.machine("zx200").state().bucket_soil_m3;
+  ASSERT_GT(held, 0.7);
+  run.expect_ok(run.run("zx200", run.pose("target_release_pose")));
+  const double loading_before = w.ground_soil_in("loading_site");
+  run.expect_ok(run.run("zx200", run.release()));
+  EXPECT_EQ(w.machine("mst110cr_2").state().bed_soil_m3, 0.0) << "the truck is still parked";
+  EXPECT_NEAR(w.ground_soil_in("loading_site") - loading_before, held, 1e-6);
+  EXPECT_LT(std::abs(w.soil().total() - total) / total, kConserved);
+}
+
+TEST(World, SameInputsGiveTheSameStateHashAndRestoreResumesExactly) {
+  auto cycle_hash = [](std::uint64_t seed) {
+    TwinOptions o;
+    o.seed = seed;
+    TwinRun run("assets/sites/paper_site.json", o);
+    run.full_cycle();
+    return run.world().state_hash();
+  };
+  const std::uint64_t a = cycle_hash(7);
+  EXPECT_EQ(a, cycle_hash(7));
+  EXPECT_NE(a, cycle_hash(8)) << "track slip is seeded";
+
+  TwinRun run;
+  run.expect_ok(run.run("zx200", run.pose("initial_pose")));
+  const WorldState saved = run.world().snapshot();
+  const std::uint64_t at_save = run.world().state_hash();
+  run.expect_ok(run.run("zx200", run.excavate("target_excavate_pose")));
+  const std::uint64_t after_dig = run.world().state_hash();
+  run.world().restore(saved);
+  EXPECT_EQ(run.world().state_hash(), at_save);
+  EXPECT_GT(run.world().ground_soil_in("mound"), 9.0) << "the dug soil is back";
+  run.expect_ok(run.run("zx200", run.excavate("target_excavate_pose")));
+  EXPECT_EQ(run.world().state_hash(), after_dig);
+}
+
+TEST(World, SwingingTheBucketLowIntoTheTruckIsReportedAsACollision) {
+  TwinRun run;
+  World& w = run.world();
+  run.expect_ok(run.run("zx200", run.pose("initial_pose")));
+  run.expect_ok(run.run("mst110cr_2", run.path("mst110cr_2", "LOAD_PATH")));
+  ASSERT_TRUE(w.events().empty());
+  // The travel pose (bucket hanging at 0.2 m) swung toward the loading site.
+  const auto& p = std::get<site::JointPose>(run.record("zx200", "initial_pose"));
+  (void)run.run("zx200", hal::ChangePose{{-1.3443, p.boom_joint, p.arm_joint, p.bucket_joint}});
+  ASSERT_FALSE(w.events().empty());
+  const Event& e = w.events().front();
+  EXPECT_EQ(e.kind, "collision");
+  EXPECT_EQ(e.part_a.substr(0, 11), "dump_truck/");
+  EXPECT_EQ(e.part_b.substr(0, 10), "excavator/");
+  EXPECT_GT(e.time, 0.0);
+}
+
+TEST(World, BulletRaysSeeTheGroundAsDugNotAsItWas) {
+  TwinRun run;
+  World& w = run.world();
+  // Straight down onto the mound's crest, where the drag cuts.
+  const Vec3 from{7.6, 0, 10}, to{7.6, 0, -5};
+  const std::optional<double> before = w.ray_test(from, to);
+  ASSERT_TRUE(before);
+  EXPECT_NEAR(10 - *before, w.ground().height_at(7.6, 0), 0.1);
+  run.expect_ok(run.run("zx200", run.pose("initial_pose")));
+  run.expect_ok(run.run("zx200", run.excavate("target_excavate_pose")));
+  run.expect_ok(run.run("zx200", run.pose("hold_soil_while_turning_pose")));
+  const std::optional<double> after = w.ray_test(from, to);
+  ASSERT_TRUE(after);
+  EXPECT_GT(*after, *before + 0.2) << "the accelerator was rebuilt after the cut";
+  EXPECT_NEAR(10 - *after, w.ground().height_at(7.6, 0), 0.1);
+}
+
+}  // namespace
+}  // namespace tandem::twin
