@@ -10,3 +10,7 @@ target_link_libraries(terrain_bench PRIVATE tandem_terrain benchmark::benchmark)
 add_executable(planner_bench planner_bench.cpp)
 tandem_target_options(planner_bench)
 target_link_libraries(planner_bench PRIVATE tandem_planner benchmark::benchmark)
+
+add_executable(twin_bench twin_bench.cpp)
+tandem_target_options(twin_bench)
+target_link_libraries(twin_bench PRIVATE tandem_twin benchmark::benchmark)

@@ -153,6 +153,9 @@ World::World(const site::Site& site, TwinOptions options)
   if (!(options_.step_s > 0 && options_.step_s <= 0.05)) {
     throw std::invalid_argument("twin step must be in (0, 0.05] s");
   }
+  if (options_.relax_every < 1 || options_.collision_every < 0) {
+    throw std::invalid_argument("relax_every must be at least 1, collision_every at least 0");
+  }
   state_.rng.seed(options_.seed);
   soil_ = std::make_unique<Soil>(*this);
   double top = 0;
@@ -328,8 +331,10 @@ void World::step() {
       s.motion = std::monostate{};
     }
   }
-  if (!state_.ground.dirty().empty()) {
-    state_.ground.relax(site_.terrain.repose_rad);
+  ++state_.steps;
+  if (!state_.ground.dirty().empty() &&
+      state_.steps % static_cast<std::uint64_t>(options_.relax_every) == 0) {
+    state_.ground.relax(site_.terrain.repose_rad, options_.relax_tolerance_m);
     scene_->ground_changed();
   }
   for (const Entry& e : machines_) {
@@ -341,7 +346,6 @@ void World::step() {
     if (!why.empty() && !off) state_.events.push_back({state_.time, "left_site", e.id, "", why});
     off = !why.empty();
   }
-  ++state_.steps;
   state_.time = static_cast<double>(state_.steps) * dt;
   if (options_.collision_every > 0 &&
       state_.steps % static_cast<std::uint64_t>(options_.collision_every) == 0) {

@@ -20,10 +20,14 @@
 namespace tandem::twin {
 
 struct TwinOptions {
-  double step_s = 0.01;              ///< physics step (100 Hz)
-  std::uint64_t seed = 1;            ///< all randomness (track slip) comes from here
-  double track_slip = 0.02;          ///< yaw-rate noise of the tracks, relative
-  int collision_every = 5;           ///< steps between contact checks (20 Hz at 100 Hz)
+  double step_s = 0.01;      ///< physics step (100 Hz)
+  std::uint64_t seed = 1;    ///< all randomness (track slip) comes from here
+  double track_slip = 0.02;  ///< yaw-rate noise of the tracks, relative
+  int collision_every = 5;   ///< steps between contact checks (20 Hz at 100 Hz)
+  /// Steps between slope relaxations (10 Hz at 100 Hz): soil slumps over tenths of a
+  /// second, and relaxing after every step mostly re-levels what the edge cuts next.
+  int relax_every = 10;
+  double relax_tolerance_m = 1e-3;   ///< slopes within this of the repose angle are left
   std::filesystem::path root = ".";  ///< URDF paths in the site file are relative to this
 };
 

@@ -248,5 +248,45 @@ TEST(SiteLoader, PointerEscapesSpecialCharacters) {
   EXPECT_NE(at_pointer(r, "/places/0/a~1b~0c"), nullptr);
 }
 
+TEST(SiteLoader, TerrainPilesAndBoundsAreChecked) {
+  json j = paper_site_json();
+  {
+    const SiteLoadResult r = parse_json(j);
+    ASSERT_TRUE(r.site);
+    ASSERT_EQ(r.site->terrain.piles.size(), 1u);
+    EXPECT_EQ(r.site->terrain.piles[0].place, "mound");
+    EXPECT_DOUBLE_EQ(r.site->terrain.cell_size_m, 0.1);
+  }
+  j["terrain"]["piles"][0]["place"] = "moon";
+  j["terrain"]["max"] = json::array({20, 25});
+  j["terrain"]["cell_size_m"] = 0;
+  const SiteLoadResult r = parse_json(j);
+  EXPECT_FALSE(r.site);
+  if (const Diagnostic* d = at_pointer(r, "/terrain/piles/0/place")) {
+    EXPECT_THAT(d->message, HasSubstr("unknown place 'moon'"));
+  }
+  if (const Diagnostic* d = at_pointer(r, "/terrain/cell_size_m")) {
+    EXPECT_THAT(d->message, HasSubstr("0.01 to 2"));
+  }
+  j["terrain"]["cell_size_m"] = 0.1;
+  const SiteLoadResult r2 = parse_json(j);
+  bool zone_outside = false;
+  for (const Diagnostic& d : r2.diagnostics) {
+    zone_outside = zone_outside ||
+                   d.message.find("'dumping_site' leaves the terrain bounds") != std::string::npos;
+  }
+  EXPECT_TRUE(zone_outside);
+}
+
+TEST(SiteLoader, WithoutTerrainTheGroundCoversEveryZone) {
+  json j = paper_site_json();
+  j.erase("terrain");
+  const SiteLoadResult r = parse_json(j);
+  ASSERT_TRUE(r.site);
+  EXPECT_LE(r.site->terrain.min.x, -22.5 - 5);
+  EXPECT_GE(r.site->terrain.max.x, 30 + 5);
+  EXPECT_TRUE(r.site->terrain.piles.empty());
+}
+
 }  // namespace
 }  // namespace tandem::site

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "site/site_loader.hpp"
+#include "twin/record_commands.hpp"
 #include "twin/world.hpp"
 
 namespace tandem::twin::harness {
@@ -37,24 +38,17 @@ class TwinRun {
   }
 
   hal::CommandBody pose(const std::string& name) const {
-    const auto& p = std::get<site::JointPose>(record("zx200", name));
-    return hal::ChangePose{{p.swing_joint, p.boom_joint, p.arm_joint, p.bucket_joint}};
+    return pose_command(std::get<site::JointPose>(record("zx200", name)));
   }
   hal::CommandBody excavate(const std::string& name) const {
-    const auto& p = std::get<site::PositionWithAngle>(record("zx200", name));
-    return hal::Excavate{p.x, p.y, p.z, p.theta_w};
+    return dig_command(std::get<site::PositionWithAngle>(record("zx200", name)));
   }
   hal::CommandBody release() const {
     return hal::ReleaseBucket{
         std::get<site::TargetAngle>(record("zx200", "release_angle")).target_angle};
   }
   hal::CommandBody path(const std::string& model, const std::string& name) const {
-    const auto& w = std::get<site::Waypoints>(record(model, name));
-    hal::FollowWaypoints f;
-    for (std::size_t i = 0; i < w.size(); ++i) {
-      f.waypoints.push_back({w.x[i], w.y[i], w.z[i], w.qx[i], w.qy[i], w.qz[i], w.qw[i]});
-    }
-    return f;
+    return path_command(std::get<site::Waypoints>(record(model, name)));
   }
   hal::CommandBody swing(const std::string& model, const std::string& name) const {
     return hal::Swing{std::get<site::TargetAngle>(record(model, name)).target_angle};

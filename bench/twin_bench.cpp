@@ -1,0 +1,100 @@
+// The twin headless on one core: the real-time factor of the paper's loading cycle
+// (simulated seconds per wall second), with contact checks at 20 Hz (the default) and
+// at every 100 Hz step side by side, and the cost of one physics step while the bucket
+// is in the soil (cut, fill, relaxation of the dirty window, contacts).
+
+#include <chrono>
+
+#include <benchmark/benchmark.h>
+
+#include "site/site_loader.hpp"
+#include "twin/record_commands.hpp"
+#include "twin/world.hpp"
+
+namespace tandem::twin {
+namespace {
+
+const site::Site& paper_site() {
+  static const site::Site site = *site::load_site_file("assets/sites/paper_site.json").site;
+  return site;
+}
+
+template <typename T>
+const T& record(const char* model, const char* name) {
+  return std::get<T>(paper_site().find_record(model, name)->value);
+}
+
+double angle(const char* model, const char* name) {
+  return record<site::TargetAngle>(model, name).target_angle;
+}
+
+// One cycle of the paper's scenario; returns simulated seconds.
+double cycle(World& w) {
+  hal::Machine& ex = w.machine("zx200");
+  hal::Machine& truck = w.machine("mst110cr_2");
+  const double start = w.time();
+  auto pose = [&](const char* name) {
+    (void)run_to_end(w, ex, pose_command(record<site::JointPose>("zx200", name)), 120);
+  };
+  pose("initial_pose");
+  (void)run_to_end(w, truck, path_command(record<site::Waypoints>("mst110cr_2", "LOAD_PATH")), 120);
+  (void)run_to_end(w, truck, hal::Swing{angle("mst110cr_2", "SWING_ANGLE_LOADING")}, 120);
+  (void)run_to_end(
+      w, ex, dig_command(record<site::PositionWithAngle>("zx200", "target_excavate_pose")), 120);
+  pose("hold_soil_while_elevating_pose");
+  pose("target_release_pose");
+  (void)run_to_end(w, ex, hal::ReleaseBucket{angle("zx200", "release_angle")}, 120);
+  pose("initial_pose");
+  (void)run_to_end(w, truck, hal::Swing{angle("mst110cr_2", "SWING_ANGLE_FRONT")}, 120);
+  (void)run_to_end(w, truck, path_command(record<site::Waypoints>("mst110cr_2", "RELEASE_PATH")),
+                   120);
+  (void)run_to_end(w, truck, hal::SetVesselAngle{angle("mst110cr_2", "release_angle_1")}, 120);
+  (void)run_to_end(w, truck, hal::SetVesselAngle{angle("mst110cr_2", "release_angle_2")}, 120);
+  return w.time() - start;
+}
+
+void BM_CycleRealTimeFactor(benchmark::State& state) {
+  TwinOptions o;
+  o.collision_every = static_cast<int>(state.range(0));
+  World w(paper_site(), o);
+  const WorldState start = w.snapshot();
+  double simulated = 0;
+  for (auto _ : state) {
+    w.restore(start);
+    simulated += cycle(w);
+  }
+  state.counters["sim_s_per_cycle"] = simulated / static_cast<double>(state.iterations());
+  // Simulated seconds per wall second: the real-time factor.
+  state.counters["rtf"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_CycleRealTimeFactor)->Arg(5)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_StepWhileDigging(benchmark::State& state) {
+  World w(paper_site(), {});
+  hal::Machine& ex = w.machine("zx200");
+  (void)run_to_end(w, ex, pose_command(record<site::JointPose>("zx200", "initial_pose")), 120);
+  const WorldState before = w.snapshot();
+  std::int64_t steps = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    w.restore(before);
+    const hal::CommandId id = ex.send(
+        {dig_command(record<site::PositionWithAngle>("zx200", "target_excavate_pose")), false});
+    // Step to where the edge enters the soil, then time the steps inside it.
+    while (w.soil().buckets == 0 && ex.status(id).state == hal::CommandState::kRunning) w.step();
+    state.ResumeTiming();
+    while (ex.status(id).state == hal::CommandState::kRunning && ex.state().bucket_soil_m3 < 0.79) {
+      w.step();
+      ++steps;
+    }
+  }
+  state.counters["steps"] = static_cast<double>(steps);
+  state.counters["us_per_step"] = benchmark::Counter(
+      static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_StepWhileDigging)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace tandem::twin
+
+BENCHMARK_MAIN();
