@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <set>
 
 #include <CLI/CLI.hpp>
@@ -15,6 +16,7 @@
 #include "apps/commands.hpp"
 #include "apps/diagnostics_output.hpp"
 #include "apps/files.hpp"
+#include "apps/verify_output.hpp"
 #include "planner/action_sequence_printer.hpp"
 #include "planner/bt_compiler.hpp"
 #include "planner/offline_planner.hpp"
@@ -30,6 +32,7 @@ struct PlanOptions {
   std::string out_dir;
   std::string planner = "offline";
   std::string dialect = "btcpp4";
+  bool verify = true;
 };
 
 int run_plan(const PlanOptions& o) {
@@ -50,6 +53,15 @@ int run_plan(const PlanOptions& o) {
       planner::compile_trees(check.explicit_sequence, *site.site, options, "action_sequence.txt");
   print_diagnostics(std::cout, compiled.diagnostics);
   if (site::has_errors(compiled.diagnostics)) return kFindings;
+  std::optional<planner::VerifyReport> verified;
+  if (o.verify) {
+    std::vector<site::Diagnostic> model_diagnostics;
+    const planner::PlanModel model = planner::model_of_plan(
+        check.explicit_sequence, *site.site, "action_sequence.txt", model_diagnostics);
+    print_diagnostics(std::cout, model_diagnostics);
+    verified = planner::verify_model(model, *site.site);
+    print_verify(std::cout, "action_sequence.txt", *verified);
+  }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -81,9 +93,11 @@ int run_plan(const PlanOptions& o) {
   }
   report["trees"] = trees;
   report["nodes"] = nodes;
+  if (verified) report["verification"] = verify_json(*verified);
+  const int code = !verified || verified->ok() ? kOk : kFindings;
   if (o.out_dir.empty()) {
     std::cout << dump_json(report) << "\n";
-    return kOk;
+    return code;
   }
   std::error_code ec;
   std::filesystem::create_directories(std::filesystem::path(o.out_dir) / "bt", ec);
@@ -104,7 +118,7 @@ int run_plan(const PlanOptions& o) {
   std::cout << "\nwrote " << (dir / "action_sequence.txt").string() << ", " << compiled.trees.size()
             << " trees under " << (dir / "bt").string() << " (" << nodes << " nodes), "
             << (dir / "plan.json").string() << " in " << seconds * 1000 << " ms\n";
-  return kOk;
+  return code;
 }
 
 }  // namespace
@@ -122,6 +136,8 @@ Command add_plan(CLI::App& app) {
   cmd->add_option("--dialect", o->dialect, "Tree dialect")
       ->check(CLI::IsMember({"btcpp4", "ros2-tms"}))
       ->capture_default_str();
+  cmd->add_flag("!--no-verify", o->verify,
+                "Skip the verifier (it runs by default; findings go to plan.json)");
   return [o, cmd]() { return cmd->parsed() ? run_plan(*o) : -1; };
 }
 

@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "planner/bt_compiler.hpp"
+#include "planner/model_checker.hpp"
 #include "planner/offline_planner.hpp"
 #include "planner/plan_checker.hpp"
 #include "site/site_loader.hpp"
@@ -24,6 +25,28 @@ void BM_PlanAndCompileScenario10(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_PlanAndCompileScenario10)->Unit(benchmark::kMillisecond);
+
+// The verifier on scenario 10 (one excavator, two trucks, four trips, two loads each):
+// every interleaving of its 30-odd steps. Goal: under 1 s.
+void BM_VerifyScenario10(benchmark::State& state) {
+  const site::Site site = *site::load_site_file("assets/sites/two_trucks.json").site;
+  OfflinePlan plan = plan_offline(
+      "Use two dump trucks to excavate and transport soil a total of four times. Load soil onto "
+      "each dump truck twice per trip.",
+      site);
+  PlanCheck check = check_plan(*plan.sequence, site);
+  std::vector<site::Diagnostic> diagnostics;
+  const PlanModel model = model_of_plan(check.explicit_sequence, site, "", diagnostics);
+  std::size_t states = 0;
+  for (auto _ : state) {
+    const VerifyReport r = verify_model(model, site);
+    states = r.states;
+    benchmark::DoNotOptimize(r.findings.size());
+  }
+  state.counters["states"] = static_cast<double>(states);
+  state.counters["steps"] = static_cast<double>(model.steps.size());
+}
+BENCHMARK(BM_VerifyScenario10)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace tandem::planner

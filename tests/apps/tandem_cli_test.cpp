@@ -192,4 +192,22 @@ TEST(TandemCli, NodeCatalogMatchesTheRegistrations) {
   EXPECT_EQ(tandem("bt nodes").exit_code, 2);
 }
 
+TEST(TandemCli, VerifyPassesThePaperPlanAndFailsADeadlockWithItsReason) {
+  const CliRun good =
+      tandem("verify assets/plans/paper_fig3.plan --site assets/sites/paper_site.json");
+  EXPECT_EQ(good.exit_code, 0) << good.output;
+  EXPECT_THAT(good.output, HasSubstr("verified"));
+  const std::string plan = write_temp(
+      "deadlock.plan",
+      "1. initial_pose(excavator) depends_on DUMPTRUCK_AT_LOADING_SITE_FLG==true\n"
+      "2. move(dump_truck, loading_site) depends_on EXCAVATOR_INITIAL_POSE_FLG==true\n\n"
+      "EXCAVATOR_INITIAL_POSE_FLG: True when the excavator is in its initial pose.\n"
+      "DUMPTRUCK_AT_LOADING_SITE_FLG: True when the dump truck is at the loading site.\n");
+  const CliRun bad = tandem("verify " + plan);
+  EXPECT_EQ(bad.exit_code, 1) << bad.output;
+  EXPECT_THAT(bad.output, HasSubstr("error: [deadlock] deadlock: excavator waits at step 1"));
+  const CliRun json = tandem("verify " + plan + " --json");
+  EXPECT_THAT(json.output, HasSubstr("\"kind\": \"deadlock\""));
+}
+
 }  // namespace
