@@ -18,6 +18,7 @@ struct GeneratedFlag {
   std::string name;
   FlagMeaning meaning;
   std::string description;
+  bool explicit_effects = false;  ///< the builder writes its effects; none are inferred
 };
 
 class Builder {
@@ -48,10 +49,19 @@ class Builder {
     ensure_initial_pose();
     if (place_[truck] != loading) {
       FlagExpr gate = compare(initial_flag(), true);
-      if (!last_truck_at_loading_.empty() && last_truck_at_loading_ != truck) {
-        gate = conj(std::move(gate), compare(left_flag(last_truck_at_loading_, loading), true));
+      const bool turn = !last_truck_at_loading_.empty() && last_truck_at_loading_ != truck;
+      if (turn) {
+        // Trucks take turns: this one goes in once the excavator is done with the one
+        // before it (its LEFT flag alone may still be true from an earlier visit of
+        // that truck, which would let this one in out of turn) and that one has left.
+        const std::string ready = ready_flag(truck);
+        seq_.steps[last_visit_done_].on_done.push_back({ready, true, {}});
+        gate = conj(conj(std::move(gate), compare(ready, true)),
+                    compare(left_flag(last_truck_at_loading_, loading), true));
       }
       move(truck, loading, std::move(gate), "Move next to the excavator once it is safe.");
+      // Cleared once it is in, not as it starts: the move's gate reads it while it runs.
+      if (turn) seq_.steps.back().on_done.push_back({ready_flag(truck), false, {}});
     }
     last_truck_at_loading_ = truck;
     ++trips_[truck];
@@ -68,6 +78,7 @@ class Builder {
     }
     add(excavator(), "initial_pose", {}, std::nullopt,
         "Return to the initial pose so that the truck may leave.");
+    last_visit_done_ = seq_.steps.size() - 1;
     in_initial_ = true;
     loaded_[truck] = true;
   }
@@ -105,6 +116,12 @@ class Builder {
   }
 
   void level(const std::optional<std::string>& truck, const std::string& place) {
+    // Leveling the bed of a truck just loaded: stay at the truck, so the initial pose
+    // that would let it leave comes only after the leveling.
+    if (truck && ok() && !seq_.steps.empty() && seq_.steps.size() - 1 == last_visit_done_ &&
+        seq_.steps.back().skill == "initial_pose" && seq_.steps.back().on_done.empty()) {
+      seq_.steps.pop_back();
+    }
     if (truck) {
       const std::string loading = place_of_kind(PlaceKind::kLoadingSite);
       add(excavator(), "level", {*truck}, compare(at_flag(*truck, loading), true),
@@ -147,6 +164,10 @@ class Builder {
       for (const auto& [truck, trips] : trips_) drop_flag(loaded_flag(truck));
     }
     for (const GeneratedFlag& f : flags_) {
+      if (f.explicit_effects) {
+        seq_.flags.push_back({f.name, f.description, {}});
+        continue;
+      }
       for (const InferredEffect& e : infer_effects(seq_, site_, f.name, f.meaning)) {
         Step& s = seq_.steps[e.step_index];
         (e.on_start ? s.on_start : s.on_done).push_back(e.effect);
@@ -296,6 +317,19 @@ class Builder {
         "EXCAVATOR_LOADED_" + machine_word(truck) + "_FLG", {Predicate::kLoaded, truck, ""},
         "True when the excavator has loaded " + truck + " on this trip; False once it has dumped.");
   }
+  std::string ready_flag(const std::string& truck) {
+    const std::string name = "EXCAVATOR_READY_FOR_" + machine_word(truck) + "_FLG";
+    const bool known = std::any_of(flags_.begin(), flags_.end(),
+                                   [&](const GeneratedFlag& f) { return f.name == name; });
+    if (!known) {
+      flags_.push_back({name,
+                        {},
+                        "True when the excavator is done with the truck before " + truck +
+                            " and ready to load it; False once " + truck + " is in.",
+                        true});
+    }
+    return name;
+  }
   std::string left_flag(const std::string& truck, const std::string& place) {
     return remember(machine_word(truck) + "_LEFT_" + upper(place) + "_FLG",
                     {Predicate::kLeft, truck, place},
@@ -310,6 +344,7 @@ class Builder {
   std::map<std::string, bool> loaded_;
   bool in_initial_ = false;
   std::string last_truck_at_loading_;
+  std::size_t last_visit_done_ = 0;   // the initial_pose step ending the last loading visit
   std::map<std::string, int> trips_;  // loading visits per truck
   std::vector<GeneratedFlag> flags_;
   ActionSequence seq_;

@@ -187,9 +187,9 @@ TEST(ModelChecker, DumpingAKnownEmptyTruckIsUnsafe) {
   EXPECT_TRUE(empty);
 }
 
-// Scenarios 7 and 10 are left out: the verifier finds real defects in the offline
-// planner's plans for them (a truck can leave before the bed is leveled; a stale
-// LEFT_LOADING_SITE flag lets the second truck in out of turn). See the notes.
+// Scenarios 7 and 10 were where the verifier first found defects in the offline
+// planner (a truck could leave before its bed was leveled; a stale LEFT flag let the
+// second truck in out of turn, and then the three machines deadlocked).
 TEST(ModelChecker, OfflinePlansOfThePapersScenariosVerify) {
   const site::Site two = *site::load_site_file("assets/sites/two_trucks.json").site;
   // The paper's Table III instructions (scenarios 1-10).
@@ -208,7 +208,11 @@ TEST(ModelChecker, OfflinePlansOfThePapersScenariosVerify) {
       {"Repeat the excavation and dumping sequence twice using the same excavator\xE2\x80\x93"
        "dump truck pair.",
        &paper_site()},
-      {"Load soil onto each of the two dump trucks once and transport it.", &two}};
+      {"Load soil onto each of the two dump trucks once and transport it.", &two},
+      {"Use two dump trucks to excavate and transport soil a total of four times. Load soil onto "
+       "each dump truck "
+       "twice per trip.",
+       &two}};
   for (const auto& [instruction, site] : cases) {
     const OfflinePlan plan = plan_offline(instruction, *site);
     ASSERT_TRUE(plan.sequence) << instruction;

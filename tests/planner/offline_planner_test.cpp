@@ -92,9 +92,10 @@ INSTANTIATE_TEST_SUITE_P(
                  "Load soil onto the dump truck, level the soil on its bed, and then move "
                  "it to the dumping site to unload.",
                  kPaper,
+                 // Leveling straight after the load: the truck may leave only after it.
                  {"excavator:initial_pose", "dump_truck:move", "excavator:excavate_and_release",
-                  "excavator:initial_pose", "excavator:level", "excavator:initial_pose",
-                  "dump_truck:move", "dump_truck:dump_soil"}},
+                  "excavator:level", "excavator:initial_pose", "dump_truck:move",
+                  "dump_truck:dump_soil"}},
         Scenario{"s8",
                  "Repeat the excavation and dumping sequence twice using the same "
                  "excavator\xE2\x80\x93"
