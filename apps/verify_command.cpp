@@ -1,4 +1,5 @@
-// tandem verify PLAN.txt --site SITE [--json]: every interleaving of the plan's steps.
+// tandem verify PLAN.txt | TREE.xml... --site SITE [--json]: every interleaving of the
+// plan's steps, or of the trees' gated blocks.
 
 #include <iostream>
 #include <memory>
@@ -10,22 +11,29 @@
 #include "apps/verify_output.hpp"
 #include "planner/action_sequence_parser.hpp"
 #include "planner/plan_checker.hpp"
+#include "planner/tree_lifter.hpp"
 #include "site/site_loader.hpp"
 
 namespace tandem::apps {
 namespace {
 
 struct VerifyOptions {
-  std::string plan;
+  std::vector<std::string> files;
   std::string site = "assets/sites/paper_site.json";
   bool json = false;
 };
 
+bool is_xml(const std::string& f) {
+  return f.size() > 4 && f.compare(f.size() - 4, 4, ".xml") == 0;
+}
+
 int run_verify(const VerifyOptions& o) {
   std::vector<site::Diagnostic> diagnostics;
+  const std::string label =
+      o.files.size() == 1 ? o.files[0] : std::to_string(o.files.size()) + " trees";
   auto fail = [&](int code) {
     if (o.json) {
-      std::cout << dump_json({{"file", o.plan},
+      std::cout << dump_json({{"file", label},
                               {"ok", false},
                               {"diagnostics", diagnostics_json(diagnostics)}})
                 << "\n";
@@ -34,32 +42,47 @@ int run_verify(const VerifyOptions& o) {
     }
     return code;
   };
-  const auto text = site::read_text_file(o.plan);
-  if (!text) {
-    diagnostics.push_back({site::Severity::kError, o.plan, 0, 0, "", "cannot read the file"});
+  std::vector<planner::TreeSource> sources;
+  for (const std::string& f : o.files) {
+    const auto text = site::read_text_file(f);
+    if (!text) {
+      diagnostics.push_back({site::Severity::kError, f, 0, 0, "", "cannot read the file"});
+      return fail(kUsage);
+    }
+    sources.push_back({f, *text});
+  }
+  const bool trees = is_xml(o.files[0]);
+  if (!trees && o.files.size() > 1) {
+    diagnostics.push_back({site::Severity::kError, o.files[1], 0, 0, "",
+                           "verify takes one plan, or tree files (.xml)"});
     return fail(kUsage);
   }
   site::SiteLoadResult loaded = site::load_site_file(o.site);
   diagnostics = loaded.diagnostics;
   if (!loaded.site) return fail(kFindings);
-  planner::ParseResult parsed = planner::parse_action_sequence(*text, o.plan);
-  diagnostics.insert(diagnostics.end(), parsed.diagnostics.begin(), parsed.diagnostics.end());
-  if (!parsed.sequence) return fail(kFindings);
-  planner::PlanCheck check = planner::check_plan(*parsed.sequence, *loaded.site, o.plan);
-  diagnostics.insert(diagnostics.end(), check.diagnostics.begin(), check.diagnostics.end());
-  if (site::has_errors(diagnostics)) return fail(kFindings);
-  const planner::PlanModel model =
-      planner::model_of_plan(check.explicit_sequence, *loaded.site, o.plan, diagnostics);
+  planner::PlanModel model;
+  if (trees) {
+    model = planner::lift_trees(sources, *loaded.site, diagnostics);
+  } else {
+    planner::ParseResult parsed = planner::parse_action_sequence(sources[0].xml, sources[0].file);
+    diagnostics.insert(diagnostics.end(), parsed.diagnostics.begin(), parsed.diagnostics.end());
+    if (!parsed.sequence) return fail(kFindings);
+    planner::PlanCheck check = planner::check_plan(*parsed.sequence, *loaded.site, sources[0].file);
+    diagnostics.insert(diagnostics.end(), check.diagnostics.begin(), check.diagnostics.end());
+    if (site::has_errors(diagnostics)) return fail(kFindings);
+    model =
+        planner::model_of_plan(check.explicit_sequence, *loaded.site, sources[0].file, diagnostics);
+  }
   if (site::has_errors(diagnostics)) return fail(kFindings);
   const planner::VerifyReport report = planner::verify_model(model, *loaded.site);
   if (o.json) {
     nlohmann::json j = verify_json(report);
-    j["file"] = o.plan;
+    j["file"] = label;
     j["diagnostics"] = diagnostics_json(diagnostics);
     std::cout << dump_json(j) << "\n";
   } else {
     print_diagnostics(std::cout, diagnostics);
-    print_verify(std::cout, o.plan, report);
+    print_verify(std::cout, label, report);
   }
   return report.ok() ? kOk : kFindings;
 }
@@ -71,7 +94,9 @@ Command add_verify(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "verify",
       "Explore every interleaving of a plan: deadlocks, unsafe states, races, redundant flags");
-  cmd->add_option("plan", options->plan, "Action Sequence text file")->required();
+  cmd->add_option("files", options->files,
+                  "An Action Sequence file, or behavior-tree XML files (one per machine)")
+      ->required();
   cmd->add_option("--site", options->site, "Site file")->capture_default_str();
   cmd->add_flag("--json", options->json, "Print the report as JSON");
   return [options, cmd]() { return cmd->parsed() ? run_verify(*options) : -1; };

@@ -1,7 +1,8 @@
 # Fuzz targets. With TANDEM_FUZZ (clang) they link libFuzzer; otherwise they link a
 # replay driver and their seed corpus runs as a test.
 set(TANDEM_FUZZERS action_sequence:tandem_planner site_loader:tandem_site
-    tree_xml:tandem_executor script:tandem_executor instruction:tandem_planner)
+    tree_xml:tandem_executor script:tandem_executor instruction:tandem_planner
+    tree_lifter:tandem_planner)
 foreach(entry ${TANDEM_FUZZERS})
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 name)

@@ -60,6 +60,10 @@ class Checker {
     for (const site::Place& p : site.places) place_names_.push_back(p.name);
     // Flags: every one a gate reads or a step writes, and every default flag.
     for (const site::DefaultFlag& d : site.default_flags) flag_index(d.name);
+    for (const Effect& e : model.initial_writes) {
+      flag_index(e.flag);
+      writers_[e.flag];  // known, though no step writes it
+    }
     for (const ModelStep& s : model.steps) {
       if (s.gate) {
         std::set<std::string> read;
@@ -116,6 +120,11 @@ class Checker {
     }
     s.soil.assign(place_names_.size(), 0);
     s.flags = initial_flags_;
+    for (const Effect& e : model_.initial_writes) {
+      auto it = std::find(flag_names_.begin(), flag_names_.end(), e.flag);
+      if (it != flag_names_.end())
+        s.flags[static_cast<std::size_t>(it - flag_names_.begin())] = e.value;
+    }
     // A machine the plan does not use stays parked in its travel (initial) pose.
     for (std::size_t m = 0; m < s.machines.size(); ++m)
       s.machines[m].initial_pose = steps_of_[m].empty();

@@ -41,7 +41,10 @@ struct ModelStep {
 
 struct PlanModel {
   std::vector<ModelStep> steps;  ///< in plan order; each machine runs its own in order
-  std::string source;            ///< file, for messages
+  /// Writes every tree makes as it starts, before its first gate or action (its flags'
+  /// initial values): applied before any step, as trees start together.
+  std::vector<Effect> initial_writes;
+  std::string source;  ///< file, for messages
 };
 
 /// The model of an Action Sequence whose effects are explicit (PlanCheck's
