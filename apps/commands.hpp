@@ -21,6 +21,7 @@ Command add_bt(CLI::App& app);
 Command add_compile(CLI::App& app);
 Command add_plan(CLI::App& app);
 Command add_verify(CLI::App& app);
+Command add_normalize(CLI::App& app);
 
 /// Prints the node catalog (exactly one of json / groot); the exit code.
 int print_node_catalog(bool json, bool groot);

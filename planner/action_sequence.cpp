@@ -32,6 +32,22 @@ void collect_flags(const FlagExpr& expr, std::set<std::string>& out) {
   for (const FlagExpr& e : expr.operands) collect_flags(e, out);
 }
 
+std::optional<FlagExpr> without_flag(const FlagExpr& e, const std::string& flag) {
+  if (e.kind == FlagExpr::Kind::kCompare || e.kind == FlagExpr::Kind::kFlag) {
+    if (e.flag == flag) return std::nullopt;
+    return e;
+  }
+  if (e.kind != FlagExpr::Kind::kAnd) return e;
+  FlagExpr out = e;
+  out.operands.clear();
+  for (const FlagExpr& o : e.operands) {
+    if (auto kept = without_flag(o, flag)) out.operands.push_back(std::move(*kept));
+  }
+  if (out.operands.empty()) return std::nullopt;
+  if (out.operands.size() == 1) return out.operands.front();
+  return out;
+}
+
 bool evaluate(const FlagExpr& expr,
               const std::function<std::optional<site::FlagValue>(std::string_view)>& lookup) {
   switch (expr.kind) {

@@ -103,6 +103,11 @@ struct ActionSequence {
 /// Every flag the expression reads.
 void collect_flags(const FlagExpr& expr, std::set<std::string>& out);
 
+/// `expr` without its tests of `flag` where they are conjuncts (a conjunction left
+/// empty becomes nullopt). Tests under `or` or `not` stay: they cannot be dropped
+/// without changing what the rest means.
+[[nodiscard]] std::optional<FlagExpr> without_flag(const FlagExpr& expr, const std::string& flag);
+
 /// Evaluates with ROS2-TMS ConditionalExpression semantics: a flag that `lookup`
 /// cannot find compares as the empty string (so `F==false` is false for a missing F).
 [[nodiscard]] bool evaluate(

@@ -373,6 +373,16 @@ VerifyReport Checker::run() {
   std::vector<bool> started(model_.steps.size(), false);
   const std::size_t nf = flag_names_.size();
   std::vector<std::vector<char>> equal(nf, std::vector<char>(nf, 1));
+  // ordered[a][b]: step a has acted whenever step b has started (other machines only).
+  const std::size_t ns = model_.steps.size();
+  std::vector<std::vector<char>> ordered(ns, std::vector<char>(ns, 1));
+  std::vector<std::size_t> position(ns), owner(ns);
+  for (std::size_t m = 0; m < steps_of_.size(); ++m) {
+    for (std::size_t k = 0; k < steps_of_[m].size(); ++k) {
+      position[steps_of_[m][k]] = k;
+      owner[steps_of_[m][k]] = m;
+    }
+  }
   auto flag_value = [this](const State& st, std::size_t f) { return value(st, f); };
   {
     std::vector<std::string> found;
@@ -385,6 +395,19 @@ VerifyReport Checker::run() {
       break;
     }
     const State s = states_[i];  // a copy: states_ grows below
+    for (std::size_t b = 0; b < ns; ++b) {
+      const MachineState& mb = s.machines[owner[b]];
+      const bool b_started = mb.pc > static_cast<int>(position[b]) ||
+                             (mb.pc == static_cast<int>(position[b]) && mb.phase >= 1);
+      if (!b_started) continue;
+      for (std::size_t a = 0; a < ns; ++a) {
+        if (!ordered[a][b] || owner[a] == owner[b]) continue;
+        const MachineState& ma = s.machines[owner[a]];
+        const bool a_acted = ma.pc > static_cast<int>(position[a]) ||
+                             (ma.pc == static_cast<int>(position[a]) && ma.phase == 2);
+        if (!a_acted) ordered[a][b] = 0;
+      }
+    }
     // Flags are compared where no step is between its effect and its end: a flag a
     // step writes on_done lags the site by that one transition, which is no difference
     // in what it stands for.
@@ -448,6 +471,11 @@ VerifyReport Checker::run() {
       report(Finding::Kind::kDeadlock, true, "deadlock: " + waiting, trace(i));
   }
   report_.states = states_.size();
+  for (std::size_t a = 0; a < ns; ++a) {
+    for (std::size_t b = 0; b < ns; ++b) {
+      if (owner[a] != owner[b] && ordered[a][b]) report_.orders.emplace_back(a, b);
+    }
+  }
   for (std::size_t k = 0; k < model_.steps.size(); ++k) {
     if (!started[k] && report_.complete) {
       report(Finding::Kind::kNeverRuns, false,

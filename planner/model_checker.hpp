@@ -47,6 +47,9 @@ struct VerifyReport {
   std::size_t transitions = 0;
   bool complete = true;  ///< false when max_states cut the search short
   std::vector<std::string> redundant_flags;
+  /// Cross-machine orders that hold in every interleaving: (a, b), indices into the
+  /// model's steps, when step a has always acted before step b starts.
+  std::vector<std::pair<std::size_t, std::size_t>> orders;
   [[nodiscard]] bool ok() const;
 };
 

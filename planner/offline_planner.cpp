@@ -181,28 +181,11 @@ class Builder {
   // Removes a generated flag and every comparison on it.
   void drop_flag(const std::string& name) {
     for (Step& s : seq_.steps) {
-      if (s.depends_on) s.depends_on = without(*s.depends_on, name);
+      if (s.depends_on) s.depends_on = without_flag(*s.depends_on, name);
     }
     flags_.erase(std::remove_if(flags_.begin(), flags_.end(),
                                 [&](const GeneratedFlag& f) { return f.name == name; }),
                  flags_.end());
-  }
-
-  // `e` without its comparisons on `flag` (an empty conjunction becomes nullopt).
-  static std::optional<FlagExpr> without(const FlagExpr& e, const std::string& flag) {
-    if (e.kind == FlagExpr::Kind::kCompare) {
-      if (e.flag == flag) return std::nullopt;
-      return e;
-    }
-    if (e.kind != FlagExpr::Kind::kAnd) return e;
-    FlagExpr out = e;
-    out.operands.clear();
-    for (const FlagExpr& o : e.operands) {
-      if (auto kept = without(o, flag)) out.operands.push_back(std::move(*kept));
-    }
-    if (out.operands.empty()) return std::nullopt;
-    if (out.operands.size() == 1) return out.operands.front();
-    return out;
   }
 
   void add(const std::string& machine, const std::string& skill, std::vector<std::string> args,
