@@ -110,6 +110,13 @@ class Checker {
   bool is_truck(std::size_t m) const {
     return site_.machines[m].type == site::MachineType::kDumpTruck;
   }
+  bool is_exclusive(int i) const {
+    if (i == kNowhere) return false;
+    const auto& listed = site_.safety.exclusive_places;
+    if (!listed) return is_loading(i);
+    return std::find(listed->begin(), listed->end(), place_names_[static_cast<std::size_t>(i)]) !=
+           listed->end();
+  }
 
   State initial_state() const {
     State s;
@@ -231,7 +238,7 @@ State Checker::apply(const State& from, const Event& e, std::vector<std::string>
         ms.dest = place_index(step.place);
         break;
       case ModelSkill::kDumpSoil:
-        if (ms.loads == 0)
+        if (ms.loads == 0 && site_.safety.dump_needs_load)
           found.push_back(who + " dumps while empty (step " + std::to_string(step.number) + ")");
         break;
       case ModelSkill::kOther:
@@ -264,7 +271,7 @@ State Checker::apply(const State& from, const Event& e, std::vector<std::string>
       }
       if (truck >= 0) {
         MachineState& ts = s.machines[static_cast<std::size_t>(truck)];
-        if (ts.dest != kNowhere || !is_loading(ts.place)) {
+        if ((ts.dest != kNowhere || !is_loading(ts.place)) && site_.safety.release_needs_truck) {
           found.push_back(
               who + " releases soil toward " + machine_ids_[static_cast<std::size_t>(truck)] +
               ", which is not in the loading zone (step " + std::to_string(step.number) + ")");
@@ -275,7 +282,7 @@ State Checker::apply(const State& from, const Event& e, std::vector<std::string>
                  at != kNowhere && !is_loading(at)) {
         s.soil[static_cast<std::size_t>(at)] =
             std::min(options_.max_loads, s.soil[static_cast<std::size_t>(at)] + 1);
-      } else {
+      } else if (site_.safety.release_needs_truck) {
         found.push_back(who + " releases soil at " +
                         (step.release_place.empty() ? step.release_truck : step.release_place) +
                         " with no truck there (step " + std::to_string(step.number) + ")");
@@ -292,16 +299,17 @@ State Checker::apply(const State& from, const Event& e, std::vector<std::string>
 }
 
 void Checker::check_state(const State& s, std::vector<std::string>& found) const {
+  const site::SafetyRules& rules = site_.safety;
   bool all_initial = true;
   for (std::size_t m = 0; m < s.machines.size(); ++m) {
     if (site_.machines[m].type == site::MachineType::kExcavator && !s.machines[m].initial_pose)
       all_initial = false;
   }
-  std::map<int, std::vector<std::string>> in_loading;
+  std::map<int, std::vector<std::string>> inside;  // exclusive place -> machines there or entering
   for (std::size_t m = 0; m < s.machines.size(); ++m) {
     const MachineState& ms = s.machines[m];
-    if (!is_truck(m)) continue;
-    if (ms.dest != kNowhere && (is_loading(ms.place) || is_loading(ms.dest)) && !all_initial) {
+    if (is_truck(m) && rules.truck_moves_need_initial_pose && ms.dest != kNowhere &&
+        (is_loading(ms.place) || is_loading(ms.dest)) && !all_initial) {
       found.push_back(machine_ids_[m] +
                       (is_loading(ms.dest)
                            ? " enters " + place_names_[static_cast<std::size_t>(ms.dest)]
@@ -309,11 +317,11 @@ void Checker::check_state(const State& s, std::vector<std::string>& found) const
                       " while the excavator is not in its initial pose");
     }
     const int there = ms.dest != kNowhere ? ms.dest : ms.place;
-    if (is_loading(there)) in_loading[there].push_back(machine_ids_[m]);
+    if (is_exclusive(there)) inside[there].push_back(machine_ids_[m]);
   }
-  for (const auto& [at, trucks] : in_loading) {
-    if (trucks.size() > 1) {
-      found.push_back(trucks[0] + " and " + trucks[1] + " are in " +
+  for (const auto& [at, machines] : inside) {
+    if (machines.size() > 1) {
+      found.push_back(machines[0] + " and " + machines[1] + " are in " +
                       place_names_[static_cast<std::size_t>(at)] + " at once");
     }
   }

@@ -179,6 +179,20 @@ struct TerrainSpec {
   std::vector<Pile> piles;
 };
 
+/// What the verifier treats as unsafe (the site file's `safety` member); all on by
+/// default.
+struct SafetyRules {
+  /// A truck enters or leaves a loading zone only while every excavator is in its
+  /// initial pose.
+  bool truck_moves_need_initial_pose = true;
+  /// An excavator releases toward a truck only while it stands in the loading zone.
+  bool release_needs_truck = true;
+  /// A truck known to be empty does not dump.
+  bool dump_needs_load = true;
+  /// Places that hold one machine at a time; unset means every loading site.
+  std::optional<std::vector<std::string>> exclusive_places;
+};
+
 class Site {
  public:
   std::string name;
@@ -191,6 +205,7 @@ class Site {
   std::vector<DefaultFlag> default_flags;
   std::vector<WriteRule> write_rules;
   TerrainSpec terrain;
+  SafetyRules safety;
 
   [[nodiscard]] const Place* find_place(std::string_view name) const;
   /// By name or synonym (case-insensitive, spaces and underscores alike).

@@ -228,5 +228,45 @@ TEST(ModelChecker, OfflinePlansOfThePapersScenariosVerify) {
   }
 }
 
+TEST(ModelChecker, SafetyRulesComeFromTheSiteFile) {
+  auto text = site::read_text_file("assets/sites/two_trucks.json");
+  ASSERT_TRUE(text);
+  auto with_safety = [&](const std::string& member) {
+    std::string t = *text;
+    t.insert(t.rfind('}'), ", \"safety\": " + member + "\n");
+    site::SiteLoadResult r = site::parse_site(t, "two_trucks.json");
+    EXPECT_TRUE(r.site) << (r.diagnostics.empty() ? "" : r.diagnostics[0].format());
+    return *r.site;
+  };
+  const std::string plan =
+      "1. move(dump_truck_1, dumping_site)\n2. move(dump_truck_2, dumping_site)\n3. "
+      "dump_soil(dump_truck_1)\n"
+      "4. dump_soil(dump_truck_1)\n";
+  auto safety_messages = [&](const site::Site& site) {
+    std::vector<std::string> out;
+    for (const Finding& f : verify_text(plan, site).findings) {
+      if (f.kind == Finding::Kind::kSafety) out.push_back(f.message);
+    }
+    return out;
+  };
+  const site::Site strict = with_safety("{\"exclusive_places\": [\"dumping_site\"]}");
+  EXPECT_THAT(
+      safety_messages(strict),
+      ::testing::UnorderedElementsAre("dump_truck_1 and dump_truck_2 are in dumping_site at once",
+                                      "dump_truck_1 dumps while empty (step 4)"));
+  const site::Site lax = with_safety("{\"dump_needs_load\": false}");
+  EXPECT_THAT(safety_messages(lax), ::testing::IsEmpty())
+      << "the dumping site is not exclusive by default";
+
+  std::string t = *text;
+  t.insert(t.rfind('}'), ", \"safety\": {\"exclusive_places\": [\"moon\"]}\n");
+  const site::SiteLoadResult bad = site::parse_site(t, "two_trucks.json");
+  EXPECT_FALSE(bad.site);
+  bool named = false;
+  for (const auto& d : bad.diagnostics)
+    named = named || (d.pointer == "/safety/exclusive_places/0");
+  EXPECT_TRUE(named);
+}
+
 }  // namespace
 }  // namespace tandem::planner
