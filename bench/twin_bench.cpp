@@ -4,10 +4,13 @@
 // is in the soil (cut, fill, relaxation of the dirty window, contacts).
 
 #include <chrono>
+#include <cmath>
+#include <random>
 
 #include <benchmark/benchmark.h>
 
 #include "site/site_loader.hpp"
+#include "twin/lidar.hpp"
 #include "twin/record_commands.hpp"
 #include "twin/world.hpp"
 
@@ -93,6 +96,61 @@ void BM_StepWhileDigging(benchmark::State& state) {
       static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_StepWhileDigging)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same 4,096 rays from the loading-site pole, through both ray casters: ours
+// (pyramid over the heightfield, boxes, bed soil) and Bullet's rayTest (with its
+// accelerator built). Read the ratio of the two per-ray times.
+struct RaySet {
+  World world{paper_site(), {}};
+  std::vector<Vec3> dirs;
+  Vec3 origin{8, -9, 7};
+  RaySet() {
+    hal::Machine& truck = world.machine("mst110cr_2");
+    (void)run_to_end(world, truck, path_command(record<site::Waypoints>("mst110cr_2", "LOAD_PATH")),
+                     120);
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> az(-M_PI, M_PI), el(-1.0, -0.09);
+    for (int k = 0; k < 4096; ++k) {
+      const double a = az(rng), e = el(rng);
+      dirs.push_back({std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e)});
+    }
+  }
+};
+
+void BM_RayMarch(benchmark::State& state) {
+  static RaySet set;
+  const RayCaster caster(set.world.scene_view());
+  for (auto _ : state) {
+    for (const Vec3& d : set.dirs) benchmark::DoNotOptimize(caster.cast(set.origin, d, 40));
+  }
+  state.counters["rays"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * set.dirs.size()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RayMarch)->Unit(benchmark::kMicrosecond);
+
+void BM_BulletRayTest(benchmark::State& state) {
+  static RaySet set;
+  (void)set.world.ray_test(set.origin, {0, 0, 0});  // builds the accelerator once
+  for (auto _ : state)
+    benchmark::DoNotOptimize(set.world.ray_test(set.origin, set.dirs, 40).size());
+  state.counters["rays"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * set.dirs.size()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_BulletRayTest)->Unit(benchmark::kMicrosecond);
+
+// One 32 x 1,024 scan from the pole (casting only; bench/sensing_bench adds the flags).
+void BM_Scan32x1024(benchmark::State& state) {
+  static RaySet set;
+  site::LidarSpec spec = paper_site().sensors.at(0);
+  spec.channels = 32;
+  spec.columns = 1024;
+  std::mt19937_64 rng(1);
+  for (auto _ : state) {
+    const RayCaster caster(set.world.scene_view());
+    benchmark::DoNotOptimize(scan(set.world, caster, spec, rng).points.size());
+  }
+}
+BENCHMARK(BM_Scan32x1024)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace tandem::twin

@@ -130,6 +130,14 @@ enum class SensingRuleKind {
 [[nodiscard]] std::string_view to_string(SensingRuleKind kind);
 [[nodiscard]] std::optional<SensingRuleKind> parse_sensing_rule_kind(std::string_view text);
 
+/// The inside of a container sensing measures (a truck's bed): size, and floor height
+/// above the ground with the container level.
+struct ContainerGeometry {
+  double length_m = 0, width_m = 0;
+  double floor_m = 0;  ///< floor above the ground
+  double wall_m = 0;   ///< wall height above the floor
+};
+
 /// How sensing computes a default flag from point clouds.
 struct SensingRule {
   SensingRuleKind kind = SensingRuleKind::kObjectInZone;
@@ -140,8 +148,24 @@ struct SensingRule {
   int min_points = 0;       ///< For kObjectInZone: cluster size to count as present.
   double min_height_m = 0;  ///< For kObjectInZone: cluster top height band.
   double max_height_m = 0;
-  double rate_hz = 1;    ///< How often sensing recomputes the flag.
-  double latency_s = 0;  ///< Processing delay between the scan and the write.
+  double rate_hz = 1;                          ///< How often sensing recomputes the flag.
+  double latency_s = 0;                        ///< Processing delay between the scan and the write.
+  std::optional<ContainerGeometry> container;  ///< For kContainerVolume: the bed measured.
+  std::string sensor;  ///< LiDAR whose scans it reads; empty: the site's first.
+};
+
+/// A LiDAR on the site or on a machine. Angles in degrees as data sheets give them.
+struct LidarSpec {
+  std::string name;
+  std::string mount;                  ///< machine id it rides on, or empty for a fixed mount
+  double x = 0, y = 0, z = 0;         ///< in the site frame, or the machine's frame when mounted
+  double yaw_deg = 0, pitch_deg = 0;  ///< pitch > 0 tilts the sensor's axis up
+  int channels = 32, columns = 1024;
+  double vfov_min_deg = -30, vfov_max_deg = 10, hfov_deg = 360;
+  double range_m = 60;
+  double noise_m = 0.01;  ///< standard deviation of the range noise
+  double dropout = 0;     ///< share of returns lost
+  double rate_hz = 10;
 };
 
 /// A flag that exists before any plan: owned by one writer (sensing for SENSING_*).
@@ -206,6 +230,7 @@ class Site {
   std::vector<WriteRule> write_rules;
   TerrainSpec terrain;
   SafetyRules safety;
+  std::vector<LidarSpec> sensors;
 
   [[nodiscard]] const Place* find_place(std::string_view name) const;
   /// By name or synonym (case-insensitive, spaces and underscores alike).

@@ -61,7 +61,7 @@ SiteLoadResult parse_site(std::string_view text, const std::string& source) {
   if (!in.expect_object(root, "")) return result;
   in.check_keys(root, "",
                 {"name", "description", "conventions", "places", "machines", "records", "paths",
-                 "default_flags", "write_permissions", "terrain", "safety"});
+                 "default_flags", "write_permissions", "terrain", "safety", "sensors"});
   Site site;
   site.source = source;
   site.name = in.string(root, "", "name", true).value_or("");
@@ -75,6 +75,7 @@ SiteLoadResult parse_site(std::string_view text, const std::string& source) {
   parse_write_rules(in, root, site, where);
   parse_terrain(in, root, site, where);
   parse_safety(in, root, site);
+  parse_sensors(in, root, site);
   check_site(in, site, where);
   if (!has_errors(result.diagnostics)) result.site = std::move(site);
   return result;

@@ -170,9 +170,10 @@ void parse_default_flags(JsonReader& in, const json& root, Site& site, SitePoint
       const std::string rp = pointer_append(here, "rule");
       rule_ok = in.expect_object(*r, rp);
       if (rule_ok) {
-        in.check_keys(*r, rp,
-                      {"kind", "place", "machine_type", "threshold_m3", "hysteresis_m3",
-                       "min_points", "min_height_m", "max_height_m", "rate_hz", "latency_s"});
+        in.check_keys(
+            *r, rp,
+            {"kind", "place", "machine_type", "threshold_m3", "hysteresis_m3", "min_points",
+             "min_height_m", "max_height_m", "rate_hz", "latency_s", "container", "sensor"});
         SensingRule rule;
         auto kind_text = in.string(*r, rp, "kind", true);
         auto place = in.string(*r, rp, "place", true);
@@ -214,6 +215,30 @@ void parse_default_flags(JsonReader& in, const json& root, Site& site, SitePoint
         }
         if (rule.latency_s < 0 || rule.hysteresis_m3 < 0 || rule.threshold_m3 < 0) {
           in.error(rp, "latency_s, threshold_m3 and hysteresis_m3 must not be negative");
+          rule_ok = false;
+        }
+        rule.sensor = in.string(*r, rp, "sensor", false).value_or("");
+        if (const json* c = in.member(*r, rp, "container", false)) {
+          const std::string cp = pointer_append(rp, "container");
+          if (in.expect_object(*c, cp)) {
+            in.check_keys(*c, cp, {"length_m", "width_m", "floor_m", "wall_m"});
+            ContainerGeometry g;
+            g.length_m = in.number(*c, cp, "length_m", true).value_or(0);
+            g.width_m = in.number(*c, cp, "width_m", true).value_or(0);
+            g.floor_m = in.number(*c, cp, "floor_m", true).value_or(0);
+            g.wall_m = in.number(*c, cp, "wall_m", true).value_or(0);
+            if (!(g.length_m > 0 && g.width_m > 0 && g.wall_m > 0 && g.floor_m >= 0)) {
+              in.error(cp, "length_m, width_m and wall_m must be positive, floor_m not negative");
+              rule_ok = false;
+            }
+            rule.container = g;
+          } else {
+            rule_ok = false;
+          }
+        } else if (rule.kind == SensingRuleKind::kContainerVolume) {
+          in.error(
+              rp,
+              "a container_volume rule needs \"container\": {length_m, width_m, floor_m, wall_m}");
           rule_ok = false;
         }
         if (!place || !kind_text) rule_ok = false;

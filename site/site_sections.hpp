@@ -26,6 +26,8 @@ void parse_default_flags(JsonReader& in, const nlohmann::json& root, Site& site,
 void parse_write_rules(JsonReader& in, const nlohmann::json& root, Site& site, SitePointers& where);
 /// The optional `terrain` member; piles are checked against places in check_site.
 void parse_terrain(JsonReader& in, const nlohmann::json& root, Site& site, SitePointers& where);
+/// The optional `sensors` member (after machines and default flags, which it names).
+void parse_sensors(JsonReader& in, const nlohmann::json& root, Site& site);
 /// The optional `safety` member (after places, which it names).
 void parse_safety(JsonReader& in, const nlohmann::json& root, Site& site);
 

@@ -40,7 +40,10 @@ struct MachineEntry {
   Chain chain;
   std::vector<std::size_t> parts;
   std::set<std::pair<std::string, std::string>> self_pairs;
+  std::map<std::string, btTransform> link_pose;  // from the last set_pose
 };
+
+Vec3 plain(const btVector3& v) { return {double(v.x()), double(v.y()), double(v.z())}; }
 
 }  // namespace
 
@@ -115,7 +118,7 @@ int CollisionScene::add_machine(
     const std::vector<std::pair<std::string, std::string>>& self_pairs) {
   const int handle = static_cast<int>(impl_->machines.size());
   // Registered first: Bullet asks the pair filter about each part as it is added.
-  impl_->machines.push_back({id, chain, {}, {self_pairs.begin(), self_pairs.end()}});
+  impl_->machines.push_back({id, chain, {}, {self_pairs.begin(), self_pairs.end()}, {}});
   MachineEntry& entry = impl_->machines.back();
   for (const LinkGeometry& link : chain.links) {
     for (std::size_t k = 0; k < link.boxes.size(); ++k) {
@@ -140,8 +143,8 @@ int CollisionScene::add_machine(
 
 void CollisionScene::set_pose(int machine, const Base& base,
                               const std::vector<JointValue>& joints) {
-  const MachineEntry& m = impl_->machines[static_cast<std::size_t>(machine)];
-  std::map<std::string, btTransform> link_pose;
+  MachineEntry& m = impl_->machines[static_cast<std::size_t>(machine)];
+  std::map<std::string, btTransform>& link_pose = m.link_pose;
   btQuaternion yaw;
   yaw.setEulerZYX(btScalar(base.yaw), 0, 0);
   link_pose[m.chain.root] =
@@ -159,6 +162,33 @@ void CollisionScene::set_pose(int machine, const Base& base,
     Part& p = impl_->parts[index];
     p.object->setWorldTransform(link_pose[p.link] * p.in_link);
   }
+  aabbs_stale_ = true;
+}
+
+std::vector<OrientedBox> CollisionScene::boxes() const {
+  std::vector<OrientedBox> out;
+  out.reserve(impl_->parts.size());
+  for (const Part& p : impl_->parts) {
+    const btTransform& t = p.object->getWorldTransform();
+    OrientedBox b;
+    b.centre = plain(t.getOrigin());
+    for (int k = 0; k < 3; ++k) b.axis[k] = plain(t.getBasis().getColumn(k));
+    const btVector3 h = p.shape->getHalfExtentsWithMargin();
+    for (int k = 0; k < 3; ++k) b.half[k] = double(h[k]);
+    b.machine = p.machine;
+    out.push_back(b);
+  }
+  return out;
+}
+
+Frame CollisionScene::link_frame(int machine, const std::string& link) const {
+  const MachineEntry& m = impl_->machines[static_cast<std::size_t>(machine)];
+  auto it = m.link_pose.find(link);
+  Frame f;
+  if (it == m.link_pose.end()) return f;
+  f.origin = plain(it->second.getOrigin());
+  for (int k = 0; k < 3; ++k) f.axis[k] = plain(it->second.getBasis().getColumn(k));
+  return f;
 }
 
 std::vector<std::pair<std::string, std::string>> CollisionScene::contacts() {
@@ -188,7 +218,10 @@ std::optional<double> CollisionScene::ray_test(const Vec3& from, const Vec3& to)
     impl_->ground_shape->buildAccelerator();
     ground_stale_ = false;
   }
-  impl_->world.updateAabbs();
+  if (aabbs_stale_) {
+    impl_->world.updateAabbs();
+    aabbs_stale_ = false;
+  }
   const btVector3 a(btScalar(from.x), btScalar(from.y), btScalar(from.z));
   const btVector3 b(btScalar(to.x), btScalar(to.y), btScalar(to.z));
   btCollisionWorld::ClosestRayResultCallback hit(a, b);

@@ -15,6 +15,20 @@
 
 namespace tandem::twin {
 
+/// A box in the site frame: centre, unit axes (columns of its rotation), half sizes.
+struct OrientedBox {
+  Vec3 centre;
+  Vec3 axis[3];
+  double half[3] = {0, 0, 0};
+  int machine = 0;
+};
+
+/// A rigid frame in the site frame: origin and unit axes.
+struct Frame {
+  Vec3 origin;
+  Vec3 axis[3];
+};
+
 struct JointValue {
   std::string joint;
   double value = 0;
@@ -45,6 +59,11 @@ class CollisionScene {
   /// After a restore the heights may live in another buffer.
   void rebind_ground(const terrain::Heightfield& ground);
 
+  /// Every part's box as placed by the last set_pose, for ray casting without Bullet.
+  [[nodiscard]] std::vector<OrientedBox> boxes() const;
+  /// A link's frame as placed by the last set_pose.
+  [[nodiscard]] Frame link_frame(int machine, const std::string& link) const;
+
   /// Distance along the segment to the first hit (ground or part), if any.
   [[nodiscard]] std::optional<double> ray_test(const Vec3& from, const Vec3& to);
 
@@ -52,6 +71,7 @@ class CollisionScene {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   bool ground_stale_ = true;
+  bool aabbs_stale_ = true;
 };
 
 }  // namespace tandem::twin

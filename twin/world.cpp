@@ -422,6 +422,45 @@ void World::restore(const WorldState& s) {
   sync_scene();
 }
 
+SceneView World::scene_view() {
+  sync_scene();
+  SceneView v;
+  v.ground = &state_.ground;
+  v.boxes = scene_->boxes();
+  for (const Entry& e : machines_) {
+    if (e.type != site::MachineType::kDumpTruck) continue;
+    Frame f = scene_->link_frame(e.scene, "vessel");
+    const double half = carrier_specs_[e.index].bed_length_m / 2;
+    f.origin = {f.origin.x + f.axis[0].x * half, f.origin.y + f.axis[0].y * half,
+                f.origin.z + f.axis[0].z * half};
+    v.beds.push_back({f, &state_.carriers[e.index].bed.surface()});
+  }
+  return v;
+}
+
+Base World::machine_base(std::string_view id_or_model) const {
+  for (const Entry& e : machines_) {
+    if (e.id != id_or_model && e.model != id_or_model) continue;
+    const TrackState& t = e.type == site::MachineType::kExcavator
+                              ? state_.excavators[e.index].tracks
+                              : state_.carriers[e.index].tracks;
+    return {t.x, t.y, 0, t.yaw};
+  }
+  throw std::out_of_range("the twin has no machine '" + std::string(id_or_model) + "'");
+}
+
+std::vector<std::optional<double>> World::ray_test(const Vec3& from, const std::vector<Vec3>& dirs,
+                                                   double range) {
+  sync_scene();
+  std::vector<std::optional<double>> out;
+  out.reserve(dirs.size());
+  for (const Vec3& d : dirs) {
+    out.push_back(
+        scene_->ray_test(from, {from.x + d.x * range, from.y + d.y * range, from.z + d.z * range}));
+  }
+  return out;
+}
+
 std::optional<double> World::ray_test(const Vec3& from, const Vec3& to) {
   sync_scene();
   return scene_->ray_test(from, to);

@@ -15,6 +15,7 @@
 #include "hal/clock.hpp"
 #include "hal/machine.hpp"
 #include "site/site.hpp"
+#include "twin/ray_caster.hpp"
 #include "twin/world_state.hpp"
 
 namespace tandem::twin {
@@ -72,9 +73,19 @@ class World {
   /// FNV-1a over every field of the state: equal inputs give equal hashes, bit for bit.
   [[nodiscard]] std::uint64_t state_hash() const;
 
+  /// What a ray can hit now (machines as boxes, bed soil, the ground), for ray_caster.hpp.
+  /// Valid until the world steps.
+  [[nodiscard]] SceneView scene_view();
+  /// Where a machine stands: tracks centre and heading.
+  [[nodiscard]] Base machine_base(std::string_view id_or_model) const;
+
   /// Bullet ray cast against the ground and the machines (its accelerator rebuilt after
   /// terrain edits): the distance to the first hit.
   [[nodiscard]] std::optional<double> ray_test(const Vec3& from, const Vec3& to);
+  /// Many Bullet rays from one origin along unit directions, the scene placed once.
+  [[nodiscard]] std::vector<std::optional<double>> ray_test(const Vec3& from,
+                                                            const std::vector<Vec3>& dirs,
+                                                            double range);
 
  private:
   class Soil;
@@ -106,7 +117,7 @@ class World {
   std::vector<CarrierSpec> carrier_specs_;      // parallel to state_.carriers
   std::vector<std::string> carrier_ids_;
   std::unique_ptr<Soil> soil_;
-  std::unique_ptr<class CollisionScene> scene_;
+  std::unique_ptr<CollisionScene> scene_;
 };
 
 }  // namespace tandem::twin

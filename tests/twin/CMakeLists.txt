@@ -1,1 +1,2 @@
-tandem_test(twin_test SOURCES world_test.cpp kinematics_test.cpp twin_errors_test.cpp DEPS tandem_twin)
+tandem_test(twin_test SOURCES world_test.cpp kinematics_test.cpp twin_errors_test.cpp lidar_test.cpp
+           DEPS tandem_twin)

@@ -1,0 +1,91 @@
+// The hand-written ray caster against Bullet's, and the simulated LiDAR against the
+// geometry it looks at.
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "twin/lidar.hpp"
+#include "twin/ray_caster.hpp"
+#include "twin_harness.hpp"
+
+namespace tandem::twin {
+namespace {
+
+using harness::TwinRun;
+
+TEST(RayCaster, AgreesWithBulletOnTheGroundTheMoundAndTheMachines) {
+  TwinRun run;
+  World& w = run.world();
+  run.expect_ok(run.run("zx200", run.pose("initial_pose")));
+  run.expect_ok(run.run("mst110cr_2", run.path("mst110cr_2", "LOAD_PATH")));
+  const RayCaster caster(w.scene_view());
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> az(-M_PI, M_PI), el(-1.2, -0.1);
+  const Vec3 o{8, -9, 7};
+  int both = 0, agree = 0, close = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const double a = az(rng), e = el(rng);
+    const Vec3 d{std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e)};
+    const std::optional<double> mine = caster.cast(o, d, 40);
+    const std::optional<double> bullet =
+        w.ray_test(o, {o.x + d.x * 40, o.y + d.y * 40, o.z + d.z * 40});
+    agree += mine.has_value() == bullet.has_value();
+    if (mine && bullet) {
+      ++both;
+      // Bullet triangulates between cell centres, we keep flat-topped cells: on the
+      // mound's 35 degree flank they differ by up to a cell's rise.
+      close += std::abs(*mine - *bullet) < 0.15;
+    }
+  }
+  EXPECT_GE(agree, 1990);
+  EXPECT_GT(both, 1500);
+  EXPECT_GE(close, both * 98 / 100);
+}
+
+TEST(RayCaster, StraightDownReadsTheColumnHeight) {
+  TwinRun run;
+  const RayCaster caster(run.world().scene_view());
+  for (const auto& [x, y] : {std::pair{7.5, 0.0}, {6.3, 0.4}, {-20.0, 20.0}}) {
+    const std::optional<double> t = caster.cast({x, y, 10}, {0, 0, -1}, 30);
+    ASSERT_TRUE(t);
+    EXPECT_NEAR(10 - *t, run.world().ground().height_at(x, y), 1e-9);
+  }
+}
+
+TEST(Lidar, SeesTheSoilInTheBedAndIsSeededAndHonestAboutDropout) {
+  TwinRun run;
+  World& w = run.world();
+  run.full_cycle();  // leaves the bed empty again; load it once more
+  run.expect_ok(run.run("mst110cr_2", run.path("mst110cr_2", "RETURN_PATH")));
+  run.expect_ok(run.run("mst110cr_2", run.swing("mst110cr_2", "SWING_ANGLE_LOADING")));
+  const site::LidarSpec& spec = run.site().sensors.at(0);
+  std::mt19937_64 rng_a(5), rng_b(5);
+  const Scan empty = scan(w, RayCaster(w.scene_view()), spec, rng_a);
+  EXPECT_EQ(empty.rays, spec.channels * spec.columns);
+  site::LidarSpec lossless = spec, lossy = spec;
+  lossless.dropout = 0;
+  lossy.dropout = 0.2;
+  std::mt19937_64 rng_c(5), rng_d(5);
+  const double kept =
+      static_cast<double>(scan(w, RayCaster(w.scene_view()), lossy, rng_d).points.size()) /
+      static_cast<double>(scan(w, RayCaster(w.scene_view()), lossless, rng_c).points.size());
+  EXPECT_NEAR(kept, 0.8, 0.02);
+  const Scan again = scan(w, RayCaster(w.scene_view()), spec, rng_b);
+  ASSERT_EQ(again.points.size(), empty.points.size());
+  EXPECT_EQ(again.points[100].x, empty.points[100].x) << "same seed, same scan";
+  // Points on the bed floor: 1.6 m up, inside the bed.
+  auto in_bed = [](const Scan& s, double zmin) {
+    int n = 0;
+    for (const ScanPoint& p : s.points) {
+      n += p.x > 0.0 && p.x < 3.0 && p.y > -7.4 && p.y < -5.6 && p.z > zmin && p.z < 3.5;
+    }
+    return n;
+  };
+  EXPECT_GT(in_bed(empty, 1.5), 200);
+  EXPECT_LT(in_bed(empty, 1.75), 20) << "nothing above the floor in an empty bed";
+}
+
+}  // namespace
+}  // namespace tandem::twin
