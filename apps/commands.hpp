@@ -22,6 +22,9 @@ Command add_compile(CLI::App& app);
 Command add_plan(CLI::App& app);
 Command add_verify(CLI::App& app);
 Command add_normalize(CLI::App& app);
+Command add_sense(CLI::App& app);
+/// `sense make-fixture`, under the sense command.
+Command add_make_fixture(CLI::App& sense);
 
 /// Prints the node catalog (exactly one of json / groot); the exit code.
 int print_node_catalog(bool json, bool groot);

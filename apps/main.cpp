@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const std::vector<Command> commands = {add_check_plan(app), add_site_check(app), add_bt(app),
                                          add_compile(app),    add_plan(app),       add_verify(app),
-                                         add_normalize(app)};
+                                         add_normalize(app),  add_sense(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

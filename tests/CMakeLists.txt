@@ -1,6 +1,7 @@
 add_subdirectory(site)
 add_subdirectory(terrain)
 add_subdirectory(twin)
+add_subdirectory(sensing)
 add_subdirectory(planner)
 add_subdirectory(executor)
 add_subdirectory(apps)

@@ -1,0 +1,9 @@
+# PCL's io component needs the C language (the top-level project enables it).
+find_package(PCL 1.10 REQUIRED COMPONENTS common io)
+find_package(octomap REQUIRED)
+tandem_library(sensing
+  SOURCES pcd_io.cpp measure.cpp flag_rules.cpp occupancy.cpp
+  DEPS tandem_site)
+# PCL and OctoMap stay private: nothing outside sensing/ sees their headers.
+target_include_directories(tandem_sensing SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(tandem_sensing PRIVATE ${PCL_LIBRARIES} octomap octomath)

@@ -1,0 +1,123 @@
+#include "sensing/flag_rules.hpp"
+
+#include <cstdio>
+
+#include "sensing/measure.hpp"
+
+namespace tandem::sensing {
+namespace {
+
+bool initial_bool(const site::FlagValue& v) {
+  const bool* b = std::get_if<bool>(&v);
+  return b != nullptr && *b;
+}
+
+// Volume against a threshold with hysteresis: on at the threshold, off only below
+// threshold - hysteresis.
+bool with_hysteresis(bool last, double m3, const site::SensingRule& r) {
+  return last ? m3 >= r.threshold_m3 - r.hysteresis_m3 : m3 >= r.threshold_m3;
+}
+
+std::string format(const char* fmt, double a, double b = 0) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, fmt, a, b);
+  return buf;
+}
+
+}  // namespace
+
+FlagEvaluator::FlagEvaluator(const site::Site& site) : site_(site) {
+  for (const site::DefaultFlag& f : site.default_flags) {
+    if (f.rule) last_[f.name] = initial_bool(f.initial);
+  }
+}
+
+bool FlagEvaluator::last(const std::string& flag) const {
+  auto it = last_.find(flag);
+  return it != last_.end() && it->second;
+}
+
+std::vector<FlagReading> FlagEvaluator::evaluate(const Cloud& cloud, const std::string& sensor,
+                                                 const Cloud* reference) {
+  std::vector<FlagReading> out;
+  const std::string first = site_.sensors.empty() ? "" : site_.sensors.front().name;
+  for (const site::DefaultFlag& f : site_.default_flags) {
+    if (!f.rule) continue;
+    const std::string& reads = f.rule->sensor.empty() ? first : f.rule->sensor;
+    if (!sensor.empty() && reads != sensor) continue;
+    FlagReading r = evaluate_rule(f, cloud, reference);
+    if (r.updated) last_[f.name] = r.value;
+    r.value = last_[f.name];
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+FlagReading FlagEvaluator::evaluate_rule(const site::DefaultFlag& flag, const Cloud& cloud,
+                                         const Cloud* reference) {
+  const site::SensingRule& rule = *flag.rule;
+  FlagReading r;
+  r.flag = flag.name;
+  const site::Place* place = site_.find_place(rule.place);
+  if (place == nullptr)
+    throw SensingError(flag.name + ": the rule's place '" + rule.place + "' is not on the site");
+  const bool last = last_[flag.name];
+  switch (rule.kind) {
+    case site::SensingRuleKind::kObjectInZone: {
+      const Presence p = machine_in_zone(cloud, *place, rule);
+      r.updated = true;
+      r.value = p.present;
+      r.points = p.cluster ? p.cluster->points : 0;
+      r.detail = p.present ? format("a machine of %.0f points, top at %.2f m", double(r.points),
+                                    p.cluster->top)
+                           : "no machine in " + rule.place;
+      return r;
+    }
+    case site::SensingRuleKind::kContainerVolume: {
+      if (!rule.container)
+        throw SensingError(flag.name + ": a container_volume rule needs its container");
+      site::SensingRule presence = rule;
+      presence.min_points = std::max(rule.min_points, 150);
+      presence.min_height_m = rule.container->floor_m;
+      presence.max_height_m = rule.container->floor_m + rule.container->wall_m + 2.0;
+      const Presence p = machine_in_zone(cloud, *place, presence);
+      if (!p.present) {
+        r.detail = "no truck in " + rule.place + ": nothing to measure, the last value stands";
+        return r;
+      }
+      const BedPose pose = estimate_bed(cloud, *p.cluster, *rule.container);
+      const Volume v = bed_volume(cloud, pose, *rule.container);
+      r.m3 = v.m3;
+      if (v.occluded) {
+        r.detail = format(
+                       "the bed is hidden (%.0f%% of it seen, or something over it): the last "
+                       "value stands",
+                       v.seen * 100) +
+                   format(" [bed at (%.2f, %.2f)", pose.x, pose.y) +
+                   format(" heading %.2f rad]", pose.heading);
+        return r;
+      }
+      r.updated = true;
+      r.value = with_hysteresis(last, v.m3, rule);
+      r.detail = format("%.3f m3 in the bed, %.0f%% seen", v.m3, v.seen * 100) +
+                 format(", bed at (%.2f, %.2f)", pose.x, pose.y) +
+                 format(" heading %.2f rad", pose.heading);
+      return r;
+    }
+    case site::SensingRuleKind::kPileVolume: {
+      const Volume v = pile_volume(cloud, *place, reference);
+      r.m3 = v.m3;
+      if (v.occluded) {
+        r.detail = format("the pile is hidden (%.0f%% seen): the last value stands", v.seen * 100);
+        return r;
+      }
+      r.updated = true;
+      r.value = with_hysteresis(last, v.m3, rule);
+      r.detail = format("%.3f m3 in the pile, %.0f%% seen", v.m3, v.seen * 100);
+      return r;
+    }
+  }
+  return r;
+}
+
+}  // namespace tandem::sensing

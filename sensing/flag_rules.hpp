@@ -1,0 +1,48 @@
+#pragma once
+// The site's sensing rules evaluated on clouds: each default flag with a rule gets a
+// value from what the cloud shows, with hysteresis on volumes so a flag does not
+// flicker, and keeps its last value when the sensor cannot see what the rule needs
+// (a bed under the bucket, a pile behind a truck): it is never guessed.
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sensing/cloud.hpp"
+#include "site/site.hpp"
+
+namespace tandem::sensing {
+
+struct FlagReading {
+  std::string flag;
+  bool value = false;        ///< what the flag is now (the last value when not updated)
+  bool updated = false;      ///< false: not seen well enough, the last value kept
+  std::optional<double> m3;  ///< measured volume, for the volume rules
+  std::size_t points = 0;    ///< points of the machine found, for object_in_zone
+  std::string detail;        ///< what was seen, or why nothing could be
+};
+
+class FlagEvaluator {
+ public:
+  /// Starts every rule-driven default flag of `site` at its initial value.
+  explicit FlagEvaluator(const site::Site& site);
+
+  /// Evaluates every rule on `cloud` (rules of one sensor when `sensor` is given).
+  /// `reference` is an empty-site cloud for pile volumes (else the ground datum).
+  std::vector<FlagReading> evaluate(const Cloud& cloud, const std::string& sensor = "",
+                                    const Cloud* reference = nullptr);
+
+  /// Sets what a flag last was (to evaluate a recorded cloud in context).
+  void set_last(const std::string& flag, bool value) { last_[flag] = value; }
+  [[nodiscard]] bool last(const std::string& flag) const;
+
+ private:
+  FlagReading evaluate_rule(const site::DefaultFlag& flag, const Cloud& cloud,
+                            const Cloud* reference);
+
+  const site::Site& site_;
+  std::map<std::string, bool> last_;
+};
+
+}  // namespace tandem::sensing

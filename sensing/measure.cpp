@@ -1,0 +1,396 @@
+#include "sensing/measure.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace tandem::sensing {
+namespace {
+
+constexpr double kGroundClearance = 0.3;  // points lower than this are ground
+constexpr double kMinSeen = 0.5;          // below this share of cells seen: occluded
+constexpr std::size_t kOccluderPoints = 25;
+
+struct Box2 {
+  double x0, y0, x1, y1;
+};
+
+Box2 bounds(const std::vector<site::Point2>& zone, double margin) {
+  Box2 b{1e18, 1e18, -1e18, -1e18};
+  for (const site::Point2& p : zone) {
+    b = {std::min(b.x0, p.x), std::min(b.y0, p.y), std::max(b.x1, p.x), std::max(b.y1, p.y)};
+  }
+  return {b.x0 - margin, b.y0 - margin, b.x1 + margin, b.y1 + margin};
+}
+
+// A height grid: mean height of the returns in each cell, then gaps filled by
+// repeatedly averaging filled neighbours (a membrane over the holes).
+class HeightGrid {
+ public:
+  HeightGrid(int nx, int ny) : nx_(nx), ny_(ny), sum_(cells(), 0.0), count_(cells(), 0) {}
+  void add(int i, int j, double z) {
+    if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return;
+    sum_[index(i, j)] += z;
+    ++count_[index(i, j)];
+  }
+  // Mean heights with gaps filled; `inside` selects the cells that count.
+  template <typename Inside>
+  std::vector<double> surface(Inside inside, double& seen) const {
+    std::vector<double> h(cells(), 0.0);
+    std::vector<char> known(cells(), 0);
+    std::size_t in = 0, observed = 0;
+    for (int j = 0; j < ny_; ++j) {
+      for (int i = 0; i < nx_; ++i) {
+        if (!inside(i, j)) continue;
+        ++in;
+        if (count_[index(i, j)] == 0) continue;
+        ++observed;
+        h[index(i, j)] = sum_[index(i, j)] / count_[index(i, j)];
+        known[index(i, j)] = 1;
+      }
+    }
+    seen = in ? static_cast<double>(observed) / static_cast<double>(in) : 0.0;
+    for (int pass = 0; pass < 200; ++pass) {
+      bool changed = false;
+      std::vector<char> next = known;
+      for (int j = 0; j < ny_; ++j) {
+        for (int i = 0; i < nx_; ++i) {
+          if (known[index(i, j)] || !inside(i, j)) continue;
+          double s = 0;
+          int n = 0;
+          for (const auto& [di, dj] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+            const int a = i + di, b = j + dj;
+            if (a < 0 || b < 0 || a >= nx_ || b >= ny_ || !known[index(a, b)]) continue;
+            s += h[index(a, b)];
+            ++n;
+          }
+          if (n == 0) continue;
+          h[index(i, j)] = s / n;
+          next[index(i, j)] = 1;
+          changed = true;
+        }
+      }
+      known.swap(next);
+      if (!changed) break;
+    }
+    return h;
+  }
+  [[nodiscard]] std::size_t index(int i, int j) const {
+    return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) +
+           static_cast<std::size_t>(i);
+  }
+  // Share of blocks of `n` x `n` cells with any return.
+  [[nodiscard]] double coarse_seen(int n) const {
+    int blocks = 0, seen = 0;
+    for (int bj = 0; bj < ny_; bj += n) {
+      for (int bi = 0; bi < nx_; bi += n) {
+        ++blocks;
+        bool any = false;
+        for (int j = bj; j < std::min(ny_, bj + n) && !any; ++j) {
+          for (int i = bi; i < std::min(nx_, bi + n) && !any; ++i) any = count_[index(i, j)] > 0;
+        }
+        seen += any;
+      }
+    }
+    return blocks ? static_cast<double>(seen) / blocks : 0.0;
+  }
+  // Drops cells not joined to the ground by steps of at most `step` m (machine parts
+  // standing over the soil): they count as unseen.
+  template <typename Inside>
+  void keep_connected_to_ground(Inside inside, double ground, double step) {
+    std::vector<double> mean(cells(), 0.0);
+    std::vector<char> reach(cells(), 0);
+    std::vector<std::pair<int, int>> stack;
+    for (int j = 0; j < ny_; ++j) {
+      for (int i = 0; i < nx_; ++i) {
+        const std::size_t k = index(i, j);
+        if (count_[k] == 0 || !inside(i, j)) continue;
+        mean[k] = sum_[k] / count_[k];
+        if (mean[k] < ground) {
+          reach[k] = 1;
+          stack.push_back({i, j});
+        }
+      }
+    }
+    while (!stack.empty()) {
+      const auto [i, j] = stack.back();
+      stack.pop_back();
+      for (int dj = -1; dj <= 1; ++dj) {
+        for (int di = -1; di <= 1; ++di) {
+          const int a = i + di, b = j + dj;
+          if (a < 0 || b < 0 || a >= nx_ || b >= ny_) continue;
+          const std::size_t k = index(a, b);
+          if (reach[k] || count_[k] == 0 || !inside(a, b)) continue;
+          if (std::abs(mean[k] - mean[index(i, j)]) > step) continue;
+          reach[k] = 1;
+          stack.push_back({a, b});
+        }
+      }
+    }
+    for (std::size_t k = 0; k < cells(); ++k) {
+      if (!reach[k]) {
+        sum_[k] = 0;
+        count_[k] = 0;
+      }
+    }
+  }
+
+ private:
+  [[nodiscard]] std::size_t cells() const {
+    return static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
+  }
+  int nx_, ny_;
+  std::vector<double> sum_;
+  std::vector<int> count_;
+};
+
+}  // namespace
+
+std::vector<Cluster> clusters_near(const Cloud& cloud, const std::vector<site::Point2>& zone,
+                                   double min_z, double max_z, double cell) {
+  const Box2 b = bounds(zone, 4.0);
+  const int nx = static_cast<int>(std::ceil((b.x1 - b.x0) / cell)),
+            ny = static_cast<int>(std::ceil((b.y1 - b.y0) / cell));
+  std::map<std::pair<int, int>, std::vector<std::size_t>> cells;
+  for (std::size_t k = 0; k < cloud.points.size(); ++k) {
+    const Point& p = cloud.points[k];
+    if (p.z < min_z || p.z > max_z || p.x < b.x0 || p.y < b.y0 || p.x >= b.x1 || p.y >= b.y1)
+      continue;
+    cells[{static_cast<int>((p.x - b.x0) / cell), static_cast<int>((p.y - b.y0) / cell)}].push_back(
+        k);
+  }
+  (void)nx;
+  (void)ny;
+  std::map<std::pair<int, int>, int> label;
+  std::vector<Cluster> out;
+  for (const auto& [start, members] : cells) {
+    if (label.count(start)) continue;
+    Cluster c;
+    std::vector<std::pair<int, int>> stack{start};
+    label[start] = static_cast<int>(out.size());
+    while (!stack.empty()) {
+      const auto at = stack.back();
+      stack.pop_back();
+      for (std::size_t k : cells.at(at)) c.members.push_back(k);
+      for (int di = -1; di <= 1; ++di) {
+        for (int dj = -1; dj <= 1; ++dj) {
+          const std::pair<int, int> n{at.first + di, at.second + dj};
+          if (cells.count(n) && !label.count(n)) {
+            label[n] = static_cast<int>(out.size());
+            stack.push_back(n);
+          }
+        }
+      }
+    }
+    c.points = c.members.size();
+    double sx = 0, sy = 0;
+    c.top = -1e18;
+    for (std::size_t k : c.members) {
+      const Point& p = cloud.points[k];
+      sx += p.x;
+      sy += p.y;
+      c.top = std::max(c.top, double(p.z));
+      c.points_in_zone += site::point_in_polygon(zone, {p.x, p.y});
+    }
+    c.cx = sx / static_cast<double>(c.points);
+    c.cy = sy / static_cast<double>(c.points);
+    out.push_back(std::move(c));
+  }
+  std::sort(out.begin(), out.end(),
+            [](const Cluster& l, const Cluster& r) { return l.points > r.points; });
+  return out;
+}
+
+Presence machine_in_zone(const Cloud& cloud, const site::Place& zone,
+                         const site::SensingRule& rule) {
+  const double top_max = rule.max_height_m > 0 ? rule.max_height_m : 6.0;
+  // Machines are told apart by their bodies near the ground: an arm reaching over a
+  // truck would join the two into one cluster higher up.
+  constexpr double kBody = 2.2;
+  Presence out;
+  for (Cluster& c : clusters_near(cloud, zone.zone, kGroundClearance, kBody)) {
+    if (c.points_in_zone < static_cast<std::size_t>(std::max(1, rule.min_points)) / 2) continue;
+    if (!site::point_in_polygon(zone.zone, {c.cx, c.cy})) continue;
+    // Its height: the highest return over its footprint, up to the band's top.
+    double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
+    for (std::size_t k : c.members) {
+      x0 = std::min(x0, double(cloud.points[k].x));
+      y0 = std::min(y0, double(cloud.points[k].y));
+      x1 = std::max(x1, double(cloud.points[k].x));
+      y1 = std::max(y1, double(cloud.points[k].y));
+    }
+    std::size_t in_zone = 0;
+    double top = c.top;
+    std::vector<std::size_t> members;  // the body and all above it, up to the band's top
+    for (std::size_t k = 0; k < cloud.points.size(); ++k) {
+      const Point& p = cloud.points[k];
+      if (p.x < x0 || p.x > x1 || p.y < y0 || p.y > y1 || p.z < kGroundClearance || p.z > top_max)
+        continue;
+      top = std::max(top, double(p.z));
+      in_zone += site::point_in_polygon(zone.zone, {p.x, p.y});
+      members.push_back(k);
+    }
+    if (in_zone < static_cast<std::size_t>(std::max(1, rule.min_points))) continue;
+    if (top < rule.min_height_m) continue;
+    c.top = top;
+    c.members = std::move(members);
+    c.points = c.members.size();
+    out.present = true;
+    out.cluster = std::move(c);
+    break;
+  }
+  return out;
+}
+
+BedPose estimate_bed(const Cloud& cloud, const Cluster& c, const site::ContainerGeometry& bed) {
+  // Principal axis of the points in the ground plane: along the carrier.
+  double sxx = 0, syy = 0, sxy = 0;
+  for (std::size_t k : c.members) {
+    const double dx = cloud.points[k].x - c.cx, dy = cloud.points[k].y - c.cy;
+    sxx += dx * dx;
+    syy += dy * dy;
+    sxy += dx * dy;
+  }
+  double heading = 0.5 * std::atan2(2 * sxy, sxx - syy);
+  auto along = [&](std::size_t k, double h) {
+    return (cloud.points[k].x - c.cx) * std::cos(h) + (cloud.points[k].y - c.cy) * std::sin(h);
+  };
+  double lo = 1e18, hi = -1e18;
+  for (std::size_t k : c.members) {
+    lo = std::min(lo, along(k, heading));
+    hi = std::max(hi, along(k, heading));
+  }
+  // The cab stands higher than the walls: its end is the front.
+  double top_lo = -1e18, top_hi = -1e18;
+  for (std::size_t k : c.members) {
+    const double u = along(k, heading);
+    if (u < lo + 1.2) top_lo = std::max(top_lo, double(cloud.points[k].z));
+    if (u > hi - 1.2) top_hi = std::max(top_hi, double(cloud.points[k].z));
+  }
+  if (top_lo > top_hi) heading += M_PI;
+  double ux = std::cos(heading), uy = std::sin(heading);
+  double rear = 1e18;
+  for (std::size_t k : c.members) rear = std::min(rear, along(k, heading));
+  // The tops of the walls outline the bed (walls of equal thickness all round, so the
+  // outline's middle is the bed's): the points at wall height from the tailgate to
+  // just past the bed's length, which leaves the cab out.
+  const double wall_top = bed.floor_m + bed.wall_m;
+  std::vector<std::size_t> rim;
+  for (std::size_t k : c.members) {
+    if (std::abs(cloud.points[k].z - wall_top) <= 0.08 &&
+        along(k, heading) <= rear + bed.length_m + 0.25)
+      rim.push_back(k);
+  }
+  // The points' spread leans toward the side the sensor sees: turn the axis to where
+  // the rim's bounding box is smallest (a rectangle's outline fits it best there).
+  auto extents = [&](double h, double& u0, double& u1, double& v0, double& v1) {
+    u0 = v0 = 1e18;
+    u1 = v1 = -1e18;
+    for (std::size_t k : rim) {
+      const double u = along(k, h), v = -(cloud.points[k].x - c.cx) * std::sin(h) +
+                                        (cloud.points[k].y - c.cy) * std::cos(h);
+      u0 = std::min(u0, u);
+      u1 = std::max(u1, u);
+      v0 = std::min(v0, v);
+      v1 = std::max(v1, v);
+    }
+    return (u1 - u0) * (v1 - v0);
+  };
+  double u0 = 0, u1 = 0, v0 = 0, v1 = 0;
+  if (rim.size() >= 20) {
+    double best = heading, best_area = 1e18;
+    for (double dh = -0.3; dh <= 0.3; dh += 0.0025) {
+      const double area = extents(heading + dh, u0, u1, v0, v1);
+      if (area < best_area) {
+        best_area = area;
+        best = heading + dh;
+      }
+    }
+    heading = best;
+    extents(heading, u0, u1, v0, v1);
+  } else {
+    u0 = u1 = 1;
+    v0 = -1;
+  }
+  if (u0 > u1 || rim.size() < 20) {  // no wall seen: from the tailgate and the body's middle
+    u0 = rear;
+    u1 = rear + bed.length_m;
+    v0 = v1 = 0;
+  }
+  ux = std::cos(heading);
+  uy = std::sin(heading);
+  const double cu = (u0 + u1) / 2, cv = (v0 + v1) / 2;
+  return {c.cx + cu * ux - cv * uy, c.cy + cu * uy + cv * ux, heading};
+}
+
+Volume bed_volume(const Cloud& cloud, const BedPose& pose, const site::ContainerGeometry& bed) {
+  constexpr double kCell = 0.1, kRim = 0.05;
+  const int nx = static_cast<int>(std::lround(bed.length_m / kCell)),
+            ny = static_cast<int>(std::lround(bed.width_m / kCell));
+  HeightGrid grid(nx, ny);
+  const double c = std::cos(pose.heading), s = std::sin(pose.heading);
+  std::size_t over = 0;
+  const double top =
+      bed.floor_m + bed.wall_m + 1.2;  // higher than any heap: something above the bed
+  for (const Point& p : cloud.points) {
+    const double dx = p.x - pose.x, dy = p.y - pose.y;
+    const double u = dx * c + dy * s, v = -dx * s + dy * c;
+    if (std::abs(u) > bed.length_m / 2 - kRim || std::abs(v) > bed.width_m / 2 - kRim) continue;
+    if (p.z < bed.floor_m - 0.3) continue;
+    if (p.z > top) {
+      ++over;
+      continue;
+    }
+    grid.add(static_cast<int>((u + bed.length_m / 2) / kCell),
+             static_cast<int>((v + bed.width_m / 2) / kCell), p.z);
+  }
+  Volume out;
+  double fine_seen = 0;
+  const std::vector<double> h = grid.surface([](int, int) { return true; }, fine_seen);
+  for (double z : h) out.m3 += (z - bed.floor_m) * kCell * kCell;
+  // Whether the sensor saw the bed is judged on 0.3 m cells: finer than its ring
+  // spacing, empty cells would mean resolution, not occlusion.
+  out.seen = grid.coarse_seen(3);
+  out.occluded = out.seen < kMinSeen || over > kOccluderPoints;
+  return out;
+}
+
+Volume pile_volume(const Cloud& cloud, const site::Place& zone, const Cloud* reference) {
+  constexpr double kCell = 0.2;
+  const Box2 b = bounds(zone.zone, 0.0);
+  const int nx = static_cast<int>(std::ceil((b.x1 - b.x0) / kCell)),
+            ny = static_cast<int>(std::ceil((b.y1 - b.y0) / kCell));
+  auto inside = [&](int i, int j) {
+    return site::point_in_polygon(zone.zone, {b.x0 + (i + 0.5) * kCell, b.y0 + (j + 0.5) * kCell});
+  };
+  auto fill = [&](const Cloud& from, HeightGrid& grid) {
+    for (const Point& p : from.points) {
+      if (p.x < b.x0 || p.y < b.y0 || p.x >= b.x1 || p.y >= b.y1 || p.z < -2 || p.z > 6) continue;
+      grid.add(static_cast<int>((p.x - b.x0) / kCell), static_cast<int>((p.y - b.y0) / kCell), p.z);
+    }
+  };
+  HeightGrid grid(nx, ny);
+  fill(cloud, grid);
+  // Soil rises from the ground in slopes no steeper than its angle of repose: a 0.2 m
+  // cell more than 0.35 m above its neighbour is a machine, not soil.
+  grid.keep_connected_to_ground(inside, 0.15, 0.35);
+  Volume out;
+  const std::vector<double> h = grid.surface(inside, out.seen);
+  out.seen = grid.coarse_seen(2);
+  std::vector<double> ref(h.size(), 0.0);
+  if (reference != nullptr) {
+    HeightGrid r(nx, ny);
+    fill(*reference, r);
+    double ignored = 0;
+    ref = r.surface(inside, ignored);
+  }
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      if (inside(i, j)) out.m3 += (h[grid.index(i, j)] - ref[grid.index(i, j)]) * kCell * kCell;
+    }
+  }
+  out.occluded = out.seen < kMinSeen;
+  return out;
+}
+
+}  // namespace tandem::sensing

@@ -1,0 +1,150 @@
+// Sensing regressions from files alone: every fixture cloud yields the flags its JSON
+// states; PCD files in every encoding read back; broken files are clear errors.
+
+#include <filesystem>
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "sensing/flag_rules.hpp"
+#include "sensing/measure.hpp"
+#include "sensing/occupancy.hpp"
+#include "sensing/pcd_io.hpp"
+#include "site/site_loader.hpp"
+
+namespace tandem::sensing {
+namespace {
+
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+const site::Site& paper_site() {
+  static const site::Site s = *site::load_site_file("assets/sites/paper_site.json").site;
+  return s;
+}
+
+std::vector<std::string> fixtures() {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator("tests/fixtures/sensing")) {
+    if (e.path().extension() == ".json") out.push_back(e.path().stem().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+class Fixture : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Fixture, YieldsTheFlagsItStates) {
+  const fs::path dir = "tests/fixtures/sensing";
+  const nlohmann::json expect =
+      nlohmann::json::parse(*site::read_text_file(dir / (GetParam() + ".json")));
+  const site::SiteLoadResult loaded = site::load_site_file(expect.at("site").get<std::string>());
+  ASSERT_TRUE(loaded.site);
+  FlagEvaluator evaluator(*loaded.site);
+  for (const auto& [flag, value] : expect.at("previous").items())
+    evaluator.set_last(flag, value.get<bool>());
+  const Cloud cloud = read_pcd(dir / expect.at("cloud").get<std::string>());
+  ASSERT_TRUE(cloud.sensor) << "fixtures carry the sensor position";
+  for (const FlagReading& r : evaluator.evaluate(cloud)) {
+    if (expect.at("flags").contains(r.flag)) {
+      EXPECT_EQ(r.value, expect["flags"][r.flag].get<bool>()) << r.flag << ": " << r.detail;
+    }
+    if (expect.at("updated").contains(r.flag)) {
+      EXPECT_EQ(r.updated, expect["updated"][r.flag].get<bool>()) << r.flag << ": " << r.detail;
+    }
+    if (expect.at("volumes").contains(r.flag) && r.m3) {
+      const double want = expect["volumes"][r.flag]["m3"].get<double>();
+      std::printf("%-20s %-24s measured %7.3f m3, true %7.3f m3 (%+.1f%%)\n", GetParam().c_str(),
+                  r.flag.c_str(), *r.m3, want, want > 0 ? (*r.m3 - want) / want * 100 : 0.0);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Sensing, Fixture, ::testing::ValuesIn(fixtures()),
+                         [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
+
+// Where the volume is already within the 2% (or 0.03 m3 of an empty bed).
+TEST(FixtureVolumes, EmptyBedSmallLoadAndNearlyEmptyMoundAreWithinTolerance) {
+  for (const auto& [name, flag] : {std::pair{"empty_bed", "SENSING_LOADED_FLG"},
+                                   {"below_threshold", "SENSING_LOADED_FLG"},
+                                   {"mound_nearly_empty", "SENSING_CHECK_MOUND_FLG"}}) {
+    const fs::path dir = "tests/fixtures/sensing";
+    const nlohmann::json expect =
+        nlohmann::json::parse(*site::read_text_file(dir / (std::string(name) + ".json")));
+    FlagEvaluator evaluator(paper_site());
+    for (const FlagReading& r : evaluator.evaluate(read_pcd(dir / (std::string(name) + ".pcd")))) {
+      if (r.flag != flag) continue;
+      ASSERT_TRUE(r.m3) << name;
+      const double want = expect["volumes"][flag]["m3"].get<double>();
+      EXPECT_NEAR(*r.m3, want, std::max(0.02 * want, 0.03)) << name;
+    }
+  }
+}
+
+Cloud small_cloud() {
+  Cloud c;
+  c.sensor = Origin{1, 2, 3};
+  for (int k = 0; k < 100; ++k) c.points.push_back({k * 0.1f, -k * 0.05f, 1.5f + k * 0.01f});
+  return c;
+}
+
+TEST(Pcd, EveryEncodingReadsBackWithItsViewpoint) {
+  for (PcdFormat f : {PcdFormat::kAscii, PcdFormat::kBinary, PcdFormat::kBinaryCompressed}) {
+    const fs::path p =
+        fs::path(::testing::TempDir()) / ("round_" + std::to_string(int(f)) + ".pcd");
+    write_pcd(p, small_cloud(), f);
+    const Cloud back = read_pcd(p);
+    ASSERT_EQ(back.points.size(), 100u);
+    EXPECT_NEAR(back.points[42].x, 4.2f, 1e-5);
+    ASSERT_TRUE(back.sensor);
+    EXPECT_NEAR(back.sensor->z, 3.0, 1e-6);
+  }
+}
+
+std::string error_of(const fs::path& p) {
+  try {
+    (void)read_pcd(p);
+  } catch (const SensingError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Pcd, TruncatedAndCorruptFilesAreClearErrors) {
+  const fs::path good = fs::path(::testing::TempDir()) / "whole.pcd";
+  write_pcd(good, small_cloud(), PcdFormat::kBinary);
+  std::string bytes = *site::read_text_file(good);
+  const fs::path cut = fs::path(::testing::TempDir()) / "cut.pcd";
+  std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() - 500);
+  EXPECT_THAT(error_of(cut), HasSubstr("cut.pcd: truncated: 100 points declared, data for 58"));
+
+  const fs::path z = fs::path(::testing::TempDir()) / "zipped.pcd";
+  write_pcd(z, small_cloud(), PcdFormat::kBinaryCompressed);
+  std::string zb = *site::read_text_file(z);
+  std::ofstream(z, std::ios::binary) << zb.substr(0, zb.size() - 40);
+  EXPECT_THAT(error_of(z), HasSubstr("truncated: compressed block"));
+
+  const fs::path junk = fs::path(::testing::TempDir()) / "junk.pcd";
+  std::ofstream(junk, std::ios::binary) << "this is not a point cloud\n";
+  EXPECT_THAT(error_of(junk), HasSubstr("junk.pcd: not a PCD file"));
+  EXPECT_THAT(error_of("no/such.pcd"), HasSubstr("cannot read the file"));
+}
+
+TEST(Occupancy, TheWorkAreaMapMarksWhatTheCloudHit) {
+  const Cloud cloud = read_pcd("tests/fixtures/sensing/one_bucket.pcd");
+  Occupancy map(0.25);
+  map.insert(cloud);
+  EXPECT_GT(map.leaves(), 1000u);
+  const site::Place* loading = paper_site().find_place("loading_site");
+  EXPECT_GT(map.occupied_in(loading->zone, 0.5, 3.0), 20u) << "the truck stands there";
+  const site::Place* dumping = paper_site().find_place("dumping_site");
+  EXPECT_EQ(map.occupied_in(dumping->zone, 0.5, 3.0), 0u) << "the dumping site is clear";
+  const fs::path out = fs::path(::testing::TempDir()) / "work_area.bt";
+  map.write(out);
+  EXPECT_GT(fs::file_size(out), 1000u);
+}
+
+}  // namespace
+}  // namespace tandem::sensing
