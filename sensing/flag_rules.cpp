@@ -53,6 +53,16 @@ std::vector<FlagReading> FlagEvaluator::evaluate(const Cloud& cloud, const std::
   return out;
 }
 
+std::optional<FlagReading> FlagEvaluator::evaluate_flag(const std::string& flag, const Cloud& cloud,
+                                                        const Cloud* reference) {
+  const site::DefaultFlag* f = site_.find_default_flag(flag);
+  if (f == nullptr || !f->rule) return std::nullopt;
+  FlagReading r = evaluate_rule(*f, cloud, reference);
+  if (r.updated) last_[f->name] = r.value;
+  r.value = last_[f->name];
+  return r;
+}
+
 FlagReading FlagEvaluator::evaluate_rule(const site::DefaultFlag& flag, const Cloud& cloud,
                                          const Cloud* reference) {
   const site::SensingRule& rule = *flag.rule;

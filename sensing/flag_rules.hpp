@@ -33,6 +33,10 @@ class FlagEvaluator {
   std::vector<FlagReading> evaluate(const Cloud& cloud, const std::string& sensor = "",
                                     const Cloud* reference = nullptr);
 
+  /// Evaluates one flag's rule (nullopt when `flag` has no rule).
+  std::optional<FlagReading> evaluate_flag(const std::string& flag, const Cloud& cloud,
+                                           const Cloud* reference = nullptr);
+
   /// Sets what a flag last was (to evaluate a recorded cloud in context).
   void set_last(const std::string& flag, bool value) { last_[flag] = value; }
   [[nodiscard]] bool last(const std::string& flag) const;

@@ -23,14 +23,15 @@ Box2 bounds(const std::vector<site::Point2>& zone, double margin) {
   return {b.x0 - margin, b.y0 - margin, b.x1 + margin, b.y1 + margin};
 }
 
-// A height grid: mean height of the returns in each cell, then gaps filled by
-// repeatedly averaging filled neighbours (a membrane over the holes).
+// A height grid: the median height of the returns in each cell (a few returns off a
+// wall's edge or a step's riser do not move it), then gaps filled by repeatedly
+// averaging filled neighbours (a membrane over the holes).
 class HeightGrid {
  public:
-  HeightGrid(int nx, int ny) : nx_(nx), ny_(ny), sum_(cells(), 0.0), count_(cells(), 0) {}
+  HeightGrid(int nx, int ny) : nx_(nx), ny_(ny), count_(cells(), 0), values_(cells()) {}
   void add(int i, int j, double z) {
     if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return;
-    sum_[index(i, j)] += z;
+    values_[index(i, j)].push_back(static_cast<float>(z));
     ++count_[index(i, j)];
   }
   // Mean heights with gaps filled; `inside` selects the cells that count.
@@ -45,7 +46,7 @@ class HeightGrid {
         ++in;
         if (count_[index(i, j)] == 0) continue;
         ++observed;
-        h[index(i, j)] = sum_[index(i, j)] / count_[index(i, j)];
+        h[index(i, j)] = height(index(i, j));
         known[index(i, j)] = 1;
       }
     }
@@ -105,7 +106,7 @@ class HeightGrid {
       for (int i = 0; i < nx_; ++i) {
         const std::size_t k = index(i, j);
         if (count_[k] == 0 || !inside(i, j)) continue;
-        mean[k] = sum_[k] / count_[k];
+        mean[k] = height(k);
         if (mean[k] < ground) {
           reach[k] = 1;
           stack.push_back({i, j});
@@ -129,7 +130,7 @@ class HeightGrid {
     }
     for (std::size_t k = 0; k < cells(); ++k) {
       if (!reach[k]) {
-        sum_[k] = 0;
+        values_[k].clear();
         count_[k] = 0;
       }
     }
@@ -139,9 +140,18 @@ class HeightGrid {
   [[nodiscard]] std::size_t cells() const {
     return static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
   }
+  [[nodiscard]] double height(std::size_t k) const { return median(values_[k]); }
+  static double median(std::vector<float> v) {
+    const std::size_t m = v.size() / 2;
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(m), v.end());
+    if (v.size() % 2 == 1) return v[m];
+    const float upper = v[m];
+    return 0.5 * (double(*std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(m))) +
+                  double(upper));
+  }
   int nx_, ny_;
-  std::vector<double> sum_;
   std::vector<int> count_;
+  std::vector<std::vector<float>> values_;
 };
 
 }  // namespace
@@ -277,49 +287,67 @@ BedPose estimate_bed(const Cloud& cloud, const Cluster& c, const site::Container
   const double wall_top = bed.floor_m + bed.wall_m;
   std::vector<std::size_t> rim;
   for (std::size_t k : c.members) {
-    if (std::abs(cloud.points[k].z - wall_top) <= 0.08 &&
-        along(k, heading) <= rear + bed.length_m + 0.25)
+    if (std::abs(cloud.points[k].z - wall_top) <= 0.12 &&
+        along(k, heading) <= rear + bed.length_m + 0.3)
       rim.push_back(k);
   }
-  // The points' spread leans toward the side the sensor sees: turn the axis to where
-  // the rim's bounding box is smallest (a rectangle's outline fits it best there).
-  auto extents = [&](double h, double& u0, double& u1, double& v0, double& v1) {
-    u0 = v0 = 1e18;
-    u1 = v1 = -1e18;
-    for (std::size_t k : rim) {
-      const double u = along(k, h), v = -(cloud.points[k].x - c.cx) * std::sin(h) +
-                                        (cloud.points[k].y - c.cy) * std::cos(h);
-      u0 = std::min(u0, u);
-      u1 = std::max(u1, u);
-      v0 = std::min(v0, v);
-      v1 = std::max(v1, v);
+  // The walls are straight lines a known distance apart: for each heading near the
+  // points' axis, the centre that puts the most wall-top points on the four wall lines
+  // (a 1 cm histogram per axis); the heading and centre that explain the most win.
+  // Points of soil heaped to wall height fall between the lines and do not count.
+  constexpr double kBin = 0.01, kHalfBand = 0.05, kSpan = 6.0;
+  constexpr double kWallHalf =
+      0.05;  // walls 0.1 m thick: their tops' centre lines lie this far outside the inside
+  constexpr int kBins = static_cast<int>(2 * kSpan / kBin);
+  auto best_centre = [&](const std::vector<double>& values, double half_gap, double& centre) {
+    std::vector<int> prefix(kBins + 1, 0);
+    for (double v : values) {
+      const int b = static_cast<int>((v + kSpan) / kBin);
+      if (b >= 0 && b < kBins) ++prefix[static_cast<std::size_t>(b) + 1];
     }
-    return (u1 - u0) * (v1 - v0);
-  };
-  double u0 = 0, u1 = 0, v0 = 0, v1 = 0;
-  if (rim.size() >= 20) {
-    double best = heading, best_area = 1e18;
-    for (double dh = -0.3; dh <= 0.3; dh += 0.0025) {
-      const double area = extents(heading + dh, u0, u1, v0, v1);
-      if (area < best_area) {
-        best_area = area;
-        best = heading + dh;
+    for (int b = 0; b < kBins; ++b)
+      prefix[static_cast<std::size_t>(b) + 1] += prefix[static_cast<std::size_t>(b)];
+    auto count = [&](double from, double to) {
+      const int a = std::clamp(static_cast<int>((from + kSpan) / kBin), 0, kBins);
+      const int z = std::clamp(static_cast<int>((to + kSpan) / kBin), 0, kBins);
+      return prefix[static_cast<std::size_t>(z)] - prefix[static_cast<std::size_t>(a)];
+    };
+    int best = -1;
+    for (double cc = -kSpan + half_gap; cc <= kSpan - half_gap; cc += kBin) {
+      const int n = count(cc - half_gap - kHalfBand, cc - half_gap + kHalfBand) +
+                    count(cc + half_gap - kHalfBand, cc + half_gap + kHalfBand);
+      if (n > best) {
+        best = n;
+        centre = cc;
       }
     }
-    heading = best;
-    extents(heading, u0, u1, v0, v1);
-  } else {
-    u0 = u1 = 1;
-    v0 = -1;
-  }
-  if (u0 > u1 || rim.size() < 20) {  // no wall seen: from the tailgate and the body's middle
-    u0 = rear;
-    u1 = rear + bed.length_m;
-    v0 = v1 = 0;
+    return best;
+  };
+  double cu = rear + bed.length_m / 2, cv = 0;
+  if (rim.size() >= 20) {
+    double best_score = -1, best_heading = heading;
+    std::vector<double> us(rim.size()), vs(rim.size());
+    for (double dh = -0.3; dh <= 0.3 + 1e-9; dh += 0.005) {
+      const double h = heading + dh, ch = std::cos(h), sh = std::sin(h);
+      for (std::size_t n = 0; n < rim.size(); ++n) {
+        const double dx = cloud.points[rim[n]].x - c.cx, dy = cloud.points[rim[n]].y - c.cy;
+        us[n] = dx * ch + dy * sh;
+        vs[n] = -dx * sh + dy * ch;
+      }
+      double u_c = 0, v_c = 0;
+      const double score = best_centre(us, bed.length_m / 2 + kWallHalf, u_c) +
+                           best_centre(vs, bed.width_m / 2 + kWallHalf, v_c);
+      if (score > best_score) {
+        best_score = score;
+        best_heading = h;
+        cu = u_c;
+        cv = v_c;
+      }
+    }
+    heading = best_heading;
   }
   ux = std::cos(heading);
   uy = std::sin(heading);
-  const double cu = (u0 + u1) / 2, cv = (v0 + v1) / 2;
   return {c.cx + cu * ux - cv * uy, c.cy + cu * uy + cv * ux, heading};
 }
 

@@ -1,0 +1,64 @@
+#include "rehearsal/sensing_loop.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "twin/lidar.hpp"
+
+namespace tandem::rehearsal {
+
+SensingLoop::SensingLoop(const site::Site& site, twin::World& world,
+                         executor::GlobalBlackboard& flags, std::uint64_t seed)
+    : site_(site), world_(world), flags_(flags), evaluator_(site), rng_(seed) {
+  for (const site::DefaultFlag& f : site.default_flags) {
+    if (!f.rule) continue;
+    const site::LidarSpec* lidar = nullptr;
+    for (const site::LidarSpec& s : site.sensors) {
+      if (f.rule->sensor.empty() ? lidar == nullptr : s.name == f.rule->sensor) lidar = &s;
+    }
+    if (lidar == nullptr) {
+      throw std::invalid_argument(site.source + ": " + f.name +
+                                  " needs a LiDAR, and the site has none (\"sensors\")");
+    }
+    rules_.push_back({f.name, lidar, 1.0 / f.rule->rate_hz, f.rule->latency_s, 0.0});
+  }
+}
+
+void SensingLoop::update() {
+  const double now = world_.time();
+  // Rules due now share one scan per LiDAR.
+  std::map<const site::LidarSpec*, sensing::Cloud> clouds;
+  for (Rule& r : rules_) {
+    if (now + 1e-9 < r.next) continue;
+    r.next += r.period * std::max(1.0, std::floor((now - r.next) / r.period + 1e-9) + 1);
+    auto it = clouds.find(r.lidar);
+    if (it == clouds.end()) {
+      const twin::Scan scan =
+          twin::scan(world_, twin::RayCaster(world_.scene_view()), *r.lidar, rng_);
+      ++scans_;
+      sensing::Cloud cloud;
+      cloud.sensor = sensing::Origin{scan.origin.x, scan.origin.y, scan.origin.z};
+      cloud.points.reserve(scan.points.size());
+      for (const twin::ScanPoint& p : scan.points) cloud.points.push_back({p.x, p.y, p.z});
+      it = clouds.emplace(r.lidar, std::move(cloud)).first;
+    }
+    std::optional<sensing::FlagReading> reading = evaluator_.evaluate_flag(r.flag, it->second);
+    if (!reading) continue;
+    log_.push_back({now, *reading});
+    if (reading->updated) pending_.push_back({now + r.latency, r.flag, reading->value});
+  }
+  std::stable_sort(pending_.begin(), pending_.end(),
+                   [](const Pending& a, const Pending& b) { return a.due < b.due; });
+  while (!pending_.empty() && pending_.front().due <= now + 1e-9) {
+    const Pending p = pending_.front();
+    pending_.pop_front();
+    const std::optional<executor::FlagRecord> current = flags_.read(p.flag);
+    const bool* was = current ? std::get_if<bool>(&current->value) : nullptr;
+    if (was != nullptr && *was == p.value) continue;  // unchanged: no write, no version
+    if (auto refused = flags_.write(p.flag, executor::Value{p.value}, "sensing", p.due)) {
+      throw std::runtime_error("sensing may not write " + p.flag + ": " + *refused);
+    }
+  }
+}
+
+}  // namespace tandem::rehearsal

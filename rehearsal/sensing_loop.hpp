@@ -1,0 +1,61 @@
+#pragma once
+// Sensing in a rehearsal: each rule of the site's default flags runs at its own rate on
+// a fresh scan of its LiDAR in the twin, and its result reaches the Global Blackboard
+// (writer `sensing`) `latency_s` after the scan, as the site states. Only what the
+// sensor sees changes a flag; one it cannot see keeps its value.
+
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "executor/global_blackboard.hpp"
+#include "sensing/flag_rules.hpp"
+#include "site/site.hpp"
+#include "twin/world.hpp"
+
+namespace tandem::rehearsal {
+
+class SensingLoop {
+ public:
+  SensingLoop(const site::Site& site, twin::World& world, executor::GlobalBlackboard& flags,
+              std::uint64_t seed);
+
+  /// Runs the evaluations due by the world's time and writes the results now due.
+  /// Call after every world step (or at least as often as the fastest rule).
+  void update();
+
+  [[nodiscard]] std::size_t scans() const { return scans_; }
+  /// Every reading so far, in time order, for reports.
+  struct Entry {
+    double scan_time = 0;
+    sensing::FlagReading reading;
+  };
+  [[nodiscard]] const std::vector<Entry>& log() const { return log_; }
+
+ private:
+  struct Rule {
+    std::string flag;
+    const site::LidarSpec* lidar = nullptr;
+    double period = 1, latency = 0, next = 0;
+  };
+  struct Pending {
+    double due = 0;
+    std::string flag;
+    bool value = false;
+  };
+
+  const site::Site& site_;
+  twin::World& world_;
+  executor::GlobalBlackboard& flags_;
+  sensing::FlagEvaluator evaluator_;
+  std::mt19937_64 rng_;
+  std::vector<Rule> rules_;
+  std::deque<Pending> pending_;
+  std::vector<Entry> log_;
+  std::size_t scans_ = 0;
+};
+
+}  // namespace tandem::rehearsal

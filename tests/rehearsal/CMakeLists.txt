@@ -1,0 +1,1 @@
+tandem_test(rehearsal_test SOURCES sensing_loop_test.cpp DEPS tandem_rehearsal)
