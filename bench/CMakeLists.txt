@@ -14,3 +14,7 @@ target_link_libraries(planner_bench PRIVATE tandem_planner benchmark::benchmark)
 add_executable(twin_bench twin_bench.cpp)
 tandem_target_options(twin_bench)
 target_link_libraries(twin_bench PRIVATE tandem_twin benchmark::benchmark)
+
+add_executable(sensing_bench sensing_bench.cpp)
+tandem_target_options(sensing_bench)
+target_link_libraries(sensing_bench PRIVATE tandem_twin tandem_sensing benchmark::benchmark)

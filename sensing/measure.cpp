@@ -313,7 +313,8 @@ BedPose estimate_bed(const Cloud& cloud, const Cluster& c, const site::Container
       return prefix[static_cast<std::size_t>(z)] - prefix[static_cast<std::size_t>(a)];
     };
     int best = -1;
-    for (double cc = -kSpan + half_gap; cc <= kSpan - half_gap; cc += kBin) {
+    // The bed's middle lies within 2 m of the carrier's centroid along either axis.
+    for (double cc = -2.0; cc <= 2.0; cc += kBin) {
       const int n = count(cc - half_gap - kHalfBand, cc - half_gap + kHalfBand) +
                     count(cc + half_gap - kHalfBand, cc + half_gap + kHalfBand);
       if (n > best) {
@@ -327,21 +328,32 @@ BedPose estimate_bed(const Cloud& cloud, const Cluster& c, const site::Container
   if (rim.size() >= 20) {
     double best_score = -1, best_heading = heading;
     std::vector<double> us(rim.size()), vs(rim.size());
-    for (double dh = -0.3; dh <= 0.3 + 1e-9; dh += 0.005) {
-      const double h = heading + dh, ch = std::cos(h), sh = std::sin(h);
-      for (std::size_t n = 0; n < rim.size(); ++n) {
-        const double dx = cloud.points[rim[n]].x - c.cx, dy = cloud.points[rim[n]].y - c.cy;
-        us[n] = dx * ch + dy * sh;
-        vs[n] = -dx * sh + dy * ch;
+    // Coarse then fine: 2 degree steps over +-17 degrees, then 0.15 degree steps.
+    const double coarse_from = heading;
+    std::vector<double> trials;
+    for (double dh = -0.3; dh <= 0.3 + 1e-9; dh += 0.03) trials.push_back(coarse_from + dh);
+    for (std::size_t pass = 0; pass < 2; ++pass) {
+      if (pass == 1) {
+        trials.clear();
+        for (double dh = -0.03; dh <= 0.03 + 1e-9; dh += 0.0025)
+          trials.push_back(best_heading + dh);
       }
-      double u_c = 0, v_c = 0;
-      const double score = best_centre(us, bed.length_m / 2 + kWallHalf, u_c) +
-                           best_centre(vs, bed.width_m / 2 + kWallHalf, v_c);
-      if (score > best_score) {
-        best_score = score;
-        best_heading = h;
-        cu = u_c;
-        cv = v_c;
+      for (const double h : trials) {
+        const double ch = std::cos(h), sh = std::sin(h);
+        for (std::size_t n = 0; n < rim.size(); ++n) {
+          const double dx = cloud.points[rim[n]].x - c.cx, dy = cloud.points[rim[n]].y - c.cy;
+          us[n] = dx * ch + dy * sh;
+          vs[n] = -dx * sh + dy * ch;
+        }
+        double u_c = 0, v_c = 0;
+        const double score = best_centre(us, bed.length_m / 2 + kWallHalf, u_c) +
+                             best_centre(vs, bed.width_m / 2 + kWallHalf, v_c);
+        if (score > best_score) {
+          best_score = score;
+          best_heading = h;
+          cu = u_c;
+          cv = v_c;
+        }
       }
     }
     heading = best_heading;

@@ -46,10 +46,20 @@ Scan scan(const World& world, const RayCaster& caster, const site::LidarSpec& s,
   out.points.reserve(static_cast<std::size_t>(s.channels) * static_cast<std::size_t>(s.columns));
   std::normal_distribution<double> noise(0.0, s.noise_m);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  for (int c = 0; c < s.channels; ++c) {
+  // Directions in the site frame, from per-channel and per-column tables.
+  std::vector<Vec3> columns(static_cast<std::size_t>(s.columns));
+  for (int k = 0; k < s.columns; ++k) {
+    const Vec3 l = ray_direction(s, 0, k);
+    const double c = std::hypot(l.x, l.y);
+    columns[static_cast<std::size_t>(k)] = {l.x / c, l.y / c, 0};
+  }
+  for (int ch = 0; ch < s.channels; ++ch) {
+    const Vec3 e = ray_direction(s, ch, 0);
+    const double ce = std::hypot(e.x, e.y), se = e.z;
     for (int k = 0; k < s.columns; ++k) {
       ++out.rays;
-      const Vec3 l = ray_direction(s, c, k);
+      const Vec3& a = columns[static_cast<std::size_t>(k)];
+      const Vec3 l{ce * a.x, ce * a.y, se};
       const Vec3 d{f.axis[0].x * l.x + f.axis[1].x * l.y + f.axis[2].x * l.z,
                    f.axis[0].y * l.x + f.axis[1].y * l.y + f.axis[2].y * l.z,
                    f.axis[0].z * l.x + f.axis[1].z * l.y + f.axis[2].z * l.z};
