@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 namespace tandem::sensing {
 namespace {
@@ -161,50 +160,57 @@ std::vector<Cluster> clusters_near(const Cloud& cloud, const std::vector<site::P
   const Box2 b = bounds(zone, 4.0);
   const int nx = static_cast<int>(std::ceil((b.x1 - b.x0) / cell)),
             ny = static_cast<int>(std::ceil((b.y1 - b.y0) / cell));
-  std::map<std::pair<int, int>, std::vector<std::size_t>> cells;
+  const auto at = [nx](int i, int j) {
+    return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i);
+  };
+  std::vector<std::vector<std::size_t>> cells(static_cast<std::size_t>(nx) *
+                                              static_cast<std::size_t>(ny));
   for (std::size_t k = 0; k < cloud.points.size(); ++k) {
     const Point& p = cloud.points[k];
     if (p.z < min_z || p.z > max_z || p.x < b.x0 || p.y < b.y0 || p.x >= b.x1 || p.y >= b.y1)
       continue;
-    cells[{static_cast<int>((p.x - b.x0) / cell), static_cast<int>((p.y - b.y0) / cell)}].push_back(
-        k);
+    const int i = std::min(nx - 1, static_cast<int>((p.x - b.x0) / cell));
+    const int j = std::min(ny - 1, static_cast<int>((p.y - b.y0) / cell));
+    cells[at(i, j)].push_back(k);
   }
-  (void)nx;
-  (void)ny;
-  std::map<std::pair<int, int>, int> label;
+  std::vector<char> seen(cells.size(), 0);
   std::vector<Cluster> out;
-  for (const auto& [start, members] : cells) {
-    if (label.count(start)) continue;
-    Cluster c;
-    std::vector<std::pair<int, int>> stack{start};
-    label[start] = static_cast<int>(out.size());
-    while (!stack.empty()) {
-      const auto at = stack.back();
-      stack.pop_back();
-      for (std::size_t k : cells.at(at)) c.members.push_back(k);
-      for (int di = -1; di <= 1; ++di) {
+  for (int sj = 0; sj < ny; ++sj) {
+    for (int si = 0; si < nx; ++si) {
+      if (seen[at(si, sj)] || cells[at(si, sj)].empty()) continue;
+      Cluster c;
+      std::vector<std::pair<int, int>> stack{{si, sj}};
+      seen[at(si, sj)] = 1;
+      while (!stack.empty()) {
+        const auto [i, j] = stack.back();
+        stack.pop_back();
+        const std::vector<std::size_t>& here = cells[at(i, j)];
+        c.members.insert(c.members.end(), here.begin(), here.end());
         for (int dj = -1; dj <= 1; ++dj) {
-          const std::pair<int, int> n{at.first + di, at.second + dj};
-          if (cells.count(n) && !label.count(n)) {
-            label[n] = static_cast<int>(out.size());
-            stack.push_back(n);
+          for (int di = -1; di <= 1; ++di) {
+            const int a = i + di, bb = j + dj;
+            if (a < 0 || bb < 0 || a >= nx || bb >= ny || seen[at(a, bb)] ||
+                cells[at(a, bb)].empty())
+              continue;
+            seen[at(a, bb)] = 1;
+            stack.push_back({a, bb});
           }
         }
       }
+      c.points = c.members.size();
+      double sx = 0, sy = 0;
+      c.top = -1e18;
+      for (std::size_t k : c.members) {
+        const Point& p = cloud.points[k];
+        sx += p.x;
+        sy += p.y;
+        c.top = std::max(c.top, double(p.z));
+        c.points_in_zone += site::point_in_polygon(zone, {p.x, p.y});
+      }
+      c.cx = sx / static_cast<double>(c.points);
+      c.cy = sy / static_cast<double>(c.points);
+      out.push_back(std::move(c));
     }
-    c.points = c.members.size();
-    double sx = 0, sy = 0;
-    c.top = -1e18;
-    for (std::size_t k : c.members) {
-      const Point& p = cloud.points[k];
-      sx += p.x;
-      sy += p.y;
-      c.top = std::max(c.top, double(p.z));
-      c.points_in_zone += site::point_in_polygon(zone, {p.x, p.y});
-    }
-    c.cx = sx / static_cast<double>(c.points);
-    c.cy = sy / static_cast<double>(c.points);
-    out.push_back(std::move(c));
   }
   std::sort(out.begin(), out.end(),
             [](const Cluster& l, const Cluster& r) { return l.points > r.points; });

@@ -82,13 +82,43 @@ bool walk(const Vec3& o, const Vec3& d, double gx, double gy, double cell, int n
   return false;
 }
 
-// Where a ray crossing a column of top `h` over [ta, tb] meets it, if it does.
-std::optional<double> hit_column(double oz, double dz, double h, double ta, double tb) {
-  const double za = oz + dz * ta;
-  if (za <= h) return ta;  // enters through the side (or starts inside)
-  const double zb = oz + dz * tb;
-  if (zb > h) return std::nullopt;
-  return (h - oz) / dz;  // comes down onto the top
+// Möller-Trumbore: the distance along the ray to triangle (a, b, c), if it hits.
+std::optional<double> hit_triangle(const Vec3& o, const Vec3& d, const Vec3& a, const Vec3& b,
+                                   const Vec3& c) {
+  const Vec3 e1 = sub(b, a), e2 = sub(c, a);
+  const Vec3 p{d.y * e2.z - d.z * e2.y, d.z * e2.x - d.x * e2.z, d.x * e2.y - d.y * e2.x};
+  const double det = dot(e1, p);
+  if (std::abs(det) < 1e-14) return std::nullopt;
+  const double inv = 1 / det;
+  const Vec3 s = sub(o, a);
+  const double u = dot(s, p) * inv;
+  if (u < -1e-9 || u > 1 + 1e-9) return std::nullopt;
+  const Vec3 q{s.y * e1.z - s.z * e1.y, s.z * e1.x - s.x * e1.z, s.x * e1.y - s.y * e1.x};
+  const double v = dot(d, q) * inv;
+  if (v < -1e-9 || u + v > 1 + 1e-9) return std::nullopt;
+  const double t = dot(e2, q) * inv;
+  if (t < 0) return std::nullopt;
+  return t;
+}
+
+// The surface through the heights at cell centres, two triangles per square of four
+// centres (as Bullet's heightfield is): soil has slopes, not steps. `x0, y0` is the
+// square's corner centre (i, j); hits are taken within [ta, tb] only.
+std::optional<double> hit_square(const Vec3& o, const Vec3& d, double x0, double y0, double c,
+                                 double h00, double h10, double h01, double h11, double ta,
+                                 double tb) {
+  if (h00 == h10 && h00 == h01 && h00 == h11) {  // flat (most of a site): one plane
+    if (std::abs(d.z) < 1e-12) return std::nullopt;
+    const double t = (h00 - o.z) / d.z;
+    if (t >= ta - 1e-9 && t <= tb + 1e-9 && t >= 0) return t;
+    return std::nullopt;
+  }
+  const Vec3 v00{x0, y0, h00}, v10{x0 + c, y0, h10}, v01{x0, y0 + c, h01}, v11{x0 + c, y0 + c, h11};
+  std::optional<double> best;
+  for (const auto& t : {hit_triangle(o, d, v00, v10, v11), hit_triangle(o, d, v00, v11, v01)}) {
+    if (t && *t >= ta - 1e-9 && *t <= tb + 1e-9 && (!best || *t < *best)) best = t;
+  }
+  return best;
 }
 
 }  // namespace
@@ -126,18 +156,38 @@ RayCaster::RayCaster(const SceneView& scene) : scene_(scene) {
     }
   }
   const terrain::Heightfield& g = *scene.ground;
-  blocks_x_ = (g.nx() + kBlock - 1) / kBlock;
-  blocks_y_ = (g.ny() + kBlock - 1) / kBlock;
-  block_max_.assign(static_cast<std::size_t>(blocks_x_) * static_cast<std::size_t>(blocks_y_),
-                    -kInf);
+  // Blocks of kBlock x kBlock squares between cell centres. A block's squares reach
+  // the first centres of the next blocks, so its bound is the maximum of the cells of
+  // its own and the next blocks (safe, if a little loose).
+  blocks_x_ = std::max(1, (g.nx() - 1 + kBlock - 1) / kBlock);
+  blocks_y_ = std::max(1, (g.ny() - 1 + kBlock - 1) / kBlock);
+  const int cx = (g.nx() + kBlock - 1) / kBlock, cy = (g.ny() + kBlock - 1) / kBlock;
+  std::vector<double> cells_max(static_cast<std::size_t>(cx) * static_cast<std::size_t>(cy), -kInf);
   const double* h = g.data();
-  ground_max_ = -kInf;
   for (int j = 0; j < g.ny(); ++j) {
-    double* row =
-        &block_max_[static_cast<std::size_t>(j / kBlock) * static_cast<std::size_t>(blocks_x_)];
+    double* row = &cells_max[static_cast<std::size_t>(j / kBlock) * static_cast<std::size_t>(cx)];
     const double* cells = h + static_cast<std::size_t>(j) * static_cast<std::size_t>(g.nx());
     for (int i = 0; i < g.nx(); ++i) row[i / kBlock] = std::max(row[i / kBlock], cells[i]);
   }
+  block_max_.assign(static_cast<std::size_t>(blocks_x_) * static_cast<std::size_t>(blocks_y_),
+                    -kInf);
+  for (int bj = 0; bj < blocks_y_; ++bj) {
+    for (int bi = 0; bi < blocks_x_; ++bi) {
+      double m = -kInf;
+      for (int dj = 0; dj <= 1; ++dj) {
+        for (int di = 0; di <= 1; ++di) {
+          if (bi + di < cx && bj + dj < cy) {
+            m = std::max(
+                m, cells_max[static_cast<std::size_t>(bj + dj) * static_cast<std::size_t>(cx) +
+                             static_cast<std::size_t>(bi + di)]);
+          }
+        }
+      }
+      block_max_[static_cast<std::size_t>(bj) * static_cast<std::size_t>(blocks_x_) +
+                 static_cast<std::size_t>(bi)] = m;
+    }
+  }
+  ground_max_ = -kInf;
   for (double v : block_max_) ground_max_ = std::max(ground_max_, v);
 }
 
@@ -145,9 +195,12 @@ std::optional<double> RayCaster::cast_ground(const Vec3& o, const Vec3& d, doubl
                                              double t1) const {
   const terrain::Heightfield& g = *scene_.ground;
   const double c = g.cell_size();
-  const double gx = g.cell_x(0) - c / 2, gy = g.cell_y(0) - c / 2;
-  if (!clip_xy(o, d, gx, gx + g.nx() * c, gy, gy + g.ny() * c, t0, t1)) return std::nullopt;
-  // Nothing above the highest column: start where the ray comes down to it.
+  // The surface spans the cell centres.
+  const double gx = g.cell_x(0), gy = g.cell_y(0);
+  const int sx = g.nx() - 1, sy = g.ny() - 1;
+  if (sx < 1 || sy < 1) return std::nullopt;
+  if (!clip_xy(o, d, gx, gx + sx * c, gy, gy + sy * c, t0, t1)) return std::nullopt;
+  // Nothing above the highest point: start where the ray comes down to it.
   if (d.z < 0)
     t0 = std::max(t0, (ground_max_ - o.z) / d.z);
   else if (o.z + d.z * t0 > ground_max_)
@@ -155,6 +208,10 @@ std::optional<double> RayCaster::cast_ground(const Vec3& o, const Vec3& d, doubl
   if (t0 > t1) return std::nullopt;
   std::optional<double> found;
   const double* h = g.data();
+  const std::size_t stride = static_cast<std::size_t>(g.nx());
+  auto at = [&](int i, int j) {
+    return h[static_cast<std::size_t>(j) * stride + static_cast<std::size_t>(i)];
+  };
   const double bc = c * kBlock;
   walk(o, d, gx, gy, bc, blocks_x_, blocks_y_, t0, t1, [&](int bi, int bj, double ta, double tb) {
     const double top =
@@ -162,14 +219,18 @@ std::optional<double> RayCaster::cast_ground(const Vec3& o, const Vec3& d, doubl
                    static_cast<std::size_t>(bi)];
     if (std::min(o.z + d.z * ta, o.z + d.z * tb) > top) return false;  // passes above the block
     const int i0 = bi * kBlock, j0 = bj * kBlock;
-    const int ni = std::min(kBlock, g.nx() - i0), nj = std::min(kBlock, g.ny() - j0);
-    return walk(
-        o, d, gx + i0 * c, gy + j0 * c, c, ni, nj, ta, tb, [&](int i, int j, double ca, double cb) {
-          const double col = h[static_cast<std::size_t>(j0 + j) * static_cast<std::size_t>(g.nx()) +
-                               static_cast<std::size_t>(i0 + i)];
-          found = hit_column(o.z, d.z, col, ca, cb);
-          return found.has_value();
-        });
+    const int ni = std::min(kBlock, sx - i0), nj = std::min(kBlock, sy - j0);
+    if (ni <= 0 || nj <= 0) return false;
+    return walk(o, d, gx + i0 * c, gy + j0 * c, c, ni, nj, ta, tb,
+                [&](int i, int j, double ca, double cb) {
+                  const int a = i0 + i, b = j0 + j;
+                  const double h00 = at(a, b), h10 = at(a + 1, b), h01 = at(a, b + 1),
+                               h11 = at(a + 1, b + 1);
+                  if (std::min(o.z + d.z * ca, o.z + d.z * cb) > std::max({h00, h10, h01, h11}))
+                    return false;
+                  found = hit_square(o, d, gx + a * c, gy + b * c, c, h00, h10, h01, h11, ca, cb);
+                  return found.has_value();
+                });
   });
   return found;
 }
@@ -183,14 +244,21 @@ std::optional<double> RayCaster::cast_bed(const BedSurface& bed, const Vec3& o, 
                 dot(rel, bed.frame.axis[2])};
   const Vec3 ld{dot(d, bed.frame.axis[0]), dot(d, bed.frame.axis[1]), dot(d, bed.frame.axis[2])};
   const double c = s.cell_size();
-  const double gx = s.cell_x(0) - c / 2, gy = s.cell_y(0) - c / 2;
+  // Squares between cell centres, one ring beyond them (heights held at the edge) so
+  // that the surface reaches the walls; clipped to the inside of the bed.
+  const double gx = s.cell_x(0) - c, gy = s.cell_y(0) - c;
+  const double x0 = s.cell_x(0) - c / 2, y0 = s.cell_y(0) - c / 2;
   double t0 = 0, t1 = range;
-  if (!clip_xy(lo, ld, gx, gx + s.nx() * c, gy, gy + s.ny() * c, t0, t1)) return std::nullopt;
+  if (!clip_xy(lo, ld, x0, x0 + s.nx() * c, y0, y0 + s.ny() * c, t0, t1)) return std::nullopt;
+  auto at = [&](int i, int j) {
+    return s.height(std::clamp(i, 0, s.nx() - 1), std::clamp(j, 0, s.ny() - 1));
+  };
   std::optional<double> found;
-  walk(lo, ld, gx, gy, c, s.nx(), s.ny(), t0, t1, [&](int i, int j, double ta, double tb) {
-    const double h = s.height(i, j);
-    if (h <= 1e-6) return false;  // the floor itself is a box
-    found = hit_column(lo.z, ld.z, h, ta, tb);
+  walk(lo, ld, gx, gy, c, s.nx() + 1, s.ny() + 1, t0, t1, [&](int i, int j, double ta, double tb) {
+    const double h00 = at(i - 1, j - 1), h10 = at(i, j - 1), h01 = at(i - 1, j), h11 = at(i, j);
+    if (std::max({h00, h10, h01, h11}) <= 1e-6) return false;  // the floor itself is a box
+    if (std::min(lo.z + ld.z * ta, lo.z + ld.z * tb) > std::max({h00, h10, h01, h11})) return false;
+    found = hit_square(lo, ld, gx + i * c, gy + j * c, c, h00, h10, h01, h11, ta, tb);
     return found.has_value();
   });
   return found;

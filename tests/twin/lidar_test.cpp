@@ -44,14 +44,21 @@ TEST(RayCaster, AgreesWithBulletOnTheGroundTheMoundAndTheMachines) {
   EXPECT_GE(close, both * 98 / 100);
 }
 
-TEST(RayCaster, StraightDownReadsTheColumnHeight) {
+TEST(RayCaster, StraightDownReadsTheSurfaceThroughTheCellCentres) {
   TwinRun run;
+  const terrain::Heightfield& g = run.world().ground();
   const RayCaster caster(run.world().scene_view());
-  for (const auto& [x, y] : {std::pair{7.5, 0.0}, {6.3, 0.4}, {-20.0, 20.0}}) {
-    const std::optional<double> t = caster.cast({x, y, 10}, {0, 0, -1}, 30);
+  // At a cell centre, the cell's height; halfway between two centres on the mound's
+  // flank, their mean (the surface is planar between centres, as Bullet's).
+  for (const auto& [i, j] : {std::pair{375, 300}, {363, 304}, {100, 500}}) {
+    const std::optional<double> t = caster.cast({g.cell_x(i), g.cell_y(j), 10}, {0, 0, -1}, 30);
     ASSERT_TRUE(t);
-    EXPECT_NEAR(10 - *t, run.world().ground().height_at(x, y), 1e-9);
+    EXPECT_NEAR(10 - *t, g.height(i, j), 1e-9);
   }
+  const std::optional<double> mid =
+      caster.cast({g.cell_x(363) + 0.05, g.cell_y(304), 10}, {0, 0, -1}, 30);
+  ASSERT_TRUE(mid);
+  EXPECT_NEAR(10 - *mid, 0.5 * (g.height(363, 304) + g.height(364, 304)), 1e-9);
 }
 
 TEST(Lidar, SeesTheSoilInTheBedAndIsSeededAndHonestAboutDropout) {
