@@ -2,7 +2,10 @@
 // Subcommands of the `tandem` program. Each registers its options on the CLI11 app
 // and returns the function that runs it; the function returns the exit code.
 
+#include <cstdint>
 #include <functional>
+#include <string>
+#include <vector>
 
 namespace CLI {
 class App;
@@ -23,6 +26,11 @@ Command add_plan(CLI::App& app);
 Command add_verify(CLI::App& app);
 Command add_normalize(CLI::App& app);
 Command add_sense(CLI::App& app);
+Command add_rehearse(CLI::App& app);
+Command add_run(CLI::App& app);
+/// Rehearses the trees of `inputs` (plan directories or XML files); the exit code.
+int rehearse_trees(const std::vector<std::string>& inputs, const std::string& site_file,
+                   const std::string& out, std::uint64_t seed, double time_limit);
 /// `sense make-fixture`, under the sense command.
 Command add_make_fixture(CLI::App& sense);
 

@@ -4,6 +4,7 @@
 // own state (where the trucks stand, what the bed and the pile hold), never from the
 // sensing code that `tandem sense` checks.
 
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <random>
@@ -113,6 +114,33 @@ class Scene {
   twin::World world_;
 };
 
+// Share of the bed the sensor can see, from the twin's own geometry: rays from the
+// sensor to the middle of each 0.3 m block of the bed's surface that arrive there.
+double visible_share(twin::World& w, const twin::Frame& sensor) {
+  const twin::SceneView view = w.scene_view();
+  if (view.beds.empty()) return 0;
+  const twin::RayCaster caster(view);
+  const twin::BedSurface& bed = view.beds.front();
+  const terrain::Heightfield& soil = *bed.soil;
+  int blocks = 0, seen = 0;
+  for (int j = 1; j < soil.ny(); j += 3) {
+    for (int i = 1; i < soil.nx(); i += 3) {
+      const double u = soil.cell_x(i), v = soil.cell_y(j), h = soil.height(i, j);
+      const twin::Frame& f = bed.frame;
+      const twin::Vec3 p{f.origin.x + u * f.axis[0].x + v * f.axis[1].x + h * f.axis[2].x,
+                         f.origin.y + u * f.axis[0].y + v * f.axis[1].y + h * f.axis[2].y,
+                         f.origin.z + u * f.axis[0].z + v * f.axis[1].z + h * f.axis[2].z};
+      const twin::Vec3 d{p.x - sensor.origin.x, p.y - sensor.origin.y, p.z - sensor.origin.z};
+      const double dist = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+      const std::optional<double> t =
+          caster.cast(sensor.origin, {d.x / dist, d.y / dist, d.z / dist}, dist + 0.5);
+      ++blocks;
+      seen += t && std::abs(*t - dist) < 0.1;
+    }
+  }
+  return blocks ? static_cast<double>(seen) / blocks : 0;
+}
+
 // What the flags must be, from the twin's state: the same hysteresis and "keep the
 // last value when nothing can be seen" the site's rules state, applied to the truth.
 nlohmann::json expectations(Scene& scene, const site::Site& site, const nlohmann::json& previous,
@@ -141,7 +169,7 @@ nlohmann::json expectations(Scene& scene, const site::Site& site, const nlohmann
         e["flags"][f.name] = truck_in_zone.has_value();
         break;
       case site::SensingRuleKind::kContainerVolume: {
-        if (!truck_in_zone || occluded) {
+        if (!truck_in_zone || occluded) {  // nothing to measure, or hidden: the last value
           e["flags"][f.name] = last;
           e["updated"][f.name] = false;
           break;
@@ -201,14 +229,20 @@ int make_fixture(const FixtureOptions& o) {
       if (n == "full_bed") scene.fill_bed(4.5);
       if (n == "below_threshold") scene.fill_bed(0.3);
       if (n == "occluded_view") {
+        // A sensor low behind the near wall: the wall hides the loaded bed.
         scene.load_once();
-        scene.load_once(false);  // the bucket over the bed, not yet open
+        lidar.x = 1.5;
+        lidar.y = -12.5;
+        lidar.z = 2.3;
+        lidar.vfov_min_deg = -20;
+        lidar.vfov_max_deg = 15;
         previous["SENSING_LOADED_FLG"] = false;
-        occluded = true;
       }
     }
     std::mt19937_64 rng(o.seed);
     twin::World& w = scene.world();
+    // Hidden when the twin's own rays reach less than half of the bed (sensing's rule).
+    occluded = visible_share(w, twin::sensor_frame(w, lidar)) < 0.5;
     const twin::Scan s = twin::scan(w, twin::RayCaster(w.scene_view()), lidar, rng);
     sensing::Cloud cloud;
     cloud.sensor = sensing::Origin{s.origin.x, s.origin.y, s.origin.z};

@@ -123,6 +123,29 @@ int run_plan(const PlanOptions& o) {
 
 }  // namespace
 
+Command add_run(CLI::App& app) {
+  auto o = std::make_shared<PlanOptions>();
+  auto seed = std::make_shared<std::uint64_t>(1);
+  CLI::App* cmd = app.add_subcommand("run",
+                                     "Plan, verify, compile and rehearse an instruction on the "
+                                     "twin; writes the plan and result.json");
+  cmd->add_option("instruction", o->instruction, "The instruction, in English")->required();
+  cmd->add_option("--site", o->site, "Site file")->capture_default_str();
+  cmd->add_option("-o,--output", o->out_dir, "Directory for the plan files and result.json")
+      ->capture_default_str();
+  cmd->add_option("--seed", *seed, "Seed of the twin and sensing")->capture_default_str();
+  o->out_dir = "out/run";
+  return [o, seed, cmd]() {
+    if (!cmd->parsed()) return -1;
+    const int planned = run_plan(*o);
+    if (planned != kOk) return planned;
+    std::cout << "\nrehearsing on the twin...\n";
+    return rehearse_trees({o->out_dir}, o->site,
+                          (std::filesystem::path(o->out_dir) / "result.json").string(), *seed,
+                          1800);
+  };
+}
+
 Command add_plan(CLI::App& app) {
   auto o = std::make_shared<PlanOptions>();
   CLI::App* cmd = app.add_subcommand(

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# The main job, from a fresh machine: install, build, and plan the paper's scenario 6
-# with the offline planner (no API key): English -> Action Sequence (checked, every
-# effect explicit) -> one behavior tree per machine, written under out/scenario6/
-# (action_sequence.txt, bt/<machine>.xml, plan.json). It also checks the paper's Fig. 3
-# plan as printed in the paper. Rehearsal on the twin and the report extend this as
-# their issues land.
+# The main job, from a fresh machine: install, build, then plan, verify, compile and
+# rehearse the paper's scenario 6 with the offline planner (no API key): English ->
+# Action Sequence (checked, every effect explicit, every interleaving verified) -> one
+# behavior tree per machine -> a closed-loop run on the digital twin (physics, LiDAR
+# sensing, the trees). Everything lands in out/scenario6/: action_sequence.txt,
+# bt/<machine>.xml, plan.json (with the verifier's findings) and result.json (success,
+# soil moved, collisions, every action and flag change, real-time factor). It also
+# rehearses the authors' own ROS2-TMS trees on the same site.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
@@ -13,8 +15,9 @@ cmake --build --preset release --target tandem -j "$(nproc)"
 tandem=build/release/apps/tandem
 site=assets/sites/paper_site.json
 instruction="Excavate the soil once and transport it to the dumping site using a dump truck."
-echo "== plan: $instruction"
-"$tandem" plan "$instruction" --site "$site" -o out/scenario6
+echo "== run: $instruction"
+"$tandem" run "$instruction" --site "$site" -o out/scenario6
 echo
-echo "== the paper's Fig. 3 plan, checked as written"
-"$tandem" check-plan assets/plans/paper_fig3.plan --site "$site"
+echo "== the authors' ROS2-TMS trees, rehearsed unchanged"
+"$tandem" rehearse ../shared/fixtures/ros2-tms --site "$site" -o out/ros2-tms-result.json 2>/dev/null ||
+  "$tandem" rehearse tests/fixtures/ros2-tms --site "$site" -o out/ros2-tms-result.json

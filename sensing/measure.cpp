@@ -8,7 +8,6 @@ namespace {
 
 constexpr double kGroundClearance = 0.3;  // points lower than this are ground
 constexpr double kMinSeen = 0.5;          // below this share of cells seen: occluded
-constexpr std::size_t kOccluderPoints = 25;
 
 struct Box2 {
   double x0, y0, x1, y1;
@@ -397,7 +396,10 @@ Volume bed_volume(const Cloud& cloud, const BedPose& pose, const site::Container
   // Whether the sensor saw the bed is judged on 0.3 m cells: finer than its ring
   // spacing, empty cells would mean resolution, not occlusion.
   out.seen = grid.coarse_seen(3);
-  out.occluded = out.seen < kMinSeen || over > kOccluderPoints;
+  // Something over the bed (a bucket) hides only what is under it; the bed counts as
+  // hidden when too little of it is seen.
+  (void)over;
+  out.occluded = out.seen < kMinSeen;
   return out;
 }
 

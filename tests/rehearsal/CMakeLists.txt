@@ -1,1 +1,1 @@
-tandem_test(rehearsal_test SOURCES sensing_loop_test.cpp DEPS tandem_rehearsal)
+tandem_test(rehearsal_test SOURCES sensing_loop_test.cpp rehearsal_test.cpp DEPS tandem_rehearsal)

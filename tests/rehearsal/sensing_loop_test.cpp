@@ -68,8 +68,8 @@ TEST(SensingLoop, LoadedTurnsTrueWithinOnePeriodOfTheLoadLandingAndFalseAfterDum
   }
   ASSERT_GE(landed, 0);
   ASSERT_GE(seen, 0) << "SENSING_LOADED_FLG never turned true";
-  // One sensing period, plus the stated latency, plus the bucket clearing the view.
-  EXPECT_LE(seen - landed, period + latency + 3.0);
+  // Within one sensing period plus the stated processing latency.
+  EXPECT_LE(seen - landed, period + latency + 0.05);
   std::printf(
       "load landed at %.2f s, SENSING_LOADED_FLG true at %.2f s (period %.1f s, latency %.1f s)\n",
       landed, seen, period, latency);

@@ -1,0 +1,132 @@
+// tandem rehearse DIR|TREE.xml... [--site SITE] [-o result.json] [--seed N] [--time-limit S]
+// Runs behavior trees (ours or ROS2-TMS XML, one per machine) closed-loop on the twin.
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/commands.hpp"
+#include "apps/diagnostics_output.hpp"
+#include "apps/files.hpp"
+#include "rehearsal/rehearsal.hpp"
+#include "site/site_loader.hpp"
+
+namespace tandem::apps {
+namespace {
+
+struct RehearseOptions {
+  std::vector<std::string> inputs;
+  std::string site = "assets/sites/paper_site.json";
+  std::string out;
+  std::uint64_t seed = 1;
+  double time_limit = 1800;
+};
+
+void print_summary(std::ostream& out, const rehearsal::RehearsalResult& r) {
+  out << (r.success ? "SUCCESS" : "FAILED") << ": " << r.outcome << "\n";
+  for (const auto& [m, s] : r.tree_results) out << "  tree " << m << ": " << s << "\n";
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "  %.1f s simulated in %.2f s (%.0fx real time), %zu sensing scans\n", r.sim_time_s,
+                r.wall_s, r.real_time_factor(), r.scans);
+  out << buf;
+  for (const auto& [truck, loads] : r.loads_m3) {
+    double sum = 0;
+    for (double v : loads) sum += v;
+    std::snprintf(buf, sizeof buf, "  %s dumped %zu load%s, %.3f m3\n", truck.c_str(), loads.size(),
+                  loads.size() == 1 ? "" : "s", sum);
+    out << buf;
+  }
+  for (const auto& [place, dv] : r.soil_change_m3) {
+    if (std::abs(dv) < 1e-3) continue;
+    std::snprintf(buf, sizeof buf, "  soil at %s: %+.3f m3\n", place.c_str(), dv);
+    out << buf;
+  }
+  std::size_t collisions = 0;
+  for (const auto& e : r.events) collisions += e.kind == "collision" || e.kind == "self_collision";
+  out << "  " << collisions << " collision" << (collisions == 1 ? "" : "s") << ", "
+      << r.events.size() << " event" << (r.events.size() == 1 ? "" : "s") << "\n";
+  for (const auto& e : r.events) {
+    std::snprintf(buf, sizeof buf, "    %.2f s %s %s %s %s\n", e.time, e.kind.c_str(),
+                  e.part_a.c_str(), e.part_b.c_str(), e.detail.c_str());
+    out << buf;
+  }
+}
+
+}  // namespace
+
+int rehearse_trees(const std::vector<std::string>& inputs, const std::string& site_file,
+                   const std::string& out, std::uint64_t seed, double time_limit) {
+  site::SiteLoadResult loaded = site::load_site_file(site_file);
+  print_diagnostics(std::cout, loaded.diagnostics);
+  if (!loaded.site) return kFindings;
+  std::vector<rehearsal::TreeSource> trees;
+  for (const std::string& in : inputs) {
+    std::vector<std::filesystem::path> files;
+    if (std::filesystem::is_directory(in)) {
+      const std::filesystem::path bt = std::filesystem::path(in) / "bt";
+      const std::filesystem::path dir =
+          std::filesystem::is_directory(bt) ? bt : std::filesystem::path(in);
+      for (const auto& e : std::filesystem::directory_iterator(dir)) {
+        if (e.path().extension() == ".xml") files.push_back(e.path());
+      }
+      std::sort(files.begin(), files.end());
+    } else {
+      files.push_back(in);
+    }
+    for (const auto& f : files) {
+      const auto text = site::read_text_file(f);
+      if (!text) {
+        std::cout << f.string() << ": error: cannot read the file\n";
+        return kUsage;
+      }
+      trees.push_back({f.string(), *text});
+    }
+  }
+  if (trees.empty()) {
+    std::cout << "error: no tree files (.xml) to rehearse\n";
+    return kUsage;
+  }
+  rehearsal::RehearsalOptions options;
+  options.seed = seed;
+  options.time_limit_s = time_limit;
+  try {
+    const rehearsal::RehearsalResult r = rehearsal::rehearse(*loaded.site, trees, options);
+    print_summary(std::cout, r);
+    if (!out.empty()) {
+      nlohmann::json j = r.to_json();
+      j["site"] = site_file;
+      j["seed"] = seed;
+      if (!write_file_atomically(out, dump_json(j) + "\n")) {
+        std::cout << out << ": error: cannot write the file\n";
+        return kUsage;
+      }
+      std::cout << "wrote " << out << "\n";
+    }
+    return r.success ? kOk : kFindings;
+  } catch (const std::exception& e) {
+    std::cout << "error: " << e.what() << "\n";
+    return kFindings;
+  }
+}
+
+Command add_rehearse(CLI::App& app) {
+  auto o = std::make_shared<RehearseOptions>();
+  CLI::App* cmd =
+      app.add_subcommand("rehearse", "Run behavior trees closed-loop on the digital twin");
+  cmd->add_option("trees", o->inputs,
+                  "A plan directory (its bt/), a directory of XML trees, or tree files")
+      ->required();
+  cmd->add_option("--site", o->site, "Site file")->capture_default_str();
+  cmd->add_option("-o,--output", o->out, "Write result.json here");
+  cmd->add_option("--seed", o->seed, "Seed of the twin and sensing")->capture_default_str();
+  cmd->add_option("--time-limit", o->time_limit, "Simulated seconds before giving up")
+      ->capture_default_str();
+  return [o, cmd]() {
+    return cmd->parsed() ? rehearse_trees(o->inputs, o->site, o->out, o->seed, o->time_limit) : -1;
+  };
+}
+
+}  // namespace tandem::apps

@@ -1,0 +1,209 @@
+#include "rehearsal/rehearsal.hpp"
+
+#include <chrono>
+#include <memory>
+#include <stdexcept>
+
+#include "executor/global_blackboard.hpp"
+#include "executor/multi_tree_runner.hpp"
+#include "executor/services.hpp"
+#include "executor/xml_loader.hpp"
+#include "rehearsal/sensing_loop.hpp"
+#include "twin/world.hpp"
+
+namespace tandem::rehearsal {
+namespace {
+
+std::string file_stem(const std::string& file) {
+  const std::size_t slash = file.find_last_of('/');
+  std::string name = slash == std::string::npos ? file : file.substr(slash + 1);
+  const std::size_t dot = name.rfind('.');
+  return dot == std::string::npos ? name : name.substr(0, dot);
+}
+
+// Which trees wait, at which node: the last RUNNING node each still-running tree reached.
+std::string waiting(const executor::MultiTreeRunner& runner) {
+  std::string out;
+  for (std::size_t i = 0; i < runner.size(); ++i) {
+    if (runner.result(i) != executor::NodeStatus::kIdle) continue;
+    std::string at;
+    for (const executor::TraceEvent& e : runner.trace()) {
+      if (e.tree == runner.machine(i) && e.to == executor::NodeStatus::kRunning)
+        at = std::string(e.path);
+    }
+    out += (out.empty() ? "" : "; ") + runner.machine(i) + " waits at " +
+           (at.empty() ? "its start" : at);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string machine_of_tree(const TreeSource& tree, const site::Site& site) {
+  const std::string stem = file_stem(tree.file);
+  if (site.find_machine(stem) != nullptr) return stem;
+  for (std::size_t at = tree.xml.find("model_name=\""); at != std::string::npos;
+       at = tree.xml.find("model_name=\"", at + 1)) {
+    const std::size_t start = at + 12, end = tree.xml.find('"', start);
+    if (end == std::string::npos) break;
+    if (const site::Machine* m = site.find_machine_by_model(tree.xml.substr(start, end - start)))
+      return m->id;
+  }
+  return "";
+}
+
+RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& trees,
+                         const RehearsalOptions& o) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  twin::TwinOptions twin_options;
+  twin_options.seed = o.seed;
+  twin::World world(site, twin_options);
+  executor::MemoryGlobalBlackboard flags(&site);
+  SensingLoop sensing(site, world, flags, o.seed + 1);
+  executor::AutoConfirmGate gate;
+  RehearsalResult result;
+  std::vector<std::unique_ptr<RecordingMachine>> recorders;
+  std::map<std::string, hal::Machine*> by_model;
+  for (const site::Machine& m : site.machines) {
+    recorders.push_back(std::make_unique<RecordingMachine>(m.id, world.machine(m.id), world.clock(),
+                                                           result.actions));
+    by_model[m.model_name] = recorders.back().get();
+  }
+  std::map<std::string, double> soil_start;
+  for (const site::Place& p : site.places) soil_start[p.name] = world.ground_soil_in(p.name);
+  result.soil_total_start = world.soil().total();
+
+  executor::MultiTreeRunner runner(world.clock(), o.tick_hz);
+  for (const TreeSource& t : trees) {
+    const std::string machine = machine_of_tree(t, site);
+    if (machine.empty())
+      throw std::runtime_error(t.file + ": cannot tell which machine this tree drives");
+    executor::TreeLoadResult loaded = executor::load_tree_xml(t.xml, t.file);
+    if (!loaded.tree) {
+      std::string why;
+      for (const auto& d : loaded.diagnostics) why += "\n  " + d.format();
+      throw std::runtime_error(t.file + ": the tree does not load:" + why);
+    }
+    executor::ExecutorServices s;
+    s.flags = &flags;
+    s.site = &site;
+    s.gate = &gate;
+    s.machines = by_model;
+    runner.add(machine, std::move(loaded.tree), s);
+  }
+
+  double last_change = 0;
+  std::size_t seen_audit = 0;
+  while (true) {
+    const bool finished = runner.step();
+    bool failed = false;
+    for (std::size_t i = 0; i < runner.size(); ++i)
+      failed = failed || runner.result(i) == executor::NodeStatus::kFailure;
+    if (finished || failed) {
+      result.outcome = failed ? "a tree failed" : "every tree succeeded";
+      break;
+    }
+    world.step();
+    sensing.update();
+    for (auto& r : recorders) r->poll();
+    // Progress: a flag changed or a machine runs a command. Trees polling their gates
+    // change their nodes' statuses every tick, which is waiting, not progress.
+    const std::size_t audit = flags.audit().size();
+    bool moving = false;
+    for (const ActionRecord& a : result.actions) moving = moving || (a.end < 0 && !a.plan_only);
+    if (audit != seen_audit || moving) last_change = world.time();
+    seen_audit = audit;
+    if (world.time() - last_change > o.stall_s) {
+      result.outcome = "deadlock: nothing moved for " +
+                       std::to_string(static_cast<int>(o.stall_s)) + " s; " + waiting(runner);
+      break;
+    }
+    if (world.time() >= o.time_limit_s) {
+      result.outcome = "time limit of " + std::to_string(static_cast<int>(o.time_limit_s)) +
+                       " s; " + waiting(runner);
+      break;
+    }
+  }
+  result.success = runner.finished();
+  for (std::size_t i = 0; i < runner.size(); ++i) {
+    const executor::NodeStatus r = runner.result(i);
+    result.tree_results[runner.machine(i)] = r == executor::NodeStatus::kSuccess   ? "SUCCESS"
+                                             : r == executor::NodeStatus::kFailure ? "FAILURE"
+                                                                                   : "RUNNING";
+    result.success = result.success && r == executor::NodeStatus::kSuccess;
+  }
+  if (!result.success && result.outcome == "a tree failed") {
+    for (const auto& [m, r] : result.tree_results) {
+      if (r == "FAILURE") result.outcome = "the tree of " + m + " failed";
+    }
+  }
+  result.sim_time_s = world.time();
+  for (const site::Place& p : site.places)
+    result.soil_change_m3[p.name] = world.ground_soil_in(p.name) - soil_start[p.name];
+  result.soil_total_end = world.soil().total();
+  for (const ActionRecord& a : result.actions) {
+    if (a.command == "set_vessel_angle" && a.bed_soil_m3 > 1e-6)
+      result.loads_m3[a.machine].push_back(a.bed_soil_m3);
+  }
+  result.events = world.events();
+  for (const executor::AuditEntry& e : flags.audit()) {
+    result.flags.push_back({e.sim_time, e.flag, site::to_string(e.value), e.writer, e.accepted});
+  }
+  result.trace_events = runner.trace().size();
+  result.scans = sensing.scans();
+  result.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return result;
+}
+
+nlohmann::json RehearsalResult::to_json() const {
+  nlohmann::json actions_json = nlohmann::json::array();
+  for (const ActionRecord& a : actions) {
+    nlohmann::json j = {{"machine", a.machine},
+                        {"command", a.command},
+                        {"start", a.start},
+                        {"end", a.end},
+                        {"status", a.status}};
+    if (a.plan_only) j["plan_only"] = true;
+    if (!a.reason.empty()) j["reason"] = a.reason;
+    actions_json.push_back(std::move(j));
+  }
+  nlohmann::json events_json = nlohmann::json::array();
+  for (const twin::Event& e : events) {
+    events_json.push_back({{"time", e.time},
+                           {"kind", e.kind},
+                           {"a", e.part_a},
+                           {"b", e.part_b},
+                           {"detail", e.detail}});
+  }
+  nlohmann::json flags_json = nlohmann::json::array();
+  for (const FlagChange& f : flags) {
+    flags_json.push_back({{"time", f.time},
+                          {"flag", f.flag},
+                          {"value", f.value},
+                          {"writer", f.writer},
+                          {"accepted", f.accepted}});
+  }
+  std::size_t collisions = 0;
+  for (const twin::Event& e : events)
+    collisions += e.kind == "collision" || e.kind == "self_collision";
+  return {{"success", success},
+          {"outcome", outcome},
+          {"trees", tree_results},
+          {"sim_time_s", sim_time_s},
+          {"wall_time_s", wall_s},
+          {"real_time_factor", real_time_factor()},
+          {"soil",
+           {{"change_per_place_m3", soil_change_m3},
+            {"loads_per_truck_m3", loads_m3},
+            {"total_start_m3", soil_total_start},
+            {"total_end_m3", soil_total_end}}},
+          {"collisions", collisions},
+          {"events", events_json},
+          {"actions", actions_json},
+          {"flag_changes", flags_json},
+          {"trace_events", trace_events},
+          {"sensing_scans", scans}};
+}
+
+}  // namespace tandem::rehearsal

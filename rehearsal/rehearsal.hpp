@@ -1,0 +1,65 @@
+#pragma once
+// A plan rehearsed closed-loop on the twin: physics, sensing (each rule at its rate,
+// writing SENSING_* flags) and one behavior tree per machine, all on the twin's
+// simulated clock. Same trees, site and seed give the same trace.
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "rehearsal/recording_machine.hpp"
+#include "site/site.hpp"
+#include "twin/world_state.hpp"
+
+namespace tandem::rehearsal {
+
+struct RehearsalOptions {
+  double tick_hz = 10;         ///< tree tick rate
+  double time_limit_s = 1800;  ///< simulated
+  double stall_s = 120;        ///< nothing moving and no flag changing this long: deadlock
+  std::uint64_t seed = 1;
+};
+
+struct TreeSource {
+  std::string file;  ///< for messages
+  std::string xml;
+};
+
+struct FlagChange {
+  double time = 0;
+  std::string flag, value, writer;
+  bool accepted = true;
+};
+
+struct RehearsalResult {
+  bool success = false;
+  std::string outcome;  ///< "every tree succeeded", "tree excavator failed: ...", "time limit",
+                        ///< "deadlock: ..."
+  double sim_time_s = 0, wall_s = 0;
+  std::map<std::string, std::string> tree_results;      ///< machine -> SUCCESS/FAILURE/RUNNING
+  std::map<std::string, double> soil_change_m3;         ///< ground soil per place, end minus start
+  std::map<std::string, std::vector<double>> loads_m3;  ///< per truck, each load it dumped
+  double soil_total_start = 0, soil_total_end = 0;
+  std::vector<twin::Event> events;  ///< collisions, machines off the site, spills
+  std::vector<ActionRecord> actions;
+  std::vector<FlagChange> flags;
+  std::size_t trace_events = 0;
+  std::size_t scans = 0;
+
+  [[nodiscard]] double real_time_factor() const { return wall_s > 0 ? sim_time_s / wall_s : 0; }
+  [[nodiscard]] nlohmann::json to_json() const;
+};
+
+/// Which site machine a tree drives: the file's name if it is a machine id, else the
+/// model_name its machine actions name. Empty when neither tells.
+[[nodiscard]] std::string machine_of_tree(const TreeSource& tree, const site::Site& site);
+
+/// Rehearses the trees (one per machine). Throws std::runtime_error for a tree that
+/// does not load or whose machine cannot be told, naming the file.
+[[nodiscard]] RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& trees,
+                                       const RehearsalOptions& options = {});
+
+}  // namespace tandem::rehearsal

@@ -1,0 +1,87 @@
+// Rehearsals closed-loop on the twin: the authors' trees unchanged, and a plan of ours
+// from instruction to result.
+
+#include <gtest/gtest.h>
+
+#include "planner/bt_compiler.hpp"
+#include "planner/offline_planner.hpp"
+#include "planner/plan_checker.hpp"
+#include "rehearsal/rehearsal.hpp"
+#include "site/site_loader.hpp"
+
+namespace tandem::rehearsal {
+namespace {
+
+const site::Site& paper_site() {
+  static const site::Site s = *site::load_site_file("assets/sites/paper_site.json").site;
+  return s;
+}
+
+TreeSource read(const std::string& path) { return {path, *site::read_text_file(path)}; }
+
+TEST(Rehearsal, TheAuthorsTreesMoveSoilFromTheMoundToTheDumpingSite) {
+  const RehearsalResult r =
+      rehearse(paper_site(), {read("tests/fixtures/ros2-tms/0818_155923_ZX200_BT_formed.xml"),
+                              read("tests/fixtures/ros2-tms/0818_155923_MST110CR_BT_formed.xml")});
+  EXPECT_TRUE(r.success) << r.outcome;
+  EXPECT_EQ(r.tree_results.at("excavator"), "SUCCESS");
+  EXPECT_EQ(r.tree_results.at("dump_truck"), "SUCCESS");
+  ASSERT_EQ(r.loads_m3.at("dump_truck").size(), 1u);
+  EXPECT_GT(r.loads_m3.at("dump_truck")[0], 0.7);
+  EXPECT_NEAR(r.soil_change_m3.at("dumping_site"), r.loads_m3.at("dump_truck")[0], 1e-6);
+  EXPECT_LT(r.soil_change_m3.at("mound"), -0.7);
+  EXPECT_NEAR(r.soil_total_end, r.soil_total_start, 1e-9 * r.soil_total_start);
+  EXPECT_TRUE(r.events.empty()) << r.events.front().kind << " " << r.events.front().part_a;
+  EXPECT_GT(r.real_time_factor(), 1.0);
+}
+
+TEST(Rehearsal, SamePlanSiteAndSeedGiveTheSameRun) {
+  const planner::OfflinePlan plan = planner::plan_offline(
+      "Excavate the soil once and transport it to the dumping site using a dump truck.",
+      paper_site());
+  ASSERT_TRUE(plan.sequence);
+  const planner::PlanCheck check = planner::check_plan(*plan.sequence, paper_site());
+  const planner::CompileResult trees =
+      planner::compile_trees(check.explicit_sequence, paper_site());
+  std::vector<TreeSource> sources;
+  for (const planner::CompiledTree& t : trees.trees) sources.push_back({t.machine + ".xml", t.xml});
+  const RehearsalResult a = rehearse(paper_site(), sources), b = rehearse(paper_site(), sources);
+  EXPECT_TRUE(a.success) << a.outcome;
+  EXPECT_EQ(a.sim_time_s, b.sim_time_s);
+  ASSERT_EQ(a.flags.size(), b.flags.size());
+  for (std::size_t i = 0; i < a.flags.size(); ++i) {
+    EXPECT_EQ(a.flags[i].time, b.flags[i].time);
+    EXPECT_EQ(a.flags[i].flag, b.flags[i].flag);
+  }
+  EXPECT_EQ(a.actions.size(), b.actions.size());
+}
+
+TEST(Rehearsal, ABrokenPlanFailsForItsReason) {
+  // The truck waits for a flag no tree ever sets: the run stalls, and says who waits.
+  const planner::OfflinePlan plan = planner::plan_offline(
+      "Excavate the soil once and transport it to the dumping site using a dump truck.",
+      paper_site());
+  planner::ActionSequence seq = planner::check_plan(*plan.sequence, paper_site()).explicit_sequence;
+  for (planner::Step& s : seq.steps) {
+    if (s.machine() == "dump_truck" && s.depends_on) {
+      planner::FlagExpr never;
+      never.kind = planner::FlagExpr::Kind::kCompare;
+      never.flag = "DUMPTRUCK_NEVER_SET_FLG";
+      never.value = true;
+      s.depends_on = never;
+      break;
+    }
+  }
+  const planner::CompileResult trees = planner::compile_trees(seq, paper_site());
+  std::vector<TreeSource> sources;
+  for (const planner::CompiledTree& t : trees.trees) sources.push_back({t.machine + ".xml", t.xml});
+  RehearsalOptions o;
+  o.stall_s = 30;
+  const RehearsalResult r = rehearse(paper_site(), sources, o);
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.outcome.find("deadlock: nothing moved for 30 s"), std::string::npos) << r.outcome;
+  EXPECT_NE(r.outcome.find("dump_truck waits at"), std::string::npos) << r.outcome;
+}
+
+}  // namespace
+}  // namespace tandem::rehearsal
