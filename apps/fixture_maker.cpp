@@ -204,9 +204,12 @@ int make_fixture(const FixtureOptions& o) {
     for (site::Pile& p : site.terrain.piles)
       p.height_m = 0.5, p.radius_m = 1.3;  // about 0.9 m3 before relaxing
   }
-  site::LidarSpec lidar = site.sensors.front();
-  if (o.name == "heavy_noise") lidar.noise_m = 0.05;
-  if (o.name == "dropout") lidar.dropout = 0.4;
+  // Every sensor of the site scans; the clouds join (registered in the site frame).
+  std::vector<site::LidarSpec> lidars = site.sensors;
+  for (site::LidarSpec& l : lidars) {
+    if (o.name == "heavy_noise") l.noise_m = 0.05;
+    if (o.name == "dropout") l.dropout = 0.4;
+  }
   nlohmann::json previous = nlohmann::json::object();
   bool occluded = false;
   try {
@@ -229,25 +232,31 @@ int make_fixture(const FixtureOptions& o) {
       if (n == "full_bed") scene.fill_bed(4.5);
       if (n == "below_threshold") scene.fill_bed(0.3);
       if (n == "occluded_view") {
-        // A sensor low behind the near wall: the wall hides the loaded bed.
+        // A single sensor low behind the near wall: the wall hides the loaded bed.
         scene.load_once();
-        lidar.x = 1.5;
-        lidar.y = -12.5;
-        lidar.z = 2.3;
-        lidar.vfov_min_deg = -20;
-        lidar.vfov_max_deg = 15;
+        lidars.resize(1);
+        lidars[0].x = 1.5;
+        lidars[0].y = -12.5;
+        lidars[0].z = 2.3;
+        lidars[0].vfov_min_deg = -20;
+        lidars[0].vfov_max_deg = 15;
         previous["SENSING_LOADED_FLG"] = false;
       }
     }
     std::mt19937_64 rng(o.seed);
     twin::World& w = scene.world();
-    // Hidden when the twin's own rays reach less than half of the bed (sensing's rule).
-    occluded = visible_share(w, twin::sensor_frame(w, lidar)) < 0.5;
-    const twin::Scan s = twin::scan(w, twin::RayCaster(w.scene_view()), lidar, rng);
+    // Hidden when the twin's own rays reach less than half of the bed from every sensor.
+    double visible = 0;
+    for (const site::LidarSpec& l : lidars)
+      visible = std::max(visible, visible_share(w, twin::sensor_frame(w, l)));
+    occluded = visible < 0.5;
     sensing::Cloud cloud;
-    cloud.sensor = sensing::Origin{s.origin.x, s.origin.y, s.origin.z};
-    cloud.points.reserve(s.points.size());
-    for (const twin::ScanPoint& p : s.points) cloud.points.push_back({p.x, p.y, p.z});
+    const twin::RayCaster caster(w.scene_view());
+    for (const site::LidarSpec& l : lidars) {
+      const twin::Scan s = twin::scan(w, caster, l, rng);
+      if (!cloud.sensor) cloud.sensor = sensing::Origin{s.origin.x, s.origin.y, s.origin.z};
+      for (const twin::ScanPoint& p : s.points) cloud.points.push_back({p.x, p.y, p.z});
+    }
     std::filesystem::create_directories(o.out);
     const std::filesystem::path pcd = std::filesystem::path(o.out) / (n + ".pcd");
     sensing::write_pcd(pcd, cloud, sensing::PcdFormat::kBinary);

@@ -1,6 +1,7 @@
 #include "rehearsal/sensing_loop.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 
 #include "twin/lidar.hpp"
@@ -12,37 +13,40 @@ SensingLoop::SensingLoop(const site::Site& site, twin::World& world,
     : site_(site), world_(world), flags_(flags), evaluator_(site), rng_(seed) {
   for (const site::DefaultFlag& f : site.default_flags) {
     if (!f.rule) continue;
-    const site::LidarSpec* lidar = nullptr;
+    std::vector<const site::LidarSpec*> lidars;
     for (const site::LidarSpec& s : site.sensors) {
-      if (f.rule->sensor.empty() ? lidar == nullptr : s.name == f.rule->sensor) lidar = &s;
+      if (f.rule->sensor.empty() || s.name == f.rule->sensor) lidars.push_back(&s);
     }
-    if (lidar == nullptr) {
+    if (lidars.empty()) {
       throw std::invalid_argument(site.source + ": " + f.name +
                                   " needs a LiDAR, and the site has none (\"sensors\")");
     }
-    rules_.push_back({f.name, lidar, 1.0 / f.rule->rate_hz, f.rule->latency_s, 0.0});
+    rules_.push_back({f.name, lidars, 1.0 / f.rule->rate_hz, f.rule->latency_s, 0.0});
   }
 }
 
 void SensingLoop::update() {
   const double now = world_.time();
   // Rules due now share one scan per LiDAR.
-  std::map<const site::LidarSpec*, sensing::Cloud> clouds;
+  std::map<const site::LidarSpec*, twin::Scan> scans;
+  std::optional<twin::RayCaster> caster;
   for (Rule& r : rules_) {
     if (now + 1e-9 < r.next) continue;
     r.next += r.period * std::max(1.0, std::floor((now - r.next) / r.period + 1e-9) + 1);
-    auto it = clouds.find(r.lidar);
-    if (it == clouds.end()) {
-      const twin::Scan scan =
-          twin::scan(world_, twin::RayCaster(world_.scene_view()), *r.lidar, rng_);
-      ++scans_;
-      sensing::Cloud cloud;
-      cloud.sensor = sensing::Origin{scan.origin.x, scan.origin.y, scan.origin.z};
-      cloud.points.reserve(scan.points.size());
-      for (const twin::ScanPoint& p : scan.points) cloud.points.push_back({p.x, p.y, p.z});
-      it = clouds.emplace(r.lidar, std::move(cloud)).first;
+    sensing::Cloud cloud;
+    for (const site::LidarSpec* lidar : r.lidars) {
+      auto it = scans.find(lidar);
+      if (it == scans.end()) {
+        if (!caster) caster.emplace(world_.scene_view());
+        it = scans.emplace(lidar, twin::scan(world_, *caster, *lidar, rng_)).first;
+        ++scans_;
+      }
+      if (!cloud.sensor)
+        cloud.sensor =
+            sensing::Origin{it->second.origin.x, it->second.origin.y, it->second.origin.z};
+      for (const twin::ScanPoint& p : it->second.points) cloud.points.push_back({p.x, p.y, p.z});
     }
-    std::optional<sensing::FlagReading> reading = evaluator_.evaluate_flag(r.flag, it->second);
+    std::optional<sensing::FlagReading> reading = evaluator_.evaluate_flag(r.flag, cloud);
     if (!reading) continue;
     log_.push_back({now, *reading});
     if (reading->updated) pending_.push_back({now + r.latency, r.flag, reading->value});

@@ -38,7 +38,7 @@ class SensingLoop {
  private:
   struct Rule {
     std::string flag;
-    const site::LidarSpec* lidar = nullptr;
+    std::vector<const site::LidarSpec*> lidars;  ///< its sensor, or every sensor of the site
     double period = 1, latency = 0, next = 0;
   };
   struct Pending {

@@ -40,11 +40,10 @@ bool FlagEvaluator::last(const std::string& flag) const {
 std::vector<FlagReading> FlagEvaluator::evaluate(const Cloud& cloud, const std::string& sensor,
                                                  const Cloud* reference) {
   std::vector<FlagReading> out;
-  const std::string first = site_.sensors.empty() ? "" : site_.sensors.front().name;
   for (const site::DefaultFlag& f : site_.default_flags) {
     if (!f.rule) continue;
-    const std::string& reads = f.rule->sensor.empty() ? first : f.rule->sensor;
-    if (!sensor.empty() && reads != sensor) continue;
+    // A rule naming no sensor reads every sensor's cloud.
+    if (!sensor.empty() && !f.rule->sensor.empty() && f.rule->sensor != sensor) continue;
     FlagReading r = evaluate_rule(f, cloud, reference);
     if (r.updated) last_[f.name] = r.value;
     r.value = last_[f.name];

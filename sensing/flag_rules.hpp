@@ -28,7 +28,8 @@ class FlagEvaluator {
   /// Starts every rule-driven default flag of `site` at its initial value.
   explicit FlagEvaluator(const site::Site& site);
 
-  /// Evaluates every rule on `cloud` (rules of one sensor when `sensor` is given).
+  /// Evaluates every rule on `cloud` (with `sensor`: the rules reading that sensor,
+  /// and those naming none, which read every sensor's points).
   /// `reference` is an empty-site cloud for pile volumes (else the ground datum).
   std::vector<FlagReading> evaluate(const Cloud& cloud, const std::string& sensor = "",
                                     const Cloud* reference = nullptr);

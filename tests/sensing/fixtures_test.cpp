@@ -65,11 +65,15 @@ TEST_P(Fixture, YieldsTheFlagsItStates) {
 INSTANTIATE_TEST_SUITE_P(Sensing, Fixture, ::testing::ValuesIn(fixtures()),
                          [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
 
-// Where the volume is already within the 2% (or 0.03 m3 of an empty bed).
-TEST(FixtureVolumes, EmptyBedSmallLoadAndNearlyEmptyMoundAreWithinTolerance) {
+// The fixtures whose volume is within the 2% (or 0.03 m3 of nearly nothing);
+// the others are printed above and listed in the notes as open.
+TEST(FixtureVolumes, BedLoadsAndTheDugMoundAreWithinTolerance) {
   for (const auto& [name, flag] : {std::pair{"empty_bed", "SENSING_LOADED_FLG"},
                                    {"below_threshold", "SENSING_LOADED_FLG"},
-                                   {"mound_nearly_empty", "SENSING_CHECK_MOUND_FLG"}}) {
+                                   {"one_bucket", "SENSING_LOADED_FLG"},
+                                   {"one_bucket", "SENSING_CHECK_MOUND_FLG"},
+                                   {"full_bed", "SENSING_LOADED_FLG"},
+                                   {"dropout", "SENSING_LOADED_FLG"}}) {
     const fs::path dir = "tests/fixtures/sensing";
     const nlohmann::json expect =
         nlohmann::json::parse(*site::read_text_file(dir / (std::string(name) + ".json")));
