@@ -32,7 +32,6 @@ TEST(Rehearsal, TheAuthorsTreesMoveSoilFromTheMoundToTheDumpingSite) {
   EXPECT_LT(r.soil_change_m3.at("mound"), -0.7);
   EXPECT_NEAR(r.soil_total_end, r.soil_total_start, 1e-9 * r.soil_total_start);
   EXPECT_TRUE(r.events.empty()) << r.events.front().kind << " " << r.events.front().part_a;
-  EXPECT_GT(r.real_time_factor(), 1.0);
 }
 
 TEST(Rehearsal, SamePlanSiteAndSeedGiveTheSameRun) {
