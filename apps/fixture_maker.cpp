@@ -15,6 +15,7 @@
 #include "apps/commands.hpp"
 #include "apps/diagnostics_output.hpp"
 #include "apps/files.hpp"
+#include "rehearsal/sensing_loop.hpp"
 #include "sensing/pcd_io.hpp"
 #include "site/site_loader.hpp"
 #include "twin/lidar.hpp"
@@ -252,11 +253,8 @@ int make_fixture(const FixtureOptions& o) {
     occluded = visible < 0.5;
     sensing::Cloud cloud;
     const twin::RayCaster caster(w.scene_view());
-    for (const site::LidarSpec& l : lidars) {
-      const twin::Scan s = twin::scan(w, caster, l, rng);
-      if (!cloud.sensor) cloud.sensor = sensing::Origin{s.origin.x, s.origin.y, s.origin.z};
-      for (const twin::ScanPoint& p : s.points) cloud.points.push_back({p.x, p.y, p.z});
-    }
+    for (const site::LidarSpec& l : lidars)
+      rehearsal::add_scan(cloud, twin::scan(w, caster, l, rng));
     std::filesystem::create_directories(o.out);
     const std::filesystem::path pcd = std::filesystem::path(o.out) / (n + ".pcd");
     sensing::write_pcd(pcd, cloud, sensing::PcdFormat::kBinary);

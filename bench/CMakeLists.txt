@@ -17,4 +17,4 @@ target_link_libraries(twin_bench PRIVATE tandem_twin benchmark::benchmark)
 
 add_executable(sensing_bench sensing_bench.cpp)
 tandem_target_options(sensing_bench)
-target_link_libraries(sensing_bench PRIVATE tandem_twin tandem_sensing benchmark::benchmark)
+target_link_libraries(sensing_bench PRIVATE tandem_rehearsal benchmark::benchmark)

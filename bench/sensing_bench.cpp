@@ -6,6 +6,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "rehearsal/sensing_loop.hpp"
 #include "sensing/flag_rules.hpp"
 #include "sensing/pcd_io.hpp"
 #include "site/site_loader.hpp"
@@ -18,14 +19,6 @@ namespace {
 const site::Site& paper_site() {
   static const site::Site site = *site::load_site_file("assets/sites/paper_site.json").site;
   return site;
-}
-
-sensing::Cloud to_cloud(const twin::Scan& s) {
-  sensing::Cloud c;
-  c.sensor = sensing::Origin{s.origin.x, s.origin.y, s.origin.z};
-  c.points.reserve(s.points.size());
-  for (const twin::ScanPoint& p : s.points) c.points.push_back({p.x, p.y, p.z});
-  return c;
 }
 
 void BM_ScanToFlags32x1024(benchmark::State& state) {
@@ -41,7 +34,8 @@ void BM_ScanToFlags32x1024(benchmark::State& state) {
   std::size_t points = 0;
   for (auto _ : state) {
     const twin::Scan scan = twin::scan(world, twin::RayCaster(world.scene_view()), spec, rng);
-    const sensing::Cloud cloud = to_cloud(scan);
+    sensing::Cloud cloud;
+    rehearsal::add_scan(cloud, scan);
     points = cloud.points.size();
     benchmark::DoNotOptimize(evaluator.evaluate(cloud).size());
   }

@@ -81,7 +81,7 @@ class Lifter {
       return;
     }
     if (e.Attribute("mongo_param_name") && e.Attribute("input_value")) {
-      Block& b = current(blocks, e);
+      Block& b = current(e);
       const bool moved = std::any_of(b.actions.begin(), b.actions.end(),
                                      [](const Action& a) { return !a.plan_only; });
       (moved ? b.on_done : b.on_start)
@@ -97,14 +97,13 @@ class Lifter {
         return;
       }
       note_model(e);
-      current(blocks, e).actions.push_back(
+      current(e).actions.push_back(
           {std::string(spec->command), attr(e, "record_name"), spec->plan_only});
       return;
     }
     if (const char* command = e.Attribute("command"); command && e.Attribute("record_name")) {
       note_model(e);
-      current(blocks, e).actions.push_back(
-          {command, attr(e, "record_name"), e.BoolAttribute("plan_only")});
+      current(e).actions.push_back({command, attr(e, "record_name"), e.BoolAttribute("plan_only")});
       return;
     }
     for (const XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement())
@@ -138,8 +137,7 @@ class Lifter {
     const char* v = e.Attribute(name);
     return v ? v : "";
   }
-  Block& current(std::vector<Block>& blocks, const XMLElement& e) {
-    (void)blocks;
+  Block& current(const XMLElement& e) {
     if (open_ != nullptr) return *open_;
     if (!loose_) {
       loose_.emplace();

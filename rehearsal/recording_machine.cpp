@@ -17,6 +17,13 @@ hal::CommandId RecordingMachine::send(const hal::Command& command) {
   return id;
 }
 
+bool RecordingMachine::moving() const {
+  for (const auto& [id, index] : open_) {
+    if (!log_[index].plan_only) return true;
+  }
+  return false;
+}
+
 void RecordingMachine::poll() {
   for (auto it = open_.begin(); it != open_.end();) {
     const hal::CommandStatus s = inner_.status(it->first);

@@ -37,6 +37,8 @@ class RecordingMachine final : public hal::Machine {
 
   /// Closes the records of commands that ended; call after each step.
   void poll();
+  /// Whether a command that moves the machine (not a plan-only check) is running.
+  [[nodiscard]] bool moving() const;
 
  private:
   std::string id_;

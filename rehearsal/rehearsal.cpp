@@ -110,7 +110,7 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
     // change their nodes' statuses every tick, which is waiting, not progress.
     const std::size_t audit = flags.audit().size();
     bool moving = false;
-    for (const ActionRecord& a : result.actions) moving = moving || (a.end < 0 && !a.plan_only);
+    for (const auto& r : recorders) moving = moving || r->moving();
     if (audit != seen_audit || moving) last_change = world.time();
     seen_audit = audit;
     if (world.time() - last_change > o.stall_s) {

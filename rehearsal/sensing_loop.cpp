@@ -8,6 +8,12 @@
 
 namespace tandem::rehearsal {
 
+void add_scan(sensing::Cloud& cloud, const twin::Scan& scan) {
+  if (!cloud.sensor) cloud.sensor = sensing::Origin{scan.origin.x, scan.origin.y, scan.origin.z};
+  cloud.points.reserve(cloud.points.size() + scan.points.size());
+  for (const twin::ScanPoint& p : scan.points) cloud.points.push_back({p.x, p.y, p.z});
+}
+
 SensingLoop::SensingLoop(const site::Site& site, twin::World& world,
                          executor::GlobalBlackboard& flags, std::uint64_t seed)
     : site_(site), world_(world), flags_(flags), evaluator_(site), rng_(seed) {
@@ -41,18 +47,20 @@ void SensingLoop::update() {
         it = scans.emplace(lidar, twin::scan(world_, *caster, *lidar, rng_)).first;
         ++scans_;
       }
-      if (!cloud.sensor)
-        cloud.sensor =
-            sensing::Origin{it->second.origin.x, it->second.origin.y, it->second.origin.z};
-      for (const twin::ScanPoint& p : it->second.points) cloud.points.push_back({p.x, p.y, p.z});
+      add_scan(cloud, it->second);
     }
     std::optional<sensing::FlagReading> reading = evaluator_.evaluate_flag(r.flag, cloud);
     if (!reading) continue;
     log_.push_back({now, *reading});
-    if (reading->updated) pending_.push_back({now + r.latency, r.flag, reading->value});
+    if (reading->updated) {
+      // Kept in order of when each result is due; equal times in the order computed.
+      const Pending p{now + r.latency, r.flag, reading->value};
+      pending_.insert(
+          std::upper_bound(pending_.begin(), pending_.end(), p,
+                           [](const Pending& a, const Pending& b) { return a.due < b.due; }),
+          p);
+    }
   }
-  std::stable_sort(pending_.begin(), pending_.end(),
-                   [](const Pending& a, const Pending& b) { return a.due < b.due; });
   while (!pending_.empty() && pending_.front().due <= now + 1e-9) {
     const Pending p = pending_.front();
     pending_.pop_front();

@@ -14,9 +14,14 @@
 #include "executor/global_blackboard.hpp"
 #include "sensing/flag_rules.hpp"
 #include "site/site.hpp"
+#include "twin/lidar.hpp"
 #include "twin/world.hpp"
 
 namespace tandem::rehearsal {
+
+/// Adds a twin scan's points to `cloud` (both in the site frame); the first scan
+/// added gives the cloud its sensor position.
+void add_scan(sensing::Cloud& cloud, const twin::Scan& scan);
 
 class SensingLoop {
  public:

@@ -26,29 +26,23 @@ Box2 bounds(const std::vector<site::Point2>& zone, double margin) {
 // averaging filled neighbours (a membrane over the holes).
 class HeightGrid {
  public:
-  HeightGrid(int nx, int ny) : nx_(nx), ny_(ny), count_(cells(), 0), values_(cells()) {}
+  HeightGrid(int nx, int ny) : nx_(nx), ny_(ny), values_(cells()) {}
   void add(int i, int j, double z) {
     if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return;
     values_[index(i, j)].push_back(static_cast<float>(z));
-    ++count_[index(i, j)];
   }
   // Mean heights with gaps filled; `inside` selects the cells that count.
   template <typename Inside>
-  std::vector<double> surface(Inside inside, double& seen) const {
+  std::vector<double> surface(Inside inside) const {
     std::vector<double> h(cells(), 0.0);
     std::vector<char> known(cells(), 0);
-    std::size_t in = 0, observed = 0;
     for (int j = 0; j < ny_; ++j) {
       for (int i = 0; i < nx_; ++i) {
-        if (!inside(i, j)) continue;
-        ++in;
-        if (count_[index(i, j)] == 0) continue;
-        ++observed;
+        if (!inside(i, j) || values_[index(i, j)].empty()) continue;
         h[index(i, j)] = height(index(i, j));
         known[index(i, j)] = 1;
       }
     }
-    seen = in ? static_cast<double>(observed) / static_cast<double>(in) : 0.0;
     for (int pass = 0; pass < 200; ++pass) {
       bool changed = false;
       std::vector<char> next = known;
@@ -86,7 +80,8 @@ class HeightGrid {
         ++blocks;
         bool any = false;
         for (int j = bj; j < std::min(ny_, bj + n) && !any; ++j) {
-          for (int i = bi; i < std::min(nx_, bi + n) && !any; ++i) any = count_[index(i, j)] > 0;
+          for (int i = bi; i < std::min(nx_, bi + n) && !any; ++i)
+            any = !values_[index(i, j)].empty();
         }
         seen += any;
       }
@@ -103,7 +98,7 @@ class HeightGrid {
     for (int j = 0; j < ny_; ++j) {
       for (int i = 0; i < nx_; ++i) {
         const std::size_t k = index(i, j);
-        if (count_[k] == 0 || !inside(i, j)) continue;
+        if (values_[k].empty() || !inside(i, j)) continue;
         mean[k] = height(k);
         if (mean[k] < ground) {
           reach[k] = 1;
@@ -119,7 +114,7 @@ class HeightGrid {
           const int a = i + di, b = j + dj;
           if (a < 0 || b < 0 || a >= nx_ || b >= ny_) continue;
           const std::size_t k = index(a, b);
-          if (reach[k] || count_[k] == 0 || !inside(a, b)) continue;
+          if (reach[k] || values_[k].empty() || !inside(a, b)) continue;
           if (std::abs(mean[k] - mean[index(i, j)]) > step) continue;
           reach[k] = 1;
           stack.push_back({a, b});
@@ -129,7 +124,6 @@ class HeightGrid {
     for (std::size_t k = 0; k < cells(); ++k) {
       if (!reach[k]) {
         values_[k].clear();
-        count_[k] = 0;
       }
     }
   }
@@ -148,7 +142,6 @@ class HeightGrid {
                   double(upper));
   }
   int nx_, ny_;
-  std::vector<int> count_;
   std::vector<std::vector<float>> values_;
 };
 
@@ -374,7 +367,6 @@ Volume bed_volume(const Cloud& cloud, const BedPose& pose, const site::Container
             ny = static_cast<int>(std::lround(bed.width_m / kCell));
   HeightGrid grid(nx, ny);
   const double c = std::cos(pose.heading), s = std::sin(pose.heading);
-  std::size_t over = 0;
   const double top =
       bed.floor_m + bed.wall_m + 1.2;  // higher than any heap: something above the bed
   for (const Point& p : cloud.points) {
@@ -382,23 +374,18 @@ Volume bed_volume(const Cloud& cloud, const BedPose& pose, const site::Container
     const double u = dx * c + dy * s, v = -dx * s + dy * c;
     if (std::abs(u) > bed.length_m / 2 - kRim || std::abs(v) > bed.width_m / 2 - kRim) continue;
     if (p.z < bed.floor_m - 0.3) continue;
-    if (p.z > top) {
-      ++over;
-      continue;
-    }
+    if (p.z > top) continue;  // something over the bed, not soil
     grid.add(static_cast<int>((u + bed.length_m / 2) / kCell),
              static_cast<int>((v + bed.width_m / 2) / kCell), p.z);
   }
   Volume out;
-  double fine_seen = 0;
-  const std::vector<double> h = grid.surface([](int, int) { return true; }, fine_seen);
+  const std::vector<double> h = grid.surface([](int, int) { return true; });
   for (double z : h) out.m3 += (z - bed.floor_m) * kCell * kCell;
   // Whether the sensor saw the bed is judged on 0.3 m cells: finer than its ring
   // spacing, empty cells would mean resolution, not occlusion.
   out.seen = grid.coarse_seen(3);
   // Something over the bed (a bucket) hides only what is under it; the bed counts as
   // hidden when too little of it is seen.
-  (void)over;
   out.occluded = out.seen < kMinSeen;
   return out;
 }
@@ -423,14 +410,13 @@ Volume pile_volume(const Cloud& cloud, const site::Place& zone, const Cloud* ref
   // cell more than 0.35 m above its neighbour is a machine, not soil.
   grid.keep_connected_to_ground(inside, 0.15, 0.35);
   Volume out;
-  const std::vector<double> h = grid.surface(inside, out.seen);
+  const std::vector<double> h = grid.surface(inside);
   out.seen = grid.coarse_seen(2);
   std::vector<double> ref(h.size(), 0.0);
   if (reference != nullptr) {
     HeightGrid r(nx, ny);
     fill(*reference, r);
-    double ignored = 0;
-    ref = r.surface(inside, ignored);
+    ref = r.surface(inside);
   }
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) {

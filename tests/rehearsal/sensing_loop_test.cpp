@@ -59,7 +59,7 @@ TEST(SensingLoop, LoadedTurnsTrueWithinOnePeriodOfTheLoadLandingAndFalseAfterDum
     world.step();
     loop.update();
     if (landed < 0 && truck.state().bed_soil_m3 >= rule.threshold_m3) landed = world.time();
-    if (flag(bb, "SENSING_LOADED_FLG")) seen = world.time() + 0 * open;
+    if (flag(bb, "SENSING_LOADED_FLG")) seen = world.time();
     // The excavator swings back once the bucket is open, as the trees do.
     if (ex.status(open).state == hal::CommandState::kSucceeded && landed >= 0) {
       (void)ex.send(
