@@ -3,6 +3,7 @@
 // twin and by the CAN drivers, so that the same executor drives either.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -27,9 +28,14 @@ struct Pose3 {
 struct ChangePose {
   JointTargets targets;
 };
-/// Dig with the bucket tip starting at (x, y, z), bucket at theta_w to the horizontal.
+/// Dig with the bucket tip starting at (x, y, z), bucket at theta_w to the horizontal,
+/// dragging stroke_m toward the machine (0: the machine's own dig stroke) and ending
+/// the drag at theta_end_w (unset: curled as far as the joint allows). With search_m > 0
+/// the machine digs where the soil stands highest within that distance of (x, y).
 struct Excavate {
-  double x = 0, y = 0, z = 0, theta_w = 0;
+  double x = 0, y = 0, z = 0, theta_w = 0, stroke_m = 0;
+  std::optional<double> theta_end_w;
+  double search_m = 0;
 };
 /// Open the bucket to `bucket_angle` (rad), dropping what it holds.
 struct ReleaseBucket {

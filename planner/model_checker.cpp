@@ -113,7 +113,7 @@ class Checker {
   bool is_exclusive(int i) const {
     if (i == kNowhere) return false;
     const auto& listed = site_.safety.exclusive_places;
-    if (!listed) return is_loading(i);
+    if (!listed) return is_loading(i) || place(i)->kind == site::PlaceKind::kDumpingSite;
     return std::find(listed->begin(), listed->end(), place_names_[static_cast<std::size_t>(i)]) !=
            listed->end();
   }

@@ -50,6 +50,7 @@ class Builder {
     if (place_[truck] != loading) {
       FlagExpr gate = compare(initial_flag(), true);
       const bool turn = !last_truck_at_loading_.empty() && last_truck_at_loading_ != truck;
+      if (turn) queue(truck, loading);
       if (turn) {
         // Trucks take turns: this one goes in once the excavator is done with the one
         // before it (its LEFT flag alone may still be true from an earlier visit of
@@ -81,6 +82,36 @@ class Builder {
     last_visit_done_ = seq_.steps.size() - 1;
     in_initial_ = true;
     loaded_[truck] = true;
+  }
+
+  // A truck whose turn at the loading site comes after another's waits at its parking
+  // place, not where it dumped: the other truck comes to the dumping site next, and the
+  // way back from the parking place does not cross the loaded truck's way out.
+  void queue(const std::string& truck, const std::string& loading) {
+    const site::Machine* m = site_.find_machine(truck);
+    const std::string& from = place_[truck];
+    const std::string& parking = m->initial_place;
+    const site::Place* park = site_.find_place(parking);
+    if (from == parking || park == nullptr || park->kind != PlaceKind::kParking ||
+        site_.find_path(truck, from, parking) == nullptr ||
+        site_.find_path(truck, parking, loading) == nullptr) {
+      return;
+    }
+    add(truck, "move", {parking}, std::nullopt,
+        "Wait at " + parking + " for the turn at " + loading + ".");
+    place_[truck] = parking;
+  }
+
+  // Sends a truck from where it stands to its parking place; false when it cannot go.
+  bool make_way(const std::string& truck) {
+    const site::Machine* m = site_.find_machine(truck);
+    if (m == nullptr || m->type != MachineType::kDumpTruck) return false;
+    const std::string& parking = m->initial_place;
+    if (site_.find_path(truck, place_[truck], parking) == nullptr) return false;
+    add(truck, "move", {parking}, std::nullopt,
+        "Make way at " + place_[truck] + " for the next truck.");
+    place_[truck] = parking;
+    return true;
   }
 
   void transport(const std::string& truck, std::string dest, bool dump) {
@@ -215,6 +246,18 @@ class Builder {
   void leave(const std::string& truck, const std::string& to) {
     const std::string loading = place_of_kind(PlaceKind::kLoadingSite);
     std::optional<FlagExpr> gate;
+    // A dumping site holds one truck: one still standing there where it dumped goes
+    // back to its parking place first, and this one sets off once it has left.
+    std::optional<FlagExpr> clear;
+    const site::Place* dest = site_.find_place(to);
+    for (const auto& [other, at] : place_) {
+      if (other == truck || at != to || dest == nullptr || dest->kind != PlaceKind::kDumpingSite ||
+          !make_way(other)) {
+        continue;
+      }
+      const FlagExpr left = compare(left_flag(other, to), true);
+      clear = clear ? conj(std::move(*clear), left) : left;
+    }
     if (place_[truck] == loading && loaded_[truck]) {
       // SENSING_LOADED_FLG alone is not enough on a second trip: right after the truck
       // comes back it may still hold the last trip's value. The excavator's own flag
@@ -222,6 +265,7 @@ class Builder {
       gate = conj(conj(compare("SENSING_LOADED_FLG", true), compare(loaded_flag(truck), true)),
                   compare(initial_flag(), true));
     }
+    if (clear) gate = gate ? conj(std::move(*gate), std::move(*clear)) : std::move(*clear);
     add(truck, "move", {to}, std::move(gate), "Carry the load to " + to + ".");
     place_[truck] = to;
   }

@@ -97,17 +97,25 @@ class Lifter {
         return;
       }
       note_model(e);
+      split_after_writes(blocks);
       current(e).actions.push_back(
           {std::string(spec->command), attr(e, "record_name"), spec->plan_only});
       return;
     }
     if (const char* command = e.Attribute("command"); command && e.Attribute("record_name")) {
       note_model(e);
+      split_after_writes(blocks);
       current(e).actions.push_back({command, attr(e, "record_name"), e.BoolAttribute("plan_only")});
       return;
     }
     for (const XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement())
       walk(*c, blocks);
+  }
+
+  // An ungated action after an ungated step's closing writes starts the next step, so
+  // the writes keep their place between the two.
+  void split_after_writes(std::vector<Block>& blocks) {
+    if (open_ == nullptr && loose_ && !loose_->on_done.empty()) close(blocks);
   }
 
   void close(std::vector<Block>& blocks) {

@@ -145,12 +145,27 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
     if (a.command == "set_vessel_angle" && a.bed_soil_m3 > 1e-6)
       result.loads_m3[a.machine].push_back(a.bed_soil_m3);
   }
+  for (const site::Machine& m : site.machines) {
+    const twin::Base b = world.machine_base(m.id);
+    FinalMachine f{b.x, b.y, b.yaw, "", world.machine(m.id).state().bed_soil_m3};
+    for (const site::Place& p : site.places) {
+      if (site::point_in_polygon(p.zone, {b.x, b.y})) {
+        f.place = p.name;
+        break;
+      }
+    }
+    result.final_machines[m.id] = f;
+  }
   result.events = world.events();
   for (const executor::AuditEntry& e : flags.audit()) {
     result.flags.push_back({e.sim_time, e.flag, site::to_string(e.value), e.writer, e.accepted});
   }
   result.trace_events = runner.trace().size();
   result.scans = sensing.scans();
+  for (const SensingLoop::Entry& e : sensing.log()) {
+    result.readings.push_back({e.scan_time, e.reading.flag, e.reading.value, e.reading.updated,
+                               e.reading.m3, e.reading.detail});
+  }
   result.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
@@ -184,9 +199,24 @@ nlohmann::json RehearsalResult::to_json() const {
                           {"writer", f.writer},
                           {"accepted", f.accepted}});
   }
+  nlohmann::json readings_json = nlohmann::json::array();
+  for (const SensingReading& r : readings) {
+    nlohmann::json j = {{"time", r.time},
+                        {"flag", r.flag},
+                        {"value", r.value},
+                        {"updated", r.updated},
+                        {"detail", r.detail}};
+    if (r.m3) j["m3"] = *r.m3;
+    readings_json.push_back(std::move(j));
+  }
   std::size_t collisions = 0;
   for (const twin::Event& e : events)
     collisions += e.kind == "collision" || e.kind == "self_collision";
+  nlohmann::json machines_json = nlohmann::json::object();
+  for (const auto& [id, m] : final_machines) {
+    machines_json[id] = {
+        {"x", m.x}, {"y", m.y}, {"yaw", m.yaw}, {"place", m.place}, {"bed_soil_m3", m.bed_soil_m3}};
+  }
   return {{"success", success},
           {"outcome", outcome},
           {"trees", tree_results},
@@ -198,10 +228,12 @@ nlohmann::json RehearsalResult::to_json() const {
             {"loads_per_truck_m3", loads_m3},
             {"total_start_m3", soil_total_start},
             {"total_end_m3", soil_total_end}}},
+          {"final_machines", machines_json},
           {"collisions", collisions},
           {"events", events_json},
           {"actions", actions_json},
           {"flag_changes", flags_json},
+          {"sensing_readings", readings_json},
           {"trace_events", trace_events},
           {"sensing_scans", scans}};
 }

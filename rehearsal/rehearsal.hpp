@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,22 @@ struct FlagChange {
   bool accepted = true;
 };
 
+/// Where a machine ended: its base pose and the place whose zone holds it.
+struct FinalMachine {
+  double x = 0, y = 0, yaw = 0;
+  std::string place;       ///< empty when no zone holds it
+  double bed_soil_m3 = 0;  ///< dump trucks: soil still in the bed
+};
+
+/// One evaluation of a sensing rule: what it measured and concluded.
+struct SensingReading {
+  double time = 0;
+  std::string flag;
+  bool value = false, updated = false;
+  std::optional<double> m3;
+  std::string detail;
+};
+
 struct RehearsalResult {
   bool success = false;
   std::string outcome;  ///< "every tree succeeded", "tree excavator failed: ...", "time limit",
@@ -43,9 +60,11 @@ struct RehearsalResult {
   std::map<std::string, double> soil_change_m3;         ///< ground soil per place, end minus start
   std::map<std::string, std::vector<double>> loads_m3;  ///< per truck, each load it dumped
   double soil_total_start = 0, soil_total_end = 0;
+  std::map<std::string, FinalMachine> final_machines;
   std::vector<twin::Event> events;  ///< collisions, machines off the site, spills
   std::vector<ActionRecord> actions;
   std::vector<FlagChange> flags;
+  std::vector<SensingReading> readings;
   std::size_t trace_events = 0;
   std::size_t scans = 0;
 

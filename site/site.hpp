@@ -88,6 +88,15 @@ struct PositionWithAngle {
   double y = 0;
   double z = 0;
   double theta_w = 0;
+  /// How far the tip drags toward the machine, m (a tandem extension; 0: the machine's
+  /// dig stroke). A level stroke over a truck bed must end before the near wall.
+  double stroke_m = 0;
+  /// Bucket angle at the end of the drag (a tandem extension; unset: curled as far as
+  /// the joint allows, to hold what it cut). A level stroke keeps theta_w.
+  std::optional<double> theta_end_w;
+  /// Dig where the soil stands within this distance of (x, y), m (a tandem extension;
+  /// 0: exactly there). A fixed point is dug out after a few loads; an operator moves over.
+  double search_m = 0;
 };
 
 /// ROS2-TMS waypoint record: parallel arrays of positions and orientations.

@@ -29,8 +29,19 @@ std::optional<RecordValue> read_position_with_angle(JsonReader& in, const json& 
   auto y = in.number(o, p, "y", true);
   auto z = in.number(o, p, "z", true);
   auto theta = in.number(o, p, "theta_w", true);
+  auto stroke = in.number(o, p, "stroke_m", false);
+  auto theta_end = in.number(o, p, "theta_end_w", false);
+  auto search = in.number(o, p, "search_m", false);
   if (!x || !y || !z || !theta) return std::nullopt;
-  return PositionWithAngle{*x, *y, *z, *theta};
+  if (stroke && (*stroke <= 0 || *stroke > 10)) {
+    in.error(pointer_append(p, "stroke_m"), "stroke_m must be in (0, 10] m");
+    return std::nullopt;
+  }
+  if (search && (*search < 0 || *search > 10)) {
+    in.error(pointer_append(p, "search_m"), "search_m must be in [0, 10] m");
+    return std::nullopt;
+  }
+  return PositionWithAngle{*x, *y, *z, *theta, stroke.value_or(0), theta_end, search.value_or(0)};
 }
 
 std::optional<RecordValue> read_waypoints(JsonReader& in, const json& o, const std::string& p) {
@@ -95,7 +106,9 @@ std::optional<RecordValue> read_record_value(JsonReader& in, const json& o, cons
     return read_position_with_angle(in, nested, np);
   }
   if (o.contains("theta_w")) {
-    in.check_keys(o, p, {"model_name", "record_name", "description", "x", "y", "z", "theta_w"});
+    in.check_keys(o, p,
+                  {"model_name", "record_name", "description", "x", "y", "z", "theta_w", "stroke_m",
+                   "theta_end_w", "search_m"});
     return read_position_with_angle(in, o, p);
   }
   if (o.contains("x") || o.contains("qw")) {

@@ -77,7 +77,7 @@ Planned plan_dig(const ExcavatorSpec& spec, const ExcavatorState& st, const hal:
     return "dig start: " + at.why;
   }
   Cylindrical end = start;
-  end.r = std::max(kMinRadius, start.r - spec.dig_stroke_m);
+  end.r = std::max(kMinRadius, start.r - (e.stroke_m > 0 ? e.stroke_m : spec.dig_stroke_m));
   // Clear everything between the bucket now and above the start, then go down.
   Cylindrical over = start;
   over.z = std::max(
@@ -94,12 +94,24 @@ Planned plan_dig(const ExcavatorSpec& spec, const ExcavatorState& st, const hal:
     }
     return floor;
   };
-  const double drag_end = feasible_curl(end, kDragEndAngle, e.theta_w);
+  const double drag_end =
+      e.theta_end_w ? *e.theta_end_w : feasible_curl(end, kDragEndAngle, e.theta_w);
   const double carried = feasible_curl(lifted, kLiftedAngle, drag_end);
   DigMotion m;
-  if (raised.z > tip_now.z + 1e-3)
-    m.segments.push_back({tip_now, raised, theta_now, theta_now, kMoveSpeed, false});
-  m.segments.push_back({raised, over, theta_now, e.theta_w, kMoveSpeed, false});
+  if (raised.z > tip_now.z + 1e-3) {
+    // Raise holding the bucket's angle; where the joint cannot (an open bucket high
+    // over a truck), turn it to the dig angle on the way up instead.
+    TipSegment raise{tip_now, raised, theta_now, theta_now, kMoveSpeed, false};
+    for (int k = 0; k <= kSamples; ++k) {
+      if (!ik_at(spec, base, raise, k / double(kSamples), q.swing).joints) {
+        raise.theta_to = e.theta_w;
+        break;
+      }
+    }
+    m.segments.push_back(raise);
+  }
+  m.segments.push_back({raised, over, m.segments.empty() ? theta_now : m.segments.back().theta_to,
+                        e.theta_w, kMoveSpeed, false});
   m.segments.push_back({over, start, e.theta_w, e.theta_w, kDigSpeed, false});
   m.segments.push_back({start, end, e.theta_w, drag_end, kDigSpeed, true});
   m.segments.push_back({end, lifted, drag_end, drag_end, kMoveSpeed, false});
@@ -113,6 +125,67 @@ Planned plan_dig(const ExcavatorSpec& spec, const ExcavatorState& st, const hal:
     }
   }
   return ExcavatorMotion{std::move(m)};
+}
+
+// Soil above the cut line of a drag from `e`'s start toward the machine, m³.
+double soil_on_stroke(const ExcavatorSpec& spec, const Base& base, const hal::Excavate& e,
+                      const SoilContext& soil) {
+  const Cylindrical start = cylindrical(base, {e.x, e.y, e.z});
+  const double stroke = e.stroke_m > 0 ? e.stroke_m : spec.dig_stroke_m;
+  const double length = std::min(stroke, start.r - kMinRadius);
+  if (!(length > 0)) return 0;
+  constexpr int kSteps = 16;
+  double sum = 0;
+  for (int k = 0; k < kSteps; ++k) {
+    Cylindrical c = start;
+    c.r -= length * (k + 0.5) / kSteps;
+    const Vec3 p = site_point(base, c);
+    sum += std::max(0.0, soil.ground_height(p.x, p.y) - e.z);
+  }
+  return sum * length / kSteps * spec.bucket_width_m;
+}
+
+// Dig starts within e.search_m of the record's start, one bucket width apart across the
+// stroke and half a stroke along it: those that fill the bucket first, nearest first,
+// then the others, the most soil first.
+std::vector<hal::Excavate> dig_candidates(const ExcavatorSpec& spec, const ExcavatorState& st,
+                                          const hal::Excavate& e, const SoilContext& soil) {
+  const Base base = base_of(st);
+  const Cylindrical nominal = cylindrical(base, {e.x, e.y, e.z});
+  const double across = std::max(spec.bucket_width_m, 0.2);
+  const double along = std::max(0.5 * (e.stroke_m > 0 ? e.stroke_m : spec.dig_stroke_m), 0.2);
+  struct Scored {
+    long fill;  // soil on the stroke, capped at a full bucket, in hundredths of a bucket
+    double offset;
+    hal::Excavate at;
+  };
+  const double capacity = std::max(spec.bucket_capacity_m3, 1e-3);
+  std::vector<Scored> out;
+  const int n_across = static_cast<int>(e.search_m / across);
+  const int n_along = static_cast<int>(e.search_m / along);
+  for (int i = -n_along; i <= n_along; ++i) {
+    for (int j = -n_across; j <= n_across; ++j) {
+      const double dr = i * along, lateral = j * across;
+      if (std::hypot(dr, lateral) > e.search_m + 1e-9) continue;
+      Cylindrical c = nominal;
+      c.r += dr;
+      if (c.r <= kMinRadius) continue;
+      c.phi += lateral / c.r;
+      const Vec3 p = site_point(base, c);
+      hal::Excavate at = e;
+      at.x = p.x;
+      at.y = p.y;
+      at.search_m = 0;
+      const double v = std::min(soil_on_stroke(spec, base, at, soil), capacity);
+      out.push_back({std::lround(100 * v / capacity), std::hypot(dr, lateral), at});
+    }
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Scored& a, const Scored& b) {
+    return a.fill != b.fill ? a.fill > b.fill : a.offset < b.offset;
+  });
+  std::vector<hal::Excavate> starts;
+  for (const Scored& s : out) starts.push_back(s.at);
+  return starts;
 }
 
 // Raise before swinging, lower after: the bucket crosses what stands around the
@@ -227,7 +300,15 @@ Planned plan_excavator(const ExcavatorSpec& spec, const ExcavatorState& st,
     if (auto why = limit_violation(spec, t)) return *why;
     return ExcavatorMotion{JointMotion{{t}, 0}};
   }
-  if (const auto* e = std::get_if<hal::Excavate>(&body)) return plan_dig(spec, st, *e, soil);
+  if (const auto* e = std::get_if<hal::Excavate>(&body)) {
+    if (e->search_m > 0) {
+      for (const hal::Excavate& at : dig_candidates(spec, st, *e, soil)) {
+        Planned p = plan_dig(spec, st, at, soil);
+        if (std::holds_alternative<ExcavatorMotion>(p)) return p;
+      }
+    }
+    return plan_dig(spec, st, *e, soil);
+  }
   if (const auto* w = std::get_if<hal::FollowWaypoints>(&body)) {
     if (w->waypoints.empty()) return std::string("no waypoints");
     for (std::size_t i = 0; i < w->waypoints.size(); ++i) {

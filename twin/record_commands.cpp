@@ -6,7 +6,9 @@ hal::ChangePose pose_command(const site::JointPose& p) {
   return {{p.swing_joint, p.boom_joint, p.arm_joint, p.bucket_joint}};
 }
 
-hal::Excavate dig_command(const site::PositionWithAngle& p) { return {p.x, p.y, p.z, p.theta_w}; }
+hal::Excavate dig_command(const site::PositionWithAngle& p) {
+  return {p.x, p.y, p.z, p.theta_w, p.stroke_m, p.theta_end_w, p.search_m};
+}
 
 hal::FollowWaypoints path_command(const site::Waypoints& w) {
   hal::FollowWaypoints f;

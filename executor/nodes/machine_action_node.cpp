@@ -23,7 +23,7 @@ std::variant<hal::CommandBody, std::string> build_command(std::string_view comma
     }
   } else if (command == "excavate") {
     if (const auto* p = std::get_if<site::PositionWithAngle>(&v)) {
-      return hal::Excavate{p->x, p->y, p->z, p->theta_w};
+      return hal::Excavate{p->x, p->y, p->z, p->theta_w, p->stroke_m, p->theta_end_w, p->search_m};
     }
   } else if (command == "release_bucket") {
     if (const auto* a = std::get_if<site::TargetAngle>(&v))

@@ -255,8 +255,12 @@ TEST(ModelChecker, SafetyRulesComeFromTheSiteFile) {
       ::testing::UnorderedElementsAre("dump_truck_1 and dump_truck_2 are in dumping_site at once",
                                       "dump_truck_1 dumps while empty (step 4)"));
   const site::Site lax = with_safety("{\"dump_needs_load\": false}");
-  EXPECT_THAT(safety_messages(lax), ::testing::IsEmpty())
-      << "the dumping site is not exclusive by default";
+  EXPECT_THAT(safety_messages(lax), ::testing::ElementsAre("dump_truck_1 and dump_truck_2 are in "
+                                                           "dumping_site at once"))
+      << "dumping sites are exclusive by default";
+  const site::Site loading_only =
+      with_safety("{\"dump_needs_load\": false, \"exclusive_places\": [\"loading_site\"]}");
+  EXPECT_THAT(safety_messages(loading_only), ::testing::IsEmpty());
 
   std::string t = *text;
   t.insert(t.rfind('}'), ", \"safety\": {\"exclusive_places\": [\"moon\"]}\n");

@@ -111,23 +111,24 @@ INSTANTIATE_TEST_SUITE_P(
                  {"excavator:initial_pose", "dump_truck_1:move", "excavator:excavate_and_release",
                   "excavator:initial_pose", "dump_truck_1:move", "dump_truck_1:dump_soil",
                   "dump_truck_2:move", "excavator:excavate_and_release", "excavator:initial_pose",
-                  "dump_truck_2:move", "dump_truck_2:dump_soil"}},
+                  // dump_truck_1 makes way at the dumping site before dump_truck_2 comes.
+                  "dump_truck_1:move", "dump_truck_2:move", "dump_truck_2:dump_soil"}},
         Scenario{"s10",
                  "Use two dump trucks to excavate and transport soil a total of four times. Load "
                  "soil onto each dump truck twice per trip.",
                  kTwo,
-                 {"excavator:initial_pose",         "dump_truck_1:move",
+                 {"excavator:initial_pose", "dump_truck_1:move", "excavator:excavate_and_release",
+                  "excavator:excavate_and_release", "excavator:initial_pose", "dump_truck_1:move",
+                  "dump_truck_1:dump_soil", "dump_truck_2:move", "excavator:excavate_and_release",
+                  "excavator:excavate_and_release",
+                  // Each truck makes way at the dumping site (to its parking place)
+                  // before the other comes, and queues there for its next turn.
+                  "excavator:initial_pose", "dump_truck_1:move", "dump_truck_2:move",
+                  "dump_truck_2:dump_soil", "dump_truck_1:move", "excavator:excavate_and_release",
+                  "excavator:excavate_and_release", "excavator:initial_pose", "dump_truck_2:move",
+                  "dump_truck_1:move", "dump_truck_1:dump_soil", "dump_truck_2:move",
                   "excavator:excavate_and_release", "excavator:excavate_and_release",
-                  "excavator:initial_pose",         "dump_truck_1:move",
-                  "dump_truck_1:dump_soil",         "dump_truck_2:move",
-                  "excavator:excavate_and_release", "excavator:excavate_and_release",
-                  "excavator:initial_pose",         "dump_truck_2:move",
-                  "dump_truck_2:dump_soil",         "dump_truck_1:move",
-                  "excavator:excavate_and_release", "excavator:excavate_and_release",
-                  "excavator:initial_pose",         "dump_truck_1:move",
-                  "dump_truck_1:dump_soil",         "dump_truck_2:move",
-                  "excavator:excavate_and_release", "excavator:excavate_and_release",
-                  "excavator:initial_pose",         "dump_truck_2:move",
+                  "excavator:initial_pose", "dump_truck_1:move", "dump_truck_2:move",
                   "dump_truck_2:dump_soil"}}),
     [](const auto& p) { return std::string(p.param.name); });
 
@@ -152,7 +153,8 @@ INSTANTIATE_TEST_SUITE_P(
                  {"excavator:initial_pose", "dump_truck_1:move", "excavator:excavate_and_release",
                   "excavator:initial_pose", "dump_truck_1:move", "dump_truck_1:dump_soil",
                   "dump_truck_2:move", "excavator:excavate_and_release", "excavator:initial_pose",
-                  "dump_truck_2:move", "dump_truck_2:dump_soil"}},
+                  // dump_truck_1 makes way at the dumping site before dump_truck_2 comes.
+                  "dump_truck_1:move", "dump_truck_2:move", "dump_truck_2:dump_soil"}},
         Scenario{"after_that",
                  "Dig once and put it at the temporary storage. After that, return to the initial "
                  "position.",

@@ -21,7 +21,7 @@ std::string status_of(TwinRun& run, const char* machine, const hal::CommandBody&
 
 TEST(TwinCommands, UnreachableDigFailsAtOnceWithTheReason) {
   TwinRun run;
-  const std::string why = status_of(run, "zx200", hal::Excavate{14.0, 0.0, 0.0, -1.2});
+  const std::string why = status_of(run, "zx200", hal::Excavate{14.0, 0.0, 0.0, -1.2, 0, {}});
   EXPECT_NE(why.find("dig start: bucket tip (14.00, 0.00, 0.00)"), std::string::npos) << why;
   EXPECT_NE(why.find("beyond the arm's reach"), std::string::npos) << why;
   EXPECT_EQ(run.world().time(), 0.0) << "nothing moved";
@@ -55,7 +55,7 @@ TEST(TwinCommands, PlanOnlyChecksWithoutMoving) {
   const double boom = ex.state().joints.boom;
   const hal::CommandId ok = ex.send({run.excavate("target_excavate_pose"), true});
   EXPECT_EQ(ex.status(ok).state, hal::CommandState::kSucceeded);
-  const hal::CommandId bad = ex.send({hal::Excavate{30, 0, 0, 0}, true});
+  const hal::CommandId bad = ex.send({hal::Excavate{30, 0, 0, 0, 0, {}}, true});
   EXPECT_EQ(ex.status(bad).state, hal::CommandState::kFailed);
   run.world().run_until(1.0);
   EXPECT_EQ(ex.state().joints.boom, boom);

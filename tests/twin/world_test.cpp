@@ -83,7 +83,7 @@ TEST(World, ADigRecordAboveTheGroundLeavesTheBedEmpty) {
   run.expect_ok(run.run("mst110cr_2", run.path("mst110cr_2", "LOAD_PATH")));
   run.expect_ok(run.run("mst110cr_2", run.swing("mst110cr_2", "SWING_ANGLE_LOADING")));
   // A record 1.9 m up: the stroke passes over the mound's 1.6 m crest.
-  run.expect_ok(run.run("zx200", hal::Excavate{7.5, 0.0, 1.9, -0.8}));
+  run.expect_ok(run.run("zx200", hal::Excavate{7.5, 0.0, 1.9, -0.8, 0, {}}));
   EXPECT_EQ(w.machine("zx200").state().bucket_soil_m3, 0.0);
   run.expect_ok(run.run("zx200", run.pose("target_release_pose")));
   run.expect_ok(run.run("zx200", run.release()));
