@@ -46,6 +46,15 @@ const std::map<std::string, Verb>& verbs() {
       {"drop", Verb::kLoad},
       {"deposit", Verb::kLoad},
       {"loading", Verb::kLoad},
+      {"release", Verb::kLoad},
+      {"releases", Verb::kLoad},
+      {"releasing", Verb::kLoad},
+      {"place", Verb::kLoad},
+      {"placing", Verb::kLoad},
+      {"fill", Verb::kLoad},
+      {"fills", Verb::kLoad},
+      {"pile", Verb::kLoad},
+      {"stockpile", Verb::kLoad},
       {"transport", Verb::kTransport},
       {"transports", Verb::kTransport},
       {"haul", Verb::kTransport},
@@ -53,21 +62,50 @@ const std::map<std::string, Verb>& verbs() {
       {"carry", Verb::kTransport},
       {"carries", Verb::kTransport},
       {"deliver", Verb::kTransport},
+      {"delivers", Verb::kTransport},
+      {"transporting", Verb::kTransport},
+      {"hauling", Verb::kTransport},
+      {"carrying", Verb::kTransport},
       {"dump", Verb::kDump},
       {"dumps", Verb::kDump},
       {"dumping", Verb::kDump},
       {"unload", Verb::kDump},
       {"unloads", Verb::kDump},
+      {"unloading", Verb::kDump},
+      {"tip", Verb::kDump},
+      {"tips", Verb::kDump},
+      {"empty", Verb::kDump},
+      {"empties", Verb::kDump},
+      {"discharge", Verb::kDump},
       {"level", Verb::kLevel},
       {"levels", Verb::kLevel},
       {"flatten", Verb::kLevel},
+      {"flattens", Verb::kLevel},
+      {"smooth", Verb::kLevel},
+      {"grade", Verb::kLevel},
+      {"leveling", Verb::kLevel},
       {"gather", Verb::kGather},
       {"gathers", Verb::kGather},
+      {"collect", Verb::kGather},
+      {"collects", Verb::kGather},
       {"move", Verb::kMove},
       {"moves", Verb::kMove},
       {"go", Verb::kMove},
       {"goes", Verb::kMove},
       {"drive", Verb::kMove},
+      {"drives", Verb::kMove},
+      {"send", Verb::kMove},
+      {"sends", Verb::kMove},
+      {"take", Verb::kMove},
+      {"takes", Verb::kMove},
+      {"travel", Verb::kMove},
+      {"travels", Verb::kMove},
+      {"head", Verb::kMove},
+      {"heads", Verb::kMove},
+      {"park", Verb::kMove},
+      {"parks", Verb::kMove},
+      {"bring", Verb::kMove},
+      {"brings", Verb::kMove},
       {"return", Verb::kReturn},
       {"returns", Verb::kReturn},
       {"repeat", Verb::kRepeat},
@@ -78,14 +116,21 @@ const std::map<std::string, Verb>& verbs() {
 
 const std::set<std::string>& fillers() {
   static const std::set<std::string> kFillers = {
-      "the",      "a",       "an",       "of",      "to",     "it",      "its",       "them",
-      "their",    "soil",    "dirt",     "earth",   "with",   "using",   "use",       "by",
-      "at",       "on",      "onto",     "into",    "in",     "from",    "same",      "pair",
-      "sequence", "current", "location", "perform", "action", "actions", "is",        "be",
-      "for",      "this",    "that",     "up",      "and",    "then",    "afterward", "afterwards",
-      "after",    "next",    "finally",  "trip",    "trips",  "machine", "please",    "cycle",
-      "cycles",   "total",   "times",    "time",    "per",    "each",    "both",      "all",
-      "once",     "twice",   "thrice",   "there",   "site"};
+      "the",        "a",       "an",        "of",         "to",          "it",
+      "its",        "them",    "their",     "soil",       "dirt",        "earth",
+      "with",       "using",   "use",       "by",         "at",          "on",
+      "onto",       "into",    "in",        "from",       "same",        "pair",
+      "sequence",   "current", "location",  "perform",    "action",      "actions",
+      "is",         "be",      "for",       "this",       "that",        "up",
+      "and",        "then",    "afterward", "afterwards", "after",       "next",
+      "finally",    "trip",    "trips",     "machine",    "please",      "cycle",
+      "cycles",     "total",   "times",     "time",       "per",         "each",
+      "both",       "all",     "once",      "twice",      "thrice",      "there",
+      "site",       "ground",  "area",      "bucket",     "buckets",     "bucketful",
+      "bucketfuls", "here",    "only",      "again",      "everything",  "whole",
+      "full",       "so",      "turn",      "turns",      "alternately", "alternating",
+      "alternate",  "taking",  "out",       "away",       "over",        "back",
+      "way",        "have",    "let"};
   return kFillers;
 }
 
@@ -167,20 +212,37 @@ ReadResult read_instruction(std::string_view instruction, const site::Site& site
       }
       continue;
     }
+    // "three times in total": the count is the total.
+    if (w == "total" && i > 0 && words[i - 1] == "in" && clause.count && !clause.total)
+      clause.total = clause.count;
     if (auto n = number(w)) {
+      if (i > 1 && words[i - 1] == "of" && words[i - 2] == "total") {  // "a total of four"
+        clause.total = *n;
+        clause.count = *n;
+        if (next(1) == "times") ++i;
+        continue;
+      }
       if (next(1) == "times" || next(1) == "time") {
         clause.count = *n;
         ++i;
         continue;
       }
-      if ((next(1) == "loads" || next(1) == "load") && next(2) == "per" && next(3) == "trip") {
+      const bool bucket_word = next(1) == "bucket" || next(1) == "buckets" ||
+                               next(1) == "bucketful" || next(1) == "bucketfuls";
+      if ((next(1) == "loads" || next(1) == "load" || bucket_word) && next(2) == "per" &&
+          next(3) == "trip") {
         clause.per_trip = *n;
         i += 3;
         continue;
       }
-      if (i > 0 && words[i - 1] == "of" && i > 1 && words[i - 2] == "total") {
-        clause.total = *n;
-        if (next(1) == "times") ++i;
+      if (bucket_word) {
+        clause.buckets = *n;
+        ++i;
+        continue;
+      }
+      if (next(1) == "trip" || next(1) == "trips") {
+        clause.trips = *n;
+        ++i;
         continue;
       }
       // "three excavation actions", "two dump trucks", "truck 2"
@@ -252,6 +314,12 @@ ReadResult read_instruction(std::string_view instruction, const site::Site& site
       break;
     }
     if (matched) continue;
+    // "tip the load", "its load": after a determiner, "load" is what the truck carries.
+    if ((w == "load" || w == "loads") && i > 0 &&
+        (words[i - 1] == "the" || words[i - 1] == "its" || words[i - 1] == "a" ||
+         words[i - 1] == "their" || words[i - 1] == "each")) {
+      continue;
+    }
     if (auto v = verbs().find(w); v != verbs().end()) {
       // "the loading point" is a place (matched above); "load" here is the verb.
       if (std::find(clause.verbs.begin(), clause.verbs.end(), v->second) == clause.verbs.end()) {

@@ -36,6 +36,8 @@ struct Clause {
   std::optional<int> count;         ///< once, twice, three times, N excavations
   std::optional<int> total;         ///< "a total of N times"
   std::optional<int> per_trip;      ///< "twice per trip", "N loads per trip"
+  std::optional<int> trips;         ///< "in one trip", "for six trips"
+  std::optional<int> buckets;       ///< "with two buckets of soil"
   std::string text;
 };
 

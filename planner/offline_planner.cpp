@@ -33,6 +33,15 @@ class Builder {
   [[nodiscard]] bool ok() const { return error_.empty(); }
   [[nodiscard]] const std::string& error() const { return error_; }
 
+  // The first place of this kind; fails when the site has none.
+  std::string place_of_kind(PlaceKind kind) {
+    for (const site::Place& p : site_.places) {
+      if (p.kind == kind) return p.name;
+    }
+    fail("the site has no " + std::string(site::to_string(kind)));
+    return "";
+  }
+
   // --- actions ---------------------------------------------------------------------
 
   void excavate_to_place(int times, const std::string& dest) {
@@ -128,6 +137,7 @@ class Builder {
   }
 
   void move_machine(const std::string& machine, const std::string& to) {
+    if (place_[machine] == to) return;  // already there
     const site::Machine* m = site_.find_machine(machine);
     if (m->type == MachineType::kExcavator) {
       add(machine, "move", {to}, std::nullopt, "Move to " + to + ".");
@@ -281,14 +291,6 @@ class Builder {
     const site::Place* stand = site_.find_place(place_[excavator_]);
     if (stand != nullptr && !stand->record_for("excavate", stand->name).empty()) return stand->name;
     return place_of_kind(PlaceKind::kMound);
-  }
-
-  std::string place_of_kind(PlaceKind kind) {
-    for (const site::Place& p : site_.places) {
-      if (p.kind == kind) return p.name;
-    }
-    fail("the site has no " + std::string(site::to_string(kind)));
-    return "";
   }
 
   static FlagExpr compare(const std::string& flag, bool value) {
@@ -487,6 +489,11 @@ OfflinePlan plan_offline(std::string_view instruction, const site::Site& site) {
       continue;
     }
     if (!c.trucks.empty()) last_trucks = c.trucks;
+    // "Move to excavation point 2 and dig there": the move comes first.
+    if (work && has(c, Verb::kMove)) {
+      const std::string point = place_in(c, site, {PlaceKind::kExcavationPoint});
+      if (!point.empty()) b.move_machine(b.excavator(), point);
+    }
     const int times = c.count.value_or(1);
     const std::string dest =
         place_in(c, site,
@@ -496,12 +503,23 @@ OfflinePlan plan_offline(std::string_view instruction, const site::Site& site) {
     const bool load = has(c, Verb::kLoad);
     const bool carry = has(c, Verb::kTransport);
     const bool dump = has(c, Verb::kDump);
-    if ((excavate || load) && (carry || mentions_truck) && !trucks.empty() &&
+    // "Transport soil three times": carrying so often means loading each time.
+    const bool counted_carry = carry && (c.count || c.total || c.trips);
+    if ((excavate || load || counted_carry) && (carry || mentions_truck) && !trucks.empty() &&
         place_in(c, site, {PlaceKind::kTemporarySite}).empty()) {
-      // Truck work: loads, then (if asked) trips to the destination.
-      const int trips = c.total.value_or(times);
+      // Truck work: loads, then (if asked) trips to the destination. "Load the truck
+      // three times and haul it in one trip": the count is of loads in that trip; "with
+      // two buckets of soil": two loads, in one trip unless a per-trip count says more.
+      const int loads = c.buckets.value_or(times);
+      int trips = c.trips ? *c.trips : c.buckets ? 1 : c.total.value_or(times);
+      int per_trip = c.per_trip.value_or(c.trips ? std::max(1, loads / *c.trips) : 1);
+      if ((c.buckets || !(carry || dump)) && !c.trips) {
+        // Loads with no trip in the clause ("load the truck twice, then send it") are
+        // one visit.
+        per_trip = c.per_trip.value_or(loads);
+        trips = std::max(1, loads / per_trip);
+      }
       // "N loads per trip" may come in a later sentence; that sentence says no more.
-      int per_trip = c.per_trip.value_or(1);
       for (std::size_t n = k + 1; n < read.clauses.size() && !c.per_trip; ++n) {
         if (read.clauses[n].per_trip) {
           per_trip = *read.clauses[n].per_trip;
@@ -509,7 +527,9 @@ OfflinePlan plan_offline(std::string_view instruction, const site::Site& site) {
           break;
         }
       }
-      const bool each_truck_once = !c.total && trucks.size() > 1;
+      // "Load each of the two trucks twice": each truck once, loaded that many times.
+      const bool each_truck_once = !c.total && !c.trips && trucks.size() > 1;
+      if (each_truck_once && !c.per_trip && !c.buckets) per_trip = times;
       const int rounds = each_truck_once ? static_cast<int>(trucks.size()) : trips;
       for (int r = 0; r < rounds && b.ok(); ++r) {
         const std::string& t = trucks[static_cast<std::size_t>(r) % trucks.size()];
@@ -520,8 +540,13 @@ OfflinePlan plan_offline(std::string_view instruction, const site::Site& site) {
         }
       }
     } else if (excavate || (load && !dest.empty())) {
-      const std::string to = dest.empty() ? place_in(c, site, {PlaceKind::kTemporarySite}) : dest;
-      b.excavate_to_place(times, to.empty() ? "temporary_site" : to);
+      // Soil goes somewhere other than where it is dug ("dig at the mound and put it at
+      // the temporary site").
+      const std::string to =
+          place_in(c, site,
+                   {PlaceKind::kTemporarySite, PlaceKind::kDumpingSite, PlaceKind::kParking,
+                    PlaceKind::kLoadingSite, PlaceKind::kLevelingArea});
+      b.excavate_to_place(times, to.empty() ? b.place_of_kind(PlaceKind::kTemporarySite) : to);
       if (c.initial_pose) b.initial_pose();
     } else if (carry) {
       for (const std::string& t : trucks) b.transport(t, dest, true);
