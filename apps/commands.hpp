@@ -28,6 +28,8 @@ Command add_normalize(CLI::App& app);
 Command add_sense(CLI::App& app);
 Command add_rehearse(CLI::App& app);
 Command add_run(CLI::App& app);
+Command add_scenario(CLI::App& app);
+Command add_bench(CLI::App& app);
 /// Rehearses the trees of `inputs` (plan directories or XML files); the exit code.
 int rehearse_trees(const std::vector<std::string>& inputs, const std::string& site_file,
                    const std::string& out, std::uint64_t seed, double time_limit);

@@ -1,14 +1,10 @@
 #pragma once
-// Writing result files so that a failed write never leaves a half-written file where
-// a good one was.
+// Writing result files: the site library's atomic write, under the apps' name.
 
-#include <filesystem>
-#include <string>
+#include "site/site_loader.hpp"
 
 namespace tandem::apps {
 
-/// Writes through `path`.tmp and a rename; false when either step fails.
-[[nodiscard]] bool write_file_atomically(const std::filesystem::path& path,
-                                         const std::string& text);
+using site::write_file_atomically;
 
 }  // namespace tandem::apps

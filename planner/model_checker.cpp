@@ -110,13 +110,7 @@ class Checker {
   bool is_truck(std::size_t m) const {
     return site_.machines[m].type == site::MachineType::kDumpTruck;
   }
-  bool is_exclusive(int i) const {
-    if (i == kNowhere) return false;
-    const auto& listed = site_.safety.exclusive_places;
-    if (!listed) return is_loading(i) || place(i)->kind == site::PlaceKind::kDumpingSite;
-    return std::find(listed->begin(), listed->end(), place_names_[static_cast<std::size_t>(i)]) !=
-           listed->end();
-  }
+  bool is_exclusive(int i) const { return i != kNowhere && site_.is_exclusive(*place(i)); }
 
   State initial_state() const {
     State s;

@@ -1,6 +1,8 @@
 #include "rehearsal/rehearsal.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 
@@ -58,8 +60,16 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
   twin::TwinOptions twin_options;
   twin_options.seed = o.seed;
   twin::World world(site, twin_options);
+  for (const auto& [truck, m3] : o.initial_bed_soil_m3) {
+    if (world.load_bed(truck, m3) > 1e-9)
+      throw std::runtime_error(truck + ": " + std::to_string(m3) + " m3 do not fit in its bed");
+  }
   executor::MemoryGlobalBlackboard flags(&site);
   SensingLoop sensing(site, world, flags, o.seed + 1);
+  SafetyMonitor monitor(site, world);
+  // Checked at 10 Hz: a truck drives a few centimetres between checks.
+  const int monitor_every = std::max(1, static_cast<int>(std::lround(0.1 / twin_options.step_s)));
+  long steps = 0;
   executor::AutoConfirmGate gate;
   RehearsalResult result;
   std::vector<std::unique_ptr<RecordingMachine>> recorders;
@@ -104,6 +114,7 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
       break;
     }
     world.step();
+    if (++steps % monitor_every == 0) monitor.check();
     sensing.update();
     for (auto& r : recorders) r->poll();
     // Progress: a flag changed or a machine runs a command. Trees polling their gates
@@ -157,6 +168,14 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
     result.final_machines[m.id] = f;
   }
   result.events = world.events();
+  result.violations = monitor.violations();
+  for (const executor::AuditEntry& e : flags.audit()) {
+    if (!e.accepted) {
+      result.violations.push_back(
+          {e.sim_time, "refused_flag_write",
+           e.writer + " may not write " + e.flag + " = " + site::to_string(e.value)});
+    }
+  }
   for (const executor::AuditEntry& e : flags.audit()) {
     result.flags.push_back({e.sim_time, e.flag, site::to_string(e.value), e.writer, e.accepted});
   }
@@ -199,6 +218,9 @@ nlohmann::json RehearsalResult::to_json() const {
                           {"writer", f.writer},
                           {"accepted", f.accepted}});
   }
+  nlohmann::json violations_json = nlohmann::json::array();
+  for (const Violation& v : violations)
+    violations_json.push_back({{"time", v.time}, {"kind", v.kind}, {"detail", v.detail}});
   nlohmann::json readings_json = nlohmann::json::array();
   for (const SensingReading& r : readings) {
     nlohmann::json j = {{"time", r.time},
@@ -230,6 +252,7 @@ nlohmann::json RehearsalResult::to_json() const {
             {"total_end_m3", soil_total_end}}},
           {"final_machines", machines_json},
           {"collisions", collisions},
+          {"sync_violations", violations_json},
           {"events", events_json},
           {"actions", actions_json},
           {"flag_changes", flags_json},

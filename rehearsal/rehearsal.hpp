@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rehearsal/recording_machine.hpp"
+#include "rehearsal/safety_monitor.hpp"
 #include "site/site.hpp"
 #include "twin/world_state.hpp"
 
@@ -22,6 +23,7 @@ struct RehearsalOptions {
   double time_limit_s = 1800;  ///< simulated
   double stall_s = 120;        ///< nothing moving and no flag changing this long: deadlock
   std::uint64_t seed = 1;
+  std::map<std::string, double> initial_bed_soil_m3;  ///< trucks that start loaded
 };
 
 struct TreeSource {
@@ -61,7 +63,8 @@ struct RehearsalResult {
   std::map<std::string, std::vector<double>> loads_m3;  ///< per truck, each load it dumped
   double soil_total_start = 0, soil_total_end = 0;
   std::map<std::string, FinalMachine> final_machines;
-  std::vector<twin::Event> events;  ///< collisions, machines off the site, spills
+  std::vector<twin::Event> events;    ///< collisions, machines off the site, spills
+  std::vector<Violation> violations;  ///< synchronization rules broken on the twin
   std::vector<ActionRecord> actions;
   std::vector<FlagChange> flags;
   std::vector<SensingReading> readings;

@@ -246,4 +246,12 @@ std::string Place::record_for(std::string_view role, std::string_view stand) con
   return it == records.end() ? std::string() : it->second;
 }
 
+bool Site::is_exclusive(const Place& place) const {
+  if (!safety.exclusive_places) {
+    return place.kind == PlaceKind::kLoadingSite || place.kind == PlaceKind::kDumpingSite;
+  }
+  const auto& listed = *safety.exclusive_places;
+  return std::find(listed.begin(), listed.end(), place.name) != listed.end();
+}
+
 }  // namespace tandem::site

@@ -222,7 +222,7 @@ struct SafetyRules {
   bool release_needs_truck = true;
   /// A truck known to be empty does not dump.
   bool dump_needs_load = true;
-  /// Places that hold one machine at a time; unset means every loading site.
+  /// Places that hold one machine at a time; unset means every loading and dumping site.
   std::optional<std::vector<std::string>> exclusive_places;
 };
 
@@ -250,6 +250,9 @@ class Site {
                                           std::string_view record_name) const;
   [[nodiscard]] const Path* find_path(std::string_view machine, std::string_view from,
                                       std::string_view to) const;
+  /// Whether the place holds one machine at a time (safety.exclusive_places, else every
+  /// loading and dumping site).
+  [[nodiscard]] bool is_exclusive(const Place& place) const;
   [[nodiscard]] const DefaultFlag* find_default_flag(std::string_view name) const;
   [[nodiscard]] std::vector<const Machine*> machines_of_type(MachineType type) const;
 

@@ -438,6 +438,17 @@ SceneView World::scene_view() {
   return v;
 }
 
+double World::load_bed(std::string_view carrier, double m3) {
+  for (const Entry& e : machines_) {
+    if ((e.id != carrier && e.model != carrier) || e.type != site::MachineType::kDumpTruck)
+      continue;
+    const CarrierSpec& spec = carrier_specs_[e.index];
+    const double radius = 0.5 * std::min(spec.bed_length_m, spec.bed_width_m);
+    return state_.carriers[e.index].bed.receive(0, 0, radius, m3);
+  }
+  throw std::out_of_range("the twin has no dump truck '" + std::string(carrier) + "'");
+}
+
 Base World::machine_base(std::string_view id_or_model) const {
   for (const Entry& e : machines_) {
     if (e.id != id_or_model && e.model != id_or_model) continue;

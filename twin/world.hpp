@@ -76,6 +76,9 @@ class World {
   /// What a ray can hit now (machines as boxes, bed soil, the ground), for ray_caster.hpp.
   /// Valid until the world steps.
   [[nodiscard]] SceneView scene_view();
+  /// Puts `m3` of soil into a carrier's bed, heaped over its middle (a truck that starts
+  /// loaded). Returns what did not fit. Throws std::out_of_range for an unknown carrier.
+  double load_bed(std::string_view carrier, double m3);
   /// Where a machine stands: tracks centre and heading.
   [[nodiscard]] Base machine_base(std::string_view id_or_model) const;
 

@@ -1,0 +1,182 @@
+#include "rehearsal/scenario.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "site/json_reader.hpp"
+#include "site/site_loader.hpp"
+
+namespace tandem::rehearsal {
+namespace {
+
+using nlohmann::json;
+
+// Reads an optional [min, max] pair ("min_m3", "max_m3") of an object.
+void read_range(site::JsonReader& in, const json& o, const std::string& p,
+                std::optional<double>& min, std::optional<double>& max) {
+  min = in.number(o, p, "min_m3", false);
+  max = in.number(o, p, "max_m3", false);
+  if (!min && !max) in.error(p, "give min_m3, max_m3 or both");
+  if (min && max && *min > *max) in.error(p, "min_m3 is above max_m3");
+}
+
+void read_criteria(site::JsonReader& in, const json& o, const std::string& p, Criteria& c) {
+  in.check_keys(o, p,
+                {"soil", "loads", "beds", "final_places", "no_collision", "no_sync_violation",
+                 "trees_succeed"});
+  if (const json* soil = in.array(o, p, "soil", false)) {
+    for (std::size_t i = 0; i < soil->size(); ++i) {
+      const std::string at = site::pointer_append(site::pointer_append(p, "soil"), i);
+      if (!in.expect_object((*soil)[i], at)) continue;
+      in.check_keys((*soil)[i], at, {"place", "min_m3", "max_m3"});
+      SoilCriterion s;
+      s.place = in.string((*soil)[i], at, "place", true).value_or("");
+      read_range(in, (*soil)[i], at, s.min_m3, s.max_m3);
+      c.soil.push_back(std::move(s));
+    }
+  }
+  if (const json* loads = in.array(o, p, "loads", false)) {
+    for (std::size_t i = 0; i < loads->size(); ++i) {
+      const std::string at = site::pointer_append(site::pointer_append(p, "loads"), i);
+      if (!in.expect_object((*loads)[i], at)) continue;
+      in.check_keys((*loads)[i], at, {"truck", "count", "min_each_m3"});
+      LoadsCriterion l;
+      l.truck = in.string((*loads)[i], at, "truck", true).value_or("");
+      const auto count = in.number((*loads)[i], at, "count", true);
+      if (count && (*count < 0 || *count != static_cast<int>(*count)))
+        in.error(site::pointer_append(at, "count"), "count must be a whole number, 0 or more");
+      l.count = static_cast<int>(count.value_or(0));
+      l.min_each_m3 = in.number((*loads)[i], at, "min_each_m3", false).value_or(0);
+      c.loads.push_back(std::move(l));
+    }
+  }
+  if (const json* beds = in.array(o, p, "beds", false)) {
+    for (std::size_t i = 0; i < beds->size(); ++i) {
+      const std::string at = site::pointer_append(site::pointer_append(p, "beds"), i);
+      if (!in.expect_object((*beds)[i], at)) continue;
+      in.check_keys((*beds)[i], at, {"truck", "min_m3", "max_m3"});
+      BedCriterion b;
+      b.truck = in.string((*beds)[i], at, "truck", true).value_or("");
+      read_range(in, (*beds)[i], at, b.min_m3, b.max_m3);
+      c.beds.push_back(std::move(b));
+    }
+  }
+  if (const json* places = in.member(o, p, "final_places", false)) {
+    const std::string at = site::pointer_append(p, "final_places");
+    if (in.expect_object(*places, at)) {
+      for (const auto& [machine, place] : places->items()) {
+        if (!place.is_string()) {
+          in.error(site::pointer_append(at, machine), "a place name (string)");
+          continue;
+        }
+        c.final_places[machine] = place.get<std::string>();
+      }
+    }
+  }
+  c.no_collision = in.boolean(o, p, "no_collision", false).value_or(true);
+  c.no_sync_violation = in.boolean(o, p, "no_sync_violation", false).value_or(true);
+  c.trees_succeed = in.boolean(o, p, "trees_succeed", false).value_or(true);
+}
+
+// Names in the criteria must be the site's: a typo would make a criterion that
+// cannot pass, or one that checks nothing.
+void check_names(site::JsonReader& in, const Scenario& s, const site::Site& site) {
+  const auto place = [&](const std::string& name, const std::string& at) {
+    if (site.find_place(name) == nullptr)
+      in.error(at, "'" + name + "' is no place of " + s.site.string());
+  };
+  const auto truck = [&](const std::string& name, const std::string& at) {
+    const site::Machine* m = site.find_machine(name);
+    if (m == nullptr || m->type != site::MachineType::kDumpTruck)
+      in.error(at, "'" + name + "' is no dump truck of " + s.site.string());
+  };
+  for (std::size_t i = 0; i < s.criteria.soil.size(); ++i)
+    place(s.criteria.soil[i].place, "/criteria/soil/" + std::to_string(i) + "/place");
+  for (std::size_t i = 0; i < s.criteria.loads.size(); ++i)
+    truck(s.criteria.loads[i].truck, "/criteria/loads/" + std::to_string(i) + "/truck");
+  for (std::size_t i = 0; i < s.criteria.beds.size(); ++i)
+    truck(s.criteria.beds[i].truck, "/criteria/beds/" + std::to_string(i) + "/truck");
+  for (const auto& [machine, at] : s.criteria.final_places) {
+    if (site.find_machine(machine) == nullptr)
+      in.error("/criteria/final_places/" + machine, "'" + machine + "' is no machine of the site");
+    place(at, "/criteria/final_places/" + machine);
+  }
+  for (const auto& [t, m3] : s.initial_bed_soil_m3) truck(t, "/initial/bed_soil_m3/" + t);
+}
+
+}  // namespace
+
+ScenarioLoadResult load_scenario_file(const std::filesystem::path& file) {
+  ScenarioLoadResult out;
+  site::JsonReader in(file.string(), out.diagnostics);
+  const std::optional<std::string> text = site::read_text_file(file);
+  if (!text) {
+    in.error("", "cannot read the file");
+    return out;
+  }
+  json j;
+  try {
+    j = json::parse(*text);
+  } catch (const json::parse_error& e) {
+    in.error("", std::string("not JSON: ") + e.what());
+    return out;
+  }
+  if (!in.expect_object(j, "")) return out;
+  in.check_keys(j, "",
+                {"id", "category", "instruction", "source", "site", "plan", "seed", "time_limit_s",
+                 "initial", "criteria", "expect_failure", "description"});
+  Scenario s;
+  s.file = file;
+  s.id = in.string(j, "", "id", true).value_or("");
+  s.category = in.string(j, "", "category", true).value_or("");
+  if (!s.category.empty() && s.category != "single" && s.category != "coordinated" &&
+      s.category != "broken") {
+    in.error("/category", "'" + s.category + "': single, coordinated or broken");
+  }
+  s.instruction = in.string(j, "", "instruction", true).value_or("");
+  s.source = in.string(j, "", "source", false).value_or("");
+  s.site = in.string(j, "", "site", true).value_or("");
+  if (auto plan = in.string(j, "", "plan", false)) s.plan_file = file.parent_path() / *plan;
+  const auto seed = in.number(j, "", "seed", false);
+  if (seed && (*seed < 0 || *seed != static_cast<double>(static_cast<std::uint64_t>(*seed))))
+    in.error("/seed", "a whole number, 0 or more");
+  s.seed = seed ? static_cast<std::uint64_t>(*seed) : 1;
+  s.time_limit_s = in.number(j, "", "time_limit_s", false).value_or(900);
+  if (!(s.time_limit_s > 0)) in.error("/time_limit_s", "must be above 0");
+  if (const json* initial = in.member(j, "", "initial", false);
+      initial && in.expect_object(*initial, "/initial")) {
+    in.check_keys(*initial, "/initial", {"bed_soil_m3"});
+    if (const json* beds = in.member(*initial, "/initial", "bed_soil_m3", false);
+        beds && in.expect_object(*beds, "/initial/bed_soil_m3")) {
+      for (const auto& [truck, m3] : beds->items()) {
+        if (!m3.is_number() || m3.get<double>() < 0) {
+          in.error("/initial/bed_soil_m3/" + truck, "m3, a number 0 or more");
+          continue;
+        }
+        s.initial_bed_soil_m3[truck] = m3.get<double>();
+      }
+    }
+  }
+  if (const json* c = in.member(j, "", "criteria", true); c && in.expect_object(*c, "/criteria"))
+    read_criteria(in, *c, "/criteria", s.criteria);
+  if (const json* e = in.member(j, "", "expect_failure", false);
+      e && in.expect_object(*e, "/expect_failure")) {
+    in.check_keys(*e, "/expect_failure", {"failed_criteria", "reason_contains"});
+    ExpectedFailure f;
+    f.failed_criteria = in.strings(*e, "/expect_failure", "failed_criteria", false)
+                            .value_or(std::vector<std::string>{});
+    f.reason_contains = in.string(*e, "/expect_failure", "reason_contains", false).value_or("");
+    s.expect_failure = std::move(f);
+  }
+  if (!s.site.empty()) {
+    site::SiteLoadResult loaded = site::load_site_file(s.site);
+    if (!loaded.site) {
+      in.error("/site", "the site " + s.site.string() + " does not load");
+    } else {
+      check_names(in, s, *loaded.site);
+    }
+  }
+  if (!site::has_errors(out.diagnostics)) out.scenario = std::move(s);
+  return out;
+}
+
+}  // namespace tandem::rehearsal

@@ -1,0 +1,190 @@
+#include "rehearsal/scenario_run.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "planner/action_sequence_parser.hpp"
+#include "planner/action_sequence_printer.hpp"
+#include "planner/bt_compiler.hpp"
+#include "planner/model_checker.hpp"
+#include "planner/offline_planner.hpp"
+#include "planner/plan_checker.hpp"
+#include "planner/plan_model.hpp"
+#include "site/site_loader.hpp"
+
+namespace tandem::rehearsal {
+namespace {
+
+std::vector<std::string> errors_of(const std::vector<site::Diagnostic>& d) {
+  std::vector<std::string> out;
+  for (const site::Diagnostic& x : d) {
+    if (x.severity == site::Severity::kError) out.push_back(x.format());
+  }
+  return out;
+}
+
+PlanOutcome make_plan(const Scenario& s, const site::Site& site) {
+  PlanOutcome out;
+  const auto start = std::chrono::steady_clock::now();
+  std::optional<planner::ActionSequence> sequence;
+  std::string source = "action_sequence.txt";
+  if (!s.plan_file.empty()) {
+    source = s.plan_file.string();
+    const auto text = site::read_text_file(s.plan_file);
+    if (!text) {
+      out.errors.push_back(source + ": cannot read the file");
+      return out;
+    }
+    planner::ParseResult parsed = planner::parse_action_sequence(*text, source);
+    out.errors = errors_of(parsed.diagnostics);
+    sequence = std::move(parsed.sequence);
+  } else {
+    planner::OfflinePlan plan = planner::plan_offline(s.instruction, site);
+    out.errors = errors_of(plan.diagnostics);
+    sequence = std::move(plan.sequence);
+  }
+  if (!sequence) return out;
+  planner::PlanCheck check = planner::check_plan(*sequence, site, source);
+  if (site::has_errors(check.diagnostics)) {
+    out.errors = errors_of(check.diagnostics);
+    return out;
+  }
+  planner::CompileResult compiled =
+      planner::compile_trees(check.explicit_sequence, site, {}, source);
+  if (site::has_errors(compiled.diagnostics)) {
+    out.errors = errors_of(compiled.diagnostics);
+    return out;
+  }
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.planned = true;
+  out.sequence_text = planner::print_action_sequence(check.explicit_sequence);
+  for (const planner::CompiledTree& t : compiled.trees) {
+    out.trees.emplace_back(t.machine, t.xml);
+    out.nodes += t.node_count;
+  }
+  std::vector<site::Diagnostic> model_diagnostics;
+  const planner::PlanModel model =
+      planner::model_of_plan(check.explicit_sequence, site, source, model_diagnostics);
+  const planner::VerifyReport report = planner::verify_model(model, site);
+  out.redundant_flags = static_cast<int>(report.redundant_flags.size());
+  out.verified = report.ok();
+  for (const planner::Finding& f : report.findings) {
+    if (f.error) out.errors.push_back("verifier: " + f.message);
+  }
+  return out;
+}
+
+void write(const std::filesystem::path& file, const std::string& text) {
+  std::error_code ec;
+  std::filesystem::create_directories(file.parent_path(), ec);
+  if (ec || !site::write_file_atomically(file, text))
+    throw std::runtime_error(file.string() + ": cannot write the file");
+}
+
+// The first thing that went wrong, in one line.
+std::string reason_of(const ScenarioOutcome& o) {
+  if (!o.plan.planned) {
+    return "planning failed: " + (o.plan.errors.empty() ? "no plan" : o.plan.errors.front());
+  }
+  std::string failed;
+  for (const CriterionResult& c : o.criteria) {
+    if (!c.passed) {
+      failed += (failed.empty() ? "" : "; ") + c.name + ": expected " + c.expected + ", measured " +
+                c.measured;
+    }
+  }
+  if (!o.plan.verified) {
+    return o.plan.errors.front() + (failed.empty() ? "" : "; on the twin: " + failed);
+  }
+  return failed;
+}
+
+}  // namespace
+
+ScenarioOutcome run_scenario(const Scenario& s, const std::filesystem::path& out_dir) {
+  ScenarioOutcome o;
+  o.id = s.id;
+  o.category = s.category;
+  o.instruction = s.instruction;
+  site::SiteLoadResult loaded = site::load_site_file(s.site);
+  if (!loaded.site) {
+    o.reason = s.site.string() + ": the site does not load";
+    return o;
+  }
+  o.plan = make_plan(s, *loaded.site);
+  if (o.plan.planned) {
+    std::vector<TreeSource> trees;
+    for (const auto& [machine, xml] : o.plan.trees) trees.push_back({machine + ".xml", xml});
+    RehearsalOptions options;
+    options.seed = s.seed;
+    options.time_limit_s = s.time_limit_s;
+    options.initial_bed_soil_m3 = s.initial_bed_soil_m3;
+    try {
+      o.rehearsal = rehearse(*loaded.site, trees, options);
+      o.rehearsed = true;
+      o.criteria = judge(s, o.rehearsal);
+    } catch (const std::exception& e) {
+      o.plan.errors.push_back(std::string("rehearsal: ") + e.what());
+      o.plan.verified = false;
+    }
+  }
+  bool all = o.rehearsed;
+  for (const CriterionResult& c : o.criteria) all = all && c.passed;
+  o.success = all && o.plan.verified;
+  o.reason = o.success ? "" : reason_of(o);
+  if (s.expect_failure && !o.success) {
+    bool as_expected = o.reason.find(s.expect_failure->reason_contains) != std::string::npos;
+    for (const std::string& name : s.expect_failure->failed_criteria) {
+      bool failed = false;
+      for (const CriterionResult& c : o.criteria) failed = failed || (c.name == name && !c.passed);
+      as_expected = as_expected && failed;
+    }
+    o.failed_as_expected = as_expected;
+  }
+  if (!out_dir.empty()) {
+    if (o.plan.planned) {
+      write(out_dir / "action_sequence.txt", o.plan.sequence_text);
+      for (const auto& [machine, xml] : o.plan.trees)
+        write(out_dir / "bt" / (machine + ".xml"), xml);
+    }
+    if (o.rehearsed) write(out_dir / "result.json", o.rehearsal.to_json().dump(1) + "\n");
+    write(out_dir / "outcome.json", o.to_json().dump(1) + "\n");
+  }
+  return o;
+}
+
+nlohmann::json ScenarioOutcome::to_json(bool full) const {
+  nlohmann::json criteria_json = nlohmann::json::array();
+  for (const CriterionResult& c : criteria) {
+    criteria_json.push_back({{"name", c.name},
+                             {"expected", c.expected},
+                             {"measured", c.measured},
+                             {"passed", c.passed}});
+  }
+  nlohmann::json j = {{"id", id},
+                      {"category", category},
+                      {"instruction", instruction},
+                      {"success", success},
+                      {"reason", reason},
+                      {"plan",
+                       {{"planned", plan.planned},
+                        {"verified", plan.verified},
+                        {"errors", plan.errors},
+                        {"nodes", plan.nodes},
+                        {"redundant_flags", plan.redundant_flags},
+                        {"tokens", plan.tokens},
+                        {"seconds", plan.seconds}}},
+                      {"criteria", criteria_json},
+                      {"rehearsed", rehearsed}};
+  if (category == "broken") j["failed_as_expected"] = failed_as_expected;
+  if (rehearsed) {
+    j["sim_time_s"] = rehearsal.sim_time_s;
+    j["wall_time_s"] = rehearsal.wall_s;
+    j["real_time_factor"] = rehearsal.real_time_factor();
+    j["outcome"] = rehearsal.outcome;
+    if (full) j["result"] = rehearsal.to_json();
+  }
+  return j;
+}
+
+}  // namespace tandem::rehearsal
