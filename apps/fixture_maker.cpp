@@ -142,10 +142,35 @@ double visible_share(twin::World& w, const twin::Frame& sensor) {
   return blocks ? static_cast<double>(seen) / blocks : 0;
 }
 
+// Share of a place's ground the sensor can see: rays to the middle of each 0.4 m block
+// of the zone's surface that arrive there (the same block size sensing judges by).
+double visible_share(twin::World& w, const twin::Frame& sensor, const site::Place& place) {
+  const twin::RayCaster caster(w.scene_view());
+  const terrain::Heightfield& ground = w.ground();
+  double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
+  for (const site::Point2& p : place.zone) {
+    x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  }
+  int blocks = 0, seen = 0;
+  for (double y = y0 + 0.2; y < y1; y += 0.4) {
+    for (double x = x0 + 0.2; x < x1; x += 0.4) {
+      if (!site::point_in_polygon(place.zone, {x, y})) continue;
+      const twin::Vec3 p{x, y, ground.height_at(x, y, 0.0)};
+      const twin::Vec3 d{p.x - sensor.origin.x, p.y - sensor.origin.y, p.z - sensor.origin.z};
+      const double dist = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+      const std::optional<double> t =
+          caster.cast(sensor.origin, {d.x / dist, d.y / dist, d.z / dist}, dist + 0.5);
+      ++blocks;
+      seen += t && std::abs(*t - dist) < 0.1;
+    }
+  }
+  return blocks ? static_cast<double>(seen) / blocks : 0;
+}
+
 // What the flags must be, from the twin's state: the same hysteresis and "keep the
 // last value when nothing can be seen" the site's rules state, applied to the truth.
 nlohmann::json expectations(Scene& scene, const site::Site& site, const nlohmann::json& previous,
-                            bool occluded) {
+                            bool occluded, const std::vector<site::LidarSpec>& lidars) {
   nlohmann::json e = {{"previous", previous},
                       {"flags", nlohmann::json::object()},
                       {"updated", nlohmann::json::object()},
@@ -182,8 +207,21 @@ nlohmann::json expectations(Scene& scene, const site::Site& site, const nlohmann
         break;
       }
       case site::SensingRuleKind::kPileVolume: {
+        // Hidden when the twin's rays reach less than half of the zone from every
+        // sensor the rule reads: then the last value stands.
+        double visible = 0;
+        for (const site::LidarSpec& l : lidars) {
+          if (r.reads(l.name) || lidars.size() == 1)
+            visible = std::max(visible, visible_share(w, twin::sensor_frame(w, l), *place));
+        }
+        if (visible < 0.5) {
+          e["flags"][f.name] = last;
+          e["updated"][f.name] = false;
+          break;
+        }
         const double m3 = w.ground_soil_in(r.place);
         e["flags"][f.name] = hysteresis(m3);
+        e["updated"][f.name] = true;
         e["volumes"][f.name] = {{"m3", m3}, {"rel_tol", 0.02}, {"abs_tol", 0.03}};
         break;
       }
@@ -258,7 +296,7 @@ int make_fixture(const FixtureOptions& o) {
     std::filesystem::create_directories(o.out);
     const std::filesystem::path pcd = std::filesystem::path(o.out) / (n + ".pcd");
     sensing::write_pcd(pcd, cloud, sensing::PcdFormat::kBinary);
-    nlohmann::json e = expectations(scene, site, previous, occluded);
+    nlohmann::json e = expectations(scene, site, previous, occluded, lidars);
     e["cloud"] = n + ".pcd";
     e["site"] = o.site;
     e["made_by"] = "tandem sense make-fixture " + n + " --seed " + std::to_string(o.seed) +

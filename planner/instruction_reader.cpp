@@ -189,6 +189,12 @@ ReadResult read_instruction(std::string_view instruction, const site::Site& site
     }
     clause = Clause{};
   };
+  // A count right after "excavate"/"load" (and their objects) counts loads, not trips.
+  const auto set_count = [&](int n) {
+    clause.count = n;
+    clause.count_of_loads = !clause.verbs.empty() && (clause.verbs.back() == Verb::kExcavate ||
+                                                      clause.verbs.back() == Verb::kLoad);
+  };
   for (std::size_t i = 0; i < words.size(); ++i) {
     const std::string& w = words[i];
     const auto next = [&](std::size_t k) { return i + k < words.size() ? words[i + k] : ""; };
@@ -208,7 +214,7 @@ ReadResult read_instruction(std::string_view instruction, const site::Site& site
         clause.per_trip = n;
         i += 2;
       } else {
-        clause.count = n;
+        set_count(n);
       }
       continue;
     }
@@ -223,7 +229,7 @@ ReadResult read_instruction(std::string_view instruction, const site::Site& site
         continue;
       }
       if (next(1) == "times" || next(1) == "time") {
-        clause.count = *n;
+        set_count(*n);
         ++i;
         continue;
       }

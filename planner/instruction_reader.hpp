@@ -34,6 +34,7 @@ struct Clause {
   bool truck_bed = false;           ///< "its bed", "the bed"
   bool truck_unspecified = false;   ///< "the truck" where the site has several
   std::optional<int> count;         ///< once, twice, three times, N excavations
+  bool count_of_loads = false;      ///< the count follows a dig or load verb: "excavate twice"
   std::optional<int> total;         ///< "a total of N times"
   std::optional<int> per_trip;      ///< "twice per trip", "N loads per trip"
   std::optional<int> trips;         ///< "in one trip", "for six trips"

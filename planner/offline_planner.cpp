@@ -513,7 +513,9 @@ OfflinePlan plan_offline(std::string_view instruction, const site::Site& site) {
       const int loads = c.buckets.value_or(times);
       int trips = c.trips ? *c.trips : c.buckets ? 1 : c.total.value_or(times);
       int per_trip = c.per_trip.value_or(c.trips ? std::max(1, loads / *c.trips) : 1);
-      if ((c.buckets || !(carry || dump)) && !c.trips) {
+      // "Excavate twice into the truck and deliver the soil": two loads, one trip.
+      const bool loads_counted = c.buckets || !(carry || dump) || (c.count_of_loads && !c.total);
+      if (loads_counted && !c.trips) {
         // Loads with no trip in the clause ("load the truck twice, then send it") are
         // one visit.
         per_trip = c.per_trip.value_or(loads);

@@ -21,7 +21,7 @@ SensingLoop::SensingLoop(const site::Site& site, twin::World& world,
     if (!f.rule) continue;
     std::vector<const site::LidarSpec*> lidars;
     for (const site::LidarSpec& s : site.sensors) {
-      if (f.rule->sensor.empty() || s.name == f.rule->sensor) lidars.push_back(&s);
+      if (f.rule->reads(s.name)) lidars.push_back(&s);
     }
     if (lidars.empty()) {
       throw std::invalid_argument(site.source + ": " + f.name +

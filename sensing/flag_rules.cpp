@@ -43,7 +43,7 @@ std::vector<FlagReading> FlagEvaluator::evaluate(const Cloud& cloud, const std::
   for (const site::DefaultFlag& f : site_.default_flags) {
     if (!f.rule) continue;
     // A rule naming no sensor reads every sensor's cloud.
-    if (!sensor.empty() && !f.rule->sensor.empty() && f.rule->sensor != sensor) continue;
+    if (!sensor.empty() && !f.rule->reads(sensor)) continue;
     FlagReading r = evaluate_rule(f, cloud, reference);
     if (r.updated) last_[f.name] = r.value;
     r.value = last_[f.name];

@@ -362,7 +362,10 @@ BedPose estimate_bed(const Cloud& cloud, const Cluster& c, const site::Container
 }
 
 Volume bed_volume(const Cloud& cloud, const BedPose& pose, const site::ContainerGeometry& bed) {
-  constexpr double kCell = 0.1, kRim = 0.05;
+  // Returns within kRim of a wall are left out: the far wall's inner face, pushed inward
+  // by range noise (2-3 sigma of a noisy 5 cm sensor), would stand along it as soil.
+  // Those cells fill from the inside.
+  constexpr double kCell = 0.1, kRim = 0.12;
   const int nx = static_cast<int>(std::lround(bed.length_m / kCell)),
             ny = static_cast<int>(std::lround(bed.width_m / kCell));
   HeightGrid grid(nx, ny);
@@ -391,7 +394,9 @@ Volume bed_volume(const Cloud& cloud, const BedPose& pose, const site::Container
 }
 
 Volume pile_volume(const Cloud& cloud, const site::Place& zone, const Cloud* reference) {
-  constexpr double kCell = 0.2;
+  // About the ring spacing of a 32-channel LiDAR at a pile 8-12 m away: finer cells are
+  // mostly empty, and filling them from their neighbours biases a small pile.
+  constexpr double kCell = 0.4;
   const Box2 b = bounds(zone.zone, 0.0);
   const int nx = static_cast<int>(std::ceil((b.x1 - b.x0) / kCell)),
             ny = static_cast<int>(std::ceil((b.y1 - b.y0) / kCell));
@@ -418,9 +423,18 @@ Volume pile_volume(const Cloud& cloud, const site::Place& zone, const Cloud* ref
     fill(*reference, r);
     ref = r.surface(inside);
   }
+  // Each cell counts with the share of it inside the zone (4 x 4 samples): cells cut by
+  // the zone's edge would otherwise add or drop whole cells of ground.
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) {
-      if (inside(i, j)) out.m3 += (h[grid.index(i, j)] - ref[grid.index(i, j)]) * kCell * kCell;
+      int in = 0;
+      for (int sj = 0; sj < 4; ++sj) {
+        for (int si = 0; si < 4; ++si) {
+          in += site::point_in_polygon(zone.zone, {b.x0 + (i + (si + 0.5) / 4) * kCell,
+                                                   b.y0 + (j + (sj + 0.5) / 4) * kCell});
+        }
+      }
+      if (in > 0) out.m3 += (h[grid.index(i, j)] - ref[grid.index(i, j)]) * kCell * kCell * in / 16;
     }
   }
   out.occluded = out.seen < kMinSeen;

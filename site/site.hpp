@@ -2,6 +2,7 @@
 // The site database ("system database" of the paper): what the planner may use,
 // what the executor and the twin read. Plain data; site_loader.hpp fills it from JSON.
 
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <string>
@@ -160,7 +161,11 @@ struct SensingRule {
   double rate_hz = 1;                          ///< How often sensing recomputes the flag.
   double latency_s = 0;                        ///< Processing delay between the scan and the write.
   std::optional<ContainerGeometry> container;  ///< For kContainerVolume: the bed measured.
-  std::string sensor;  ///< LiDAR whose scans it reads; empty: the site's first.
+  /// LiDARs whose scans it reads (`sensor`: a name or a list); empty: every LiDAR.
+  std::vector<std::string> sensors;
+  [[nodiscard]] bool reads(std::string_view lidar) const {
+    return sensors.empty() || std::find(sensors.begin(), sensors.end(), lidar) != sensors.end();
+  }
 };
 
 /// A LiDAR on the site or on a machine. Angles in degrees as data sheets give them.

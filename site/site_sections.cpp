@@ -217,7 +217,13 @@ void parse_default_flags(JsonReader& in, const json& root, Site& site, SitePoint
           in.error(rp, "latency_s, threshold_m3 and hysteresis_m3 must not be negative");
           rule_ok = false;
         }
-        rule.sensor = in.string(*r, rp, "sensor", false).value_or("");
+        if (const json* sensor = in.member(*r, rp, "sensor", false)) {
+          if (sensor->is_string()) {
+            rule.sensors = {sensor->get<std::string>()};
+          } else if (auto names = in.strings(*r, rp, "sensor", false)) {
+            rule.sensors = std::move(*names);
+          }
+        }
         if (const json* c = in.member(*r, rp, "container", false)) {
           const std::string cp = pointer_append(rp, "container");
           if (in.expect_object(*c, cp)) {

@@ -61,10 +61,12 @@ void parse_sensors(JsonReader& in, const nlohmann::json& root, Site& site) {
     site.sensors.push_back(std::move(s));
   }
   for (const DefaultFlag& f : site.default_flags) {
-    if (!f.rule || f.rule->sensor.empty()) continue;
-    bool known = false;
-    for (const LidarSpec& s : site.sensors) known = known || s.name == f.rule->sensor;
-    if (!known) in.error("/default_flags", f.name + ": unknown sensor '" + f.rule->sensor + "'");
+    if (!f.rule) continue;
+    for (const std::string& name : f.rule->sensors) {
+      bool known = false;
+      for (const LidarSpec& s : site.sensors) known = known || s.name == name;
+      if (!known) in.error("/default_flags", f.name + ": unknown sensor '" + name + "'");
+    }
   }
 }
 

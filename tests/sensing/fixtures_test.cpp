@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -65,26 +66,30 @@ TEST_P(Fixture, YieldsTheFlagsItStates) {
 INSTANTIATE_TEST_SUITE_P(Sensing, Fixture, ::testing::ValuesIn(fixtures()),
                          [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
 
-// The fixtures whose volume is within the issue's 2% (or 0.03 m3 of nearly nothing);
-// the others are printed above and listed in the notes as open.
-TEST(FixtureVolumes, BedLoadsAndTheDugMoundAreWithinTolerance) {
-  for (const auto& [name, flag] : {std::pair{"empty_bed", "SENSING_LOADED_FLG"},
-                                   {"below_threshold", "SENSING_LOADED_FLG"},
-                                   {"one_bucket", "SENSING_LOADED_FLG"},
-                                   {"one_bucket", "SENSING_CHECK_MOUND_FLG"},
-                                   {"full_bed", "SENSING_LOADED_FLG"},
-                                   {"dropout", "SENSING_LOADED_FLG"}}) {
-    const fs::path dir = "tests/fixtures/sensing";
+// Every fixture with a known volume measures within its stated tolerance (2%, or
+// 0.03 m3 of nearly nothing) -- but one, still open (issue 5): the bed seen by a
+// sensor with 5 cm range noise reads about +4%.
+TEST(FixtureVolumes, EveryKnownVolumeIsWithinTolerance) {
+  const fs::path dir = "tests/fixtures/sensing";
+  const std::set<std::pair<std::string, std::string>> open = {
+      {"heavy_noise", "SENSING_LOADED_FLG"}};
+  int checked = 0;
+  for (const std::string& name : fixtures()) {
     const nlohmann::json expect =
-        nlohmann::json::parse(*site::read_text_file(dir / (std::string(name) + ".json")));
+        nlohmann::json::parse(*site::read_text_file(dir / (name + ".json")));
     FlagEvaluator evaluator(paper_site());
-    for (const FlagReading& r : evaluator.evaluate(read_pcd(dir / (std::string(name) + ".pcd")))) {
-      if (r.flag != flag) continue;
-      ASSERT_TRUE(r.m3) << name;
-      const double want = expect["volumes"][flag]["m3"].get<double>();
-      EXPECT_NEAR(*r.m3, want, std::max(0.02 * want, 0.03)) << name;
+    for (const FlagReading& r : evaluator.evaluate(read_pcd(dir / (name + ".pcd")))) {
+      if (!expect["volumes"].contains(r.flag) || open.count({name, r.flag})) continue;
+      const nlohmann::json& v = expect["volumes"][r.flag];
+      ASSERT_TRUE(r.m3) << name << " " << r.flag;
+      const double want = v["m3"].get<double>();
+      EXPECT_NEAR(*r.m3, want,
+                  std::max(v["rel_tol"].get<double>() * want, v["abs_tol"].get<double>()))
+          << name << " " << r.flag;
+      ++checked;
     }
   }
+  EXPECT_GE(checked, 15) << "fixtures lost their volumes";
 }
 
 Cloud small_cloud() {

@@ -23,8 +23,9 @@ TEST(World, FullCycleMovesSoilFromTheMoundIntoTheBedAndOntoTheDumpingSite) {
   World& w = run.world();
   const double total = w.soil().total();
   const double mound = w.ground_soil_in("mound");
-  ASSERT_GT(mound, 8.0);  // the 1.6 m cone of the site file, about 9.65 m3
-  EXPECT_NEAR(mound, M_PI * 2.4 * 2.4 * 1.6 / 3, 0.15);
+  // The site file's cone, pi r^2 h / 3, on the terrain's grid.
+  const site::Pile& pile = run.site().terrain.piles.at(0);
+  EXPECT_NEAR(mound, M_PI * pile.radius_m * pile.radius_m * pile.height_m / 3, 0.01 * mound);
 
   run.expect_ok(run.run("zx200", run.pose("initial_pose")));
   run.expect_ok(run.run("mst110cr_2", run.path("mst110cr_2", "LOAD_PATH")));
@@ -82,8 +83,9 @@ TEST(World, ADigRecordAboveTheGroundLeavesTheBedEmpty) {
   run.expect_ok(run.run("zx200", run.pose("initial_pose")));
   run.expect_ok(run.run("mst110cr_2", run.path("mst110cr_2", "LOAD_PATH")));
   run.expect_ok(run.run("mst110cr_2", run.swing("mst110cr_2", "SWING_ANGLE_LOADING")));
-  // A record 1.9 m up: the stroke passes over the mound's 1.6 m crest.
-  run.expect_ok(run.run("zx200", hal::Excavate{7.5, 0.0, 1.9, -0.8, 0, {}}));
+  // A record 0.5 m over the mound's crest: the stroke passes over it.
+  const double over = run.site().terrain.piles.at(0).height_m + 0.5;
+  run.expect_ok(run.run("zx200", hal::Excavate{7.5, 0.0, over, -0.8, 0, {}}));
   EXPECT_EQ(w.machine("zx200").state().bucket_soil_m3, 0.0);
   run.expect_ok(run.run("zx200", run.pose("target_release_pose")));
   run.expect_ok(run.run("zx200", run.release()));
