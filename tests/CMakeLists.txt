@@ -21,3 +21,13 @@ if(EXISTS ${CHECK_LAYERS})
   add_test(NAME layer_check COMMAND python3 ${CHECK_LAYERS} --strict
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
+
+# The 30-scenario benchmark: every scenario must succeed on the twin and every broken
+# plan fail for its reason. Optimised builds only: under the sanitizers it would take
+# most of CI's hour, and the scenarios' code paths are covered by rehearsal_test there.
+if(NOT TANDEM_SANITIZE)
+  add_test(NAME scenario_bench
+           COMMAND $<TARGET_FILE:tandem> bench scenarios -o ${CMAKE_BINARY_DIR}/bench
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scenario_bench PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+endif()

@@ -146,8 +146,10 @@ double soil_on_stroke(const ExcavatorSpec& spec, const Base& base, const hal::Ex
 }
 
 // Dig starts within e.search_m of the record's start, one bucket width apart across the
-// stroke and half a stroke along it: those that fill the bucket first, nearest first,
-// then the others, the most soil first.
+// stroke, half a stroke along it and, where the layer at the record's depth is dug out,
+// deeper in 0.3 m steps (down to half the search distance, and not below grade unless
+// the record itself is): those that fill the bucket
+// first, nearest first, then the others, the most soil first.
 std::vector<hal::Excavate> dig_candidates(const ExcavatorSpec& spec, const ExcavatorState& st,
                                           const hal::Excavate& e, const SoilContext& soil) {
   const Base base = base_of(st);
@@ -161,23 +163,30 @@ std::vector<hal::Excavate> dig_candidates(const ExcavatorSpec& spec, const Excav
   };
   const double capacity = std::max(spec.bucket_capacity_m3, 1e-3);
   std::vector<Scored> out;
+  constexpr double kDepthStep = 0.3, kGrade = -0.05;
   const int n_across = static_cast<int>(e.search_m / across);
   const int n_along = static_cast<int>(e.search_m / along);
-  for (int i = -n_along; i <= n_along; ++i) {
-    for (int j = -n_across; j <= n_across; ++j) {
-      const double dr = i * along, lateral = j * across;
-      if (std::hypot(dr, lateral) > e.search_m + 1e-9) continue;
-      Cylindrical c = nominal;
-      c.r += dr;
-      if (c.r <= kMinRadius) continue;
-      c.phi += lateral / c.r;
-      const Vec3 p = site_point(base, c);
-      hal::Excavate at = e;
-      at.x = p.x;
-      at.y = p.y;
-      at.search_m = 0;
-      const double v = std::min(soil_on_stroke(spec, base, at, soil), capacity);
-      out.push_back({std::lround(100 * v / capacity), std::hypot(dr, lateral), at});
+  const int n_down = static_cast<int>(0.5 * e.search_m / kDepthStep);
+  const double floor = std::min(e.z, kGrade);
+  for (int d = 0; d <= n_down && e.z - d * kDepthStep >= floor - 1e-9; ++d) {
+    for (int i = -n_along; i <= n_along; ++i) {
+      for (int j = -n_across; j <= n_across; ++j) {
+        const double dr = i * along, lateral = j * across, dz = d * kDepthStep;
+        if (std::hypot(dr, lateral) > e.search_m + 1e-9) continue;
+        Cylindrical c = nominal;
+        c.r += dr;
+        if (c.r <= kMinRadius) continue;
+        c.phi += lateral / c.r;
+        const Vec3 p = site_point(base, c);
+        hal::Excavate at = e;
+        at.x = p.x;
+        at.y = p.y;
+        at.z = e.z - dz;
+        at.search_m = 0;
+        const double v = std::min(soil_on_stroke(spec, base, at, soil), capacity);
+        out.push_back(
+            {std::lround(100 * v / capacity), std::hypot(std::hypot(dr, lateral), dz), at});
+      }
     }
   }
   std::stable_sort(out.begin(), out.end(), [](const Scored& a, const Scored& b) {

@@ -210,4 +210,41 @@ TEST(TandemCli, VerifyPassesThePaperPlanAndFailsADeadlockWithItsReason) {
   EXPECT_THAT(json.output, HasSubstr("\"kind\": \"deadlock\""));
 }
 
+// A small scenario set as a user would lay one out: each scenario runs in its own
+// process, and Table II, the failed list and the broken-plan verdicts are written.
+TEST(TandemCli, BenchRunsEachScenarioAndWritesTableII) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(testing::TempDir()) / "bench_scenarios";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "single");
+  fs::create_directories(dir / "broken");
+  fs::copy_file("scenarios/single/04_dump_in_place.json", dir / "single" / "04_dump_in_place.json");
+  // The same instruction, judged against a destination it does not ask for: it must
+  // fail, and say why.
+  nlohmann::json wrong = nlohmann::json::parse(
+      std::ifstream("scenarios/single/04_dump_in_place.json"), nullptr, true, true);
+  wrong["id"] = "04_judged_wrongly";
+  wrong["criteria"]["final_places"]["dump_truck"] = "dumping_site";
+  std::ofstream(dir / "single" / "04_judged_wrongly.json") << wrong.dump(1);
+  std::ofstream(dir / "single" / "05_not_json.json") << "{\"id\": ";
+  fs::copy_file("scenarios/broken/b2_wrong_place.json", dir / "broken" / "b2_wrong_place.json");
+  fs::copy_file("scenarios/broken/wrong_place.txt", dir / "broken" / "wrong_place.txt");
+  const fs::path out = fs::path(testing::TempDir()) / "bench_out";
+  fs::remove_all(out);
+  const CliRun r = tandem("bench " + dir.string() + " -o " + out.string() + " --jobs 2");
+  EXPECT_EQ(r.exit_code, 1) << r.output;  // two scenarios fail
+  EXPECT_THAT(r.output, HasSubstr("| offline | single (3) | 0.33 |"));
+  EXPECT_THAT(r.output, HasSubstr("- 04_judged_wrongly: dump_truck ends at: expected dumping_site, "
+                                  "measured parking"));
+  EXPECT_THAT(r.output,
+              HasSubstr("- 05_not_json: the scenario process exited 2 without an outcome"));
+  EXPECT_THAT(r.output, HasSubstr("- b2_wrong_place: failed as expected"));
+  const nlohmann::json table =
+      nlohmann::json::parse(std::ifstream(out / "table2.json"), nullptr, true, true);
+  EXPECT_EQ(table["table"][0]["successes"], 1);
+  EXPECT_GT(table["peak_rss_mb"].get<double>(), 1.0);
+  EXPECT_TRUE(fs::exists(out / "table2.md"));
+  EXPECT_TRUE(fs::exists(out / "single" / "04_dump_in_place" / "result.json"));
+}
+
 }  // namespace
