@@ -115,6 +115,15 @@ class Scene {
   twin::World world_;
 };
 
+// Whether a ray from the sensor toward `p` arrives there, nothing in between.
+bool reaches(const twin::RayCaster& caster, const twin::Frame& sensor, const twin::Vec3& p) {
+  const twin::Vec3 d{p.x - sensor.origin.x, p.y - sensor.origin.y, p.z - sensor.origin.z};
+  const double dist = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+  const std::optional<double> t =
+      caster.cast(sensor.origin, {d.x / dist, d.y / dist, d.z / dist}, dist + 0.5);
+  return t && std::abs(*t - dist) < 0.1;
+}
+
 // Share of the bed the sensor can see, from the twin's own geometry: rays from the
 // sensor to the middle of each 0.3 m block of the bed's surface that arrive there.
 double visible_share(twin::World& w, const twin::Frame& sensor) {
@@ -128,15 +137,11 @@ double visible_share(twin::World& w, const twin::Frame& sensor) {
     for (int i = 1; i < soil.nx(); i += 3) {
       const double u = soil.cell_x(i), v = soil.cell_y(j), h = soil.height(i, j);
       const twin::Frame& f = bed.frame;
-      const twin::Vec3 p{f.origin.x + u * f.axis[0].x + v * f.axis[1].x + h * f.axis[2].x,
-                         f.origin.y + u * f.axis[0].y + v * f.axis[1].y + h * f.axis[2].y,
-                         f.origin.z + u * f.axis[0].z + v * f.axis[1].z + h * f.axis[2].z};
-      const twin::Vec3 d{p.x - sensor.origin.x, p.y - sensor.origin.y, p.z - sensor.origin.z};
-      const double dist = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
-      const std::optional<double> t =
-          caster.cast(sensor.origin, {d.x / dist, d.y / dist, d.z / dist}, dist + 0.5);
       ++blocks;
-      seen += t && std::abs(*t - dist) < 0.1;
+      seen += reaches(caster, sensor,
+                      {f.origin.x + u * f.axis[0].x + v * f.axis[1].x + h * f.axis[2].x,
+                       f.origin.y + u * f.axis[0].y + v * f.axis[1].y + h * f.axis[2].y,
+                       f.origin.z + u * f.axis[0].z + v * f.axis[1].z + h * f.axis[2].z});
     }
   }
   return blocks ? static_cast<double>(seen) / blocks : 0;
@@ -155,13 +160,8 @@ double visible_share(twin::World& w, const twin::Frame& sensor, const site::Plac
   for (double y = y0 + 0.2; y < y1; y += 0.4) {
     for (double x = x0 + 0.2; x < x1; x += 0.4) {
       if (!site::point_in_polygon(place.zone, {x, y})) continue;
-      const twin::Vec3 p{x, y, ground.height_at(x, y, 0.0)};
-      const twin::Vec3 d{p.x - sensor.origin.x, p.y - sensor.origin.y, p.z - sensor.origin.z};
-      const double dist = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
-      const std::optional<double> t =
-          caster.cast(sensor.origin, {d.x / dist, d.y / dist, d.z / dist}, dist + 0.5);
       ++blocks;
-      seen += t && std::abs(*t - dist) < 0.1;
+      seen += reaches(caster, sensor, {x, y, ground.height_at(x, y, 0.0)});
     }
   }
   return blocks ? static_cast<double>(seen) / blocks : 0;

@@ -260,11 +260,13 @@ class Builder {
     // back to its parking place first, and this one sets off once it has left.
     std::optional<FlagExpr> clear;
     const site::Place* dest = site_.find_place(to);
+    std::vector<std::string> standing;  // other trucks at that dumping site
     for (const auto& [other, at] : place_) {
-      if (other == truck || at != to || dest == nullptr || dest->kind != PlaceKind::kDumpingSite ||
-          !make_way(other)) {
-        continue;
-      }
+      if (other != truck && at == to && dest != nullptr && dest->kind == PlaceKind::kDumpingSite)
+        standing.push_back(other);
+    }
+    for (const std::string& other : standing) {
+      if (!make_way(other)) continue;
       const FlagExpr left = compare(left_flag(other, to), true);
       clear = clear ? conj(std::move(*clear), left) : left;
     }

@@ -23,43 +23,38 @@ void read_criteria(site::JsonReader& in, const json& o, const std::string& p, Cr
   in.check_keys(o, p,
                 {"soil", "loads", "beds", "final_places", "no_collision", "no_sync_violation",
                  "trees_succeed"});
-  if (const json* soil = in.array(o, p, "soil", false)) {
-    for (std::size_t i = 0; i < soil->size(); ++i) {
-      const std::string at = site::pointer_append(site::pointer_append(p, "soil"), i);
-      if (!in.expect_object((*soil)[i], at)) continue;
-      in.check_keys((*soil)[i], at, {"place", "min_m3", "max_m3"});
-      SoilCriterion s;
-      s.place = in.string((*soil)[i], at, "place", true).value_or("");
-      read_range(in, (*soil)[i], at, s.min_m3, s.max_m3);
-      c.soil.push_back(std::move(s));
+  // Each object of the array `key`, with its pointer.
+  const auto each = [&](const char* key, std::initializer_list<const char*> keys, auto read) {
+    const json* items = in.array(o, p, key, false);
+    for (std::size_t i = 0; items != nullptr && i < items->size(); ++i) {
+      const std::string at = site::pointer_append(site::pointer_append(p, key), i);
+      if (!in.expect_object((*items)[i], at)) continue;
+      in.check_keys((*items)[i], at, keys);
+      read((*items)[i], at);
     }
-  }
-  if (const json* loads = in.array(o, p, "loads", false)) {
-    for (std::size_t i = 0; i < loads->size(); ++i) {
-      const std::string at = site::pointer_append(site::pointer_append(p, "loads"), i);
-      if (!in.expect_object((*loads)[i], at)) continue;
-      in.check_keys((*loads)[i], at, {"truck", "count", "min_each_m3"});
-      LoadsCriterion l;
-      l.truck = in.string((*loads)[i], at, "truck", true).value_or("");
-      const auto count = in.number((*loads)[i], at, "count", true);
-      if (count && (*count < 0 || *count != static_cast<int>(*count)))
-        in.error(site::pointer_append(at, "count"), "count must be a whole number, 0 or more");
-      l.count = static_cast<int>(count.value_or(0));
-      l.min_each_m3 = in.number((*loads)[i], at, "min_each_m3", false).value_or(0);
-      c.loads.push_back(std::move(l));
-    }
-  }
-  if (const json* beds = in.array(o, p, "beds", false)) {
-    for (std::size_t i = 0; i < beds->size(); ++i) {
-      const std::string at = site::pointer_append(site::pointer_append(p, "beds"), i);
-      if (!in.expect_object((*beds)[i], at)) continue;
-      in.check_keys((*beds)[i], at, {"truck", "min_m3", "max_m3"});
-      BedCriterion b;
-      b.truck = in.string((*beds)[i], at, "truck", true).value_or("");
-      read_range(in, (*beds)[i], at, b.min_m3, b.max_m3);
-      c.beds.push_back(std::move(b));
-    }
-  }
+  };
+  each("soil", {"place", "min_m3", "max_m3"}, [&](const json& x, const std::string& at) {
+    SoilCriterion s;
+    s.place = in.string(x, at, "place", true).value_or("");
+    read_range(in, x, at, s.min_m3, s.max_m3);
+    c.soil.push_back(std::move(s));
+  });
+  each("loads", {"truck", "count", "min_each_m3"}, [&](const json& x, const std::string& at) {
+    LoadsCriterion l;
+    l.truck = in.string(x, at, "truck", true).value_or("");
+    const auto count = in.number(x, at, "count", true);
+    if (count && (*count < 0 || *count != static_cast<int>(*count)))
+      in.error(site::pointer_append(at, "count"), "count must be a whole number, 0 or more");
+    l.count = static_cast<int>(count.value_or(0));
+    l.min_each_m3 = in.number(x, at, "min_each_m3", false).value_or(0);
+    c.loads.push_back(std::move(l));
+  });
+  each("beds", {"truck", "min_m3", "max_m3"}, [&](const json& x, const std::string& at) {
+    BedCriterion b;
+    b.truck = in.string(x, at, "truck", true).value_or("");
+    read_range(in, x, at, b.min_m3, b.max_m3);
+    c.beds.push_back(std::move(b));
+  });
   if (const json* places = in.member(o, p, "final_places", false)) {
     const std::string at = site::pointer_append(p, "final_places");
     if (in.expect_object(*places, at)) {
