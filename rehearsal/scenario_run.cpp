@@ -147,7 +147,15 @@ ScenarioOutcome run_scenario(const Scenario& s, const std::filesystem::path& out
       for (const auto& [machine, xml] : o.plan.trees)
         write(out_dir / "bt" / (machine + ".xml"), xml);
     }
-    if (o.rehearsed) write(out_dir / "result.json", o.rehearsal.to_json().dump(1) + "\n");
+    if (o.rehearsed) {
+      // The rehearsal's record, with the scenario's verdict and each criterion measured.
+      nlohmann::json result = o.rehearsal.to_json();
+      result["scenario"] = {{"id", o.id},
+                            {"success", o.success},
+                            {"reason", o.reason},
+                            {"criteria", o.to_json()["criteria"]}};
+      write(out_dir / "result.json", result.dump(1) + "\n");
+    }
     write(out_dir / "outcome.json", o.to_json().dump(1) + "\n");
   }
   return o;

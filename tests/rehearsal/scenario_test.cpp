@@ -10,6 +10,7 @@
 #include "rehearsal/bench_table.hpp"
 #include "rehearsal/scenario.hpp"
 #include "rehearsal/scenario_run.hpp"
+#include "site/site_loader.hpp"
 
 namespace tandem::rehearsal {
 namespace {
@@ -129,7 +130,11 @@ TEST(Scenario, AWrongPlaceFailsOnTheMeasuredSoil) {
   EXPECT_EQ(o.reason, "soil at dumping_site: expected at least +0.500 m3, measured +0.000 m3");
   EXPECT_EQ(o.rehearsal.final_machines.at("dump_truck").place, "parking");
   EXPECT_TRUE(fs::exists(out / "outcome.json"));
-  EXPECT_TRUE(fs::exists(out / "result.json"));
+  const nlohmann::json result =
+      nlohmann::json::parse(*site::read_text_file(out / "result.json"), nullptr, true, true);
+  EXPECT_EQ(result["scenario"]["success"], false);
+  EXPECT_EQ(result["scenario"]["criteria"][1]["name"], "soil at dumping_site");
+  EXPECT_EQ(result["scenario"]["criteria"][1]["measured"], "+0.000 m3");
   EXPECT_TRUE(fs::exists(out / "bt" / "dump_truck.xml"));
 }
 
