@@ -3,7 +3,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <set>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -66,20 +65,17 @@ TEST_P(Fixture, YieldsTheFlagsItStates) {
 INSTANTIATE_TEST_SUITE_P(Sensing, Fixture, ::testing::ValuesIn(fixtures()),
                          [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
 
-// Every fixture with a known volume measures within its stated tolerance (2%, or
-// 0.03 m3 of nearly nothing) -- but one, still open (issue 5): the bed seen by a
-// sensor with 5 cm range noise reads about +4%.
+// Every fixture with a known volume measures within its stated tolerance: 2%, or
+// 0.03 m3 where that is more (a bucket's 0.8 m3 reads +1.5 to +2.4% today).
 TEST(FixtureVolumes, EveryKnownVolumeIsWithinTolerance) {
   const fs::path dir = "tests/fixtures/sensing";
-  const std::set<std::pair<std::string, std::string>> open = {
-      {"heavy_noise", "SENSING_LOADED_FLG"}};
   int checked = 0;
   for (const std::string& name : fixtures()) {
     const nlohmann::json expect =
         nlohmann::json::parse(*site::read_text_file(dir / (name + ".json")));
     FlagEvaluator evaluator(paper_site());
     for (const FlagReading& r : evaluator.evaluate(read_pcd(dir / (name + ".pcd")))) {
-      if (!expect["volumes"].contains(r.flag) || open.count({name, r.flag})) continue;
+      if (!expect["volumes"].contains(r.flag)) continue;
       const nlohmann::json& v = expect["volumes"][r.flag];
       ASSERT_TRUE(r.m3) << name << " " << r.flag;
       const double want = v["m3"].get<double>();
@@ -89,7 +85,7 @@ TEST(FixtureVolumes, EveryKnownVolumeIsWithinTolerance) {
       ++checked;
     }
   }
-  EXPECT_GE(checked, 15) << "fixtures lost their volumes";
+  EXPECT_GE(checked, 16) << "fixtures lost their volumes";
 }
 
 Cloud small_cloud() {

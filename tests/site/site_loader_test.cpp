@@ -241,6 +241,48 @@ TEST(SiteLoader, MinPointsMustBeAWholeNumberInRange) {
   EXPECT_NE(at_pointer(parse_json(j), "/default_flags/0/rule/min_points"), nullptr);
 }
 
+// The tandem extensions of position_with_angle: how far the drag goes, the bucket's
+// angle at its end, how far the machine may move over to dig where soil stands.
+TEST(SiteLoader, DigStrokeExtensionsAreReadAndChecked) {
+  json j = paper_site_json();
+  std::size_t k = 0;
+  while (j["records"][k]["record_name"] != "target_level_bed_pose") ++k;
+  SiteLoadResult ok = parse_json(j);
+  ASSERT_TRUE(ok.site);
+  const auto& level =
+      std::get<PositionWithAngle>(ok.site->find_record("zx200", "target_level_bed_pose")->value);
+  EXPECT_DOUBLE_EQ(level.stroke_m, j["records"][k]["stroke_m"].get<double>());
+  ASSERT_TRUE(level.theta_end_w);
+  EXPECT_DOUBLE_EQ(*level.theta_end_w, j["records"][k]["theta_w"].get<double>());
+  EXPECT_GT(
+      std::get<PositionWithAngle>(ok.site->find_record("zx200", "target_excavate_pose")->value)
+          .search_m,
+      0.0);
+  j["records"][k]["stroke_m"] = -1;
+  j["records"][k]["search_m"] = 50;
+  const SiteLoadResult bad = parse_json(j);
+  EXPECT_FALSE(bad.site);
+  const std::string at = "/records/" + std::to_string(k);
+  EXPECT_THAT(at_pointer(bad, at + "/stroke_m")->message, HasSubstr("(0, 10]"));
+}
+
+TEST(SiteLoader, ARuleReadsOneSensorOrAListOfThem) {
+  json j = paper_site_json();
+  SiteLoadResult ok = parse_json(j);
+  ASSERT_TRUE(ok.site);
+  const SensingRule& loaded = *ok.site->find_default_flag("SENSING_LOADED_FLG")->rule;
+  EXPECT_TRUE(loaded.reads("loading_lidar"));
+  EXPECT_TRUE(loaded.reads("loading_lidar_west"));
+  EXPECT_FALSE(loaded.reads("mound_lidar"));
+  for (json& f : j["default_flags"]) {
+    if (f["name"] == "SENSING_LOADED_FLG") f["rule"]["sensor"] = {"loading_lidar", "no_such_pole"};
+  }
+  const SiteLoadResult bad = parse_json(j);
+  EXPECT_FALSE(bad.site);
+  EXPECT_THAT(at_pointer(bad, "/default_flags")->message,
+              HasSubstr("unknown sensor 'no_such_pole'"));
+}
+
 TEST(SiteLoader, PointerEscapesSpecialCharacters) {
   json j = paper_site_json();
   j["places"][0]["a/b~c"] = 1;
