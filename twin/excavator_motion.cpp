@@ -148,8 +148,8 @@ double soil_on_stroke(const ExcavatorSpec& spec, const Base& base, const hal::Ex
 // Dig starts within e.search_m of the record's start, one bucket width apart across the
 // stroke, half a stroke along it and, where the layer at the record's depth is dug out,
 // deeper in 0.3 m steps (down to half the search distance, and not below grade unless
-// the record itself is): those that fill the bucket
-// first, nearest first, then the others, the most soil first.
+// the record itself is): those that fill the bucket first, nearest first, then the
+// others, the most soil first.
 std::vector<hal::Excavate> dig_candidates(const ExcavatorSpec& spec, const ExcavatorState& st,
                                           const hal::Excavate& e, const SoilContext& soil) {
   const Base base = base_of(st);
