@@ -124,6 +124,8 @@ int run(const BenchOptions& o) {
     Job j{f, std::filesystem::path(o.out) / f.parent_path().filename() / f.stem(), 0};
     std::error_code ec;
     std::filesystem::create_directories(j.out, ec);
+    // An outcome left by an earlier run must not stand in for one this run lost.
+    if (!ec) std::filesystem::remove(j.out / "outcome.json", ec);
     if (ec) {
       std::cout << j.out.string() << ": error: cannot create the directory\n";
       return kUsage;
