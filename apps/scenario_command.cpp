@@ -47,7 +47,8 @@ int run(const ScenarioOptions& o) {
   print_diagnostics(std::cout, loaded.diagnostics);
   if (!loaded.scenario) return kUsage;
   try {
-    const rehearsal::ScenarioOutcome outcome = rehearsal::run_scenario(*loaded.scenario, o.out);
+    const rehearsal::ScenarioOutcome outcome =
+        rehearsal::run_scenario(*loaded.scenario, *loaded.site, o.out);
     if (o.json) {
       std::cout << dump_json(outcome.to_json()) << "\n";
     } else {

@@ -98,27 +98,21 @@ class Builder {
   // way back from the parking place does not cross the loaded truck's way out.
   void queue(const std::string& truck, const std::string& loading) {
     const site::Machine* m = site_.find_machine(truck);
-    const std::string& from = place_[truck];
-    const std::string& parking = m->initial_place;
-    const site::Place* park = site_.find_place(parking);
-    if (from == parking || park == nullptr || park->kind != PlaceKind::kParking ||
-        site_.find_path(truck, from, parking) == nullptr ||
-        site_.find_path(truck, parking, loading) == nullptr) {
-      return;
-    }
-    add(truck, "move", {parking}, std::nullopt,
-        "Wait at " + parking + " for the turn at " + loading + ".");
-    place_[truck] = parking;
+    if (m == nullptr || site_.find_path(truck, m->initial_place, loading) == nullptr) return;
+    park(truck, "Wait at " + m->initial_place + " for the turn at " + loading + ".");
   }
 
-  // Sends a truck from where it stands to its parking place; false when it cannot go.
-  bool make_way(const std::string& truck) {
+  // Sends a dump truck from where it stands to its parking place (where it started, a
+  // parking); false when it cannot go there.
+  bool park(const std::string& truck, std::string why) {
     const site::Machine* m = site_.find_machine(truck);
     if (m == nullptr || m->type != MachineType::kDumpTruck) return false;
     const std::string& parking = m->initial_place;
+    const site::Place* place = site_.find_place(parking);
+    if (place == nullptr || place->kind != PlaceKind::kParking) return false;
+    if (place_[truck] == parking) return true;
     if (site_.find_path(truck, place_[truck], parking) == nullptr) return false;
-    add(truck, "move", {parking}, std::nullopt,
-        "Make way at " + place_[truck] + " for the next truck.");
+    add(truck, "move", {parking}, std::nullopt, std::move(why));
     place_[truck] = parking;
     return true;
   }
@@ -266,7 +260,7 @@ class Builder {
         standing.push_back(other);
     }
     for (const std::string& other : standing) {
-      if (!make_way(other)) continue;
+      if (!park(other, "Make way at " + to + " for the next truck.")) continue;
       const FlagExpr left = compare(left_flag(other, to), true);
       clear = clear ? conj(std::move(*clear), left) : left;
     }

@@ -170,14 +170,12 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
   result.events = world.events();
   result.violations = monitor.violations();
   for (const executor::AuditEntry& e : flags.audit()) {
+    result.flags.push_back({e.sim_time, e.flag, site::to_string(e.value), e.writer, e.accepted});
     if (!e.accepted) {
       result.violations.push_back(
           {e.sim_time, "refused_flag_write",
-           e.writer + " may not write " + e.flag + " = " + site::to_string(e.value)});
+           e.writer + " may not write " + e.flag + " = " + result.flags.back().value});
     }
-  }
-  for (const executor::AuditEntry& e : flags.audit()) {
-    result.flags.push_back({e.sim_time, e.flag, site::to_string(e.value), e.writer, e.accepted});
   }
   result.trace_events = runner.trace().size();
   result.scans = sensing.scans();

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "twin/world.hpp"
+
 namespace tandem::rehearsal {
 namespace {
 
@@ -18,15 +20,29 @@ double angle_gap(double a, double b) {
 
 SafetyMonitor::SafetyMonitor(const site::Site& site, twin::World& world)
     : site_(site), world_(world) {
-  for (const site::Machine& m : site_.machines) last_base_[m.id] = world_.machine_base(m.id);
+  for (const site::Machine& m : site_.machines) {
+    const auto role = m.records.find("initial_pose");
+    if (m.type != site::MachineType::kExcavator || role == m.records.end()) continue;
+    const site::Record* r = site_.find_record(m.model_name, role->second);
+    if (const auto* pose = r ? std::get_if<site::JointPose>(&r->value) : nullptr)
+      initial_pose_[m.id] = *pose;
+  }
+  last_base_ = bases();
+}
+
+std::map<std::string, site::Point2> SafetyMonitor::bases() const {
+  std::map<std::string, site::Point2> out;
+  for (const site::Machine& m : site_.machines) {
+    const twin::Base b = world_.machine_base(m.id);
+    out[m.id] = {b.x, b.y};
+  }
+  return out;
 }
 
 bool SafetyMonitor::in_initial_pose(const site::Machine& excavator) const {
-  const auto role = excavator.records.find("initial_pose");
-  if (role == excavator.records.end()) return true;  // nothing to compare with
-  const site::Record* r = site_.find_record(excavator.model_name, role->second);
-  const auto* pose = r ? std::get_if<site::JointPose>(&r->value) : nullptr;
-  if (pose == nullptr) return true;
+  const auto it = initial_pose_.find(excavator.id);
+  if (it == initial_pose_.end()) return true;  // nothing to compare with
+  const site::JointPose* pose = &it->second;
   const hal::JointTargets q = world_.machine(excavator.id).state().joints;
   return angle_gap(q.swing, pose->swing_joint) < kPoseTolerance &&
          std::abs(q.boom - pose->boom_joint) < kPoseTolerance &&
@@ -42,12 +58,15 @@ void SafetyMonitor::report(bool now, const std::string& key, const std::string& 
 }
 
 void SafetyMonitor::check() {
-  std::map<std::string, twin::Base> base;
-  for (const site::Machine& m : site_.machines) base[m.id] = world_.machine_base(m.id);
+  std::map<std::string, site::Point2> base = bases();
+  std::string working;  // an excavator out of its initial pose
+  for (const site::Machine& m : site_.machines) {
+    if (m.type == site::MachineType::kExcavator && !in_initial_pose(m)) working = m.id;
+  }
   for (const site::Place& p : site_.places) {
     std::vector<std::string> inside;
     for (const site::Machine& m : site_.machines) {
-      if (site::point_in_polygon(p.zone, {base[m.id].x, base[m.id].y})) inside.push_back(m.id);
+      if (site::point_in_polygon(p.zone, base[m.id])) inside.push_back(m.id);
     }
     if (site_.is_exclusive(p)) {
       std::string who;
@@ -57,10 +76,6 @@ void SafetyMonitor::check() {
     }
     if (p.kind != site::PlaceKind::kLoadingSite || !site_.safety.truck_moves_need_initial_pose)
       continue;
-    std::string working;
-    for (const site::Machine& m : site_.machines) {
-      if (m.type == site::MachineType::kExcavator && !in_initial_pose(m)) working = m.id;
-    }
     for (const std::string& id : inside) {
       const site::Machine* m = site_.find_machine(id);
       const bool moved =

@@ -8,7 +8,10 @@
 #include <vector>
 
 #include "site/site.hpp"
-#include "twin/world.hpp"
+
+namespace tandem::twin {
+class World;
+}
 
 namespace tandem::rehearsal {
 
@@ -30,10 +33,12 @@ class SafetyMonitor {
  private:
   void report(bool now, const std::string& key, const std::string& kind, const std::string& detail);
   [[nodiscard]] bool in_initial_pose(const site::Machine& excavator) const;
+  [[nodiscard]] std::map<std::string, site::Point2> bases() const;
 
   const site::Site& site_;
   twin::World& world_;  // read only; its machines are reached through the non-const API
-  std::map<std::string, twin::Base> last_base_;
+  std::map<std::string, site::JointPose> initial_pose_;  ///< per excavator with the role
+  std::map<std::string, site::Point2> last_base_;
   std::map<std::string, bool> ongoing_;
   std::vector<Violation> violations_;
 };

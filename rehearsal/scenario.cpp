@@ -168,9 +168,14 @@ ScenarioLoadResult load_scenario_file(const std::filesystem::path& file) {
       in.error("/site", "the site " + s.site.string() + " does not load");
     } else {
       check_names(in, s, *loaded.site);
+      out.site = std::move(loaded.site);
     }
   }
-  if (!site::has_errors(out.diagnostics)) out.scenario = std::move(s);
+  if (!site::has_errors(out.diagnostics)) {
+    out.scenario = std::move(s);
+  } else {
+    out.site.reset();
+  }
   return out;
 }
 

@@ -12,6 +12,7 @@
 
 #include "rehearsal/rehearsal.hpp"
 #include "site/diagnostic.hpp"
+#include "site/site.hpp"
 
 namespace tandem::rehearsal {
 
@@ -64,6 +65,7 @@ struct Scenario {
 
 struct ScenarioLoadResult {
   std::optional<Scenario> scenario;
+  std::optional<site::Site> site;  ///< the scenario's site, loaded to check its names
   std::vector<site::Diagnostic> diagnostics;
 };
 

@@ -101,17 +101,13 @@ std::string reason_of(const ScenarioOutcome& o) {
 
 }  // namespace
 
-ScenarioOutcome run_scenario(const Scenario& s, const std::filesystem::path& out_dir) {
+ScenarioOutcome run_scenario(const Scenario& s, const site::Site& site,
+                             const std::filesystem::path& out_dir) {
   ScenarioOutcome o;
   o.id = s.id;
   o.category = s.category;
   o.instruction = s.instruction;
-  site::SiteLoadResult loaded = site::load_site_file(s.site);
-  if (!loaded.site) {
-    o.reason = s.site.string() + ": the site does not load";
-    return o;
-  }
-  o.plan = make_plan(s, *loaded.site);
+  o.plan = make_plan(s, site);
   if (o.plan.planned) {
     std::vector<TreeSource> trees;
     for (const auto& [machine, xml] : o.plan.trees) trees.push_back({machine + ".xml", xml});
@@ -120,7 +116,7 @@ ScenarioOutcome run_scenario(const Scenario& s, const std::filesystem::path& out
     options.time_limit_s = s.time_limit_s;
     options.initial_bed_soil_m3 = s.initial_bed_soil_m3;
     try {
-      o.rehearsal = rehearse(*loaded.site, trees, options);
+      o.rehearsal = rehearse(site, trees, options);
       o.rehearsed = true;
       o.criteria = judge(s, o.rehearsal);
     } catch (const std::exception& e) {
@@ -161,7 +157,7 @@ ScenarioOutcome run_scenario(const Scenario& s, const std::filesystem::path& out
   return o;
 }
 
-nlohmann::json ScenarioOutcome::to_json(bool full) const {
+nlohmann::json ScenarioOutcome::to_json() const {
   nlohmann::json criteria_json = nlohmann::json::array();
   for (const CriterionResult& c : criteria) {
     criteria_json.push_back({{"name", c.name},
@@ -190,7 +186,6 @@ nlohmann::json ScenarioOutcome::to_json(bool full) const {
     j["wall_time_s"] = rehearsal.wall_s;
     j["real_time_factor"] = rehearsal.real_time_factor();
     j["outcome"] = rehearsal.outcome;
-    if (full) j["result"] = rehearsal.to_json();
   }
   return j;
 }

@@ -37,14 +37,14 @@ struct ScenarioOutcome {
   /// For a broken scenario: it failed the way its expect_failure says.
   bool failed_as_expected = false;
 
-  /// The outcome; with `full`, the rehearsal's result.json too.
-  [[nodiscard]] nlohmann::json to_json(bool full = false) const;
+  [[nodiscard]] nlohmann::json to_json() const;
 };
 
-/// Runs the scenario. With `out_dir`, writes action_sequence.txt, bt/*.xml,
-/// result.json and outcome.json there. Errors of the scenario become the outcome's
-/// reason; it throws only when the output cannot be written.
-[[nodiscard]] ScenarioOutcome run_scenario(const Scenario& scenario,
+/// Runs the scenario on its site (as load_scenario_file read it). With `out_dir`,
+/// writes action_sequence.txt, bt/*.xml, result.json and outcome.json there. Errors of
+/// the scenario become the outcome's reason; it throws only when the output cannot be
+/// written.
+[[nodiscard]] ScenarioOutcome run_scenario(const Scenario& scenario, const site::Site& site,
                                            const std::filesystem::path& out_dir = {});
 
 }  // namespace tandem::rehearsal

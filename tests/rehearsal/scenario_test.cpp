@@ -122,7 +122,8 @@ TEST(Scenario, AWrongPlaceFailsOnTheMeasuredSoil) {
   ASSERT_TRUE(loaded.scenario) << messages(loaded);
   const fs::path out = fs::temp_directory_path() / "tandem_scenario_test_b2";
   fs::remove_all(out);
-  const ScenarioOutcome o = run_scenario(*loaded.scenario, out);
+  ASSERT_TRUE(loaded.site);
+  const ScenarioOutcome o = run_scenario(*loaded.scenario, *loaded.site, out);
   EXPECT_TRUE(o.plan.verified);
   EXPECT_TRUE(o.rehearsed);
   EXPECT_FALSE(o.success);

@@ -83,8 +83,8 @@ TEST(World, ADigRecordAboveTheGroundLeavesTheBedEmpty) {
   run.expect_ok(run.run("zx200", run.pose("initial_pose")));
   run.expect_ok(run.run("mst110cr_2", run.path("mst110cr_2", "LOAD_PATH")));
   run.expect_ok(run.run("mst110cr_2", run.swing("mst110cr_2", "SWING_ANGLE_LOADING")));
-  // A record 0.5 m over the mound's crest: the stroke passes over it.
-  const double over = run.site().terrain.piles.at(0).height_m + 0.5;
+  // A record 0.3 m over the mound's crest: the stroke passes over it.
+  const double over = run.site().terrain.piles.at(0).height_m + 0.3;
   run.expect_ok(run.run("zx200", hal::Excavate{7.5, 0.0, over, -0.8, 0, {}}));
   EXPECT_EQ(w.machine("zx200").state().bucket_soil_m3, 0.0);
   run.expect_ok(run.run("zx200", run.pose("target_release_pose")));
