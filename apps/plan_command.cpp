@@ -18,9 +18,8 @@
 #include "apps/files.hpp"
 #include "apps/verify_output.hpp"
 #include "planner/action_sequence_printer.hpp"
-#include "planner/bt_compiler.hpp"
 #include "planner/offline_planner.hpp"
-#include "planner/plan_checker.hpp"
+#include "planner/plan_pipeline.hpp"
 #include "site/site_loader.hpp"
 
 namespace tandem::apps {
@@ -43,25 +42,19 @@ int run_plan(const PlanOptions& o) {
   planner::OfflinePlan plan = planner::plan_offline(o.instruction, *site.site);
   print_diagnostics(std::cout, plan.diagnostics);
   if (!plan.sequence) return kFindings;
-  planner::PlanCheck check = planner::check_plan(*plan.sequence, *site.site, "action_sequence.txt");
-  print_diagnostics(std::cout, check.diagnostics);
-  if (site::has_errors(check.diagnostics)) return kFindings;
   planner::CompileOptions options;
   options.dialect =
       o.dialect == "ros2-tms" ? planner::TreeDialect::kRos2Tms : planner::TreeDialect::kBtcpp4;
-  planner::CompileResult compiled =
-      planner::compile_trees(check.explicit_sequence, *site.site, options, "action_sequence.txt");
-  print_diagnostics(std::cout, compiled.diagnostics);
-  if (site::has_errors(compiled.diagnostics)) return kFindings;
-  std::optional<planner::VerifyReport> verified;
-  if (o.verify) {
-    std::vector<site::Diagnostic> model_diagnostics;
-    const planner::PlanModel model = planner::model_of_plan(
-        check.explicit_sequence, *site.site, "action_sequence.txt", model_diagnostics);
-    print_diagnostics(std::cout, model_diagnostics);
-    verified = planner::verify_model(model, *site.site);
-    print_verify(std::cout, "action_sequence.txt", *verified);
-  }
+  const planner::PipelineResult r = planner::check_compile_verify(
+      *plan.sequence, *site.site, options, "action_sequence.txt", o.verify);
+  print_diagnostics(std::cout, r.check.diagnostics);
+  if (r.compiled) print_diagnostics(std::cout, r.compiled->diagnostics);
+  if (!r.compiled_ok()) return kFindings;
+  const planner::PlanCheck& check = r.check;
+  const planner::CompileResult& compiled = *r.compiled;
+  const std::optional<planner::VerifyReport>& verified = r.verified;
+  print_diagnostics(std::cout, r.model_diagnostics);
+  if (verified) print_verify(std::cout, "action_sequence.txt", *verified);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

@@ -5,11 +5,8 @@
 
 #include "planner/action_sequence_parser.hpp"
 #include "planner/action_sequence_printer.hpp"
-#include "planner/bt_compiler.hpp"
-#include "planner/model_checker.hpp"
 #include "planner/offline_planner.hpp"
-#include "planner/plan_checker.hpp"
-#include "planner/plan_model.hpp"
+#include "planner/plan_pipeline.hpp"
 #include "site/site_loader.hpp"
 
 namespace tandem::rehearsal {
@@ -44,31 +41,26 @@ PlanOutcome make_plan(const Scenario& s, const site::Site& site) {
     sequence = std::move(plan.sequence);
   }
   if (!sequence) return out;
-  planner::PlanCheck check = planner::check_plan(*sequence, site, source);
-  if (site::has_errors(check.diagnostics)) {
-    out.errors = errors_of(check.diagnostics);
+  const double planned_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const planner::PipelineResult r = planner::check_compile_verify(*sequence, site, {}, source);
+  if (!r.compiled_ok()) {
+    out.errors = errors_of(r.check.diagnostics);
+    if (r.compiled) {
+      for (std::string& e : errors_of(r.compiled->diagnostics)) out.errors.push_back(std::move(e));
+    }
     return out;
   }
-  planner::CompileResult compiled =
-      planner::compile_trees(check.explicit_sequence, site, {}, source);
-  if (site::has_errors(compiled.diagnostics)) {
-    out.errors = errors_of(compiled.diagnostics);
-    return out;
-  }
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.seconds = planned_s + r.compile_seconds;
   out.planned = true;
-  out.sequence_text = planner::print_action_sequence(check.explicit_sequence);
-  for (const planner::CompiledTree& t : compiled.trees) {
+  out.sequence_text = planner::print_action_sequence(r.check.explicit_sequence);
+  for (const planner::CompiledTree& t : r.compiled->trees) {
     out.trees.emplace_back(t.machine, t.xml);
     out.nodes += t.node_count;
   }
-  std::vector<site::Diagnostic> model_diagnostics;
-  const planner::PlanModel model =
-      planner::model_of_plan(check.explicit_sequence, site, source, model_diagnostics);
-  const planner::VerifyReport report = planner::verify_model(model, site);
-  out.redundant_flags = static_cast<int>(report.redundant_flags.size());
-  out.verified = report.ok();
-  for (const planner::Finding& f : report.findings) {
+  out.redundant_flags = static_cast<int>(r.verified->redundant_flags.size());
+  out.verified = r.verified->ok();
+  for (const planner::Finding& f : r.verified->findings) {
     if (f.error) out.errors.push_back("verifier: " + f.message);
   }
   return out;

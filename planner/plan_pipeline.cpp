@@ -1,0 +1,31 @@
+#include "planner/plan_pipeline.hpp"
+
+#include <chrono>
+
+#include "planner/plan_model.hpp"
+
+namespace tandem::planner {
+
+bool PipelineResult::compiled_ok() const {
+  return compiled && !site::has_errors(check.diagnostics) &&
+         !site::has_errors(compiled->diagnostics);
+}
+
+PipelineResult check_compile_verify(const ActionSequence& sequence, const site::Site& site,
+                                    const CompileOptions& options, const std::string& source,
+                                    bool verify) {
+  const auto start = std::chrono::steady_clock::now();
+  PipelineResult r;
+  r.check = check_plan(sequence, site, source);
+  if (site::has_errors(r.check.diagnostics)) return r;
+  r.compiled = compile_trees(r.check.explicit_sequence, site, options, source);
+  r.compile_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!r.compiled_ok() || !verify) return r;
+  const PlanModel model =
+      model_of_plan(r.check.explicit_sequence, site, source, r.model_diagnostics);
+  r.verified = verify_model(model, site);
+  return r;
+}
+
+}  // namespace tandem::planner
