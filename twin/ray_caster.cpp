@@ -145,15 +145,28 @@ RayCaster::RayCaster(const SceneView& scene) : scene_(scene) {
     b.radius = 0.5 * std::sqrt((hi.x - lo.x) * (hi.x - lo.x) + (hi.y - lo.y) * (hi.y - lo.y) +
                                (hi.z - lo.z) * (hi.z - lo.z));
   }
-  // A bed belongs to the machine whose bound contains its centre.
+  // Each bed is its own bound, around its soil up to the highest heap: a bed lies at
+  // the edge of another machine's bound as often as inside it (the excavator's reaches
+  // over the truck), and a ray culled by that bound would pass through the soil.
   for (std::size_t k = 0; k < scene.beds.size(); ++k) {
-    for (Bound& b : bounds_) {
-      const Vec3 d = sub(scene.beds[k].frame.origin, b.centre);
-      if (!b.boxes.empty() && dot(d, d) <= b.radius * b.radius) {
-        b.beds.push_back(k);
-        break;
-      }
+    const BedSurface& bed = scene.beds[k];
+    const terrain::Heightfield& soil = *bed.soil;
+    double top = 0;
+    for (int j = 0; j < soil.ny(); ++j) {
+      for (int i = 0; i < soil.nx(); ++i) top = std::max(top, soil.height(i, j));
     }
+    const double half_x = soil.nx() * soil.cell_size() / 2 + soil.cell_size(),
+                 half_y = soil.ny() * soil.cell_size() / 2 + soil.cell_size();
+    const double mid_x = (soil.cell_x(0) + soil.cell_x(soil.nx() - 1)) / 2,
+                 mid_y = (soil.cell_y(0) + soil.cell_y(soil.ny() - 1)) / 2;
+    const Frame& f = bed.frame;
+    Bound b;
+    b.centre = {f.origin.x + mid_x * f.axis[0].x + mid_y * f.axis[1].x + top / 2 * f.axis[2].x,
+                f.origin.y + mid_x * f.axis[0].y + mid_y * f.axis[1].y + top / 2 * f.axis[2].y,
+                f.origin.z + mid_x * f.axis[0].z + mid_y * f.axis[1].z + top / 2 * f.axis[2].z};
+    b.radius = std::sqrt(half_x * half_x + half_y * half_y + top * top / 4) + 1e-3;
+    b.beds.push_back(k);
+    bounds_.push_back(std::move(b));
   }
   const terrain::Heightfield& g = *scene.ground;
   // Blocks of kBlock x kBlock squares between cell centres. A block's squares reach

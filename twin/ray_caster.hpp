@@ -2,7 +2,8 @@
 // Rays against the twin's world without Bullet: the ground heightfield through a
 // two-level maximum pyramid (a ray skips 16 x 16-cell blocks it passes above), the
 // machines as oriented boxes, and the soil in each bed as its own small heightfield
-// in the bed's frame. Heights are flat-topped columns, as the terrain model keeps them.
+// in the bed's frame. The surface runs through the heights at the cell centres, two
+// triangles per square of four centres, as Bullet's heightfield does.
 
 #include <optional>
 #include <vector>

@@ -34,8 +34,8 @@ TEST(RayCaster, AgreesWithBulletOnTheGroundTheMoundAndTheMachines) {
     agree += mine.has_value() == bullet.has_value();
     if (mine && bullet) {
       ++both;
-      // Bullet triangulates between cell centres, we keep flat-topped cells: on the
-      // mound's 35 degree flank they differ by up to a cell's rise.
+      // Both triangulate between cell centres, but a square's diagonal may differ: on
+      // the mound's 35 degree flank that moves a hit by up to a cell's rise.
       close += std::abs(*mine - *bullet) < 0.15;
     }
   }
@@ -59,6 +59,41 @@ TEST(RayCaster, StraightDownReadsTheSurfaceThroughTheCellCentres) {
       caster.cast({g.cell_x(363) + 0.05, g.cell_y(304), 10}, {0, 0, -1}, 30);
   ASSERT_TRUE(mid);
   EXPECT_NEAR(10 - *mid, 0.5 * (g.height(363, 304) + g.height(364, 304)), 1e-9);
+}
+
+TEST(RayCaster, FindsTheSoilInEveryCornerOfABedBesideAnotherMachine) {
+  // A small part of another machine next to the bed: its bound holds the bed's centre
+  // but not the bed's corners. Rays to any part of the soil must still find it.
+  const terrain::Heightfield ground(-10, -10, 200, 200, 0.1, 0.0);
+  const terrain::Heightfield soil(-1.8, -1.05, 36, 21, 0.1, 0.8);
+  SceneView view;
+  view.ground = &ground;
+  OrientedBox boom;
+  boom.centre = {0.5, 0, 2.0};
+  boom.axis[0] = {1, 0, 0}, boom.axis[1] = {0, 1, 0}, boom.axis[2] = {0, 0, 1};
+  boom.half[0] = 0.5, boom.half[1] = 0.2, boom.half[2] = 0.2;
+  view.boxes.push_back(boom);
+  BedSurface bed;
+  bed.frame.origin = {0, 0, 1.6};
+  bed.frame.axis[0] = {1, 0, 0}, bed.frame.axis[1] = {0, 1, 0}, bed.frame.axis[2] = {0, 0, 1};
+  bed.soil = &soil;
+  view.beds.push_back(bed);
+  const RayCaster caster(view);
+  int hits = 0, rays = 0;
+  for (double u = -1.7; u <= 1.7; u += 0.2) {
+    for (double v = -0.95; v <= 0.95; v += 0.19) {
+      if (std::abs(u - 0.5) < 0.6 && std::abs(v) < 0.3) continue;  // under the boom
+      // From a pole 5 m away, as the site's sensors look into a bed.
+      const Vec3 o{u - 3, v - 4, 9};
+      Vec3 d{3, 4, 2.4 - 9};
+      const double n = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+      d = {d.x / n, d.y / n, d.z / n};
+      const std::optional<double> t = caster.cast(o, d, 40);
+      ++rays;
+      hits += t && std::abs(o.z + d.z * *t - 2.4) < 1e-6;
+    }
+  }
+  EXPECT_EQ(hits, rays);
 }
 
 TEST(Lidar, SeesTheSoilInTheBedAndIsSeededAndHonestAboutDropout) {
