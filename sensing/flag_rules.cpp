@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "sensing/measure.hpp"
+#include "sensing/volume.hpp"
 
 namespace tandem::sensing {
 namespace {

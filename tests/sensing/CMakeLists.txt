@@ -1,1 +1,1 @@
-tandem_test(sensing_test SOURCES fixtures_test.cpp DEPS tandem_sensing)
+tandem_test(sensing_test SOURCES fixtures_test.cpp height_grid_test.cpp DEPS tandem_sensing)

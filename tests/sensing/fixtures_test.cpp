@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "sensing/flag_rules.hpp"
-#include "sensing/measure.hpp"
 #include "sensing/occupancy.hpp"
 #include "sensing/pcd_io.hpp"
+#include "sensing/volume.hpp"
 #include "site/site_loader.hpp"
 
 namespace tandem::sensing {
@@ -66,7 +66,9 @@ INSTANTIATE_TEST_SUITE_P(Sensing, Fixture, ::testing::ValuesIn(fixtures()),
                          [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
 
 // Every fixture with a known volume measures within its stated tolerance: 2%, or
-// 0.03 m3 where that is more (a bucket's 0.8 m3 reads +1.5 to +2.4% today).
+// 0.03 m3 where that is more. Today every bed reads within 1.3% but the 5 cm-noise one
+// (+3.2%, 0.026 m3; see the random-load sweep in tests/rehearsal for the spread), every
+// pile within 1%.
 TEST(FixtureVolumes, EveryKnownVolumeIsWithinTolerance) {
   const fs::path dir = "tests/fixtures/sensing";
   int checked = 0;

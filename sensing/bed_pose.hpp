@@ -1,0 +1,18 @@
+#pragma once
+// Where a truck's bed is, from the points of the truck alone: its walls.
+
+#include "sensing/clusters.hpp"
+
+namespace tandem::sensing {
+
+struct BedPose {
+  double x = 0, y = 0;  ///< centre of the bed
+  double heading = 0;   ///< along the bed, from the tailgate toward the cab
+};
+
+/// The bed of the carrier whose points are `cluster`: its long axis from the points'
+/// spread, the cab end by height, the bed from the other end.
+[[nodiscard]] BedPose estimate_bed(const Cloud& cloud, const Cluster& cluster,
+                                   const site::ContainerGeometry& bed);
+
+}  // namespace tandem::sensing

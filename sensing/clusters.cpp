@@ -1,0 +1,119 @@
+#include "sensing/clusters.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tandem::sensing {
+
+Box2 zone_bounds(const std::vector<site::Point2>& zone, double margin) {
+  Box2 b{1e18, 1e18, -1e18, -1e18};
+  for (const site::Point2& p : zone) {
+    b = {std::min(b.x0, p.x), std::min(b.y0, p.y), std::max(b.x1, p.x), std::max(b.y1, p.y)};
+  }
+  return {b.x0 - margin, b.y0 - margin, b.x1 + margin, b.y1 + margin};
+}
+
+std::vector<Cluster> clusters_near(const Cloud& cloud, const std::vector<site::Point2>& zone,
+                                   double min_z, double max_z, double cell) {
+  const Box2 b = zone_bounds(zone, 4.0);
+  const int nx = static_cast<int>(std::ceil((b.x1 - b.x0) / cell)),
+            ny = static_cast<int>(std::ceil((b.y1 - b.y0) / cell));
+  const auto at = [nx](int i, int j) {
+    return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i);
+  };
+  std::vector<std::vector<std::size_t>> cells(static_cast<std::size_t>(nx) *
+                                              static_cast<std::size_t>(ny));
+  for (std::size_t k = 0; k < cloud.points.size(); ++k) {
+    const Point& p = cloud.points[k];
+    if (p.z < min_z || p.z > max_z || p.x < b.x0 || p.y < b.y0 || p.x >= b.x1 || p.y >= b.y1)
+      continue;
+    const int i = std::min(nx - 1, static_cast<int>((p.x - b.x0) / cell));
+    const int j = std::min(ny - 1, static_cast<int>((p.y - b.y0) / cell));
+    cells[at(i, j)].push_back(k);
+  }
+  std::vector<char> seen(cells.size(), 0);
+  std::vector<Cluster> out;
+  for (int sj = 0; sj < ny; ++sj) {
+    for (int si = 0; si < nx; ++si) {
+      if (seen[at(si, sj)] || cells[at(si, sj)].empty()) continue;
+      Cluster c;
+      std::vector<std::pair<int, int>> stack{{si, sj}};
+      seen[at(si, sj)] = 1;
+      while (!stack.empty()) {
+        const auto [i, j] = stack.back();
+        stack.pop_back();
+        const std::vector<std::size_t>& here = cells[at(i, j)];
+        c.members.insert(c.members.end(), here.begin(), here.end());
+        for (int dj = -1; dj <= 1; ++dj) {
+          for (int di = -1; di <= 1; ++di) {
+            const int a = i + di, bb = j + dj;
+            if (a < 0 || bb < 0 || a >= nx || bb >= ny || seen[at(a, bb)] ||
+                cells[at(a, bb)].empty())
+              continue;
+            seen[at(a, bb)] = 1;
+            stack.push_back({a, bb});
+          }
+        }
+      }
+      c.points = c.members.size();
+      double sx = 0, sy = 0;
+      c.top = -1e18;
+      for (std::size_t k : c.members) {
+        const Point& p = cloud.points[k];
+        sx += p.x;
+        sy += p.y;
+        c.top = std::max(c.top, double(p.z));
+        c.points_in_zone += site::point_in_polygon(zone, {p.x, p.y});
+      }
+      c.cx = sx / static_cast<double>(c.points);
+      c.cy = sy / static_cast<double>(c.points);
+      out.push_back(std::move(c));
+    }
+  }
+  std::sort(out.begin(), out.end(),
+            [](const Cluster& l, const Cluster& r) { return l.points > r.points; });
+  return out;
+}
+
+Presence machine_in_zone(const Cloud& cloud, const site::Place& zone,
+                         const site::SensingRule& rule) {
+  const double top_max = rule.max_height_m > 0 ? rule.max_height_m : 6.0;
+  // Machines are told apart by their bodies near the ground: an arm reaching over a
+  // truck would join the two into one cluster higher up.
+  constexpr double kBody = 2.2;
+  Presence out;
+  for (Cluster& c : clusters_near(cloud, zone.zone, kGroundClearance, kBody)) {
+    if (c.points_in_zone < static_cast<std::size_t>(std::max(1, rule.min_points)) / 2) continue;
+    if (!site::point_in_polygon(zone.zone, {c.cx, c.cy})) continue;
+    // Its height: the highest return over its footprint, up to the band's top.
+    double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
+    for (std::size_t k : c.members) {
+      x0 = std::min(x0, double(cloud.points[k].x));
+      y0 = std::min(y0, double(cloud.points[k].y));
+      x1 = std::max(x1, double(cloud.points[k].x));
+      y1 = std::max(y1, double(cloud.points[k].y));
+    }
+    std::size_t in_zone = 0;
+    double top = c.top;
+    std::vector<std::size_t> members;  // the body and all above it, up to the band's top
+    for (std::size_t k = 0; k < cloud.points.size(); ++k) {
+      const Point& p = cloud.points[k];
+      if (p.x < x0 || p.x > x1 || p.y < y0 || p.y > y1 || p.z < kGroundClearance || p.z > top_max)
+        continue;
+      top = std::max(top, double(p.z));
+      in_zone += site::point_in_polygon(zone.zone, {p.x, p.y});
+      members.push_back(k);
+    }
+    if (in_zone < static_cast<std::size_t>(std::max(1, rule.min_points))) continue;
+    if (top < rule.min_height_m) continue;
+    c.top = top;
+    c.members = std::move(members);
+    c.points = c.members.size();
+    out.present = true;
+    out.cluster = std::move(c);
+    break;
+  }
+  return out;
+}
+
+}  // namespace tandem::sensing

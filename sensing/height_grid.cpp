@@ -1,0 +1,233 @@
+#include "sensing/height_grid.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
+#include <utility>
+
+#include "sensing/plane_fit.hpp"
+
+namespace tandem::sensing {
+
+HeightGrid::HeightGrid(int nx, int ny) : nx_(nx), ny_(ny), returns_(cells()) {}
+
+void HeightGrid::add(int i, int j, double fx, double fy, double z) {
+  if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return;
+  returns_[index(i, j)].push_back(
+      {static_cast<float>(fx), static_cast<float>(fy), static_cast<float>(z)});
+}
+
+double HeightGrid::median(std::size_t k) const {
+  std::vector<float> v;
+  v.reserve(returns_[k].size());
+  for (const Return& r : returns_[k]) v.push_back(r.z);
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  if (v.size() % 2 == 1) return *mid;
+  return 0.5 * (double(*std::max_element(v.begin(), mid)) + double(*mid));
+}
+
+std::vector<double> HeightGrid::medians(std::vector<char>& known,
+                                        const std::vector<char>& inside) const {
+  std::vector<double> h(cells(), 0.0);
+  known.assign(cells(), 0);
+  for (std::size_t k = 0; k < cells(); ++k) {
+    if (!counts(inside, k) || returns_[k].empty()) continue;
+    h[k] = median(k);
+    known[k] = 1;
+  }
+  return h;
+}
+
+void HeightGrid::fill_onion(std::vector<double>& h, std::vector<char> known,
+                            const std::vector<char>& inside) const {
+  constexpr std::array<std::pair<int, int>, 4> kSides{{{1, 0}, {-1, 0}, {0, 1}, {0, -1}}};
+  for (bool changed = true; changed;) {
+    changed = false;
+    std::vector<char> next = known;
+    for (int j = 0; j < ny_; ++j) {
+      for (int i = 0; i < nx_; ++i) {
+        if (known[index(i, j)] || !counts(inside, index(i, j))) continue;
+        double s = 0;
+        int n = 0;
+        for (const auto& [di, dj] : kSides) {
+          const int a = i + di, b = j + dj;
+          if (a < 0 || b < 0 || a >= nx_ || b >= ny_ || !known[index(a, b)]) continue;
+          s += h[index(a, b)];
+          ++n;
+        }
+        if (n == 0) continue;
+        h[index(i, j)] = s / n;
+        next[index(i, j)] = 1;
+        changed = true;
+      }
+    }
+    known.swap(next);
+  }
+}
+
+std::vector<double> HeightGrid::surface(const std::vector<char>& inside) const {
+  std::vector<char> known;
+  std::vector<double> h = medians(known, inside);
+  fill_onion(h, known, inside);
+  return h;
+}
+
+bool HeightGrid::fitted_height(int i, int j, double floor, double noise, double& h) const {
+  constexpr double kWidest = 3.5, kRadii[] = {1.5, 2.5, kWidest};
+  constexpr std::size_t kFewest = 6;  // returns to fit a plane to
+  constexpr double kSpread = 0.2;     // cells across a line of returns that fix a tilt
+  const double band = 3 * noise;      // a return this close to the floor may be floor
+  // Off a plane by more than three sigma is a stray, but no closer than 5 cm: a plane
+  // across a heap's crest or toe misses its returns by that much.
+  const double stray = std::max(3 * noise, 0.05);
+  const double cx = i + 0.5, cy = j + 0.5;
+  // Every return within the widest radius, with its squared distance (as `w`).
+  std::vector<PlaneSample> near;
+  double sum = 0;
+  const int reach = static_cast<int>(std::ceil(kWidest));
+  for (int b = std::max(0, j - reach); b <= std::min(ny_ - 1, j + reach); ++b) {
+    for (int a = std::max(0, i - reach); a <= std::min(nx_ - 1, i + reach); ++a) {
+      for (const Return& r : returns_[index(a, b)]) {
+        const double x = a + r.fx - cx, y = b + r.fy - cy;
+        if (x * x + y * y >= kWidest * kWidest) continue;
+        near.push_back({x, y, r.z, x * x + y * y});
+        sum += r.z;
+      }
+    }
+  }
+  if (near.size() >= kFewest && std::abs(sum / static_cast<double>(near.size()) - floor) <=
+                                    3 * noise / std::sqrt(static_cast<double>(near.size()))) {
+    h = floor;
+    return true;
+  }
+  std::vector<PlaneSample> all, flank;
+  for (const double radius : kRadii) {
+    all.clear();
+    for (const PlaneSample& p : near) {
+      if (p.w >= radius * radius) continue;
+      const double q = 1 - p.w / (radius * radius);
+      all.push_back({p.x, p.y, p.z, q * q});
+    }
+    if (all.size() < kFewest) continue;
+    const std::optional<Plane> around = fit_plane_robustly(all, kSpread, stray);
+    if (!around) continue;
+    // The plane's standard error at the centre: about that of its returns' mean.
+    double sw = 0, sw2 = 0, top = -1e18;
+    for (const PlaneSample& p : all) sw += p.w, sw2 += p.w * p.w, top = std::max(top, p.z);
+    const double se = noise / std::sqrt(sw * sw / sw2);
+    double z = std::min(around->at, top);
+    flank.clear();
+    bool on_floor = false;
+    for (const PlaneSample& p : all) {
+      if (p.z - floor <= band) {
+        on_floor = true;
+      } else {
+        flank.push_back(p);
+      }
+    }
+    if (std::abs(z - floor) <= 3 * se) {
+      z = floor;
+    } else if (on_floor && flank.size() >= 3) {
+      if (const std::optional<Plane> face = fit_plane_robustly(flank, kSpread, stray))
+        z = std::min(z, face->at);
+    }
+    h = std::max(z, floor - 3 * se);
+    return true;
+  }
+  return false;
+}
+
+std::vector<double> HeightGrid::surface_over_floor(double floor, double noise) const {
+  std::vector<double> h(cells(), 0.0);
+  std::vector<char> done(cells(), 0);
+  for (int j = 0; j < ny_; ++j) {
+    for (int i = 0; i < nx_; ++i)
+      done[index(i, j)] = fitted_height(i, j, floor, noise, h[index(i, j)]);
+  }
+  fill_onion(h, done, {});
+  return h;
+}
+
+void HeightGrid::drop_spikes(double max_rise_per_cell, double tolerance) {
+  std::vector<char> known;
+  const std::vector<double> med = medians(known, {});
+  constexpr int kReach = 2;
+  std::vector<double> around;
+  std::vector<std::size_t> spikes;
+  for (int j = 0; j < ny_; ++j) {
+    for (int i = 0; i < nx_; ++i) {
+      if (!known[index(i, j)]) continue;
+      around.clear();
+      for (int dj = -kReach; dj <= kReach; ++dj) {
+        for (int di = -kReach; di <= kReach; ++di) {
+          const int a = i + di, b = j + dj;
+          if ((di == 0 && dj == 0) || a < 0 || b < 0 || a >= nx_ || b >= ny_) continue;
+          if (known[index(a, b)]) around.push_back(med[index(a, b)]);
+        }
+      }
+      if (around.empty()) {
+        spikes.push_back(index(i, j));
+        continue;
+      }
+      if (around.size() < 3) continue;  // too little around to tell
+      const auto mid = around.begin() + static_cast<std::ptrdiff_t>(around.size() / 2);
+      std::nth_element(around.begin(), mid, around.end());
+      if (med[index(i, j)] > *mid + kReach * max_rise_per_cell + tolerance)
+        spikes.push_back(index(i, j));
+    }
+  }
+  for (std::size_t k : spikes) returns_[k].clear();
+}
+
+double HeightGrid::coarse_seen(int n) const {
+  int blocks = 0, seen = 0;
+  for (int bj = 0; bj < ny_; bj += n) {
+    for (int bi = 0; bi < nx_; bi += n) {
+      ++blocks;
+      bool any = false;
+      for (int j = bj; j < std::min(ny_, bj + n) && !any; ++j) {
+        for (int i = bi; i < std::min(nx_, bi + n) && !any; ++i) any = known(i, j);
+      }
+      seen += any;
+    }
+  }
+  return blocks ? static_cast<double>(seen) / blocks : 0.0;
+}
+
+void HeightGrid::keep_connected_to_ground(const std::vector<char>& inside, double ground,
+                                          double step) {
+  std::vector<char> known;
+  const std::vector<double> mean = medians(known, inside);
+  std::vector<char> reach(cells(), 0);
+  std::vector<std::pair<int, int>> stack;
+  for (int j = 0; j < ny_; ++j) {
+    for (int i = 0; i < nx_; ++i) {
+      if (known[index(i, j)] && mean[index(i, j)] < ground) {
+        reach[index(i, j)] = 1;
+        stack.push_back({i, j});
+      }
+    }
+  }
+  while (!stack.empty()) {
+    const auto [i, j] = stack.back();
+    stack.pop_back();
+    for (int dj = -1; dj <= 1; ++dj) {
+      for (int di = -1; di <= 1; ++di) {
+        const int a = i + di, b = j + dj;
+        if (a < 0 || b < 0 || a >= nx_ || b >= ny_) continue;
+        const std::size_t k = index(a, b);
+        if (reach[k] || !known[k]) continue;
+        if (std::abs(mean[k] - mean[index(i, j)]) > step) continue;
+        reach[k] = 1;
+        stack.push_back({a, b});
+      }
+    }
+  }
+  for (std::size_t k = 0; k < cells(); ++k) {
+    if (!reach[k]) returns_[k].clear();
+  }
+}
+
+}  // namespace tandem::sensing

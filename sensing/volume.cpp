@@ -1,0 +1,148 @@
+#include "sensing/volume.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "sensing/height_grid.hpp"
+
+namespace tandem::sensing {
+namespace {
+
+constexpr double kMinSeen = 0.5;        // below this share of cells seen: occluded
+constexpr double kWallThickness = 0.1;  // of a carrier's bed walls
+
+// The range noise as it shows in heights: the scatter of the returns off the walls'
+// tops about their known height. Only those above it count: a return near a top's
+// edge may be off a face below it, never above. -1 when too few tops are seen.
+double wall_top_noise(const Cloud& cloud, const BedPose& pose, const site::ContainerGeometry& bed) {
+  const double c = std::cos(pose.heading), s = std::sin(pose.heading);
+  const double top = bed.floor_m + bed.wall_m;
+  const double l = bed.length_m / 2, w = bed.width_m / 2;
+  std::vector<double> above;
+  for (const Point& p : cloud.points) {
+    if (p.z <= top || p.z > top + 0.3) continue;
+    const double dx = p.x - pose.x, dy = p.y - pose.y;
+    const double u = std::abs(dx * c + dy * s), v = std::abs(-dx * s + dy * c);
+    const bool on_wall = (u <= l + kWallThickness && v <= w + kWallThickness) && (u >= l || v >= w);
+    if (on_wall) above.push_back(p.z - top);
+  }
+  if (above.size() < 10) return -1;
+  // The median of the upper half of a normal scatter is 0.674 sigma.
+  const auto mid = above.begin() + static_cast<std::ptrdiff_t>(above.size() / 2);
+  std::nth_element(above.begin(), mid, above.end());
+  return *mid / 0.6745;
+}
+
+}  // namespace
+
+Volume bed_volume(const Cloud& cloud, const BedPose& pose, const site::ContainerGeometry& bed) {
+  // Returns within `rim` of a wall are left out: the far wall's inner face, pushed inward
+  // by range noise, would stand along it as soil. The margin follows the noise seen on
+  // the walls' tops: a sensor looking down at 50-60 degrees moves a return sideways by
+  // about 0.7 of its error in height, so 2.5 sigma in height is 3.5 sideways (and 1.5 cm
+  // for the bed's pose); 0.12 m when the tops are not seen. Those cells
+  // fill from the inside, but no higher than the lowest return along the wall there:
+  // soil at a wall buries its face, so what the sensor sees of the face or the soil
+  // beside it is at or above the soil (a heap's edge short of a corner would otherwise
+  // be filled to the heap's top).
+  constexpr double kCell = 0.1;
+  const double noise = wall_top_noise(cloud, pose, bed);
+  const double rim = noise < 0 ? 0.12 : std::clamp(0.015 + 2.5 * noise, 0.02, 0.15);
+  const double sigma = noise < 0 ? 0.05 : noise;
+  const int nx = static_cast<int>(std::lround(bed.length_m / kCell)),
+            ny = static_cast<int>(std::lround(bed.width_m / kCell));
+  HeightGrid grid(nx, ny);
+  std::vector<double> along_wall(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny),
+                                 std::numeric_limits<double>::infinity());
+  const double c = std::cos(pose.heading), s = std::sin(pose.heading);
+  const double top =
+      bed.floor_m + bed.wall_m + 1.2;  // higher than any heap: something above the bed
+  const double half_l = bed.length_m / 2, half_w = bed.width_m / 2;
+  for (const Point& p : cloud.points) {
+    const double dx = p.x - pose.x, dy = p.y - pose.y;
+    const double u = dx * c + dy * s, v = -dx * s + dy * c;
+    if (p.z < bed.floor_m - 0.3 || p.z > top) continue;  // below the floor, or over the bed
+    const int i = std::clamp(static_cast<int>((u + half_l) / kCell), 0, nx - 1),
+              j = std::clamp(static_cast<int>((v + half_w) / kCell), 0, ny - 1);
+    const bool near_wall = std::abs(u) > half_l - rim || std::abs(v) > half_w - rim;
+    if (near_wall && std::abs(u) <= half_l + rim && std::abs(v) <= half_w + rim) {
+      double& low = along_wall[grid.index(i, j)];
+      low = std::min(low, double(p.z));
+    }
+    if (near_wall) continue;
+    grid.add(i, j, (u + half_l) / kCell - i, (v + half_w) / kCell - j, p.z);
+  }
+  Volume out;
+  // Soil stands no steeper than 45 degrees: a cell rising faster than that above its
+  // neighbours holds returns off something else.
+  grid.drop_spikes(kCell, 3 * sigma);
+  std::vector<double> h = grid.surface_over_floor(bed.floor_m, sigma);
+  // The lowest of a few returns reads low by about a sigma; the soil half a cell from
+  // the wall may stand higher by a 35-degree slope.
+  const double slack = 2 * sigma + 0.5 * kCell * 0.7;
+  for (std::size_t k = 0; k < h.size(); ++k)
+    h[k] = std::min(h[k], std::max(bed.floor_m, along_wall[k] + slack));
+  for (double z : h) out.m3 += (z - bed.floor_m) * kCell * kCell;
+  // Whether the sensor saw the bed is judged on 0.3 m cells: finer than its ring
+  // spacing, empty cells would mean resolution, not occlusion.
+  out.seen = grid.coarse_seen(3);
+  // Something over the bed (a bucket) hides only what is under it; the bed counts as
+  // hidden when too little of it is seen.
+  out.occluded = out.seen < kMinSeen;
+  return out;
+}
+
+Volume pile_volume(const Cloud& cloud, const site::Place& zone, const Cloud* reference) {
+  // About the ring spacing of a 32-channel LiDAR at a pile 8-12 m away: finer cells are
+  // mostly empty, and filling them from their neighbours biases a small pile.
+  constexpr double kCell = 0.4;
+  const Box2 b = zone_bounds(zone.zone, 0.0);
+  const int nx = static_cast<int>(std::ceil((b.x1 - b.x0) / kCell)),
+            ny = static_cast<int>(std::ceil((b.y1 - b.y0) / kCell));
+  HeightGrid grid(nx, ny);
+  std::vector<char> inside(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), 0);
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      inside[grid.index(i, j)] =
+          site::point_in_polygon(zone.zone, {b.x0 + (i + 0.5) * kCell, b.y0 + (j + 0.5) * kCell});
+    }
+  }
+  auto fill = [&](const Cloud& from, HeightGrid& into) {
+    for (const Point& p : from.points) {
+      if (p.x < b.x0 || p.y < b.y0 || p.x >= b.x1 || p.y >= b.y1 || p.z < -2 || p.z > 6) continue;
+      into.add(static_cast<int>((p.x - b.x0) / kCell), static_cast<int>((p.y - b.y0) / kCell), p.z);
+    }
+  };
+  fill(cloud, grid);
+  // Soil rises from the ground in slopes no steeper than its angle of repose: a 0.2 m
+  // cell more than 0.35 m above its neighbour is a machine, not soil.
+  grid.keep_connected_to_ground(inside, 0.15, 0.35);
+  Volume out;
+  const std::vector<double> h = grid.surface(inside);
+  out.seen = grid.coarse_seen(2);
+  std::vector<double> ref(h.size(), 0.0);
+  if (reference != nullptr) {
+    HeightGrid r(nx, ny);
+    fill(*reference, r);
+    ref = r.surface(inside);
+  }
+  // Each cell counts with the share of it inside the zone (4 x 4 samples): cells cut by
+  // the zone's edge would otherwise add or drop whole cells of ground.
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      int in = 0;
+      for (int sj = 0; sj < 4; ++sj) {
+        for (int si = 0; si < 4; ++si) {
+          in += site::point_in_polygon(zone.zone, {b.x0 + (i + (si + 0.5) / 4) * kCell,
+                                                   b.y0 + (j + (sj + 0.5) / 4) * kCell});
+        }
+      }
+      if (in > 0) out.m3 += (h[grid.index(i, j)] - ref[grid.index(i, j)]) * kCell * kCell * in / 16;
+    }
+  }
+  out.occluded = out.seen < kMinSeen;
+  return out;
+}
+
+}  // namespace tandem::sensing

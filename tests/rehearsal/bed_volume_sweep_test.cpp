@@ -1,0 +1,166 @@
+// Soil in a truck's bed as sensing measures it, over loads no fixture holds: random
+// heaps dropped into the twin's bed, scanned by the site's LiDARs at several noise
+// and dropout levels. The twin's bed holds the true volume; sensing sees the cloud only.
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "rehearsal/sensing_loop.hpp"
+#include "sensing/flag_rules.hpp"
+#include "sensing/volume.hpp"
+#include "site/site_loader.hpp"
+#include "twin/lidar.hpp"
+#include "twin/ray_caster.hpp"
+#include "twin/record_commands.hpp"
+#include "twin/world.hpp"
+
+namespace tandem::rehearsal {
+namespace {
+
+template <typename T>
+const T& rec(const site::Site& s, const char* model, const char* name) {
+  return std::get<T>(s.find_record(model, name)->value);
+}
+
+struct Reading {
+  int heaps = 0;
+  double noise = 0, dropout = 0;
+  double truth = 0, read = 0;
+  double corner_off = 0;  ///< how far the estimated bed's corners lie from the true ones
+  [[nodiscard]] double error() const { return read - truth; }
+};
+
+// `scenes` loads of 1-6 heaps (0.1-0.9 m3 each, anywhere in the bed), the noises and
+// dropouts taken in turn; each scanned by every sensor of the site and read by the
+// SENSING_LOADED_FLG rule.
+std::vector<Reading> read_random_loads(const std::vector<double>& noises,
+                                       const std::vector<double>& dropouts, int scenes,
+                                       std::uint64_t seed) {
+  const site::Site site = *site::load_site_file("assets/sites/paper_site.json").site;
+  twin::World world(site, {});
+  auto run = [&](hal::Machine& m, const hal::CommandBody& body) {
+    const hal::CommandId id = m.send({body, false});
+    while (m.status(id).state == hal::CommandState::kRunning) world.step();
+    EXPECT_EQ(m.status(id).state, hal::CommandState::kSucceeded) << m.status(id).reason;
+  };
+  run(world.machine("zx200"),
+      twin::pose_command(rec<site::JointPose>(site, "zx200", "initial_pose")));
+  hal::Machine& truck = world.machine("mst110cr_2");
+  run(truck, twin::path_command(rec<site::Waypoints>(site, "mst110cr_2", "LOAD_PATH")));
+  run(truck,
+      hal::Swing{rec<site::TargetAngle>(site, "mst110cr_2", "SWING_ANGLE_LOADING").target_angle});
+  const twin::WorldState empty = world.snapshot();
+
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> along(-1.4, 1.4), across(-0.7, 0.7), radius(0.3, 0.7),
+      share(0.1, 0.9);
+  std::vector<Reading> out;
+  for (int k = 0; k < scenes; ++k) {
+    Reading r;
+    r.noise = noises[static_cast<std::size_t>(k) % noises.size()];
+    r.dropout =
+        dropouts[static_cast<std::size_t>(k / static_cast<int>(noises.size())) % dropouts.size()];
+    twin::WorldState s = empty;
+    r.heaps = 1 + static_cast<int>(rng() % 6);
+    for (int h = 0; h < r.heaps; ++h)
+      (void)s.carriers.at(0).bed.receive(along(rng), across(rng), radius(rng), share(rng));
+    world.restore(s);
+    r.truth = world.machine("mst110cr_2").state().bed_soil_m3;
+    sensing::Cloud cloud;
+    const twin::RayCaster caster(world.scene_view());
+    for (site::LidarSpec l : site.sensors) {
+      l.noise_m = r.noise;
+      l.dropout = r.dropout;
+      add_scan(cloud, twin::scan(world, caster, l, rng));
+    }
+    sensing::FlagEvaluator evaluator(site);
+    const std::optional<sensing::FlagReading> reading =
+        evaluator.evaluate_flag("SENSING_LOADED_FLG", cloud);
+    EXPECT_TRUE(reading && reading->m3) << "scene " << k;
+    r.read = reading && reading->m3 ? *reading->m3 : 0;
+    // The bed's pose as sensing found it, against the twin's.
+    const site::SensingRule& rule = *site.find_default_flag("SENSING_LOADED_FLG")->rule;
+    const sensing::Presence truck_seen =
+        sensing::machine_in_zone(cloud, *site.find_place(rule.place), rule);
+    EXPECT_TRUE(truck_seen.cluster) << "scene " << k;
+    if (truck_seen.cluster) {
+      const sensing::BedPose pose =
+          sensing::estimate_bed(cloud, *truck_seen.cluster, *rule.container);
+      const twin::Frame f = world.scene_view().beds.at(0).frame;
+      const double turn =
+          std::remainder(pose.heading - std::atan2(f.axis[0].y, f.axis[0].x), 2 * M_PI);
+      const double half_diagonal =
+          std::hypot(rule.container->length_m, rule.container->width_m) / 2;
+      r.corner_off =
+          std::hypot(pose.x - f.origin.x, pose.y - f.origin.y) + std::abs(turn) * half_diagonal;
+    }
+    out.push_back(r);
+  }
+  return out;
+}
+
+bool within(const Reading& r, double rel, double abs_m3) {
+  return std::abs(r.error()) <= std::max(rel * r.truth, abs_m3);
+}
+
+// Prints each reading and what they come to: how many lie within max(`rel` of the
+// truth, `abs_m3`), the rms relative error of the loads of 0.5 m3 or more (smaller ones
+// are judged by `abs_m3`), the farthest a bed's corner was placed.
+struct Summary {
+  int within = 0;
+  double rms = 0, worst_corner = 0;
+};
+Summary report(const std::vector<Reading>& readings, double rel, double abs_m3) {
+  Summary s;
+  double sum2 = 0;
+  int loads = 0;
+  for (std::size_t k = 0; k < readings.size(); ++k) {
+    const Reading& r = readings[k];
+    const bool ok = within(r, rel, abs_m3);
+    s.within += ok;
+    if (r.truth >= 0.5) {
+      sum2 += (r.error() / r.truth) * (r.error() / r.truth);
+      ++loads;
+    }
+    s.worst_corner = std::max(s.worst_corner, r.corner_off);
+    std::printf(
+        "scene %2zu: %d heaps, noise %.3f m, dropout %.2f: %.3f m3 read, %.3f true "
+        "(%+.2f%%), corners %.3f m off%s\n",
+        k, r.heaps, r.noise, r.dropout, r.read, r.truth, 100 * r.error() / r.truth, r.corner_off,
+        ok ? "" : "  <-- outside");
+  }
+  s.rms = loads ? std::sqrt(sum2 / loads) : 0;
+  std::printf(
+      "%d of %zu within max(%.0f%%, %.2f m3); rms %.2f%% over %d loads >= 0.5 m3; "
+      "corners at most %.3f m off\n",
+      s.within, readings.size(), 100 * rel, abs_m3, 100 * s.rms, loads, s.worst_corner);
+  return s;
+}
+
+// Up to 2 cm of range noise (a survey-grade 32-channel sensor is 1-3 cm): the issue's
+// 2% holds for nearly every load, and none is off by more than 3%.
+TEST(BedVolume, WithinTwoPercentOverRandomLoadsUpToTwoCentimetresOfNoise) {
+  const std::vector<Reading> r = read_random_loads({0.005, 0.01, 0.02}, {0.01, 0.2, 0.4}, 60, 2026);
+  const Summary two = report(r, 0.02, 0.03);
+  EXPECT_GE(two.within, 57);  // 95%
+  EXPECT_LT(two.rms, 0.015);
+  EXPECT_LT(two.worst_corner, 0.03);
+  for (const Reading& x : r) EXPECT_TRUE(within(x, 0.03, 0.03)) << x.read << " vs " << x.truth;
+}
+
+// 5 cm of range noise (a poor sensor, or rain): the strips along the walls left out
+// to keep the walls' faces out of the soil are wide, and filled from inside.
+TEST(BedVolume, WithinFourPercentRmsAtFiveCentimetresOfNoise) {
+  const std::vector<Reading> r = read_random_loads({0.05}, {0.01, 0.2, 0.4}, 24, 2027);
+  const Summary s = report(r, 0.10, 0.05);
+  EXPECT_EQ(s.within, static_cast<int>(r.size()));
+  EXPECT_LT(s.rms, 0.04);
+  EXPECT_LT(s.worst_corner, 0.05);
+}
+
+}  // namespace
+}  // namespace tandem::rehearsal
