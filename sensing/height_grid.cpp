@@ -74,18 +74,46 @@ std::vector<double> HeightGrid::surface(const std::vector<char>& inside) const {
   return h;
 }
 
-bool HeightGrid::fitted_height(int i, int j, double floor, double noise, double& h) const {
-  constexpr double kWidest = 3.5, kRadii[] = {1.5, 2.5, kWidest};
+struct HeightGrid::FitScratch {
+  std::vector<PlaneSample> near, all, flank;
+  // Sums of the returns' heights and counts over cells [0, i) x [0, j), at
+  // j * (nx + 1) + i: any block's in four lookups.
+  std::vector<double> height_sums, counts;
+};
+
+bool HeightGrid::fitted_height(int i, int j, double floor, double noise, FitScratch& scratch,
+                               double& h) const {
+  constexpr double kWidest = 3.5, kRadii[] = {1.5, 2.0, 2.5, 3.0, kWidest};
   constexpr std::size_t kFewest = 6;  // returns to fit a plane to
   constexpr double kSpread = 0.2;     // cells across a line of returns that fix a tilt
   const double band = 3 * noise;      // a return this close to the floor may be floor
   // Off a plane by more than three sigma is a stray, but no closer than 5 cm: a plane
   // across a heap's crest or toe misses its returns by that much.
   const double stray = std::max(3 * noise, 0.05);
+  // The floor where the returns all around (within 3 cells) average to it within three
+  // standard errors, either way so that the floor's noise stays two-sided.
+  {
+    constexpr int kAround = 3;
+    const int i0 = std::max(0, i - kAround), i1 = std::min(nx_, i + kAround + 1),
+              j0 = std::max(0, j - kAround), j1 = std::min(ny_, j + kAround + 1);
+    const auto block = [&](const std::vector<double>& t) {
+      const auto at = [&](int a, int b) {
+        return t[static_cast<std::size_t>(b) * static_cast<std::size_t>(nx_ + 1) +
+                 static_cast<std::size_t>(a)];
+      };
+      return at(i1, j1) - at(i0, j1) - at(i1, j0) + at(i0, j0);
+    };
+    const double n = block(scratch.counts);
+    if (n >= kFewest &&
+        std::abs(block(scratch.height_sums) / n - floor) <= 3 * noise / std::sqrt(n)) {
+      h = floor;
+      return true;
+    }
+  }
   const double cx = i + 0.5, cy = j + 0.5;
   // Every return within the widest radius, with its squared distance (as `w`).
-  std::vector<PlaneSample> near;
-  double sum = 0;
+  std::vector<PlaneSample>& near = scratch.near;
+  near.clear();
   const int reach = static_cast<int>(std::ceil(kWidest));
   for (int b = std::max(0, j - reach); b <= std::min(ny_ - 1, j + reach); ++b) {
     for (int a = std::max(0, i - reach); a <= std::min(nx_ - 1, i + reach); ++a) {
@@ -93,16 +121,10 @@ bool HeightGrid::fitted_height(int i, int j, double floor, double noise, double&
         const double x = a + r.fx - cx, y = b + r.fy - cy;
         if (x * x + y * y >= kWidest * kWidest) continue;
         near.push_back({x, y, r.z, x * x + y * y});
-        sum += r.z;
       }
     }
   }
-  if (near.size() >= kFewest && std::abs(sum / static_cast<double>(near.size()) - floor) <=
-                                    3 * noise / std::sqrt(static_cast<double>(near.size()))) {
-    h = floor;
-    return true;
-  }
-  std::vector<PlaneSample> all, flank;
+  std::vector<PlaneSample>&all = scratch.all, &flank = scratch.flank;
   for (const double radius : kRadii) {
     all.clear();
     for (const PlaneSample& p : near) {
@@ -142,9 +164,26 @@ bool HeightGrid::fitted_height(int i, int j, double floor, double noise, double&
 std::vector<double> HeightGrid::surface_over_floor(double floor, double noise) const {
   std::vector<double> h(cells(), 0.0);
   std::vector<char> done(cells(), 0);
+  FitScratch scratch;
+  const std::size_t stride = static_cast<std::size_t>(nx_ + 1);
+  scratch.height_sums.assign(stride * static_cast<std::size_t>(ny_ + 1), 0.0);
+  scratch.counts.assign(stride * static_cast<std::size_t>(ny_ + 1), 0.0);
+  for (int j = 0; j < ny_; ++j) {
+    for (int i = 0; i < nx_; ++i) {
+      double z = 0;
+      for (const Return& r : returns_[index(i, j)]) z += r.z;
+      const std::size_t at =
+          static_cast<std::size_t>(j + 1) * stride + static_cast<std::size_t>(i + 1);
+      scratch.height_sums[at] = z + scratch.height_sums[at - 1] + scratch.height_sums[at - stride] -
+                                scratch.height_sums[at - stride - 1];
+      scratch.counts[at] = static_cast<double>(returns_[index(i, j)].size()) +
+                           scratch.counts[at - 1] + scratch.counts[at - stride] -
+                           scratch.counts[at - stride - 1];
+    }
+  }
   for (int j = 0; j < ny_; ++j) {
     for (int i = 0; i < nx_; ++i)
-      done[index(i, j)] = fitted_height(i, j, floor, noise, h[index(i, j)]);
+      done[index(i, j)] = fitted_height(i, j, floor, noise, scratch, h[index(i, j)]);
   }
   fill_onion(h, done, {});
   return h;

@@ -26,10 +26,10 @@ class HeightGrid {
 
   /// Heights over a container's floor at height `floor`, from returns whose heights
   /// scatter by `noise` (one sigma). Each cell's height is that of a plane fitted to
-  /// the returns around its centre (moving least squares, within 1.5 cells, or 2.5 or
-  /// 3.5 where too few returns fix a plane): a cell's median lies wherever its returns
-  /// happened to fall, on a 35-degree flank 3.5 cm off for half a cell, and a gap
-  /// filled from two such cells tilts the wrong way. Besides:
+  /// the returns around its centre (moving least squares, within 1.5 cells, or up to 3.5
+  /// in half-cell steps where too few returns fix a plane): a cell's median lies wherever its
+  /// returns happened to fall, on a 35-degree flank 3.5 cm off for half a cell, and a gap filled
+  /// from two such cells tilts the wrong way. Besides:
   /// - Where the returns within 3.5 cells average to the floor within three standard
   ///   errors, either way, the cell is the floor: its height is known, and a few
   ///   noisy returns fitted one cell at a time would each stand off it.
@@ -84,8 +84,11 @@ class HeightGrid {
   // Fills the cells of `inside` not `known` onion-wise (see `surface`).
   void fill_onion(std::vector<double>& h, std::vector<char> known,
                   const std::vector<char>& inside) const;
+  // Buffers `fitted_height` reuses from cell to cell.
+  struct FitScratch;
   // The height over the floor at cell (i, j) from the returns around it, if they fix it.
-  [[nodiscard]] bool fitted_height(int i, int j, double floor, double noise, double& h) const;
+  [[nodiscard]] bool fitted_height(int i, int j, double floor, double noise, FitScratch& scratch,
+                                   double& h) const;
 
   int nx_, ny_;
   std::vector<std::vector<Return>> returns_;
