@@ -11,7 +11,8 @@ struct BedPose {
 };
 
 /// The bed of the carrier whose points are `cluster`: its long axis from the points'
-/// spread, the cab end by height, the bed from the other end.
+/// spread, the cab end by height; then the heading and centre that put the most wall
+/// tops on the bed's outline, refined on the walls' inner faces where seen.
 [[nodiscard]] BedPose estimate_bed(const Cloud& cloud, const Cluster& cluster,
                                    const site::ContainerGeometry& bed);
 

@@ -13,13 +13,17 @@ struct Volume {
   bool occluded = false;  ///< too little seen, or something hangs over it
 };
 
-/// Soil in a bed: a 0.1 m height grid over the inside, gaps filled from their
-/// neighbours, minus the floor.
+/// Soil in a bed at `pose`: a 0.1 m grid over its inside (less a strip along the walls
+/// as wide as the noise seen on their tops), each cell's height from the returns around
+/// it over the floor (`HeightGrid::surface_over_floor`), capped along each wall by the
+/// lowest return seen against it; minus the floor.
 [[nodiscard]] Volume bed_volume(const Cloud& cloud, const BedPose& pose,
                                 const site::ContainerGeometry& bed);
 
-/// Soil in a pile over the zone: a 0.2 m height grid, gaps filled, minus `reference`
-/// (the ground datum, or an empty-site cloud's heights when given).
+/// Soil in a pile over the zone: a 0.2 m grid, each cell's height from the returns
+/// around it over the ground datum (`HeightGrid::surface_over_floor`), cells cut by the
+/// zone's edge counting with their share inside; or, given an empty-site cloud as
+/// `reference`, cell medians filled, minus the reference's.
 [[nodiscard]] Volume pile_volume(const Cloud& cloud, const site::Place& zone,
                                  const Cloud* reference = nullptr);
 
