@@ -158,6 +158,38 @@ bool HeightGrid::fitted_height(int i, int j, double floor, double noise, FitScra
     h = std::max(z, floor - 3 * se);
     return true;
   }
+  // Too few returns around to fix a plane (a strip along a wall hidden behind a heap,
+  // seen past only by one ring): the tilt from the returns within 8 cells, the level
+  // from those within reach. Filling from the nearest cells instead carries the ring's
+  // height unchanged across the strip, which on a heap sloping down to the wall reads
+  // it high.
+  if (near.empty()) return false;
+  constexpr double kFarthest = 8;
+  const int far_reach = static_cast<int>(std::ceil(kFarthest));
+  all.clear();
+  for (int b = std::max(0, j - far_reach); b <= std::min(ny_ - 1, j + far_reach); ++b) {
+    for (int a = std::max(0, i - far_reach); a <= std::min(nx_ - 1, i + far_reach); ++a) {
+      for (const Return& r : returns_[index(a, b)]) {
+        const double x = a + r.fx - cx, y = b + r.fy - cy, d2 = x * x + y * y;
+        if (d2 >= kFarthest * kFarthest) continue;
+        const double q = 1 - d2 / (kFarthest * kFarthest);
+        all.push_back({x, y, r.z, q * q});
+      }
+    }
+  }
+  if (all.size() < kFewest) return false;
+  const std::optional<Plane> wide = fit_plane_robustly(all, kSpread, stray);
+  if (!wide) return false;
+  double sw = 0, offset = 0, top = -1e18;
+  for (const PlaneSample& p : near) {
+    const double q = 1 - p.w / (kWidest * kWidest), w = q * q;
+    sw += w;
+    offset += w * (p.z - (wide->at + wide->dx * p.x + wide->dy * p.y));
+    top = std::max(top, p.z);
+  }
+  if (sw <= 0) return false;
+  h = std::max(floor, std::min(top, wide->at + offset / sw));
+  return true;
   return false;
 }
 

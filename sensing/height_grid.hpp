@@ -39,7 +39,9 @@ class HeightGrid {
   ///   error on a small load.
   /// - No plane rises above the highest return it was fitted to, nor reaches further
   ///   below the floor than its noise (a flank carried past its toe).
-  /// Cells with too few returns around fill onion-wise.
+  /// - Where too few returns lie within 3.5 cells to fix a plane, the tilt of the
+  ///   returns within 8 cells at the level of the nearest.
+  /// Cells with no return within 3.5 cells fill onion-wise.
   [[nodiscard]] std::vector<double> surface_over_floor(double floor, double noise) const;
 
   /// Clears cells whose median stands above the median of the cells around them (up
