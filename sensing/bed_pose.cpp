@@ -189,7 +189,7 @@ BedPose estimate_bed(const Cloud& cloud, const Cluster& c, const site::Container
   // the heading and centre that explain the most win. Points of soil heaped to wall
   // height fall between the lines and do not count. Coarse then fine: 2 degree steps
   // over +-17 degrees, then 0.15 degree steps.
-  constexpr double kWallHalf = 0.05;  // walls 0.1 m thick: their tops' centre lines
+  constexpr double kWallHalf = kBedWallThickness / 2;  // the tops' centre lines
   Alignment tops{heading, rear + bed.length_m / 2, 0, -1};
   if (rim.size() >= 20) {
     const LineModel model{bed.length_m / 2 + kWallHalf, bed.width_m / 2 + kWallHalf, 0.05, 2.0};
@@ -200,11 +200,10 @@ BedPose estimate_bed(const Cloud& cloud, const Cluster& c, const site::Container
   // scatter by the range noise only), so a narrower band and finer steps near the tops'
   // answer. The band is wider than a face's noise would need so that a pose still a
   // few centimetres off at the ends finds them.
-  const double top = bed.floor_m + bed.wall_m;
   std::vector<std::size_t> faces;
   for (std::size_t k : c.members) {
     const double z = cloud.points[k].z;
-    if (z > bed.floor_m + 0.03 && z < top - 0.02) faces.push_back(k);
+    if (z > bed.floor_m + 0.03 && z < wall_top - 0.02) faces.push_back(k);
   }
   Alignment best = tops;
   if (faces.size() >= 20) {

@@ -5,6 +5,9 @@
 
 namespace tandem::sensing {
 
+/// How thick a carrier's bed walls are taken to be (the site states the inside only).
+inline constexpr double kBedWallThickness = 0.1;
+
 struct BedPose {
   double x = 0, y = 0;  ///< centre of the bed
   double heading = 0;   ///< along the bed, from the tailgate toward the cab

@@ -26,13 +26,13 @@ class HeightGrid {
 
   /// Heights over a container's floor at height `floor`, from returns whose heights
   /// scatter by `noise` (one sigma). Each cell's height is that of a plane fitted to
-  /// the returns around its centre (moving least squares, within 1.5 cells, or up to 3.5
-  /// in half-cell steps where too few returns fix a plane): a cell's median lies wherever its
-  /// returns happened to fall, on a 35-degree flank 3.5 cm off for half a cell, and a gap filled
-  /// from two such cells tilts the wrong way. Besides:
-  /// - Where the returns within 3.5 cells average to the floor within three standard
-  ///   errors, either way, the cell is the floor: its height is known, and a few
-  ///   noisy returns fitted one cell at a time would each stand off it.
+  /// the returns around its centre (moving least squares, within 1.5 cells, or up to
+  /// 3.5 in half-cell steps where too few returns fix a plane): a cell's median lies
+  /// wherever its returns happened to fall, on a 35-degree flank 3.5 cm off for half a
+  /// cell, and a gap filled from two such cells tilts the wrong way. Besides:
+  /// - Where the returns of the 7 x 7 cells around average to the floor within three
+  ///   standard errors, either way, the cell is the floor: its height is known, and a
+  ///   few noisy returns fitted one cell at a time would each stand off it.
   /// - At a heap's toe (returns on the floor and on a flank around the cell) the
   ///   flank's own plane, when lower: a plane across the crease where a slope meets
   ///   the floor lies above it, and along the whole toe line that is most of the

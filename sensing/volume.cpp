@@ -9,8 +9,7 @@
 namespace tandem::sensing {
 namespace {
 
-constexpr double kMinSeen = 0.5;        // below this share of cells seen: occluded
-constexpr double kWallThickness = 0.1;  // of a carrier's bed walls
+constexpr double kMinSeen = 0.5;  // below this share of cells seen: occluded
 
 // The range noise as it shows in heights: the scatter of the returns off the walls'
 // tops about their known height. Only those above it count: a return near a top's
@@ -24,7 +23,8 @@ double wall_top_noise(const Cloud& cloud, const BedPose& pose, const site::Conta
     if (p.z <= top || p.z > top + 0.3) continue;
     const double dx = p.x - pose.x, dy = p.y - pose.y;
     const double u = std::abs(dx * c + dy * s), v = std::abs(-dx * s + dy * c);
-    const bool on_wall = (u <= l + kWallThickness && v <= w + kWallThickness) && (u >= l || v >= w);
+    const bool on_wall =
+        (u <= l + kBedWallThickness && v <= w + kBedWallThickness) && (u >= l || v >= w);
     if (on_wall) above.push_back(p.z - top);
   }
   if (above.size() < 10) return -1;
