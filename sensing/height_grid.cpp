@@ -75,63 +75,76 @@ std::vector<double> HeightGrid::surface(const std::vector<char>& inside) const {
 }
 
 struct HeightGrid::FitScratch {
-  std::vector<PlaneSample> near, all, flank;
+  std::vector<PlaneSample> near, far, all, flank;
   // Sums of the returns' heights and counts over cells [0, i) x [0, j), at
   // j * (nx + 1) + i: any block's in four lookups.
   std::vector<double> height_sums, counts;
 };
 
-bool HeightGrid::fitted_height(int i, int j, double floor, double noise, FitScratch& scratch,
-                               double& h) const {
-  constexpr double kWidest = 3.5, kRadii[] = {1.5, 2.0, 2.5, 3.0, kWidest};
-  constexpr std::size_t kFewest = 6;  // returns to fit a plane to
-  constexpr double kSpread = 0.2;     // cells across a line of returns that fix a tilt
-  const double band = 3 * noise;      // a return this close to the floor may be floor
-  // Off a plane by more than three sigma is a stray, but no closer than 5 cm: a plane
-  // across a heap's crest or toe misses its returns by that much.
-  const double stray = std::max(3 * noise, 0.05);
-  // The floor where the returns all around (within 3 cells) average to it within three
-  // standard errors, either way so that the floor's noise stays two-sided.
-  {
-    constexpr int kAround = 3;
-    const int i0 = std::max(0, i - kAround), i1 = std::min(nx_, i + kAround + 1),
-              j0 = std::max(0, j - kAround), j1 = std::min(ny_, j + kAround + 1);
-    const auto block = [&](const std::vector<double>& t) {
-      const auto at = [&](int a, int b) {
-        return t[static_cast<std::size_t>(b) * static_cast<std::size_t>(nx_ + 1) +
-                 static_cast<std::size_t>(a)];
-      };
-      return at(i1, j1) - at(i0, j1) - at(i1, j0) + at(i0, j0);
-    };
-    const double n = block(scratch.counts);
-    if (n >= kFewest &&
-        std::abs(block(scratch.height_sums) / n - floor) <= 3 * noise / std::sqrt(n)) {
-      h = floor;
-      return true;
-    }
+namespace {
+
+constexpr std::size_t kFewest = 6;  // returns to fit a plane to
+constexpr double kSpread = 0.2;     // cells across a line of returns that fix a tilt
+
+// The samples of `near` (squared distances in `w`) within `radius`, weighted by
+// (1 - d^2 / r^2)^2.
+void weigh(const std::vector<PlaneSample>& near, double radius, std::vector<PlaneSample>& out) {
+  out.clear();
+  for (const PlaneSample& p : near) {
+    if (p.w >= radius * radius) continue;
+    const double q = 1 - p.w / (radius * radius);
+    out.push_back({p.x, p.y, p.z, q * q});
   }
+}
+
+}  // namespace
+
+void HeightGrid::returns_around(int i, int j, double radius, std::vector<PlaneSample>& out) const {
+  out.clear();
   const double cx = i + 0.5, cy = j + 0.5;
-  // Every return within the widest radius, with its squared distance (as `w`).
-  std::vector<PlaneSample>& near = scratch.near;
-  near.clear();
-  const int reach = static_cast<int>(std::ceil(kWidest));
+  const int reach = static_cast<int>(std::ceil(radius));
   for (int b = std::max(0, j - reach); b <= std::min(ny_ - 1, j + reach); ++b) {
     for (int a = std::max(0, i - reach); a <= std::min(nx_ - 1, i + reach); ++a) {
       for (const Return& r : returns_[index(a, b)]) {
         const double x = a + r.fx - cx, y = b + r.fy - cy;
-        if (x * x + y * y >= kWidest * kWidest) continue;
-        near.push_back({x, y, r.z, x * x + y * y});
+        if (x * x + y * y < radius * radius) out.push_back({x, y, r.z, x * x + y * y});
       }
     }
   }
-  std::vector<PlaneSample>&all = scratch.all, &flank = scratch.flank;
+}
+
+bool HeightGrid::floor_around(int i, int j, double floor, double noise,
+                              const FitScratch& scratch) const {
+  constexpr int kAround = 3;
+  const int i0 = std::max(0, i - kAround), i1 = std::min(nx_, i + kAround + 1),
+            j0 = std::max(0, j - kAround), j1 = std::min(ny_, j + kAround + 1);
+  const auto block = [&](const std::vector<double>& t) {
+    const auto at = [&](int a, int b) {
+      return t[static_cast<std::size_t>(b) * static_cast<std::size_t>(nx_ + 1) +
+               static_cast<std::size_t>(a)];
+    };
+    return at(i1, j1) - at(i0, j1) - at(i1, j0) + at(i0, j0);
+  };
+  const double n = block(scratch.counts);
+  return n >= kFewest &&
+         std::abs(block(scratch.height_sums) / n - floor) <= 3 * noise / std::sqrt(n);
+}
+
+bool HeightGrid::fitted_height(int i, int j, double floor, double noise, FitScratch& scratch,
+                               double& h) const {
+  constexpr double kWidest = 3.5, kRadii[] = {1.5, 2.0, 2.5, 3.0, kWidest};
+  const double band = 3 * noise;  // a return this close to the floor may be floor
+  // Off a plane by more than three sigma is a stray, but no closer than 5 cm: a plane
+  // across a heap's crest or toe misses its returns by that much.
+  const double stray = std::max(3 * noise, 0.05);
+  if (floor_around(i, j, floor, noise, scratch)) {
+    h = floor;
+    return true;
+  }
+  std::vector<PlaneSample>&near = scratch.near, &all = scratch.all, &flank = scratch.flank;
+  returns_around(i, j, kWidest, near);
   for (const double radius : kRadii) {
-    all.clear();
-    for (const PlaneSample& p : near) {
-      if (p.w >= radius * radius) continue;
-      const double q = 1 - p.w / (radius * radius);
-      all.push_back({p.x, p.y, p.z, q * q});
-    }
+    weigh(near, radius, all);
     if (all.size() < kFewest) continue;
     const std::optional<Plane> around = fit_plane_robustly(all, kSpread, stray);
     if (!around) continue;
@@ -165,32 +178,21 @@ bool HeightGrid::fitted_height(int i, int j, double floor, double noise, FitScra
   // it high.
   if (near.empty()) return false;
   constexpr double kFarthest = 8;
-  const int far_reach = static_cast<int>(std::ceil(kFarthest));
-  all.clear();
-  for (int b = std::max(0, j - far_reach); b <= std::min(ny_ - 1, j + far_reach); ++b) {
-    for (int a = std::max(0, i - far_reach); a <= std::min(nx_ - 1, i + far_reach); ++a) {
-      for (const Return& r : returns_[index(a, b)]) {
-        const double x = a + r.fx - cx, y = b + r.fy - cy, d2 = x * x + y * y;
-        if (d2 >= kFarthest * kFarthest) continue;
-        const double q = 1 - d2 / (kFarthest * kFarthest);
-        all.push_back({x, y, r.z, q * q});
-      }
-    }
-  }
+  returns_around(i, j, kFarthest, scratch.far);
+  weigh(scratch.far, kFarthest, all);
   if (all.size() < kFewest) return false;
   const std::optional<Plane> wide = fit_plane_robustly(all, kSpread, stray);
   if (!wide) return false;
+  weigh(near, kWidest, flank);
   double sw = 0, offset = 0, top = -1e18;
-  for (const PlaneSample& p : near) {
-    const double q = 1 - p.w / (kWidest * kWidest), w = q * q;
-    sw += w;
-    offset += w * (p.z - (wide->at + wide->dx * p.x + wide->dy * p.y));
+  for (const PlaneSample& p : flank) {
+    sw += p.w;
+    offset += p.w * (p.z - (wide->at + wide->dx * p.x + wide->dy * p.y));
     top = std::max(top, p.z);
   }
   if (sw <= 0) return false;
   h = std::max(floor, std::min(top, wide->at + offset / sw));
   return true;
-  return false;
 }
 
 std::vector<double> HeightGrid::surface_over_floor(double floor, double noise) const {

@@ -9,6 +9,8 @@
 
 namespace tandem::sensing {
 
+struct PlaneSample;
+
 class HeightGrid {
  public:
   HeightGrid(int nx, int ny);
@@ -88,6 +90,12 @@ class HeightGrid {
                   const std::vector<char>& inside) const;
   // Buffers `fitted_height` reuses from cell to cell.
   struct FitScratch;
+  // The returns within `radius` of cell (i, j)'s centre, relative to it (in cells),
+  // each with its squared distance as `w`.
+  void returns_around(int i, int j, double radius, std::vector<PlaneSample>& out) const;
+  // Whether the returns of the 7 x 7 cells around (i, j) average to the floor.
+  [[nodiscard]] bool floor_around(int i, int j, double floor, double noise,
+                                  const FitScratch& scratch) const;
   // The height over the floor at cell (i, j) from the returns around it, if they fix it.
   [[nodiscard]] bool fitted_height(int i, int j, double floor, double noise, FitScratch& scratch,
                                    double& h) const;
