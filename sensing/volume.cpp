@@ -63,10 +63,11 @@ Volume bed_volume(const Cloud& cloud, const BedPose& pose, const site::Container
     const double dx = p.x - pose.x, dy = p.y - pose.y;
     const double u = dx * c + dy * s, v = -dx * s + dy * c;
     if (p.z < bed.floor_m - 0.3 || p.z > top) continue;  // below the floor, or over the bed
+    if (std::abs(u) > half_l + rim || std::abs(v) > half_w + rim) continue;  // off the bed
     const int i = std::clamp(static_cast<int>((u + half_l) / kCell), 0, nx - 1),
               j = std::clamp(static_cast<int>((v + half_w) / kCell), 0, ny - 1);
     const bool near_wall = std::abs(u) > half_l - rim || std::abs(v) > half_w - rim;
-    if (near_wall && std::abs(u) <= half_l + rim && std::abs(v) <= half_w + rim) {
+    if (near_wall) {
       double& low = along_wall[grid.index(i, j)];
       low = std::min(low, double(p.z));
     }

@@ -90,6 +90,28 @@ TEST(FixtureVolumes, EveryKnownVolumeIsWithinTolerance) {
   EXPECT_GE(checked, 16) << "fixtures lost their volumes";
 }
 
+// Returns far off (a stray reflection, a corrupt writer's 1e30) change nothing: they
+// lie outside every zone and bed, and must not be turned into grid cells.
+TEST(FixtureVolumes, ReturnsFarOffChangeNothing) {
+  const Cloud clean = read_pcd("tests/fixtures/sensing/one_bucket.pcd");
+  Cloud dirty = clean;
+  for (const float far : {1e30f, -1e25f, 3e9f}) {
+    dirty.points.push_back({far, -6.5f, 2.0f});
+    dirty.points.push_back({1.5f, far, 1.9f});
+    dirty.points.push_back({far, far, 0.5f});
+  }
+  FlagEvaluator a(paper_site()), b(paper_site());
+  const std::vector<FlagReading> want = a.evaluate(clean), got = b.evaluate(dirty);
+  ASSERT_EQ(want.size(), got.size());
+  for (std::size_t k = 0; k < want.size(); ++k) {
+    EXPECT_EQ(got[k].value, want[k].value) << want[k].flag;
+    if (want[k].m3) {
+      ASSERT_TRUE(got[k].m3) << want[k].flag;
+      EXPECT_NEAR(*got[k].m3, *want[k].m3, 1e-9) << want[k].flag;
+    }
+  }
+}
+
 Cloud small_cloud() {
   Cloud c;
   c.sensor = Origin{1, 2, 3};
