@@ -75,6 +75,30 @@ std::vector<Cluster> clusters_near(const Cloud& cloud, const std::vector<site::P
   return out;
 }
 
+namespace {
+
+// The middle of a cluster's footprint: of its extent along and across its long axis.
+// The centroid of the returns leans toward the sensors (the near side is sampled
+// densest, the far side may be hidden): by up to a metre on a truck.
+site::Point2 footprint_middle(const Cloud& cloud, const Cluster& c) {
+  double sxx = 0, syy = 0, sxy = 0;
+  for (std::size_t k : c.members) {
+    const double dx = cloud.points[k].x - c.cx, dy = cloud.points[k].y - c.cy;
+    sxx += dx * dx, syy += dy * dy, sxy += dx * dy;
+  }
+  const double a = 0.5 * std::atan2(2 * sxy, sxx - syy), ca = std::cos(a), sa = std::sin(a);
+  double u0 = 1e18, u1 = -1e18, v0 = 1e18, v1 = -1e18;
+  for (std::size_t k : c.members) {
+    const double dx = cloud.points[k].x - c.cx, dy = cloud.points[k].y - c.cy;
+    const double u = dx * ca + dy * sa, v = -dx * sa + dy * ca;
+    u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
+  }
+  const double um = (u0 + u1) / 2, vm = (v0 + v1) / 2;
+  return {c.cx + um * ca - vm * sa, c.cy + um * sa + vm * ca};
+}
+
+}  // namespace
+
 Presence machine_in_zone(const Cloud& cloud, const site::Place& zone,
                          const site::SensingRule& rule) {
   const double top_max = rule.max_height_m > 0 ? rule.max_height_m : 6.0;
@@ -84,7 +108,7 @@ Presence machine_in_zone(const Cloud& cloud, const site::Place& zone,
   Presence out;
   for (Cluster& c : clusters_near(cloud, zone.zone, kGroundClearance, kBody)) {
     if (c.points_in_zone < static_cast<std::size_t>(std::max(1, rule.min_points)) / 2) continue;
-    if (!site::point_in_polygon(zone.zone, {c.cx, c.cy})) continue;
+    if (!site::point_in_polygon(zone.zone, footprint_middle(cloud, c))) continue;
     // Its height: the highest return over its footprint, up to the band's top.
     double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
     for (std::size_t k : c.members) {
