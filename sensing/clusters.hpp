@@ -39,7 +39,8 @@ struct Presence {
 };
 
 /// A machine in the zone: a cluster of at least `min_points` points inside it whose
-/// centroid lies inside it and whose top is within [min_height, max_height].
+/// footprint's middle (of its extent along and across its long axis) lies inside it
+/// and whose top is within [min_height, max_height].
 [[nodiscard]] Presence machine_in_zone(const Cloud& cloud, const site::Place& zone,
                                        const site::SensingRule& rule);
 
