@@ -289,10 +289,7 @@ int make_fixture(const FixtureOptions& o) {
     for (const site::LidarSpec& l : lidars)
       visible = std::max(visible, visible_share(w, twin::sensor_frame(w, l)));
     occluded = visible < 0.5;
-    sensing::Cloud cloud;
-    const twin::RayCaster caster(w.scene_view());
-    for (const site::LidarSpec& l : lidars)
-      rehearsal::add_scan(cloud, twin::scan(w, caster, l, rng));
+    const sensing::Cloud cloud = rehearsal::scan_all(w, lidars, rng);
     std::filesystem::create_directories(o.out);
     const std::filesystem::path pcd = std::filesystem::path(o.out) / (n + ".pcd");
     sensing::write_pcd(pcd, cloud, sensing::PcdFormat::kBinary);

@@ -14,6 +14,14 @@ void add_scan(sensing::Cloud& cloud, const twin::Scan& scan) {
   for (const twin::ScanPoint& p : scan.points) cloud.points.push_back({p.x, p.y, p.z});
 }
 
+sensing::Cloud scan_all(twin::World& world, const std::vector<site::LidarSpec>& lidars,
+                        std::mt19937_64& rng) {
+  sensing::Cloud cloud;
+  const twin::RayCaster caster(world.scene_view());
+  for (const site::LidarSpec& l : lidars) add_scan(cloud, twin::scan(world, caster, l, rng));
+  return cloud;
+}
+
 SensingLoop::SensingLoop(const site::Site& site, twin::World& world,
                          executor::GlobalBlackboard& flags, std::uint64_t seed)
     : site_(site), world_(world), flags_(flags), evaluator_(site), rng_(seed) {

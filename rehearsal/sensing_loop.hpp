@@ -23,6 +23,12 @@ namespace tandem::rehearsal {
 /// added gives the cloud its sensor position.
 void add_scan(sensing::Cloud& cloud, const twin::Scan& scan);
 
+/// One scan of the world as it stands by each of `lidars`, joined into one cloud (the
+/// first sensor's position its viewpoint).
+[[nodiscard]] sensing::Cloud scan_all(twin::World& world,
+                                      const std::vector<site::LidarSpec>& lidars,
+                                      std::mt19937_64& rng);
+
 class SensingLoop {
  public:
   SensingLoop(const site::Site& site, twin::World& world, executor::GlobalBlackboard& flags,

@@ -62,8 +62,6 @@ class HeightGrid {
   /// unseen.
   void keep_connected_to_ground(const std::vector<char>& inside, double ground, double step);
 
-  [[nodiscard]] int nx() const { return nx_; }
-  [[nodiscard]] int ny() const { return ny_; }
   [[nodiscard]] std::size_t index(int i, int j) const {
     return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) +
            static_cast<std::size_t>(i);

@@ -11,27 +11,53 @@ namespace {
 
 constexpr double kMinSeen = 0.5;  // below this share of cells seen: occluded
 
+// The sigma of a normal scatter about zero from the sizes of its deviations on one
+// side of it: their median is 0.674 sigma.
+double sigma_from_one_side(std::vector<double>& deviations) {
+  const auto mid = deviations.begin() + static_cast<std::ptrdiff_t>(deviations.size() / 2);
+  std::nth_element(deviations.begin(), mid, deviations.end());
+  return *mid / 0.6745;
+}
+
+constexpr double kWidestRim = 0.15;  // the most kept off the walls, whatever the noise
+
+// A return in the bed's frame: u along it, v across, both from its centre.
+struct BedReturn {
+  double u, v, z;
+};
+
+// The returns over the bed (up to the widest rim past its walls, from 0.3 m under its
+// floor to 1.2 m over its walls: nothing heaps higher), in its frame.
+std::vector<BedReturn> over_bed(const Cloud& cloud, const BedPose& pose,
+                                const site::ContainerGeometry& bed) {
+  const double c = std::cos(pose.heading), s = std::sin(pose.heading);
+  const double reach_u = bed.length_m / 2 + kWidestRim, reach_v = bed.width_m / 2 + kWidestRim;
+  const double low = bed.floor_m - 0.3, high = bed.floor_m + bed.wall_m + 1.2;
+  std::vector<BedReturn> out;
+  for (const Point& p : cloud.points) {
+    if (p.z < low || p.z > high) continue;
+    const double dx = p.x - pose.x, dy = p.y - pose.y;
+    const double u = dx * c + dy * s, v = -dx * s + dy * c;
+    if (std::abs(u) <= reach_u && std::abs(v) <= reach_v) out.push_back({u, v, p.z});
+  }
+  return out;
+}
+
 // The range noise as it shows in heights: the scatter of the returns off the walls'
 // tops about their known height. Only those above it count: a return near a top's
 // edge may be off a face below it, never above. -1 when too few tops are seen.
-double wall_top_noise(const Cloud& cloud, const BedPose& pose, const site::ContainerGeometry& bed) {
-  const double c = std::cos(pose.heading), s = std::sin(pose.heading);
+double wall_top_noise(const std::vector<BedReturn>& returns, const site::ContainerGeometry& bed) {
   const double top = bed.floor_m + bed.wall_m;
   const double l = bed.length_m / 2, w = bed.width_m / 2;
   std::vector<double> above;
-  for (const Point& p : cloud.points) {
-    if (p.z <= top || p.z > top + 0.3) continue;
-    const double dx = p.x - pose.x, dy = p.y - pose.y;
-    const double u = std::abs(dx * c + dy * s), v = std::abs(-dx * s + dy * c);
+  for (const BedReturn& r : returns) {
+    if (r.z <= top || r.z > top + 0.3) continue;
+    const double u = std::abs(r.u), v = std::abs(r.v);
     const bool on_wall =
         (u <= l + kBedWallThickness && v <= w + kBedWallThickness) && (u >= l || v >= w);
-    if (on_wall) above.push_back(p.z - top);
+    if (on_wall) above.push_back(r.z - top);
   }
-  if (above.size() < 10) return -1;
-  // The median of the upper half of a normal scatter is 0.674 sigma.
-  const auto mid = above.begin() + static_cast<std::ptrdiff_t>(above.size() / 2);
-  std::nth_element(above.begin(), mid, above.end());
-  return *mid / 0.6745;
+  return above.size() < 10 ? -1 : sigma_from_one_side(above);
 }
 
 }  // namespace
@@ -47,32 +73,26 @@ Volume bed_volume(const Cloud& cloud, const BedPose& pose, const site::Container
   // beside it is at or above the soil (a heap's edge short of a corner would otherwise
   // be filled to the heap's top).
   constexpr double kCell = 0.1;
-  const double noise = wall_top_noise(cloud, pose, bed);
-  const double rim = noise < 0 ? 0.12 : std::clamp(0.015 + 2.5 * noise, 0.02, 0.15);
+  const std::vector<BedReturn> returns = over_bed(cloud, pose, bed);
+  const double noise = wall_top_noise(returns, bed);
+  const double rim = noise < 0 ? 0.12 : std::clamp(0.015 + 2.5 * noise, 0.02, kWidestRim);
   const double sigma = noise < 0 ? 0.05 : noise;
   const int nx = static_cast<int>(std::lround(bed.length_m / kCell)),
             ny = static_cast<int>(std::lround(bed.width_m / kCell));
   HeightGrid grid(nx, ny);
   std::vector<double> along_wall(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny),
                                  std::numeric_limits<double>::infinity());
-  const double c = std::cos(pose.heading), s = std::sin(pose.heading);
-  const double top =
-      bed.floor_m + bed.wall_m + 1.2;  // higher than any heap: something above the bed
   const double half_l = bed.length_m / 2, half_w = bed.width_m / 2;
-  for (const Point& p : cloud.points) {
-    const double dx = p.x - pose.x, dy = p.y - pose.y;
-    const double u = dx * c + dy * s, v = -dx * s + dy * c;
-    if (p.z < bed.floor_m - 0.3 || p.z > top) continue;  // below the floor, or over the bed
-    if (std::abs(u) > half_l + rim || std::abs(v) > half_w + rim) continue;  // off the bed
-    const int i = std::clamp(static_cast<int>((u + half_l) / kCell), 0, nx - 1),
-              j = std::clamp(static_cast<int>((v + half_w) / kCell), 0, ny - 1);
-    const bool near_wall = std::abs(u) > half_l - rim || std::abs(v) > half_w - rim;
-    if (near_wall) {
+  for (const BedReturn& r : returns) {
+    if (std::abs(r.u) > half_l + rim || std::abs(r.v) > half_w + rim) continue;  // off the bed
+    const int i = std::clamp(static_cast<int>((r.u + half_l) / kCell), 0, nx - 1),
+              j = std::clamp(static_cast<int>((r.v + half_w) / kCell), 0, ny - 1);
+    if (std::abs(r.u) > half_l - rim || std::abs(r.v) > half_w - rim) {  // along a wall
       double& low = along_wall[grid.index(i, j)];
-      low = std::min(low, double(p.z));
+      low = std::min(low, r.z);
+      continue;
     }
-    if (near_wall) continue;
-    grid.add(i, j, (u + half_l) / kCell - i, (v + half_w) / kCell - j, p.z);
+    grid.add(i, j, (r.u + half_l) / kCell - i, (r.v + half_w) / kCell - j, r.z);
   }
   Volume out;
   // Soil stands no steeper than 45 degrees: a cell rising faster than that above its
@@ -109,27 +129,24 @@ Volume pile_volume(const Cloud& cloud, const site::Place& zone, const Cloud* ref
           site::point_in_polygon(zone.zone, {b.x0 + (i + 0.5) * kCell, b.y0 + (j + 0.5) * kCell});
     }
   }
-  std::vector<double> below;  // depths of the returns under the datum: the ground's noise
-  auto fill = [&](const Cloud& from, HeightGrid& into) {
+  // `below`, when given, collects the depths of the returns under the datum.
+  auto fill = [&](const Cloud& from, HeightGrid& into, std::vector<double>* below) {
     for (const Point& p : from.points) {
       if (p.x < b.x0 || p.y < b.y0 || p.x >= b.x1 || p.y >= b.y1 || p.z < -2 || p.z > 6) continue;
       const double fx = (p.x - b.x0) / kCell, fy = (p.y - b.y0) / kCell;
       const int i = static_cast<int>(fx), j = static_cast<int>(fy);
       into.add(i, j, fx - i, fy - j, p.z);
-      if (p.z < 0 && p.z > -0.3) below.push_back(-p.z);
+      if (below && p.z < 0 && p.z > -0.3) below->push_back(-p.z);
     }
   };
-  fill(cloud, grid);
+  std::vector<double> below;
+  fill(cloud, grid, &below);
   // Soil rises from the ground in slopes no steeper than its angle of repose: a cell
   // standing more than that (and the noise) above its neighbour is a machine, not soil.
   grid.keep_connected_to_ground(inside, 0.15, 0.7 * kCell + 0.07);
-  double noise = 0.05;  // when too little ground is seen to tell
-  if (below.size() >= 20) {
-    // The median of the lower half of a normal scatter is 0.674 sigma.
-    const auto mid = below.begin() + static_cast<std::ptrdiff_t>(below.size() / 2);
-    std::nth_element(below.begin(), mid, below.end());
-    noise = std::max(0.003, *mid / 0.6745);
-  }
+  // The ground's noise, from the returns under the datum; 5 cm when too little ground
+  // is seen to tell.
+  const double noise = below.size() >= 20 ? std::max(0.003, sigma_from_one_side(below)) : 0.05;
   Volume out;
   // Over the ground datum, the surface as over a bed's floor; against an empty site's
   // cloud, cell medians filled, one grid minus the other.
@@ -141,7 +158,7 @@ Volume pile_volume(const Cloud& cloud, const site::Place& zone, const Cloud* ref
   std::vector<double> ref(h.size(), 0.0);
   if (reference != nullptr) {
     HeightGrid r(nx, ny);
-    fill(*reference, r);
+    fill(*reference, r, nullptr);
     ref = r.surface(inside);
   }
   // Each cell counts with the share of it inside the zone (4 x 4 samples): cells cut by

@@ -9,22 +9,12 @@
 
 #include <gtest/gtest.h>
 
-#include "rehearsal/sensing_loop.hpp"
-#include "sensing/flag_rules.hpp"
+#include "noisy_scans.hpp"
 #include "sensing/volume.hpp"
-#include "site/site_loader.hpp"
-#include "twin/lidar.hpp"
-#include "twin/ray_caster.hpp"
-#include "twin/record_commands.hpp"
-#include "twin/world.hpp"
+#include "tests/twin/twin_harness.hpp"
 
 namespace tandem::rehearsal {
 namespace {
-
-template <typename T>
-const T& rec(const site::Site& s, const char* model, const char* name) {
-  return std::get<T>(s.find_record(model, name)->value);
-}
 
 struct Reading {
   int heaps = 0;
@@ -40,19 +30,12 @@ struct Reading {
 std::vector<Reading> read_random_loads(const std::vector<double>& noises,
                                        const std::vector<double>& dropouts, int scenes,
                                        std::uint64_t seed) {
-  const site::Site site = *site::load_site_file("assets/sites/paper_site.json").site;
-  twin::World world(site, {});
-  auto run = [&](hal::Machine& m, const hal::CommandBody& body) {
-    const hal::CommandId id = m.send({body, false});
-    while (m.status(id).state == hal::CommandState::kRunning) world.step();
-    EXPECT_EQ(m.status(id).state, hal::CommandState::kSucceeded) << m.status(id).reason;
-  };
-  run(world.machine("zx200"),
-      twin::pose_command(rec<site::JointPose>(site, "zx200", "initial_pose")));
-  hal::Machine& truck = world.machine("mst110cr_2");
-  run(truck, twin::path_command(rec<site::Waypoints>(site, "mst110cr_2", "LOAD_PATH")));
-  run(truck,
-      hal::Swing{rec<site::TargetAngle>(site, "mst110cr_2", "SWING_ANGLE_LOADING").target_angle});
+  twin::harness::TwinRun twin;
+  const site::Site& site = twin.site();
+  twin::World& world = twin.world();
+  twin.expect_ok(twin.run("zx200", twin.pose("initial_pose")));
+  twin.expect_ok(twin.run("mst110cr_2", twin.path("mst110cr_2", "LOAD_PATH")));
+  twin.expect_ok(twin.run("mst110cr_2", twin.swing("mst110cr_2", "SWING_ANGLE_LOADING")));
   const twin::WorldState empty = world.snapshot();
 
   std::mt19937_64 rng(seed);
@@ -61,27 +44,17 @@ std::vector<Reading> read_random_loads(const std::vector<double>& noises,
   std::vector<Reading> out;
   for (int k = 0; k < scenes; ++k) {
     Reading r;
-    r.noise = noises[static_cast<std::size_t>(k) % noises.size()];
-    r.dropout =
-        dropouts[static_cast<std::size_t>(k / static_cast<int>(noises.size())) % dropouts.size()];
+    const sweep::Condition c = sweep::condition(k, noises, dropouts);
+    r.noise = c.noise;
+    r.dropout = c.dropout;
     twin::WorldState s = empty;
     r.heaps = 1 + static_cast<int>(rng() % 6);
     for (int h = 0; h < r.heaps; ++h)
       (void)s.carriers.at(0).bed.receive(along(rng), across(rng), radius(rng), share(rng));
     world.restore(s);
     r.truth = world.machine("mst110cr_2").state().bed_soil_m3;
-    sensing::Cloud cloud;
-    const twin::RayCaster caster(world.scene_view());
-    for (site::LidarSpec l : site.sensors) {
-      l.noise_m = r.noise;
-      l.dropout = r.dropout;
-      add_scan(cloud, twin::scan(world, caster, l, rng));
-    }
-    sensing::FlagEvaluator evaluator(site);
-    const std::optional<sensing::FlagReading> reading =
-        evaluator.evaluate_flag("SENSING_LOADED_FLG", cloud);
-    EXPECT_TRUE(reading && reading->m3) << "scene " << k;
-    r.read = reading && reading->m3 ? *reading->m3 : 0;
+    const sensing::Cloud cloud = sweep::scan_with(site, world, c, rng);
+    r.read = sweep::read_m3(site, cloud, "SENSING_LOADED_FLG");
     // The bed's pose as sensing found it, against the twin's.
     const site::SensingRule& rule = *site.find_default_flag("SENSING_LOADED_FLG")->rule;
     const sensing::Presence truck_seen =

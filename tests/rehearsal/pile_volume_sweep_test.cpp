@@ -9,11 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include "rehearsal/sensing_loop.hpp"
-#include "sensing/flag_rules.hpp"
+#include "noisy_scans.hpp"
 #include "site/site_loader.hpp"
-#include "twin/lidar.hpp"
-#include "twin/ray_caster.hpp"
 #include "twin/world.hpp"
 
 namespace tandem::rehearsal {
@@ -35,6 +32,7 @@ std::vector<Reading> read_dug_mounds(const std::vector<double>& noises,
   const site::Site base = *site::load_site_file("assets/sites/paper_site.json").site;
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(0, 1);
+  const site::Pose2 mound = base.find_place("mound")->pose;
   std::vector<Reading> readings;
   for (const double height : {0.6, 0.9, 1.2, 1.6, 2.0}) {
     site::Site site = base;
@@ -44,15 +42,16 @@ std::vector<Reading> read_dug_mounds(const std::vector<double>& noises,
     for (int k = 0; k < per_size; ++k) {
       Reading r;
       r.height = height;
-      r.noise = noises[static_cast<std::size_t>(k) % noises.size()];
-      r.dropout =
-          dropouts[static_cast<std::size_t>(k / static_cast<int>(noises.size())) % dropouts.size()];
+      const sweep::Condition c = sweep::condition(k, noises, dropouts);
+      r.noise = c.noise;
+      r.dropout = c.dropout;
       twin::WorldState s = fresh;
-      // Bucket passes: a 1.6 m wide edge dragged 1-3 m through the mound, up to 0.6 m
-      // below its surface but not below the ground around, toward the excavator (west).
+      // Bucket passes: a 1.6 m wide edge dragged 1-3 m through the mound from within
+      // 1.5 m of its middle, up to 0.6 m below its surface but not below the ground
+      // around, toward the excavator (west).
       r.passes = static_cast<int>(rng() % 7);
       for (int n = 0; n < r.passes; ++n) {
-        const double x = 7.0 + 3.0 * unit(rng), y = -1.5 + 3.0 * unit(rng);
+        const double x = mound.x - 1.5 + 3.0 * unit(rng), y = mound.y - 1.5 + 3.0 * unit(rng);
         const double z = std::max(0.05, s.ground.height_at(x, y) - 0.6 * unit(rng));
         const double length = 1 + 2 * unit(rng);
         (void)s.ground.cut(x, y, z, x - length, y, z + 0.3, 0.8);
@@ -60,18 +59,8 @@ std::vector<Reading> read_dug_mounds(const std::vector<double>& noises,
       (void)s.ground.relax(site.terrain.repose_rad);
       world.restore(s);
       r.truth = world.ground_soil_in("mound");
-      sensing::Cloud cloud;
-      const twin::RayCaster caster(world.scene_view());
-      for (site::LidarSpec l : site.sensors) {
-        l.noise_m = r.noise;
-        l.dropout = r.dropout;
-        add_scan(cloud, twin::scan(world, caster, l, rng));
-      }
-      sensing::FlagEvaluator evaluator(site);
-      const std::optional<sensing::FlagReading> reading =
-          evaluator.evaluate_flag("SENSING_CHECK_MOUND_FLG", cloud);
-      EXPECT_TRUE(reading && reading->m3) << "mound " << height << " scene " << k;
-      r.read = reading && reading->m3 ? *reading->m3 : 0;
+      r.read =
+          sweep::read_m3(site, sweep::scan_with(site, world, c, rng), "SENSING_CHECK_MOUND_FLG");
       readings.push_back(r);
     }
   }
