@@ -167,6 +167,12 @@ double visible_share(twin::World& w, const twin::Frame& sensor, const site::Plac
   return blocks ? static_cast<double>(seen) / blocks : 0;
 }
 
+// What a measured volume must come within: 2% of the truth, or 10 litres where that is
+// more (a bed or pile nearly empty).
+nlohmann::json volume_expectation(double m3) {
+  return {{"m3", m3}, {"rel_tol", 0.02}, {"abs_tol", 0.01}};
+}
+
 // What the flags must be, from the twin's state: the same hysteresis and "keep the
 // last value when nothing can be seen" the site's rules state, applied to the truth.
 nlohmann::json expectations(Scene& scene, const site::Site& site, const nlohmann::json& previous,
@@ -203,7 +209,7 @@ nlohmann::json expectations(Scene& scene, const site::Site& site, const nlohmann
         const double m3 = w.machine(*truck_in_zone).state().bed_soil_m3;
         e["flags"][f.name] = hysteresis(m3);
         e["updated"][f.name] = true;
-        e["volumes"][f.name] = {{"m3", m3}, {"rel_tol", 0.02}, {"abs_tol", 0.03}};
+        e["volumes"][f.name] = volume_expectation(m3);
         break;
       }
       case site::SensingRuleKind::kPileVolume: {
@@ -222,7 +228,7 @@ nlohmann::json expectations(Scene& scene, const site::Site& site, const nlohmann
         const double m3 = w.ground_soil_in(r.place);
         e["flags"][f.name] = hysteresis(m3);
         e["updated"][f.name] = true;
-        e["volumes"][f.name] = {{"m3", m3}, {"rel_tol", 0.02}, {"abs_tol", 0.03}};
+        e["volumes"][f.name] = volume_expectation(m3);
         break;
       }
     }

@@ -84,7 +84,8 @@ struct HeightGrid::FitScratch {
 namespace {
 
 constexpr std::size_t kFewest = 6;  // returns to fit a plane to
-constexpr double kSpread = 0.2;     // cells across a line of returns that fix a tilt
+constexpr double kSpread = 0.2;     // cells across a line of returns that fix a tilt, at least
+constexpr double kWidest = 3.5;     // cells: the farthest a cell's plane reaches
 
 // The samples of `near` (squared distances in `w`) within `radius`, weighted by
 // (1 - d^2 / r^2)^2.
@@ -130,72 +131,113 @@ bool HeightGrid::floor_around(int i, int j, double floor, double noise,
          std::abs(block(scratch.height_sums) / n - floor) <= 3 * noise / std::sqrt(n);
 }
 
-bool HeightGrid::fitted_height(int i, int j, double floor, double noise, FitScratch& scratch,
+struct HeightGrid::FitLimits {
+  double floor, noise;
+  double band;    // a return this close to the floor may be floor
+  double stray;   // a return this far off a plane is not on it
+  double spread;  // cells across a line of returns that fix a tilt
+};
+
+namespace {
+
+// The flank's own plane at the centre, where `samples` hold returns on the floor and at
+// least `fewest` above it; those above are left in `flank`.
+std::optional<double> toe_level(const std::vector<PlaneSample>& samples, double floor, double band,
+                                std::size_t fewest, double spread, double stray,
+                                std::vector<PlaneSample>& flank) {
+  flank.clear();
+  bool on_floor = false;
+  for (const PlaneSample& p : samples) {
+    if (p.z - floor <= band) {
+      on_floor = true;
+    } else {
+      flank.push_back(p);
+    }
+  }
+  if (!on_floor || flank.size() < fewest) return std::nullopt;
+  const std::optional<Plane> face = fit_plane_robustly(flank, spread, stray);
+  if (!face) return std::nullopt;
+  return face->at;
+}
+
+}  // namespace
+
+bool HeightGrid::fitted_height(int i, int j, const FitLimits& limits, FitScratch& scratch,
                                double& h) const {
-  constexpr double kWidest = 3.5, kRadii[] = {1.5, 2.0, 2.5, 3.0, kWidest};
-  const double band = 3 * noise;  // a return this close to the floor may be floor
-  // Off a plane by more than three sigma is a stray, but no closer than 5 cm: a plane
-  // across a heap's crest or toe misses its returns by that much.
-  const double stray = std::max(3 * noise, 0.05);
-  if (floor_around(i, j, floor, noise, scratch)) {
+  constexpr double kRadii[] = {1.5, 2.0, 2.5, 3.0, kWidest};
+  const double floor = limits.floor;
+  if (floor_around(i, j, floor, limits.noise, scratch)) {
     h = floor;
     return true;
   }
-  std::vector<PlaneSample>&near = scratch.near, &all = scratch.all, &flank = scratch.flank;
+  std::vector<PlaneSample>&near = scratch.near, &all = scratch.all;
   returns_around(i, j, kWidest, near);
   for (const double radius : kRadii) {
     weigh(near, radius, all);
     if (all.size() < kFewest) continue;
-    const std::optional<Plane> around = fit_plane_robustly(all, kSpread, stray);
+    const std::optional<Plane> around = fit_plane_robustly(all, limits.spread, limits.stray);
     if (!around) continue;
     // The plane's standard error at the centre: about that of its returns' mean.
     double sw = 0, sw2 = 0, top = -1e18;
     for (const PlaneSample& p : all) sw += p.w, sw2 += p.w * p.w, top = std::max(top, p.z);
-    const double se = noise / std::sqrt(sw * sw / sw2);
+    const double se = limits.noise / std::sqrt(sw * sw / sw2);
     double z = std::min(around->at, top);
-    flank.clear();
-    bool on_floor = false;
-    for (const PlaneSample& p : all) {
-      if (p.z - floor <= band) {
-        on_floor = true;
-      } else {
-        flank.push_back(p);
-      }
-    }
     if (std::abs(z - floor) <= 3 * se) {
       z = floor;
-    } else if (on_floor && flank.size() >= 3) {
-      if (const std::optional<Plane> face = fit_plane_robustly(flank, kSpread, stray))
-        z = std::min(z, face->at);
+    } else if (const std::optional<double> toe = toe_level(
+                   all, floor, limits.band, 3, limits.spread, limits.stray, scratch.flank)) {
+      z = std::min(z, *toe);
     }
     h = std::max(z, floor - 3 * se);
     return true;
   }
-  // Too few returns around to fix a plane (a strip along a wall hidden behind a heap,
-  // seen past only by one ring): the tilt from the returns within 8 cells, the level
-  // from those within reach. Filling from the nearest cells instead carries the ring's
-  // height unchanged across the strip, which on a heap sloping down to the wall reads
-  // it high.
+  return height_across_gap(i, j, limits, scratch, h);
+}
+
+bool HeightGrid::height_across_gap(int i, int j, const FitLimits& limits, FitScratch& scratch,
+                                   double& h) const {
+  // A strip along a wall hidden behind a heap, seen past only by one ring: the tilt
+  // from the returns within 8 cells, the level from those within reach. Filling from
+  // the nearest cells instead carries the ring's height unchanged across the strip,
+  // which on a heap sloping down to the wall reads it high.
+  const std::vector<PlaneSample>& near = scratch.near;
   if (near.empty()) return false;
+  const double floor = limits.floor;
+  if (std::all_of(near.begin(), near.end(),
+                  [&](const PlaneSample& p) { return p.z - floor <= limits.band; })) {
+    h = floor;  // a plane from farther off would bring a heap's flank into it
+    return true;
+  }
   constexpr double kFarthest = 8;
+  std::vector<PlaneSample>& all = scratch.all;
   returns_around(i, j, kFarthest, scratch.far);
   weigh(scratch.far, kFarthest, all);
   if (all.size() < kFewest) return false;
-  const std::optional<Plane> wide = fit_plane_robustly(all, kSpread, stray);
+  const std::optional<Plane> wide = fit_plane_robustly(all, limits.spread, limits.stray);
   if (!wide) return false;
-  weigh(near, kWidest, flank);
+  weigh(near, kWidest, scratch.flank);
   double sw = 0, offset = 0, top = -1e18;
-  for (const PlaneSample& p : flank) {
+  for (const PlaneSample& p : scratch.flank) {
     sw += p.w;
     offset += p.w * (p.z - (wide->at + wide->dx * p.x + wide->dy * p.y));
     top = std::max(top, p.z);
   }
   if (sw <= 0) return false;
-  h = std::max(floor, std::min(top, wide->at + offset / sw));
+  double z = std::min(top, wide->at + offset / sw);
+  // Across a toe the wide plane spans the crease too.
+  if (const std::optional<double> toe =
+          toe_level(all, floor, limits.band, kFewest, limits.spread, limits.stray, scratch.flank))
+    z = std::min(z, *toe);
+  h = std::max(floor, z);
   return true;
 }
 
-std::vector<double> HeightGrid::surface_over_floor(double floor, double noise) const {
+std::vector<double> HeightGrid::surface_over_floor(double floor, double noise,
+                                                   double cell_m) const {
+  // Off a plane by more than three sigma is a stray, but no closer than 5 cm: a plane
+  // across a heap's crest or toe misses its returns by that much.
+  const FitLimits limits{floor, noise, 3 * noise, std::max(3 * noise, 0.05),
+                         std::max(kSpread, 1.5 * noise / cell_m)};
   std::vector<double> h(cells(), 0.0);
   std::vector<char> done(cells(), 0);
   FitScratch scratch;
@@ -217,10 +259,33 @@ std::vector<double> HeightGrid::surface_over_floor(double floor, double noise) c
   }
   for (int j = 0; j < ny_; ++j) {
     for (int i = 0; i < nx_; ++i)
-      done[index(i, j)] = fitted_height(i, j, floor, noise, scratch, h[index(i, j)]);
+      done[index(i, j)] = fitted_height(i, j, limits, scratch, h[index(i, j)]);
   }
   fill_onion(h, done, {});
   return h;
+}
+
+double HeightGrid::scatter_about_planes() const {
+  constexpr int kStep = 2;
+  constexpr double kRadius = 1.5;
+  std::vector<PlaneSample> near;
+  std::vector<double> off;
+  for (int j = kStep / 2; j < ny_; j += kStep) {
+    for (int i = kStep / 2; i < nx_; i += kStep) {
+      returns_around(i, j, kRadius, near);
+      if (near.size() < 2 * kFewest) continue;
+      for (PlaneSample& p : near) p.w = 1;
+      const std::optional<Plane> plane = fit_plane(near, kSpread);
+      if (!plane) continue;
+      const double dof = std::sqrt(double(near.size()) / double(near.size() - 3));
+      for (const PlaneSample& p : near)
+        off.push_back(dof * std::abs(p.z - (plane->at + plane->dx * p.x + plane->dy * p.y)));
+    }
+  }
+  if (off.size() < 50) return -1;
+  const auto mid = off.begin() + static_cast<std::ptrdiff_t>(off.size() / 2);
+  std::nth_element(off.begin(), mid, off.end());
+  return *mid / 0.6745;
 }
 
 void HeightGrid::drop_spikes(double max_rise_per_cell, double tolerance) {

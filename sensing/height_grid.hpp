@@ -27,24 +27,37 @@ class HeightGrid {
   [[nodiscard]] std::vector<double> surface(const std::vector<char>& inside = {}) const;
 
   /// Heights over a container's floor at height `floor`, from returns whose heights
-  /// scatter by `noise` (one sigma). Each cell's height is that of a plane fitted to
-  /// the returns around its centre (moving least squares, within 1.5 cells, or up to
-  /// 3.5 in half-cell steps where too few returns fix a plane): a cell's median lies
-  /// wherever its returns happened to fall, on a 35-degree flank 3.5 cm off for half a
-  /// cell, and a gap filled from two such cells tilts the wrong way. Besides:
+  /// scatter by `noise` (one sigma, m) on cells `cell_m` wide. Each cell's height is
+  /// that of a plane fitted to the returns around its centre (moving least squares,
+  /// within 1.5 cells, or up to 3.5 in half-cell steps where too few returns fix a
+  /// plane): a cell's median lies wherever its returns happened to fall, on a 35-degree
+  /// flank 3.5 cm off for half a cell, and a gap filled from two such cells tilts the
+  /// wrong way. Besides:
   /// - Where the returns of the 7 x 7 cells around average to the floor within three
   ///   standard errors, either way, the cell is the floor: its height is known, and a
   ///   few noisy returns fitted one cell at a time would each stand off it.
+  /// - A tilt is fixed only by returns spread across their line by more than 1.5
+  ///   sigma: a range error moves a return along its ray, so one ring's returns
+  ///   scatter across it by about the noise, and a plane through them alone carries
+  ///   that noise, amplified, across the gap beside the ring.
   /// - At a heap's toe (returns on the floor and on a flank around the cell) the
   ///   flank's own plane, when lower: a plane across the crease where a slope meets
   ///   the floor lies above it, and along the whole toe line that is most of the
   ///   error on a small load.
   /// - No plane rises above the highest return it was fitted to, nor reaches further
   ///   below the floor than its noise (a flank carried past its toe).
-  /// - Where too few returns lie within 3.5 cells to fix a plane, the tilt of the
-  ///   returns within 8 cells at the level of the nearest.
+  /// - Where too few returns lie within 3.5 cells to fix a plane: the floor when all
+  ///   of those lie on it, else the tilt of the returns within 8 cells at the level of
+  ///   the nearest (with the same toe rule).
   /// Cells with no return within 3.5 cells fill onion-wise.
-  [[nodiscard]] std::vector<double> surface_over_floor(double floor, double noise) const;
+  [[nodiscard]] std::vector<double> surface_over_floor(double floor, double noise,
+                                                       double cell_m) const;
+
+  /// How far the returns scatter about the surface (one sigma, m): the median of their
+  /// distances in height from planes fitted to those within 1.5 cells of every other
+  /// cell's centre, over 0.6745 (corrected for the three a plane takes). It reads
+  /// high on a curved surface (a plane misses a crest). -1 with too few returns.
+  [[nodiscard]] double scatter_about_planes() const;
 
   /// Clears cells whose median stands above the median of the cells around them (up
   /// to two cells away) by more than `max_rise_per_cell` per cell plus `tolerance`
@@ -94,9 +107,15 @@ class HeightGrid {
   // Whether the returns of the 7 x 7 cells around (i, j) average to the floor.
   [[nodiscard]] bool floor_around(int i, int j, double floor, double noise,
                                   const FitScratch& scratch) const;
+  // What fitting a cell's height takes: the floor, the noise, and thresholds from it.
+  struct FitLimits;
   // The height over the floor at cell (i, j) from the returns around it, if they fix it.
-  [[nodiscard]] bool fitted_height(int i, int j, double floor, double noise, FitScratch& scratch,
+  [[nodiscard]] bool fitted_height(int i, int j, const FitLimits& limits, FitScratch& scratch,
                                    double& h) const;
+  // The height at cell (i, j) where the returns in `scratch.near` (within 3.5 cells)
+  // are too few to fix a plane, if those within 8 cells do.
+  [[nodiscard]] bool height_across_gap(int i, int j, const FitLimits& limits, FitScratch& scratch,
+                                       double& h) const;
 
   int nx_, ny_;
   std::vector<std::vector<Return>> returns_;

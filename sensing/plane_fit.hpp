@@ -21,16 +21,12 @@ struct Plane {
 /// a line (one ring's returns: the tilt across it is free) or weigh nothing.
 /// `min_spread` is the least spread of their positions across that line that counts
 /// as fixing a tilt (one standard deviation, in the samples' units).
-/// `tilt_prior` > 0 pulls the tilt toward level as if that many units of weight had been
-/// seen level (ridge regression): where few noisy samples fix a tilt poorly, carrying it
-/// past them would otherwise amplify their noise.
 [[nodiscard]] std::optional<Plane> fit_plane(const std::vector<PlaneSample>& samples,
-                                             double min_spread, double tilt_prior = 0);
+                                             double min_spread);
 
 /// `fit_plane`, refitted once without the samples the first plane misses by more
 /// than `tolerance` (a stray return would tilt it); those are removed from `samples`.
 [[nodiscard]] std::optional<Plane> fit_plane_robustly(std::vector<PlaneSample>& samples,
-                                                      double min_spread, double tolerance,
-                                                      double tilt_prior = 0);
+                                                      double min_spread, double tolerance);
 
 }  // namespace tandem::sensing

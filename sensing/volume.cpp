@@ -60,21 +60,48 @@ double wall_top_noise(const std::vector<BedReturn>& returns, const site::Contain
   return above.size() < 10 ? -1 : sigma_from_one_side(above);
 }
 
+// The noise in heights, read two ways. The walls' tops give few returns, and face
+// returns just under a top's edge pushed above it read it low: a third of the loads
+// scanned at 5 cm of range noise read 0.019-0.025 m there against 0.035-0.04 m, and
+// those loads read 3.5% high on average (margins and thresholds too tight for the
+// noise). The scatter of the returns about planes fitted inside the bed, clear of the
+// walls, varies a third as much from scan to scan and reads high only where a plane
+// misses a curved heap, or where something not soil stands in the bed: with a bucket
+// over it and soil still falling, 0.19 m against 0.008 m on the tops. So the planes
+// raise the tops' reading, up to twice it.
+double height_noise(const std::vector<BedReturn>& returns, const site::ContainerGeometry& bed,
+                    double cell) {
+  const double inner_l = bed.length_m / 2 - kWidestRim, inner_w = bed.width_m / 2 - kWidestRim;
+  const int nx = static_cast<int>(std::ceil(2 * inner_l / cell)),
+            ny = static_cast<int>(std::ceil(2 * inner_w / cell));
+  const double tops = wall_top_noise(returns, bed);
+  if (nx <= 0 || ny <= 0) return tops;
+  HeightGrid inside(nx, ny);
+  for (const BedReturn& r : returns) {
+    if (std::abs(r.u) >= inner_l || std::abs(r.v) >= inner_w) continue;
+    const double fx = (r.u + inner_l) / cell, fy = (r.v + inner_w) / cell;
+    const int i = static_cast<int>(fx), j = static_cast<int>(fy);
+    inside.add(i, j, fx - i, fy - j, r.z);
+  }
+  const double planes = inside.scatter_about_planes();
+  return tops < 0 ? planes : std::clamp(planes, tops, 2 * tops);
+}
+
 }  // namespace
 
 Volume bed_volume(const Cloud& cloud, const BedPose& pose, const site::ContainerGeometry& bed) {
   // Returns within `rim` of a wall are left out: the far wall's inner face, pushed inward
-  // by range noise, would stand along it as soil. The margin follows the noise seen on
-  // the walls' tops: a sensor looking down at 50-60 degrees moves a return sideways by
-  // about 0.7 of its error in height, so 2.5 sigma in height is 3.5 sideways (and 1.5 cm
-  // for the bed's pose); 0.12 m when the tops are not seen. Those cells
+  // by range noise, would stand along it as soil. The margin follows the noise in
+  // heights: a sensor looking down at 50-60 degrees moves a return sideways by about
+  // 0.7 of its error in height, so 2.5 sigma in height is 3.5 sideways (and 1.5 cm for
+  // the bed's pose); 0.12 m when the noise cannot be read. Those cells
   // fill from the inside, but no higher than the lowest return along the wall there:
   // soil at a wall buries its face, so what the sensor sees of the face or the soil
   // beside it is at or above the soil (a heap's edge short of a corner would otherwise
   // be filled to the heap's top).
   constexpr double kCell = 0.1;
   const std::vector<BedReturn> returns = over_bed(cloud, pose, bed);
-  const double noise = wall_top_noise(returns, bed);
+  const double noise = height_noise(returns, bed, kCell);
   const double rim = noise < 0 ? 0.12 : std::clamp(0.015 + 2.5 * noise, 0.02, kWidestRim);
   const double sigma = noise < 0 ? 0.05 : noise;
   const int nx = static_cast<int>(std::lround(bed.length_m / kCell)),
@@ -98,7 +125,7 @@ Volume bed_volume(const Cloud& cloud, const BedPose& pose, const site::Container
   // Soil stands no steeper than 45 degrees: a cell rising faster than that above its
   // neighbours holds returns off something else.
   grid.drop_spikes(kCell, 3 * sigma);
-  std::vector<double> h = grid.surface_over_floor(bed.floor_m, sigma);
+  std::vector<double> h = grid.surface_over_floor(bed.floor_m, sigma, kCell);
   // The lowest of a few returns reads low by about a sigma; the soil half a cell from
   // the wall may stand higher by a 35-degree slope.
   const double slack = 2 * sigma + 0.5 * kCell * 0.7;
@@ -151,7 +178,7 @@ Volume pile_volume(const Cloud& cloud, const site::Place& zone, const Cloud* ref
   // Over the ground datum, the surface as over a bed's floor; against an empty site's
   // cloud, cell medians filled, one grid minus the other.
   const std::vector<double> h =
-      reference ? grid.surface(inside) : grid.surface_over_floor(0.0, noise);
+      reference ? grid.surface(inside) : grid.surface_over_floor(0.0, noise, kCell);
   // Seen or not is judged on 0.8 m blocks (finer than the ring spacing, an empty block
   // would mean resolution, not occlusion).
   out.seen = grid.coarse_seen(4);

@@ -126,12 +126,15 @@ TEST(BedVolume, WithinTwoPercentOverRandomLoadsUpToTwoCentimetresOfNoise) {
 }
 
 // 5 cm of range noise (a poor sensor, or rain): the strips along the walls left out
-// to keep the walls' faces out of the soil are wide, and filled from inside.
-TEST(BedVolume, WithinFourPercentRmsAtFiveCentimetresOfNoise) {
+// to keep the walls' faces out of the soil are wide, and filled from inside. These 24
+// read rms 2.0%, -4.7% to +2.3% on the loads over 0.5 m3 (rms 2.2%, -5.2% to +5.0%
+// while the noise was read off the walls' tops alone and one ring's scatter could fix
+// a tilt).
+TEST(BedVolume, WithinThreePercentRmsAtFiveCentimetresOfNoise) {
   const std::vector<Reading> r = read_random_loads({0.05}, {0.01, 0.2, 0.4}, 24, 2027);
-  const Summary s = report(r, 0.10, 0.05);
+  const Summary s = report(r, 0.06, 0.05);
   EXPECT_EQ(s.within, static_cast<int>(r.size()));
-  EXPECT_LT(s.rms, 0.04);
+  EXPECT_LT(s.rms, 0.03);
   EXPECT_LT(s.worst_corner, 0.05);
 }
 

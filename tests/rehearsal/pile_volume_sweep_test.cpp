@@ -111,11 +111,12 @@ TEST(PileVolume, WithinTwoPercentOverDugMoundsUpToTwoCentimetresOfNoise) {
   EXPECT_LT(s.rms, 0.02);
 }
 
-TEST(PileVolume, WithinFourPercentRmsAtFiveCentimetresOfNoise) {
+// 5 cm of range noise: rms 1.7% (2.1% while a tilt could be fixed by one ring's scatter).
+TEST(PileVolume, WithinThreePercentRmsAtFiveCentimetresOfNoise) {
   const std::vector<Reading> r = read_dug_mounds({0.05}, {0.01, 0.2, 0.4}, 4, 2029);
   const Summary s = report(r, 0.02, 0.03, 0.10, 0.10);
   EXPECT_EQ(s.within_loose, static_cast<int>(r.size()));
-  EXPECT_LT(s.rms, 0.04);
+  EXPECT_LT(s.rms, 0.03);
 }
 
 }  // namespace

@@ -66,9 +66,9 @@ INSTANTIATE_TEST_SUITE_P(Sensing, Fixture, ::testing::ValuesIn(fixtures()),
                          [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
 
 // Every fixture with a known volume measures within its stated tolerance: 2%, or
-// 0.03 m3 where that is more. Today every bed reads within 1.3% but the 5 cm-noise one
-// (+3.5%, 0.028 m3; the random sweeps in tests/rehearsal give the spread), every pile
-// within 1.5%.
+// 0.01 m3 where that is more (an empty bed). Today every bed reads within 1%, the
+// 5 cm-noise one included (-0.7%; the random sweeps in tests/rehearsal give the
+// spread), every pile within 1.5%.
 TEST(FixtureVolumes, EveryKnownVolumeIsWithinTolerance) {
   const fs::path dir = "tests/fixtures/sensing";
   int checked = 0;
