@@ -19,7 +19,8 @@ double sigma_from_one_side(std::vector<double>& deviations) {
   return *mid / 0.6745;
 }
 
-constexpr double kWidestRim = 0.15;  // the most kept off the walls, whatever the noise
+constexpr double kWidestRim = 0.15;     // the most kept off the walls, whatever the noise
+constexpr double kUnknownNoise = 0.05;  // the noise in heights assumed when nothing tells
 
 // A return in the bed's frame: u along it, v across, both from its centre.
 struct BedReturn {
@@ -68,7 +69,8 @@ double wall_top_noise(const std::vector<BedReturn>& returns, const site::Contain
 // walls, varies a third as much from scan to scan and reads high only where a plane
 // misses a curved heap, or where something not soil stands in the bed: with a bucket
 // over it and soil still falling, 0.19 m against 0.008 m on the tops. So the planes
-// raise the tops' reading, up to twice it.
+// raise the tops' reading, up to twice it; with no tops seen they give it, up to the
+// 5 cm assumed when nothing tells.
 double height_noise(const std::vector<BedReturn>& returns, const site::ContainerGeometry& bed,
                     double cell) {
   const double inner_l = bed.length_m / 2 - kWidestRim, inner_w = bed.width_m / 2 - kWidestRim;
@@ -84,7 +86,8 @@ double height_noise(const std::vector<BedReturn>& returns, const site::Container
     inside.add(i, j, fx - i, fy - j, r.z);
   }
   const double planes = inside.scatter_about_planes();
-  return tops < 0 ? planes : std::clamp(planes, tops, 2 * tops);
+  if (tops < 0) return std::min(planes, kUnknownNoise);
+  return std::clamp(planes, tops, 2 * tops);
 }
 
 }  // namespace
@@ -103,7 +106,7 @@ Volume bed_volume(const Cloud& cloud, const BedPose& pose, const site::Container
   const std::vector<BedReturn> returns = over_bed(cloud, pose, bed);
   const double noise = height_noise(returns, bed, kCell);
   const double rim = noise < 0 ? 0.12 : std::clamp(0.015 + 2.5 * noise, 0.02, kWidestRim);
-  const double sigma = noise < 0 ? 0.05 : noise;
+  const double sigma = noise < 0 ? kUnknownNoise : noise;
   const int nx = static_cast<int>(std::lround(bed.length_m / kCell)),
             ny = static_cast<int>(std::lround(bed.width_m / kCell));
   HeightGrid grid(nx, ny);
@@ -173,7 +176,8 @@ Volume pile_volume(const Cloud& cloud, const site::Place& zone, const Cloud* ref
   grid.keep_connected_to_ground(inside, 0.15, 0.7 * kCell + 0.07);
   // The ground's noise, from the returns under the datum; 5 cm when too little ground
   // is seen to tell.
-  const double noise = below.size() >= 20 ? std::max(0.003, sigma_from_one_side(below)) : 0.05;
+  const double noise =
+      below.size() >= 20 ? std::max(0.003, sigma_from_one_side(below)) : kUnknownNoise;
   Volume out;
   // Over the ground datum, the surface as over a bed's floor; against an empty site's
   // cloud, cell medians filled, one grid minus the other.
