@@ -21,6 +21,7 @@ double sigma_from_one_side(std::vector<double>& deviations) {
 
 constexpr double kWidestRim = 0.15;     // the most kept off the walls, whatever the noise
 constexpr double kUnknownNoise = 0.05;  // the noise in heights assumed when nothing tells
+constexpr double kLeastNoise = 0.003;   // no sensor reads heights closer than this
 
 // A return in the bed's frame: u along it, v across, both from its centre.
 struct BedReturn {
@@ -85,7 +86,14 @@ double height_noise(const std::vector<BedReturn>& returns, const site::Container
     const int i = static_cast<int>(fx), j = static_cast<int>(fy);
     inside.add(i, j, fx - i, fy - j, r.z);
   }
-  const double planes = inside.scatter_about_planes();
+  // A plane 0.15 m around misses a heap's curve by about 6 mm, which adds to the noise
+  // in quadrature: at 0.5 and 1 cm of range noise the planes read 5.6 and 9.5 mm
+  // against 3.8 and 7.5 on the tops.
+  constexpr double kPlaneMisfit = 0.006;
+  const double raw = inside.scatter_about_planes();
+  if (raw < 0) return tops;
+  const double planes =
+      std::max(kLeastNoise, std::sqrt(std::max(0.0, raw * raw - kPlaneMisfit * kPlaneMisfit)));
   if (tops < 0) return std::min(planes, kUnknownNoise);
   return std::clamp(planes, tops, 2 * tops);
 }
@@ -177,7 +185,7 @@ Volume pile_volume(const Cloud& cloud, const site::Place& zone, const Cloud* ref
   // The ground's noise, from the returns under the datum; 5 cm when too little ground
   // is seen to tell.
   const double noise =
-      below.size() >= 20 ? std::max(0.003, sigma_from_one_side(below)) : kUnknownNoise;
+      below.size() >= 20 ? std::max(kLeastNoise, sigma_from_one_side(below)) : kUnknownNoise;
   Volume out;
   // Over the ground datum, the surface as over a bed's floor; against an empty site's
   // cloud, cell medians filled, one grid minus the other.

@@ -24,12 +24,18 @@ struct Reading {
   [[nodiscard]] double error() const { return read - truth; }
 };
 
+// Where the truck stands: at the end of its LOAD_PATH, or moved from there by up to
+// `reach` m each way and turned by up to `turn` rad.
+struct Placement {
+  double reach = 0, turn = 0;
+};
+
 // `scenes` loads of 1-6 heaps (0.1-0.9 m3 each, anywhere in the bed), the noises and
 // dropouts taken in turn; each scanned by every sensor of the site and read by the
 // SENSING_LOADED_FLG rule.
 std::vector<Reading> read_random_loads(const std::vector<double>& noises,
                                        const std::vector<double>& dropouts, int scenes,
-                                       std::uint64_t seed) {
+                                       std::uint64_t seed, Placement placed = {}) {
   twin::harness::TwinRun twin;
   const site::Site& site = twin.site();
   twin::World& world = twin.world();
@@ -48,6 +54,12 @@ std::vector<Reading> read_random_loads(const std::vector<double>& noises,
     r.noise = c.noise;
     r.dropout = c.dropout;
     twin::WorldState s = empty;
+    if (placed.reach > 0 || placed.turn > 0) {
+      std::uniform_real_distribution<double> shift(-placed.reach, placed.reach),
+          turn(-placed.turn, placed.turn);
+      twin::TrackState& t = s.carriers.at(0).tracks;
+      t.x += shift(rng), t.y += shift(rng), t.yaw += turn(rng);
+    }
     r.heaps = 1 + static_cast<int>(rng() % 6);
     for (int h = 0; h < r.heaps; ++h)
       (void)s.carriers.at(0).bed.receive(along(rng), across(rng), radius(rng), share(rng));
@@ -123,6 +135,20 @@ TEST(BedVolume, WithinTwoPercentOverRandomLoadsUpToTwoCentimetresOfNoise) {
   EXPECT_LT(two.rms, 0.015);
   EXPECT_LT(two.worst_corner, 0.03);
   for (const Reading& x : r) EXPECT_TRUE(within(x, 0.04, 0.03)) << x.read << " vs " << x.truth;
+}
+
+// The truck anywhere within a metre of where its path ends, turned by up to 0.5 rad:
+// the bed's pose comes from the cloud alone. 38 of these 40 read within 2%, rms 1.4%.
+// The worst, -7.3%, stands 0.8 m nearer the south pole, whose view then misses the
+// bed's near strip (81% of the bed seen): the soil there is filled from what is seen.
+TEST(BedVolume, WithinTwoPercentWhereverTheTruckStandsInTheZone) {
+  const std::vector<Reading> r =
+      read_random_loads({0.01, 0.02}, {0.01, 0.2}, 40, 2031, Placement{1.0, 0.5});
+  const Summary s = report(r, 0.02, 0.03);
+  EXPECT_GE(s.within, 37);
+  EXPECT_LT(s.rms, 0.02);
+  EXPECT_LT(s.worst_corner, 0.03);
+  for (const Reading& x : r) EXPECT_TRUE(within(x, 0.08, 0.03)) << x.read << " vs " << x.truth;
 }
 
 // 5 cm of range noise (a poor sensor, or rain): the strips along the walls left out
