@@ -36,10 +36,11 @@ class HeightGrid {
   /// - Where the returns of the 7 x 7 cells around average to the floor within three
   ///   standard errors, either way, the cell is the floor: its height is known, and a
   ///   few noisy returns fitted one cell at a time would each stand off it.
-  /// - A tilt is fixed only by returns spread across their line by more than 1.5
-  ///   sigma: a range error moves a return along its ray, so one ring's returns
-  ///   scatter across it by about the noise, and a plane through them alone carries
-  ///   that noise, amplified, across the gap beside the ring.
+  /// - A tilt is fixed only by returns whose positions spread across their line by
+  ///   more than 1.5 sigma (one standard deviation; a fifth of a cell at least): a
+  ///   range error moves a return along its ray, so one ring's returns scatter across
+  ///   it by about the noise, and a plane through them alone carries that noise,
+  ///   amplified, across the gap beside the ring.
   /// - At a heap's toe (returns on the floor and on a flank around the cell) the
   ///   flank's own plane, when lower: a plane across the crease where a slope meets
   ///   the floor lies above it, and along the whole toe line that is most of the
