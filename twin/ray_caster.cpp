@@ -175,29 +175,35 @@ RayCaster::RayCaster(const SceneView& scene) : scene_(scene) {
   blocks_x_ = std::max(1, (g.nx() - 1 + kBlock - 1) / kBlock);
   blocks_y_ = std::max(1, (g.ny() - 1 + kBlock - 1) / kBlock);
   const int cx = (g.nx() + kBlock - 1) / kBlock, cy = (g.ny() + kBlock - 1) / kBlock;
-  std::vector<double> cells_max(static_cast<std::size_t>(cx) * static_cast<std::size_t>(cy), -kInf);
+  const std::size_t chunks = static_cast<std::size_t>(cx) * static_cast<std::size_t>(cy);
+  std::vector<double> cells_max(chunks, -kInf), cells_min(chunks, kInf);
   const double* h = g.data();
   for (int j = 0; j < g.ny(); ++j) {
-    double* row = &cells_max[static_cast<std::size_t>(j / kBlock) * static_cast<std::size_t>(cx)];
+    const std::size_t row = static_cast<std::size_t>(j / kBlock) * static_cast<std::size_t>(cx);
     const double* cells = h + static_cast<std::size_t>(j) * static_cast<std::size_t>(g.nx());
-    for (int i = 0; i < g.nx(); ++i) row[i / kBlock] = std::max(row[i / kBlock], cells[i]);
+    for (int i = 0; i < g.nx(); ++i) {
+      const std::size_t k = row + static_cast<std::size_t>(i / kBlock);
+      cells_max[k] = std::max(cells_max[k], cells[i]);
+      cells_min[k] = std::min(cells_min[k], cells[i]);
+    }
   }
-  block_max_.assign(static_cast<std::size_t>(blocks_x_) * static_cast<std::size_t>(blocks_y_),
-                    -kInf);
+  const std::size_t blocks =
+      static_cast<std::size_t>(blocks_x_) * static_cast<std::size_t>(blocks_y_);
+  block_max_.assign(blocks, -kInf);
+  block_min_.assign(blocks, kInf);
   for (int bj = 0; bj < blocks_y_; ++bj) {
     for (int bi = 0; bi < blocks_x_; ++bi) {
-      double m = -kInf;
+      const std::size_t b = static_cast<std::size_t>(bj) * static_cast<std::size_t>(blocks_x_) +
+                            static_cast<std::size_t>(bi);
       for (int dj = 0; dj <= 1; ++dj) {
         for (int di = 0; di <= 1; ++di) {
-          if (bi + di < cx && bj + dj < cy) {
-            m = std::max(
-                m, cells_max[static_cast<std::size_t>(bj + dj) * static_cast<std::size_t>(cx) +
-                             static_cast<std::size_t>(bi + di)]);
-          }
+          if (bi + di >= cx || bj + dj >= cy) continue;
+          const std::size_t k = static_cast<std::size_t>(bj + dj) * static_cast<std::size_t>(cx) +
+                                static_cast<std::size_t>(bi + di);
+          block_max_[b] = std::max(block_max_[b], cells_max[k]);
+          block_min_[b] = std::min(block_min_[b], cells_min[k]);
         }
       }
-      block_max_[static_cast<std::size_t>(bj) * static_cast<std::size_t>(blocks_x_) +
-                 static_cast<std::size_t>(bi)] = m;
     }
   }
   ground_max_ = -kInf;
@@ -227,10 +233,17 @@ std::optional<double> RayCaster::cast_ground(const Vec3& o, const Vec3& d, doubl
   };
   const double bc = c * kBlock;
   walk(o, d, gx, gy, bc, blocks_x_, blocks_y_, t0, t1, [&](int bi, int bj, double ta, double tb) {
-    const double top =
-        block_max_[static_cast<std::size_t>(bj) * static_cast<std::size_t>(blocks_x_) +
-                   static_cast<std::size_t>(bi)];
+    const std::size_t block = static_cast<std::size_t>(bj) * static_cast<std::size_t>(blocks_x_) +
+                              static_cast<std::size_t>(bi);
+    const double top = block_max_[block];
     if (std::min(o.z + d.z * ta, o.z + d.z * tb) > top) return false;  // passes above the block
+    if (block_min_[block] == top) {  // flat (most of a site): the block is one plane
+      if (std::abs(d.z) < 1e-12) return false;
+      const double t = (top - o.z) / d.z;
+      if (t < ta - 1e-9 || t > tb + 1e-9 || t < 0) return false;
+      found = t;
+      return true;
+    }
     const int i0 = bi * kBlock, j0 = bj * kBlock;
     const int ni = std::min(kBlock, sx - i0), nj = std::min(kBlock, sy - j0);
     if (ni <= 0 || nj <= 0) return false;

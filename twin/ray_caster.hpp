@@ -51,6 +51,7 @@ class RayCaster {
   std::vector<Bound> bounds_;
   int blocks_x_ = 0, blocks_y_ = 0;
   std::vector<double> block_max_;  // max height per block of kBlock x kBlock cells
+  std::vector<double> block_min_;  // and min: where they meet, the block is flat
   double ground_max_ = 0;
 };
 
