@@ -1,9 +1,12 @@
 #include "sensing/pcd_io.hpp"
 
+#include <cstdint>
+#include <cstring>
 #include <fstream>
-#include <map>
+#include <set>
 #include <sstream>
 
+#include <pcl/PCLPointCloud2.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
 
@@ -17,17 +20,32 @@ namespace {
 struct Header {
   std::vector<std::string> fields;
   std::vector<int> sizes, counts;
+  std::vector<char> types;
   std::size_t points = 0;
   std::string data;
   std::size_t data_offset = 0;
   std::vector<double> viewpoint;
 };
 
-// The header as the PCD 0.7 format defines it; enough to know the data's size.
+// A header token as an error message may show it: at most 24 characters, bytes that
+// are not printable as '?'.
+std::string shown(const std::string& token) {
+  std::string out = token.substr(0, 24);
+  for (char& c : out) {
+    if (c < 0x20 || c > 0x7e) c = '?';
+  }
+  return token.size() > 24 ? out + "..." : out;
+}
+
+// The header as the PCD 0.7 format defines it, every line checked before PCL sees the
+// file: PCL's reader goes on with a header it could not parse (a garbled VERSION line
+// crashed it), so what reaches it is well formed.
 Header read_header(const std::filesystem::path& path, const std::string& bytes) {
+  static const std::set<std::string> kKeys{"VERSION", "FIELDS", "SIZE",      "TYPE",   "COUNT",
+                                           "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
   Header h;
-  std::size_t pos = 0;
-  std::map<std::string, bool> seen;
+  std::size_t pos = 0, width = 0, height = 0;
+  std::set<std::string> seen;
   int line_no = 0;
   while (pos < bytes.size()) {
     const std::size_t end = bytes.find('\n', pos);
@@ -40,26 +58,44 @@ Header read_header(const std::filesystem::path& path, const std::string& bytes) 
     std::istringstream in(line);
     std::string key;
     in >> key;
-    seen[key] = true;
+    const std::string at = "line " + std::to_string(line_no) + ": ";
+    if (seen.empty() && key != "VERSION") {
+      fail(path, "not a PCD file: " + at + "'" + shown(key) + "' where VERSION starts a header");
+    }
+    if (!kKeys.count(key)) fail(path, at + "'" + shown(key) + "' is not a PCD header line");
+    if (!seen.insert(key).second) fail(path, at + key + " comes twice");
+    auto count = [&](long long most) {
+      long long v = -1;
+      if (!(in >> v) || v < 0 || v > most) fail(path, at + "bad " + key + " value");
+      return static_cast<std::size_t>(v);
+    };
     auto numbers = [&](std::vector<int>& out) {
       for (long long v; in >> v;) {
-        if (v <= 0 || v > 1'000'000)
-          fail(path, "line " + std::to_string(line_no) + ": bad " + key + " value");
+        if (v <= 0 || v > 1'000'000) fail(path, at + "bad " + key + " value");
         out.push_back(static_cast<int>(v));
       }
     };
-    if (key == "FIELDS") {
+    if (key == "VERSION") {
+      std::string v;
+      in >> v;
+      if (v != "0.7" && v != ".7") fail(path, at + "PCD version '" + shown(v) + "': 0.7 is read");
+    } else if (key == "FIELDS") {
       for (std::string f; in >> f;) h.fields.push_back(f);
     } else if (key == "SIZE") {
       numbers(h.sizes);
+    } else if (key == "TYPE") {
+      for (std::string t; in >> t;) {
+        if (t != "F" && t != "I" && t != "U") fail(path, at + "TYPE '" + shown(t) + "'");
+        h.types.push_back(t[0]);
+      }
     } else if (key == "COUNT") {
       numbers(h.counts);
+    } else if (key == "WIDTH") {
+      width = count(100'000'000);
+    } else if (key == "HEIGHT") {
+      height = count(100'000'000);
     } else if (key == "POINTS") {
-      long long n = -1;
-      in >> n;
-      if (n < 0 || n > 100'000'000)
-        fail(path, "line " + std::to_string(line_no) + ": bad POINTS count");
-      h.points = static_cast<std::size_t>(n);
+      h.points = count(100'000'000);
     } else if (key == "VIEWPOINT") {
       for (double v; in >> v;) h.viewpoint.push_back(v);
     } else if (key == "DATA") {
@@ -67,14 +103,31 @@ Header read_header(const std::filesystem::path& path, const std::string& bytes) 
       h.data_offset = pos;
       break;
     }
+    std::string rest;
+    if (in.clear(), in >> rest)
+      fail(path, at + "'" + shown(rest) + "' after the " + key + " values");
   }
   if (h.data.empty()) fail(path, "not a PCD file: no DATA line");
-  for (const char* key : {"FIELDS", "SIZE", "POINTS"}) {
-    if (!seen[key]) fail(path, std::string("the header has no ") + key + " line");
+  for (const char* key : {"FIELDS", "SIZE", "TYPE", "WIDTH", "HEIGHT", "POINTS"}) {
+    if (!seen.count(key)) fail(path, std::string("the header has no ") + key + " line");
   }
   if (h.counts.empty()) h.counts.assign(h.fields.size(), 1);
-  if (h.sizes.size() != h.fields.size() || h.counts.size() != h.fields.size()) {
-    fail(path, "FIELDS, SIZE and COUNT list different numbers of fields");
+  if (h.sizes.size() != h.fields.size() || h.types.size() != h.fields.size() ||
+      h.counts.size() != h.fields.size()) {
+    fail(path, "FIELDS, SIZE, TYPE and COUNT list different numbers of fields");
+  }
+  for (std::size_t k = 0; k < h.fields.size(); ++k) {
+    const int size = h.sizes[k];
+    const bool fits = h.types[k] == 'F' ? size == 4 || size == 8
+                                        : size == 1 || size == 2 || size == 4 || size == 8;
+    if (!fits) {
+      fail(path, "field '" + shown(h.fields[k]) + "': TYPE " + h.types[k] + " of SIZE " +
+                     std::to_string(size));
+    }
+  }
+  if (width * height != h.points) {
+    fail(path, "WIDTH x HEIGHT (" + std::to_string(width) + " x " + std::to_string(height) +
+                   ") is not POINTS (" + std::to_string(h.points) + ")");
   }
   for (const char* f : {"x", "y", "z"}) {
     if (std::find(h.fields.begin(), h.fields.end(), f) == h.fields.end()) {
@@ -82,7 +135,7 @@ Header read_header(const std::filesystem::path& path, const std::string& bytes) 
     }
   }
   if (h.data != "ascii" && h.data != "binary" && h.data != "binary_compressed") {
-    fail(path, "unknown DATA kind '" + h.data + "'");
+    fail(path, "unknown DATA kind '" + shown(h.data) + "'");
   }
   return h;
 }
@@ -120,6 +173,116 @@ void check_size(const std::filesystem::path& path, const Header& h, const std::s
   }
 }
 
+// One coordinate's place and type in a point of a PCL blob.
+struct Coordinate {
+  std::size_t offset = 0;
+  std::uint8_t type = 0;
+
+  [[nodiscard]] double at(const std::uint8_t* point) const {
+    const std::uint8_t* p = point + offset;
+    switch (type) {
+      case pcl::PCLPointField::INT8:
+        return read<std::int8_t>(p);
+      case pcl::PCLPointField::UINT8:
+        return read<std::uint8_t>(p);
+      case pcl::PCLPointField::INT16:
+        return read<std::int16_t>(p);
+      case pcl::PCLPointField::UINT16:
+        return read<std::uint16_t>(p);
+      case pcl::PCLPointField::INT32:
+        return read<std::int32_t>(p);
+      case pcl::PCLPointField::UINT32:
+        return read<std::uint32_t>(p);
+      case pcl::PCLPointField::FLOAT32:
+        return read<float>(p);
+      default:
+        return read<double>(p);
+    }
+  }
+
+ private:
+  template <typename T>
+  static double read(const std::uint8_t* p) {
+    T v;
+    std::memcpy(&v, p, sizeof v);
+    return static_cast<double>(v);
+  }
+};
+
+std::size_t type_size(std::uint8_t type) {
+  switch (type) {
+    case pcl::PCLPointField::INT8:
+    case pcl::PCLPointField::UINT8:
+      return 1;
+    case pcl::PCLPointField::INT16:
+    case pcl::PCLPointField::UINT16:
+      return 2;
+    case pcl::PCLPointField::INT32:
+    case pcl::PCLPointField::UINT32:
+    case pcl::PCLPointField::FLOAT32:
+      return 4;
+    case pcl::PCLPointField::FLOAT64:
+      return 8;
+    default:
+      return 0;
+  }
+}
+
+// The blob PCL fills, laid out as the header states: fields one after another, no
+// padding, as PCD files store them.
+pcl::PCLPointCloud2 layout(const Header& h) {
+  pcl::PCLPointCloud2 blob;
+  std::uint32_t offset = 0;
+  for (std::size_t k = 0; k < h.fields.size(); ++k) {
+    pcl::PCLPointField f;
+    f.name = h.fields[k];
+    f.offset = offset;
+    f.count = static_cast<std::uint32_t>(h.counts[k]);
+    const bool is_signed = h.types[k] == 'I';
+    switch (h.sizes[k]) {
+      case 1:
+        f.datatype = is_signed ? pcl::PCLPointField::INT8 : pcl::PCLPointField::UINT8;
+        break;
+      case 2:
+        f.datatype = is_signed ? pcl::PCLPointField::INT16 : pcl::PCLPointField::UINT16;
+        break;
+      case 4:
+        f.datatype = h.types[k] == 'F' ? pcl::PCLPointField::FLOAT32
+                     : is_signed       ? pcl::PCLPointField::INT32
+                                       : pcl::PCLPointField::UINT32;
+        break;
+      default:
+        f.datatype = h.types[k] == 'F' ? pcl::PCLPointField::FLOAT64
+                     : is_signed       ? pcl::PCLPointField::INT64
+                                       : pcl::PCLPointField::UINT64;
+    }
+    offset += static_cast<std::uint32_t>(h.sizes[k] * h.counts[k]);
+    blob.fields.push_back(f);
+  }
+  blob.width = static_cast<std::uint32_t>(h.points);
+  blob.height = 1;
+  blob.point_step = offset;
+  blob.row_step = offset * blob.width;
+  blob.is_dense = false;
+  blob.data.resize(static_cast<std::size_t>(offset) * h.points);
+  return blob;
+}
+
+// Where field `name` lies in each point (its first element, when COUNT is more).
+Coordinate coordinate(const std::filesystem::path& path, const pcl::PCLPointCloud2& blob,
+                      const char* name) {
+  for (const pcl::PCLPointField& f : blob.fields) {
+    if (f.name != name) continue;
+    const std::size_t size = type_size(f.datatype);
+    if (size == 0)
+      fail(path, std::string("field '") + name + "' has a type PCD coordinates cannot have");
+    if (f.offset + size > blob.point_step)
+      fail(path, std::string("corrupt: field '") + name + "' lies past its point");
+    return {f.offset, f.datatype};
+  }
+  fail(path, std::string("no '") + name + "' field");
+}
+
 }  // namespace
 
 Cloud read_pcd(const std::filesystem::path& path) {
@@ -130,20 +293,38 @@ Cloud read_pcd(const std::filesystem::path& path) {
   const std::string bytes = buffer.str();
   const Header h = read_header(path, bytes);
   check_size(path, h, bytes);
-  pcl::PointCloud<pcl::PointXYZ> pc;
+  // PCL reads the body into a blob laid out from the header checked here (its own header
+  // parser is not used: it goes on after lines it could not read, and crashed), whatever
+  // the fields' types. Read straight into PointXYZ, PCL leaves a coordinate that is not
+  // a 32-bit float at 0 with only a warning, and a cloud of doubles would become zeros.
+  pcl::PCLPointCloud2 blob = layout(h);
   pcl::PCDReader reader;
   int code = -1;
   try {
-    code = reader.read(path.string(), pc);
+    if (h.data == "ascii") {
+      std::istringstream body(bytes.substr(h.data_offset));
+      code = reader.readBodyASCII(body, blob, pcl::PCDReader::PCD_V7);
+    } else {
+      code = reader.readBodyBinary(reinterpret_cast<const unsigned char*>(bytes.data()), blob,
+                                   pcl::PCDReader::PCD_V7, h.data == "binary_compressed",
+                                   static_cast<unsigned int>(h.data_offset));
+    }
   } catch (const std::exception& e) {
     fail(path, std::string("unreadable: ") + e.what());
   }
-  if (code < 0) fail(path, "PCL could not read it (code " + std::to_string(code) + ")");
+  if (code < 0) fail(path, "PCL could not read its points (code " + std::to_string(code) + ")");
+  const std::size_t points = static_cast<std::size_t>(blob.width) * blob.height;
+  if (blob.data.size() < points * blob.point_step) fail(path, "corrupt: less data than points");
+  const Coordinate x = coordinate(path, blob, "x"), y = coordinate(path, blob, "y"),
+                   z = coordinate(path, blob, "z");
   Cloud out;
-  out.points.reserve(pc.size());
-  for (const pcl::PointXYZ& p : pc) {
-    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))
-      out.points.push_back({p.x, p.y, p.z});
+  out.points.reserve(points);
+  for (std::size_t k = 0; k < points; ++k) {
+    const std::uint8_t* at = blob.data.data() + k * blob.point_step;
+    const double px = x.at(at), py = y.at(at), pz = z.at(at);
+    if (std::isfinite(px) && std::isfinite(py) && std::isfinite(pz))
+      out.points.push_back(
+          {static_cast<float>(px), static_cast<float>(py), static_cast<float>(pz)});
   }
   if (h.viewpoint.size() >= 3 &&
       (h.viewpoint[0] != 0 || h.viewpoint[1] != 0 || h.viewpoint[2] != 0)) {

@@ -1,6 +1,7 @@
 // Sensing regressions from files alone: every fixture cloud yields the flags its JSON
 // states; PCD files in every encoding read back; broken files are clear errors.
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 
@@ -159,6 +160,68 @@ TEST(Pcd, TruncatedAndCorruptFilesAreClearErrors) {
   std::ofstream(junk, std::ios::binary) << "this is not a point cloud\n";
   EXPECT_THAT(error_of(junk), HasSubstr("junk.pcd: not a PCD file"));
   EXPECT_THAT(error_of("no/such.pcd"), HasSubstr("cannot read the file"));
+
+  // Headers PCL's own parser read past and then crashed on (found by fuzz/pcd_fuzzer;
+  // both files are in its corpus), and others it would misread.
+  const std::string whole = *site::read_text_file(good);
+  const auto edited = [&](const std::string& name, const std::string& from, const std::string& to) {
+    std::string b = whole;
+    b.replace(b.find(from), from.size(), to);
+    const fs::path p = fs::path(::testing::TempDir()) / name;
+    std::ofstream(p, std::ios::binary) << b;
+    return p;
+  };
+  EXPECT_THAT(error_of(edited("garbled.pcd", "VERSION", "VERSI\xf1\xffON")),
+              HasSubstr("garbled.pcd: not a PCD file: line 2: 'VERSI??ON'"));
+  EXPECT_THAT(error_of(edited("width.pcd", "WIDTH 100", "WIDTH 30")),
+              HasSubstr("WIDTH x HEIGHT (30 x 1) is not POINTS (100)"));
+  EXPECT_THAT(error_of(edited("type.pcd", "TYPE F F F", "TYPE F F Q")), HasSubstr("TYPE 'Q'"));
+  EXPECT_THAT(error_of(edited("twice.pcd", "POINTS 100", "POINTS 100\nPOINTS 100")),
+              HasSubstr("POINTS comes twice"));
+  EXPECT_THAT(error_of(edited("tail.pcd", "HEIGHT 1", "HEIGHT 1 x")),
+              HasSubstr("'x' after the HEIGHT values"));
+  const fs::path cr = "fuzz/corpus/pcd/crashed_pcl_carriage_return_in_header.pcd";
+  EXPECT_NO_THROW((void)read_pcd(cr));
+}
+
+// A PCD header names each field's type: clouds written in doubles (survey tools), with
+// integer coordinates, or with more than one element to a field read their coordinates.
+// PCL's own reader into x-y-z floats leaves any other type at 0 and only warns.
+TEST(Pcd, ReadsCoordinatesOfAnyNumericType) {
+  const auto header = [](const char* size, const char* type, const char* count) {
+    return std::string("VERSION 0.7\nFIELDS x y z\nSIZE ") + size + "\nTYPE " + type + "\nCOUNT " +
+           count + "\nWIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA binary\n";
+  };
+  const auto write = [](const std::string& name, const std::string& bytes) {
+    const fs::path p = fs::path(::testing::TempDir()) / name;
+    std::ofstream(p, std::ios::binary) << bytes;
+    return p;
+  };
+  std::string doubles = header("8 8 8", "F F F", "1 1 1");
+  for (const double v : {1.25, -6.5, 2.0, 1e6 + 0.5, 3.0, -0.75}) {
+    doubles.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  Cloud c = read_pcd(write("doubles.pcd", doubles));
+  ASSERT_EQ(c.points.size(), 2u);
+  EXPECT_FLOAT_EQ(c.points[0].y, -6.5f);
+  EXPECT_FLOAT_EQ(c.points[1].x, 1e6f + 0.5f);
+
+  std::string shorts = header("2 2 2", "I I I", "1 1 1");
+  for (const std::int16_t v : {3, -4, 5, 300, -301, 0}) {
+    shorts.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  c = read_pcd(write("shorts.pcd", shorts));
+  ASSERT_EQ(c.points.size(), 2u);
+  EXPECT_FLOAT_EQ(c.points[1].y, -301.0f);
+
+  std::string twice = header("4 4 4", "F F F", "1 1 2");  // z, then another float
+  for (const float v : {1.0f, 2.0f, 3.0f, 99.0f, 4.0f, 5.0f, 6.0f, 99.0f}) {
+    twice.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  c = read_pcd(write("twice.pcd", twice));
+  ASSERT_EQ(c.points.size(), 2u);
+  EXPECT_FLOAT_EQ(c.points[1].x, 4.0f);
+  EXPECT_FLOAT_EQ(c.points[1].z, 6.0f);
 }
 
 TEST(Occupancy, TheWorkAreaMapMarksWhatTheCloudHit) {
