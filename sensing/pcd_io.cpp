@@ -125,6 +125,11 @@ Header read_header(const std::filesystem::path& path, const std::string& bytes) 
                      std::to_string(size));
     }
   }
+  std::size_t point_bytes = 0;
+  for (std::size_t k = 0; k < h.fields.size(); ++k) {
+    point_bytes += static_cast<std::size_t>(h.sizes[k]) * static_cast<std::size_t>(h.counts[k]);
+  }
+  if (point_bytes > (1u << 20)) fail(path, "a point of " + std::to_string(point_bytes) + " bytes");
   if (width * height != h.points) {
     fail(path, "WIDTH x HEIGHT (" + std::to_string(width) + " x " + std::to_string(height) +
                    ") is not POINTS (" + std::to_string(h.points) + ")");
@@ -158,6 +163,12 @@ void check_size(const std::filesystem::path& path, const Header& h, const std::s
     std::memcpy(&raw, bytes.data() + h.data_offset + 4, 4);
     if (raw != point_bytes * h.points)
       fail(path, "corrupt: the compressed block does not hold the declared points");
+    // LZF's best is 264 bytes out of a 3-byte back-reference: a block claiming more is
+    // corrupt, and its raw size would otherwise be allocated as it claims.
+    if (raw > 100ull * compressed + 64) {
+      fail(path, "corrupt: a compressed block of " + std::to_string(compressed) +
+                     " bytes cannot hold " + std::to_string(raw));
+    }
     if (have - 8 < compressed) {
       fail(path, "truncated: compressed block of " + std::to_string(compressed) + " bytes, " +
                      std::to_string(have - 8) + " present");

@@ -180,6 +180,19 @@ TEST(Pcd, TruncatedAndCorruptFilesAreClearErrors) {
               HasSubstr("POINTS comes twice"));
   EXPECT_THAT(error_of(edited("tail.pcd", "HEIGHT 1", "HEIGHT 1 x")),
               HasSubstr("'x' after the HEIGHT values"));
+  // 1.2 kB claiming 1 GB of points: the old reader allocated it all (2.1 GB, 12 s).
+  const fs::path bomb = fs::path(::testing::TempDir()) / "bomb.pcd";
+  write_pcd(bomb, small_cloud(), PcdFormat::kBinaryCompressed);
+  std::string bb = *site::read_text_file(bomb);
+  for (const char* key : {"WIDTH 100\n", "POINTS 100\n"}) {
+    const std::string k = key;
+    bb.replace(bb.find(k), k.size(), k.substr(0, k.find(' ') + 1) + "90000000\n");
+  }
+  const std::size_t body = bb.find("DATA binary_compressed\n") + 23;
+  const std::uint32_t claimed = 90'000'000u * 12u;
+  bb.replace(body + 4, 4, reinterpret_cast<const char*>(&claimed), 4);
+  std::ofstream(bomb, std::ios::binary) << bb;
+  EXPECT_THAT(error_of(bomb), HasSubstr("cannot hold 1080000000"));
   const fs::path cr = "fuzz/corpus/pcd/crashed_pcl_carriage_return_in_header.pcd";
   EXPECT_NO_THROW((void)read_pcd(cr));
 }
