@@ -171,14 +171,15 @@ TEST(Pcd, TruncatedAndCorruptFilesAreClearErrors) {
     std::ofstream(p, std::ios::binary) << b;
     return p;
   };
-  EXPECT_THAT(error_of(edited("garbled.pcd", "VERSION", "VERSI\xf1\xffON")),
-              HasSubstr("garbled.pcd: not a PCD file: line 2: 'VERSI??ON'"));
-  EXPECT_THAT(error_of(edited("width.pcd", "WIDTH 100", "WIDTH 30")),
+  EXPECT_THAT(error_of(edited("header_garbled.pcd", "VERSION", "VERSI\xf1\xffON")),
+              HasSubstr("header_garbled.pcd: not a PCD file: line 2: 'VERSI??ON'"));
+  EXPECT_THAT(error_of(edited("header_width.pcd", "WIDTH 100", "WIDTH 30")),
               HasSubstr("WIDTH x HEIGHT (30 x 1) is not POINTS (100)"));
-  EXPECT_THAT(error_of(edited("type.pcd", "TYPE F F F", "TYPE F F Q")), HasSubstr("TYPE 'Q'"));
-  EXPECT_THAT(error_of(edited("twice.pcd", "POINTS 100", "POINTS 100\nPOINTS 100")),
+  EXPECT_THAT(error_of(edited("header_type.pcd", "TYPE F F F", "TYPE F F Q")),
+              HasSubstr("TYPE 'Q'"));
+  EXPECT_THAT(error_of(edited("header_twice.pcd", "POINTS 100", "POINTS 100\nPOINTS 100")),
               HasSubstr("POINTS comes twice"));
-  EXPECT_THAT(error_of(edited("tail.pcd", "HEIGHT 1", "HEIGHT 1 x")),
+  EXPECT_THAT(error_of(edited("header_tail.pcd", "HEIGHT 1", "HEIGHT 1 x")),
               HasSubstr("'x' after the HEIGHT values"));
   // 1.2 kB claiming 1 GB of points: the old reader allocated it all (2.1 GB, 12 s).
   const fs::path bomb = fs::path(::testing::TempDir()) / "bomb.pcd";
@@ -214,7 +215,7 @@ TEST(Pcd, ReadsCoordinatesOfAnyNumericType) {
   for (const double v : {1.25, -6.5, 2.0, 1e6 + 0.5, 3.0, -0.75}) {
     doubles.append(reinterpret_cast<const char*>(&v), sizeof v);
   }
-  Cloud c = read_pcd(write("doubles.pcd", doubles));
+  Cloud c = read_pcd(write("numeric_doubles.pcd", doubles));
   ASSERT_EQ(c.points.size(), 2u);
   EXPECT_FLOAT_EQ(c.points[0].y, -6.5f);
   EXPECT_FLOAT_EQ(c.points[1].x, 1e6f + 0.5f);
@@ -223,7 +224,7 @@ TEST(Pcd, ReadsCoordinatesOfAnyNumericType) {
   for (const std::int16_t v : {3, -4, 5, 300, -301, 0}) {
     shorts.append(reinterpret_cast<const char*>(&v), sizeof v);
   }
-  c = read_pcd(write("shorts.pcd", shorts));
+  c = read_pcd(write("numeric_shorts.pcd", shorts));
   ASSERT_EQ(c.points.size(), 2u);
   EXPECT_FLOAT_EQ(c.points[1].y, -301.0f);
 
@@ -231,7 +232,7 @@ TEST(Pcd, ReadsCoordinatesOfAnyNumericType) {
   for (const float v : {1.0f, 2.0f, 3.0f, 99.0f, 4.0f, 5.0f, 6.0f, 99.0f}) {
     twice.append(reinterpret_cast<const char*>(&v), sizeof v);
   }
-  c = read_pcd(write("twice.pcd", twice));
+  c = read_pcd(write("numeric_count_two.pcd", twice));
   ASSERT_EQ(c.points.size(), 2u);
   EXPECT_FLOAT_EQ(c.points[1].x, 4.0f);
   EXPECT_FLOAT_EQ(c.points[1].z, 6.0f);
