@@ -21,6 +21,7 @@ struct Header {
   std::vector<std::string> fields;
   std::vector<int> sizes, counts;
   std::vector<char> types;
+  std::size_t point_bytes = 0;  // one point's data: the fields' SIZE x COUNT
   std::size_t points = 0;
   std::string data;
   std::size_t data_offset = 0;
@@ -125,11 +126,11 @@ Header read_header(const std::filesystem::path& path, const std::string& bytes) 
                      std::to_string(size));
     }
   }
-  std::size_t point_bytes = 0;
   for (std::size_t k = 0; k < h.fields.size(); ++k) {
-    point_bytes += static_cast<std::size_t>(h.sizes[k]) * static_cast<std::size_t>(h.counts[k]);
+    h.point_bytes += static_cast<std::size_t>(h.sizes[k]) * static_cast<std::size_t>(h.counts[k]);
   }
-  if (point_bytes > (1u << 20)) fail(path, "a point of " + std::to_string(point_bytes) + " bytes");
+  if (h.point_bytes > (1u << 20))
+    fail(path, "a point of " + std::to_string(h.point_bytes) + " bytes");
   if (width * height != h.points) {
     fail(path, "WIDTH x HEIGHT (" + std::to_string(width) + " x " + std::to_string(height) +
                    ") is not POINTS (" + std::to_string(h.points) + ")");
@@ -146,10 +147,7 @@ Header read_header(const std::filesystem::path& path, const std::string& bytes) 
 }
 
 void check_size(const std::filesystem::path& path, const Header& h, const std::string& bytes) {
-  std::size_t point_bytes = 0;
-  for (std::size_t k = 0; k < h.fields.size(); ++k) {
-    point_bytes += static_cast<std::size_t>(h.sizes[k]) * static_cast<std::size_t>(h.counts[k]);
-  }
+  const std::size_t point_bytes = h.point_bytes;
   const std::size_t have = bytes.size() - h.data_offset;
   if (h.data == "binary") {
     if (have < point_bytes * h.points) {
@@ -184,58 +182,19 @@ void check_size(const std::filesystem::path& path, const Header& h, const std::s
   }
 }
 
-// One coordinate's place and type in a point of a PCL blob.
-struct Coordinate {
-  std::size_t offset = 0;
-  std::uint8_t type = 0;
-
-  [[nodiscard]] double at(const std::uint8_t* point) const {
-    const std::uint8_t* p = point + offset;
-    switch (type) {
-      case pcl::PCLPointField::INT8:
-        return read<std::int8_t>(p);
-      case pcl::PCLPointField::UINT8:
-        return read<std::uint8_t>(p);
-      case pcl::PCLPointField::INT16:
-        return read<std::int16_t>(p);
-      case pcl::PCLPointField::UINT16:
-        return read<std::uint16_t>(p);
-      case pcl::PCLPointField::INT32:
-        return read<std::int32_t>(p);
-      case pcl::PCLPointField::UINT32:
-        return read<std::uint32_t>(p);
-      case pcl::PCLPointField::FLOAT32:
-        return read<float>(p);
-      default:
-        return read<double>(p);
-    }
-  }
-
- private:
-  template <typename T>
-  static double read(const std::uint8_t* p) {
-    T v;
-    std::memcpy(&v, p, sizeof v);
-    return static_cast<double>(v);
-  }
-};
-
-std::size_t type_size(std::uint8_t type) {
-  switch (type) {
-    case pcl::PCLPointField::INT8:
-    case pcl::PCLPointField::UINT8:
-      return 1;
-    case pcl::PCLPointField::INT16:
-    case pcl::PCLPointField::UINT16:
-      return 2;
-    case pcl::PCLPointField::INT32:
-    case pcl::PCLPointField::UINT32:
-    case pcl::PCLPointField::FLOAT32:
-      return 4;
-    case pcl::PCLPointField::FLOAT64:
-      return 8;
+// One field's element type as PCL names it.
+std::uint8_t pcl_type(char type, int size) {
+  if (type == 'F') return size == 4 ? pcl::PCLPointField::FLOAT32 : pcl::PCLPointField::FLOAT64;
+  const bool is_signed = type == 'I';
+  switch (size) {
+    case 1:
+      return is_signed ? pcl::PCLPointField::INT8 : pcl::PCLPointField::UINT8;
+    case 2:
+      return is_signed ? pcl::PCLPointField::INT16 : pcl::PCLPointField::UINT16;
+    case 4:
+      return is_signed ? pcl::PCLPointField::INT32 : pcl::PCLPointField::UINT32;
     default:
-      return 0;
+      return is_signed ? pcl::PCLPointField::INT64 : pcl::PCLPointField::UINT64;
   }
 }
 
@@ -249,24 +208,7 @@ pcl::PCLPointCloud2 layout(const Header& h) {
     f.name = h.fields[k];
     f.offset = offset;
     f.count = static_cast<std::uint32_t>(h.counts[k]);
-    const bool is_signed = h.types[k] == 'I';
-    switch (h.sizes[k]) {
-      case 1:
-        f.datatype = is_signed ? pcl::PCLPointField::INT8 : pcl::PCLPointField::UINT8;
-        break;
-      case 2:
-        f.datatype = is_signed ? pcl::PCLPointField::INT16 : pcl::PCLPointField::UINT16;
-        break;
-      case 4:
-        f.datatype = h.types[k] == 'F' ? pcl::PCLPointField::FLOAT32
-                     : is_signed       ? pcl::PCLPointField::INT32
-                                       : pcl::PCLPointField::UINT32;
-        break;
-      default:
-        f.datatype = h.types[k] == 'F' ? pcl::PCLPointField::FLOAT64
-                     : is_signed       ? pcl::PCLPointField::INT64
-                                       : pcl::PCLPointField::UINT64;
-    }
+    f.datatype = pcl_type(h.types[k], h.sizes[k]);
     offset += static_cast<std::uint32_t>(h.sizes[k] * h.counts[k]);
     blob.fields.push_back(f);
   }
@@ -275,24 +217,53 @@ pcl::PCLPointCloud2 layout(const Header& h) {
   blob.point_step = offset;
   blob.row_step = offset * blob.width;
   blob.is_dense = false;
-  blob.data.resize(static_cast<std::size_t>(offset) * h.points);
+  blob.data.resize(h.point_bytes * h.points);
   return blob;
 }
 
-// Where field `name` lies in each point (its first element, when COUNT is more).
-Coordinate coordinate(const std::filesystem::path& path, const pcl::PCLPointCloud2& blob,
-                      const char* name) {
-  for (const pcl::PCLPointField& f : blob.fields) {
-    if (f.name != name) continue;
-    const std::size_t size = type_size(f.datatype);
-    if (size == 0)
-      fail(path, std::string("field '") + name + "' has a type PCD coordinates cannot have");
-    if (f.offset + size > blob.point_step)
-      fail(path, std::string("corrupt: field '") + name + "' lies past its point");
-    return {f.offset, f.datatype};
+// One coordinate in a point's data, as the header lays it out: its first element when
+// COUNT is more.
+class Coordinate {
+ public:
+  Coordinate(const Header& h, const char* name) {
+    for (std::size_t k = 0; k < h.fields.size(); ++k) {
+      if (h.fields[k] == name) {
+        type_ = h.types[k];
+        size_ = h.sizes[k];
+        return;
+      }
+      offset_ += static_cast<std::size_t>(h.sizes[k] * h.counts[k]);
+    }
+  }  // read_header has checked that x, y and z are there
+
+  [[nodiscard]] double at(const std::uint8_t* point) const {
+    const std::uint8_t* p = point + offset_;
+    if (type_ == 'F') return size_ == 4 ? read<float>(p) : read<double>(p);
+    const bool is_signed = type_ == 'I';
+    switch (size_) {
+      case 1:
+        return is_signed ? read<std::int8_t>(p) : read<std::uint8_t>(p);
+      case 2:
+        return is_signed ? read<std::int16_t>(p) : read<std::uint16_t>(p);
+      case 4:
+        return is_signed ? read<std::int32_t>(p) : read<std::uint32_t>(p);
+      default:
+        return is_signed ? read<std::int64_t>(p) : read<std::uint64_t>(p);
+    }
   }
-  fail(path, std::string("no '") + name + "' field");
-}
+
+ private:
+  template <typename T>
+  static double read(const std::uint8_t* p) {
+    T v;
+    std::memcpy(&v, p, sizeof v);
+    return static_cast<double>(v);
+  }
+
+  std::size_t offset_ = 0;
+  char type_ = 'F';
+  int size_ = 4;
+};
 
 }  // namespace
 
@@ -324,14 +295,12 @@ Cloud read_pcd(const std::filesystem::path& path) {
     fail(path, std::string("unreadable: ") + e.what());
   }
   if (code < 0) fail(path, "PCL could not read its points (code " + std::to_string(code) + ")");
-  const std::size_t points = static_cast<std::size_t>(blob.width) * blob.height;
-  if (blob.data.size() < points * blob.point_step) fail(path, "corrupt: less data than points");
-  const Coordinate x = coordinate(path, blob, "x"), y = coordinate(path, blob, "y"),
-                   z = coordinate(path, blob, "z");
+  if (blob.data.size() != h.point_bytes * h.points) fail(path, "PCL read a different size");
+  const Coordinate x(h, "x"), y(h, "y"), z(h, "z");
   Cloud out;
-  out.points.reserve(points);
-  for (std::size_t k = 0; k < points; ++k) {
-    const std::uint8_t* at = blob.data.data() + k * blob.point_step;
+  out.points.reserve(h.points);
+  for (std::size_t k = 0; k < h.points; ++k) {
+    const std::uint8_t* at = blob.data.data() + k * h.point_bytes;
     const double px = x.at(at), py = y.at(at), pz = z.at(at);
     if (std::isfinite(px) && std::isfinite(py) && std::isfinite(pz))
       out.points.push_back(

@@ -189,7 +189,8 @@ TEST(Pcd, TruncatedAndCorruptFilesAreClearErrors) {
     const std::string k = key;
     bb.replace(bb.find(k), k.size(), k.substr(0, k.find(' ') + 1) + "90000000\n");
   }
-  const std::size_t body = bb.find("DATA binary_compressed\n") + 23;
+  const std::string data_line = "DATA binary_compressed\n";
+  const std::size_t body = bb.find(data_line) + data_line.size();
   const std::uint32_t claimed = 90'000'000u * 12u;
   bb.replace(body + 4, 4, reinterpret_cast<const char*>(&claimed), 4);
   std::ofstream(bomb, std::ios::binary) << bb;
@@ -227,6 +228,14 @@ TEST(Pcd, ReadsCoordinatesOfAnyNumericType) {
   c = read_pcd(write("numeric_shorts.pcd", shorts));
   ASSERT_EQ(c.points.size(), 2u);
   EXPECT_FLOAT_EQ(c.points[1].y, -301.0f);
+
+  std::string longs = header("8 8 8", "I I I", "1 1 1");
+  for (const std::int64_t v : {7, 8, 9, -10, 11, 12}) {
+    longs.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  c = read_pcd(write("numeric_longs.pcd", longs));
+  ASSERT_EQ(c.points.size(), 2u);
+  EXPECT_FLOAT_EQ(c.points[1].x, -10.0f);
 
   std::string twice = header("4 4 4", "F F F", "1 1 2");  // z, then another float
   for (const float v : {1.0f, 2.0f, 3.0f, 99.0f, 4.0f, 5.0f, 6.0f, 99.0f}) {
