@@ -27,7 +27,7 @@ find_package(CLI11 REQUIRED)
 
 # One library per folder of DESIGN.md's table, in dependency order. A folder joins
 # the build when its issue lands; the table in DESIGN.md is the plan.
-foreach(folder site terrain hal twin sensing executor planner rehearsal render)
+foreach(folder common site terrain hal twin sensing executor planner rehearsal render)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt")
     add_subdirectory(${folder})
   endif()

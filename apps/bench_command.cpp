@@ -24,6 +24,7 @@
 #include "apps/commands.hpp"
 #include "apps/diagnostics_output.hpp"
 #include "apps/files.hpp"
+#include "common/file_io.hpp"
 #include "rehearsal/bench_table.hpp"
 #include "site/site_loader.hpp"
 
@@ -87,7 +88,7 @@ void progress(std::size_t done, std::size_t total, const std::string& last) {
 // failure when it left none (it crashed, or the file does not load).
 nlohmann::json collect(const Job& job, int status, const rusage& usage) {
   nlohmann::json o;
-  const auto text = site::read_text_file(job.out / "outcome.json");
+  const auto text = common::read_text_file(job.out / "outcome.json");
   if (text) {
     try {
       o = nlohmann::json::parse(*text);

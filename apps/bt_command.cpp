@@ -89,7 +89,7 @@ int run_bt(const BtRunOptions& o) {
     // Default flags are written as their owner (sensing), the rest as the operator.
     const site::DefaultFlag* d = site.site->find_default_flag(key);
     const std::string writer = d != nullptr ? d->owner : "operator";
-    if (auto refused = flags.write(key, site::parse_flag_value(value), writer, 0.0)) {
+    if (auto refused = flags.write(key, common::parse_flag_value(value), writer, 0.0)) {
       std::cerr << "--flag " << key << ": " << *refused << "\n";
       return kUsage;
     }
@@ -100,7 +100,7 @@ int run_bt(const BtRunOptions& o) {
       std::cerr << "--set expects KEY=VALUE, got '" << s << "'\n";
       return kUsage;
     }
-    tree.blackboard().set(key, site::parse_flag_value(value));
+    tree.blackboard().set(key, common::parse_flag_value(value));
   }
 
   executor::TraceRecorder trace(tree.main_tree_id(), tree.context());

@@ -7,9 +7,10 @@
 
 #include "apps/commands.hpp"
 #include "apps/diagnostics_output.hpp"
-#include "planner/action_sequence_parser.hpp"
-#include "planner/action_sequence_printer.hpp"
-#include "planner/plan_checker.hpp"
+#include "common/file_io.hpp"
+#include "planner/sequence/action_sequence_parser.hpp"
+#include "planner/sequence/action_sequence_printer.hpp"
+#include "planner/sequence/plan_checker.hpp"
 #include "site/site_loader.hpp"
 
 namespace tandem::apps {
@@ -23,11 +24,11 @@ struct CheckPlanOptions {
 };
 
 int run_check_plan(const CheckPlanOptions& options) {
-  std::vector<site::Diagnostic> diagnostics;
+  std::vector<common::Diagnostic> diagnostics;
   nlohmann::json report = {{"file", options.plan}, {"site", options.site}};
   auto finish = [&](int code) {
-    const int errors = site::count(diagnostics, site::Severity::kError);
-    const int warnings = site::count(diagnostics, site::Severity::kWarning);
+    const int errors = common::count(diagnostics, common::Severity::kError);
+    const int warnings = common::count(diagnostics, common::Severity::kWarning);
     if (options.json) {
       report["ok"] = errors == 0;
       report["errors"] = errors;
@@ -42,9 +43,10 @@ int run_check_plan(const CheckPlanOptions& options) {
     return code;
   };
 
-  const auto text = site::read_text_file(options.plan);
+  const auto text = common::read_text_file(options.plan);
   if (!text) {
-    diagnostics.push_back({site::Severity::kError, options.plan, 0, 0, "", "cannot read the file"});
+    diagnostics.push_back(
+        {common::Severity::kError, options.plan, 0, 0, "", "cannot read the file"});
     return finish(kUsage);
   }
   site::SiteLoadResult loaded = site::load_site_file(options.site);
@@ -61,7 +63,7 @@ int run_check_plan(const CheckPlanOptions& options) {
   report["steps"] = check.explicit_sequence.steps.size();
   report["inferred_effects"] = check.inferred.size();
   report["explicit_sequence"] = canonical;
-  const int code = site::has_errors(diagnostics) ? kFindings : kOk;
+  const int code = common::has_errors(diagnostics) ? kFindings : kOk;
   const int result = finish(code);
   if (options.print && !options.json) std::cout << "\n" << canonical;
   return result;

@@ -10,9 +10,10 @@
 #include "apps/commands.hpp"
 #include "apps/diagnostics_output.hpp"
 #include "apps/files.hpp"
-#include "planner/action_sequence_parser.hpp"
-#include "planner/bt_compiler.hpp"
-#include "planner/plan_checker.hpp"
+#include "common/file_io.hpp"
+#include "planner/compile/bt_compiler.hpp"
+#include "planner/sequence/action_sequence_parser.hpp"
+#include "planner/sequence/plan_checker.hpp"
 #include "site/site_loader.hpp"
 
 namespace tandem::apps {
@@ -27,7 +28,7 @@ struct CompileOptions {
 };
 
 int run_compile(const CompileOptions& o) {
-  const auto text = site::read_text_file(o.plan);
+  const auto text = common::read_text_file(o.plan);
   if (!text) {
     std::cout << o.plan << ": error: cannot read the file\n";
     return kUsage;
@@ -40,7 +41,7 @@ int run_compile(const CompileOptions& o) {
   if (!parsed.sequence) return kFindings;
   planner::PlanCheck check = planner::check_plan(*parsed.sequence, *site.site, o.plan);
   print_diagnostics(std::cout, check.diagnostics);
-  if (site::has_errors(check.diagnostics)) return kFindings;
+  if (common::has_errors(check.diagnostics)) return kFindings;
 
   planner::CompileOptions options;
   options.dialect =
@@ -49,7 +50,7 @@ int run_compile(const CompileOptions& o) {
   planner::CompileResult compiled =
       planner::compile_trees(check.explicit_sequence, *site.site, options, o.plan);
   print_diagnostics(std::cout, compiled.diagnostics);
-  if (site::has_errors(compiled.diagnostics)) return kFindings;
+  if (common::has_errors(compiled.diagnostics)) return kFindings;
   if (!o.out_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(o.out_dir, ec);

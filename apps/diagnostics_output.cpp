@@ -2,13 +2,13 @@
 
 namespace tandem::apps {
 
-void print_diagnostics(std::ostream& out, const std::vector<site::Diagnostic>& diagnostics) {
-  for (const site::Diagnostic& d : diagnostics) out << d.format() << "\n";
+void print_diagnostics(std::ostream& out, const std::vector<common::Diagnostic>& diagnostics) {
+  for (const common::Diagnostic& d : diagnostics) out << d.format() << "\n";
 }
 
-nlohmann::json diagnostics_json(const std::vector<site::Diagnostic>& diagnostics) {
+nlohmann::json diagnostics_json(const std::vector<common::Diagnostic>& diagnostics) {
   nlohmann::json out = nlohmann::json::array();
-  for (const site::Diagnostic& d : diagnostics) out.push_back(d);
+  for (const common::Diagnostic& d : diagnostics) out.push_back(d);
   return out;
 }
 

@@ -6,14 +6,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "site/diagnostic.hpp"
+#include "common/diagnostic.hpp"
 
 namespace tandem::apps {
 
-void print_diagnostics(std::ostream& out, const std::vector<site::Diagnostic>& diagnostics);
+void print_diagnostics(std::ostream& out, const std::vector<common::Diagnostic>& diagnostics);
 
 /// JSON array of the diagnostics.
-[[nodiscard]] nlohmann::json diagnostics_json(const std::vector<site::Diagnostic>& diagnostics);
+[[nodiscard]] nlohmann::json diagnostics_json(const std::vector<common::Diagnostic>& diagnostics);
 
 /// Dumps JSON with invalid UTF-8 from user input replaced, so output never throws.
 [[nodiscard]] std::string dump_json(const nlohmann::json& value);

@@ -1,10 +1,10 @@
 #pragma once
-// Writing result files: the site library's atomic write, under the apps' name.
+// Writing result files: common's atomic write, under the apps' name.
 
-#include "site/site_loader.hpp"
+#include "common/file_io.hpp"
 
 namespace tandem::apps {
 
-using site::write_file_atomically;
+using common::write_file_atomically;
 
 }  // namespace tandem::apps

@@ -15,6 +15,7 @@
 #include "apps/commands.hpp"
 #include "apps/diagnostics_output.hpp"
 #include "apps/files.hpp"
+#include "common/file_io.hpp"
 #include "rehearsal/sensing_loop.hpp"
 #include "sensing/pcd_io.hpp"
 #include "site/site_loader.hpp"

@@ -9,10 +9,11 @@
 #include "apps/commands.hpp"
 #include "apps/diagnostics_output.hpp"
 #include "apps/files.hpp"
-#include "planner/action_sequence_parser.hpp"
-#include "planner/action_sequence_printer.hpp"
-#include "planner/normalize.hpp"
-#include "planner/plan_checker.hpp"
+#include "common/file_io.hpp"
+#include "planner/sequence/action_sequence_parser.hpp"
+#include "planner/sequence/action_sequence_printer.hpp"
+#include "planner/sequence/plan_checker.hpp"
+#include "planner/verify/normalize.hpp"
 #include "site/site_loader.hpp"
 
 namespace tandem::apps {
@@ -25,7 +26,7 @@ struct NormalizeOptions {
 };
 
 int run_normalize(const NormalizeOptions& o) {
-  const auto text = site::read_text_file(o.plan);
+  const auto text = common::read_text_file(o.plan);
   if (!text) {
     std::cout << o.plan << ": error: cannot read the file\n";
     return kUsage;
@@ -37,7 +38,7 @@ int run_normalize(const NormalizeOptions& o) {
   print_diagnostics(std::cout, parsed.diagnostics);
   if (!parsed.sequence) return kFindings;
   planner::PlanCheck check = planner::check_plan(*parsed.sequence, *loaded.site, o.plan);
-  if (site::has_errors(check.diagnostics)) {
+  if (common::has_errors(check.diagnostics)) {
     print_diagnostics(std::cout, check.diagnostics);
     return kFindings;
   }

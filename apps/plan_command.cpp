@@ -17,9 +17,10 @@
 #include "apps/diagnostics_output.hpp"
 #include "apps/files.hpp"
 #include "apps/verify_output.hpp"
-#include "planner/action_sequence_printer.hpp"
-#include "planner/offline_planner.hpp"
+#include "common/file_io.hpp"
+#include "planner/offline/offline_planner.hpp"
 #include "planner/plan_pipeline.hpp"
+#include "planner/sequence/action_sequence_printer.hpp"
 #include "site/site_loader.hpp"
 
 namespace tandem::apps {

@@ -10,6 +10,7 @@
 #include "apps/commands.hpp"
 #include "apps/diagnostics_output.hpp"
 #include "apps/files.hpp"
+#include "common/file_io.hpp"
 #include "rehearsal/rehearsal.hpp"
 #include "site/site_loader.hpp"
 
@@ -77,7 +78,7 @@ int rehearse_trees(const std::vector<std::string>& inputs, const std::string& si
       files.push_back(in);
     }
     for (const auto& f : files) {
-      const auto text = site::read_text_file(f);
+      const auto text = common::read_text_file(f);
       if (!text) {
         std::cout << f.string() << ": error: cannot read the file\n";
         return kUsage;

@@ -11,6 +11,7 @@
 
 #include "apps/commands.hpp"
 #include "apps/diagnostics_output.hpp"
+#include "common/file_io.hpp"
 #include "sensing/flag_rules.hpp"
 #include "sensing/occupancy.hpp"
 #include "sensing/pcd_io.hpp"
@@ -88,7 +89,7 @@ int run_sense(const SenseOptions& o) {
     sensing::FlagEvaluator evaluator(*loaded.site);
     nlohmann::json expect;
     if (!o.expect.empty()) {
-      const auto text = site::read_text_file(o.expect);
+      const auto text = common::read_text_file(o.expect);
       if (!text) {
         std::cout << o.expect << ": error: cannot read the file\n";
         return kUsage;

@@ -43,7 +43,7 @@ int run_site_check(const SiteCheckOptions& options) {
                 << " records, " << loaded.site->paths.size() << " paths, "
                 << loaded.site->default_flags.size() << " default flags\n";
     } else {
-      std::cout << file << ": " << site::count(loaded.diagnostics, site::Severity::kError)
+      std::cout << file << ": " << common::count(loaded.diagnostics, common::Severity::kError)
                 << " errors\n";
     }
   }

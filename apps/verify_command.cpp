@@ -9,9 +9,10 @@
 #include "apps/commands.hpp"
 #include "apps/diagnostics_output.hpp"
 #include "apps/verify_output.hpp"
-#include "planner/action_sequence_parser.hpp"
-#include "planner/plan_checker.hpp"
-#include "planner/tree_lifter.hpp"
+#include "common/file_io.hpp"
+#include "planner/sequence/action_sequence_parser.hpp"
+#include "planner/sequence/plan_checker.hpp"
+#include "planner/verify/tree_lifter.hpp"
 #include "site/site_loader.hpp"
 
 namespace tandem::apps {
@@ -28,7 +29,7 @@ bool is_xml(const std::string& f) {
 }
 
 int run_verify(const VerifyOptions& o) {
-  std::vector<site::Diagnostic> diagnostics;
+  std::vector<common::Diagnostic> diagnostics;
   const std::string label =
       o.files.size() == 1 ? o.files[0] : std::to_string(o.files.size()) + " trees";
   auto fail = [&](int code) {
@@ -44,16 +45,16 @@ int run_verify(const VerifyOptions& o) {
   };
   std::vector<planner::TreeSource> sources;
   for (const std::string& f : o.files) {
-    const auto text = site::read_text_file(f);
+    const auto text = common::read_text_file(f);
     if (!text) {
-      diagnostics.push_back({site::Severity::kError, f, 0, 0, "", "cannot read the file"});
+      diagnostics.push_back({common::Severity::kError, f, 0, 0, "", "cannot read the file"});
       return fail(kUsage);
     }
     sources.push_back({f, *text});
   }
   const bool trees = is_xml(o.files[0]);
   if (!trees && o.files.size() > 1) {
-    diagnostics.push_back({site::Severity::kError, o.files[1], 0, 0, "",
+    diagnostics.push_back({common::Severity::kError, o.files[1], 0, 0, "",
                            "verify takes one plan, or tree files (.xml)"});
     return fail(kUsage);
   }
@@ -69,11 +70,11 @@ int run_verify(const VerifyOptions& o) {
     if (!parsed.sequence) return fail(kFindings);
     planner::PlanCheck check = planner::check_plan(*parsed.sequence, *loaded.site, sources[0].file);
     diagnostics.insert(diagnostics.end(), check.diagnostics.begin(), check.diagnostics.end());
-    if (site::has_errors(diagnostics)) return fail(kFindings);
+    if (common::has_errors(diagnostics)) return fail(kFindings);
     model =
         planner::model_of_plan(check.explicit_sequence, *loaded.site, sources[0].file, diagnostics);
   }
-  if (site::has_errors(diagnostics)) return fail(kFindings);
+  if (common::has_errors(diagnostics)) return fail(kFindings);
   const planner::VerifyReport report = planner::verify_model(model, *loaded.site);
   if (o.json) {
     nlohmann::json j = verify_json(report);

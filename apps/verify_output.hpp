@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "planner/model_checker.hpp"
+#include "planner/verify/model_checker.hpp"
 
 namespace tandem::apps {
 

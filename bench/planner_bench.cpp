@@ -3,10 +3,10 @@
 
 #include <benchmark/benchmark.h>
 
-#include "planner/bt_compiler.hpp"
-#include "planner/model_checker.hpp"
-#include "planner/offline_planner.hpp"
-#include "planner/plan_checker.hpp"
+#include "planner/compile/bt_compiler.hpp"
+#include "planner/offline/offline_planner.hpp"
+#include "planner/sequence/plan_checker.hpp"
+#include "planner/verify/model_checker.hpp"
 #include "site/site_loader.hpp"
 
 namespace tandem::planner {
@@ -35,7 +35,7 @@ void BM_VerifyScenario10(benchmark::State& state) {
       "each dump truck twice per trip.",
       site);
   PlanCheck check = check_plan(*plan.sequence, site);
-  std::vector<site::Diagnostic> diagnostics;
+  std::vector<common::Diagnostic> diagnostics;
   const PlanModel model = model_of_plan(check.explicit_sequence, site, "", diagnostics);
   std::size_t states = 0;
   for (auto _ : state) {

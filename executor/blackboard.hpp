@@ -9,11 +9,11 @@
 #include <string_view>
 #include <vector>
 
-#include "site/flag_value.hpp"
+#include "common/flag_value.hpp"
 
 namespace tandem::executor {
 
-using Value = site::FlagValue;
+using Value = common::FlagValue;
 
 class Blackboard {
  public:

@@ -1,39 +1,23 @@
 // The manifests of every built-in node: ports with types, defaults and descriptions.
+// ROS2-TMS's family registers itself (executor/ros2tms/ros2tms_catalog.cpp).
 
 #include <stdexcept>
 
+#include "executor/manifest_helpers.hpp"
 #include "executor/node_registry.hpp"
 #include "executor/nodes/control_nodes.hpp"
 #include "executor/nodes/decorator_nodes.hpp"
 #include "executor/nodes/leaf_nodes.hpp"
 #include "executor/nodes/machine_action_node.hpp"
-#include "executor/nodes/ros2tms_nodes.hpp"
+#include "executor/ros2tms/ros2tms_nodes.hpp"
 
 namespace tandem::executor {
 namespace {
 
-PortInfo in(std::string name, std::string type, std::string description,
-            std::optional<std::string> default_value = std::nullopt) {
-  PortInfo p{std::move(name),          PortDirection::kInput,  std::move(type),
-             std::move(default_value), std::move(description), false};
-  p.required = !p.default_value.has_value();
-  return p;
-}
-PortInfo inout(std::string name, std::string type, std::string description) {
-  return {std::move(name), PortDirection::kInOut,  std::move(type),
-          std::nullopt,    std::move(description), true};
-}
-PortInfo optional_in(std::string name, std::string type, std::string description) {
-  return {std::move(name), PortDirection::kInput,  std::move(type),
-          std::nullopt,    std::move(description), false};
-}
-
-template <typename T, typename... Extra>
-std::function<std::unique_ptr<TreeNode>(NodeConfig)> make(Extra... extra) {
-  return [=](NodeConfig c) -> std::unique_ptr<TreeNode> {
-    return std::make_unique<T>(std::move(c), extra...);
-  };
-}
+using manifest::in;
+using manifest::inout;
+using manifest::make;
+using manifest::optional_in;
 
 constexpr int kAny = -1;
 
@@ -111,9 +95,6 @@ void add_decorators(NodeRegistry& r) {
          0,
          0,
          make<SubTreeNode>()});
-  decorator("KeepRunningUntilFlgup",
-            "ROS2-TMS: re-runs the child until the local key is true, then succeeds.",
-            make<KeepRunningUntilFlgupNode>(), {in("key", "std::string", "Local blackboard key")});
 }
 
 void add_leaves(NodeRegistry& r) {
@@ -142,46 +123,6 @@ void add_leaves(NodeRegistry& r) {
        {in("running_ticks", "int", "Ticks spent RUNNING", "0"),
         in("result", "NodeStatus", "Final status", "SUCCESS")});
 
-  const std::vector<PortInfo> reader = {
-      in("mongo_record_name", "std::string", "Record holding the flag", "GLOBAL_BLACKBOARD"),
-      in("mongo_param_name", "std::string", "Flag name"),
-      in("output_port", "std::string", "Local blackboard key to copy the flag to")};
-  const std::vector<PortInfo> writer = {
-      in("input_value", "std::string", "Value; typed as true/false, double with '.', int, text"),
-      in("mongo_record_name", "std::string", "Record holding the flag", "GLOBAL_BLACKBOARD"),
-      in("mongo_param_name", "std::string", "Flag name")};
-  leaf("BlackboardValueReaderMongo", NodeKind::kAction,
-       "ROS2-TMS: copies a Global Blackboard flag to the local blackboard; FAILURE if missing.",
-       make<FlagReaderNode>(), reader);
-  leaf("DBReader", NodeKind::kAction, "The paper's name for BlackboardValueReaderMongo.",
-       make<FlagReaderNode>(), reader);
-  leaf("MongoValueWriter", NodeKind::kAction,
-       "ROS2-TMS: writes a flag to the Global Blackboard; FAILURE if the site refuses it.",
-       make<FlagWriterNode>(), writer);
-  leaf("DBWriter", NodeKind::kAction, "The paper's name for MongoValueWriter.",
-       make<FlagWriterNode>(), writer);
-  leaf("ConditionalExpression", NodeKind::kAction,  // ROS2-TMS registers it as an Action
-       "ROS2-TMS: evaluates `A == true and B != 3 ...` over local keys (missing reads as \"\").",
-       make<ConditionalExpressionNode>(),
-       {in("conditional_expression", "std::string", "Expression with and/or and comparisons")});
-  leaf("SetLocalBlackboard", NodeKind::kAction, "ROS2-TMS: local key output_key := value.",
-       make<SetLocalBlackboardNode>(),
-       {in("value", "std::string", "Value"),
-        inout("output_key", "std::string", "Local key (name or {key})")});
-  leaf("WaitForClick", NodeKind::kAction,
-       "ROS2-TMS human gate: confirmed by the operator (by itself in rehearsal).",
-       make<WaitForClickNode>(),
-       {in("button_info", "std::string", "Button label", ""),
-        in("window_title", "std::string", "Window title", "")});
-
-  const std::vector<PortInfo> leaf_ports = {
-      in("model_name", "std::string", "Machine model_name (zx200, mst110cr_2)"),
-      inout("record_name", "std::string", "Parameter record in the site database"),
-      inout("subtask_name", "std::string", "ROS2-TMS subtask")};
-  leaf("LeafNodeZx200", NodeKind::kAction, "ROS2-TMS: runs a ZX200 subtask on its record.",
-       make<MachineActionNode>(true), leaf_ports);
-  leaf("LeafNodeMst110cr", NodeKind::kAction, "ROS2-TMS: runs an MST110CR subtask on its record.",
-       make<MachineActionNode>(true), leaf_ports);
   leaf("MachineCommand", NodeKind::kAction,
        "Sends a command built from a site record to a machine; RUNNING until it ends.",
        make<MachineActionNode>(false),
@@ -220,6 +161,7 @@ const NodeRegistry& builtin_registry() {
     add_controls(r);
     add_decorators(r);
     add_leaves(r);
+    ros2tms::add_nodes(r);
     return r;
   }();
   return kRegistry;

@@ -13,7 +13,7 @@ using Node = Script::Node;
 
 std::string describe(const Value& v) {
   if (std::holds_alternative<std::string>(v)) return "'" + std::get<std::string>(v) + "'";
-  return site::to_string(v);
+  return common::to_string(v);
 }
 
 // Numbers, booleans, and strings that read as numbers ("3" from an XML port).
@@ -96,7 +96,7 @@ class Evaluator {
       case ScriptOp::kDiv:
         return arithmetic(n.op, eval(n.a), eval(n.b), n.column);
       case ScriptOp::kConcat:
-        return site::to_string(eval(n.a)) + site::to_string(eval(n.b));
+        return common::to_string(eval(n.a)) + common::to_string(eval(n.b));
       case ScriptOp::kNot:
         return !truth(eval(n.a), n.column);
       case ScriptOp::kNegate: {
@@ -167,7 +167,7 @@ class Evaluator {
       order = c < 0 ? -1 : (c > 0 ? 1 : 0);
     } else if ((ls || rs) && (op == ScriptOp::kEqual || op == ScriptOp::kNotEqual)) {
       // A string and a boolean: "true" equals true.
-      order = site::to_string(l) == site::to_string(r) ? 0 : 1;
+      order = common::to_string(l) == common::to_string(r) ? 0 : 1;
     } else {
       throw ScriptError(column, "cannot compare " + describe(l) + " with " + describe(r));
     }

@@ -27,7 +27,7 @@ const char* type_name(const Value& v) {
 Value decode(std::string_view type, const std::string& text) {
   if (type == "bool") return text == "true";
   if (type == "string") return text;
-  const Value parsed = site::parse_flag_value(text);
+  const Value parsed = common::parse_flag_value(text);
   if (type == "double") return to_number(parsed).value_or(0.0);
   return to_integer(parsed).value_or(0);
 }
@@ -104,7 +104,7 @@ SqliteGlobalBlackboard::SqliteGlobalBlackboard(const std::filesystem::path& path
           StatementReset reset{upsert_};
           sqlite3_bind_text(upsert_, 1, f.name.c_str(), -1, SQLITE_TRANSIENT);
           sqlite3_bind_text(upsert_, 2, type_name(f.initial), -1, SQLITE_STATIC);
-          const std::string text = site::to_string(f.initial);
+          const std::string text = common::to_string(f.initial);
           sqlite3_bind_text(upsert_, 3, text.c_str(), -1, SQLITE_TRANSIENT);
           sqlite3_bind_double(upsert_, 4, 0.0);
           sqlite3_bind_text(upsert_, 5, "site", -1, SQLITE_STATIC);
@@ -172,7 +172,7 @@ void SqliteGlobalBlackboard::append_audit(std::string_view flag, const Value& va
                                           std::string_view writer, bool accepted,
                                           const std::string& reason) {
   StatementReset reset{insert_audit_};
-  const std::string text = site::to_string(value);
+  const std::string text = common::to_string(value);
   const std::string wall = wall_clock_();
   sqlite3_bind_text(insert_audit_, 1, flag.data(), static_cast<int>(flag.size()), SQLITE_STATIC);
   sqlite3_bind_text(insert_audit_, 2, type_name(value), -1, SQLITE_STATIC);
@@ -196,7 +196,7 @@ std::optional<std::string> SqliteGlobalBlackboard::write(std::string_view flag, 
     std::int64_t version = 0;
     if (!refusal) {
       StatementReset reset{upsert_};
-      const std::string text = site::to_string(value);
+      const std::string text = common::to_string(value);
       const std::string wall = wall_clock_();
       sqlite3_bind_text(upsert_, 1, flag.data(), static_cast<int>(flag.size()), SQLITE_STATIC);
       sqlite3_bind_text(upsert_, 2, type_name(value), -1, SQLITE_STATIC);

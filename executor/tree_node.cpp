@@ -122,14 +122,14 @@ std::optional<Value> TreeNode::input(const std::string& port) const {
 std::string TreeNode::input_string(const std::string& port) const {
   auto v = input(port);
   if (!v) fail("input port '" + port + "' has no value");
-  return site::to_string(*v);
+  return common::to_string(*v);
 }
 
 double TreeNode::input_number(const std::string& port) const {
   auto v = input(port);
   if (!v) fail("input port '" + port + "' has no value");
   auto d = to_number(*v);
-  if (!d) fail("input port '" + port + "': '" + site::to_string(*v) + "' is not a number");
+  if (!d) fail("input port '" + port + "': '" + common::to_string(*v) + "' is not a number");
   return *d;
 }
 
@@ -137,7 +137,7 @@ std::int64_t TreeNode::input_integer(const std::string& port) const {
   auto v = input(port);
   if (!v) fail("input port '" + port + "' has no value");
   auto i = to_integer(*v);
-  if (!i) fail("input port '" + port + "': '" + site::to_string(*v) + "' is not an integer");
+  if (!i) fail("input port '" + port + "': '" + common::to_string(*v) + "' is not an integer");
   return *i;
 }
 
@@ -145,7 +145,7 @@ bool TreeNode::input_bool(const std::string& port) const {
   auto v = input(port);
   if (!v) fail("input port '" + port + "' has no value");
   auto b = to_bool(*v);
-  if (!b) fail("input port '" + port + "': '" + site::to_string(*v) + "' is not a boolean");
+  if (!b) fail("input port '" + port + "': '" + common::to_string(*v) + "' is not a boolean");
   return *b;
 }
 

@@ -7,8 +7,8 @@
 #include <set>
 #include <sstream>
 
+#include "common/suggest.hpp"
 #include "site/site.hpp"
-#include "site/suggest.hpp"
 
 namespace tandem::executor {
 namespace {
@@ -86,7 +86,7 @@ class TreeBuilder {
       tree_->root_ = build_node(tree_root(*it->second), main, *tree_->blackboards_.front(), 1);
       result.tree = std::move(tree_);
     } catch (const LoadError& e) {
-      result.diagnostics.push_back({site::Severity::kError, file_, e.line, 0, "", e.message});
+      result.diagnostics.push_back({common::Severity::kError, file_, e.line, 0, "", e.message});
     }
     return result;
   }
@@ -98,7 +98,7 @@ class TreeBuilder {
     return out;
   }
   static std::string hint(const std::string& word, const std::vector<std::string>& names) {
-    const std::string close = site::closest_name(word, names);
+    const std::string close = common::closest_name(word, names);
     return close.empty() ? "" : "; did you mean '" + close + "'?";
   }
 
@@ -265,7 +265,7 @@ class TreeBuilder {
           const std::string key = value.substr(1, value.size() - 2);
           bb->add_remapping(port, key == "=" ? port : key);
         } else {
-          bb->set(port, site::parse_flag_value(value));
+          bb->set(port, common::parse_flag_value(value));
         }
       }
     }
@@ -289,7 +289,7 @@ class TreeBuilder {
       if (std::find(known.begin(), known.end(), name) == known.end()) {
         throw LoadError{line, path + ": " + m.id + " has no port '" + name + "'" +
                                   (known.empty() ? std::string(" (it has no ports)")
-                                                 : " (ports: " + site::join(known) + ")") +
+                                                 : " (ports: " + common::join(known) + ")") +
                                   hint(name, known)};
       }
     }
@@ -382,7 +382,7 @@ TreeLoadResult load_tree_xml(std::string_view xml, const std::string& file,
   tinyxml2::XMLDocument doc;
   if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
     TreeLoadResult r;
-    r.diagnostics.push_back({site::Severity::kError, file, doc.ErrorLineNum(), 0, "",
+    r.diagnostics.push_back({common::Severity::kError, file, doc.ErrorLineNum(), 0, "",
                              std::string("invalid XML: ") + doc.ErrorStr()});
     return r;
   }
@@ -395,7 +395,7 @@ TreeLoadResult load_tree_file(const std::filesystem::path& path, const LoadOptio
   if (!in) {
     TreeLoadResult r;
     r.diagnostics.push_back(
-        {site::Severity::kError, path.string(), 0, 0, "", "cannot read the file"});
+        {common::Severity::kError, path.string(), 0, 0, "", "cannot read the file"});
     return r;
   }
   std::ostringstream text;

@@ -11,9 +11,9 @@
 #include <string_view>
 #include <vector>
 
+#include "common/diagnostic.hpp"
 #include "executor/node_registry.hpp"
 #include "executor/tree.hpp"
-#include "site/diagnostic.hpp"
 
 namespace tandem::executor {
 
@@ -31,7 +31,7 @@ struct LoadOptions {
 
 struct TreeLoadResult {
   std::unique_ptr<Tree> tree;  ///< set when there were no errors
-  std::vector<site::Diagnostic> diagnostics;
+  std::vector<common::Diagnostic> diagnostics;
 };
 
 /// `file` names the text in diagnostics. The tree's context has no clock, observer

@@ -7,9 +7,9 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "planner/action_sequence_parser.hpp"
-#include "planner/action_sequence_printer.hpp"
-#include "planner/plan_checker.hpp"
+#include "planner/sequence/action_sequence_parser.hpp"
+#include "planner/sequence/action_sequence_printer.hpp"
+#include "planner/sequence/plan_checker.hpp"
 #include "site/site_loader.hpp"
 
 namespace {

@@ -7,9 +7,9 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "planner/bt_compiler.hpp"
-#include "planner/offline_planner.hpp"
-#include "planner/plan_checker.hpp"
+#include "planner/compile/bt_compiler.hpp"
+#include "planner/offline/offline_planner.hpp"
+#include "planner/sequence/plan_checker.hpp"
 #include "site/site_loader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -4,15 +4,15 @@
 #include <cstdint>
 #include <string>
 
-#include "planner/model_checker.hpp"
-#include "planner/tree_lifter.hpp"
+#include "planner/verify/model_checker.hpp"
+#include "planner/verify/tree_lifter.hpp"
 #include "site/site_loader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace tandem;
   static const auto loaded = site::load_site_file("assets/sites/paper_site.json");
   if (!loaded.site) return 0;
-  std::vector<site::Diagnostic> diagnostics;
+  std::vector<common::Diagnostic> diagnostics;
   const planner::PlanModel model =
       planner::lift_trees({{"fuzz.xml", std::string(reinterpret_cast<const char*>(data), size)}},
                           *loaded.site, diagnostics);

@@ -1,6 +1,10 @@
+# One library per subfolder (DESIGN.md's table); tandem_planner joins them.
+add_subdirectory(sequence)
+add_subdirectory(sync)
+add_subdirectory(offline)
+add_subdirectory(compile)
+add_subdirectory(verify)
 tandem_library(planner
-  SOURCES action_sequence.cpp skills.cpp effect_inference.cpp plan_checker.cpp bt_compiler.cpp
-          xml_writer.cpp offline_planner.cpp instruction_reader.cpp action_sequence_printer.cpp text_lines.cpp
-          action_sequence_lexer.cpp step_parser.cpp action_sequence_parser.cpp
-          plan_model.cpp model_checker.cpp tree_lifter.cpp normalize.cpp plan_pipeline.cpp
-  DEPS tandem_site tandem_executor)
+  SOURCES plan_pipeline.cpp
+  DEPS tandem_planner_sequence tandem_planner_sync tandem_planner_offline tandem_planner_compile
+       tandem_planner_verify)

@@ -2,13 +2,13 @@
 
 #include <chrono>
 
-#include "planner/plan_model.hpp"
+#include "planner/verify/plan_model.hpp"
 
 namespace tandem::planner {
 
 bool PipelineResult::compiled_ok() const {
-  return compiled && !site::has_errors(check.diagnostics) &&
-         !site::has_errors(compiled->diagnostics);
+  return compiled && !common::has_errors(check.diagnostics) &&
+         !common::has_errors(compiled->diagnostics);
 }
 
 PipelineResult check_compile_verify(const ActionSequence& sequence, const site::Site& site,
@@ -17,7 +17,7 @@ PipelineResult check_compile_verify(const ActionSequence& sequence, const site::
   const auto start = std::chrono::steady_clock::now();
   PipelineResult r;
   r.check = check_plan(sequence, site, source);
-  if (site::has_errors(r.check.diagnostics)) return r;
+  if (common::has_errors(r.check.diagnostics)) return r;
   r.compiled = compile_trees(r.check.explicit_sequence, site, options, source);
   r.compile_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -7,16 +7,16 @@
 #include <string>
 #include <vector>
 
-#include "planner/bt_compiler.hpp"
-#include "planner/model_checker.hpp"
-#include "planner/plan_checker.hpp"
+#include "planner/compile/bt_compiler.hpp"
+#include "planner/sequence/plan_checker.hpp"
+#include "planner/verify/model_checker.hpp"
 
 namespace tandem::planner {
 
 struct PipelineResult {
   PlanCheck check;                        ///< diagnostics and the explicit sequence
   std::optional<CompileResult> compiled;  ///< set when the check found no error
-  std::vector<site::Diagnostic> model_diagnostics;
+  std::vector<common::Diagnostic> model_diagnostics;
   std::optional<VerifyReport> verified;  ///< set when compiled and asked for
   double compile_seconds = 0;            ///< check and compile, without the verifier
 

@@ -170,7 +170,7 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
   result.events = world.events();
   result.violations = monitor.violations();
   for (const executor::AuditEntry& e : flags.audit()) {
-    result.flags.push_back({e.sim_time, e.flag, site::to_string(e.value), e.writer, e.accepted});
+    result.flags.push_back({e.sim_time, e.flag, common::to_string(e.value), e.writer, e.accepted});
     if (!e.accepted) {
       result.violations.push_back(
           {e.sim_time, "refused_flag_write",

@@ -2,7 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "site/json_reader.hpp"
+#include "common/file_io.hpp"
+#include "common/json_reader.hpp"
 #include "site/site_loader.hpp"
 
 namespace tandem::rehearsal {
@@ -11,7 +12,7 @@ namespace {
 using nlohmann::json;
 
 // Reads an optional [min, max] pair ("min_m3", "max_m3") of an object.
-void read_range(site::JsonReader& in, const json& o, const std::string& p,
+void read_range(common::JsonReader& in, const json& o, const std::string& p,
                 std::optional<double>& min, std::optional<double>& max) {
   min = in.number(o, p, "min_m3", false);
   max = in.number(o, p, "max_m3", false);
@@ -19,7 +20,7 @@ void read_range(site::JsonReader& in, const json& o, const std::string& p,
   if (min && max && *min > *max) in.error(p, "min_m3 is above max_m3");
 }
 
-void read_criteria(site::JsonReader& in, const json& o, const std::string& p, Criteria& c) {
+void read_criteria(common::JsonReader& in, const json& o, const std::string& p, Criteria& c) {
   in.check_keys(o, p,
                 {"soil", "loads", "beds", "final_places", "no_collision", "no_sync_violation",
                  "trees_succeed"});
@@ -27,7 +28,7 @@ void read_criteria(site::JsonReader& in, const json& o, const std::string& p, Cr
   const auto each = [&](const char* key, std::initializer_list<const char*> keys, auto read) {
     const json* items = in.array(o, p, key, false);
     for (std::size_t i = 0; items != nullptr && i < items->size(); ++i) {
-      const std::string at = site::pointer_append(site::pointer_append(p, key), i);
+      const std::string at = common::pointer_append(common::pointer_append(p, key), i);
       if (!in.expect_object((*items)[i], at)) continue;
       in.check_keys((*items)[i], at, keys);
       read((*items)[i], at);
@@ -44,7 +45,7 @@ void read_criteria(site::JsonReader& in, const json& o, const std::string& p, Cr
     l.truck = in.string(x, at, "truck", true).value_or("");
     const auto count = in.number(x, at, "count", true);
     if (count && (*count < 0 || *count != static_cast<int>(*count)))
-      in.error(site::pointer_append(at, "count"), "count must be a whole number, 0 or more");
+      in.error(common::pointer_append(at, "count"), "count must be a whole number, 0 or more");
     l.count = static_cast<int>(count.value_or(0));
     l.min_each_m3 = in.number(x, at, "min_each_m3", false).value_or(0);
     c.loads.push_back(std::move(l));
@@ -56,11 +57,11 @@ void read_criteria(site::JsonReader& in, const json& o, const std::string& p, Cr
     c.beds.push_back(std::move(b));
   });
   if (const json* places = in.member(o, p, "final_places", false)) {
-    const std::string at = site::pointer_append(p, "final_places");
+    const std::string at = common::pointer_append(p, "final_places");
     if (in.expect_object(*places, at)) {
       for (const auto& [machine, place] : places->items()) {
         if (!place.is_string()) {
-          in.error(site::pointer_append(at, machine), "a place name (string)");
+          in.error(common::pointer_append(at, machine), "a place name (string)");
           continue;
         }
         c.final_places[machine] = place.get<std::string>();
@@ -74,7 +75,7 @@ void read_criteria(site::JsonReader& in, const json& o, const std::string& p, Cr
 
 // Names in the criteria must be the site's: a typo would make a criterion that
 // cannot pass, or one that checks nothing.
-void check_names(site::JsonReader& in, const Scenario& s, const site::Site& site) {
+void check_names(common::JsonReader& in, const Scenario& s, const site::Site& site) {
   const auto place = [&](const std::string& name, const std::string& at) {
     if (site.find_place(name) == nullptr)
       in.error(at, "'" + name + "' is no place of " + s.site.string());
@@ -102,8 +103,8 @@ void check_names(site::JsonReader& in, const Scenario& s, const site::Site& site
 
 ScenarioLoadResult load_scenario_file(const std::filesystem::path& file) {
   ScenarioLoadResult out;
-  site::JsonReader in(file.string(), out.diagnostics);
-  const std::optional<std::string> text = site::read_text_file(file);
+  common::JsonReader in(file.string(), out.diagnostics);
+  const std::optional<std::string> text = common::read_text_file(file);
   if (!text) {
     in.error("", "cannot read the file");
     return out;
@@ -171,7 +172,7 @@ ScenarioLoadResult load_scenario_file(const std::filesystem::path& file) {
       out.site = std::move(loaded.site);
     }
   }
-  if (!site::has_errors(out.diagnostics)) {
+  if (!common::has_errors(out.diagnostics)) {
     out.scenario = std::move(s);
   } else {
     out.site.reset();

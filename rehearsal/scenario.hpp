@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "common/diagnostic.hpp"
 #include "rehearsal/rehearsal.hpp"
-#include "site/diagnostic.hpp"
 #include "site/site.hpp"
 
 namespace tandem::rehearsal {
@@ -66,7 +66,7 @@ struct Scenario {
 struct ScenarioLoadResult {
   std::optional<Scenario> scenario;
   std::optional<site::Site> site;  ///< the scenario's site, loaded to check its names
-  std::vector<site::Diagnostic> diagnostics;
+  std::vector<common::Diagnostic> diagnostics;
 };
 
 /// Reads a scenario file; every problem is a diagnostic naming the file and JSON pointer.

@@ -3,19 +3,20 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "planner/action_sequence_parser.hpp"
-#include "planner/action_sequence_printer.hpp"
-#include "planner/offline_planner.hpp"
+#include "common/file_io.hpp"
+#include "planner/offline/offline_planner.hpp"
 #include "planner/plan_pipeline.hpp"
+#include "planner/sequence/action_sequence_parser.hpp"
+#include "planner/sequence/action_sequence_printer.hpp"
 #include "site/site_loader.hpp"
 
 namespace tandem::rehearsal {
 namespace {
 
-std::vector<std::string> errors_of(const std::vector<site::Diagnostic>& d) {
+std::vector<std::string> errors_of(const std::vector<common::Diagnostic>& d) {
   std::vector<std::string> out;
-  for (const site::Diagnostic& x : d) {
-    if (x.severity == site::Severity::kError) out.push_back(x.format());
+  for (const common::Diagnostic& x : d) {
+    if (x.severity == common::Severity::kError) out.push_back(x.format());
   }
   return out;
 }
@@ -27,7 +28,7 @@ PlanOutcome make_plan(const Scenario& s, const site::Site& site) {
   std::string source = "action_sequence.txt";
   if (!s.plan_file.empty()) {
     source = s.plan_file.string();
-    const auto text = site::read_text_file(s.plan_file);
+    const auto text = common::read_text_file(s.plan_file);
     if (!text) {
       out.errors.push_back(source + ": cannot read the file");
       return out;
@@ -69,7 +70,7 @@ PlanOutcome make_plan(const Scenario& s, const site::Site& site) {
 void write(const std::filesystem::path& file, const std::string& text) {
   std::error_code ec;
   std::filesystem::create_directories(file.parent_path(), ec);
-  if (ec || !site::write_file_atomically(file, text))
+  if (ec || !common::write_file_atomically(file, text))
     throw std::runtime_error(file.string() + ": cannot write the file");
 }
 

@@ -7,7 +7,7 @@
 namespace tandem::sensing {
 namespace {
 
-bool initial_bool(const site::FlagValue& v) {
+bool initial_bool(const common::FlagValue& v) {
   const bool* b = std::get_if<bool>(&v);
   return b != nullptr && *b;
 }

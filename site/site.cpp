@@ -149,7 +149,7 @@ std::vector<const Machine*> Site::machines_of_type(MachineType type) const {
 }
 
 std::optional<std::string> Site::write_refusal(std::string_view writer, std::string_view flag,
-                                               const FlagValue& value) const {
+                                               const common::FlagValue& value) const {
   if (const DefaultFlag* d = find_default_flag(flag)) {
     if (d->owner == writer) return std::nullopt;
     return std::string(flag) + " is a default flag owned by '" + d->owner + "'; '" +
@@ -176,7 +176,7 @@ std::optional<std::string> Site::write_refusal(std::string_view writer, std::str
   const std::string hint = own.empty() ? "" : " (its own flags: " + own + ")";
   if (name_matched) {
     return "'" + std::string(writer) + "' may write " + std::string(flag) + " but not the value " +
-           to_string(value) + hint;
+           common::to_string(value) + hint;
   }
   return "no write rule lets '" + std::string(writer) + "' write " + std::string(flag) + hint;
 }

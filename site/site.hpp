@@ -10,7 +10,7 @@
 #include <variant>
 #include <vector>
 
-#include "site/flag_value.hpp"
+#include "common/flag_value.hpp"
 
 namespace tandem::site {
 
@@ -185,7 +185,7 @@ struct LidarSpec {
 /// A flag that exists before any plan: owned by one writer (sensing for SENSING_*).
 struct DefaultFlag {
   std::string name;
-  FlagValue initial = false;
+  common::FlagValue initial = false;
   std::string owner = "sensing";
   std::string description;
   std::optional<SensingRule> rule;
@@ -196,7 +196,7 @@ struct DefaultFlag {
 struct WriteRule {
   std::string writer;
   std::vector<std::string> patterns;
-  std::optional<std::vector<FlagValue>> values;
+  std::optional<std::vector<common::FlagValue>> values;
 };
 
 /// A pile of soil at the start: a cone of `height_m` over a base of `radius_m`
@@ -265,7 +265,7 @@ class Site {
   /// flags may be written only by their owner, whatever the rules say.
   [[nodiscard]] std::optional<std::string> write_refusal(std::string_view writer,
                                                          std::string_view flag,
-                                                         const FlagValue& value) const;
+                                                         const common::FlagValue& value) const;
 };
 
 /// Glob match where '*' matches any run of characters (possibly empty).

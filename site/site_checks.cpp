@@ -25,7 +25,7 @@ double polygon_area(const std::vector<Point2>& polygon) {
 }
 
 template <typename T, typename Key>
-void check_unique(JsonReader& in, const std::vector<T>& items,
+void check_unique(common::JsonReader& in, const std::vector<T>& items,
                   const std::vector<std::string>& where, Key key, const char* what) {
   std::set<std::string> seen;
   for (std::size_t i = 0; i < items.size(); ++i) {
@@ -35,11 +35,12 @@ void check_unique(JsonReader& in, const std::vector<T>& items,
 }
 
 // A {role: record} map of a place (performed by each excavator) or a machine.
-void check_role_records(JsonReader& in, const Site& site, const std::string& pointer,
+void check_role_records(common::JsonReader& in, const Site& site, const std::string& pointer,
                         const std::map<std::string, std::string>& roles,
                         const std::vector<const Machine*>& performers, MachineType type) {
   for (const auto& [role, record_name] : roles) {
-    const std::string here = pointer_append(pointer_append(pointer, "records"), role);
+    const std::string here =
+        common::pointer_append(common::pointer_append(pointer, "records"), role);
     // "release@excavation_point_2": the record to use when the performer stands there.
     const std::size_t at = role.find('@');
     const std::string base = role.substr(0, at);
@@ -64,46 +65,48 @@ void check_role_records(JsonReader& in, const Site& site, const std::string& poi
   }
 }
 
-void check_paths(JsonReader& in, const Site& site, const SitePointers& where) {
+void check_paths(common::JsonReader& in, const Site& site, const SitePointers& where) {
   for (std::size_t i = 0; i < site.paths.size(); ++i) {
     const Path& path = site.paths[i];
     const std::string& here = where.paths[i];
     const Machine* m = site.find_machine(path.machine);
     const Place* from = site.find_place(path.from);
     const Place* to = site.find_place(path.to);
-    if (m == nullptr) in.error(pointer_append(here, "machine"), "unknown machine " + path.machine);
-    if (from == nullptr) in.error(pointer_append(here, "from"), "unknown place " + path.from);
-    if (to == nullptr) in.error(pointer_append(here, "to"), "unknown place " + path.to);
+    if (m == nullptr)
+      in.error(common::pointer_append(here, "machine"), "unknown machine " + path.machine);
+    if (from == nullptr)
+      in.error(common::pointer_append(here, "from"), "unknown place " + path.from);
+    if (to == nullptr) in.error(common::pointer_append(here, "to"), "unknown place " + path.to);
     if (m == nullptr) continue;
     const Record* r = site.find_record(m->model_name, path.record);
     if (r == nullptr) {
-      in.error(pointer_append(here, "record"),
+      in.error(common::pointer_append(here, "record"),
                "record '" + path.record + "' not found for model_name " + m->model_name);
       continue;
     }
     const auto* w = std::get_if<Waypoints>(&r->value);
     if (w == nullptr) {
-      in.error(pointer_append(here, "record"), "record '" + path.record + "' is a " +
-                                                   std::string(record_schema_name(r->value)) +
-                                                   ", a path needs waypoints");
+      in.error(common::pointer_append(here, "record"),
+               "record '" + path.record + "' is a " + std::string(record_schema_name(r->value)) +
+                   ", a path needs waypoints");
       continue;
     }
     if (!path.swing_record.empty()) {
       const Record* s = site.find_record(m->model_name, path.swing_record);
       if (s == nullptr || !std::holds_alternative<TargetAngle>(s->value)) {
-        in.error(pointer_append(here, "swing_record"),
+        in.error(common::pointer_append(here, "swing_record"),
                  "needs a target_angle record '" + path.swing_record + "' of " + m->model_name);
       }
     }
     if (to != nullptr && !point_in_polygon(to->zone, {w->x.back(), w->y.back()})) {
-      in.error(pointer_append(here, "record"),
+      in.error(common::pointer_append(here, "record"),
                "path '" + path.record + "' ends outside the zone of " + to->name);
     }
     if (from != nullptr &&
         std::hypot(w->x.front() - from->pose.x, w->y.front() - from->pose.y) >
             kPathStartTolerance_m &&
         !point_in_polygon(from->zone, {w->x.front(), w->y.front()})) {
-      in.warning(pointer_append(here, "record"),
+      in.warning(common::pointer_append(here, "record"),
                  "path '" + path.record + "' starts away from " + from->name);
     }
   }
@@ -111,7 +114,7 @@ void check_paths(JsonReader& in, const Site& site, const SitePointers& where) {
 
 }  // namespace
 
-void check_site(JsonReader& in, const Site& site, const SitePointers& where) {
+void check_site(common::JsonReader& in, const Site& site, const SitePointers& where) {
   check_unique(
       in, site.places, where.places, [](const Place& p) { return p.name; }, "place");
   check_unique(
@@ -137,9 +140,10 @@ void check_site(JsonReader& in, const Site& site, const SitePointers& where) {
   for (std::size_t i = 0; i < site.places.size(); ++i) {
     const Place& p = site.places[i];
     if (polygon_area(p.zone) < 1e-6) {
-      in.error(pointer_append(where.places[i], "zone"), "zone polygon has no area");
+      in.error(common::pointer_append(where.places[i], "zone"), "zone polygon has no area");
     } else if (!point_in_polygon(p.zone, {p.pose.x, p.pose.y})) {
-      in.warning(pointer_append(where.places[i], "pose"), "pose lies outside the place's zone");
+      in.warning(common::pointer_append(where.places[i], "pose"),
+                 "pose lies outside the place's zone");
     }
     check_role_records(in, site, where.places[i], p.records,
                        site.machines_of_type(MachineType::kExcavator), MachineType::kExcavator);
@@ -147,14 +151,14 @@ void check_site(JsonReader& in, const Site& site, const SitePointers& where) {
   for (std::size_t i = 0; i < site.machines.size(); ++i) {
     const Machine& m = site.machines[i];
     if (!place_names.count(m.initial_place)) {
-      in.error(pointer_append(where.machines[i], "initial_place"),
+      in.error(common::pointer_append(where.machines[i], "initial_place"),
                "unknown place " + m.initial_place + " (places: " + join_names(place_names) + ")");
     }
     check_role_records(in, site, where.machines[i], m.records, {&m}, m.type);
   }
   for (std::size_t i = 0; i < site.records.size(); ++i) {
     if (!models.count(site.records[i].model_name)) {
-      in.error(pointer_append(where.records[i], "model_name"),
+      in.error(common::pointer_append(where.records[i], "model_name"),
                "record names unknown machine model " + site.records[i].model_name +
                    " (machines' model_names: " + join_names(models) + ")");
     }
@@ -163,18 +167,18 @@ void check_site(JsonReader& in, const Site& site, const SitePointers& where) {
   for (std::size_t i = 0; i < site.default_flags.size(); ++i) {
     const DefaultFlag& f = site.default_flags[i];
     if (!f.rule) continue;
-    const std::string rp = pointer_append(where.default_flags[i], "rule");
+    const std::string rp = common::pointer_append(where.default_flags[i], "rule");
     if (!place_names.count(f.rule->place)) {
-      in.error(pointer_append(rp, "place"), "unknown place " + f.rule->place);
+      in.error(common::pointer_append(rp, "place"), "unknown place " + f.rule->place);
     }
     if (f.rule->kind != SensingRuleKind::kPileVolume && !f.rule->machine_type) {
-      in.error(pointer_append(rp, "machine_type"), "this rule kind needs a machine_type");
+      in.error(common::pointer_append(rp, "machine_type"), "this rule kind needs a machine_type");
     }
   }
   for (std::size_t i = 0; i < site.write_rules.size(); ++i) {
     const std::string& w = site.write_rules[i].writer;
     if (w != "sensing" && w != "operator" && !ids.count(w)) {
-      in.error(pointer_append(where.write_rules[i], "writer"),
+      in.error(common::pointer_append(where.write_rules[i], "writer"),
                "unknown writer " + w + " (expected sensing, operator or a machine id)");
     }
   }

@@ -1,8 +1,6 @@
 #include "site/site_loader.hpp"
 
-#include <fstream>
-#include <sstream>
-
+#include "common/file_io.hpp"
 #include "site/site_sections.hpp"
 
 namespace tandem::site {
@@ -24,22 +22,13 @@ void locate_byte(std::string_view text, std::size_t byte, int& line, int& column
 
 }  // namespace
 
-std::optional<std::string> read_text_file(const std::filesystem::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) return std::nullopt;
-  std::ostringstream buffer;
-  buffer << file.rdbuf();
-  if (file.bad()) return std::nullopt;
-  return buffer.str();
-}
-
 SiteLoadResult parse_site(std::string_view text, const std::string& source) {
   SiteLoadResult result;
   nlohmann::json root;
   try {
     root = nlohmann::json::parse(text.begin(), text.end());
   } catch (const nlohmann::json::parse_error& e) {
-    Diagnostic d{Severity::kError, source, 0, 0, "", "invalid JSON: "};
+    common::Diagnostic d{common::Severity::kError, source, 0, 0, "", "invalid JSON: "};
     locate_byte(text, e.byte > 0 ? e.byte - 1 : 0, d.line, d.column);
     std::string what = e.what();
     // nlohmann's message starts with "[json.exception.parse_error.101] parse error at ...".
@@ -52,12 +41,12 @@ SiteLoadResult parse_site(std::string_view text, const std::string& source) {
     std::string what = e.what();
     const auto colon = what.find("] ");
     result.diagnostics.push_back(
-        {Severity::kError, source, 0, 0, "",
+        {common::Severity::kError, source, 0, 0, "",
          "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2))});
     return result;
   }
 
-  JsonReader in(source, result.diagnostics);
+  common::JsonReader in(source, result.diagnostics);
   if (!in.expect_object(root, "")) return result;
   in.check_keys(root, "",
                 {"name", "description", "conventions", "places", "machines", "records", "paths",
@@ -77,31 +66,19 @@ SiteLoadResult parse_site(std::string_view text, const std::string& source) {
   parse_safety(in, root, site);
   parse_sensors(in, root, site);
   check_site(in, site, where);
-  if (!has_errors(result.diagnostics)) result.site = std::move(site);
+  if (!common::has_errors(result.diagnostics)) result.site = std::move(site);
   return result;
 }
 
 SiteLoadResult load_site_file(const std::filesystem::path& path) {
-  const std::optional<std::string> text = read_text_file(path);
+  const std::optional<std::string> text = common::read_text_file(path);
   if (!text) {
     SiteLoadResult result;
     result.diagnostics.push_back(
-        {Severity::kError, path.string(), 0, 0, "", "cannot read the site file"});
+        {common::Severity::kError, path.string(), 0, 0, "", "cannot read the site file"});
     return result;
   }
   return parse_site(*text, path.string());
-}
-
-bool write_file_atomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path temp = path.string() + ".tmp";
-  {
-    std::ofstream out(temp, std::ios::binary);
-    out << text;
-    if (!out.flush()) return false;
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  return !ec;
 }
 
 }  // namespace tandem::site

@@ -8,14 +8,14 @@
 #include <string_view>
 #include <vector>
 
-#include "site/diagnostic.hpp"
+#include "common/diagnostic.hpp"
 #include "site/site.hpp"
 
 namespace tandem::site {
 
 struct SiteLoadResult {
   std::optional<Site> site;  ///< Set when there were no errors (warnings allowed).
-  std::vector<Diagnostic> diagnostics;
+  std::vector<common::Diagnostic> diagnostics;
 };
 
 /// Parses site JSON text; `source` names it in diagnostics.
@@ -23,13 +23,5 @@ struct SiteLoadResult {
 
 /// Reads and parses a site file. An unreadable file is a diagnostic, not an exception.
 [[nodiscard]] SiteLoadResult load_site_file(const std::filesystem::path& path);
-
-/// Reads a whole file as bytes; nullopt when it cannot be opened or read.
-[[nodiscard]] std::optional<std::string> read_text_file(const std::filesystem::path& path);
-
-/// Writes through `path`.tmp and a rename, so a failed write never leaves a
-/// half-written file where a good one was; false when either step fails.
-[[nodiscard]] bool write_file_atomically(const std::filesystem::path& path,
-                                         const std::string& text);
 
 }  // namespace tandem::site

@@ -13,7 +13,8 @@ namespace {
 
 constexpr double kQuaternionNormTolerance = 1e-3;
 
-std::optional<RecordValue> read_joint_pose(JsonReader& in, const json& o, const std::string& p) {
+std::optional<RecordValue> read_joint_pose(common::JsonReader& in, const json& o,
+                                           const std::string& p) {
   auto swing = in.number(o, p, "swing_joint", true);
   auto boom = in.number(o, p, "boom_joint", true);
   auto arm = in.number(o, p, "arm_joint", true);
@@ -23,7 +24,7 @@ std::optional<RecordValue> read_joint_pose(JsonReader& in, const json& o, const 
   return JointPose{*swing, *boom, *arm, *bucket, bucket_end};
 }
 
-std::optional<RecordValue> read_position_with_angle(JsonReader& in, const json& o,
+std::optional<RecordValue> read_position_with_angle(common::JsonReader& in, const json& o,
                                                     const std::string& p) {
   auto x = in.number(o, p, "x", true);
   auto y = in.number(o, p, "y", true);
@@ -34,17 +35,18 @@ std::optional<RecordValue> read_position_with_angle(JsonReader& in, const json& 
   auto search = in.number(o, p, "search_m", false);
   if (!x || !y || !z || !theta) return std::nullopt;
   if (stroke && (*stroke <= 0 || *stroke > 10)) {
-    in.error(pointer_append(p, "stroke_m"), "stroke_m must be in (0, 10] m");
+    in.error(common::pointer_append(p, "stroke_m"), "stroke_m must be in (0, 10] m");
     return std::nullopt;
   }
   if (search && (*search < 0 || *search > 10)) {
-    in.error(pointer_append(p, "search_m"), "search_m must be in [0, 10] m");
+    in.error(common::pointer_append(p, "search_m"), "search_m must be in [0, 10] m");
     return std::nullopt;
   }
   return PositionWithAngle{*x, *y, *z, *theta, stroke.value_or(0), theta_end, search.value_or(0)};
 }
 
-std::optional<RecordValue> read_waypoints(JsonReader& in, const json& o, const std::string& p) {
+std::optional<RecordValue> read_waypoints(common::JsonReader& in, const json& o,
+                                          const std::string& p) {
   Waypoints w;
   const std::pair<const char*, std::vector<double>*> fields[] = {
       {"x", &w.x},   {"y", &w.y},   {"z", &w.z},  {"qx", &w.qx},
@@ -60,13 +62,14 @@ std::optional<RecordValue> read_waypoints(JsonReader& in, const json& o, const s
   }
   if (!ok) return std::nullopt;
   if (w.x.empty()) {
-    in.error(pointer_append(p, "x"), "a waypoint record needs at least one waypoint");
+    in.error(common::pointer_append(p, "x"), "a waypoint record needs at least one waypoint");
     return std::nullopt;
   }
   for (const auto& [key, target] : fields) {
     if (target->size() != w.x.size()) {
-      in.error(pointer_append(p, key), "has " + std::to_string(target->size()) +
-                                           " elements but x has " + std::to_string(w.x.size()));
+      in.error(common::pointer_append(p, key), "has " + std::to_string(target->size()) +
+                                                   " elements but x has " +
+                                                   std::to_string(w.x.size()));
       ok = false;
     }
   }
@@ -75,7 +78,7 @@ std::optional<RecordValue> read_waypoints(JsonReader& in, const json& o, const s
     const double norm =
         std::sqrt(w.qx[i] * w.qx[i] + w.qy[i] * w.qy[i] + w.qz[i] * w.qz[i] + w.qw[i] * w.qw[i]);
     if (std::abs(norm - 1.0) > kQuaternionNormTolerance) {
-      in.error(pointer_append(pointer_append(p, "qw"), i),
+      in.error(common::pointer_append(common::pointer_append(p, "qw"), i),
                "waypoint " + std::to_string(i) + " has a quaternion of norm " +
                    std::to_string(norm) + ", expected 1");
       ok = false;
@@ -85,13 +88,15 @@ std::optional<RecordValue> read_waypoints(JsonReader& in, const json& o, const s
   return w;
 }
 
-std::optional<RecordValue> read_target_angle(JsonReader& in, const json& o, const std::string& p) {
+std::optional<RecordValue> read_target_angle(common::JsonReader& in, const json& o,
+                                             const std::string& p) {
   auto angle = in.number(o, p, "target_angle", true);
   if (!angle) return std::nullopt;
   return TargetAngle{*angle};
 }
 
-std::optional<RecordValue> read_record_value(JsonReader& in, const json& o, const std::string& p) {
+std::optional<RecordValue> read_record_value(common::JsonReader& in, const json& o,
+                                             const std::string& p) {
   if (o.contains("swing_joint") || o.contains("boom_joint")) {
     in.check_keys(o, p,
                   {"model_name", "record_name", "description", "swing_joint", "boom_joint",
@@ -101,7 +106,7 @@ std::optional<RecordValue> read_record_value(JsonReader& in, const json& o, cons
   if (o.contains("position_with_angle")) {
     in.check_keys(o, p, {"model_name", "record_name", "description", "position_with_angle"});
     const json& nested = o["position_with_angle"];
-    const std::string np = pointer_append(p, "position_with_angle");
+    const std::string np = common::pointer_append(p, "position_with_angle");
     if (!in.expect_object(nested, np)) return std::nullopt;
     return read_position_with_angle(in, nested, np);
   }
@@ -129,11 +134,11 @@ std::optional<RecordValue> read_record_value(JsonReader& in, const json& o, cons
 
 }  // namespace
 
-void parse_records(JsonReader& in, const json& root, Site& site, SitePointers& where) {
+void parse_records(common::JsonReader& in, const json& root, Site& site, SitePointers& where) {
   const json* items = in.array(root, "", "records", true);
   if (items == nullptr) return;
   for (std::size_t i = 0; i < items->size(); ++i) {
-    const std::string here = pointer_append("/records", i);
+    const std::string here = common::pointer_append("/records", i);
     const json& o = (*items)[i];
     if (!in.expect_object(o, here)) continue;
     auto model = in.string(o, here, "model_name", true);

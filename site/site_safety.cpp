@@ -4,7 +4,7 @@
 
 namespace tandem::site {
 
-void parse_safety(JsonReader& in, const nlohmann::json& root, Site& site) {
+void parse_safety(common::JsonReader& in, const nlohmann::json& root, Site& site) {
   const nlohmann::json* safety = in.member(root, "", "safety", false);
   if (safety == nullptr) return;
   const std::string here = "/safety";
@@ -21,10 +21,10 @@ void parse_safety(JsonReader& in, const nlohmann::json& root, Site& site) {
   r.dump_needs_load =
       in.boolean(*safety, here, "dump_needs_load", false).value_or(r.dump_needs_load);
   if (auto places = in.strings(*safety, here, "exclusive_places", false)) {
-    const std::string at = pointer_append(here, "exclusive_places");
+    const std::string at = common::pointer_append(here, "exclusive_places");
     for (std::size_t i = 0; i < places->size(); ++i) {
       if (site.find_place((*places)[i]) == nullptr) {
-        in.error(pointer_append(at, i), "unknown place '" + (*places)[i] + "'");
+        in.error(common::pointer_append(at, i), "unknown place '" + (*places)[i] + "'");
       }
     }
     r.exclusive_places = std::move(*places);

@@ -8,8 +8,8 @@ using nlohmann::json;
 
 namespace {
 
-std::optional<Pose2> read_pose(JsonReader& in, const json& object, const std::string& pointer,
-                               const char* key) {
+std::optional<Pose2> read_pose(common::JsonReader& in, const json& object,
+                               const std::string& pointer, const char* key) {
   auto v = in.numbers(object, pointer, key, 3, true);
   if (!v) return std::nullopt;
   return Pose2{(*v)[0], (*v)[1], (*v)[2]};
@@ -17,21 +17,22 @@ std::optional<Pose2> read_pose(JsonReader& in, const json& object, const std::st
 
 // Visits each element of the array member `key` that is an object.
 template <typename Fn>
-void for_each_object(JsonReader& in, const json& root, const char* key, bool required, Fn fn) {
+void for_each_object(common::JsonReader& in, const json& root, const char* key, bool required,
+                     Fn fn) {
   const json* items = in.array(root, "", key, required);
   if (items == nullptr) return;
-  const std::string base = pointer_append("", key);
+  const std::string base = common::pointer_append("", key);
   for (std::size_t i = 0; i < items->size(); ++i) {
-    const std::string here = pointer_append(base, i);
+    const std::string here = common::pointer_append(base, i);
     if (in.expect_object((*items)[i], here)) fn((*items)[i], here);
   }
 }
 
-std::optional<std::vector<Point2>> read_polygon(JsonReader& in, const json& object,
+std::optional<std::vector<Point2>> read_polygon(common::JsonReader& in, const json& object,
                                                 const std::string& pointer, const char* key) {
   const json* v = in.array(object, pointer, key, true);
   if (v == nullptr) return std::nullopt;
-  const std::string here = pointer_append(pointer, key);
+  const std::string here = common::pointer_append(pointer, key);
   if (v->size() < 3) {
     in.error(here, "a zone polygon needs at least 3 points, found " + std::to_string(v->size()));
     return std::nullopt;
@@ -40,7 +41,7 @@ std::optional<std::vector<Point2>> read_polygon(JsonReader& in, const json& obje
   for (std::size_t i = 0; i < v->size(); ++i) {
     const json& p = (*v)[i];
     if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) {
-      in.error(pointer_append(here, i), "expected 2 numbers [x, y]");
+      in.error(common::pointer_append(here, i), "expected 2 numbers [x, y]");
       return std::nullopt;
     }
     out.push_back({p[0].get<double>(), p[1].get<double>()});
@@ -48,22 +49,22 @@ std::optional<std::vector<Point2>> read_polygon(JsonReader& in, const json& obje
   return out;
 }
 
-std::optional<FlagValue> read_flag_value(JsonReader& in, const json& value,
-                                         const std::string& pointer) {
+std::optional<common::FlagValue> read_flag_value(common::JsonReader& in, const json& value,
+                                                 const std::string& pointer) {
   if (value.is_boolean()) return value.get<bool>();
-  if (value.is_number_integer()) return FlagValue{value.get<std::int64_t>()};
+  if (value.is_number_integer()) return common::FlagValue{value.get<std::int64_t>()};
   if (value.is_number_float()) return value.get<double>();
   if (value.is_string()) return value.get<std::string>();
-  in.error(pointer, "expected a boolean, number or string, found " + json_type_name(value));
+  in.error(pointer, "expected a boolean, number or string, found " + common::json_type_name(value));
   return std::nullopt;
 }
 
 // The optional {role: record_name} member "records" of a place or machine.
-bool read_role_records(JsonReader& in, const json& o, const std::string& here,
+bool read_role_records(common::JsonReader& in, const json& o, const std::string& here,
                        std::map<std::string, std::string>& out) {
   const json* records = in.member(o, here, "records", false);
   if (records == nullptr) return true;
-  const std::string rp = pointer_append(here, "records");
+  const std::string rp = common::pointer_append(here, "records");
   if (!records->is_object()) {
     in.error(rp, "expected an object {role: record_name}");
     return false;
@@ -71,7 +72,7 @@ bool read_role_records(JsonReader& in, const json& o, const std::string& here,
   bool ok = true;
   for (auto it = records->begin(); it != records->end(); ++it) {
     if (!it->is_string() || it->get<std::string>().empty()) {
-      in.error(pointer_append(rp, it.key()), "expected a record name");
+      in.error(common::pointer_append(rp, it.key()), "expected a record name");
       ok = false;
     } else {
       out[it.key()] = it->get<std::string>();
@@ -82,7 +83,7 @@ bool read_role_records(JsonReader& in, const json& o, const std::string& here,
 
 }  // namespace
 
-void parse_places(JsonReader& in, const json& root, Site& site, SitePointers& where) {
+void parse_places(common::JsonReader& in, const json& root, Site& site, SitePointers& where) {
   for_each_object(in, root, "places", true, [&](const json& o, const std::string& here) {
     in.check_keys(o, here, {"name", "kind", "pose", "zone", "synonyms", "records", "description"});
     Place place;
@@ -95,7 +96,7 @@ void parse_places(JsonReader& in, const json& root, Site& site, SitePointers& wh
     if (kind_text) {
       kind = parse_place_kind(*kind_text);
       if (!kind) {
-        in.error(pointer_append(here, "kind"),
+        in.error(common::pointer_append(here, "kind"),
                  "unknown place kind '" + *kind_text +
                      "' (expected mound, loading_site, dumping_site, temporary_site, "
                      "excavation_point, leveling_area or parking)");
@@ -113,7 +114,7 @@ void parse_places(JsonReader& in, const json& root, Site& site, SitePointers& wh
   });
 }
 
-void parse_machines(JsonReader& in, const json& root, Site& site, SitePointers& where) {
+void parse_machines(common::JsonReader& in, const json& root, Site& site, SitePointers& where) {
   for_each_object(in, root, "machines", true, [&](const json& o, const std::string& here) {
     in.check_keys(o, here,
                   {"id", "type", "model_name", "urdf", "initial_pose", "initial_place", "records",
@@ -128,7 +129,7 @@ void parse_machines(JsonReader& in, const json& root, Site& site, SitePointers& 
     if (type_text) {
       type = parse_machine_type(*type_text);
       if (!type) {
-        in.error(pointer_append(here, "type"),
+        in.error(common::pointer_append(here, "type"),
                  "unknown machine type '" + *type_text + "' (expected excavator or dump_truck)");
       }
     }
@@ -140,7 +141,7 @@ void parse_machines(JsonReader& in, const json& root, Site& site, SitePointers& 
   });
 }
 
-void parse_paths(JsonReader& in, const json& root, Site& site, SitePointers& where) {
+void parse_paths(common::JsonReader& in, const json& root, Site& site, SitePointers& where) {
   for_each_object(in, root, "paths", false, [&](const json& o, const std::string& here) {
     in.check_keys(o, here, {"machine", "from", "to", "record", "swing_record", "description"});
     auto machine = in.string(o, here, "machine", true);
@@ -154,20 +155,21 @@ void parse_paths(JsonReader& in, const json& root, Site& site, SitePointers& whe
   });
 }
 
-void parse_default_flags(JsonReader& in, const json& root, Site& site, SitePointers& where) {
+void parse_default_flags(common::JsonReader& in, const json& root, Site& site,
+                         SitePointers& where) {
   for_each_object(in, root, "default_flags", false, [&](const json& o, const std::string& here) {
     in.check_keys(o, here, {"name", "initial", "owner", "description", "rule"});
     DefaultFlag flag;
     auto name = in.string(o, here, "name", true);
-    std::optional<FlagValue> initial;
+    std::optional<common::FlagValue> initial;
     if (const json* v = in.member(o, here, "initial", true)) {
-      initial = read_flag_value(in, *v, pointer_append(here, "initial"));
+      initial = read_flag_value(in, *v, common::pointer_append(here, "initial"));
     }
     flag.owner = in.string(o, here, "owner", false).value_or("sensing");
     flag.description = in.string(o, here, "description", false).value_or("");
     bool rule_ok = true;
     if (const json* r = in.member(o, here, "rule", false)) {
-      const std::string rp = pointer_append(here, "rule");
+      const std::string rp = common::pointer_append(here, "rule");
       rule_ok = in.expect_object(*r, rp);
       if (rule_ok) {
         in.check_keys(
@@ -180,7 +182,7 @@ void parse_default_flags(JsonReader& in, const json& root, Site& site, SitePoint
         if (kind_text) {
           auto kind = parse_sensing_rule_kind(*kind_text);
           if (!kind) {
-            in.error(pointer_append(rp, "kind"),
+            in.error(common::pointer_append(rp, "kind"),
                      "unknown rule kind '" + *kind_text +
                          "' (expected object_in_zone, container_volume or pile_volume)");
             rule_ok = false;
@@ -191,7 +193,8 @@ void parse_default_flags(JsonReader& in, const json& root, Site& site, SitePoint
         if (auto mt = in.string(*r, rp, "machine_type", false)) {
           rule.machine_type = parse_machine_type(*mt);
           if (!rule.machine_type) {
-            in.error(pointer_append(rp, "machine_type"), "expected excavator or dump_truck");
+            in.error(common::pointer_append(rp, "machine_type"),
+                     "expected excavator or dump_truck");
             rule_ok = false;
           }
         }
@@ -200,7 +203,8 @@ void parse_default_flags(JsonReader& in, const json& root, Site& site, SitePoint
         rule.hysteresis_m3 = in.number(*r, rp, "hysteresis_m3", false).value_or(0);
         const double min_points = in.number(*r, rp, "min_points", !volume).value_or(0);
         if (min_points < 0 || min_points > 1e9 || min_points != std::floor(min_points)) {
-          in.error(pointer_append(rp, "min_points"), "expected a whole number from 0 to 1e9");
+          in.error(common::pointer_append(rp, "min_points"),
+                   "expected a whole number from 0 to 1e9");
           rule_ok = false;
         } else {
           rule.min_points = static_cast<int>(min_points);
@@ -210,7 +214,7 @@ void parse_default_flags(JsonReader& in, const json& root, Site& site, SitePoint
         rule.rate_hz = in.number(*r, rp, "rate_hz", true).value_or(1);
         rule.latency_s = in.number(*r, rp, "latency_s", true).value_or(0);
         if (rule.rate_hz <= 0) {
-          in.error(pointer_append(rp, "rate_hz"), "must be positive");
+          in.error(common::pointer_append(rp, "rate_hz"), "must be positive");
           rule_ok = false;
         }
         if (rule.latency_s < 0 || rule.hysteresis_m3 < 0 || rule.threshold_m3 < 0) {
@@ -225,7 +229,7 @@ void parse_default_flags(JsonReader& in, const json& root, Site& site, SitePoint
           }
         }
         if (const json* c = in.member(*r, rp, "container", false)) {
-          const std::string cp = pointer_append(rp, "container");
+          const std::string cp = common::pointer_append(rp, "container");
           if (in.expect_object(*c, cp)) {
             in.check_keys(*c, cp, {"length_m", "width_m", "floor_m", "wall_m"});
             ContainerGeometry g;
@@ -260,7 +264,7 @@ void parse_default_flags(JsonReader& in, const json& root, Site& site, SitePoint
   });
 }
 
-void parse_write_rules(JsonReader& in, const json& root, Site& site, SitePointers& where) {
+void parse_write_rules(common::JsonReader& in, const json& root, Site& site, SitePointers& where) {
   for_each_object(in, root, "write_permissions", true, [&](const json& o, const std::string& here) {
     in.check_keys(o, here, {"writer", "flags", "values", "description"});
     auto writer = in.string(o, here, "writer", true);
@@ -270,8 +274,8 @@ void parse_write_rules(JsonReader& in, const json& root, Site& site, SitePointer
     if (const json* values = in.array(o, here, "values", false)) {
       rule.values.emplace();
       for (std::size_t i = 0; i < values->size(); ++i) {
-        auto v =
-            read_flag_value(in, (*values)[i], pointer_append(pointer_append(here, "values"), i));
+        auto v = read_flag_value(in, (*values)[i],
+                                 common::pointer_append(common::pointer_append(here, "values"), i));
         if (!v) {
           ok = false;
         } else {
@@ -280,7 +284,7 @@ void parse_write_rules(JsonReader& in, const json& root, Site& site, SitePointer
       }
     }
     if (patterns && patterns->empty()) {
-      in.error(pointer_append(here, "flags"), "needs at least one flag name or pattern");
+      in.error(common::pointer_append(here, "flags"), "needs at least one flag name or pattern");
       ok = false;
     }
     if (!writer || !patterns || !ok) return;

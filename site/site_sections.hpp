@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "site/json_reader.hpp"
+#include "common/json_reader.hpp"
 #include "site/site.hpp"
 
 namespace tandem::site {
@@ -17,21 +17,27 @@ struct SitePointers {
   std::vector<std::string> places, machines, records, paths, default_flags, write_rules, piles;
 };
 
-void parse_places(JsonReader& in, const nlohmann::json& root, Site& site, SitePointers& where);
-void parse_machines(JsonReader& in, const nlohmann::json& root, Site& site, SitePointers& where);
-void parse_records(JsonReader& in, const nlohmann::json& root, Site& site, SitePointers& where);
-void parse_paths(JsonReader& in, const nlohmann::json& root, Site& site, SitePointers& where);
-void parse_default_flags(JsonReader& in, const nlohmann::json& root, Site& site,
+void parse_places(common::JsonReader& in, const nlohmann::json& root, Site& site,
+                  SitePointers& where);
+void parse_machines(common::JsonReader& in, const nlohmann::json& root, Site& site,
+                    SitePointers& where);
+void parse_records(common::JsonReader& in, const nlohmann::json& root, Site& site,
+                   SitePointers& where);
+void parse_paths(common::JsonReader& in, const nlohmann::json& root, Site& site,
+                 SitePointers& where);
+void parse_default_flags(common::JsonReader& in, const nlohmann::json& root, Site& site,
                          SitePointers& where);
-void parse_write_rules(JsonReader& in, const nlohmann::json& root, Site& site, SitePointers& where);
+void parse_write_rules(common::JsonReader& in, const nlohmann::json& root, Site& site,
+                       SitePointers& where);
 /// The optional `terrain` member; piles are checked against places in check_site.
-void parse_terrain(JsonReader& in, const nlohmann::json& root, Site& site, SitePointers& where);
+void parse_terrain(common::JsonReader& in, const nlohmann::json& root, Site& site,
+                   SitePointers& where);
 /// The optional `sensors` member (after machines and default flags, which it names).
-void parse_sensors(JsonReader& in, const nlohmann::json& root, Site& site);
+void parse_sensors(common::JsonReader& in, const nlohmann::json& root, Site& site);
 /// The optional `safety` member (after places, which it names).
-void parse_safety(JsonReader& in, const nlohmann::json& root, Site& site);
+void parse_safety(common::JsonReader& in, const nlohmann::json& root, Site& site);
 
 /// Cross-references: unknown places, machines and records; duplicates; geometry.
-void check_site(JsonReader& in, const Site& site, const SitePointers& where);
+void check_site(common::JsonReader& in, const Site& site, const SitePointers& where);
 
 }  // namespace tandem::site

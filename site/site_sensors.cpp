@@ -4,11 +4,11 @@
 
 namespace tandem::site {
 
-void parse_sensors(JsonReader& in, const nlohmann::json& root, Site& site) {
+void parse_sensors(common::JsonReader& in, const nlohmann::json& root, Site& site) {
   const nlohmann::json* list = in.array(root, "", "sensors", false);
   if (list == nullptr) return;
   for (std::size_t i = 0; i < list->size(); ++i) {
-    const std::string here = pointer_append("/sensors", i);
+    const std::string here = common::pointer_append("/sensors", i);
     const nlohmann::json& o = (*list)[i];
     if (!in.expect_object(o, here)) continue;
     in.check_keys(
@@ -34,7 +34,7 @@ void parse_sensors(JsonReader& in, const nlohmann::json& root, Site& site) {
     s.rate_hz = in.number(o, here, "rate_hz", false).value_or(10);
     bool ok = name && position;
     auto bad = [&](const char* key, const std::string& why) {
-      in.error(pointer_append(here, key), why);
+      in.error(common::pointer_append(here, key), why);
       ok = false;
     };
     if (!(channels >= 1 && channels <= 512 && channels == static_cast<int>(channels)))

@@ -14,13 +14,13 @@ namespace {
 // A site of 100 m x 100 m at 5 cm is 4 M cells; beyond 25 M a typo is likelier than a site.
 constexpr double kMaxCells = 25e6;
 
-void read_piles(JsonReader& in, const json& terrain, const std::string& here, Site& site,
+void read_piles(common::JsonReader& in, const json& terrain, const std::string& here, Site& site,
                 SitePointers& where) {
   const json* piles = in.array(terrain, here, "piles", false);
   if (piles == nullptr) return;
-  const std::string base = pointer_append(here, "piles");
+  const std::string base = common::pointer_append(here, "piles");
   for (std::size_t i = 0; i < piles->size(); ++i) {
-    const std::string at = pointer_append(base, i);
+    const std::string at = common::pointer_append(base, i);
     const json& o = (*piles)[i];
     if (!in.expect_object(o, at)) continue;
     in.check_keys(o, at, {"place", "height_m", "radius_m", "description"});
@@ -33,7 +33,7 @@ void read_piles(JsonReader& in, const json& terrain, const std::string& here, Si
       continue;
     }
     if (site.find_place(*place) == nullptr) {
-      in.error(pointer_append(at, "place"), "unknown place '" + *place + "'");
+      in.error(common::pointer_append(at, "place"), "unknown place '" + *place + "'");
       continue;
     }
     if (std::atan2(*height, *radius) > site.terrain.repose_rad) {
@@ -70,7 +70,7 @@ void derive_bounds(Site& site) {
 
 }  // namespace
 
-void parse_terrain(JsonReader& in, const json& root, Site& site, SitePointers& where) {
+void parse_terrain(common::JsonReader& in, const json& root, Site& site, SitePointers& where) {
   derive_bounds(site);
   const json* terrain = in.member(root, "", "terrain", false);
   if (terrain == nullptr) return;
@@ -85,15 +85,16 @@ void parse_terrain(JsonReader& in, const json& root, Site& site, SitePointers& w
   spec.repose_rad = in.number(*terrain, here, "repose_rad", false).value_or(spec.repose_rad);
   bool ok = true;
   if (!(spec.max.x > spec.min.x) || !(spec.max.y > spec.min.y)) {
-    in.error(pointer_append(here, "max"), "must lie above and right of min");
+    in.error(common::pointer_append(here, "max"), "must lie above and right of min");
     ok = false;
   }
   if (!(spec.cell_size_m >= 0.01 && spec.cell_size_m <= 2.0)) {
-    in.error(pointer_append(here, "cell_size_m"), "expected 0.01 to 2 metres");
+    in.error(common::pointer_append(here, "cell_size_m"), "expected 0.01 to 2 metres");
     ok = false;
   }
   if (!(spec.repose_rad > 0.1 && spec.repose_rad < 1.2)) {
-    in.error(pointer_append(here, "repose_rad"), "expected an angle of repose of 0.1 to 1.2 rad");
+    in.error(common::pointer_append(here, "repose_rad"),
+             "expected an angle of repose of 0.1 to 1.2 rad");
     ok = false;
   }
   if (ok) {
@@ -106,7 +107,7 @@ void parse_terrain(JsonReader& in, const json& root, Site& site, SitePointers& w
     for (std::size_t i = 0; i < site.places.size(); ++i) {
       for (const Point2& p : site.places[i].zone) {
         if (p.x < spec.min.x || p.x > spec.max.x || p.y < spec.min.y || p.y > spec.max.y) {
-          in.error(pointer_append(where.places[i], "zone"),
+          in.error(common::pointer_append(where.places[i], "zone"),
                    "the zone of '" + site.places[i].name + "' leaves the terrain bounds");
           break;
         }

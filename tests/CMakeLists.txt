@@ -1,3 +1,4 @@
+add_subdirectory(common)
 add_subdirectory(site)
 add_subdirectory(terrain)
 add_subdirectory(twin)

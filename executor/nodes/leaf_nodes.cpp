@@ -26,7 +26,8 @@ NodeStatus SetBlackboardNode::tick() {
   auto value = input("value");
   if (!value) fail("port 'value' has no value");
   // Literal text is typed as BehaviorTree.CPP converts strings: "3" is a number.
-  if (const auto* text = std::get_if<std::string>(&*value)) *value = site::parse_flag_value(*text);
+  if (const auto* text = std::get_if<std::string>(&*value))
+    *value = common::parse_flag_value(*text);
   set_output("output_key", *value);
   return NodeStatus::kSuccess;
 }

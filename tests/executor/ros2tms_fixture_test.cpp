@@ -67,7 +67,7 @@ class Site {
     std::vector<std::string> out;
     for (const AuditEntry& a : flags_->audit()) {
       if (a.writer == "site" || a.writer == "sensing") continue;
-      out.push_back(a.writer + " " + a.flag + "=" + site::to_string(a.value) +
+      out.push_back(a.writer + " " + a.flag + "=" + common::to_string(a.value) +
                     (a.accepted ? "" : " REFUSED"));
     }
     return out;

@@ -12,7 +12,7 @@
 #include "executor/multi_tree_runner.hpp"
 #include "executor/xml_loader.hpp"
 #include "hal/scripted_machine.hpp"
-#include "planner/bt_compiler.hpp"
+#include "planner/compile/bt_compiler.hpp"
 #include "site/site.hpp"
 
 namespace tandem::planner::testing {
@@ -41,7 +41,7 @@ class ScriptedSite {
 
   /// Sets a sensing flag when it differs, as sensing does.
   void sense(const char* flag, bool value) {
-    if (flags.read(flag)->value != site::FlagValue{value}) {
+    if (flags.read(flag)->value != common::FlagValue{value}) {
       EXPECT_FALSE(flags.write(flag, value, "sensing", clock.now()));
     }
   }

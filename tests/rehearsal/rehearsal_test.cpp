@@ -3,9 +3,10 @@
 
 #include <gtest/gtest.h>
 
-#include "planner/bt_compiler.hpp"
-#include "planner/offline_planner.hpp"
-#include "planner/plan_checker.hpp"
+#include "common/file_io.hpp"
+#include "planner/compile/bt_compiler.hpp"
+#include "planner/offline/offline_planner.hpp"
+#include "planner/sequence/plan_checker.hpp"
 #include "rehearsal/rehearsal.hpp"
 #include "site/site_loader.hpp"
 
@@ -17,7 +18,7 @@ const site::Site& paper_site() {
   return s;
 }
 
-TreeSource read(const std::string& path) { return {path, *site::read_text_file(path)}; }
+TreeSource read(const std::string& path) { return {path, *common::read_text_file(path)}; }
 
 TEST(Rehearsal, TheAuthorsTreesMoveSoilFromTheMoundToTheDumpingSite) {
   const RehearsalResult r =

@@ -7,6 +7,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "common/file_io.hpp"
 #include "rehearsal/bench_table.hpp"
 #include "rehearsal/scenario.hpp"
 #include "rehearsal/scenario_run.hpp"
@@ -26,7 +27,7 @@ fs::path write_temp(const std::string& name, const std::string& text) {
 
 std::string messages(const ScenarioLoadResult& r) {
   std::string out;
-  for (const site::Diagnostic& d : r.diagnostics) out += d.format() + "\n";
+  for (const common::Diagnostic& d : r.diagnostics) out += d.format() + "\n";
   return out;
 }
 
@@ -132,7 +133,7 @@ TEST(Scenario, AWrongPlaceFailsOnTheMeasuredSoil) {
   EXPECT_EQ(o.rehearsal.final_machines.at("dump_truck").place, "parking");
   EXPECT_TRUE(fs::exists(out / "outcome.json"));
   const nlohmann::json result =
-      nlohmann::json::parse(*site::read_text_file(out / "result.json"), nullptr, true, true);
+      nlohmann::json::parse(*common::read_text_file(out / "result.json"), nullptr, true, true);
   EXPECT_EQ(result["scenario"]["success"], false);
   EXPECT_EQ(result["scenario"]["criteria"][1]["name"], "soil at dumping_site");
   EXPECT_EQ(result["scenario"]["criteria"][1]["measured"], "+0.000 m3");

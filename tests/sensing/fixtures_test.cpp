@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "common/file_io.hpp"
 #include "sensing/flag_rules.hpp"
 #include "sensing/occupancy.hpp"
 #include "sensing/pcd_io.hpp"
@@ -40,7 +41,7 @@ class Fixture : public ::testing::TestWithParam<std::string> {};
 TEST_P(Fixture, YieldsTheFlagsItStates) {
   const fs::path dir = "tests/fixtures/sensing";
   const nlohmann::json expect =
-      nlohmann::json::parse(*site::read_text_file(dir / (GetParam() + ".json")));
+      nlohmann::json::parse(*common::read_text_file(dir / (GetParam() + ".json")));
   const site::SiteLoadResult loaded = site::load_site_file(expect.at("site").get<std::string>());
   ASSERT_TRUE(loaded.site);
   FlagEvaluator evaluator(*loaded.site);
@@ -75,7 +76,7 @@ TEST(FixtureVolumes, EveryKnownVolumeIsWithinTolerance) {
   int checked = 0;
   for (const std::string& name : fixtures()) {
     const nlohmann::json expect =
-        nlohmann::json::parse(*site::read_text_file(dir / (name + ".json")));
+        nlohmann::json::parse(*common::read_text_file(dir / (name + ".json")));
     FlagEvaluator evaluator(paper_site());
     for (const FlagReading& r : evaluator.evaluate(read_pcd(dir / (name + ".pcd")))) {
       if (!expect["volumes"].contains(r.flag)) continue;
@@ -145,14 +146,14 @@ std::string error_of(const fs::path& p) {
 TEST(Pcd, TruncatedAndCorruptFilesAreClearErrors) {
   const fs::path good = fs::path(::testing::TempDir()) / "whole.pcd";
   write_pcd(good, small_cloud(), PcdFormat::kBinary);
-  std::string bytes = *site::read_text_file(good);
+  std::string bytes = *common::read_text_file(good);
   const fs::path cut = fs::path(::testing::TempDir()) / "cut.pcd";
   std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() - 500);
   EXPECT_THAT(error_of(cut), HasSubstr("cut.pcd: truncated: 100 points declared, data for 58"));
 
   const fs::path z = fs::path(::testing::TempDir()) / "zipped.pcd";
   write_pcd(z, small_cloud(), PcdFormat::kBinaryCompressed);
-  std::string zb = *site::read_text_file(z);
+  std::string zb = *common::read_text_file(z);
   std::ofstream(z, std::ios::binary) << zb.substr(0, zb.size() - 40);
   EXPECT_THAT(error_of(z), HasSubstr("truncated: compressed block"));
 
@@ -163,7 +164,7 @@ TEST(Pcd, TruncatedAndCorruptFilesAreClearErrors) {
 
   // Headers PCL's own parser read past and then crashed on (found by fuzz/pcd_fuzzer;
   // both files are in its corpus), and others it would misread.
-  const std::string whole = *site::read_text_file(good);
+  const std::string whole = *common::read_text_file(good);
   const auto edited = [&](const std::string& name, const std::string& from, const std::string& to) {
     std::string b = whole;
     b.replace(b.find(from), from.size(), to);
@@ -184,7 +185,7 @@ TEST(Pcd, TruncatedAndCorruptFilesAreClearErrors) {
   // 1.2 kB claiming 1 GB of points: the old reader allocated it all (2.1 GB, 12 s).
   const fs::path bomb = fs::path(::testing::TempDir()) / "bomb.pcd";
   write_pcd(bomb, small_cloud(), PcdFormat::kBinaryCompressed);
-  std::string bb = *site::read_text_file(bomb);
+  std::string bb = *common::read_text_file(bomb);
   for (const char* key : {"WIDTH 100\n", "POINTS 100\n"}) {
     const std::string k = key;
     bb.replace(bb.find(k), k.size(), k.substr(0, k.find(' ') + 1) + "90000000\n");

@@ -7,9 +7,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "common/file_io.hpp"
+
 namespace tandem::site {
 namespace {
 
+using common::Diagnostic;
+using common::read_text_file;
+using common::Severity;
 using nlohmann::json;
 using ::testing::HasSubstr;
 

@@ -2,9 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "site/flag_value.hpp"
 #include "site/site_loader.hpp"
-#include "site/suggest.hpp"
 
 namespace tandem::site {
 namespace {
@@ -44,19 +42,6 @@ TEST(WritePermissions, MachinesWriteOwnFlagsAndOnlySensingWritesDefaults) {
   EXPECT_FALSE(s.write_refusal("operator", "ANYTHING", std::string("x")));
 }
 
-TEST(FlagValue, ParsesAsMongoValueWriterTypesIt) {
-  EXPECT_EQ(parse_flag_value("true"), FlagValue{true});
-  EXPECT_EQ(parse_flag_value("false"), FlagValue{false});
-  EXPECT_EQ(parse_flag_value("42"), FlagValue{std::int64_t{42}});
-  EXPECT_EQ(parse_flag_value("-3"), FlagValue{std::int64_t{-3}});
-  EXPECT_EQ(parse_flag_value("0.5"), FlagValue{0.5});
-  EXPECT_EQ(parse_flag_value("True"), FlagValue{std::string("True")});
-  EXPECT_EQ(parse_flag_value("1.2.3"), FlagValue{std::string("1.2.3")});
-  EXPECT_EQ(parse_flag_value(""), FlagValue{std::string()});
-  EXPECT_EQ(to_string(FlagValue{2.0}), "2.0");
-  EXPECT_EQ(parse_flag_value(to_string(FlagValue{2.0})), FlagValue{2.0});
-}
-
 TEST(Places, FoundByNameOrSynonym) {
   const Site s = paper_site();
   EXPECT_EQ(s.find_place_by_word("Dump site")->name, "dumping_site");
@@ -84,13 +69,6 @@ TEST(Paths, LookUpByMachineAndEnds) {
   EXPECT_EQ(p->record, "LOAD_PATH");
   EXPECT_EQ(s.find_path("dump_truck", "loading_site", "parking")->record, "PARK_PATH");
   EXPECT_EQ(s.find_path("excavator", "parking", "loading_site"), nullptr);
-}
-
-TEST(Suggest, ClosestNameWithinAThird) {
-  EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);
-  EXPECT_EQ(closest_name("loading_sit", {"loading_site", "dumping_site"}), "loading_site");
-  EXPECT_EQ(closest_name("xyz", {"loading_site"}), "");
-  EXPECT_EQ(closest_name("ab", {"ac", "ad"}), "");  // a tie is no suggestion
 }
 
 TEST(Polygon, EvenOddInside) {

@@ -1,0 +1,272 @@
+#include "planner/verify/model_checker.hpp"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <unordered_map>
+
+#include "planner/sequence/action_sequence_printer.hpp"
+#include "planner/verify/abstract_site.hpp"
+
+namespace tandem::planner {
+namespace {
+
+using internal::AbstractSite;
+using internal::Event;
+using internal::MachineState;
+using internal::State;
+
+// Breadth-first search over the abstract site's states, so that every finding comes
+// with the shortest interleaving that reaches it.
+class Checker {
+ public:
+  Checker(const PlanModel& model, const site::Site& site, const VerifyOptions& options)
+      : model_(model),
+        abstract_(model, site, options.max_loads),
+        options_(options),
+        machine_ids_(abstract_.machine_ids()),
+        flag_names_(abstract_.flag_names()),
+        steps_of_(abstract_.steps_of()),
+        readers_(abstract_.readers()),
+        writers_(abstract_.writers()) {}
+
+  VerifyReport run();
+
+ private:
+  std::vector<std::string> trace(std::size_t state) const;
+  void report(Finding::Kind kind, bool error, const std::string& message,
+              std::vector<std::string> lines, int step = 0, const std::string& flag = "");
+  // The trace to state `i` and then event `e` into `next`.
+  std::vector<std::string> trace_through(std::size_t i, const Event& e, const State& next) const {
+    std::vector<std::string> lines = trace(i);
+    lines.push_back(std::to_string(lines.size() + 1) + ". " +
+                    abstract_.describe(states_[i], next, e));
+    return lines;
+  }
+
+  const PlanModel& model_;
+  const AbstractSite abstract_;
+  VerifyOptions options_;
+  const std::vector<std::string>& machine_ids_;
+  const std::vector<std::string>& flag_names_;
+  const std::vector<std::vector<std::size_t>>& steps_of_;
+  std::map<std::string, std::set<std::string>> readers_, writers_;
+  std::vector<State> states_;
+  std::vector<std::pair<std::size_t, Event>> parent_;
+  std::set<std::string> reported_;
+  VerifyReport report_;
+};
+
+std::vector<std::string> Checker::trace(std::size_t state) const {
+  std::vector<std::string> lines;
+  while (state != 0) {
+    const auto& [p, e] = parent_[state];
+    lines.push_back(abstract_.describe(states_[p], states_[state], e));
+    state = p;
+  }
+  std::reverse(lines.begin(), lines.end());
+  for (std::size_t i = 0; i < lines.size(); ++i) lines[i] = std::to_string(i + 1) + ". " + lines[i];
+  return lines;
+}
+
+void Checker::report(Finding::Kind kind, bool error, const std::string& message,
+                     std::vector<std::string> lines, int step, const std::string& flag) {
+  if (!reported_.insert(std::string(to_string(kind)) + message).second) return;
+  report_.findings.push_back({kind, error, message, step, flag, std::move(lines)});
+}
+
+VerifyReport Checker::run() {
+  states_.push_back(abstract_.initial_state());
+  parent_.push_back({0, Event{}});
+  std::unordered_map<std::string, std::size_t> seen{{states_[0].key(), 0}};
+  std::vector<bool> started(model_.steps.size(), false);
+  const std::size_t nf = flag_names_.size();
+  std::vector<std::vector<char>> equal(nf, std::vector<char>(nf, 1));
+  // ordered[a][b]: step a has acted whenever step b has started (other machines only).
+  const std::size_t ns = model_.steps.size();
+  std::vector<std::vector<char>> ordered(ns, std::vector<char>(ns, 1));
+  std::vector<std::size_t> position(ns), owner(ns);
+  for (std::size_t m = 0; m < steps_of_.size(); ++m) {
+    for (std::size_t k = 0; k < steps_of_[m].size(); ++k) {
+      position[steps_of_[m][k]] = k;
+      owner[steps_of_[m][k]] = m;
+    }
+  }
+  {
+    std::vector<std::string> found;
+    abstract_.check_state(states_[0], found);
+    for (const std::string& f : found) report(Finding::Kind::kSafety, true, f, {});
+  }
+  for (std::size_t i = 0; i < states_.size(); ++i) {
+    if (states_.size() > options_.max_states) {
+      report_.complete = false;
+      break;
+    }
+    const State s = states_[i];  // a copy: states_ grows below
+    for (std::size_t b = 0; b < ns; ++b) {
+      const MachineState& mb = s.machines[owner[b]];
+      const bool b_started = mb.pc > static_cast<int>(position[b]) ||
+                             (mb.pc == static_cast<int>(position[b]) && mb.phase >= 1);
+      if (!b_started) continue;
+      for (std::size_t a = 0; a < ns; ++a) {
+        if (!ordered[a][b] || owner[a] == owner[b]) continue;
+        const MachineState& ma = s.machines[owner[a]];
+        const bool a_acted = ma.pc > static_cast<int>(position[a]) ||
+                             (ma.pc == static_cast<int>(position[a]) && ma.phase == 2);
+        if (!a_acted) ordered[a][b] = 0;
+      }
+    }
+    // Flags are compared where no step is between its effect and its end: a flag a
+    // step writes on_done lags the site by that one transition, which is no difference
+    // in what it stands for.
+    const bool stable = std::none_of(s.machines.begin(), s.machines.end(),
+                                     [](const MachineState& m) { return m.phase == 2; });
+    for (std::size_t f = 0; f < nf && stable; ++f) {
+      const common::FlagValue vf = abstract_.value(s, f);
+      for (std::size_t g = 0; g < nf; ++g) {
+        if (equal[f][g] && !(vf == abstract_.value(s, g))) equal[f][g] = 0;
+      }
+    }
+    bool moved = false, unfinished = false;
+    std::string waiting;
+    for (std::size_t m = 0; m < s.machines.size(); ++m) {
+      const ModelStep* step = abstract_.current(s, m);
+      if (step == nullptr) continue;
+      unfinished = true;
+      const int phase = s.machines[m].phase;
+      if (phase == 0 && !abstract_.gate_holds(s, *step)) {
+        waiting += (waiting.empty() ? "" : "; ") + machine_ids_[m] + " waits at step " +
+                   std::to_string(step->number) + " " + step->label + " for " +
+                   abstract_.gate_text(s, *step);
+        continue;
+      }
+      moved = true;
+      const Event e{static_cast<int>(m), phase};
+      std::vector<std::string> found;
+      const State n = abstract_.apply(s, e, found);
+      ++report_.transitions;
+      if (phase == 0) started[steps_of_[m][static_cast<std::size_t>(s.machines[m].pc)]] = true;
+      for (const std::string& f : found)
+        report(Finding::Kind::kSafety, true, f, trace_through(i, e, n), step->number);
+      if (step->gate && step->reactive_gate && phase < 2 && !abstract_.gate_holds(n, *step)) {
+        report(Finding::Kind::kRace, true,
+               "step " + std::to_string(step->number) + " " + step->label + " (" + machine_ids_[m] +
+                   ") falsifies its own gate " + print_expr(*step->gate) +
+                   " while it runs: only timing decides " + "whether it completes",
+               trace_through(i, e, n), step->number);
+      }
+      for (std::size_t o = 0; o < s.machines.size(); ++o) {
+        const ModelStep* other = abstract_.current(s, o);
+        if (o == m || other == nullptr || s.machines[o].phase == 0 || !other->gate ||
+            !other->reactive_gate)
+          continue;
+        if (abstract_.gate_holds(s, *other) && !abstract_.gate_holds(n, *other)) {
+          report(Finding::Kind::kInterference, false,
+                 "step " + std::to_string(step->number) + " of " + machine_ids_[m] +
+                     " falsifies the gate " + print_expr(*other->gate) + " of running step " +
+                     std::to_string(other->number) + " " + other->label + " (" + machine_ids_[o] +
+                     ")",
+                 trace_through(i, e, n), other->number);
+        }
+      }
+      auto [it, fresh] = seen.emplace(n.key(), states_.size());
+      if (fresh) {
+        states_.push_back(n);
+        parent_.push_back({i, e});
+      }
+    }
+    if (!moved && unfinished)
+      report(Finding::Kind::kDeadlock, true, "deadlock: " + waiting, trace(i));
+  }
+  report_.states = states_.size();
+  for (std::size_t a = 0; a < ns; ++a) {
+    for (std::size_t b = 0; b < ns; ++b) {
+      if (owner[a] != owner[b] && ordered[a][b]) report_.orders.emplace_back(a, b);
+    }
+  }
+  for (std::size_t k = 0; k < model_.steps.size(); ++k) {
+    if (!started[k] && report_.complete) {
+      report(Finding::Kind::kNeverRuns, false,
+             "step " + std::to_string(model_.steps[k].number) + " " + model_.steps[k].label +
+                 " can never start",
+             {}, model_.steps[k].number);
+    }
+  }
+  for (std::size_t f = 0; f < nf; ++f) {
+    const std::string& name = flag_names_[f];
+    if (abstract_.site().find_default_flag(name) != nullptr) continue;
+    const bool read = readers_.count(name) > 0, written = writers_.count(name) > 0;
+    if (read && !written)
+      report(Finding::Kind::kFlagNeverSet, true, name + " is read but no step sets it", {}, 0,
+             name);
+    if (written && !read)
+      report(Finding::Kind::kFlagNeverRead, false, name + " is set but no step reads it", {}, 0,
+             name);
+    if (!read || !written) continue;
+    std::string why;
+    if (readers_[name].size() == 1 && writers_[name] == readers_[name]) {
+      why = name + " only orders steps of " + *readers_[name].begin() +
+            " with each other, which run in order anyway";
+    } else {
+      for (std::size_t g = 0; g < nf && why.empty(); ++g) {
+        const bool other_kept =
+            abstract_.site().find_default_flag(flag_names_[g]) != nullptr || g < f;
+        if (g != f && other_kept && equal[f][g] &&
+            (readers_.count(flag_names_[g]) ||
+             abstract_.site().find_default_flag(flag_names_[g]))) {
+          why = name + " stands for the same state as " + flag_names_[g] +
+                " (equal in every reachable state)";
+        }
+      }
+    }
+    if (!why.empty()) {
+      report_.redundant_flags.push_back(name);
+      report(Finding::Kind::kRedundantFlag, false, "redundant flag: " + why, {}, 0, name);
+    }
+  }
+  if (!report_.complete) {
+    report_.findings.push_back({Finding::Kind::kNeverRuns,
+                                true,
+                                "search stopped at " + std::to_string(options_.max_states) +
+                                    " states: the plan is too large to verify completely",
+                                0,
+                                "",
+                                {}});
+  }
+  return report_;
+}
+
+}  // namespace
+
+std::string_view to_string(Finding::Kind kind) {
+  switch (kind) {
+    case Finding::Kind::kDeadlock:
+      return "deadlock";
+    case Finding::Kind::kSafety:
+      return "safety";
+    case Finding::Kind::kRace:
+      return "race";
+    case Finding::Kind::kInterference:
+      return "interference";
+    case Finding::Kind::kNeverRuns:
+      return "never_runs";
+    case Finding::Kind::kFlagNeverSet:
+      return "flag_never_set";
+    case Finding::Kind::kFlagNeverRead:
+      return "flag_never_read";
+    case Finding::Kind::kRedundantFlag:
+      return "redundant_flag";
+  }
+  return "?";
+}
+
+bool VerifyReport::ok() const {
+  return std::none_of(findings.begin(), findings.end(), [](const Finding& f) { return f.error; });
+}
+
+VerifyReport verify_model(const PlanModel& model, const site::Site& site,
+                          const VerifyOptions& options) {
+  return Checker(model, site, options).run();
+}
+
+}  // namespace tandem::planner

@@ -1,0 +1,283 @@
+#include "planner/verify/tree_lifter.hpp"
+
+#include <algorithm>
+#include <string_view>
+
+#include <tinyxml2.h>
+
+#include "executor/nodes/machine_action_node.hpp"
+#include "planner/sequence/action_sequence_parser.hpp"
+
+namespace tandem::planner {
+namespace {
+
+using tinyxml2::XMLElement;
+
+// A leaf that moves a machine (or only checks that it could: plan_only).
+struct Action {
+  std::string command;  ///< hal command name
+  std::string record;
+  bool plan_only = false;
+};
+
+struct Block {
+  std::optional<FlagExpr> gate;
+  std::vector<Effect> on_start, on_done;
+  std::vector<Action> actions;
+  int line = 0;
+};
+
+std::string_view tag(const XMLElement& e) {
+  // ROS2-TMS writes <Action ID="X"/>, v4 writes <X/>.
+  const char* id = e.Attribute("ID");
+  return id != nullptr ? id : e.Name();
+}
+
+// The gate expression of a ConditionalExpression, read with the Action Sequence grammar.
+std::optional<FlagExpr> parse_condition(const std::string& text) {
+  ParseResult r = parse_action_sequence("1. lifted(gate) depends_on " + text + "\n", "");
+  if (!r.sequence || r.sequence->steps.size() != 1) return std::nullopt;
+  return r.sequence->steps[0].depends_on;
+}
+
+const XMLElement* find_condition(const XMLElement& e) {
+  if (tag(e) == "ConditionalExpression") return &e;
+  for (const XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement()) {
+    if (const XMLElement* f = find_condition(*c)) return f;
+  }
+  return nullptr;
+}
+
+// RetryUntilSuccessful(-1) over readers and a ConditionalExpression: a flag gate.
+bool is_gate(const XMLElement& e) {
+  return tag(e) == "RetryUntilSuccessful" && e.Attribute("num_attempts", "-1") &&
+         find_condition(e) && !e.FirstChildElement()->FirstChildElement("Delay");
+}
+
+class Lifter {
+ public:
+  Lifter(const site::Site& site, const std::string& file, std::vector<common::Diagnostic>& out)
+      : site_(site), file_(file), out_(out) {}
+
+  // Leaves of `e` in order into `block`; a gated ReactiveSequence closes the block.
+  void walk(const XMLElement& e, std::vector<Block>& blocks) {
+    const std::string_view t = tag(e);
+    if (t == "ReactiveSequence" && e.FirstChildElement() && is_gate(*e.FirstChildElement())) {
+      close(blocks);
+      Block gated;
+      gated.line = e.GetLineNum();
+      const char* text =
+          find_condition(*e.FirstChildElement())->Attribute("conditional_expression");
+      gated.gate = parse_condition(text ? text : "");
+      if (!gated.gate)
+        error(e.GetLineNum(), std::string("cannot read the gate '") + (text ? text : "") + "'");
+      open_ = &gated;
+      for (const XMLElement* c = e.FirstChildElement()->NextSiblingElement(); c;
+           c = c->NextSiblingElement()) {
+        walk(*c, blocks);
+      }
+      open_ = nullptr;
+      blocks.push_back(std::move(gated));
+      return;
+    }
+    if (e.Attribute("mongo_param_name") && e.Attribute("input_value")) {
+      Block& b = current(e);
+      const bool moved = std::any_of(b.actions.begin(), b.actions.end(),
+                                     [](const Action& a) { return !a.plan_only; });
+      (moved ? b.on_done : b.on_start)
+          .push_back({e.Attribute("mongo_param_name"),
+                      common::parse_flag_value(e.Attribute("input_value")),
+                      {}});
+      return;
+    }
+    if (const char* subtask = e.Attribute("subtask_name")) {
+      const executor::SubtaskSpec* spec = executor::find_subtask(subtask);
+      if (spec == nullptr) {
+        error(e.GetLineNum(), std::string("unknown subtask '") + subtask + "'");
+        return;
+      }
+      note_model(e);
+      split_after_writes(blocks);
+      current(e).actions.push_back(
+          {std::string(spec->command), attr(e, "record_name"), spec->plan_only});
+      return;
+    }
+    if (const char* command = e.Attribute("command"); command && e.Attribute("record_name")) {
+      note_model(e);
+      split_after_writes(blocks);
+      current(e).actions.push_back({command, attr(e, "record_name"), e.BoolAttribute("plan_only")});
+      return;
+    }
+    for (const XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement())
+      walk(*c, blocks);
+  }
+
+  // An ungated action after an ungated step's closing writes starts the next step, so
+  // the writes keep their place between the two.
+  void split_after_writes(std::vector<Block>& blocks) {
+    if (open_ == nullptr && loose_ && !loose_->on_done.empty()) close(blocks);
+  }
+
+  void close(std::vector<Block>& blocks) {
+    if (loose_) {
+      blocks.push_back(std::move(*loose_));
+      loose_.reset();
+    }
+  }
+
+  const site::Machine* machine() const { return machine_; }
+
+  ModelStep step_of(const Block& b, int number) const {
+    ModelStep s;
+    s.number = number;
+    s.machine = machine_ ? machine_->id : "";
+    s.gate = b.gate;
+    s.on_start = b.on_start;
+    s.on_done = b.on_done;
+    s.location = {b.line, 1};
+    classify(b, s);
+    s.label += " [" + file_ + ":" + std::to_string(b.line) + "]";
+    return s;
+  }
+
+ private:
+  static std::string attr(const XMLElement& e, const char* name) {
+    const char* v = e.Attribute(name);
+    return v ? v : "";
+  }
+  Block& current(const XMLElement& e) {
+    if (open_ != nullptr) return *open_;
+    if (!loose_) {
+      loose_.emplace();
+      loose_->line = e.GetLineNum();
+    }
+    return *loose_;
+  }
+  void note_model(const XMLElement& e) {
+    const char* model = e.Attribute("model_name");
+    if (model == nullptr || machine_ != nullptr) return;
+    machine_ = site_.find_machine_by_model(model);
+    if (machine_ == nullptr)
+      error(e.GetLineNum(), std::string("no machine of model '") + model + "' on this site");
+  }
+  void error(int line, const std::string& message) {
+    out_.push_back({common::Severity::kError, file_, line, 0, "", message});
+  }
+
+  // The place whose `role` record is `record` (for this machine standing anywhere).
+  std::string place_with(const std::string& role, const std::string& record) const {
+    for (const site::Place& p : site_.places) {
+      for (const auto& [key, name] : p.records) {
+        if (name == record && (key == role || key.rfind(role + "@", 0) == 0)) return p.name;
+      }
+    }
+    return "";
+  }
+
+  // The skill a block performs, from its commands and the roles of their records.
+  void classify(const Block& b, ModelStep& s) const {
+    s.skill = ModelSkill::kOther;
+    std::string what = "block";
+    auto has = [&](const char* command) {
+      return std::any_of(b.actions.begin(), b.actions.end(),
+                         [&](const Action& a) { return !a.plan_only && a.command == command; });
+    };
+    const bool releases = has("release_bucket");
+    for (const Action& a : b.actions) {
+      if (a.plan_only) continue;
+      if (a.command == "excavate" && releases) {
+        s.skill = ModelSkill::kExcavateAndRelease;
+        s.place = place_with("excavate", a.record);
+        what = "excavate_and_release";
+      } else if (a.command == "excavate" && !place_with("level", a.record).empty()) {
+        s.skill = ModelSkill::kLevel;
+        s.place = place_with("level", a.record);
+        what = "level";
+      } else if (a.command == "excavate" && !place_with("gather", a.record).empty()) {
+        s.skill = ModelSkill::kGather;
+        s.place = place_with("gather", a.record);
+        what = "gather";
+      } else if (a.command == "change_pose" && s.skill == ModelSkill::kExcavateAndRelease &&
+                 s.release_place.empty()) {
+        s.release_place = place_with("release", a.record);
+      } else if (a.command == "follow_waypoints" && machine_) {
+        for (const site::Path& p : site_.paths) {
+          if (p.machine == machine_->id && p.record == a.record) s.place = p.to;
+        }
+        s.skill = ModelSkill::kMove;
+        what = "move";
+      } else if (a.command == "set_vessel_angle" && machine_ && s.skill == ModelSkill::kOther) {
+        auto raise = machine_->records.find("dump_raise");
+        if (raise != machine_->records.end() && raise->second == a.record) {
+          s.skill = ModelSkill::kDumpSoil;
+          what = "dump_soil";
+        }
+      } else if (a.command == "change_pose" && machine_ && s.skill == ModelSkill::kOther) {
+        auto initial = machine_->records.find("initial_pose");
+        if (initial != machine_->records.end() && initial->second == a.record) {
+          s.skill = ModelSkill::kInitialPose;
+          what = "initial_pose";
+        }
+      }
+    }
+    s.label = what + "(" + s.machine + (s.place.empty() ? "" : ", " + s.place) +
+              (s.release_place.empty() ? "" : ", " + s.release_place) + ")";
+  }
+
+  const site::Site& site_;
+  std::string file_;
+  std::vector<common::Diagnostic>& out_;
+  const site::Machine* machine_ = nullptr;
+  Block* open_ = nullptr;
+  std::optional<Block> loose_;
+};
+
+}  // namespace
+
+PlanModel lift_trees(const std::vector<TreeSource>& trees, const site::Site& site,
+                     std::vector<common::Diagnostic>& diagnostics) {
+  PlanModel model;
+  for (const TreeSource& t : trees) {
+    tinyxml2::XMLDocument doc;
+    if (doc.Parse(t.xml.c_str(), t.xml.size()) != tinyxml2::XML_SUCCESS) {
+      diagnostics.push_back({common::Severity::kError, t.file, doc.ErrorLineNum(), 0, "",
+                             std::string("invalid XML: ") + doc.ErrorStr()});
+      continue;
+    }
+    const XMLElement* root = doc.FirstChildElement("root");
+    const char* main = root ? root->Attribute("main_tree_to_execute") : nullptr;
+    const XMLElement* tree = root ? root->FirstChildElement("BehaviorTree") : nullptr;
+    while (tree && main &&
+           std::string_view(tree->Attribute("ID") ? tree->Attribute("ID") : "") != main) {
+      tree = tree->NextSiblingElement("BehaviorTree");
+    }
+    if (tree == nullptr) {
+      diagnostics.push_back({common::Severity::kError, t.file, 0, 0, "", "no main BehaviorTree"});
+      continue;
+    }
+    Lifter lifter(site, t.file, diagnostics);
+    std::vector<Block> blocks;
+    lifter.walk(*tree, blocks);
+    lifter.close(blocks);
+    if (lifter.machine() == nullptr) {
+      diagnostics.push_back(
+          {common::Severity::kError, t.file, tree->GetLineNum(), 0, "",
+           "no machine action names a model of this site: cannot tell whose tree it is"});
+      continue;
+    }
+    // The writes a tree makes before anything else are its flags' initial values.
+    std::size_t first = 0;
+    if (!blocks.empty() && !blocks[0].gate && blocks[0].actions.empty()) {
+      for (const auto* list : {&blocks[0].on_start, &blocks[0].on_done}) {
+        model.initial_writes.insert(model.initial_writes.end(), list->begin(), list->end());
+      }
+      first = 1;
+    }
+    int number = 0;
+    for (std::size_t k = first; k < blocks.size(); ++k)
+      model.steps.push_back(lifter.step_of(blocks[k], ++number));
+  }
+  return model;
+}
+
+}  // namespace tandem::planner

@@ -1,0 +1,1 @@
+tandem_test(planner_compile_test SOURCES bt_compiler_test.cpp DEPS tandem_planner_compile)

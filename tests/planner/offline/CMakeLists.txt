@@ -1,0 +1,2 @@
+tandem_test(planner_offline_test SOURCES offline_planner_test.cpp
+  DEPS tandem_planner_offline tandem_planner_compile)

@@ -1,0 +1,2 @@
+tandem_test(planner_sync_test SOURCES coordinator_test.cpp
+  DEPS tandem_planner_sync tandem_planner_verify)

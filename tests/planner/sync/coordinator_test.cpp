@@ -1,0 +1,119 @@
+// The coordination protocol on tasks written by hand, as an LLM planner or a person
+// would hand them over: the flags it adds order the machines safely (the verifier
+// explores every interleaving), and a task it cannot coordinate is refused with why.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "planner/sequence/action_sequence_printer.hpp"
+#include "planner/sequence/plan_checker.hpp"
+#include "planner/sync/task.hpp"
+#include "planner/verify/model_checker.hpp"
+#include "planner/verify/plan_model.hpp"
+#include "site/site_loader.hpp"
+
+namespace tandem::planner {
+namespace {
+
+using ::testing::HasSubstr;
+using Kind = TaskStep::Kind;
+
+const site::Site& load(const char* file) {
+  static std::map<std::string, site::Site> sites;
+  auto it = sites.find(file);
+  if (it == sites.end()) it = sites.emplace(file, *site::load_site_file(file).site).first;
+  return it->second;
+}
+
+// Checks the sequence as the pipeline does and explores every interleaving.
+VerifyReport verify(const ActionSequence& sequence, const site::Site& site) {
+  PlanCheck check = check_plan(sequence, site, "task");
+  for (const auto& d : check.diagnostics) {
+    EXPECT_NE(d.severity, common::Severity::kError) << d.format();
+  }
+  std::vector<common::Diagnostic> diagnostics;
+  const PlanModel model = model_of_plan(check.explicit_sequence, site, "task", diagnostics);
+  EXPECT_TRUE(diagnostics.empty());
+  return verify_model(model, site);
+}
+
+std::string errors_of(const VerifyReport& r) {
+  std::string out;
+  for (const Finding& f : r.findings) {
+    if (f.error) out += f.message + "\n";
+  }
+  return out;
+}
+
+TEST(Coordinator, OneLoadCarriedToTheDumpingSiteIsGatedLikeThePapersFigure3) {
+  const site::Site& site = load("assets/sites/paper_site.json");
+  const CoordinatedPlan plan = coordinate(
+      {{{Kind::kLoad, "dump_truck", "", 1}, {Kind::kTransport, "dump_truck", "", 1}}}, site);
+  ASSERT_TRUE(plan.sequence) << plan.error;
+  const std::string text = print_action_sequence(*plan.sequence);
+  // The truck enters once the excavator is in its initial pose; the bucket is released
+  // only onto a truck that has arrived; the truck leaves once sensing sees the load.
+  EXPECT_THAT(text, HasSubstr("move(dump_truck, loading_site) depends_on "
+                              "EXCAVATOR_INITIAL_POSE_FLG==true"));
+  EXPECT_THAT(text, HasSubstr("excavate_and_release(excavator, mound, dump_truck) depends_on "
+                              "DUMPTRUCK_AT_LOADING_SITE_FLG==true and SENSING_ARRIVAL_FLG==true"));
+  EXPECT_THAT(text, HasSubstr("move(dump_truck, dumping_site) depends_on "
+                              "SENSING_LOADED_FLG==true"));
+  EXPECT_THAT(text, HasSubstr("dump_soil(dump_truck)"));
+  const VerifyReport r = verify(*plan.sequence, site);
+  EXPECT_TRUE(r.ok()) << errors_of(r);
+}
+
+TEST(Coordinator, TwoTrucksTakeTurnsAtTheLoadingSiteOverThreeTrips) {
+  const site::Site& site = load("assets/sites/two_trucks.json");
+  Task task;
+  for (const char* truck : {"dump_truck_1", "dump_truck_2", "dump_truck_1"}) {
+    task.steps.push_back({Kind::kLoad, truck, "", 2});
+    task.steps.push_back({Kind::kTransport, truck, "dumping_site", 1});
+  }
+  const CoordinatedPlan plan = coordinate(task, site);
+  ASSERT_TRUE(plan.sequence) << plan.error;
+  int loads = 0, dumps = 0;
+  for (const Step& s : plan.sequence->steps) {
+    loads += s.skill == "excavate_and_release";
+    dumps += s.skill == "dump_soil";
+  }
+  EXPECT_EQ(loads, 6);
+  EXPECT_EQ(dumps, 3);
+  const VerifyReport r = verify(*plan.sequence, site);
+  EXPECT_TRUE(r.ok()) << errors_of(r);
+  EXPECT_TRUE(r.complete);
+}
+
+TEST(Coordinator, SoilReleasedAtAPlaceNeedsNoTruckAndNoFlag) {
+  const site::Site& site = load("assets/sites/paper_site.json");
+  const CoordinatedPlan plan = coordinate(
+      {{{Kind::kExcavateTo, "", "temporary_site", 2}, {Kind::kInitialPose, "", "", 1}}}, site);
+  ASSERT_TRUE(plan.sequence) << plan.error;
+  ASSERT_EQ(plan.sequence->steps.size(), 3u);
+  for (const Step& s : plan.sequence->steps) {
+    EXPECT_EQ(s.machine(), "excavator");
+    EXPECT_FALSE(s.depends_on);
+  }
+  EXPECT_TRUE(plan.sequence->flags.empty());
+}
+
+TEST(Coordinator, ATaskItCannotCoordinateIsRefusedWithTheReason) {
+  const site::Site& site = load("assets/sites/paper_site.json");
+  const CoordinatedPlan unknown = coordinate({{{Kind::kLoad, "dump_truck_9", "", 1}}}, site);
+  EXPECT_FALSE(unknown.sequence);
+  EXPECT_THAT(unknown.error, HasSubstr("'dump_truck_9' is not a dump truck"));
+  const CoordinatedPlan excavator_as_truck =
+      coordinate({{{Kind::kTransport, "excavator", "dumping_site", 1}}}, site);
+  EXPECT_FALSE(excavator_as_truck.sequence);
+  EXPECT_THAT(excavator_as_truck.error, HasSubstr("'excavator' is not a dump truck"));
+  const CoordinatedPlan zero = coordinate({{{Kind::kLoad, "dump_truck", "", 0}}}, site);
+  EXPECT_FALSE(zero.sequence);
+  EXPECT_THAT(zero.error, HasSubstr("at least one"));
+  const CoordinatedPlan nowhere = coordinate({{{Kind::kMove, "bulldozer", "mound", 1}}}, site);
+  EXPECT_FALSE(nowhere.sequence);
+  EXPECT_THAT(nowhere.error, HasSubstr("no machine 'bulldozer'"));
+}
+
+}  // namespace
+}  // namespace tandem::planner

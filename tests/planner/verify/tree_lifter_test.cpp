@@ -1,0 +1,126 @@
+// Trees lifted into the verifier's model: the authors' trees show the race DESIGN.md
+// describes; our own compiled trees verify exactly as the plans they came from.
+
+#include <map>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "common/file_io.hpp"
+#include "planner/compile/bt_compiler.hpp"
+#include "planner/offline/offline_planner.hpp"
+#include "planner/sequence/plan_checker.hpp"
+#include "planner/verify/model_checker.hpp"
+#include "planner/verify/tree_lifter.hpp"
+#include "site/site_loader.hpp"
+
+namespace tandem::planner {
+namespace {
+
+using ::testing::HasSubstr;
+
+const site::Site& site_file(const char* path) {
+  static std::map<std::string, site::Site> sites;
+  auto it = sites.find(path);
+  if (it == sites.end()) it = sites.emplace(path, *site::load_site_file(path).site).first;
+  return it->second;
+}
+
+TreeSource read(const std::string& path) { return {path, *common::read_text_file(path)}; }
+
+TEST(TreeLifter, TheAuthorsTreesHaveTheReleaseRace) {
+  const site::Site& site = site_file("assets/sites/paper_site.json");
+  std::vector<common::Diagnostic> diagnostics;
+  const PlanModel model =
+      lift_trees({read("tests/fixtures/ros2-tms/0818_155923_ZX200_BT_formed.xml"),
+                  read("tests/fixtures/ros2-tms/0818_155923_MST110CR_BT_formed.xml")},
+                 site, diagnostics);
+  ASSERT_TRUE(diagnostics.empty()) << diagnostics[0].format();
+  // Excavator: initial pose, load, initial pose; truck: in, out, dump.
+  std::vector<ModelSkill> skills;
+  for (const ModelStep& s : model.steps) skills.push_back(s.skill);
+  EXPECT_THAT(skills,
+              ::testing::ElementsAre(ModelSkill::kInitialPose, ModelSkill::kExcavateAndRelease,
+                                     ModelSkill::kInitialPose, ModelSkill::kMove, ModelSkill::kMove,
+                                     ModelSkill::kDumpSoil));
+  EXPECT_EQ(model.steps[1].place, "mound");
+  EXPECT_EQ(model.steps[1].release_place, "loading_site");
+  EXPECT_EQ(model.steps[4].place, "dumping_site");
+  EXPECT_FALSE(model.initial_writes.empty()) << "both trees reset flags as they start";
+
+  const VerifyReport r = verify_model(model, site);
+  std::vector<const Finding*> races;
+  for (const Finding& f : r.findings) {
+    if (f.kind == Finding::Kind::kRace) races.push_back(&f);
+  }
+  ASSERT_EQ(races.size(), 1u);
+  EXPECT_THAT(races[0]->message, HasSubstr("SENSING_LOADED_FLG==false"));
+  EXPECT_THAT(races[0]->message, HasSubstr("ZX200_BT_formed.xml"));
+  EXPECT_THAT(races[0]->counter_example.back(), HasSubstr("SENSING_LOADED_FLG=true"));
+  // Everything else about them is sound: the truck waits for the excavator, no deadlock.
+  for (const Finding& f : r.findings) {
+    if (f.kind != Finding::Kind::kRace) {
+      EXPECT_FALSE(f.error) << f.message;
+    }
+  }
+}
+
+TEST(TreeLifter, CompiledTreesVerifyAsTheirPlanInBothDialects) {
+  const site::Site& site = site_file("assets/sites/two_trucks.json");
+  const OfflinePlan plan = plan_offline(
+      "Use two dump trucks to excavate and transport soil a total of four times. Load soil onto "
+      "each dump truck "
+      "twice per trip.",
+      site);
+  ASSERT_TRUE(plan.sequence);
+  const PlanCheck check = check_plan(*plan.sequence, site);
+  std::vector<common::Diagnostic> diagnostics;
+  const VerifyReport of_plan =
+      verify_model(model_of_plan(check.explicit_sequence, site, "", diagnostics), site);
+  for (TreeDialect dialect : {TreeDialect::kBtcpp4, TreeDialect::kRos2Tms}) {
+    CompileOptions options;
+    options.dialect = dialect;
+    const CompileResult trees = compile_trees(check.explicit_sequence, site, options);
+    std::vector<TreeSource> sources;
+    for (const CompiledTree& t : trees.trees) sources.push_back({t.machine + ".xml", t.xml});
+    const PlanModel lifted = lift_trees(sources, site, diagnostics);
+    ASSERT_TRUE(diagnostics.empty()) << diagnostics[0].format();
+    ASSERT_EQ(lifted.steps.size(), check.explicit_sequence.steps.size());
+    const VerifyReport of_trees = verify_model(lifted, site);
+    EXPECT_TRUE(of_trees.ok());
+    EXPECT_EQ(of_trees.states, of_plan.states) << "the same interleavings";
+  }
+}
+
+TEST(TreeLifter, BrokenTreesAreDiagnosticsWithFileAndLine) {
+  const site::Site& site = site_file("assets/sites/paper_site.json");
+  std::vector<common::Diagnostic> d;
+  (void)lift_trees({{"bad.xml", "<root>\n<BehaviorTree ID='x'>\n</root>"}}, site, d);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].file, "bad.xml");
+  EXPECT_THAT(d[0].message, HasSubstr("invalid XML"));
+  d.clear();
+  (void)lift_trees(
+      {{"nobody.xml",
+        "<root BTCPP_format='4' main_tree_to_execute='T'><BehaviorTree ID='T'><Sequence>"
+        "<MachineCommand model_name='pc200' record_name='x' command='swing'/></Sequence>"
+        "</BehaviorTree></root>"}},
+      site, d);
+  ASSERT_FALSE(d.empty());
+  EXPECT_THAT(d[0].message, HasSubstr("no machine of model 'pc200'"));
+  d.clear();
+  (void)lift_trees(
+      {{"gate.xml",
+        "<root main_tree_to_execute='T'><BehaviorTree ID='T'><ReactiveSequence>"
+        "<RetryUntilSuccessful num_attempts='-1'><Sequence>"
+        "<Action ID='ConditionalExpression' conditional_expression='A == == true'/>"
+        "</Sequence></RetryUntilSuccessful>"
+        "<Action ID='LeafNodeMst110cr' model_name='mst110cr_2' record_name='LOAD_PATH' "
+        "subtask_name='st_mst110cr_follow_waypoints'/></ReactiveSequence></BehaviorTree></root>"}},
+      site, d);
+  ASSERT_FALSE(d.empty());
+  EXPECT_THAT(d[0].message, HasSubstr("cannot read the gate 'A == == true'"));
+}
+
+}  // namespace
+}  // namespace tandem::planner
