@@ -26,7 +26,6 @@
 #include "apps/files.hpp"
 #include "common/file_io.hpp"
 #include "rehearsal/bench_table.hpp"
-#include "site/site_loader.hpp"
 
 extern char** environ;
 

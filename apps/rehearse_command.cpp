@@ -48,10 +48,17 @@ void print_summary(std::ostream& out, const rehearsal::RehearsalResult& r) {
   std::size_t collisions = 0;
   for (const auto& e : r.events) collisions += e.kind == "collision" || e.kind == "self_collision";
   out << "  " << collisions << " collision" << (collisions == 1 ? "" : "s") << ", "
-      << r.events.size() << " event" << (r.events.size() == 1 ? "" : "s") << "\n";
+      << r.events.size() << " event" << (r.events.size() == 1 ? "" : "s") << ", "
+      << r.violations.size() << " synchronization violation"
+      << (r.violations.size() == 1 ? "" : "s") << "\n";
   for (const auto& e : r.events) {
     std::snprintf(buf, sizeof buf, "    %.2f s %s %s %s %s\n", e.time, e.kind.c_str(),
                   e.part_a.c_str(), e.part_b.c_str(), e.detail.c_str());
+    out << buf;
+  }
+  for (const auto& v : r.violations) {
+    std::snprintf(buf, sizeof buf, "    %.2f s violation %s: %s\n", v.time, v.kind.c_str(),
+                  v.detail.c_str());
     out << buf;
   }
 }

@@ -39,7 +39,15 @@ std::string waiting(const executor::MultiTreeRunner& runner) {
   return out;
 }
 
+std::string count_of(std::size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
 }  // namespace
+
+bool is_unsafe(const twin::Event& event) {
+  return event.kind == "collision" || event.kind == "self_collision" || event.kind == "left_site";
+}
 
 std::string machine_of_tree(const TreeSource& tree, const site::Site& site) {
   const std::string stem = file_stem(tree.file);
@@ -176,6 +184,20 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
           {e.sim_time, "refused_flag_write",
            e.writer + " may not write " + e.flag + " = " + result.flags.back().value});
     }
+  }
+  // Trees that all succeeded are not yet a safe run: a collision, a machine off the
+  // site or a broken synchronization rule fails the rehearsal too.
+  std::size_t unsafe_events = 0;
+  for (const twin::Event& e : result.events) unsafe_events += is_unsafe(e);
+  if (result.success && (unsafe_events > 0 || !result.violations.empty())) {
+    result.success = false;
+    result.outcome = "every tree succeeded, but " +
+                     count_of(unsafe_events, "collision or machine off the site",
+                              "collisions or machines off the site") +
+                     " and " +
+                     count_of(result.violations.size(), "synchronization violation",
+                              "synchronization violations") +
+                     " on the twin";
   }
   result.trace_events = runner.trace().size();
   result.scans = sensing.scans();

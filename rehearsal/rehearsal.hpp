@@ -54,6 +54,7 @@ struct SensingReading {
 };
 
 struct RehearsalResult {
+  /// Every tree SUCCESS, no unsafe event (is_unsafe) and no synchronization violation.
   bool success = false;
   std::string outcome;  ///< "every tree succeeded", "tree excavator failed: ...", "time limit",
                         ///< "deadlock: ..."
@@ -74,6 +75,11 @@ struct RehearsalResult {
   [[nodiscard]] double real_time_factor() const { return wall_s > 0 ? sim_time_s / wall_s : 0; }
   [[nodiscard]] nlohmann::json to_json() const;
 };
+
+/// A collision (with another machine or itself) or a machine off the site: an event
+/// that fails a rehearsal whatever the trees returned. A spill over a bed's walls is
+/// reported, and judged by the soil it leaves where.
+[[nodiscard]] bool is_unsafe(const twin::Event& event);
 
 /// Which site machine a tree drives: the file's name if it is a machine id, else the
 /// model_name its machine actions name. Empty when neither tells.

@@ -8,7 +8,6 @@
 #include "planner/plan_pipeline.hpp"
 #include "planner/sequence/action_sequence_parser.hpp"
 #include "planner/sequence/action_sequence_printer.hpp"
-#include "site/site_loader.hpp"
 
 namespace tandem::rehearsal {
 namespace {

@@ -19,5 +19,4 @@ echo "== run: $instruction"
 "$tandem" run "$instruction" --site "$site" -o out/scenario6
 echo
 echo "== the authors' ROS2-TMS trees, rehearsed unchanged"
-"$tandem" rehearse ../shared/fixtures/ros2-tms --site "$site" -o out/ros2-tms-result.json 2>/dev/null ||
-  "$tandem" rehearse tests/fixtures/ros2-tms --site "$site" -o out/ros2-tms-result.json
+"$tandem" rehearse tests/fixtures/ros2-tms --site "$site" -o out/ros2-tms-result.json

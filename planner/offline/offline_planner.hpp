@@ -1,9 +1,9 @@
 #pragma once
-// Stage 1 without an LLM: a rule-based semantic parser for English earthwork
-// instructions that writes an Action Sequence with explicit effects and only the
-// synchronization flags the cross-machine order needs (default sensing flags where
-// the world state is what matters). Words it cannot place are an error that quotes
-// them; it never guesses.
+// Stage 1 without an LLM: a rule-based reader of English earthwork instructions. It
+// reads the instruction into a task (planner/sync/task.hpp), and the coordination
+// protocol turns that into an Action Sequence with explicit effects and only the
+// synchronization flags the cross-machine order needs. Words it cannot place, a truck
+// it cannot tell apart and a count of zero are errors that say so; it never guesses.
 
 #include <optional>
 #include <string>

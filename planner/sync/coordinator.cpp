@@ -1,8 +1,9 @@
+#include "planner/sync/task.hpp"
+
 #include <algorithm>
 #include <map>
 
 #include "planner/sequence/effect_inference.hpp"
-#include "planner/sync/task.hpp"
 
 namespace tandem::planner {
 namespace {
@@ -16,9 +17,12 @@ struct GeneratedFlag {
   std::string name;
   FlagMeaning meaning;
   std::string description;
-  bool explicit_effects = false;  ///< the builder writes its effects; none are inferred
+  bool explicit_effects = false;  ///< the coordinator writes its effects; none are inferred
 };
 
+// Writes the steps of a task one piece of work at a time, tracking where each machine
+// stands, which truck is loaded and whose turn it is at the loading site, and adds the
+// gates that order the machines; finish() adds the effects of the flags it generated.
 class Coordinator {
  public:
   explicit Coordinator(const site::Site& site) : site_(site) {

@@ -11,7 +11,6 @@
 #include "rehearsal/bench_table.hpp"
 #include "rehearsal/scenario.hpp"
 #include "rehearsal/scenario_run.hpp"
-#include "site/site_loader.hpp"
 
 namespace tandem::rehearsal {
 namespace {

@@ -5,7 +5,6 @@
 
 #include "common/file_io.hpp"
 #include "planner/sequence/action_sequence_printer.hpp"
-#include "site/site_loader.hpp"
 
 namespace tandem::planner {
 namespace {
