@@ -191,13 +191,16 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
   for (const twin::Event& e : result.events) unsafe_events += is_unsafe(e);
   if (result.success && (unsafe_events > 0 || !result.violations.empty())) {
     result.success = false;
-    result.outcome = "every tree succeeded, but " +
-                     count_of(unsafe_events, "collision or machine off the site",
-                              "collisions or machines off the site") +
-                     " and " +
-                     count_of(result.violations.size(), "synchronization violation",
-                              "synchronization violations") +
-                     " on the twin";
+    std::string what;
+    if (unsafe_events > 0)
+      what = count_of(unsafe_events, "collision or machine off the site",
+                      "collisions or machines off the site");
+    if (!result.violations.empty()) {
+      what += (what.empty() ? "" : " and ") + count_of(result.violations.size(),
+                                                       "synchronization violation",
+                                                       "synchronization violations");
+    }
+    result.outcome = "every tree succeeded, but with " + what + " on the twin";
   }
   result.trace_events = runner.trace().size();
   result.scans = sensing.scans();
