@@ -9,7 +9,7 @@ namespace tandem::planner::internal {
 std::string State::key() const {
   std::string k;
   for (const MachineState& m : machines) {
-    for (int v : {m.place, m.dest, int(m.initial_pose), m.loads, m.pc, m.phase})
+    for (int v : {m.place, m.dest, m.leg, int(m.initial_pose), m.loads, m.pc, m.phase})
       k.append(reinterpret_cast<const char*>(&v), sizeof v);
   }
   for (int v : soil) k.append(reinterpret_cast<const char*>(&v), sizeof v);
@@ -68,6 +68,7 @@ std::size_t AbstractSite::add_flag(const std::string& name) {
   flag_names_.push_back(name);
   const site::DefaultFlag* d = site_.find_default_flag(name);
   initial_flags_.push_back(d ? d->initial : common::FlagValue{false});
+  rules_.push_back(d != nullptr && d->rule ? d : nullptr);
   return flag_names_.size() - 1;
 }
 
@@ -110,48 +111,66 @@ State AbstractSite::initial_state() const {
   // A machine the plan does not use stays parked in its travel (initial) pose.
   for (std::size_t m = 0; m < s.machines.size(); ++m)
     s.machines[m].initial_pose = steps_of_[m].empty();
-  refresh_sensing(s);
+  for (std::size_t f = 0; f < flag_names_.size(); ++f) {
+    if (const auto v = sensed(s, f)) s.flags[f] = *v;
+  }
   return s;
 }
 
-// Sensing recomputes a flag from what it sees: presence in a zone always; a bed's
-// load only while a truck stands in the zone (with none there it keeps its last
-// value, as the twin's honest sensing does); a pile's volume from soil delivered.
-void AbstractSite::refresh_sensing(State& s) const {
-  for (std::size_t f = 0; f < flag_names_.size(); ++f) {
-    const site::DefaultFlag* d = site_.find_default_flag(flag_names_[f]);
-    if (d == nullptr || !d->rule) continue;
-    const site::SensingRule& r = *d->rule;
-    const int at = place_index(r.place);
-    if (r.kind == site::SensingRuleKind::kPileVolume) {
-      const bool initially = std::get_if<bool>(&d->initial) && std::get<bool>(d->initial);
-      if (!initially && at != kNowhere) s.flags[f] = s.soil[static_cast<std::size_t>(at)] > 0;
-      continue;
-    }
-    bool present = false, loaded = false, unknown = false;
-    for (std::size_t m = 0; m < s.machines.size(); ++m) {
-      const MachineState& ms = s.machines[m];
-      if (ms.dest != kNowhere || ms.place != at) continue;
-      if (r.machine_type && site_.machines[m].type != *r.machine_type) continue;
-      present = true;
-      loaded = loaded || ms.loads > 0;
-      unknown = unknown || ms.loads < 0;
-    }
-    if (r.kind == site::SensingRuleKind::kObjectInZone) {
-      s.flags[f] = present;
-    } else if (present && !unknown) {
-      s.flags[f] = loaded;
-    }
-  }
+int AbstractSite::zone_of(const MachineState& ms) const {
+  if (ms.dest == kNowhere || ms.leg == 0) return ms.place;
+  return ms.leg == 2 ? ms.dest : kNowhere;
 }
 
-bool AbstractSite::gate_holds(const State& s, const ModelStep& step) const {
+// Sensing reads a flag from what it sees: presence in a zone always (a moving machine
+// too, once it is inside); a bed's load only while a truck is in the zone (with none
+// there it keeps its last value, as the twin's honest sensing does); a pile's volume
+// from soil delivered.
+std::optional<common::FlagValue> AbstractSite::sensed(const State& s, std::size_t f) const {
+  const site::DefaultFlag* d = rules_[f];
+  if (d == nullptr) return std::nullopt;
+  const site::SensingRule& r = *d->rule;
+  const int at = place_index(r.place);
+  if (r.kind == site::SensingRuleKind::kPileVolume) {
+    const bool initially = std::get_if<bool>(&d->initial) && std::get<bool>(d->initial);
+    if (initially || at == kNowhere) return std::nullopt;
+    return common::FlagValue{s.soil[static_cast<std::size_t>(at)] > 0};
+  }
+  bool present = false, loaded = false, unknown = false;
+  for (std::size_t m = 0; m < s.machines.size(); ++m) {
+    const MachineState& ms = s.machines[m];
+    if (zone_of(ms) != at || at == kNowhere) continue;
+    if (r.machine_type && site_.machines[m].type != *r.machine_type) continue;
+    present = true;
+    loaded = loaded || ms.loads > 0;
+    unknown = unknown || ms.loads < 0;
+  }
+  if (r.kind == site::SensingRuleKind::kObjectInZone) return common::FlagValue{present};
+  if (present && !unknown) return common::FlagValue{loaded};
+  return std::nullopt;
+}
+
+bool AbstractSite::evaluate_gate(const ModelStep& step,
+                                 const std::vector<common::FlagValue>& flags) const {
   if (!step.gate) return true;
   return evaluate(*step.gate, [&](std::string_view name) -> std::optional<common::FlagValue> {
     auto it = std::find(flag_names_.begin(), flag_names_.end(), name);
     if (it == flag_names_.end()) return std::nullopt;
-    return value(s, static_cast<std::size_t>(it - flag_names_.begin()));
+    return flags[static_cast<std::size_t>(it - flag_names_.begin())];
   });
+}
+
+bool AbstractSite::gate_holds(const State& s, const ModelStep& step) const {
+  return evaluate_gate(step, s.flags);
+}
+
+bool AbstractSite::gate_holds_settled(const State& s, const ModelStep& step) const {
+  if (!step.gate) return true;
+  std::vector<common::FlagValue> flags = s.flags;
+  for (std::size_t f = 0; f < flags.size(); ++f) {
+    if (const auto v = sensed(s, f)) flags[f] = *v;
+  }
+  return evaluate_gate(step, flags);
 }
 
 const ModelStep* AbstractSite::current(const State& s, std::size_t m) const {
@@ -164,52 +183,111 @@ void AbstractSite::write(State& s, const std::vector<Effect>& effects) const {
   for (const Effect& e : effects) s.flags[flag_index(e.flag)] = e.value;
 }
 
+std::vector<Event> AbstractSite::enabled(const State& s) const {
+  std::vector<Event> out;
+  for (std::size_t m = 0; m < s.machines.size(); ++m) {
+    const ModelStep* step = current(s, m);
+    if (step == nullptr) continue;
+    const MachineState& ms = s.machines[m];
+    const int i = static_cast<int>(m);
+    const bool holds = gate_holds(s, *step);
+    const bool reactive = step->gate && step->reactive_gate;
+    const bool halts = reactive && step->semantics == GateSemantics::kHalt && !holds;
+    if (ms.phase == 0) {
+      if (holds) out.push_back({EventKind::kStart, i});
+      continue;
+    }
+    if (ms.phase == 1) {
+      if (step->skill == ModelSkill::kMove && ms.leg == 0) {
+        out.push_back({EventKind::kLeave, i});
+      } else if (step->skill == ModelSkill::kMove && ms.leg == 1) {
+        out.push_back({EventKind::kEnter, i});
+      } else {
+        out.push_back({EventKind::kAct, i});
+      }
+    } else if (!reactive || holds) {
+      out.push_back({EventKind::kEnd, i});
+    }
+    if (halts) out.push_back({EventKind::kHalt, i});
+  }
+  for (std::size_t f = 0; f < flag_names_.size(); ++f) {
+    const auto v = sensed(s, f);
+    if (v && !(*v == s.flags[f])) out.push_back({EventKind::kSense, static_cast<int>(f)});
+  }
+  return out;
+}
+
 State AbstractSite::apply(const State& from, const Event& e,
                           std::vector<std::string>& found) const {
   State s = from;
-  const std::size_t m = static_cast<std::size_t>(e.machine);
+  if (e.kind == EventKind::kSense) {
+    const std::size_t f = static_cast<std::size_t>(e.index);
+    s.flags[f] = *sensed(from, f);
+    return s;
+  }
+  const std::size_t m = static_cast<std::size_t>(e.index);
   MachineState& ms = s.machines[m];
   const ModelStep& step = *current(from, m);
   const std::string who = machine_ids_[m];
-  if (e.what == 0) {
-    ms.phase = 1;
-    switch (step.skill) {
-      case ModelSkill::kInitialPose:
-      case ModelSkill::kExcavateAndRelease:
-      case ModelSkill::kLevel:
-      case ModelSkill::kGather:
-        ms.initial_pose = false;
-        break;
-      case ModelSkill::kMove:
-        ms.dest = place_index(step.place);
-        break;
-      case ModelSkill::kDumpSoil:
-        if (ms.loads == 0 && site_.safety.dump_needs_load)
-          found.push_back(who + " dumps while empty (step " + std::to_string(step.number) + ")");
-        break;
-      case ModelSkill::kOther:
-        break;
-    }
-    write(s, step.on_start);
-  } else if (e.what == 1) {
-    ms.phase = 2;
-    if (step.skill == ModelSkill::kInitialPose) ms.initial_pose = true;
-    if (step.skill == ModelSkill::kMove) {
-      ms.place = ms.dest;
-      ms.dest = kNowhere;
-    }
-    if (step.skill == ModelSkill::kDumpSoil && ms.place != kNowhere) {
-      int& soil = s.soil[static_cast<std::size_t>(ms.place)];
-      soil = std::min(max_loads_, soil + std::max(ms.loads, 1));
-      ms.loads = 0;
-    }
-    if (step.skill == ModelSkill::kExcavateAndRelease) release(s, step, who, found);
-  } else {
-    ms.phase = 0;
-    ++ms.pc;
-    write(s, step.on_done);
+  switch (e.kind) {
+    case EventKind::kStart:
+      ms.phase = 1;
+      switch (step.skill) {
+        case ModelSkill::kInitialPose:
+        case ModelSkill::kExcavateAndRelease:
+        case ModelSkill::kLevel:
+        case ModelSkill::kGather:
+          ms.initial_pose = false;
+          break;
+        case ModelSkill::kMove:
+          // A halted move goes on from where it stopped.
+          if (ms.dest == kNowhere) {
+            ms.dest = place_index(step.place);
+            ms.leg = ms.dest == ms.place ? 2 : 0;
+          }
+          break;
+        case ModelSkill::kDumpSoil:
+          if (ms.loads == 0 && site_.safety.dump_needs_load)
+            found.push_back(who + " dumps while empty (step " + std::to_string(step.number) + ")");
+          break;
+        case ModelSkill::kOther:
+          break;
+      }
+      write(s, step.on_start);
+      break;
+    case EventKind::kLeave:
+      ms.leg = 1;
+      break;
+    case EventKind::kEnter:
+      ms.leg = 2;
+      break;
+    case EventKind::kAct:
+      ms.phase = 2;
+      if (step.skill == ModelSkill::kInitialPose) ms.initial_pose = true;
+      if (step.skill == ModelSkill::kMove) {
+        ms.place = ms.dest;
+        ms.dest = kNowhere;
+        ms.leg = 0;
+      }
+      if (step.skill == ModelSkill::kDumpSoil && ms.place != kNowhere) {
+        int& soil = s.soil[static_cast<std::size_t>(ms.place)];
+        soil = std::min(max_loads_, soil + std::max(ms.loads, 1));
+        ms.loads = 0;
+      }
+      if (step.skill == ModelSkill::kExcavateAndRelease) release(s, step, who, found);
+      break;
+    case EventKind::kEnd:
+      ms.phase = 0;
+      ++ms.pc;
+      write(s, step.on_done);
+      break;
+    case EventKind::kHalt:
+      // The machine stops where it is; its step starts over once the gate holds.
+      ms.phase = 0;
+      break;
+    case EventKind::kSense:
+      break;
   }
-  refresh_sensing(s);
   check_state(s, found);
   return s;
 }
@@ -230,10 +308,14 @@ void AbstractSite::release(State& s, const ModelStep& step, const std::string& w
   }
   if (truck >= 0) {
     MachineState& ts = s.machines[static_cast<std::size_t>(truck)];
-    if ((ts.dest != kNowhere || !is_loading(ts.place)) && site_.safety.release_needs_truck) {
-      found.push_back(
-          who + " releases soil toward " + machine_ids_[static_cast<std::size_t>(truck)] +
-          ", which is not in the loading zone (step " + std::to_string(step.number) + ")");
+    const std::string& name = machine_ids_[static_cast<std::size_t>(truck)];
+    const std::string number = " (step " + std::to_string(step.number) + ")";
+    if (ts.dest != kNowhere && is_loading(ts.dest) && site_.safety.release_needs_truck) {
+      found.push_back(who + " releases soil toward " + name +
+                      ", which has not stopped at its loading pose" + number);
+    } else if ((ts.dest != kNowhere || !is_loading(ts.place)) && site_.safety.release_needs_truck) {
+      found.push_back(who + " releases soil toward " + name + ", which is not in the loading zone" +
+                      number);
     } else {
       ts.loads = std::min(max_loads_, std::max(ts.loads, 0) + 1);
     }
@@ -257,13 +339,18 @@ void AbstractSite::check_state(const State& s, std::vector<std::string>& found) 
   std::map<int, std::vector<std::string>> inside;  // exclusive place -> machines there or entering
   for (std::size_t m = 0; m < s.machines.size(); ++m) {
     const MachineState& ms = s.machines[m];
-    if (is_truck(m) && rules.truck_moves_need_initial_pose && ms.dest != kNowhere &&
-        (is_loading(ms.place) || is_loading(ms.dest)) && !all_initial) {
-      found.push_back(machine_ids_[m] +
-                      (is_loading(ms.dest)
-                           ? " enters " + place_names_[static_cast<std::size_t>(ms.dest)]
-                           : " leaves " + place_names_[static_cast<std::size_t>(ms.place)]) +
-                      " while the excavator is not in its initial pose");
+    if (is_truck(m) && rules.truck_moves_need_initial_pose && ms.dest != kNowhere && !all_initial) {
+      if (ms.phase == 1 && (is_loading(ms.place) || is_loading(ms.dest))) {
+        found.push_back(machine_ids_[m] +
+                        (is_loading(ms.dest)
+                             ? " enters " + place_names_[static_cast<std::size_t>(ms.dest)]
+                             : " leaves " + place_names_[static_cast<std::size_t>(ms.place)]) +
+                        " while the excavator is not in its initial pose");
+      } else if (ms.phase == 0 && is_loading(zone_of(ms))) {
+        found.push_back(machine_ids_[m] + " is stopped in " +
+                        place_names_[static_cast<std::size_t>(zone_of(ms))] +
+                        " short of its stop while the excavator is not in its initial pose");
+      }
     }
     const int there = ms.dest != kNowhere ? ms.dest : ms.place;
     if (is_exclusive(there)) inside[there].push_back(machine_ids_[m]);
@@ -277,18 +364,67 @@ void AbstractSite::check_state(const State& s, std::vector<std::string>& found) 
 }
 
 std::string AbstractSite::describe(const State& before, const State& after, const Event& e) const {
-  const std::size_t m = static_cast<std::size_t>(e.machine);
+  std::string out;
+  if (e.kind == EventKind::kSense) {
+    const std::size_t f = static_cast<std::size_t>(e.index);
+    return "sensing sees " + flag_names_[f] + "=" + common::to_string(after.flags[f]);
+  }
+  const std::size_t m = static_cast<std::size_t>(e.index);
   const ModelStep& step = *current(before, m);
-  static const char* kWhat[] = {"starts", "acts in", "ends"};
-  std::string out = machine_ids_[m] + " " + kWhat[e.what] + " step " + std::to_string(step.number) +
-                    " " + step.label;
-  std::string changed;
+  const MachineState& ms = before.machines[m];
+  const auto name = [&](int place) {
+    return place == kNowhere ? std::string("its place")
+                             : place_names_[static_cast<std::size_t>(place)];
+  };
+  switch (e.kind) {
+    case EventKind::kStart:
+      out = "starts";
+      break;
+    case EventKind::kLeave:
+      out = "leaves " + name(ms.place) + " in";
+      break;
+    case EventKind::kEnter:
+      out = "enters " + name(ms.dest) + " in";
+      break;
+    case EventKind::kAct:
+      out = "acts in";
+      break;
+    case EventKind::kEnd:
+      out = "ends";
+      break;
+    case EventKind::kHalt:
+      out = "is halted in";
+      break;
+    case EventKind::kSense:
+      break;
+  }
+  out = machine_ids_[m] + " " + out + " step " + std::to_string(step.number) + " " + step.label;
+  std::string changed, seen;
   for (std::size_t f = 0; f < flag_names_.size(); ++f) {
     const common::FlagValue a = value(before, f), b = value(after, f);
     if (!(a == b))
       changed += (changed.empty() ? "" : ", ") + flag_names_[f] + "=" + common::to_string(b);
+    const auto was = sensed(before, f), now = sensed(after, f);
+    if (now && !(now == was) && !(*now == b))
+      seen += (seen.empty() ? "" : ", ") + flag_names_[f] + "=" + common::to_string(*now);
   }
-  return changed.empty() ? out : out + " | " + changed;
+  if (!changed.empty()) out += " | " + changed;
+  if (!seen.empty()) out += " (sensing will see " + seen + ")";
+  return out;
+}
+
+std::string AbstractSite::waiting(const State& s) const {
+  std::string out;
+  for (std::size_t m = 0; m < s.machines.size(); ++m) {
+    const ModelStep* step = current(s, m);
+    if (step == nullptr || !step->gate || gate_holds(s, *step)) continue;
+    const int phase = s.machines[m].phase;
+    if (phase == 1) continue;
+    out += (out.empty() ? "" : "; ") + machine_ids_[m] +
+           (phase == 0 ? " waits at step " : " waits to end step ") + std::to_string(step->number) +
+           " " + step->label + " for " + gate_text(s, *step);
+  }
+  return out;
 }
 
 std::string AbstractSite::gate_text(const State& s, const ModelStep& step) const {

@@ -1,12 +1,20 @@
 #pragma once
 // The abstract site's semantics, apart from the search that explores it: what a state
-// is (each machine's place, move, pose, load and position in its steps; soil delivered
-// per place; flag values), how one event (a step starts, acts, ends) changes it, what
-// sensing would report in it, and which of the site's safety rules it breaks. Internal
-// to the verifier (model_checker.cpp).
+// is, which events can happen in it and what each does. Internal to the verifier
+// (model_checker.cpp).
+//
+// Every step of every machine starts, acts on the site and ends, after any delay. A
+// move is finer: the machine drives off inside the zone it starts in, leaves it,
+// enters its destination's zone still moving (sensing sees it there before it stops)
+// and stops. Sensing is late: a sensing flag takes the value sensing would report only
+// at a later event of its own, so trees may read it stale for a while. A reactive gate
+// that turns false under a running step halts it (4.x: the machine stops where it is
+// and the step starts over once the gate holds) or holds back its end (3.8: the
+// machine goes on and the tree waits).
 
 #include <cstddef>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -20,27 +28,37 @@ namespace tandem::planner::internal {
 inline constexpr int kNowhere = -1;
 
 struct MachineState {
-  int place = kNowhere;       ///< where it stands, or where a move started
-  int dest = kNowhere;        ///< destination of a move under way, else kNowhere
+  int place = kNowhere;       ///< where it stands, or where a move under way started
+  int dest = kNowhere;        ///< destination of a move under way or halted, else kNowhere
+  int leg = 0;                ///< a move: 0 still in the start's zone, 1 between, 2 in dest's
   bool initial_pose = false;  ///< unknown at the start: a plan must put it there
   int loads = -1;             ///< bucket loads in a truck's bed; -1 unknown (not known empty)
   int pc = 0;                 ///< index into the machine's own steps
-  int phase = 0;              ///< 0 idle, 1 started, 2 had its effect
+  int phase = 0;              ///< 0 idle (or halted), 1 running, 2 had its effect
 };
 
 struct State {
   std::vector<MachineState> machines;
   std::vector<int> soil;                 ///< loads delivered per place
-  std::vector<common::FlagValue> flags;  ///< generated flags (and default flags without a rule)
+  std::vector<common::FlagValue> flags;  ///< as the trees read them (sensing's possibly late)
 
   /// Bytes that identify the state, for hashing visited states.
   [[nodiscard]] std::string key() const;
 };
 
-/// One machine's next transition: 0 start its current step, 1 act, 2 end.
+enum class EventKind {
+  kStart,  ///< a step starts (or starts over after a halt)
+  kLeave,  ///< a moving machine leaves the zone it started in
+  kEnter,  ///< a moving machine enters its destination's zone
+  kAct,    ///< the step has its effect (a move stops at its destination)
+  kEnd,    ///< the tree sees the step done and writes its on_done flags
+  kHalt,   ///< a reactive gate turned false: the step is halted (4.x)
+  kSense,  ///< sensing reports a flag's new value
+};
+
 struct Event {
-  int machine = 0;
-  int what = 0;
+  EventKind kind = EventKind::kStart;
+  int index = 0;  ///< the machine; for kSense the flag
 };
 
 class AbstractSite {
@@ -48,20 +66,27 @@ class AbstractSite {
   /// Loads in a bed or delivered to a place are counted up to `max_loads`.
   AbstractSite(const PlanModel& model, const site::Site& site, int max_loads);
 
+  /// Sensing has settled at the start: its flags read what it sees.
   [[nodiscard]] State initial_state() const;
-  /// What flag `f` reads in `s` (sensing flags as refresh_sensing left them).
-  [[nodiscard]] common::FlagValue value(const State& s, std::size_t f) const { return s.flags[f]; }
-  [[nodiscard]] bool gate_holds(const State& s, const ModelStep& step) const;
-  /// Machine `m`'s current step, or nullptr when it has run them all.
-  [[nodiscard]] const ModelStep* current(const State& s, std::size_t m) const;
+  /// Every event that can happen next in `s`.
+  [[nodiscard]] std::vector<Event> enabled(const State& s) const;
   /// Applies `e`; violations found on the way go to `found` (message only).
   [[nodiscard]] State apply(const State& from, const Event& e,
                             std::vector<std::string>& found) const;
   void check_state(const State& s, std::vector<std::string>& found) const;
+
+  /// What flag `f` reads in `s`.
+  [[nodiscard]] common::FlagValue value(const State& s, std::size_t f) const { return s.flags[f]; }
+  /// The gate on the flags as the trees read them.
+  [[nodiscard]] bool gate_holds(const State& s, const ModelStep& step) const;
+  /// The gate once sensing has caught up with the site.
+  [[nodiscard]] bool gate_holds_settled(const State& s, const ModelStep& step) const;
+  /// Machine `m`'s current step, or nullptr when it has run them all.
+  [[nodiscard]] const ModelStep* current(const State& s, std::size_t m) const;
   /// "dump_truck ends step 2 move(...) | F=true".
   [[nodiscard]] std::string describe(const State& before, const State& after, const Event& e) const;
-  /// The step's gate with the values its flags have in `s`.
-  [[nodiscard]] std::string gate_text(const State& s, const ModelStep& step) const;
+  /// What each machine that cannot go on waits for, "; "-separated.
+  [[nodiscard]] std::string waiting(const State& s) const;
 
   [[nodiscard]] const PlanModel& model() const { return model_; }
   [[nodiscard]] const site::Site& site() const { return site_; }
@@ -86,16 +111,23 @@ class AbstractSite {
   bool is_loading(int i) const;
   bool is_truck(std::size_t m) const;
   bool is_exclusive(int i) const;
-  void refresh_sensing(State& s) const;
+  /// The zone a machine is in now (kNowhere between zones).
+  int zone_of(const MachineState& ms) const;
+  /// What sensing would report for flag `f` now; nullopt when it keeps its value (not
+  /// a sensing flag, or nothing in view to read a bed from).
+  std::optional<common::FlagValue> sensed(const State& s, std::size_t f) const;
+  bool evaluate_gate(const ModelStep& step, const std::vector<common::FlagValue>& flags) const;
   void write(State& s, const std::vector<Effect>& effects) const;
   void release(State& s, const ModelStep& step, const std::string& who,
                std::vector<std::string>& found) const;
+  std::string gate_text(const State& s, const ModelStep& step) const;
 
   const PlanModel& model_;
   const site::Site& site_;
   int max_loads_;
   std::vector<std::string> machine_ids_, place_names_, flag_names_;
   std::vector<common::FlagValue> initial_flags_;
+  std::vector<const site::DefaultFlag*> rules_;  ///< per flag: its sensing rule's flag, or null
   std::vector<std::vector<std::size_t>> steps_of_;
   std::map<std::string, std::set<std::string>> readers_, writers_;
 };

@@ -13,6 +13,7 @@ namespace {
 
 using internal::AbstractSite;
 using internal::Event;
+using internal::EventKind;
 using internal::MachineState;
 using internal::State;
 
@@ -33,6 +34,11 @@ class Checker {
   VerifyReport run();
 
  private:
+  // Gates of running steps that machine event `e` (from state i, s, into n) falsifies
+  // once sensing has caught up: its own step's is a race; another machine's halts that
+  // machine mid-motion under 4.x (an error) or holds back its end under 3.8.
+  void check_gates(std::size_t i, const State& s, const Event& e, const State& n,
+                   const ModelStep& step);
   std::vector<std::string> trace(std::size_t state) const;
   void report(Finding::Kind kind, bool error, const std::string& message,
               std::vector<std::string> lines, int step = 0, const std::string& flag = "");
@@ -73,6 +79,37 @@ void Checker::report(Finding::Kind kind, bool error, const std::string& message,
                      std::vector<std::string> lines, int step, const std::string& flag) {
   if (!reported_.insert(std::string(to_string(kind)) + message).second) return;
   report_.findings.push_back({kind, error, message, step, flag, std::move(lines)});
+}
+
+void Checker::check_gates(std::size_t i, const State& s, const Event& e, const State& n,
+                          const ModelStep& step) {
+  const std::size_t m = static_cast<std::size_t>(e.index);
+  const bool still_running = e.kind != EventKind::kEnd && e.kind != EventKind::kHalt;
+  if (still_running && step.gate && step.reactive_gate && abstract_.gate_holds_settled(s, step) &&
+      !abstract_.gate_holds_settled(n, step)) {
+    report(Finding::Kind::kRace, true,
+           "step " + std::to_string(step.number) + " " + step.label + " (" + machine_ids_[m] +
+               ") falsifies its own gate " + print_expr(*step.gate) +
+               " while it runs: only timing decides whether it completes",
+           trace_through(i, e, n), step.number);
+  }
+  for (std::size_t o = 0; o < s.machines.size(); ++o) {
+    const ModelStep* other = abstract_.current(s, o);
+    if (o == m || other == nullptr || s.machines[o].phase == 0 || !other->gate ||
+        !other->reactive_gate)
+      continue;
+    if (!abstract_.gate_holds_settled(s, *other) || abstract_.gate_holds_settled(n, *other))
+      continue;
+    // Under 4.x the other machine is stopped where it is, mid-motion.
+    const bool halts =
+        other->semantics == GateSemantics::kHalt && other->skill != ModelSkill::kOther;
+    report(Finding::Kind::kInterference, halts,
+           "step " + std::to_string(step.number) + " of " + machine_ids_[m] +
+               " falsifies the gate " + print_expr(*other->gate) + " of running step " +
+               std::to_string(other->number) + " " + other->label + " (" + machine_ids_[o] + ")" +
+               (halts ? ", which halts " + machine_ids_[o] + " mid-motion" : ""),
+           trace_through(i, e, n), other->number);
+  }
 }
 
 VerifyReport Checker::run() {
@@ -127,56 +164,29 @@ VerifyReport Checker::run() {
         if (equal[f][g] && !(vf == abstract_.value(s, g))) equal[f][g] = 0;
       }
     }
-    bool moved = false, unfinished = false;
-    std::string waiting;
-    for (std::size_t m = 0; m < s.machines.size(); ++m) {
-      const ModelStep* step = abstract_.current(s, m);
-      if (step == nullptr) continue;
-      unfinished = true;
-      const int phase = s.machines[m].phase;
-      if (phase == 0 && !abstract_.gate_holds(s, *step)) {
-        waiting += (waiting.empty() ? "" : "; ") + machine_ids_[m] + " waits at step " +
-                   std::to_string(step->number) + " " + step->label + " for " +
-                   abstract_.gate_text(s, *step);
-        continue;
-      }
-      moved = true;
-      const Event e{static_cast<int>(m), phase};
+    const std::vector<Event> events = abstract_.enabled(s);
+    bool unfinished = false;
+    for (std::size_t m = 0; m < s.machines.size(); ++m)
+      unfinished = unfinished || abstract_.current(s, m) != nullptr;
+    for (const Event& e : events) {
       std::vector<std::string> found;
       const State n = abstract_.apply(s, e, found);
       ++report_.transitions;
-      if (phase == 0) started[steps_of_[m][static_cast<std::size_t>(s.machines[m].pc)]] = true;
+      const std::size_t m = static_cast<std::size_t>(e.index);
+      const ModelStep* step = e.kind == EventKind::kSense ? nullptr : abstract_.current(s, m);
+      if (e.kind == EventKind::kStart)
+        started[steps_of_[m][static_cast<std::size_t>(s.machines[m].pc)]] = true;
       for (const std::string& f : found)
-        report(Finding::Kind::kSafety, true, f, trace_through(i, e, n), step->number);
-      if (step->gate && step->reactive_gate && phase < 2 && !abstract_.gate_holds(n, *step)) {
-        report(Finding::Kind::kRace, true,
-               "step " + std::to_string(step->number) + " " + step->label + " (" + machine_ids_[m] +
-                   ") falsifies its own gate " + print_expr(*step->gate) +
-                   " while it runs: only timing decides " + "whether it completes",
-               trace_through(i, e, n), step->number);
-      }
-      for (std::size_t o = 0; o < s.machines.size(); ++o) {
-        const ModelStep* other = abstract_.current(s, o);
-        if (o == m || other == nullptr || s.machines[o].phase == 0 || !other->gate ||
-            !other->reactive_gate)
-          continue;
-        if (abstract_.gate_holds(s, *other) && !abstract_.gate_holds(n, *other)) {
-          report(Finding::Kind::kInterference, false,
-                 "step " + std::to_string(step->number) + " of " + machine_ids_[m] +
-                     " falsifies the gate " + print_expr(*other->gate) + " of running step " +
-                     std::to_string(other->number) + " " + other->label + " (" + machine_ids_[o] +
-                     ")",
-                 trace_through(i, e, n), other->number);
-        }
-      }
+        report(Finding::Kind::kSafety, true, f, trace_through(i, e, n), step ? step->number : 0);
+      if (step != nullptr) check_gates(i, s, e, n, *step);
       auto [it, fresh] = seen.emplace(n.key(), states_.size());
       if (fresh) {
         states_.push_back(n);
         parent_.push_back({i, e});
       }
     }
-    if (!moved && unfinished)
-      report(Finding::Kind::kDeadlock, true, "deadlock: " + waiting, trace(i));
+    if (events.empty() && unfinished)
+      report(Finding::Kind::kDeadlock, true, "deadlock: " + abstract_.waiting(s), trace(i));
   }
   report_.states = states_.size();
   for (std::size_t a = 0; a < ns; ++a) {

@@ -1,9 +1,13 @@
 #include "planner/verify/plan_model.hpp"
 
+#include <algorithm>
+#include <set>
+
 namespace tandem::planner {
 
 PlanModel model_of_plan(const ActionSequence& sequence, const site::Site& site,
-                        const std::string& source, std::vector<common::Diagnostic>& diagnostics) {
+                        const std::string& source, std::vector<common::Diagnostic>& diagnostics,
+                        GateSemantics semantics) {
   PlanModel model;
   model.source = source;
   for (const Step& s : sequence.steps) {
@@ -11,6 +15,7 @@ PlanModel model_of_plan(const ActionSequence& sequence, const site::Site& site,
     m.number = s.number;
     m.machine = s.machine();
     m.gate = s.depends_on;
+    m.semantics = semantics;
     m.on_start = s.on_start;
     m.on_done = s.on_done;
     m.location = s.location;
@@ -49,6 +54,27 @@ PlanModel model_of_plan(const ActionSequence& sequence, const site::Site& site,
     model.steps.push_back(std::move(m));
   }
   return model;
+}
+
+std::optional<PlanModel> model_without_flag(const PlanModel& model, const std::string& flag) {
+  PlanModel out = model;
+  const auto drop_writes = [&](std::vector<Effect>& effects) {
+    effects.erase(std::remove_if(effects.begin(), effects.end(),
+                                 [&](const Effect& e) { return e.flag == flag; }),
+                  effects.end());
+  };
+  drop_writes(out.initial_writes);
+  for (ModelStep& s : out.steps) {
+    if (s.gate) {
+      s.gate = without_flag(*s.gate, flag);
+      std::set<std::string> left;
+      if (s.gate) collect_flags(*s.gate, left);
+      if (left.count(flag)) return std::nullopt;
+    }
+    drop_writes(s.on_start);
+    drop_writes(s.on_done);
+  }
+  return out;
 }
 
 }  // namespace tandem::planner

@@ -24,6 +24,16 @@ enum class ModelSkill {
   kOther
 };
 
+/// What a tree does when a running step's reactive gate turns false.
+enum class GateSemantics {
+  kHalt,   ///< BehaviorTree.CPP 4.x: the gate's RetryUntilSuccessful yields, the
+           ///< ReactiveSequence halts the action (the machine stops where it is), and
+           ///< the action starts over once the gate holds again
+  kBlock,  ///< BehaviorTree.CPP 3.8 (ROS2-TMS): the retry waits inside the tick; the
+           ///< action is not halted (the machine goes on) and its end is seen only once
+           ///< the gate holds again
+};
+
 struct ModelStep {
   int number = 0;       ///< the plan's step number, or the block's position in a tree
   std::string label;    ///< "move(dump_truck, loading_site)" for messages
@@ -35,6 +45,7 @@ struct ModelStep {
   std::optional<FlagExpr> gate;
   /// A gate re-checked while the step runs (ReactiveSequence), not only at its start.
   bool reactive_gate = true;
+  GateSemantics semantics = GateSemantics::kHalt;
   std::vector<Effect> on_start, on_done;
   SourceLocation location;
 };
@@ -48,9 +59,16 @@ struct PlanModel {
 };
 
 /// The model of an Action Sequence whose effects are explicit (PlanCheck's
-/// explicit_sequence). Steps the site cannot place are reported, not guessed.
+/// explicit_sequence), as trees of `semantics` would run it. Steps the site cannot
+/// place are reported, not guessed.
 [[nodiscard]] PlanModel model_of_plan(const ActionSequence& sequence, const site::Site& site,
                                       const std::string& source,
-                                      std::vector<common::Diagnostic>& diagnostics);
+                                      std::vector<common::Diagnostic>& diagnostics,
+                                      GateSemantics semantics = GateSemantics::kHalt);
+
+/// The model with `flag` taken out of every gate (as a conjunct) and every write;
+/// nullopt when a gate tests it under `or` or `not`, where it cannot be taken out.
+[[nodiscard]] std::optional<PlanModel> model_without_flag(const PlanModel& model,
+                                                          const std::string& flag);
 
 }  // namespace tandem::planner

@@ -6,6 +6,7 @@
 #include <tinyxml2.h>
 
 #include "executor/nodes/machine_action_node.hpp"
+#include "executor/xml_loader.hpp"
 #include "planner/sequence/action_sequence_parser.hpp"
 
 namespace tandem::planner {
@@ -273,9 +274,15 @@ PlanModel lift_trees(const std::vector<TreeSource>& trees, const site::Site& sit
       }
       first = 1;
     }
+    // The executor runs v3 trees with 3.8's semantics: a gate blocks, nothing halts.
+    const GateSemantics semantics = executor::detect_dialect(t.xml) == executor::Dialect::kRos2Tms
+                                        ? GateSemantics::kBlock
+                                        : GateSemantics::kHalt;
     int number = 0;
-    for (std::size_t k = first; k < blocks.size(); ++k)
+    for (std::size_t k = first; k < blocks.size(); ++k) {
       model.steps.push_back(lifter.step_of(blocks[k], ++number));
+      model.steps.back().semantics = semantics;
+    }
   }
   return model;
 }

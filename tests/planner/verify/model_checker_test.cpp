@@ -58,8 +58,43 @@ TEST(ModelChecker, ThePapersFigure3PlanIsSafeAndDeadlockFree) {
   EXPECT_TRUE(r.complete);
   EXPECT_TRUE(of_kind(r, Finding::Kind::kDeadlock).empty());
   EXPECT_TRUE(of_kind(r, Finding::Kind::kSafety).empty());
-  // The generated arrival flag stands for what SENSING_ARRIVAL_FLG already says.
-  EXPECT_THAT(r.redundant_flags, ::testing::ElementsAre("DUMPTRUCK_AT_LOADING_SITE_FLG"));
+  // Sensing sees the truck in the zone before it stops: the truck's own arrival flag
+  // is not the same state as SENSING_ARRIVAL_FLG.
+  EXPECT_TRUE(r.redundant_flags.empty()) << ::testing::PrintToString(r.redundant_flags);
+}
+
+// The normalize -> rehearse failure of the coarse model: gated on sensing alone, the
+// excavator can release onto a truck that is still driving into its loading pose.
+TEST(ModelChecker, ReleasingOnSensedArrivalAloneHitsATruckStillDrivingIn) {
+  const VerifyReport r = verify_text(
+      "1. initial_pose(excavator)\n"
+      "2. move(dump_truck, loading_site) depends_on EXCAVATOR_INITIAL_POSE_FLG==true\n"
+      "3. excavate_and_release(excavator, mound, dump_truck) depends_on "
+      "SENSING_ARRIVAL_FLG==true\n\n"
+      "EXCAVATOR_INITIAL_POSE_FLG: True when the excavator is in its initial pose.\n");
+  EXPECT_FALSE(r.ok());
+  const Finding* hit = nullptr;
+  for (const Finding* f : of_kind(r, Finding::Kind::kSafety)) {
+    if (f->message.find("releases soil toward dump_truck, which has not stopped at its loading "
+                        "pose") != std::string::npos)
+      hit = f;
+  }
+  ASSERT_NE(hit, nullptr);
+  ASSERT_GE(hit->counter_example.size(), 3u);
+  bool entered = false, sensed = false;
+  for (const std::string& line : hit->counter_example) {
+    entered = entered || line.find("dump_truck enters loading_site in step 2") != std::string::npos;
+    sensed = sensed || line.find("sensing sees SENSING_ARRIVAL_FLG=true") != std::string::npos;
+  }
+  EXPECT_TRUE(entered && sensed) << ::testing::PrintToString(hit->counter_example);
+  // Starting work makes the truck's own gate false while it drives in: under 4.x it is
+  // halted in the loading zone, an error, not a warning.
+  bool halts = false;
+  for (const Finding* f : of_kind(r, Finding::Kind::kInterference)) {
+    halts =
+        halts || (f->error && f->message.find("halts dump_truck mid-motion") != std::string::npos);
+  }
+  EXPECT_TRUE(halts);
 }
 
 TEST(ModelChecker, CircularWaitIsADeadlockNamingWhatEachMachineWaitsFor) {
@@ -123,8 +158,12 @@ TEST(ModelChecker, AFlagDuplicatingAnotherAndAFlagWithinOneMachineAreRedundant) 
       std::string(kFlags) +
       "EXCAVATOR_POSE_DONE_FLG: True when the excavator is in its initial pose.\n"
       "TRUCK_ARRIVED_FLG: True when the dump truck is at the loading site.\n");
-  EXPECT_THAT(r.redundant_flags,
-              ::testing::IsSupersetOf({"EXCAVATOR_POSE_DONE_FLG", "TRUCK_ARRIVED_FLG"}));
+  // The two arrival flags are one state: one of them is redundant (the other stays).
+  EXPECT_THAT(r.redundant_flags, ::testing::Contains("EXCAVATOR_POSE_DONE_FLG"));
+  const auto count = [&](const char* flag) {
+    return std::count(r.redundant_flags.begin(), r.redundant_flags.end(), flag);
+  };
+  EXPECT_EQ(count("TRUCK_ARRIVED_FLG") + count("DUMPTRUCK_AT_LOADING_SITE_FLG"), 1);
   bool self = false;
   for (const Finding* f : of_kind(r, Finding::Kind::kRedundantFlag)) {
     self = self || f->message.find("EXCAVATOR_POSE_DONE_FLG only orders steps of excavator") !=

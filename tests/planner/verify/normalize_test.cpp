@@ -1,5 +1,7 @@
 // normalize drops exactly the flags the verifier shows are not needed.
 
+#include <map>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -27,22 +29,44 @@ ActionSequence explicit_plan(const std::string& text) {
   return check_plan(*parsed.sequence, paper_site()).explicit_sequence;
 }
 
-TEST(Normalize, DropsTheArrivalFlagSensingAlreadyGivesAndKeepsTheSafetyFlag) {
+// Sensing sees the truck in the zone while it still drives in, so the truck's own
+// arrival flag is what keeps the bucket off its cab: both flags stay, each with why.
+TEST(Normalize, KeepsTheArrivalFlagSensingSeesTooEarlyAndTheSafetyFlag) {
   const ActionSequence plan =
       explicit_plan(*common::read_text_file("assets/plans/paper_fig3.plan"));
   const NormalizeResult r = normalize_sequence(plan, paper_site());
   ASSERT_TRUE(r.ok) << r.why_not;
-  EXPECT_THAT(r.removed, ::testing::ElementsAre("DUMPTRUCK_AT_LOADING_SITE_FLG"));
-  ASSERT_EQ(r.kept.size(), 1u);
-  EXPECT_EQ(r.kept[0].first, "EXCAVATOR_INITIAL_POSE_FLG");
-  EXPECT_THAT(r.kept[0].second,
+  EXPECT_TRUE(r.removed.empty());
+  std::map<std::string, std::string> kept(r.kept.begin(), r.kept.end());
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_THAT(kept["EXCAVATOR_INITIAL_POSE_FLG"],
               HasSubstr("enters loading_site while the excavator is not in its initial pose"));
-  EXPECT_EQ(r.sequence.flags.size(), 1u);
-  EXPECT_THAT(r.diff, HasSubstr("- DUMPTRUCK_AT_LOADING_SITE_FLG: True when"));
-  EXPECT_THAT(r.diff,
-              HasSubstr("+ 3. excavate_and_release(excavator, mound, dump_truck) depends_on "
-                        "SENSING_ARRIVAL_FLG==true"));
-  // The result still verifies, with the same cross-machine orders.
+  // Without it the excavator starts work while the truck still drives in.
+  EXPECT_THAT(
+      kept["DUMPTRUCK_AT_LOADING_SITE_FLG"],
+      ::testing::AnyOf(HasSubstr("releases soil toward dump_truck, which has not stopped at its "
+                                 "loading pose"),
+                       HasSubstr("dump_truck enters loading_site while the excavator is not in its "
+                                 "initial pose")));
+  EXPECT_EQ(r.sequence.flags.size(), 2u);
+}
+
+// A flag that only orders one machine's own steps goes; the result verifies with the
+// same cross-machine orders.
+TEST(Normalize, DropsAFlagThatOrdersOnlyOneMachinesOwnSteps) {
+  const ActionSequence plan = explicit_plan(
+      "1. level(excavator, leveling_area) on_done EXCAVATOR_LEVELED_FLG=true\n"
+      "2. initial_pose(excavator) depends_on EXCAVATOR_LEVELED_FLG==true\n"
+      "3. move(dump_truck, loading_site) depends_on EXCAVATOR_INITIAL_POSE_FLG==true\n"
+      "4. excavate_and_release(excavator, mound, dump_truck) depends_on "
+      "DUMPTRUCK_AT_LOADING_SITE_FLG==true and SENSING_ARRIVAL_FLG==true\n\n"
+      "EXCAVATOR_INITIAL_POSE_FLG: True when the excavator is in its initial pose.\n"
+      "DUMPTRUCK_AT_LOADING_SITE_FLG: True when the dump truck is at the loading site.\n"
+      "EXCAVATOR_LEVELED_FLG: True when the excavator has finished leveling.\n");
+  const NormalizeResult r = normalize_sequence(plan, paper_site());
+  ASSERT_TRUE(r.ok) << r.why_not;
+  EXPECT_THAT(r.removed, ::testing::ElementsAre("EXCAVATOR_LEVELED_FLG"));
+  EXPECT_THAT(r.diff, HasSubstr("- EXCAVATOR_LEVELED_FLG: True when"));
   std::vector<common::Diagnostic> d;
   const VerifyReport before = verify_model(model_of_plan(plan, paper_site(), "", d), paper_site());
   const VerifyReport after =

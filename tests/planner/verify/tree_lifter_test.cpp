@@ -57,11 +57,18 @@ TEST(TreeLifter, TheAuthorsTreesHaveTheReleaseRace) {
   EXPECT_THAT(races[0]->message, HasSubstr("SENSING_LOADED_FLG==false"));
   EXPECT_THAT(races[0]->message, HasSubstr("ZX200_BT_formed.xml"));
   EXPECT_THAT(races[0]->counter_example.back(), HasSubstr("SENSING_LOADED_FLG=true"));
-  // Everything else about them is sound: the truck waits for the excavator, no deadlock.
+  // The race's other side: under 3.8 the excavator's tree sees its release end only
+  // while the gate holds, so if sensing reports the load first it waits for ever. The
+  // twin's trees finish only because sensing is late. Nothing else is wrong with them.
   for (const Finding& f : r.findings) {
-    if (f.kind != Finding::Kind::kRace) {
-      EXPECT_FALSE(f.error) << f.message;
-    }
+    if (f.kind == Finding::Kind::kRace || !f.error) continue;
+    EXPECT_EQ(f.kind, Finding::Kind::kDeadlock) << f.message;
+    EXPECT_THAT(f.message, HasSubstr("excavator waits to end step 2"));
+    bool sensed_first = false;
+    for (const std::string& line : f.counter_example)
+      sensed_first =
+          sensed_first || line.find("sensing sees SENSING_LOADED_FLG=true") != std::string::npos;
+    EXPECT_TRUE(sensed_first) << ::testing::PrintToString(f.counter_example);
   }
 }
 
