@@ -21,6 +21,7 @@ namespace {
 struct VerifyOptions {
   std::vector<std::string> files;
   std::string site = "assets/sites/paper_site.json";
+  std::string dialect = "btcpp4";  ///< the trees a plan will be compiled to
   bool json = false;
 };
 
@@ -71,8 +72,9 @@ int run_verify(const VerifyOptions& o) {
     planner::PlanCheck check = planner::check_plan(*parsed.sequence, *loaded.site, sources[0].file);
     diagnostics.insert(diagnostics.end(), check.diagnostics.begin(), check.diagnostics.end());
     if (common::has_errors(diagnostics)) return fail(kFindings);
-    model =
-        planner::model_of_plan(check.explicit_sequence, *loaded.site, sources[0].file, diagnostics);
+    model = planner::model_of_plan(
+        check.explicit_sequence, *loaded.site, sources[0].file, diagnostics,
+        o.dialect == "ros2-tms" ? planner::GateSemantics::kBlock : planner::GateSemantics::kHalt);
   }
   if (common::has_errors(diagnostics)) return fail(kFindings);
   const planner::VerifyReport report = planner::verify_model(model, *loaded.site);
@@ -99,6 +101,10 @@ Command add_verify(CLI::App& app) {
                   "An Action Sequence file, or behavior-tree XML files (one per machine)")
       ->required();
   cmd->add_option("--site", options->site, "Site file")->capture_default_str();
+  cmd->add_option("--dialect", options->dialect,
+                  "For a plan: the trees it will run as (their gates halt, or block)")
+      ->check(CLI::IsMember({"btcpp4", "ros2-tms"}))
+      ->capture_default_str();
   cmd->add_flag("--json", options->json, "Print the report as JSON");
   return [options, cmd]() { return cmd->parsed() ? run_verify(*options) : -1; };
 }

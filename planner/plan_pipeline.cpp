@@ -22,8 +22,10 @@ PipelineResult check_compile_verify(const ActionSequence& sequence, const site::
   r.compile_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!r.compiled_ok() || !verify) return r;
-  const PlanModel model =
-      model_of_plan(r.check.explicit_sequence, site, source, r.model_diagnostics);
+  // The gates behave as the dialect compiled to runs them.
+  const PlanModel model = model_of_plan(
+      r.check.explicit_sequence, site, source, r.model_diagnostics,
+      options.dialect == TreeDialect::kRos2Tms ? GateSemantics::kBlock : GateSemantics::kHalt);
   r.verified = verify_model(model, site);
   return r;
 }

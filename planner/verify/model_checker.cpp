@@ -39,6 +39,8 @@ class Checker {
   // machine mid-motion under 4.x (an error) or holds back its end under 3.8.
   void check_gates(std::size_t i, const State& s, const Event& e, const State& n,
                    const ModelStep& step);
+  // The model without `flag` verifies and keeps this one's cross-machine orders.
+  bool removable(const std::string& flag) const;
   std::vector<std::string> trace(std::size_t state) const;
   void report(Finding::Kind kind, bool error, const std::string& message,
               std::vector<std::string> lines, int step = 0, const std::string& flag = "");
@@ -202,6 +204,7 @@ VerifyReport Checker::run() {
              {}, model_.steps[k].number);
     }
   }
+  std::vector<std::pair<std::string, std::string>> candidates;  // flag, why
   for (std::size_t f = 0; f < nf; ++f) {
     const std::string& name = flag_names_[f];
     if (abstract_.site().find_default_flag(name) != nullptr) continue;
@@ -229,10 +232,7 @@ VerifyReport Checker::run() {
         }
       }
     }
-    if (!why.empty()) {
-      report_.redundant_flags.push_back(name);
-      report(Finding::Kind::kRedundantFlag, false, "redundant flag: " + why, {}, 0, name);
-    }
+    if (!why.empty()) candidates.emplace_back(name, why);
   }
   if (!report_.complete) {
     report_.findings.push_back({Finding::Kind::kNeverRuns,
@@ -243,7 +243,28 @@ VerifyReport Checker::run() {
                                 "",
                                 {}});
   }
+  // Redundant means removable: without the flag the model still verifies and keeps
+  // every cross-machine order it had. A plan with errors has no redundant flags.
+  for (const auto& [name, why] : candidates) {
+    if (!report_.ok() || !removable(name)) continue;
+    report_.redundant_flags.push_back(name);
+    report(Finding::Kind::kRedundantFlag, false, "redundant flag: " + why, {}, 0, name);
+  }
   return report_;
+}
+
+bool Checker::removable(const std::string& flag) const {
+  if (!options_.confirm_redundant) return true;
+  const std::optional<PlanModel> trial = model_without_flag(model_, flag);
+  if (!trial) return false;
+  VerifyOptions o = options_;
+  o.confirm_redundant = false;
+  const VerifyReport without = verify_model(*trial, abstract_.site(), o);
+  if (!without.ok()) return false;
+  const std::set<std::pair<std::size_t, std::size_t>> kept(without.orders.begin(),
+                                                           without.orders.end());
+  return std::all_of(report_.orders.begin(), report_.orders.end(),
+                     [&](const auto& order) { return kept.count(order) > 0; });
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "planner/verify/tree_lifter.hpp"
 
 #include <algorithm>
+#include <set>
 #include <string_view>
 
 #include <tinyxml2.h>
@@ -29,9 +30,12 @@ struct Block {
 };
 
 std::string_view tag(const XMLElement& e) {
-  // ROS2-TMS writes <Action ID="X"/>, v4 writes <X/>.
+  // ROS2-TMS writes <Action ID="X"/>, v4 writes <X/>; <SubTree ID=...> is a SubTree.
+  const std::string_view name = e.Name();
   const char* id = e.Attribute("ID");
-  return id != nullptr ? id : e.Name();
+  const bool generic =
+      name == "Action" || name == "Condition" || name == "Decorator" || name == "Control";
+  return generic && id != nullptr ? id : name;
 }
 
 // The gate expression of a ConditionalExpression, read with the Action Sequence grammar.
@@ -55,6 +59,71 @@ bool is_gate(const XMLElement& e) {
          find_condition(e) && !e.FirstChildElement()->FirstChildElement("Delay");
 }
 
+// Why the model cannot follow `e`, or empty when it can. The model runs each gated
+// block once, in order; nodes that choose, repeat, run children side by side, include
+// other trees or carry scripted pre/post conditions would make it another program.
+std::string unmodelled(const XMLElement& e) {
+  for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a; a = a->Next()) {
+    const std::string_view name = a->Name();
+    if (!name.empty() && name[0] == '_' && name != "_description" && name != "_uid")
+      return "its pre/post condition " + std::string(name);
+  }
+  if (std::string_view(e.Name()) == "BehaviorTree") return "";
+  const std::string_view t = tag(e);
+  static const std::set<std::string_view> kLeaves = {
+      "MongoValueWriter", "DBWriter",     "LeafNodeZx200", "LeafNodeMst110cr",
+      "MachineCommand",   "WaitForClick", "AlwaysSuccess"};
+  if (t == "Sequence" || t == "Delay" || kLeaves.count(t)) return "";
+  if (t == "ReactiveSequence") {
+    return e.FirstChildElement() && is_gate(*e.FirstChildElement())
+               ? ""
+               : "a ReactiveSequence whose first child is not a flag gate";
+  }
+  if (t == "RetryUntilSuccessful") {
+    // The compiler's reachability check: a few attempts at a plan-only command.
+    const XMLElement* delay = e.FirstChildElement("Delay");
+    const XMLElement* leaf = delay ? delay->FirstChildElement() : nullptr;
+    const bool check =
+        leaf && leaf->NextSiblingElement() == nullptr &&
+        (leaf->BoolAttribute("plan_only") ||
+         std::string_view(leaf->Attribute("subtask_name") ? leaf->Attribute("subtask_name") : "")
+             .ends_with("_plan"));
+    return check ? "" : "a retry that is not a flag gate or a plan-only check";
+  }
+  if (t == "KeepRunningUntilFlgup") {
+    // The authors' loop: its body sets its key as its last act, so it runs once.
+    const char* key = e.Attribute("key");
+    for (const XMLElement* d = e.FirstChildElement(); d;) {
+      if (tag(*d) == "SetLocalBlackboard" && key && d->Attribute("output_key", key) &&
+          d->Attribute("value", "true"))
+        return "";
+      // Depth-first through the body.
+      if (d->FirstChildElement()) {
+        d = d->FirstChildElement();
+        continue;
+      }
+      while (d != &e && d->NextSiblingElement() == nullptr) d = d->Parent()->ToElement();
+      d = d == &e ? nullptr : d->NextSiblingElement();
+    }
+    return "a loop whose body never sets its key";
+  }
+  if (t == "SetLocalBlackboard") return "";
+  return "the verifier has no model of this node";
+}
+
+// "MST110CR_BT/Sequence/KeepRunningUntilFlgup/Sequence", from the tree down.
+std::string path_of(const XMLElement& e) {
+  std::string out;
+  for (const XMLElement* p = &e; p != nullptr;
+       p = p->Parent() ? p->Parent()->ToElement() : nullptr) {
+    if (std::string_view(p->Name()) == "root") break;
+    const bool tree = std::string_view(p->Name()) == "BehaviorTree" && p->Attribute("ID");
+    const std::string part(tree ? std::string_view(p->Attribute("ID")) : tag(*p));
+    out = out.empty() ? part : part + "/" + out;
+  }
+  return out;
+}
+
 class Lifter {
  public:
   Lifter(const site::Site& site, const std::string& file, std::vector<common::Diagnostic>& out)
@@ -63,6 +132,11 @@ class Lifter {
   // Leaves of `e` in order into `block`; a gated ReactiveSequence closes the block.
   void walk(const XMLElement& e, std::vector<Block>& blocks) {
     const std::string_view t = tag(e);
+    if (const std::string why = unmodelled(e); !why.empty()) {
+      error(e.GetLineNum(), "cannot model " + std::string(t) + " at " + path_of(e) + ": " + why +
+                                "; no verdict on this tree");
+      return;
+    }
     if (t == "ReactiveSequence" && e.FirstChildElement() && is_gate(*e.FirstChildElement())) {
       close(blocks);
       Block gated;

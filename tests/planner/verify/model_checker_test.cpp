@@ -21,7 +21,8 @@ const site::Site& paper_site() {
   return s;
 }
 
-VerifyReport verify_text(const std::string& text, const site::Site& site = paper_site()) {
+VerifyReport verify_text(const std::string& text, const site::Site& site = paper_site(),
+                         GateSemantics semantics = GateSemantics::kHalt) {
   ParseResult parsed = parse_action_sequence(text, "plan.txt");
   EXPECT_TRUE(parsed.sequence);
   PlanCheck check = check_plan(*parsed.sequence, site, "plan.txt");
@@ -29,7 +30,8 @@ VerifyReport verify_text(const std::string& text, const site::Site& site = paper
     EXPECT_NE(d.severity, common::Severity::kError) << d.format();
   }
   std::vector<common::Diagnostic> diagnostics;
-  const PlanModel model = model_of_plan(check.explicit_sequence, site, "plan.txt", diagnostics);
+  const PlanModel model =
+      model_of_plan(check.explicit_sequence, site, "plan.txt", diagnostics, semantics);
   EXPECT_TRUE(diagnostics.empty());
   return verify_model(model, site);
 }
@@ -97,6 +99,37 @@ TEST(ModelChecker, ReleasingOnSensedArrivalAloneHitsATruckStillDrivingIn) {
   EXPECT_TRUE(halts);
 }
 
+// One plan, two semantics (DESIGN.md "Two semantics"): when the excavator starts work
+// under a truck still driving in, 4.x halts the truck in the loading zone, 3.8 lets it
+// drive on beside the working excavator. Both are unsafe, for different reasons.
+TEST(ModelChecker, TheTreesDialectDecidesWhatAFalsifiedGateDoes) {
+  const std::string plan =
+      "1. initial_pose(excavator)\n"
+      "2. move(dump_truck, loading_site) depends_on EXCAVATOR_INITIAL_POSE_FLG==true\n"
+      "3. excavate_and_release(excavator, mound, dump_truck) depends_on "
+      "SENSING_ARRIVAL_FLG==true\n"
+      "4. initial_pose(excavator)\n\n"
+      "EXCAVATOR_INITIAL_POSE_FLG: True when the excavator is in its initial pose.\n";
+  const auto messages = [](const VerifyReport& r, Finding::Kind kind) {
+    std::string out;
+    for (const Finding* f : of_kind(r, kind)) out += (f->error ? "E " : "W ") + f->message + "\n";
+    return out;
+  };
+  const VerifyReport v4 = verify_text(plan, paper_site(), GateSemantics::kHalt);
+  EXPECT_THAT(messages(v4, Finding::Kind::kInterference), HasSubstr("halts dump_truck mid-motion"));
+  EXPECT_THAT(messages(v4, Finding::Kind::kSafety),
+              HasSubstr("dump_truck is stopped in loading_site short of its stop"));
+  const VerifyReport v3 = verify_text(plan, paper_site(), GateSemantics::kBlock);
+  EXPECT_THAT(messages(v3, Finding::Kind::kInterference), ::testing::Not(HasSubstr("E ")));
+  EXPECT_THAT(messages(v3, Finding::Kind::kSafety),
+              ::testing::Not(HasSubstr("stopped in loading_site")));
+  EXPECT_THAT(messages(v3, Finding::Kind::kSafety),
+              HasSubstr("dump_truck enters loading_site while the excavator is not in its initial "
+                        "pose"));
+  EXPECT_FALSE(v3.ok());
+  EXPECT_FALSE(v4.ok());
+}
+
 TEST(ModelChecker, CircularWaitIsADeadlockNamingWhatEachMachineWaitsFor) {
   const VerifyReport r = verify_text(
       "1. initial_pose(excavator) depends_on DUMPTRUCK_AT_LOADING_SITE_FLG==true\n"
@@ -148,25 +181,26 @@ TEST(ModelChecker, TruckLeavingDuringLoadingIsUnsafeWithTheShortestCounterExampl
 
 TEST(ModelChecker, AFlagDuplicatingAnotherAndAFlagWithinOneMachineAreRedundant) {
   const VerifyReport r = verify_text(
-      "1. initial_pose(excavator) on_done EXCAVATOR_POSE_DONE_FLG=true\n"
-      "2. level(excavator, leveling_area) depends_on EXCAVATOR_POSE_DONE_FLG==true\n"
+      "1. level(excavator, leveling_area) on_done EXCAVATOR_LEVELED_FLG=true\n"
+      "2. initial_pose(excavator) depends_on EXCAVATOR_LEVELED_FLG==true\n"
       "3. move(dump_truck, loading_site) depends_on EXCAVATOR_INITIAL_POSE_FLG==true on_done "
       "TRUCK_ARRIVED_FLG=true\n"
       "4. excavate_and_release(excavator, mound, dump_truck) depends_on TRUCK_ARRIVED_FLG==true "
       "and "
       "DUMPTRUCK_AT_LOADING_SITE_FLG==true\n\n" +
       std::string(kFlags) +
-      "EXCAVATOR_POSE_DONE_FLG: True when the excavator is in its initial pose.\n"
+      "EXCAVATOR_LEVELED_FLG: True when the excavator has finished leveling.\n"
       "TRUCK_ARRIVED_FLG: True when the dump truck is at the loading site.\n");
   // The two arrival flags are one state: one of them is redundant (the other stays).
-  EXPECT_THAT(r.redundant_flags, ::testing::Contains("EXCAVATOR_POSE_DONE_FLG"));
+  EXPECT_TRUE(r.ok());
+  EXPECT_THAT(r.redundant_flags, ::testing::Contains("EXCAVATOR_LEVELED_FLG"));
   const auto count = [&](const char* flag) {
     return std::count(r.redundant_flags.begin(), r.redundant_flags.end(), flag);
   };
   EXPECT_EQ(count("TRUCK_ARRIVED_FLG") + count("DUMPTRUCK_AT_LOADING_SITE_FLG"), 1);
   bool self = false;
   for (const Finding* f : of_kind(r, Finding::Kind::kRedundantFlag)) {
-    self = self || f->message.find("EXCAVATOR_POSE_DONE_FLG only orders steps of excavator") !=
+    self = self || f->message.find("EXCAVATOR_LEVELED_FLG only orders steps of excavator") !=
                        std::string::npos;
   }
   EXPECT_TRUE(self);

@@ -129,5 +129,55 @@ TEST(TreeLifter, BrokenTreesAreDiagnosticsWithFileAndLine) {
   EXPECT_THAT(d[0].message, HasSubstr("cannot read the gate 'A == == true'"));
 }
 
+// A node the model cannot follow gets no verdict: the lifter names it and where it is,
+// rather than walking it as a sequence (a Fallback's alternatives would become steps
+// run one after another, a Repeat's body would run once).
+TEST(TreeLifter, NodesItCannotModelAreNamedWithTheirPathAndGiveNoVerdict) {
+  const site::Site& site = site_file("assets/sites/paper_site.json");
+  const std::string move =
+      "<MachineCommand model_name='mst110cr_2' record_name='LOAD_PATH' "
+      "command='follow_waypoints'/>";
+  const struct {
+    const char* body;
+    const char* expected;
+  } cases[] = {
+      {"<Fallback>%</Fallback>", "cannot model Fallback at T/Sequence/Fallback"},
+      {"<Repeat num_cycles='3'>%</Repeat>", "cannot model Repeat at T/Sequence/Repeat"},
+      {"<Parallel>%</Parallel>", "cannot model Parallel at T/Sequence/Parallel"},
+      {"<SubTree ID='Other'/>%", "cannot model SubTree at T/Sequence/SubTree"},
+      {"<Inverter>%</Inverter>", "cannot model Inverter at T/Sequence/Inverter"},
+      {"<Sequence _skipIf='x == 1'>%</Sequence>",
+       "cannot model Sequence at T/Sequence/Sequence: its pre/post condition _skipIf"},
+      {"<ReactiveSequence><AlwaysSuccess/>%</ReactiveSequence>",
+       "a ReactiveSequence whose first child is not a flag gate"},
+      {"<KeepRunningUntilFlgup key='DONE'><Sequence>%</Sequence></KeepRunningUntilFlgup>",
+       "a loop whose body never sets its key"},
+  };
+  for (const auto& c : cases) {
+    std::string body = c.body;
+    body.replace(body.find('%'), 1, move);
+    std::vector<common::Diagnostic> d;
+    (void)lift_trees({{"t.xml",
+                       "<root BTCPP_format='4' main_tree_to_execute='T'>"
+                       "<BehaviorTree ID='T'><Sequence>" +
+                           body + "</Sequence></BehaviorTree></root>"}},
+                     site, d);
+    ASSERT_FALSE(d.empty()) << c.body;
+    EXPECT_TRUE(common::has_errors(d)) << c.body;
+    EXPECT_THAT(d[0].message, HasSubstr(c.expected)) << c.body;
+    EXPECT_THAT(d[0].message, HasSubstr("no verdict")) << c.body;
+  }
+  // The authors' loop, whose body sets its key at the end, is modelled (once).
+  std::vector<common::Diagnostic> d;
+  (void)lift_trees({{"t.xml",
+                     "<root BTCPP_format='4' main_tree_to_execute='T'>"
+                     "<BehaviorTree ID='T'><KeepRunningUntilFlgup key='DONE'><Sequence>" +
+                         move +
+                         "<SetLocalBlackboard output_key='DONE' value='true'/>"
+                         "</Sequence></KeepRunningUntilFlgup></BehaviorTree></root>"}},
+                   site, d);
+  EXPECT_FALSE(common::has_errors(d)) << (d.empty() ? "" : d[0].format());
+}
+
 }  // namespace
 }  // namespace tandem::planner
