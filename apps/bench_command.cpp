@@ -3,9 +3,6 @@
 // as its own `tandem scenario` process so one crash or leak cannot spoil the others
 // and each rehearsal's peak memory is measured; writes the paper's Table II.
 
-#include <spawn.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -17,17 +14,15 @@
 #include <memory>
 #include <thread>
 
-#include <fcntl.h>
-
 #include <CLI/CLI.hpp>
 
 #include "apps/commands.hpp"
 #include "apps/diagnostics_output.hpp"
 #include "apps/files.hpp"
+#include "apps/process_pool.hpp"
 #include "common/file_io.hpp"
 #include "rehearsal/bench_table.hpp"
-
-extern char** environ;
+#include "rehearsal/mutant_campaign.hpp"
 
 namespace tandem::apps {
 namespace {
@@ -37,11 +32,13 @@ struct BenchOptions {
   std::string out = "out/bench";
   std::string planner = "offline";
   int jobs = 0;
+  int sweep = 5;  ///< rehearsals per scenario
+  bool mutants = false;
+  int limit = 0;  ///< mutants per scenario, 0 for all
 };
 
 struct Job {
   std::filesystem::path file, out;
-  pid_t pid = 0;
 };
 
 std::vector<std::filesystem::path> scenario_files(const std::filesystem::path& dir) {
@@ -57,23 +54,6 @@ std::vector<std::filesystem::path> scenario_files(const std::filesystem::path& d
   return files;
 }
 
-pid_t spawn(const Job& job) {
-  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
-  std::vector<std::string> args = {self, "scenario", job.file.string(), "-o", job.out.string()};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  const std::string log = (job.out / "log.txt").string();
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, self.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  return rc == 0 ? pid : -1;
-}
-
 void progress(std::size_t done, std::size_t total, const std::string& last) {
   const int width = 30;
   const int filled = total ? static_cast<int>(width * done / total) : width;
@@ -85,7 +65,7 @@ void progress(std::size_t done, std::size_t total, const std::string& last) {
 
 // The outcome a scenario process left, with its peak memory; a stand-in naming the
 // failure when it left none (it crashed, or the file does not load).
-nlohmann::json collect(const Job& job, int status, const rusage& usage) {
+nlohmann::json collect(const Job& job, int status, const rusage& usage, int runs) {
   nlohmann::json o;
   const auto text = common::read_text_file(job.out / "outcome.json");
   if (text) {
@@ -96,32 +76,100 @@ nlohmann::json collect(const Job& job, int status, const rusage& usage) {
     }
   }
   if (!o.is_object()) {
-    const std::string how = WIFSIGNALED(status)
-                                ? "killed by signal " + std::to_string(WTERMSIG(status))
-                                : "exited " + std::to_string(WEXITSTATUS(status));
+    const std::string how = describe_status(status);
     o = {{"id", job.file.stem().string()},
          {"category", job.file.parent_path().filename().string()},
          {"success", false},
          {"reason", "the scenario process " + how + " without an outcome; see " +
                         (job.out / "log.txt").string()},
-         {"plan", nlohmann::json::object()}};
+         {"plan", nlohmann::json::object()},
+         {"run_count", runs},
+         {"run_successes", 0}};
   }
   o["peak_rss_mb"] = usage.ru_maxrss / 1024.0;  // Linux reports KiB
   o["file"] = job.file.string();
   return o;
 }
 
+// `--mutants`: every mutant of every scenario's plan verified and rehearsed, one
+// scenario per process; the four cells over all of them.
+int run_mutants(const BenchOptions& o, const std::vector<std::filesystem::path>& files, int jobs) {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<ProcessJob> processes;
+  std::vector<std::filesystem::path> outs;
+  for (const auto& f : files) {
+    if (f.parent_path().filename() == "broken") continue;  // broken on purpose already
+    const std::filesystem::path out = std::filesystem::path(o.out) / "mutants" / f.stem();
+    std::error_code ec;
+    std::filesystem::create_directories(out, ec);
+    if (!ec) std::filesystem::remove(out / "mutants.json", ec);
+    if (ec) {
+      std::cout << out.string() << ": error: cannot create the directory\n";
+      return kUsage;
+    }
+    std::vector<std::string> args = {
+        "scenario", f.string(),  "--mutants", "--sweep", std::to_string(o.sweep),
+        "-o",       out.string()};
+    if (o.limit > 0) {
+      args.push_back("--limit");
+      args.push_back(std::to_string(o.limit));
+    }
+    processes.push_back({args, out / "log.txt"});
+    outs.push_back(out);
+  }
+  std::vector<rehearsal::MutantOutcome> all;
+  std::vector<std::string> lost;
+  std::size_t ended = 0;
+  progress(0, processes.size(), "");
+  run_processes(processes, jobs, [&](std::size_t i, const ProcessEnd& end) {
+    const auto text = common::read_text_file(outs[i] / "mutants.json");
+    const nlohmann::json j = text ? nlohmann::json::parse(*text, nullptr, false) : nlohmann::json();
+    if (j.is_object() && j.contains("mutants")) {
+      for (const nlohmann::json& m : j["mutants"]) all.push_back(rehearsal::mutant_from_json(m));
+    } else {
+      lost.push_back(outs[i].filename().string() + ": the process " + describe_status(end.status) +
+                     " without mutants.json; see " + processes[i].log.string());
+    }
+    progress(++ended, processes.size(), outs[i].filename().string());
+  });
+  const rehearsal::CampaignTable table = rehearsal::tabulate(all);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::string md = table.to_markdown();
+  for (const std::string& l : lost) md += "\nLOST: " + l + "\n";
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "\nCampaign: %.1f s wall, %d processes at a time.\n", wall, jobs);
+  md += buf;
+  const std::filesystem::path out(o.out);
+  nlohmann::json j = table.to_json();
+  j["wall_time_s"] = wall;
+  j["lost"] = lost;
+  if (!write_file_atomically(out / "mutants.md", md) ||
+      !write_file_atomically(out / "mutants.json", dump_json(j) + "\n")) {
+    std::cout << o.out << ": error: cannot write mutants.md / mutants.json\n";
+    return kUsage;
+  }
+  std::cout << md << "\nwrote " << (out / "mutants.md").string() << "\n";
+  return table.verified_unsafe == 0 && lost.empty() ? kOk : kFindings;
+}
+
 int run(const BenchOptions& o) {
   const auto start = std::chrono::steady_clock::now();
+  if (o.sweep < 1) {
+    std::cout << "error: --sweep needs at least 1\n";
+    return kUsage;
+  }
   const std::vector<std::filesystem::path> files = scenario_files(o.dir);
   if (files.empty()) {
     std::cout << o.dir << ": error: no scenario files under single/, coordinated/ or broken/\n";
     return kUsage;
   }
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  if (o.mutants) return run_mutants(o, files, jobs);
   std::vector<Job> queue;
+  std::vector<ProcessJob> processes;
   for (const auto& f : files) {
-    Job j{f, std::filesystem::path(o.out) / f.parent_path().filename() / f.stem(), 0};
+    Job j{f, std::filesystem::path(o.out) / f.parent_path().filename() / f.stem()};
     std::error_code ec;
     std::filesystem::create_directories(j.out, ec);
     // An outcome left by an earlier run must not stand in for one this run lost.
@@ -130,37 +178,23 @@ int run(const BenchOptions& o) {
       std::cout << j.out.string() << ": error: cannot create the directory\n";
       return kUsage;
     }
+    std::vector<std::string> args = {"scenario", j.file.string(), "-o", j.out.string()};
+    if (o.sweep != 1) {
+      args.push_back("--sweep");
+      args.push_back(std::to_string(o.sweep));
+    }
+    processes.push_back({args, j.out / "log.txt"});
     queue.push_back(j);
   }
-  std::map<pid_t, Job> running;
   std::vector<nlohmann::json> outcomes;
-  std::size_t next = 0;
   progress(0, queue.size(), "");
-  while (outcomes.size() < queue.size()) {
-    while (running.size() < static_cast<std::size_t>(jobs) && next < queue.size()) {
-      Job& j = queue[next++];
-      j.pid = spawn(j);
-      if (j.pid < 0) {
-        rusage none{};
-        outcomes.push_back(collect(j, 127 << 8, none));
-        continue;
-      }
-      running[j.pid] = j;
-    }
-    if (running.empty()) continue;
-    int status = 0;
-    rusage usage{};
-    const pid_t pid = wait4(-1, &status, 0, &usage);
-    if (pid < 0) break;
-    const auto it = running.find(pid);
-    if (it == running.end()) continue;
-    nlohmann::json outcome = collect(it->second, status, usage);
+  run_processes(processes, jobs, [&](std::size_t i, const ProcessEnd& end) {
+    nlohmann::json outcome = collect(queue[i], end.status, end.usage, o.sweep);
     const std::string label =
         outcome.value("id", "") + (outcome.value("success", false) ? " ok" : " FAILED");
     outcomes.push_back(std::move(outcome));
-    running.erase(it);
     progress(outcomes.size(), queue.size(), label);
-  }
+  });
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const rehearsal::BenchTable table = rehearsal::make_table(o.planner, outcomes, wall);
@@ -191,6 +225,13 @@ Command add_bench(CLI::App& app) {
       ->check(CLI::IsMember({"offline"}))
       ->capture_default_str();
   cmd->add_option("-j,--jobs", o->jobs, "Scenarios at once (default: one per core)");
+  cmd->add_option("--sweep", o->sweep,
+                  "Rehearsals per scenario, the nominal one and varied ones; SR is over all")
+      ->capture_default_str();
+  cmd->add_flag("--mutants", o->mutants,
+                "The verifier's differential test instead: every mutant of every plan, "
+                "verified and rehearsed --sweep times; writes mutants.md and mutants.json");
+  cmd->add_option("--limit", o->limit, "With --mutants: only the first N mutants per scenario");
   return [o, cmd]() { return cmd->parsed() ? run(*o) : -1; };
 }
 

@@ -30,9 +30,17 @@ Command add_rehearse(CLI::App& app);
 Command add_run(CLI::App& app);
 Command add_scenario(CLI::App& app);
 Command add_bench(CLI::App& app);
-/// Rehearses the trees of `inputs` (plan directories or XML files); the exit code.
+/// Rehearses the trees of `inputs` (plan directories or XML files); with `vary`, as run
+/// `seed` of a sweep (rehearsal/sweep.hpp). The exit code.
 int rehearse_trees(const std::vector<std::string>& inputs, const std::string& site_file,
-                   const std::string& out, std::uint64_t seed, double time_limit);
+                   const std::string& out, std::uint64_t seed, double time_limit,
+                   bool vary = false);
+/// `tandem rehearse ... --sweep N`: N varied runs of the trees, a few processes at a
+/// time; prints the success fraction and each distinct failure with the seed that
+/// replays it, and writes sweep.json under `out_dir`. The exit code.
+int sweep_trees(const std::vector<std::string>& inputs, const std::string& site_file,
+                const std::string& out_dir, std::uint64_t first_seed, double time_limit, int runs,
+                int jobs);
 /// `sense make-fixture`, under the sense command.
 Command add_make_fixture(CLI::App& sense);
 

@@ -12,6 +12,7 @@
 #include "apps/files.hpp"
 #include "common/file_io.hpp"
 #include "rehearsal/rehearsal.hpp"
+#include "rehearsal/sweep.hpp"
 #include "site/site_loader.hpp"
 
 namespace tandem::apps {
@@ -23,6 +24,9 @@ struct RehearseOptions {
   std::string out;
   std::uint64_t seed = 1;
   double time_limit = 1800;
+  bool vary = false;
+  int sweep = 0;  ///< runs; 0: one plain rehearsal
+  int jobs = 2;
 };
 
 void print_summary(std::ostream& out, const rehearsal::RehearsalResult& r) {
@@ -66,7 +70,7 @@ void print_summary(std::ostream& out, const rehearsal::RehearsalResult& r) {
 }  // namespace
 
 int rehearse_trees(const std::vector<std::string>& inputs, const std::string& site_file,
-                   const std::string& out, std::uint64_t seed, double time_limit) {
+                   const std::string& out, std::uint64_t seed, double time_limit, bool vary) {
   site::SiteLoadResult loaded = site::load_site_file(site_file);
   print_diagnostics(std::cout, loaded.diagnostics);
   if (!loaded.site) return kFindings;
@@ -100,6 +104,7 @@ int rehearse_trees(const std::vector<std::string>& inputs, const std::string& si
   rehearsal::RehearsalOptions options;
   options.seed = seed;
   options.time_limit_s = time_limit;
+  if (vary) options = rehearsal::vary(*loaded.site, options, seed);
   try {
     const rehearsal::RehearsalResult r = rehearsal::rehearse(*loaded.site, trees, options);
     print_summary(std::cout, r);
@@ -107,6 +112,8 @@ int rehearse_trees(const std::vector<std::string>& inputs, const std::string& si
       nlohmann::json j = r.to_json();
       j["site"] = site_file;
       j["seed"] = seed;
+      if (vary) j["variation"] = rehearsal::variation_json(options);
+      j["failure_kind"] = rehearsal::failure_kind(r);
       if (!write_file_atomically(out, dump_json(j) + "\n")) {
         std::cout << out << ": error: cannot write the file\n";
         return kUsage;
@@ -132,8 +139,25 @@ Command add_rehearse(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Seed of the twin and sensing")->capture_default_str();
   cmd->add_option("--time-limit", o->time_limit, "Simulated seconds before giving up")
       ->capture_default_str();
-  return [o, cmd]() {
-    return cmd->parsed() ? rehearse_trees(o->inputs, o->site, o->out, o->seed, o->time_limit) : -1;
+  cmd->add_flag("--vary", o->vary,
+                "Vary sensing latencies and phases, tick phases and machine speeds from the "
+                "seed, as a sweep's run with that seed does (replays it)");
+  CLI::Option* sweep =
+      cmd->add_option("--sweep", o->sweep,
+                      "Run N varied rehearsals (seeds --seed .. --seed+N-1); -o is then a "
+                      "directory for sweep.json and runs/");
+  cmd->add_option("-j,--jobs", o->jobs, "Rehearsals at once in a sweep")->capture_default_str();
+  return [o, cmd, sweep]() {
+    if (!cmd->parsed()) return -1;
+    if (sweep->count() > 0) {
+      if (o->sweep < 1 || o->jobs < 1) {
+        std::cout << "error: --sweep and --jobs need at least 1\n";
+        return static_cast<int>(kUsage);
+      }
+      return sweep_trees(o->inputs, o->site, o->out.empty() ? "out/sweep" : o->out, o->seed,
+                         o->time_limit, o->sweep, o->jobs);
+    }
+    return rehearse_trees(o->inputs, o->site, o->out, o->seed, o->time_limit, o->vary);
   };
 }
 

@@ -1,7 +1,9 @@
-// tandem scenario FILE.json [-o DIR] [--json]
-// Runs one benchmark scenario: plan, verify, rehearse, judge its criteria on the twin.
+// tandem scenario FILE.json [-o DIR] [--sweep N] [--json] [--mutants [--limit K]]
+// Runs one benchmark scenario: plan, verify, rehearse, judge its criteria on the twin;
+// or, with --mutants, the verifier's differential test on the scenario's plan.
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -9,6 +11,8 @@
 
 #include "apps/commands.hpp"
 #include "apps/diagnostics_output.hpp"
+#include "apps/files.hpp"
+#include "rehearsal/mutant_campaign.hpp"
 #include "rehearsal/scenario_run.hpp"
 
 namespace tandem::apps {
@@ -18,7 +22,36 @@ struct ScenarioOptions {
   std::string file;
   std::string out;
   bool json = false;
+  int sweep = 1;
+  bool mutants = false;
+  int limit = 0;
 };
+
+// `--mutants`: the differential test of the verifier on this scenario's plan.
+int run_mutant_campaign(const ScenarioOptions& o, const rehearsal::Scenario& scenario,
+                        const site::Site& site) {
+  const std::vector<rehearsal::MutantOutcome> outcomes =
+      rehearsal::run_mutants(scenario, site, o.sweep, o.limit);
+  const rehearsal::CampaignTable table = rehearsal::tabulate(outcomes);
+  std::cout << scenario.id << ": " << outcomes.size() << " mutants\n\n" << table.to_markdown();
+  if (!o.out.empty()) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const rehearsal::MutantOutcome& m : outcomes) list.push_back(m.to_json());
+    std::error_code ec;
+    std::filesystem::create_directories(o.out, ec);
+    const std::filesystem::path file = std::filesystem::path(o.out) / "mutants.json";
+    if (ec ||
+        !write_file_atomically(
+            file,
+            dump_json({{"scenario", scenario.id}, {"mutants", list}, {"table", table.to_json()}}) +
+                "\n")) {
+      std::cout << file.string() << ": error: cannot write the file\n";
+      return kUsage;
+    }
+    std::cout << "wrote " << file.string() << "\n";
+  }
+  return table.verified_unsafe == 0 ? kOk : kFindings;
+}
 
 void print_outcome(std::ostream& out, const rehearsal::ScenarioOutcome& o) {
   out << o.id << " (" << o.category << "): " << (o.success ? "SUCCESS" : "FAILED") << "\n  \""
@@ -39,16 +72,30 @@ void print_outcome(std::ostream& out, const rehearsal::ScenarioOutcome& o) {
     out << "  [" << (c.passed ? "ok" : "FAIL") << "] " << c.name << ": " << c.measured
         << " (expected " << c.expected << ")\n";
   }
+  if (o.runs.size() > 1) {
+    int passed = 0;
+    for (const rehearsal::SweepRun& r : o.runs) passed += r.success;
+    out << "  sweep: " << passed << " of " << o.runs.size() << " runs succeeded\n";
+    for (const rehearsal::SweepRun& r : o.runs) {
+      if (!r.success)
+        out << "    seed " << r.seed << (r.varied ? " --vary" : "") << ": " << r.reason << "\n";
+    }
+  }
   if (o.failed_as_expected) out << "  failed as this broken scenario expects\n";
 }
 
 int run(const ScenarioOptions& o) {
+  if (o.sweep < 1) {
+    std::cout << "error: --sweep needs at least 1\n";
+    return kUsage;
+  }
   rehearsal::ScenarioLoadResult loaded = rehearsal::load_scenario_file(o.file);
   print_diagnostics(std::cout, loaded.diagnostics);
   if (!loaded.scenario) return kUsage;
   try {
+    if (o.mutants) return run_mutant_campaign(o, *loaded.scenario, *loaded.site);
     const rehearsal::ScenarioOutcome outcome =
-        rehearsal::run_scenario(*loaded.scenario, *loaded.site, o.out);
+        rehearsal::run_scenario(*loaded.scenario, *loaded.site, o.out, o.sweep);
     if (o.json) {
       std::cout << dump_json(outcome.to_json()) << "\n";
     } else {
@@ -73,6 +120,13 @@ Command add_scenario(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", o->out, "Directory for the plan, result.json and outcome.json");
+  cmd->add_option("--sweep", o->sweep,
+                  "Rehearsals: the nominal one, then varied ones (rehearse --vary)")
+      ->capture_default_str();
+  cmd->add_flag("--mutants", o->mutants,
+                "Verify and rehearse every mutant of the plan instead (exit 1 on any verified "
+                "mutant that is unsafe on the twin); writes mutants.json under -o");
+  cmd->add_option("--limit", o->limit, "With --mutants: only the first N mutants");
   cmd->add_flag("--json", o->json, "Print the outcome as JSON");
   return [o, cmd]() { return cmd->parsed() ? run(*o) : -1; };
 }

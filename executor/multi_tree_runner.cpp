@@ -7,13 +7,16 @@
 namespace tandem::executor {
 
 MultiTreeRunner::MultiTreeRunner(const hal::Clock& clock, double tick_rate_hz)
-    : clock_(clock), period_s_(1.0 / tick_rate_hz), next_tick_(clock.now()) {
+    : clock_(clock), period_s_(1.0 / tick_rate_hz), start_(clock.now()) {
   if (!(tick_rate_hz > 0)) throw std::invalid_argument("tick rate must be positive");
 }
 
 void MultiTreeRunner::add(std::string machine, std::unique_ptr<Tree> tree,
-                          ExecutorServices services) {
+                          ExecutorServices services, double phase_s) {
+  if (!(phase_s >= 0 && phase_s < period_s_))
+    throw std::invalid_argument("tick phase must be in [0, one tick period)");
   auto slot = std::make_unique<Slot>();
+  slot->next_tick = start_ + phase_s;
   slot->machine = std::move(machine);
   slot->tree = std::move(tree);
   slot->services = std::move(services);
@@ -27,11 +30,10 @@ void MultiTreeRunner::add(std::string machine, std::unique_ptr<Tree> tree,
 }
 
 bool MultiTreeRunner::step() {
-  // A small tolerance so that accumulated clock steps do not skip a tick.
-  if (clock_.now() + 1e-9 < next_tick_) return finished();
-  next_tick_ += period_s_;
   for (auto& slot : slots_) {
-    if (slot->result != NodeStatus::kIdle) continue;
+    // A small tolerance so that accumulated clock steps do not skip a tick.
+    if (slot->result != NodeStatus::kIdle || clock_.now() + 1e-9 < slot->next_tick) continue;
+    slot->next_tick += period_s_;
     const NodeStatus s = slot->tree->tick();
     if (is_completed(s)) slot->result = s;
   }

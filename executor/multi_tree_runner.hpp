@@ -1,7 +1,7 @@
 #pragma once
-// Runs one tree per machine on a shared clock: at each tick time every unfinished
-// tree is ticked once, in the order they were added, and every status change of
-// every tree lands in one ordered trace.
+// Runs one tree per machine on a shared clock: every unfinished tree is ticked once
+// per period at its own phase (0 by default: all at the same instant, in the order
+// they were added), and every status change of every tree lands in one ordered trace.
 
 #include <memory>
 #include <ostream>
@@ -23,10 +23,13 @@ class MultiTreeRunner {
   /// Trees tick every 1/tick_rate_hz seconds of `clock` time.
   MultiTreeRunner(const hal::Clock& clock, double tick_rate_hz);
 
-  /// Adds `machine`'s tree; `services.writer` defaults to the machine id.
-  void add(std::string machine, std::unique_ptr<Tree> tree, ExecutorServices services);
+  /// Adds `machine`'s tree; `services.writer` defaults to the machine id. It ticks
+  /// `phase_s` (in [0, period)) after each period's start: on real machines each
+  /// computer's ticks fall where they fall.
+  void add(std::string machine, std::unique_ptr<Tree> tree, ExecutorServices services,
+           double phase_s = 0);
 
-  /// Ticks every unfinished tree if a tick is due at the clock's time; the caller
+  /// Ticks every unfinished tree whose tick is due at the clock's time; the caller
   /// advances the clock (rehearsal steps physics in between). Returns whether every
   /// tree has ended. A RuntimeError from a tree propagates.
   bool step();
@@ -48,10 +51,11 @@ class MultiTreeRunner {
     ExecutorServices services;
     std::unique_ptr<TraceRecorder> recorder;
     NodeStatus result = NodeStatus::kIdle;
+    double next_tick = 0;
   };
   const hal::Clock& clock_;
   double period_s_;
-  double next_tick_ = 0;
+  double start_;
   std::vector<std::unique_ptr<Slot>> slots_;  // stable addresses for contexts
   std::vector<TraceEvent> trace_;
 };

@@ -1,4 +1,4 @@
 tandem_library(rehearsal
-  SOURCES sensing_loop.cpp recording_machine.cpp rehearsal.cpp safety_monitor.cpp
-          scenario.cpp scenario_judge.cpp scenario_run.cpp bench_table.cpp
+  SOURCES sensing_loop.cpp recording_machine.cpp rehearsal.cpp safety_monitor.cpp sweep.cpp
+          scenario.cpp scenario_judge.cpp scenario_run.cpp bench_table.cpp mutant_campaign.cpp
   DEPS tandem_twin tandem_sensing tandem_executor tandem_planner tandem_site nlohmann_json::nlohmann_json)

@@ -6,6 +6,15 @@
 namespace tandem::rehearsal {
 namespace {
 
+// Runs a scenario was to have and runs that succeeded; an outcome without a sweep is
+// one run.
+std::pair<int, int> runs_of(const nlohmann::json& o) {
+  const int runs = std::max(1, o.value("run_count", 1));
+  const int passed = o.contains("run_successes") ? o.value("run_successes", 0)
+                                                 : (o.value("success", false) ? 1 : 0);
+  return {runs, passed};
+}
+
 std::string fmt(const char* f, double v) {
   char buf[48];
   std::snprintf(buf, sizeof buf, f, v);
@@ -21,6 +30,7 @@ BenchTable make_table(std::string planner, std::vector<nlohmann::json> outcomes,
   std::sort(outcomes.begin(), outcomes.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
     return a.value("id", "") < b.value("id", "");
   });
+  double worst_fraction = 1;
   for (const char* category : {"single", "coordinated"}) {
     CategoryRow row;
     row.category = category;
@@ -28,6 +38,15 @@ BenchTable make_table(std::string planner, std::vector<nlohmann::json> outcomes,
       if (o.value("category", "") != category) continue;
       ++row.scenarios;
       row.successes += o.value("success", false) ? 1 : 0;
+      const auto [runs, passed] = runs_of(o);
+      row.runs += runs;
+      row.run_successes += passed;
+      const double fraction = static_cast<double>(passed) / runs;
+      if (fraction < worst_fraction) {
+        worst_fraction = fraction;
+        t.worst = o.value("id", "") + " (" + std::to_string(passed) + " of " +
+                  std::to_string(runs) + " runs)";
+      }
       const nlohmann::json& p = o["plan"];
       row.nn += p.value("nodes", 0);
       row.nrf += p.value("redundant_flags", 0);
@@ -36,7 +55,7 @@ BenchTable make_table(std::string planner, std::vector<nlohmann::json> outcomes,
     }
     if (row.scenarios > 0) {
       const double n = row.scenarios;
-      row.sr = row.successes / n;
+      row.sr = row.runs > 0 ? static_cast<double>(row.run_successes) / row.runs : 0;
       row.nn /= n;
       row.nrf /= n;
       row.tu /= n;
@@ -57,6 +76,8 @@ nlohmann::json BenchTable::to_json() const {
     rows_json.push_back({{"category", r.category},
                          {"scenarios", r.scenarios},
                          {"successes", r.successes},
+                         {"runs", r.runs},
+                         {"run_successes", r.run_successes},
                          {"SR", r.sr},
                          {"NN", r.nn},
                          {"NRF", r.nrf},
@@ -67,9 +88,9 @@ nlohmann::json BenchTable::to_json() const {
   for (const nlohmann::json& o : outcomes) {
     if (!o.value("success", false)) failed.push_back({{"id", o["id"]}, {"reason", o["reason"]}});
   }
-  return {{"planner", planner},        {"table", rows_json}, {"failed", failed},
-          {"scenarios", outcomes},     {"broken", broken},   {"wall_time_s", wall_s},
-          {"peak_rss_mb", peak_rss_mb}};
+  return {{"planner", planner},         {"table", rows_json}, {"failed", failed},
+          {"scenarios", outcomes},      {"broken", broken},   {"wall_time_s", wall_s},
+          {"peak_rss_mb", peak_rss_mb}, {"worst", worst}};
 }
 
 std::string BenchTable::to_markdown() const {
@@ -80,14 +101,22 @@ std::string BenchTable::to_markdown() const {
           fmt("%.2f", r.sr) + " | " + fmt("%.2f", r.nn) + " | " + fmt("%.2f", r.nrf) + " | " +
           fmt("%.0f", r.tu) + " | " + fmt("%.4f", r.gt_s) + " |\n";
   }
+  int all_runs = 0, all_passed = 0;
+  for (const CategoryRow& r : rows) {
+    all_runs += r.runs;
+    all_passed += r.run_successes;
+  }
+  md += "\nSR over " + std::to_string(all_runs) + " rehearsals (" + std::to_string(all_passed) +
+        " succeeded); worst scenario: " + (worst.empty() ? "none failed" : worst) + ".\n";
   md +=
-      "\n| Scenario | Task | Result | Simulated (s) | Wall (s) | Real-time factor | Peak RSS (MB) "
-      "|\n"
-      "|---|---|---|---|---|---|---|\n";
+      "\n| Scenario | Task | Result | Runs | Simulated (s) | Wall (s) | Real-time factor | Peak "
+      "RSS (MB) |\n"
+      "|---|---|---|---|---|---|---|---|\n";
   for (const nlohmann::json& o : outcomes) {
+    const auto [asked, passed] = runs_of(o);
     md += "| " + o.value("id", "") + " | " + o.value("category", "") + " | " +
-          (o.value("success", false) ? "success" : "FAILED") + " | " +
-          fmt("%.1f", o.value("sim_time_s", 0.0)) + " | " +
+          (o.value("success", false) ? "success" : "FAILED") + " | " + std::to_string(passed) +
+          "/" + std::to_string(asked) + " | " + fmt("%.1f", o.value("sim_time_s", 0.0)) + " | " +
           fmt("%.1f", o.value("wall_time_s", 0.0)) + " | " +
           fmt("%.0fx", o.value("real_time_factor", 0.0)) + " | " +
           fmt("%.0f", o.value("peak_rss_mb", 0.0)) + " |\n";

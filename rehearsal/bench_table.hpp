@@ -12,8 +12,11 @@ namespace tandem::rehearsal {
 
 struct CategoryRow {
   std::string category;
-  int scenarios = 0, successes = 0;
-  double sr = 0, nn = 0, nrf = 0, tu = 0, gt_s = 0;  ///< means over the category
+  int scenarios = 0, successes = 0;  ///< scenarios whose every run succeeded
+  int runs = 0, run_successes = 0;   ///< rehearsals over the category's sweeps
+  /// SR: the fraction of all runs that succeeded (a plan that does not verify fails
+  /// every run it was to have); the rest are means over the category.
+  double sr = 0, nn = 0, nrf = 0, tu = 0, gt_s = 0;
 };
 
 struct BenchTable {
@@ -23,6 +26,7 @@ struct BenchTable {
   std::vector<nlohmann::json> broken;    ///< deliberately broken scenarios
   double wall_s = 0;                     ///< the whole benchmark
   double peak_rss_mb = 0;                ///< the largest of one rehearsal
+  std::string worst;                     ///< the scenario with the fewest runs succeeding
 
   [[nodiscard]] nlohmann::json to_json() const;
   [[nodiscard]] std::string to_markdown() const;

@@ -67,13 +67,14 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
   const auto wall_start = std::chrono::steady_clock::now();
   twin::TwinOptions twin_options;
   twin_options.seed = o.seed;
+  twin_options.speed_scale = o.speed_scale;
   twin::World world(site, twin_options);
   for (const auto& [truck, m3] : o.initial_bed_soil_m3) {
     if (world.load_bed(truck, m3) > 1e-9)
       throw std::runtime_error(truck + ": " + std::to_string(m3) + " m3 do not fit in its bed");
   }
   executor::MemoryGlobalBlackboard flags(&site);
-  SensingLoop sensing(site, world, flags, o.seed + 1);
+  SensingLoop sensing(site, world, flags, o.seed + 1, o.sensing_timing);
   SafetyMonitor monitor(site, world);
   // Checked at 10 Hz: a truck drives a few centimetres between checks.
   const int monitor_every = std::max(1, static_cast<int>(std::lround(0.1 / twin_options.step_s)));
@@ -107,7 +108,9 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
     s.site = &site;
     s.gate = &gate;
     s.machines = by_model;
-    runner.add(machine, std::move(loaded.tree), s);
+    const auto phase = o.tick_phase_s.find(machine);
+    runner.add(machine, std::move(loaded.tree), s,
+               phase == o.tick_phase_s.end() ? 0.0 : phase->second);
   }
 
   double last_change = 0;

@@ -13,6 +13,7 @@
 
 #include "rehearsal/recording_machine.hpp"
 #include "rehearsal/safety_monitor.hpp"
+#include "rehearsal/sensing_loop.hpp"
 #include "site/site.hpp"
 #include "twin/world_state.hpp"
 
@@ -24,6 +25,10 @@ struct RehearsalOptions {
   double stall_s = 120;        ///< nothing moving and no flag changing this long: deadlock
   std::uint64_t seed = 1;
   std::map<std::string, double> initial_bed_soil_m3;  ///< trucks that start loaded
+  // What a sweep varies (empty: the site's nominal values); see sweep.hpp.
+  std::map<std::string, RuleTiming> sensing_timing;  ///< per sensing flag
+  std::map<std::string, double> tick_phase_s;        ///< per machine, in [0, 1 / tick_hz)
+  std::map<std::string, double> speed_scale;         ///< per machine, about 1
 };
 
 struct TreeSource {

@@ -1,5 +1,6 @@
 #include "rehearsal/scenario_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
@@ -8,6 +9,7 @@
 #include "planner/plan_pipeline.hpp"
 #include "planner/sequence/action_sequence_parser.hpp"
 #include "planner/sequence/action_sequence_printer.hpp"
+#include "rehearsal/sweep.hpp"
 
 namespace tandem::rehearsal {
 namespace {
@@ -20,7 +22,9 @@ std::vector<std::string> errors_of(const std::vector<common::Diagnostic>& d) {
   return out;
 }
 
-PlanOutcome make_plan(const Scenario& s, const site::Site& site) {
+}  // namespace
+
+PlanOutcome plan_scenario(const Scenario& s, const site::Site& site) {
   PlanOutcome out;
   const auto start = std::chrono::steady_clock::now();
   std::optional<planner::ActionSequence> sequence;
@@ -66,6 +70,8 @@ PlanOutcome make_plan(const Scenario& s, const site::Site& site) {
   return out;
 }
 
+namespace {
+
 void write(const std::filesystem::path& file, const std::string& text) {
   std::error_code ec;
   std::filesystem::create_directories(file.parent_path(), ec);
@@ -88,36 +94,73 @@ std::string reason_of(const ScenarioOutcome& o) {
   if (!o.plan.verified) {
     return o.plan.errors.front() + (failed.empty() ? "" : "; on the twin: " + failed);
   }
-  return failed;
+  if (!failed.empty()) return failed;
+  for (const SweepRun& r : o.runs) {
+    if (!r.success)
+      return "varied run with seed " + std::to_string(r.seed) + " (--vary): " + r.reason;
+  }
+  return "";
 }
 
 }  // namespace
 
+JudgedRun rehearse_judged(const Scenario& s, const site::Site& site,
+                          const std::vector<TreeSource>& trees, int k) {
+  JudgedRun out;
+  RehearsalOptions options;
+  options.seed = s.seed;
+  options.time_limit_s = s.time_limit_s;
+  options.initial_bed_soil_m3 = s.initial_bed_soil_m3;
+  out.run.varied = k > 0;
+  out.options =
+      out.run.varied ? vary(site, options, s.seed + static_cast<std::uint64_t>(k)) : options;
+  out.run.seed = out.options.seed;
+  out.result = rehearse(site, trees, out.options);
+  out.criteria = judge(s, out.result);
+  out.run.success = true;
+  for (const CriterionResult& c : out.criteria) {
+    if (c.passed) continue;
+    out.run.success = false;
+    out.run.reason += (out.run.reason.empty() ? "" : "; ") + c.name + ": expected " + c.expected +
+                      ", measured " + c.measured;
+  }
+  return out;
+}
+
 ScenarioOutcome run_scenario(const Scenario& s, const site::Site& site,
-                             const std::filesystem::path& out_dir) {
+                             const std::filesystem::path& out_dir, int runs) {
   ScenarioOutcome o;
   o.id = s.id;
   o.category = s.category;
   o.instruction = s.instruction;
-  o.plan = make_plan(s, site);
+  o.runs_asked = std::max(1, runs);
+  o.plan = plan_scenario(s, site);
   if (o.plan.planned) {
     std::vector<TreeSource> trees;
     for (const auto& [machine, xml] : o.plan.trees) trees.push_back({machine + ".xml", xml});
-    RehearsalOptions options;
-    options.seed = s.seed;
-    options.time_limit_s = s.time_limit_s;
-    options.initial_bed_soil_m3 = s.initial_bed_soil_m3;
     try {
-      o.rehearsal = rehearse(site, trees, options);
-      o.rehearsed = true;
-      o.criteria = judge(s, o.rehearsal);
+      for (int k = 0; k < std::max(1, runs); ++k) {
+        JudgedRun r = rehearse_judged(s, site, trees, k);
+        o.runs.push_back(r.run);
+        if (!r.run.varied) {
+          o.rehearsal = std::move(r.result);
+          o.criteria = std::move(r.criteria);
+          o.rehearsed = true;
+        } else if (!r.run.success && !out_dir.empty()) {
+          nlohmann::json j = r.result.to_json();
+          j["variation"] = variation_json(r.options);
+          j["scenario"] = {{"id", s.id}, {"reason", r.run.reason}};
+          write(out_dir / "runs" / ("seed_" + std::to_string(r.run.seed) + ".json"),
+                j.dump(1) + "\n");
+        }
+      }
     } catch (const std::exception& e) {
       o.plan.errors.push_back(std::string("rehearsal: ") + e.what());
       o.plan.verified = false;
     }
   }
   bool all = o.rehearsed;
-  for (const CriterionResult& c : o.criteria) all = all && c.passed;
+  for (const SweepRun& r : o.runs) all = all && r.success;
   o.success = all && o.plan.verified;
   o.reason = o.success ? "" : reason_of(o);
   if (s.expect_failure && !o.success) {
@@ -173,6 +216,17 @@ nlohmann::json ScenarioOutcome::to_json() const {
                       {"criteria", criteria_json},
                       {"rehearsed", rehearsed}};
   if (category == "broken") j["failed_as_expected"] = failed_as_expected;
+  nlohmann::json runs_json = nlohmann::json::array();
+  int passed = 0;
+  for (const SweepRun& r : runs) {
+    passed += r.success && plan.verified;
+    runs_json.push_back(
+        {{"seed", r.seed}, {"varied", r.varied}, {"success", r.success}, {"reason", r.reason}});
+  }
+  j["runs"] = runs_json;
+  // A plan that does not verify fails every run it would have had.
+  j["run_count"] = runs_asked;
+  j["run_successes"] = passed;
   if (rehearsed) {
     j["sim_time_s"] = rehearsal.sim_time_s;
     j["wall_time_s"] = rehearsal.wall_s;

@@ -26,13 +26,23 @@ struct PlanOutcome {
   bool verified = false;    ///< the verifier found no error
 };
 
+/// One rehearsal of a scenario's sweep, judged.
+struct SweepRun {
+  std::uint64_t seed = 0;
+  bool varied = false;  ///< false for the nominal run (the scenario's own seed)
+  bool success = false;
+  std::string reason;  ///< the criteria that failed, or the outcome
+};
+
 struct ScenarioOutcome {
   std::string id, category, instruction;
   PlanOutcome plan;
   bool rehearsed = false;
-  RehearsalResult rehearsal;
-  std::vector<CriterionResult> criteria;
-  bool success = false;  ///< verified, rehearsed, every criterion passed
+  RehearsalResult rehearsal;              ///< the nominal run
+  std::vector<CriterionResult> criteria;  ///< of the nominal run
+  std::vector<SweepRun> runs;             ///< the nominal run first, then the varied ones
+  int runs_asked = 1;                     ///< all of them fail when the plan does not verify
+  bool success = false;  ///< verified, rehearsed, every criterion passed in every run
   std::string reason;    ///< why not, in one line; empty on success
   /// For a broken scenario: it failed the way its expect_failure says.
   bool failed_as_expected = false;
@@ -40,11 +50,30 @@ struct ScenarioOutcome {
   [[nodiscard]] nlohmann::json to_json() const;
 };
 
-/// Runs the scenario on its site (as load_scenario_file read it). With `out_dir`,
-/// writes action_sequence.txt, bt/*.xml, result.json and outcome.json there. Errors of
+/// The scenario's plan (the offline planner's, or its own Action Sequence), checked,
+/// compiled and verified.
+[[nodiscard]] PlanOutcome plan_scenario(const Scenario& scenario, const site::Site& site);
+
+/// Run `k` of the scenario's sweep of `trees`, judged by its criteria: k = 0 is the
+/// nominal run with the scenario's seed, k > 0 varied as seed + k (rehearsal/sweep.hpp).
+/// Throws what rehearse() throws.
+struct JudgedRun {
+  SweepRun run;
+  RehearsalOptions options;
+  RehearsalResult result;
+  std::vector<CriterionResult> criteria;
+};
+[[nodiscard]] JudgedRun rehearse_judged(const Scenario& scenario, const site::Site& site,
+                                        const std::vector<TreeSource>& trees, int k);
+
+/// Runs the scenario on its site (as load_scenario_file read it): its plan once, then
+/// `runs` rehearsals, the first with the scenario's seed and nominal timing, each
+/// further one varied as run seed+k of a sweep (rehearsal/sweep.hpp). With `out_dir`,
+/// writes action_sequence.txt, bt/*.xml, result.json (the nominal run),
+/// runs/seed_K.json for every varied run that failed, and outcome.json there. Errors of
 /// the scenario become the outcome's reason; it throws only when the output cannot be
 /// written.
 [[nodiscard]] ScenarioOutcome run_scenario(const Scenario& scenario, const site::Site& site,
-                                           const std::filesystem::path& out_dir = {});
+                                           const std::filesystem::path& out_dir = {}, int runs = 1);
 
 }  // namespace tandem::rehearsal

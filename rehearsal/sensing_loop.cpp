@@ -23,8 +23,17 @@ sensing::Cloud scan_all(twin::World& world, const std::vector<site::LidarSpec>& 
 }
 
 SensingLoop::SensingLoop(const site::Site& site, twin::World& world,
-                         executor::GlobalBlackboard& flags, std::uint64_t seed)
+                         executor::GlobalBlackboard& flags, std::uint64_t seed,
+                         const std::map<std::string, RuleTiming>& timing)
     : site_(site), world_(world), flags_(flags), evaluator_(site), rng_(seed) {
+  for (const auto& [flag, t] : timing) {
+    const site::DefaultFlag* d = site.find_default_flag(flag);
+    if (d == nullptr || !d->rule)
+      throw std::invalid_argument("sensing timing for " + flag + ", which has no sensing rule");
+    if (!(t.latency_s >= 0) || !(t.phase_s >= 0 && t.phase_s < 1.0 / d->rule->rate_hz))
+      throw std::invalid_argument("sensing timing of " + flag +
+                                  ": latency must be >= 0 and the phase within one period");
+  }
   for (const site::DefaultFlag& f : site.default_flags) {
     if (!f.rule) continue;
     std::vector<const site::LidarSpec*> lidars;
@@ -35,7 +44,10 @@ SensingLoop::SensingLoop(const site::Site& site, twin::World& world,
       throw std::invalid_argument(site.source + ": " + f.name +
                                   " needs a LiDAR, and the site has none (\"sensors\")");
     }
-    rules_.push_back({f.name, lidars, 1.0 / f.rule->rate_hz, f.rule->latency_s, 0.0});
+    const auto t = timing.find(f.name);
+    rules_.push_back({f.name, lidars, 1.0 / f.rule->rate_hz,
+                      t == timing.end() ? f.rule->latency_s : t->second.latency_s,
+                      t == timing.end() ? 0.0 : t->second.phase_s});
   }
 }
 

@@ -29,10 +29,19 @@ void add_scan(sensing::Cloud& cloud, const twin::Scan& scan);
                                       const std::vector<site::LidarSpec>& lidars,
                                       std::mt19937_64& rng);
 
+/// One rule's timing on one run, in place of the site's nominal one: its processing
+/// delay, and when in its period its scans fall.
+struct RuleTiming {
+  double latency_s = 0;
+  double phase_s = 0;  ///< the first scan's time, in [0, one period)
+};
+
 class SensingLoop {
  public:
+  /// `timing` overrides the site's rules by flag name; a flag the site has no rule for
+  /// is an std::invalid_argument.
   SensingLoop(const site::Site& site, twin::World& world, executor::GlobalBlackboard& flags,
-              std::uint64_t seed);
+              std::uint64_t seed, const std::map<std::string, RuleTiming>& timing = {});
 
   /// Runs the evaluations due by the world's time and writes the results now due.
   /// Call after every world step (or at least as often as the fastest rule).

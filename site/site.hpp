@@ -3,6 +3,7 @@
 // what the executor and the twin read. Plain data; site_loader.hpp fills it from JSON.
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <optional>
 #include <string>
@@ -158,8 +159,11 @@ struct SensingRule {
   int min_points = 0;       ///< For kObjectInZone: cluster size to count as present.
   double min_height_m = 0;  ///< For kObjectInZone: cluster top height band.
   double max_height_m = 0;
-  double rate_hz = 1;                          ///< How often sensing recomputes the flag.
-  double latency_s = 0;                        ///< Processing delay between the scan and the write.
+  double rate_hz = 1;    ///< How often sensing recomputes the flag.
+  double latency_s = 0;  ///< Processing delay between the scan and the write.
+  /// The least and most the delay can be on the site (a sweep draws from it); both
+  /// latency_s when the site file states none.
+  std::array<double, 2> latency_bounds_s{0, 0};
   std::optional<ContainerGeometry> container;  ///< For kContainerVolume: the bed measured.
   /// LiDARs whose scans it reads (`sensor`: a name or a list); empty: every LiDAR.
   std::vector<std::string> sensors;

@@ -172,10 +172,10 @@ void parse_default_flags(common::JsonReader& in, const json& root, Site& site,
       const std::string rp = common::pointer_append(here, "rule");
       rule_ok = in.expect_object(*r, rp);
       if (rule_ok) {
-        in.check_keys(
-            *r, rp,
-            {"kind", "place", "machine_type", "threshold_m3", "hysteresis_m3", "min_points",
-             "min_height_m", "max_height_m", "rate_hz", "latency_s", "container", "sensor"});
+        in.check_keys(*r, rp,
+                      {"kind", "place", "machine_type", "threshold_m3", "hysteresis_m3",
+                       "min_points", "min_height_m", "max_height_m", "rate_hz", "latency_s",
+                       "latency_bounds_s", "container", "sensor"});
         SensingRule rule;
         auto kind_text = in.string(*r, rp, "kind", true);
         auto place = in.string(*r, rp, "place", true);
@@ -220,6 +220,17 @@ void parse_default_flags(common::JsonReader& in, const json& root, Site& site,
         if (rule.latency_s < 0 || rule.hysteresis_m3 < 0 || rule.threshold_m3 < 0) {
           in.error(rp, "latency_s, threshold_m3 and hysteresis_m3 must not be negative");
           rule_ok = false;
+        }
+        rule.latency_bounds_s = {rule.latency_s, rule.latency_s};
+        if (auto bounds = in.numbers(*r, rp, "latency_bounds_s", 2, false)) {
+          if (!((*bounds)[0] >= 0 && (*bounds)[0] <= rule.latency_s &&
+                rule.latency_s <= (*bounds)[1])) {
+            in.error(common::pointer_append(rp, "latency_bounds_s"),
+                     "expected [min, max] with 0 <= min <= latency_s <= max");
+            rule_ok = false;
+          } else {
+            rule.latency_bounds_s = {(*bounds)[0], (*bounds)[1]};
+          }
         }
         if (const json* sensor = in.member(*r, rp, "sensor", false)) {
           if (sensor->is_string()) {

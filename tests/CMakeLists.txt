@@ -23,12 +23,23 @@ if(EXISTS ${CHECK_LAYERS})
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
 
-# The 30-scenario benchmark: every scenario must succeed on the twin and every broken
-# plan fail for its reason. Optimised builds only: under the sanitizers it would take
-# most of CI's hour, and the scenarios' code paths are covered by rehearsal_test there.
+# The 30-scenario benchmark: every scenario must succeed on the twin in every run of its
+# sweep and every broken plan fail for its reason. Optimised builds only: under the
+# sanitizers it would take most of CI's hour, and the scenarios' code paths are covered
+# by rehearsal_test there.
 if(NOT TANDEM_SANITIZE)
+  # Three rehearsals per scenario (the nominal one and two varied): the command's
+  # default of five takes CI two minutes more.
   add_test(NAME scenario_bench
-           COMMAND $<TARGET_FILE:tandem> bench scenarios -o ${CMAKE_BINARY_DIR}/bench
+           COMMAND $<TARGET_FILE:tandem> bench scenarios -o ${CMAKE_BINARY_DIR}/bench --sweep 3
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(scenario_bench PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+  # A fixed sample of the verifier's differential test (tandem bench --mutants): every
+  # mutant of scenario 6's plan, verified and rehearsed twice (nominal and varied). A
+  # mutant verified but unsafe on the twin fails it.
+  add_test(NAME mutant_sample
+           COMMAND $<TARGET_FILE:tandem> scenario scenarios/coordinated/06_load_and_transport.json
+                   --mutants --sweep 2 -o ${CMAKE_BINARY_DIR}/mutants/06_load_and_transport
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(mutant_sample PROPERTIES TIMEOUT 900)
 endif()

@@ -156,6 +156,12 @@ World::World(const site::Site& site, TwinOptions options)
   if (options_.relax_every < 1 || options_.collision_every < 0) {
     throw std::invalid_argument("relax_every must be at least 1, collision_every at least 0");
   }
+  for (const auto& [id, k] : options_.speed_scale) {
+    if (site.find_machine(id) == nullptr)
+      throw std::invalid_argument("speed scale for '" + id + "', which is no machine of the site");
+    if (!(k >= 0.5 && k <= 2))
+      throw std::invalid_argument("speed scale of " + id + " must be in [0.5, 2]");
+  }
   state_.rng.seed(options_.seed);
   soil_ = std::make_unique<Soil>(*this);
   double top = 0;
@@ -168,7 +174,12 @@ World::World(const site::Site& site, TwinOptions options)
     Entry e{m.id, m.model_name, m.type, 0, 0, nullptr};
     if (m.type == site::MachineType::kExcavator) {
       if (!excavators.count(m.urdf)) excavators.emplace(m.urdf, load_excavator(urdf));
-      const ExcavatorSpec& spec = excavators.at(m.urdf);
+      ExcavatorSpec spec = excavators.at(m.urdf);
+      const double k = speed_scale(m.id);
+      for (AxisLimits* a : {&spec.swing, &spec.boom_joint, &spec.arm_joint, &spec.bucket_joint})
+        a->max_velocity *= k;
+      spec.tracks.max_speed *= k;
+      spec.tracks.max_yaw_rate *= k;
       ExcavatorState s{{}, {}, {}, {}, {}, terrain::Bucket(spec.bucket_capacity_m3), {}, {}, false};
       s.tracks = {m.initial_pose.x, m.initial_pose.y, m.initial_pose.theta, 0, 0};
       const hal::JointTargets q = initial_joints(site, m);
@@ -184,7 +195,11 @@ World::World(const site::Site& site, TwinOptions options)
       excavator_specs_.push_back(spec);
     } else {
       if (!carriers.count(m.urdf)) carriers.emplace(m.urdf, load_carrier(urdf));
-      const CarrierSpec& spec = carriers.at(m.urdf);
+      CarrierSpec spec = carriers.at(m.urdf);
+      const double k = speed_scale(m.id);
+      for (AxisLimits* a : {&spec.swing, &spec.vessel}) a->max_velocity *= k;
+      spec.tracks.max_speed *= k;
+      spec.tracks.max_yaw_rate *= k;
       CarrierState s{{},
                      {},
                      {},

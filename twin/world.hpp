@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -30,6 +31,9 @@ struct TwinOptions {
   int relax_every = 10;
   double relax_tolerance_m = 1e-3;   ///< slopes within this of the repose angle are left
   std::filesystem::path root = ".";  ///< URDF paths in the site file are relative to this
+  /// Per machine id, a factor on its joints' and tracks' top speeds (a machine a little
+  /// faster or slower than its model's file says); 1 for machines not named.
+  std::map<std::string, double> speed_scale;
 };
 
 /// Where the soil is, m³ (ground measured above its z = 0 datum).
@@ -110,6 +114,10 @@ class World {
   [[nodiscard]] hal::MachineState machine_state(std::size_t machine) const;
   void check_contacts();
   void sync_scene();
+  [[nodiscard]] double speed_scale(const std::string& id) const {
+    const auto it = options_.speed_scale.find(id);
+    return it == options_.speed_scale.end() ? 1.0 : it->second;
+  }
 
   const site::Site& site_;
   TwinOptions options_;

@@ -168,8 +168,27 @@ TEST(BenchTable, TableIIIsTheMeanOverEachCategory) {
   const std::string md = t.to_markdown();
   EXPECT_THAT(md, HasSubstr("| offline | single (2) | 0.50 | 15.00 | 0.00 | 0 |"));
   EXPECT_THAT(md, HasSubstr("- s1: loads dumped by dump_truck: expected 1"));
-  EXPECT_THAT(md, HasSubstr("| s2 | single | success | 90.0 | 3.0 | 30x | 40 |"));
+  EXPECT_THAT(md, HasSubstr("| s2 | single | success | 1/1 | 90.0 | 3.0 | 30x | 40 |"));
   EXPECT_EQ(t.to_json()["failed"].size(), 1u);
+}
+
+// With sweeps, SR is the fraction of all runs; a scenario whose plan did not verify
+// fails every run it was to have, and the worst scenario is named.
+TEST(BenchTable, SrIsTheFractionOfAllRunsOfTheSweeps) {
+  const auto outcome = [](const char* id, int runs, int passed) {
+    return nlohmann::json{
+        {"id", id},          {"category", "coordinated"}, {"success", runs == passed},
+        {"run_count", runs}, {"run_successes", passed},   {"plan", {{"nodes", 10}}}};
+  };
+  const BenchTable t =
+      make_table("offline", {outcome("a", 5, 5), outcome("b", 5, 3), outcome("c", 5, 0)}, 1.0);
+  EXPECT_EQ(t.rows[1].runs, 15);
+  EXPECT_EQ(t.rows[1].run_successes, 8);
+  EXPECT_NEAR(t.rows[1].sr, 8.0 / 15, 1e-12);
+  EXPECT_EQ(t.rows[1].successes, 1);
+  EXPECT_EQ(t.worst, "c (0 of 5 runs)");
+  EXPECT_THAT(t.to_markdown(), HasSubstr("SR over 15 rehearsals (8 succeeded); worst scenario: c"));
+  EXPECT_THAT(t.to_markdown(), HasSubstr("| b | coordinated | FAILED | 3/5 |"));
 }
 
 }  // namespace

@@ -1,0 +1,52 @@
+#pragma once
+// The differential test of the verifier against the twin: each mutant of a scenario's
+// plan (planner/verify/mutants.hpp) is verified and rehearsed over a sweep, and lands
+// in one of four cells. "Verified but unsafe on the twin" must stay empty: it is a
+// wrong verdict in the unsafe direction. "Refused but fine" is what conservatism costs.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "rehearsal/scenario_run.hpp"
+
+namespace tandem::rehearsal {
+
+struct MutantOutcome {
+  std::string scenario, description;
+  bool compiled = false;  ///< the pipeline compiled trees for it
+  bool verified = false;  ///< the verifier found no error
+  std::string refusal;    ///< the first error the checker, compiler or verifier found
+  std::vector<std::string> counter_example;  ///< the verifier's, for that error
+  int runs = 0, run_successes = 0;
+  bool fine = false;   ///< every run met every criterion of the scenario
+  std::string unsafe;  ///< the first failing run's reason
+  std::uint64_t failing_seed = 0;
+  bool failing_varied = false;
+
+  [[nodiscard]] nlohmann::json to_json() const;
+};
+
+/// Every mutant of the scenario's plan, each verified and rehearsed `runs` times (the
+/// nominal run, then varied ones); `limit` > 0 takes only the first `limit` mutants.
+[[nodiscard]] std::vector<MutantOutcome> run_mutants(const Scenario& scenario,
+                                                     const site::Site& site, int runs,
+                                                     int limit = 0);
+
+/// The four cells over every outcome, and every verified-but-unsafe case.
+struct CampaignTable {
+  int verified_fine = 0, verified_unsafe = 0, refused_unsafe = 0, refused_fine = 0;
+  int not_compiled = 0;  ///< refused before any tree existed: nothing to rehearse
+  int rehearsals = 0;
+  std::vector<MutantOutcome> verified_but_unsafe, refused_but_fine;
+
+  [[nodiscard]] std::string to_markdown() const;
+  [[nodiscard]] nlohmann::json to_json() const;
+};
+
+[[nodiscard]] CampaignTable tabulate(const std::vector<MutantOutcome>& outcomes);
+[[nodiscard]] MutantOutcome mutant_from_json(const nlohmann::json& j);
+
+}  // namespace tandem::rehearsal
