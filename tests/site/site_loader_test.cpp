@@ -246,6 +246,27 @@ TEST(SiteLoader, MinPointsMustBeAWholeNumberInRange) {
   EXPECT_NE(at_pointer(parse_json(j), "/default_flags/0/rule/min_points"), nullptr);
 }
 
+// How fast or slow a rule's processing can be, for sweeps: around its nominal latency.
+TEST(SiteLoader, LatencyBoundsMustHoldTheNominalLatency) {
+  json j = paper_site_json();
+  const SiteLoadResult good = parse_json(j);
+  ASSERT_TRUE(good.site);
+  const SensingRule& loaded = *good.site->find_default_flag("SENSING_LOADED_FLG")->rule;
+  EXPECT_LE(loaded.latency_bounds_s[0], loaded.latency_s);
+  EXPECT_GE(loaded.latency_bounds_s[1], loaded.latency_s);
+  j["default_flags"][1]["rule"]["latency_bounds_s"] = {3.0, 4.0};  // latency_s is 2.5
+  EXPECT_THAT(at_pointer(parse_json(j), "/default_flags/1/rule/latency_bounds_s")->message,
+              HasSubstr("0 <= min <= latency_s <= max"));
+  j["default_flags"][1]["rule"]["latency_bounds_s"] = {1.0};
+  EXPECT_NE(at_pointer(parse_json(j), "/default_flags/1/rule/latency_bounds_s"), nullptr);
+  j["default_flags"][1]["rule"].erase("latency_bounds_s");
+  const SiteLoadResult none = parse_json(j);
+  ASSERT_TRUE(none.site);
+  const SensingRule& nominal = *none.site->find_default_flag("SENSING_LOADED_FLG")->rule;
+  EXPECT_EQ(nominal.latency_bounds_s[0], nominal.latency_s);
+  EXPECT_EQ(nominal.latency_bounds_s[1], nominal.latency_s);
+}
+
 // The tandem extensions of position_with_angle: how far the drag goes, the bucket's
 // angle at its end, how far the machine may move over to dig where soil stands.
 TEST(SiteLoader, DigStrokeExtensionsAreReadAndChecked) {

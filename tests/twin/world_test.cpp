@@ -168,5 +168,29 @@ TEST(World, BulletRaysSeeTheGroundAsDugNotAsItWas) {
   EXPECT_NEAR(10 - *after, w.ground().height_at(7.6, 0), 0.1);
 }
 
+// A sweep's speed factor: a truck 10% slower takes about 10% longer on the same path
+// (acceleration limits are not scaled, so a little less), and a factor for a machine the
+// site does not have is refused.
+TEST(World, ASpeedFactorScalesHowLongAMachineTakes) {
+  const auto duration = [](double factor) {
+    TwinOptions options;
+    options.speed_scale["dump_truck"] = factor;
+    TwinRun run("assets/sites/paper_site.json", options);
+    const double start = run.world().time();
+    run.expect_ok(run.run("mst110cr_2", run.path("mst110cr_2", "LOAD_PATH")));
+    return run.world().time() - start;
+  };
+  const double nominal = duration(1.0), slow = duration(0.9), fast = duration(1.1);
+  EXPECT_GT(slow / nominal, 1.03);
+  EXPECT_LT(slow / nominal, 1.12);
+  EXPECT_LT(fast / nominal, 0.98);
+  EXPECT_GT(fast / nominal, 0.88);
+  TwinOptions bad;
+  bad.speed_scale["bulldozer"] = 1.0;
+  EXPECT_THROW(TwinRun("assets/sites/paper_site.json", bad), std::invalid_argument);
+  bad.speed_scale = {{"dump_truck", 5.0}};
+  EXPECT_THROW(TwinRun("assets/sites/paper_site.json", bad), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace tandem::twin
