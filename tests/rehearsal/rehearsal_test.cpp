@@ -6,10 +6,10 @@
 #include "common/file_io.hpp"
 #include "planner/compile/bt_compiler.hpp"
 #include "planner/offline/offline_planner.hpp"
-#include "planner/sequence/action_sequence_parser.hpp"
 #include "planner/sequence/plan_checker.hpp"
 #include "rehearsal/rehearsal.hpp"
 #include "site/site_loader.hpp"
+#include "tests/rehearsal/sensed_arrival_plan.hpp"
 
 namespace tandem::rehearsal {
 namespace {
@@ -84,32 +84,10 @@ TEST(Rehearsal, ABrokenPlanFailsForItsReason) {
   EXPECT_NE(r.outcome.find("dump_truck waits at"), std::string::npos) << r.outcome;
 }
 
-// Trees that all return SUCCESS over a broken synchronization rule are not a success.
-// The excavator releases as soon as sensing sees the truck in the zone, while it is
-// still driving in (SENSING_ARRIVAL_FLG alone, no DUMPTRUCK_AT_LOADING_SITE_FLG); in
-// the ros2-tms dialect the trees still finish, with the truck driving near the
-// working excavator.
+// Trees that all return SUCCESS over a broken synchronization rule are not a success
+// (sensed_arrival_plan.hpp).
 TEST(Rehearsal, TreesThatSucceedOverAViolationAreAFailure) {
-  const char* plan_text =
-      "1. initial_pose(excavator) on_done EXCAVATOR_INITIAL_POSE_FLG=true\n"
-      "2. move(dump_truck, loading_site) depends_on EXCAVATOR_INITIAL_POSE_FLG==true\n"
-      "3. excavate_and_release(excavator, mound, dump_truck) depends_on "
-      "SENSING_ARRIVAL_FLG==true on_start EXCAVATOR_INITIAL_POSE_FLG=false\n"
-      "4. initial_pose(excavator) on_done EXCAVATOR_INITIAL_POSE_FLG=true\n"
-      "5. move(dump_truck, dumping_site) depends_on SENSING_LOADED_FLG==true and "
-      "EXCAVATOR_INITIAL_POSE_FLG==true\n"
-      "6. dump_soil(dump_truck)\n\n"
-      "EXCAVATOR_INITIAL_POSE_FLG: True when the excavator is in its initial pose; False "
-      "otherwise.\n";
-  const planner::ParseResult parsed = planner::parse_action_sequence(plan_text, "plan.txt");
-  ASSERT_TRUE(parsed.sequence);
-  const planner::PlanCheck check = planner::check_plan(*parsed.sequence, paper_site());
-  planner::CompileOptions options;
-  options.dialect = planner::TreeDialect::kRos2Tms;
-  const planner::CompileResult trees =
-      planner::compile_trees(check.explicit_sequence, paper_site(), options);
-  std::vector<TreeSource> sources;
-  for (const planner::CompiledTree& t : trees.trees) sources.push_back({t.machine + ".xml", t.xml});
+  const std::vector<TreeSource> sources = test_plans::sensed_arrival_trees(paper_site());
   const RehearsalResult r = rehearse(paper_site(), sources);
   EXPECT_EQ(r.tree_results.at("excavator"), "SUCCESS");
   EXPECT_EQ(r.tree_results.at("dump_truck"), "SUCCESS");

@@ -6,10 +6,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "planner/compile/bt_compiler.hpp"
-#include "planner/sequence/action_sequence_parser.hpp"
-#include "planner/sequence/plan_checker.hpp"
 #include "site/site_loader.hpp"
+#include "tests/rehearsal/sensed_arrival_plan.hpp"
 
 namespace tandem::rehearsal {
 namespace {
@@ -66,25 +64,7 @@ TEST(Sweep, AFailureKindHasNoTimesOrAmounts) {
 // Gated on SENSING_ARRIVAL_FLG alone, the ros2-tms trees drive the truck near the
 // working excavator whatever the timing: every varied run fails the same way.
 TEST(Sweep, AnUnsafePlanFailsInEveryVariedRun) {
-  const planner::ParseResult parsed = planner::parse_action_sequence(
-      "1. initial_pose(excavator) on_done EXCAVATOR_INITIAL_POSE_FLG=true\n"
-      "2. move(dump_truck, loading_site) depends_on EXCAVATOR_INITIAL_POSE_FLG==true\n"
-      "3. excavate_and_release(excavator, mound, dump_truck) depends_on "
-      "SENSING_ARRIVAL_FLG==true on_start EXCAVATOR_INITIAL_POSE_FLG=false\n"
-      "4. initial_pose(excavator) on_done EXCAVATOR_INITIAL_POSE_FLG=true\n"
-      "5. move(dump_truck, dumping_site) depends_on SENSING_LOADED_FLG==true and "
-      "EXCAVATOR_INITIAL_POSE_FLG==true\n"
-      "6. dump_soil(dump_truck)\n\n"
-      "EXCAVATOR_INITIAL_POSE_FLG: True when the excavator is in its initial pose; False "
-      "otherwise.\n",
-      "plan.txt");
-  ASSERT_TRUE(parsed.sequence);
-  planner::CompileOptions options;
-  options.dialect = planner::TreeDialect::kRos2Tms;
-  const planner::CompileResult trees = planner::compile_trees(
-      planner::check_plan(*parsed.sequence, paper_site()).explicit_sequence, paper_site(), options);
-  std::vector<TreeSource> sources;
-  for (const planner::CompiledTree& t : trees.trees) sources.push_back({t.machine + ".xml", t.xml});
+  const std::vector<TreeSource> sources = test_plans::sensed_arrival_trees(paper_site());
   for (std::uint64_t seed : {11u, 12u}) {
     const RehearsalResult r = rehearse(paper_site(), sources, vary(paper_site(), {}, seed));
     EXPECT_FALSE(r.success) << seed;
