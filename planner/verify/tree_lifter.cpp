@@ -91,7 +91,7 @@ std::string unmodelled(const XMLElement& e) {
     return check ? "" : "a retry that is not a flag gate or a plan-only check";
   }
   if (t == "KeepRunningUntilFlgup") {
-    // The authors' loop: its body sets its key as its last act, so it runs once.
+    // The authors' loop: a body of sequences that sets its key ends it after one pass.
     const char* key = e.Attribute("key");
     for (const XMLElement* d = e.FirstChildElement(); d;) {
       if (tag(*d) == "SetLocalBlackboard" && key && d->Attribute("output_key", key) &&
