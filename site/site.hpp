@@ -231,6 +231,9 @@ struct SafetyRules {
   bool release_needs_truck = true;
   /// A truck known to be empty does not dump.
   bool dump_needs_load = true;
+  /// An excavator levels the soil on a truck's bed only once a load is in it: on an
+  /// empty bed the leveling stroke drags the bucket into the bed's floor and walls.
+  bool level_needs_load = true;
   /// Places that hold one machine at a time; unset means every loading and dumping site.
   std::optional<std::vector<std::string>> exclusive_places;
 };

@@ -11,7 +11,7 @@ void parse_safety(common::JsonReader& in, const nlohmann::json& root, Site& site
   if (!in.expect_object(*safety, here)) return;
   in.check_keys(*safety, here,
                 {"truck_moves_need_initial_pose", "release_needs_truck", "dump_needs_load",
-                 "exclusive_places", "description"});
+                 "level_needs_load", "exclusive_places", "description"});
   SafetyRules& r = site.safety;
   r.truck_moves_need_initial_pose =
       in.boolean(*safety, here, "truck_moves_need_initial_pose", false)
@@ -20,6 +20,8 @@ void parse_safety(common::JsonReader& in, const nlohmann::json& root, Site& site
       in.boolean(*safety, here, "release_needs_truck", false).value_or(r.release_needs_truck);
   r.dump_needs_load =
       in.boolean(*safety, here, "dump_needs_load", false).value_or(r.dump_needs_load);
+  r.level_needs_load =
+      in.boolean(*safety, here, "level_needs_load", false).value_or(r.level_needs_load);
   if (auto places = in.strings(*safety, here, "exclusive_places", false)) {
     const std::string at = common::pointer_append(here, "exclusive_places");
     for (std::size_t i = 0; i < places->size(); ++i) {

@@ -233,9 +233,19 @@ State AbstractSite::apply(const State& from, const Event& e,
     case EventKind::kStart:
       ms.phase = 1;
       switch (step.skill) {
+        case ModelSkill::kLevel:
+          if (const site::Machine* truck = site_.find_machine(step.place);
+              truck != nullptr && site_.safety.level_needs_load) {
+            const int loads = from.machines[machine_index(truck->id)].loads;
+            if (loads <= 0)
+              found.push_back(who + " levels the bed of " + truck->id +
+                              (loads == 0 ? ", which is empty" : ", which no step has loaded") +
+                              " (step " + std::to_string(step.number) + ")");
+          }
+          ms.initial_pose = false;
+          break;
         case ModelSkill::kInitialPose:
         case ModelSkill::kExcavateAndRelease:
-        case ModelSkill::kLevel:
         case ModelSkill::kGather:
           ms.initial_pose = false;
           break;

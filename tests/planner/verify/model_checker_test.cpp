@@ -264,6 +264,33 @@ TEST(ModelChecker, DumpingAKnownEmptyTruckIsUnsafe) {
 // Scenarios 7 and 10 were where the verifier first found defects in the offline
 // planner (a truck could leave before its bed was leveled; a stale LEFT flag let the
 // second truck in out of turn, and then the three machines deadlocked).
+// Found by the differential test (bench --mutants, scenario 7, steps 3 and 4 swapped):
+// leveling the bed before the load is in it verified, and on the twin the bucket hit
+// the bed's wall and the trees deadlocked.
+TEST(ModelChecker, LevelingABedBeforeItIsLoadedIsUnsafe) {
+  const std::string load =
+      "excavate_and_release(excavator, mound, dump_truck) depends_on "
+      "DUMPTRUCK_AT_LOADING_SITE_FLG==true and SENSING_ARRIVAL_FLG==true\n";
+  const std::string level =
+      "level(excavator, dump_truck) depends_on "
+      "DUMPTRUCK_AT_LOADING_SITE_FLG==true\n";
+  const auto plan = [&](const std::string& third, const std::string& fourth) {
+    return "1. initial_pose(excavator)\n"
+           "2. move(dump_truck, loading_site) depends_on EXCAVATOR_INITIAL_POSE_FLG==true\n"
+           "3. " +
+           third + "4. " + fourth + "5. initial_pose(excavator)\n\n" + kFlags;
+  };
+  const auto safety = [&](const std::string& text) {
+    const VerifyReport r = verify_text(text);
+    std::string out;
+    for (const Finding* f : of_kind(r, Finding::Kind::kSafety)) out += f->message + "\n";
+    return out;
+  };
+  EXPECT_EQ(safety(plan(load, level)), "");
+  EXPECT_THAT(safety(plan(level, load)),
+              HasSubstr("excavator levels the bed of dump_truck, which no step has loaded"));
+}
+
 TEST(ModelChecker, OfflinePlansOfThePapersScenariosVerify) {
   const site::Site two = *site::load_site_file("assets/sites/two_trucks.json").site;
   // The paper's Table III instructions (scenarios 1-10).
