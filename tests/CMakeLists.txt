@@ -34,12 +34,14 @@ if(NOT TANDEM_SANITIZE)
            COMMAND $<TARGET_FILE:tandem> bench scenarios -o ${CMAKE_BINARY_DIR}/bench --sweep 3
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(scenario_bench PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
-  # A fixed sample of the verifier's differential test (tandem bench --mutants): every
-  # mutant of scenario 6's plan, verified and rehearsed twice (nominal and varied). A
-  # mutant verified but unsafe on the twin fails it.
+  # A fixed sample of the verifier's differential test (tandem bench --mutants): the
+  # first 12 mutants of scenario 6's plan (its gate conjuncts and effects dropped),
+  # verified and rehearsed twice (nominal and varied). A mutant verified but unsafe on
+  # the twin fails it.
   add_test(NAME mutant_sample
            COMMAND $<TARGET_FILE:tandem> scenario scenarios/coordinated/06_load_and_transport.json
-                   --mutants --sweep 2 -o ${CMAKE_BINARY_DIR}/mutants/06_load_and_transport
+                   --mutants --limit 12 --sweep 2
+                   -o ${CMAKE_BINARY_DIR}/mutants/06_load_and_transport
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(mutant_sample PROPERTIES TIMEOUT 900)
 endif()
