@@ -54,6 +54,16 @@ std::vector<std::filesystem::path> scenario_files(const std::filesystem::path& d
   return files;
 }
 
+// Creates `dir` and removes the `result` file an earlier run left there: it must not
+// stand in for one this run lost. False, having said why, when it cannot.
+bool fresh_directory(const std::filesystem::path& dir, const char* result) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!ec) std::filesystem::remove(dir / result, ec);
+  if (ec) std::cout << dir.string() << ": error: cannot create the directory\n";
+  return !ec;
+}
+
 void progress(std::size_t done, std::size_t total, const std::string& last) {
   const int width = 30;
   const int filled = total ? static_cast<int>(width * done / total) : width;
@@ -100,13 +110,7 @@ int run_mutants(const BenchOptions& o, const std::vector<std::filesystem::path>&
   for (const auto& f : files) {
     if (f.parent_path().filename() == "broken") continue;  // broken on purpose already
     const std::filesystem::path out = std::filesystem::path(o.out) / "mutants" / f.stem();
-    std::error_code ec;
-    std::filesystem::create_directories(out, ec);
-    if (!ec) std::filesystem::remove(out / "mutants.json", ec);
-    if (ec) {
-      std::cout << out.string() << ": error: cannot create the directory\n";
-      return kUsage;
-    }
+    if (!fresh_directory(out, "mutants.json")) return kUsage;
     std::vector<std::string> args = {
         "scenario", f.string(),  "--mutants", "--sweep", std::to_string(o.sweep),
         "-o",       out.string()};
@@ -170,14 +174,7 @@ int run(const BenchOptions& o) {
   std::vector<ProcessJob> processes;
   for (const auto& f : files) {
     Job j{f, std::filesystem::path(o.out) / f.parent_path().filename() / f.stem()};
-    std::error_code ec;
-    std::filesystem::create_directories(j.out, ec);
-    // An outcome left by an earlier run must not stand in for one this run lost.
-    if (!ec) std::filesystem::remove(j.out / "outcome.json", ec);
-    if (ec) {
-      std::cout << j.out.string() << ": error: cannot create the directory\n";
-      return kUsage;
-    }
+    if (!fresh_directory(j.out, "outcome.json")) return kUsage;
     std::vector<std::string> args = {"scenario", j.file.string(), "-o", j.out.string()};
     if (o.sweep != 1) {
       args.push_back("--sweep");

@@ -37,9 +37,7 @@ struct TaskWriter {
   }
   // The first place of this kind; fails when the site has none.
   std::string place_of_kind(PlaceKind kind) {
-    for (const site::Place& p : site.places) {
-      if (p.kind == kind) return p.name;
-    }
+    if (auto name = first_place_of_kind(site, kind)) return *name;
     fail("the site has no " + std::string(site::to_string(kind)));
     return "";
   }

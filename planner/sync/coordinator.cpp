@@ -37,9 +37,7 @@ class Coordinator {
 
   // The first place of this kind; fails when the site has none.
   std::string place_of_kind(PlaceKind kind) {
-    for (const site::Place& p : site_.places) {
-      if (p.kind == kind) return p.name;
-    }
+    if (auto name = first_place_of_kind(site_, kind)) return *name;
     fail("the site has no " + std::string(site::to_string(kind)));
     return "";
   }
@@ -389,6 +387,13 @@ bool is_truck(const site::Site& site, const std::string& id) {
 }
 
 }  // namespace
+
+std::optional<std::string> first_place_of_kind(const site::Site& site, site::PlaceKind kind) {
+  for (const site::Place& p : site.places) {
+    if (p.kind == kind) return p.name;
+  }
+  return std::nullopt;
+}
 
 CoordinatedPlan coordinate(const Task& task, const site::Site& site) {
   Coordinator c(site);

@@ -43,6 +43,11 @@ struct CoordinatedPlan {
   std::string error;                       ///< why not, otherwise
 };
 
+/// The name of the site's first place of `kind`, or nullopt when it has none: where a
+/// task's "the dumping site" or "the temporary site" is.
+[[nodiscard]] std::optional<std::string> first_place_of_kind(const site::Site& site,
+                                                             site::PlaceKind kind);
+
 /// The task as an Action Sequence: the steps in order, with only the flags the
 /// cross-machine order needs (trucks enter and leave the loading site while the
 /// excavator is in its initial pose, a load is released only onto a truck that has

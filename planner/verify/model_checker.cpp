@@ -58,7 +58,8 @@ class Checker {
   const std::vector<std::string>& machine_ids_;
   const std::vector<std::string>& flag_names_;
   const std::vector<std::vector<std::size_t>>& steps_of_;
-  std::map<std::string, std::set<std::string>> readers_, writers_;
+  const std::map<std::string, std::set<std::string>>& readers_;
+  const std::map<std::string, std::set<std::string>>& writers_;
   std::vector<State> states_;
   std::vector<std::pair<std::size_t, Event>> parent_;
   std::set<std::string> reported_;
@@ -217,8 +218,9 @@ VerifyReport Checker::run() {
              name);
     if (!read || !written) continue;
     std::string why;
-    if (readers_[name].size() == 1 && writers_[name] == readers_[name]) {
-      why = name + " only orders steps of " + *readers_[name].begin() +
+    const std::set<std::string>& by = readers_.at(name);
+    if (by.size() == 1 && writers_.at(name) == by) {
+      why = name + " only orders steps of " + *by.begin() +
             " with each other, which run in order anyway";
     } else {
       for (std::size_t g = 0; g < nf && why.empty(); ++g) {

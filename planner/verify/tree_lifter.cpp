@@ -59,6 +59,17 @@ bool is_gate(const XMLElement& e) {
          find_condition(e) && !e.FirstChildElement()->FirstChildElement("Delay");
 }
 
+// A SetLocalBlackboard below `e` sets local key `key` to true.
+bool sets_key(const XMLElement& e, const char* key) {
+  for (const XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement()) {
+    if (tag(*c) == "SetLocalBlackboard" && c->Attribute("output_key", key) &&
+        c->Attribute("value", "true"))
+      return true;
+    if (sets_key(*c, key)) return true;
+  }
+  return false;
+}
+
 // Why the model cannot follow `e`, or empty when it can. The model runs each gated
 // block once, in order; nodes that choose, repeat, run children side by side, include
 // other trees or carry scripted pre/post conditions would make it another program.
@@ -93,19 +104,7 @@ std::string unmodelled(const XMLElement& e) {
   if (t == "KeepRunningUntilFlgup") {
     // The authors' loop: a body of sequences that sets its key ends it after one pass.
     const char* key = e.Attribute("key");
-    for (const XMLElement* d = e.FirstChildElement(); d;) {
-      if (tag(*d) == "SetLocalBlackboard" && key && d->Attribute("output_key", key) &&
-          d->Attribute("value", "true"))
-        return "";
-      // Depth-first through the body.
-      if (d->FirstChildElement()) {
-        d = d->FirstChildElement();
-        continue;
-      }
-      while (d != &e && d->NextSiblingElement() == nullptr) d = d->Parent()->ToElement();
-      d = d == &e ? nullptr : d->NextSiblingElement();
-    }
-    return "a loop whose body never sets its key";
+    return key && sets_key(e, key) ? "" : "a loop whose body never sets its key";
   }
   if (t == "SetLocalBlackboard") return "";
   return "the verifier has no model of this node";
