@@ -1,8 +1,10 @@
 #include "rehearsal/safety_monitor.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
+#include "site/safety_check.hpp"
 #include "twin/world.hpp"
 
 namespace tandem::rehearsal {
@@ -10,6 +12,7 @@ namespace {
 
 constexpr double kPoseTolerance = 0.05;  // rad: joints this close count as the pose
 constexpr double kMoved = 0.02;          // m between checks: the tracks are driving
+constexpr double kStopRadius = 1.0;      // m from a path's end: stopped where a move ends
 
 double angle_gap(double a, double b) {
   const double d = std::remainder(a - b, 2 * std::numbers::pi);
@@ -26,6 +29,15 @@ SafetyMonitor::SafetyMonitor(const site::Site& site, twin::World& world)
     const site::Record* r = site_.find_record(m.model_name, role->second);
     if (const auto* pose = r ? std::get_if<site::JointPose>(&r->value) : nullptr)
       initial_pose_[m.id] = *pose;
+  }
+  for (const site::Machine& m : site_.machines) {
+    stops_[m.id].push_back({m.initial_place, {m.initial_pose.x, m.initial_pose.y}});
+    for (const site::Path& p : site_.paths) {
+      const site::Record* r =
+          p.machine == m.id ? site_.find_record(m.model_name, p.record) : nullptr;
+      const auto* w = r ? std::get_if<site::Waypoints>(&r->value) : nullptr;
+      if (w && w->size() > 0) stops_[m.id].push_back({p.to, {w->x.back(), w->y.back()}});
+    }
   }
   last_base_ = bases();
 }
@@ -50,41 +62,43 @@ bool SafetyMonitor::in_initial_pose(const site::Machine& excavator) const {
          std::abs(q.bucket - pose->bucket_joint) < kPoseTolerance;
 }
 
-void SafetyMonitor::report(bool now, const std::string& key, const std::string& kind,
-                           const std::string& detail) {
-  bool& was = ongoing_[key];
-  if (now && !was) violations_.push_back({world_.time(), kind, detail});
-  was = now;
+bool SafetyMonitor::at_a_stop(const site::Machine& m, const site::Place& place,
+                              site::Point2 at) const {
+  const auto it = stops_.find(m.id);
+  if (it == stops_.end()) return false;
+  return std::any_of(it->second.begin(), it->second.end(), [&](const auto& stop) {
+    return stop.first == place.name &&
+           std::hypot(stop.second.x - at.x, stop.second.y - at.y) < kStopRadius;
+  });
 }
 
 void SafetyMonitor::check() {
   std::map<std::string, site::Point2> base = bases();
-  std::string working;  // an excavator out of its initial pose
+  std::vector<site::MachineSituation> situations;
   for (const site::Machine& m : site_.machines) {
-    if (m.type == site::MachineType::kExcavator && !in_initial_pose(m)) working = m.id;
-  }
-  for (const site::Place& p : site_.places) {
-    std::vector<std::string> inside;
-    for (const site::Machine& m : site_.machines) {
-      if (site::point_in_polygon(p.zone, base[m.id])) inside.push_back(m.id);
-    }
-    if (site_.is_exclusive(p)) {
-      std::string who;
-      for (const std::string& m : inside) who += (who.empty() ? "" : " and ") + m;
-      report(inside.size() > 1, "exclusive:" + p.name, "exclusive_place",
-             who + " are in " + p.name + " at once");
-    }
-    if (p.kind != site::PlaceKind::kLoadingSite || !site_.safety.truck_moves_need_initial_pose)
-      continue;
-    for (const std::string& id : inside) {
-      const site::Machine* m = site_.find_machine(id);
-      const bool moved =
-          std::hypot(base[id].x - last_base_[id].x, base[id].y - last_base_[id].y) > kMoved;
-      report(m->type == site::MachineType::kDumpTruck && moved && !working.empty(), "moving:" + id,
-             "truck_moved_near_working_excavator",
-             id + " drove in " + p.name + " while " + working + " was out of its initial pose");
+    site::MachineSituation& at = situations.emplace_back();
+    at.machine = &m;
+    at.in_initial_pose = m.type != site::MachineType::kExcavator || in_initial_pose(m);
+    const site::Point2 xy = base[m.id];
+    const bool moved = std::hypot(xy.x - last_base_[m.id].x, xy.y - last_base_[m.id].y) > kMoved;
+    for (const site::Place& p : site_.places) {
+      if (!site::point_in_polygon(p.zone, xy)) continue;
+      at.occupies.push_back(&p);
+      if (moved && at.drive == site::Drive::kNone) {
+        at.drive = site::Drive::kWithin;
+        at.drive_place = &p;
+      } else if (!moved && !at.stopped_short_in && !at_a_stop(m, p, xy)) {
+        at.stopped_short_in = &p;
+      }
     }
   }
+  std::set<std::string> now;
+  for (site::SafetyFinding& f : site::check_safety(site_, situations)) {
+    if (!ongoing_.count(f.key))
+      violations_.push_back({world_.time(), f.rule, std::move(f.message)});
+    now.insert(f.key);
+  }
+  ongoing_ = std::move(now);
   last_base_ = std::move(base);
 }
 

@@ -1,10 +1,13 @@
 #pragma once
-// Synchronization rules checked on the twin's measured state while a plan runs: what
-// the verifier proves about the plan, observed on the machines themselves. A flag
-// protocol the trees do not keep shows here even when every tree succeeds.
+// The site's safety rules checked on the twin's measured state while a plan runs: the
+// same rules (site/safety_check.hpp) the verifier proves about the plan, observed on
+// the machines themselves. A flag protocol the trees do not keep shows here even when
+// every tree succeeds.
 
 #include <map>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "site/site.hpp"
@@ -17,7 +20,7 @@ namespace tandem::rehearsal {
 
 struct Violation {
   double time = 0;
-  std::string kind;  ///< "exclusive_place", "truck_moved_near_working_excavator"
+  std::string kind;  ///< a site::SafetyFinding rule: "exclusive_place", ...
   std::string detail;
 };
 
@@ -31,15 +34,19 @@ class SafetyMonitor {
   [[nodiscard]] const std::vector<Violation>& violations() const { return violations_; }
 
  private:
-  void report(bool now, const std::string& key, const std::string& kind, const std::string& detail);
   [[nodiscard]] bool in_initial_pose(const site::Machine& excavator) const;
   [[nodiscard]] std::map<std::string, site::Point2> bases() const;
+  /// Whether `m` stands within reach of where some move of its ends in `place` (or of
+  /// its initial pose there): a truck stopped anywhere else in a zone stopped short.
+  [[nodiscard]] bool at_a_stop(const site::Machine& m, const site::Place& place,
+                               site::Point2 at) const;
 
   const site::Site& site_;
   twin::World& world_;  // read only; its machines are reached through the non-const API
   std::map<std::string, site::JointPose> initial_pose_;  ///< per excavator with the role
+  std::map<std::string, std::vector<std::pair<std::string, site::Point2>>> stops_;  ///< place, xy
   std::map<std::string, site::Point2> last_base_;
-  std::map<std::string, bool> ongoing_;
+  std::set<std::string> ongoing_;  ///< keys of the findings that hold now
   std::vector<Violation> violations_;
 };
 

@@ -13,6 +13,8 @@ class NodeRegistry;
 
 namespace tandem::executor::ros2tms {
 
+struct ConditionalExpression;  // executor/ros2tms/conditional_expression.hpp
+
 /// BlackboardValueReaderMongo(mongo_record_name, mongo_param_name, output_port):
 /// copies the flag into the local key named by output_port. Returns at once:
 /// SUCCESS, or FAILURE when the flag does not exist.
@@ -41,13 +43,11 @@ class ConditionalExpressionNode final : public TreeNode {
   explicit ConditionalExpressionNode(NodeConfig config);
   ~ConditionalExpressionNode() override;
 
-  struct Expr;
-
  protected:
   NodeStatus tick() override;
 
  private:
-  std::unique_ptr<Expr> expr_;
+  std::unique_ptr<ConditionalExpression> expr_;
 };
 
 /// KeepRunningUntilFlgup(key): re-runs the child each time it completes until the

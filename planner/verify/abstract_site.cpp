@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "planner/sequence/action_sequence_printer.hpp"
+#include "site/safety_check.hpp"
 
 namespace tandem::planner::internal {
 
@@ -339,38 +340,30 @@ void AbstractSite::release(State& s, const ModelStep& step, const std::string& w
   }
 }
 
+// The abstract state as the site's safety rules see it (site/safety_check.hpp), so the
+// verifier proves exactly what the rehearsal's monitor checks. A move under way claims
+// its destination at once; a truck's move is a drive into (or out of) the loading
+// zone at either end while it runs, and a halted one stops it short inside the zone
+// it is in.
 void AbstractSite::check_state(const State& s, std::vector<std::string>& found) const {
-  const site::SafetyRules& rules = site_.safety;
-  bool all_initial = true;
-  for (std::size_t m = 0; m < s.machines.size(); ++m) {
-    if (site_.machines[m].type == site::MachineType::kExcavator && !s.machines[m].initial_pose)
-      all_initial = false;
-  }
-  std::map<int, std::vector<std::string>> inside;  // exclusive place -> machines there or entering
+  std::vector<site::MachineSituation> situations;
   for (std::size_t m = 0; m < s.machines.size(); ++m) {
     const MachineState& ms = s.machines[m];
-    if (is_truck(m) && rules.truck_moves_need_initial_pose && ms.dest != kNowhere && !all_initial) {
-      if (ms.phase == 1 && (is_loading(ms.place) || is_loading(ms.dest))) {
-        found.push_back(machine_ids_[m] +
-                        (is_loading(ms.dest)
-                             ? " enters " + place_names_[static_cast<std::size_t>(ms.dest)]
-                             : " leaves " + place_names_[static_cast<std::size_t>(ms.place)]) +
-                        " while the excavator is not in its initial pose");
-      } else if (ms.phase == 0 && is_loading(zone_of(ms))) {
-        found.push_back(machine_ids_[m] + " is stopped in " +
-                        place_names_[static_cast<std::size_t>(zone_of(ms))] +
-                        " short of its stop while the excavator is not in its initial pose");
-      }
-    }
-    const int there = ms.dest != kNowhere ? ms.dest : ms.place;
-    if (is_exclusive(there)) inside[there].push_back(machine_ids_[m]);
-  }
-  for (const auto& [at, machines] : inside) {
-    if (machines.size() > 1) {
-      found.push_back(machines[0] + " and " + machines[1] + " are in " +
-                      place_names_[static_cast<std::size_t>(at)] + " at once");
+    site::MachineSituation& at = situations.emplace_back();
+    at.machine = &site_.machines[m];
+    at.in_initial_pose = site_.machines[m].type != site::MachineType::kExcavator || ms.initial_pose;
+    if (const site::Place* there = place(ms.dest != kNowhere ? ms.dest : ms.place))
+      at.occupies.push_back(there);
+    if (ms.dest == kNowhere) continue;
+    if (ms.phase == 1 && (is_loading(ms.place) || is_loading(ms.dest))) {
+      at.drive = is_loading(ms.dest) ? site::Drive::kEntering : site::Drive::kLeaving;
+      at.drive_place = place(is_loading(ms.dest) ? ms.dest : ms.place);
+    } else if (ms.phase == 0) {
+      at.stopped_short_in = place(zone_of(ms));
     }
   }
+  for (site::SafetyFinding& f : site::check_safety(site_, situations))
+    found.push_back(std::move(f.message));
 }
 
 std::string AbstractSite::describe(const State& before, const State& after, const Event& e) const {

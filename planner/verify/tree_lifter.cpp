@@ -1,6 +1,7 @@
 #include "planner/verify/tree_lifter.hpp"
 
 #include <algorithm>
+#include <map>
 #include <set>
 #include <string_view>
 
@@ -8,7 +9,7 @@
 
 #include "executor/nodes/machine_action_node.hpp"
 #include "executor/xml_loader.hpp"
-#include "planner/sequence/action_sequence_parser.hpp"
+#include "planner/verify/gate_expression.hpp"
 
 namespace tandem::planner {
 namespace {
@@ -38,11 +39,14 @@ std::string_view tag(const XMLElement& e) {
   return generic && id != nullptr ? id : name;
 }
 
-// The gate expression of a ConditionalExpression, read with the Action Sequence grammar.
-std::optional<FlagExpr> parse_condition(const std::string& text) {
-  ParseResult r = parse_action_sequence("1. lifted(gate) depends_on " + text + "\n", "");
-  if (!r.sequence || r.sequence->steps.size() != 1) return std::nullopt;
-  return r.sequence->steps[0].depends_on;
+// The gate's readers below `e`: local key -> the global flag copied into it.
+void collect_readers(const XMLElement& e, std::map<std::string, std::string>& out) {
+  for (const XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement()) {
+    const char* key = c->Attribute("output_port");
+    const char* flag = c->Attribute("mongo_param_name");
+    if (key && flag) out[key] = flag;
+    collect_readers(*c, out);
+  }
 }
 
 const XMLElement* find_condition(const XMLElement& e) {
@@ -140,11 +144,20 @@ class Lifter {
       close(blocks);
       Block gated;
       gated.line = e.GetLineNum();
-      const char* text =
-          find_condition(*e.FirstChildElement())->Attribute("conditional_expression");
-      gated.gate = parse_condition(text ? text : "");
-      if (!gated.gate)
-        error(e.GetLineNum(), std::string("cannot read the gate '") + (text ? text : "") + "'");
+      const XMLElement& retry = *e.FirstChildElement();
+      const XMLElement& condition = *find_condition(retry);
+      std::map<std::string, std::string> readers;
+      collect_readers(retry, readers);
+      const char* text = condition.Attribute("conditional_expression");
+      auto gate = internal::gate_expression(text ? text : "", readers);
+      if (auto* expr = std::get_if<FlagExpr>(&gate)) {
+        gated.gate = std::move(*expr);
+      } else {
+        error(condition.GetLineNum(), "cannot model the gate '" + std::string(text ? text : "") +
+                                          "' at " + path_of(condition) + ": " +
+                                          std::get<std::string>(gate) +
+                                          "; no verdict on this tree");
+      }
       open_ = &gated;
       for (const XMLElement* c = e.FirstChildElement()->NextSiblingElement(); c;
            c = c->NextSiblingElement()) {

@@ -44,7 +44,7 @@ TEST(SafetyMonitor, ATruckDrivingInWhileTheExcavatorDigsIsAViolation) {
   ASSERT_EQ(monitor.violations().size(), 1u) << "reported once, when it starts";
   EXPECT_EQ(monitor.violations()[0].kind, "truck_moved_near_working_excavator");
   EXPECT_EQ(monitor.violations()[0].detail,
-            "dump_truck drove in loading_site while excavator was out of its initial pose");
+            "dump_truck drives in loading_site while excavator is out of its initial pose");
 }
 
 TEST(SafetyMonitor, TheSameDriveWithTheExcavatorInItsInitialPoseIsNone) {

@@ -124,7 +124,7 @@ TEST(ModelChecker, TheTreesDialectDecidesWhatAFalsifiedGateDoes) {
   EXPECT_THAT(messages(v3, Finding::Kind::kSafety),
               ::testing::Not(HasSubstr("stopped in loading_site")));
   EXPECT_THAT(messages(v3, Finding::Kind::kSafety),
-              HasSubstr("dump_truck enters loading_site while the excavator is not in its initial "
+              HasSubstr("dump_truck enters loading_site while excavator is out of its initial "
                         "pose"));
   EXPECT_FALSE(v3.ok());
   EXPECT_FALSE(v4.ok());
@@ -161,7 +161,7 @@ TEST(ModelChecker, TruckLeavingDuringLoadingIsUnsafeWithTheShortestCounterExampl
   ASSERT_FALSE(s.empty());
   const Finding* leaves = nullptr;
   for (const Finding* f : s) {
-    if (f->message.find("leaves loading_site while the excavator is not in its initial pose") !=
+    if (f->message.find("leaves loading_site while excavator is out of its initial pose") !=
         std::string::npos)
       leaves = f;
   }

@@ -40,13 +40,13 @@ TEST(Normalize, KeepsTheArrivalFlagSensingSeesTooEarlyAndTheSafetyFlag) {
   std::map<std::string, std::string> kept(r.kept.begin(), r.kept.end());
   ASSERT_EQ(kept.size(), 2u);
   EXPECT_THAT(kept["EXCAVATOR_INITIAL_POSE_FLG"],
-              HasSubstr("enters loading_site while the excavator is not in its initial pose"));
+              HasSubstr("enters loading_site while excavator is out of its initial pose"));
   // Without it the excavator starts work while the truck still drives in.
   EXPECT_THAT(
       kept["DUMPTRUCK_AT_LOADING_SITE_FLG"],
       ::testing::AnyOf(HasSubstr("releases soil toward dump_truck, which has not stopped at its "
                                  "loading pose"),
-                       HasSubstr("dump_truck enters loading_site while the excavator is not in its "
+                       HasSubstr("dump_truck enters loading_site while excavator is out of its "
                                  "initial pose")));
   EXPECT_EQ(r.sequence.flags.size(), 2u);
 }

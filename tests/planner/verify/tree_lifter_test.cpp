@@ -126,7 +126,40 @@ TEST(TreeLifter, BrokenTreesAreDiagnosticsWithFileAndLine) {
         "subtask_name='st_mst110cr_follow_waypoints'/></ReactiveSequence></BehaviorTree></root>"}},
       site, d);
   ASSERT_FALSE(d.empty());
-  EXPECT_THAT(d[0].message, HasSubstr("cannot read the gate 'A == == true'"));
+  EXPECT_THAT(d[0].message, HasSubstr("cannot model the gate 'A == == true' at "
+                                      "T/ReactiveSequence/RetryUntilSuccessful/Sequence/"
+                                      "ConditionalExpression: it does not parse"));
+}
+
+// The gate is read as the executor evaluates it: its local keys are the readers'
+// output ports, so a reader that renames the flag still gates on the flag.
+TEST(TreeLifter, GateKeysAreTheReadersOutputPorts) {
+  const site::Site& site = site_file("assets/sites/paper_site.json");
+  const auto tree = [](const std::string& condition) {
+    return "<root main_tree_to_execute='T'><BehaviorTree ID='T'><ReactiveSequence>"
+           "<RetryUntilSuccessful num_attempts='-1'><Sequence>"
+           "<Action ID='BlackboardValueReaderMongo' mongo_param_name='SENSING_LOADED_FLG' "
+           "mongo_record_name='GLOBAL_BLACKBOARD' output_port='loaded'/>"
+           "<Action ID='ConditionalExpression' conditional_expression='" +
+           condition +
+           "'/></Sequence></RetryUntilSuccessful>"
+           "<Action ID='LeafNodeMst110cr' model_name='mst110cr_2' record_name='LOAD_PATH' "
+           "subtask_name='st_mst110cr_follow_waypoints'/></ReactiveSequence></BehaviorTree>"
+           "</root>";
+  };
+  std::vector<common::Diagnostic> d;
+  const PlanModel model = lift_trees({{"t.xml", tree("loaded == True")}}, site, d);
+  ASSERT_TRUE(d.empty()) << d[0].message;
+  ASSERT_EQ(model.steps.size(), 1u);
+  ASSERT_TRUE(model.steps[0].gate);
+  EXPECT_EQ(model.steps[0].gate->flag, "SENSING_LOADED_FLG");
+  EXPECT_EQ(model.steps[0].gate->value, common::FlagValue{true});
+
+  // The flag's own name is not a key of this tree: the executor reads it as "".
+  (void)lift_trees({{"t.xml", tree("SENSING_LOADED_FLG == true")}}, site, d);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_THAT(d[0].message, HasSubstr("it reads local key 'SENSING_LOADED_FLG', which no "
+                                      "reader in the gate fills; no verdict"));
 }
 
 // A node the model cannot follow gets no verdict: the lifter names it and where it is,
