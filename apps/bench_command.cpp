@@ -154,7 +154,8 @@ int run_mutants(const BenchOptions& o, const std::vector<std::filesystem::path>&
     return kUsage;
   }
   std::cout << md << "\nwrote " << (out / "mutants.md").string() << "\n";
-  return table.verified_unsafe == 0 && lost.empty() ? kOk : kFindings;
+  return table.verified_unsafe == 0 && table.normalize_worse.empty() && lost.empty() ? kOk
+                                                                                     : kFindings;
 }
 
 int run(const BenchOptions& o) {

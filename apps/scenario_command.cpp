@@ -33,7 +33,7 @@ int run_mutant_campaign(const ScenarioOptions& o, const rehearsal::Scenario& sce
   const std::vector<rehearsal::MutantOutcome> outcomes =
       rehearsal::run_mutants(scenario, site, o.sweep, o.limit);
   const rehearsal::CampaignTable table = rehearsal::tabulate(outcomes);
-  std::cout << scenario.id << ": " << outcomes.size() << " mutants\n\n" << table.to_markdown();
+  std::cout << scenario.id << ": " << outcomes.size() << " plans\n\n" << table.to_markdown();
   if (!o.out.empty()) {
     nlohmann::json list = nlohmann::json::array();
     for (const rehearsal::MutantOutcome& m : outcomes) list.push_back(m.to_json());
@@ -50,7 +50,7 @@ int run_mutant_campaign(const ScenarioOptions& o, const rehearsal::Scenario& sce
     }
     std::cout << "wrote " << file.string() << "\n";
   }
-  return table.verified_unsafe == 0 ? kOk : kFindings;
+  return table.verified_unsafe == 0 && table.normalize_worse.empty() ? kOk : kFindings;
 }
 
 void print_outcome(std::ostream& out, const rehearsal::ScenarioOutcome& o) {

@@ -1,8 +1,11 @@
 #include "rehearsal/mutant_campaign.hpp"
 
+#include <map>
+
 #include "planner/plan_pipeline.hpp"
 #include "planner/sequence/action_sequence_parser.hpp"
 #include "planner/verify/mutants.hpp"
+#include "planner/verify/normalize.hpp"
 
 namespace tandem::rehearsal {
 namespace {
@@ -66,6 +69,16 @@ std::vector<MutantOutcome> run_mutants(const Scenario& s, const site::Site& site
   const planner::ParseResult parsed =
       planner::parse_action_sequence(plan.sequence_text, "action_sequence.txt");
   if (!parsed.sequence) return out;
+  out.push_back(try_mutant(s, site, {"the plan as written", *parsed.sequence}, runs));
+  out.back().role = "plan";
+  const planner::NormalizeResult normalized = planner::normalize_sequence(*parsed.sequence, site);
+  if (normalized.ok && !normalized.removed.empty()) {
+    std::string drops;
+    for (const std::string& f : normalized.removed) drops += (drops.empty() ? "" : ", ") + f;
+    out.push_back(
+        try_mutant(s, site, {"normalized (drops " + drops + ")", normalized.sequence}, runs));
+    out.back().role = "normalized";
+  }
   const std::vector<planner::Mutant> mutants = planner::mutants_of(*parsed.sequence);
   for (std::size_t i = 0; i < mutants.size(); ++i) {
     if (limit > 0 && static_cast<int>(i) >= limit) break;
@@ -76,6 +89,7 @@ std::vector<MutantOutcome> run_mutants(const Scenario& s, const site::Site& site
 
 nlohmann::json MutantOutcome::to_json() const {
   return {{"scenario", scenario},
+          {"role", role},
           {"mutant", description},
           {"compiled", compiled},
           {"verified", verified},
@@ -93,6 +107,7 @@ MutantOutcome mutant_from_json(const nlohmann::json& j) {
   MutantOutcome m;
   m.scenario = j.value("scenario", "");
   m.description = j.value("mutant", "");
+  m.role = j.value("role", "mutant");
   m.compiled = j.value("compiled", false);
   m.verified = j.value("verified", false);
   m.refusal = j.value("refusal", "");
@@ -108,7 +123,22 @@ MutantOutcome mutant_from_json(const nlohmann::json& j) {
 
 CampaignTable tabulate(const std::vector<MutantOutcome>& outcomes) {
   CampaignTable t;
+  std::map<std::string, const MutantOutcome*> plans;
   for (const MutantOutcome& m : outcomes) {
+    if (m.role == "plan") plans[m.scenario] = &m;
+  }
+  for (const MutantOutcome& m : outcomes) {
+    if (m.role == "normalized" && plans.count(m.scenario)) {
+      const MutantOutcome& plan = *plans[m.scenario];
+      ++t.normalize_compared;
+      if (m.run_successes < plan.run_successes || (plan.verified && !m.verified)) {
+        t.normalize_worse.push_back(
+            m.scenario + ": " + m.description + " met the criteria in " +
+            std::to_string(m.run_successes) + " of " + std::to_string(m.runs) +
+            " runs, the plan in " + std::to_string(plan.run_successes) + " of " +
+            std::to_string(plan.runs) + (m.verified ? "" : "; it does not verify: " + m.refusal));
+      }
+    }
     t.rehearsals += m.runs;
     if (!m.compiled) {
       ++t.not_compiled;
@@ -134,8 +164,14 @@ std::string CampaignTable::to_markdown() const {
         " |\n";
   md += "| refused | " + std::to_string(refused_fine) + " | " + std::to_string(refused_unsafe) +
         " |\n";
-  md += "\n" + std::to_string(mutants) + " mutants rehearsed in " + std::to_string(rehearsals) +
-        " runs; " + std::to_string(not_compiled) + " more refused before any tree was compiled.\n";
+  md += "\n" + std::to_string(mutants) +
+        " plans (each scenario's own, its normalized form, its mutants) rehearsed in " +
+        std::to_string(rehearsals) + " runs; " + std::to_string(not_compiled) +
+        " more refused before any tree was compiled.\n";
+  md += "\nNormalized plans rehearsed worse than their input (must be none; " +
+        std::to_string(normalize_compared) + " compared):\n\n";
+  if (normalize_worse.empty()) md += "- none\n";
+  for (const std::string& w : normalize_worse) md += "- " + w + "\n";
   md += "\nVerified but unsafe on the twin (must be none):\n\n";
   if (verified_but_unsafe.empty()) md += "- none\n";
   for (const MutantOutcome& m : verified_but_unsafe) {
@@ -153,10 +189,16 @@ nlohmann::json CampaignTable::to_json() const {
   nlohmann::json bad = nlohmann::json::array(), costly = nlohmann::json::array();
   for (const MutantOutcome& m : verified_but_unsafe) bad.push_back(m.to_json());
   for (const MutantOutcome& m : refused_but_fine) costly.push_back(m.to_json());
-  return {{"verified_fine", verified_fine},   {"verified_unsafe", verified_unsafe},
-          {"refused_unsafe", refused_unsafe}, {"refused_fine", refused_fine},
-          {"not_compiled", not_compiled},     {"rehearsals", rehearsals},
-          {"verified_but_unsafe", bad},       {"refused_but_fine", costly}};
+  return {{"verified_fine", verified_fine},
+          {"verified_unsafe", verified_unsafe},
+          {"refused_unsafe", refused_unsafe},
+          {"refused_fine", refused_fine},
+          {"not_compiled", not_compiled},
+          {"rehearsals", rehearsals},
+          {"verified_but_unsafe", bad},
+          {"refused_but_fine", costly},
+          {"normalize_compared", normalize_compared},
+          {"normalize_worse", normalize_worse}};
 }
 
 }  // namespace tandem::rehearsal

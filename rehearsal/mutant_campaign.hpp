@@ -16,6 +16,9 @@ namespace tandem::rehearsal {
 
 struct MutantOutcome {
   std::string scenario, description;
+  /// "plan" (the scenario's plan as written), "normalized" (it with every flag the
+  /// verifier proves redundant dropped) or "mutant".
+  std::string role = "mutant";
   bool compiled = false;  ///< the pipeline compiled trees for it
   bool verified = false;  ///< the verifier found no error
   std::string refusal;    ///< the first error the checker, compiler or verifier found
@@ -29,8 +32,9 @@ struct MutantOutcome {
   [[nodiscard]] nlohmann::json to_json() const;
 };
 
-/// Every mutant of the scenario's plan, each verified and rehearsed `runs` times (the
-/// nominal run, then varied ones); `limit` > 0 takes only the first `limit` mutants.
+/// The scenario's plan, its normalized form (when normalize drops a flag) and every
+/// mutant of the plan, each verified and rehearsed `runs` times (the nominal run, then
+/// varied ones); `limit` > 0 takes only the first `limit` mutants.
 [[nodiscard]] std::vector<MutantOutcome> run_mutants(const Scenario& scenario,
                                                      const site::Site& site, int runs,
                                                      int limit = 0);
@@ -41,6 +45,10 @@ struct CampaignTable {
   int not_compiled = 0;  ///< refused before any tree existed: nothing to rehearse
   int rehearsals = 0;
   std::vector<MutantOutcome> verified_but_unsafe, refused_but_fine;
+  /// Scenarios whose normalized plan was rehearsed beside the plan, and those where it
+  /// met the criteria in fewer runs ("normalize must never make a plan worse").
+  int normalize_compared = 0;
+  std::vector<std::string> normalize_worse;
 
   [[nodiscard]] std::string to_markdown() const;
   [[nodiscard]] nlohmann::json to_json() const;

@@ -10,7 +10,8 @@ namespace tandem::planner::internal {
 std::string State::key() const {
   std::string k;
   for (const MachineState& m : machines) {
-    for (int v : {m.place, m.dest, m.leg, int(m.initial_pose), m.loads, m.pc, m.phase})
+    for (int v :
+         {m.place, m.dest, m.leg, int(m.initial_pose), m.loads, m.pc, m.phase, int(m.failed)})
       k.append(reinterpret_cast<const char*>(&v), sizeof v);
   }
   for (int v : soil) k.append(reinterpret_cast<const char*>(&v), sizeof v);
@@ -21,8 +22,9 @@ std::string State::key() const {
   return k;
 }
 
-AbstractSite::AbstractSite(const PlanModel& model, const site::Site& site, int max_loads)
-    : model_(model), site_(site), max_loads_(max_loads) {
+AbstractSite::AbstractSite(const PlanModel& model, const site::Site& site, int max_loads,
+                           bool failures)
+    : model_(model), site_(site), max_loads_(max_loads), failures_(failures) {
   for (const site::Machine& m : site.machines) machine_ids_.push_back(m.id);
   steps_of_.resize(machine_ids_.size());
   for (std::size_t i = 0; i < model.steps.size(); ++i) {
@@ -210,6 +212,8 @@ std::vector<Event> AbstractSite::enabled(const State& s) const {
       out.push_back({EventKind::kEnd, i});
     }
     if (halts) out.push_back({EventKind::kHalt, i});
+    if (failures_ && ms.phase == 1 && step->skill != ModelSkill::kOther)
+      out.push_back({EventKind::kFail, i});
   }
   for (std::size_t f = 0; f < flag_names_.size(); ++f) {
     const auto v = sensed(s, f);
@@ -295,6 +299,13 @@ State AbstractSite::apply(const State& from, const Event& e,
     case EventKind::kHalt:
       // The machine stops where it is; its step starts over once the gate holds.
       ms.phase = 0;
+      break;
+    case EventKind::kFail:
+      // Stopped where it is (a move keeps its destination: stopped short of it); the
+      // tree is over, with none of its later writes.
+      ms.phase = 0;
+      ms.failed = true;
+      ms.pc = static_cast<int>(steps_of_[m].size());
       break;
     case EventKind::kSense:
       break;
@@ -397,6 +408,9 @@ std::string AbstractSite::describe(const State& before, const State& after, cons
       break;
     case EventKind::kHalt:
       out = "is halted in";
+      break;
+    case EventKind::kFail:
+      out = "fails (its command fails; it stops and its tree ends) in";
       break;
     case EventKind::kSense:
       break;

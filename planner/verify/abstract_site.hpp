@@ -10,7 +10,9 @@
 // at a later event of its own, so trees may read it stale for a while. A reactive gate
 // that turns false under a running step halts it (4.x: the machine stops where it is
 // and the step starts over once the gate holds) or holds back its end (3.8: the
-// machine goes on and the tree waits).
+// machine goes on and the tree waits). A machine's command can fail while it runs: the
+// machine stops where it is and its tree, which has no failure handling the model
+// follows, ends; what the other trees then do to it is explored like anything else.
 
 #include <cstddef>
 #include <map>
@@ -35,6 +37,7 @@ struct MachineState {
   int loads = -1;             ///< bucket loads in a truck's bed; -1 unknown (not known empty)
   int pc = 0;                 ///< index into the machine's own steps
   int phase = 0;              ///< 0 idle (or halted), 1 running, 2 had its effect
+  bool failed = false;        ///< its command failed: it stands where it stopped, its tree ended
 };
 
 struct State {
@@ -54,6 +57,7 @@ enum class EventKind {
   kEnd,    ///< the tree sees the step done and writes its on_done flags
   kHalt,   ///< a reactive gate turned false: the step is halted (4.x)
   kSense,  ///< sensing reports a flag's new value
+  kFail,   ///< the running step's command fails: the machine stops, its tree fails
 };
 
 struct Event {
@@ -63,8 +67,9 @@ struct Event {
 
 class AbstractSite {
  public:
-  /// Loads in a bed or delivered to a place are counted up to `max_loads`.
-  AbstractSite(const PlanModel& model, const site::Site& site, int max_loads);
+  /// Loads in a bed or delivered to a place are counted up to `max_loads`; `failures`:
+  /// a running command may fail (kFail events).
+  AbstractSite(const PlanModel& model, const site::Site& site, int max_loads, bool failures);
 
   /// Sensing has settled at the start: its flags read what it sees.
   [[nodiscard]] State initial_state() const;
@@ -125,6 +130,7 @@ class AbstractSite {
   const PlanModel& model_;
   const site::Site& site_;
   int max_loads_;
+  bool failures_;
   std::vector<std::string> machine_ids_, place_names_, flag_names_;
   std::vector<common::FlagValue> initial_flags_;
   std::vector<const site::DefaultFlag*> rules_;  ///< per flag: its sensing rule's flag, or null

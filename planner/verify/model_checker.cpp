@@ -23,7 +23,7 @@ class Checker {
  public:
   Checker(const PlanModel& model, const site::Site& site, const VerifyOptions& options)
       : model_(model),
-        abstract_(model, site, options.max_loads),
+        abstract_(model, site, options.max_loads, options.explore_failures),
         options_(options),
         machine_ids_(abstract_.machine_ids()),
         flag_names_(abstract_.flag_names()),
@@ -87,7 +87,8 @@ void Checker::report(Finding::Kind kind, bool error, const std::string& message,
 void Checker::check_gates(std::size_t i, const State& s, const Event& e, const State& n,
                           const ModelStep& step) {
   const std::size_t m = static_cast<std::size_t>(e.index);
-  const bool still_running = e.kind != EventKind::kEnd && e.kind != EventKind::kHalt;
+  const bool still_running =
+      e.kind != EventKind::kEnd && e.kind != EventKind::kHalt && e.kind != EventKind::kFail;
   if (still_running && step.gate && step.reactive_gate && abstract_.gate_holds_settled(s, step) &&
       !abstract_.gate_holds_settled(n, step)) {
     report(Finding::Kind::kRace, true,
@@ -168,9 +169,12 @@ VerifyReport Checker::run() {
       }
     }
     const std::vector<Event> events = abstract_.enabled(s);
-    bool unfinished = false;
-    for (std::size_t m = 0; m < s.machines.size(); ++m)
+    // After a command failed the plan is over: the others waiting is expected.
+    bool unfinished = false, failed = false;
+    for (std::size_t m = 0; m < s.machines.size(); ++m) {
       unfinished = unfinished || abstract_.current(s, m) != nullptr;
+      failed = failed || s.machines[m].failed;
+    }
     for (const Event& e : events) {
       std::vector<std::string> found;
       const State n = abstract_.apply(s, e, found);
@@ -188,7 +192,7 @@ VerifyReport Checker::run() {
         parent_.push_back({i, e});
       }
     }
-    if (events.empty() && unfinished)
+    if (events.empty() && unfinished && !failed)
       report(Finding::Kind::kDeadlock, true, "deadlock: " + abstract_.waiting(s), trace(i));
   }
   report_.states = states_.size();

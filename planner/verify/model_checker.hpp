@@ -42,6 +42,9 @@ struct VerifyOptions {
   /// A flag is reported redundant only when the model without it verifies too (one
   /// more search per candidate).
   bool confirm_redundant = true;
+  /// Any running command may fail: the machine stops where it is and its tree ends.
+  /// What follows is checked for safety; that the others then wait is no deadlock.
+  bool explore_failures = true;
 };
 
 struct VerifyReport {

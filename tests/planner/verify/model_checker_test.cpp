@@ -22,7 +22,8 @@ const site::Site& paper_site() {
 }
 
 VerifyReport verify_text(const std::string& text, const site::Site& site = paper_site(),
-                         GateSemantics semantics = GateSemantics::kHalt) {
+                         GateSemantics semantics = GateSemantics::kHalt,
+                         const VerifyOptions& options = {}) {
   ParseResult parsed = parse_action_sequence(text, "plan.txt");
   EXPECT_TRUE(parsed.sequence);
   PlanCheck check = check_plan(*parsed.sequence, site, "plan.txt");
@@ -33,7 +34,7 @@ VerifyReport verify_text(const std::string& text, const site::Site& site = paper
   const PlanModel model =
       model_of_plan(check.explicit_sequence, site, "plan.txt", diagnostics, semantics);
   EXPECT_TRUE(diagnostics.empty());
-  return verify_model(model, site);
+  return verify_model(model, site, options);
 }
 
 std::vector<const Finding*> of_kind(const VerifyReport& r, Finding::Kind kind) {
@@ -119,7 +120,10 @@ TEST(ModelChecker, TheTreesDialectDecidesWhatAFalsifiedGateDoes) {
   EXPECT_THAT(messages(v4, Finding::Kind::kInterference), HasSubstr("halts dump_truck mid-motion"));
   EXPECT_THAT(messages(v4, Finding::Kind::kSafety),
               HasSubstr("dump_truck is stopped in loading_site short of its stop"));
-  const VerifyReport v3 = verify_text(plan, paper_site(), GateSemantics::kBlock);
+  // Under 3.8 nothing halts: only a failed command leaves the truck stopped short.
+  VerifyOptions no_failures;
+  no_failures.explore_failures = false;
+  const VerifyReport v3 = verify_text(plan, paper_site(), GateSemantics::kBlock, no_failures);
   EXPECT_THAT(messages(v3, Finding::Kind::kInterference), ::testing::Not(HasSubstr("E ")));
   EXPECT_THAT(messages(v3, Finding::Kind::kSafety),
               ::testing::Not(HasSubstr("stopped in loading_site")));
@@ -128,6 +132,42 @@ TEST(ModelChecker, TheTreesDialectDecidesWhatAFalsifiedGateDoes) {
                         "pose"));
   EXPECT_FALSE(v3.ok());
   EXPECT_FALSE(v4.ok());
+}
+
+// A command can fail: the machine stops where it is and its tree ends. The others
+// waiting after that is no deadlock, but what they do to the stopped machine is
+// checked: an excavator that starts on sensing alone digs over a truck whose drive in
+// failed short of its stop.
+TEST(ModelChecker, AFailedCommandStopsItsMachineAndWhatFollowsIsChecked) {
+  const std::string safe =
+      "1. initial_pose(excavator)\n"
+      "2. move(dump_truck, loading_site) depends_on EXCAVATOR_INITIAL_POSE_FLG==true\n"
+      "3. excavate_and_release(excavator, mound, dump_truck) depends_on "
+      "DUMPTRUCK_AT_LOADING_SITE_FLG==true and SENSING_ARRIVAL_FLG==true\n\n" +
+      std::string(kFlags);
+  VerifyOptions no_failures;
+  no_failures.explore_failures = false;
+  const VerifyReport with = verify_text(safe, paper_site(), GateSemantics::kBlock);
+  const VerifyReport without = verify_text(safe, paper_site(), GateSemantics::kBlock, no_failures);
+  EXPECT_TRUE(with.ok());
+  EXPECT_TRUE(without.ok());
+  EXPECT_GT(with.states, without.states);
+
+  const std::string on_sensing_alone =
+      "1. initial_pose(excavator)\n"
+      "2. move(dump_truck, loading_site) depends_on EXCAVATOR_INITIAL_POSE_FLG==true\n"
+      "3. excavate_and_release(excavator, mound, dump_truck) depends_on "
+      "SENSING_ARRIVAL_FLG==true\n\n" +
+      std::string(kFlags);
+  const VerifyReport r = verify_text(on_sensing_alone, paper_site(), GateSemantics::kBlock);
+  bool after_failure = false;
+  for (const Finding* f : of_kind(r, Finding::Kind::kSafety)) {
+    if (f->message.find("stopped in loading_site short of its stop") == std::string::npos) continue;
+    for (const std::string& line : f->counter_example)
+      after_failure = after_failure || line.find("dump_truck fails") != std::string::npos;
+  }
+  EXPECT_TRUE(after_failure);
+  EXPECT_FALSE(r.ok());
 }
 
 TEST(ModelChecker, CircularWaitIsADeadlockNamingWhatEachMachineWaitsFor) {
