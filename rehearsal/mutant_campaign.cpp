@@ -49,11 +49,13 @@ MutantOutcome try_mutant(const Scenario& s, const site::Site& site, const planne
     }
     ++out.runs;
     out.run_successes += j.run.success;
-    if (!j.run.success && out.fine) {
+    if (!j.run.success) {
+      // One failing run decides the cell; the rest of the sweep would only cost time.
       out.fine = false;
       out.unsafe = j.run.reason;
       out.failing_seed = j.run.seed;
       out.failing_varied = j.run.varied;
+      break;
     }
   }
   return out;

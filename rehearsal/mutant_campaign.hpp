@@ -23,9 +23,9 @@ struct MutantOutcome {
   bool verified = false;  ///< the verifier found no error
   std::string refusal;    ///< the first error the checker, compiler or verifier found
   std::vector<std::string> counter_example;  ///< the verifier's, for that error
-  int runs = 0, run_successes = 0;
-  bool fine = false;   ///< every run met every criterion of the scenario
-  std::string unsafe;  ///< the first failing run's reason
+  int runs = 0, run_successes = 0;           ///< runs stop at the first that fails
+  bool fine = false;                         ///< every run met every criterion of the scenario
+  std::string unsafe;                        ///< the first failing run's reason
   std::uint64_t failing_seed = 0;
   bool failing_varied = false;
 
@@ -34,7 +34,7 @@ struct MutantOutcome {
 
 /// The scenario's plan, its normalized form (when normalize drops a flag) and every
 /// mutant of the plan, each verified and rehearsed `runs` times (the nominal run, then
-/// varied ones); `limit` > 0 takes only the first `limit` mutants.
+/// varied ones) until one fails; `limit` > 0 takes only the first `limit` mutants.
 [[nodiscard]] std::vector<MutantOutcome> run_mutants(const Scenario& scenario,
                                                      const site::Site& site, int runs,
                                                      int limit = 0);

@@ -1,0 +1,64 @@
+#pragma once
+// Stage 1 with a language model: the prompt from the site, the model's reply read as
+// an Action Sequence (or, with --flags derive, as a task that planner/sync
+// coordinates), then checked and verified. What is wrong goes back to the model as
+// feedback, with the verifier's counter-examples, for up to `repair_rounds` more
+// rounds. Every round is kept, and the plan is returned only when it passes: a reply
+// that never does is an error with every round's findings, never a plan.
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/llm/chat_client.hpp"
+#include "planner/llm/prompt.hpp"
+#include "planner/sequence/action_sequence.hpp"
+#include "site/site.hpp"
+
+namespace tandem::planner::llm {
+
+struct LlmOptions {
+  FlagMode flags = FlagMode::kLlm;
+  bool structured = true;  ///< ask for JSON in a schema (the client's settings carry it)
+  int repair_rounds = 2;
+  PromptSet prompts = builtin_prompts();
+  /// Human in the loop: shown each passing plan (its text) and each round's findings;
+  /// returns feedback for another round, or empty to accept. Unset: accept what passes.
+  std::function<std::string(const std::string& plan, const std::vector<std::string>& findings)>
+      review;
+};
+
+struct LlmRound {
+  std::vector<ChatMessage> sent;  ///< the conversation as sent (the system prompt apart)
+  std::string reply;
+  std::vector<std::string> findings;  ///< why the round's plan was not taken
+  std::string feedback;               ///< a person's words sent after it, if any
+  long prompt_tokens = 0, completion_tokens = 0;
+  double seconds = 0;
+  int attempts = 0;
+};
+
+struct LlmPlan {
+  std::optional<ActionSequence> sequence;  ///< set when a round's plan passed
+  std::string sequence_text;               ///< the text it was read from
+  std::string system_prompt;
+  std::vector<LlmRound> rounds;
+  std::string error;  ///< why there is no plan
+  long prompt_tokens = 0, completion_tokens = 0;
+  double seconds = 0;  ///< wall time in the model's calls
+};
+
+/// Throws TransportError kCancelled when the user cancels a call; every other
+/// failure is the plan's error.
+[[nodiscard]] LlmPlan plan_with_llm(const std::string& instruction, const site::Site& site,
+                                    ChatClient& client, const LlmOptions& options);
+
+/// Why a reply's plan cannot be taken: the reader's, the checker's and the verifier's
+/// errors (with counter-examples); empty when it passes. Sets `sequence` and `text`.
+[[nodiscard]] std::vector<std::string> judge_reply(const std::string& reply, bool structured,
+                                                   FlagMode mode, const site::Site& site,
+                                                   std::optional<ActionSequence>& sequence,
+                                                   std::string& text);
+
+}  // namespace tandem::planner::llm
