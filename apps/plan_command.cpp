@@ -1,6 +1,6 @@
-// tandem plan "INSTRUCTION" [--site SITE] -o DIR [--planner offline] [--dialect ...]
-// Stage 1 (offline planner) + check + stage 2 (compiler); writes action_sequence.txt,
-// bt/<machine>.xml and plan.json.
+// tandem plan "INSTRUCTION" [--site SITE] -o DIR [--planner offline|openai|anthropic|auto]
+// [--dialect ...]: stage 1 (apps/stage1.hpp) + check + stage 2 (compiler); writes
+// action_sequence.txt, bt/<machine>.xml and plan.json.
 
 #include <chrono>
 #include <filesystem>
@@ -16,9 +16,9 @@
 #include "apps/commands.hpp"
 #include "apps/diagnostics_output.hpp"
 #include "apps/files.hpp"
+#include "apps/stage1.hpp"
 #include "apps/verify_output.hpp"
 #include "common/file_io.hpp"
-#include "planner/offline/offline_planner.hpp"
 #include "planner/plan_pipeline.hpp"
 #include "planner/sequence/action_sequence_printer.hpp"
 #include "site/site_loader.hpp"
@@ -30,7 +30,7 @@ struct PlanOptions {
   std::string instruction;
   std::string site = "assets/sites/paper_site.json";
   std::string out_dir;
-  std::string planner = "offline";
+  Stage1Options stage1;
   std::string dialect = "btcpp4";
   bool verify = true;
 };
@@ -40,8 +40,12 @@ int run_plan(const PlanOptions& o) {
   site::SiteLoadResult site = site::load_site_file(o.site);
   print_diagnostics(std::cout, site.diagnostics);
   if (!site.site) return kFindings;
-  planner::OfflinePlan plan = planner::plan_offline(o.instruction, *site.site);
-  print_diagnostics(std::cout, plan.diagnostics);
+  Stage1Result plan = run_stage1(o.instruction, *site.site, o.stage1, std::cout);
+  if (!plan.usage_error.empty()) {
+    std::cout << "error: " << plan.usage_error << "\n";
+    return kUsage;
+  }
+  if (plan.cancelled) return 130;  // as a shell reports Ctrl-C
   if (!plan.sequence) return kFindings;
   planner::CompileOptions options;
   options.dialect =
@@ -69,13 +73,15 @@ int run_plan(const PlanOptions& o) {
   }
   nlohmann::json report = {{"instruction", o.instruction},
                            {"site", o.site},
-                           {"planner", o.planner},
+                           {"planner", plan.planner},
                            {"dialect", o.dialect},
                            {"steps", check.explicit_sequence.steps.size()},
                            {"flags", all_flags},
                            {"generated_flags", generated},
                            {"seconds", seconds},
-                           {"tokens", 0}};
+                           {"tokens", plan.tokens},
+                           {"llm_seconds", plan.llm_seconds}};
+  if (!plan.llm.is_null()) report["llm"] = plan.llm;
   nlohmann::json trees = nlohmann::json::array();
   int nodes = 0;
   for (const planner::CompiledTree& t : compiled.trees) {
@@ -128,6 +134,7 @@ Command add_run(CLI::App& app) {
   cmd->add_option("-o,--output", o->out_dir, "Directory for the plan files and result.json")
       ->capture_default_str();
   cmd->add_option("--seed", *seed, "Seed of the twin and sensing")->capture_default_str();
+  add_stage1_options(*cmd, o->stage1);
   o->out_dir = "out/run";
   return [o, seed, cmd]() {
     if (!cmd->parsed()) return -1;
@@ -147,9 +154,7 @@ Command add_plan(CLI::App& app) {
   cmd->add_option("instruction", o->instruction, "The instruction, in English")->required();
   cmd->add_option("--site", o->site, "Site file")->capture_default_str();
   cmd->add_option("-o,--output", o->out_dir, "Directory for the plan files (else print)");
-  cmd->add_option("--planner", o->planner, "Stage 1 planner")
-      ->check(CLI::IsMember({"offline"}))
-      ->capture_default_str();
+  add_stage1_options(*cmd, o->stage1);
   cmd->add_option("--dialect", o->dialect, "Tree dialect")
       ->check(CLI::IsMember({"btcpp4", "ros2-tms"}))
       ->capture_default_str();

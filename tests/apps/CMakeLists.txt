@@ -1,3 +1,10 @@
 tandem_test(tandem_cli_test SOURCES tandem_cli_test.cpp DEPS tandem_site tandem_executor)
 target_compile_definitions(tandem_cli_test PRIVATE TANDEM_BINARY="$<TARGET_FILE:tandem>")
 add_dependencies(tandem_cli_test tandem)
+
+# `tandem plan --planner openai|anthropic` against the mock LLM server (cpp-httplib).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+tandem_test(plan_llm_cli_test SOURCES plan_llm_cli_test.cpp DEPS tandem_common PkgConfig::HTTPLIB)
+target_compile_definitions(plan_llm_cli_test PRIVATE TANDEM_BINARY="$<TARGET_FILE:tandem>")
+add_dependencies(plan_llm_cli_test tandem)

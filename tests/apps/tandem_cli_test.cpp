@@ -1,7 +1,5 @@
 // Runs the real `tandem` binary as a user would and checks output and exit codes.
 
-#include <sys/wait.h>
-
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -11,30 +9,15 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli_run.hpp"
 #include "executor/node_registry.hpp"
 
 namespace {
 
+using tandem::cli_test::CliRun;
+using tandem::cli_test::tandem;
+
 using ::testing::HasSubstr;
-
-struct CliRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-CliRun tandem(const std::string& args) {
-  const std::string command = std::string(TANDEM_BINARY) + " " + args + " 2>&1";
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer;
-  std::size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    run.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
 
 std::string write_temp(const std::string& name, const std::string& text) {
   const auto path = std::filesystem::path(testing::TempDir()) / name;
@@ -120,6 +103,9 @@ TEST(TandemCli, BrokenSiteIsReportedWithItsPointer) {
 }  // namespace
 
 namespace {
+
+using tandem::cli_test::CliRun;
+using tandem::cli_test::tandem;
 
 TEST(TandemCli, BtRunPrintsTheTraceAndResult) {
   const std::string tree = write_temp(

@@ -1,0 +1,251 @@
+#include "apps/stage1.hpp"
+
+#include <atomic>
+#include <csignal>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/diagnostics_output.hpp"
+#include "common/file_io.hpp"
+#include "planner/llm/cassette.hpp"
+#include "planner/llm/llm_planner.hpp"
+#include "planner/llm/structured_plan.hpp"
+#include "planner/offline/offline_planner.hpp"
+
+namespace tandem::apps {
+namespace {
+
+namespace llm = planner::llm;
+using nlohmann::json;
+
+std::atomic<bool> g_cancel{false};
+extern "C" void on_interrupt(int) { g_cancel.store(true); }
+
+// Ctrl-C cancels the model's request instead of killing the program mid-write.
+class InterruptGuard {
+ public:
+  InterruptGuard() {
+    g_cancel.store(false);
+    previous_ = std::signal(SIGINT, on_interrupt);
+  }
+  ~InterruptGuard() { std::signal(SIGINT, previous_); }
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+ private:
+  void (*previous_)(int) = SIG_DFL;
+};
+
+// "https://user:secret@host/v1" -> "https://host/v1": nothing secret is stored.
+std::string without_userinfo(const std::string& url) {
+  const std::size_t scheme = url.find("://");
+  const std::size_t start = scheme == std::string::npos ? 0 : scheme + 3;
+  const std::size_t at = url.find('@', start);
+  const std::size_t slash = url.find('/', start);
+  if (at == std::string::npos || (slash != std::string::npos && at > slash)) return url;
+  return url.substr(0, start) + url.substr(at + 1);
+}
+
+json rounds_json(const llm::LlmPlan& p) {
+  json rounds = json::array();
+  for (const llm::LlmRound& r : p.rounds) {
+    rounds.push_back({{"reply", r.reply},
+                      {"findings", r.findings},
+                      {"feedback", r.feedback},
+                      {"prompt_tokens", r.prompt_tokens},
+                      {"completion_tokens", r.completion_tokens},
+                      {"seconds", r.seconds},
+                      {"attempts", r.attempts}});
+  }
+  return rounds;
+}
+
+Stage1Result run_llm(const std::string& instruction, const site::Site& site, const Stage1Options& o,
+                     llm::Api api, std::ostream& out) {
+  Stage1Result result;
+  llm::ChatSettings s;
+  s.api = api;
+  s.base_url = o.base_url.empty() ? llm::default_base_url(api) : o.base_url;
+  s.model = o.model;
+  s.temperature = o.temperature;
+  s.max_tokens = o.max_tokens;
+  s.total_timeout_s = o.timeout_s;
+  if (const char* key = std::getenv(llm::key_variable(api))) s.api_key = key;
+  llm::LlmOptions options;
+  options.flags = o.flags == "derive" ? llm::FlagMode::kDerive : llm::FlagMode::kLlm;
+  options.structured = o.structured;
+  options.repair_rounds = o.repair;
+  if (o.structured)
+    s.schema =
+        options.flags == llm::FlagMode::kDerive ? llm::task_schema() : llm::sequence_schema();
+  try {
+    if (!o.prompts.empty()) options.prompts = llm::prompts_with_overrides(o.prompts);
+  } catch (const std::runtime_error& e) {
+    result.usage_error = e.what();
+    return result;
+  }
+  std::vector<std::string> scripted;
+  if (!o.feedback.empty()) {
+    const std::optional<std::string> text = common::read_text_file(o.feedback);
+    if (!text) {
+      result.usage_error = o.feedback + ": cannot read the feedback file";
+      return result;
+    }
+    std::istringstream lines(*text);
+    for (std::string line; std::getline(lines, line);) scripted.push_back(line);
+  }
+  std::size_t next_feedback = 0;
+  if (o.hitl || !o.feedback.empty()) {
+    options.review = [&](const std::string& plan, const std::vector<std::string>& findings) {
+      out << "\n--- round " << next_feedback + 1 << ": the plan as read ---\n" << plan;
+      for (const std::string& f : findings) out << "finding: " << f << "\n";
+      std::string answer;
+      if (!o.feedback.empty()) {
+        answer = next_feedback < scripted.size() ? scripted[next_feedback] : "";
+        out << "feedback (from " << o.feedback << "): " << (answer.empty() ? "(accept)" : answer)
+            << "\n";
+      } else {
+        out << "Type feedback for the model, or press Enter to accept: " << std::flush;
+        if (!std::getline(std::cin, answer)) answer.clear();
+      }
+      ++next_feedback;
+      return answer;
+    };
+  }
+  std::unique_ptr<llm::HttpTransport> curl = std::make_unique<llm::CurlTransport>(&g_cancel);
+  std::unique_ptr<llm::HttpTransport> wrapper;
+  llm::ReplayTransport* replay = nullptr;
+  if (!o.replay.empty()) {
+    auto r = std::make_unique<llm::ReplayTransport>(o.replay);
+    replay = r.get();
+    wrapper = std::move(r);
+  } else if (!o.record.empty()) {
+    try {
+      wrapper = std::make_unique<llm::RecordingTransport>(*curl, o.record);
+    } catch (const std::runtime_error& e) {
+      result.usage_error = e.what();
+      return result;
+    }
+  }
+  llm::ChatClient client(s, wrapper ? *wrapper : *curl);
+  llm::LlmPlan plan;
+  {
+    InterruptGuard guard;
+    try {
+      plan = llm::plan_with_llm(instruction, site, client, options);
+    } catch (const llm::TransportError&) {
+      out << "cancelled: the request to the model was aborted (Ctrl-C)\n";
+      result.cancelled = true;
+      return result;
+    }
+  }
+  for (std::size_t k = 0; k < plan.rounds.size(); ++k) {
+    const llm::LlmRound& r = plan.rounds[k];
+    out << "round " << k + 1 << ": " << r.prompt_tokens << " + " << r.completion_tokens
+        << " tokens, " << r.seconds << " s" << (r.attempts > 1 ? ", retried" : "")
+        << (r.findings.empty() ? ", passed"
+                               : ", " + std::to_string(r.findings.size()) + " findings")
+        << "\n";
+    for (const std::string& f : r.findings) out << "  " << f << "\n";
+  }
+  if (!plan.error.empty()) out << "error: " << plan.error << "\n";
+  result.sequence = plan.sequence;
+  result.tokens = plan.prompt_tokens + plan.completion_tokens;
+  result.llm_seconds = plan.seconds;
+  result.llm = {{"api", api == llm::Api::kAnthropic ? "anthropic" : "openai"},
+                {"base_url", without_userinfo(s.base_url)},
+                {"model", s.model},
+                {"temperature", s.temperature},
+                {"flags", o.flags},
+                {"structured", o.structured},
+                {"repair", o.repair},
+                {"system_prompt", plan.system_prompt},
+                {"rounds", rounds_json(plan)},
+                {"prompt_tokens", plan.prompt_tokens},
+                {"completion_tokens", plan.completion_tokens},
+                {"seconds", plan.seconds},
+                {"error", plan.error}};
+  if (replay != nullptr) {
+    result.llm["replayed_from"] = o.replay;
+    result.llm["replayed_hand_written"] = replay->replayed_hand_written();
+  }
+  return result;
+}
+
+}  // namespace
+
+void add_stage1_options(CLI::App& cmd, Stage1Options& o) {
+  cmd.add_option("--planner", o.planner,
+                 "Stage 1: offline (built in), openai (any OpenAI-compatible server), "
+                 "anthropic, or auto (offline, then the model when it refuses)")
+      ->check(CLI::IsMember({"offline", "openai", "anthropic", "auto"}))
+      ->capture_default_str();
+  cmd.add_option("--llm", o.llm, "The model's API under --planner auto")
+      ->check(CLI::IsMember({"openai", "anthropic"}))
+      ->capture_default_str();
+  cmd.add_option("--base-url", o.base_url,
+                 "API base URL up to the version (default the API's own; a local server: "
+                 "http://127.0.0.1:8080/v1)");
+  cmd.add_option("--model", o.model, "Model name");
+  cmd.add_option("--temperature", o.temperature)->capture_default_str();
+  cmd.add_option("--max-tokens", o.max_tokens)->check(CLI::PositiveNumber)->capture_default_str();
+  cmd.add_option("--timeout", o.timeout_s, "Seconds a request may take")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd.add_option("--repair", o.repair, "Rounds of feedback to the model after the first")
+      ->check(CLI::Range(0, 20))
+      ->capture_default_str();
+  cmd.add_option("--flags", o.flags,
+                 "llm: the model writes the flags; derive: it writes the work, tandem the flags")
+      ->check(CLI::IsMember({"llm", "derive"}))
+      ->capture_default_str();
+  cmd.add_flag("!--no-structured", o.structured,
+               "Ask for plain text instead of JSON in a schema (servers without structured "
+               "output)");
+  cmd.add_option("--prompts", o.prompts, "Directory of prompt files overriding the built-in ones")
+      ->check(CLI::ExistingDirectory);
+  cmd.add_option("--record", o.record, "Write every request's reply to this cassette directory");
+  cmd.add_option("--replay", o.replay, "Answer from this cassette directory, with no network")
+      ->check(CLI::ExistingDirectory);
+  cmd.add_flag("--hitl", o.hitl, "Show each round's plan and findings and ask for feedback");
+  cmd.add_option("--feedback", o.feedback, "A file of feedback, one line per round (empty: accept)")
+      ->check(CLI::ExistingFile);
+}
+
+Stage1Result run_stage1(const std::string& instruction, const site::Site& site,
+                        const Stage1Options& o, std::ostream& out) {
+  if (!o.record.empty() && !o.replay.empty()) {
+    Stage1Result r;
+    r.usage_error = "--record and --replay exclude each other";
+    return r;
+  }
+  const bool offline_first = o.planner == "offline" || o.planner == "auto";
+  if (offline_first) {
+    planner::OfflinePlan plan = planner::plan_offline(instruction, site);
+    print_diagnostics(out, plan.diagnostics);
+    if (plan.sequence || o.planner == "offline") {
+      Stage1Result r;
+      r.sequence = std::move(plan.sequence);
+      r.planner = "offline";
+      return r;
+    }
+    out << "the offline planner refused; asking the model (" << o.llm << ")\n";
+  }
+  const std::string api = o.planner == "auto" ? o.llm : o.planner;
+  if (o.model.empty()) {
+    Stage1Result r;
+    r.usage_error = "--planner " + o.planner + " needs --model";
+    return r;
+  }
+  Stage1Result r = run_llm(instruction, site, o,
+                           api == "anthropic" ? llm::Api::kAnthropic : llm::Api::kOpenAi, out);
+  r.planner = api;
+  return r;
+}
+
+}  // namespace tandem::apps
