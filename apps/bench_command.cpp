@@ -20,6 +20,7 @@
 #include "apps/diagnostics_output.hpp"
 #include "apps/files.hpp"
 #include "apps/process_pool.hpp"
+#include "apps/stage1.hpp"
 #include "common/file_io.hpp"
 #include "rehearsal/bench_table.hpp"
 #include "rehearsal/mutant_campaign.hpp"
@@ -30,7 +31,7 @@ namespace {
 struct BenchOptions {
   std::string dir = "scenarios";
   std::string out = "out/bench";
-  std::string planner = "offline";
+  Stage1Options stage1;
   int jobs = 0;
   int sweep = 5;  ///< rehearsals per scenario
   bool mutants = false;
@@ -181,6 +182,9 @@ int run(const BenchOptions& o) {
       args.push_back("--sweep");
       args.push_back(std::to_string(o.sweep));
     }
+    if (o.stage1.planner != "offline") {
+      for (std::string& a : stage1_args(o.stage1)) args.push_back(std::move(a));
+    }
     processes.push_back({args, j.out / "log.txt"});
     queue.push_back(j);
   }
@@ -195,7 +199,9 @@ int run(const BenchOptions& o) {
   });
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const rehearsal::BenchTable table = rehearsal::make_table(o.planner, outcomes, wall);
+  const std::string planner =
+      o.stage1.planner == "offline" ? "offline" : o.stage1.planner + " " + o.stage1.model;
+  const rehearsal::BenchTable table = rehearsal::make_table(planner, outcomes, wall);
   const std::filesystem::path out(o.out);
   const std::string md = table.to_markdown();
   if (!write_file_atomically(out / "table2.md", md) ||
@@ -219,9 +225,7 @@ Command add_bench(CLI::App& app) {
       "bench", "Run every scenario and write the paper's Table II (Markdown and JSON)");
   cmd->add_option("dir", o->dir, "Scenario directory")->capture_default_str();
   cmd->add_option("-o,--output", o->out, "Output directory")->capture_default_str();
-  cmd->add_option("--planner", o->planner, "Stage 1 planner")
-      ->check(CLI::IsMember({"offline"}))
-      ->capture_default_str();
+  add_stage1_options(*cmd, o->stage1);
   cmd->add_option("-j,--jobs", o->jobs, "Scenarios at once (default: one per core)");
   cmd->add_option("--sweep", o->sweep,
                   "Rehearsals per scenario, the nominal one and varied ones; SR is over all")

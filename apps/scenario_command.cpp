@@ -6,12 +6,14 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include <CLI/CLI.hpp>
 
 #include "apps/commands.hpp"
 #include "apps/diagnostics_output.hpp"
 #include "apps/files.hpp"
+#include "apps/stage1.hpp"
 #include "rehearsal/mutant_campaign.hpp"
 #include "rehearsal/scenario_run.hpp"
 
@@ -25,7 +27,31 @@ struct ScenarioOptions {
   int sweep = 1;
   bool mutants = false;
   int limit = 0;
+  Stage1Options stage1;
 };
+
+// Stage 1 as the options say; unset (the offline planner's own path) for offline.
+rehearsal::Stage1 stage1_of(const Stage1Options& options) {
+  if (options.planner == "offline") return {};
+  return [options](const std::string& instruction, const site::Site& site) {
+    std::ostringstream log;
+    Stage1Result r = run_stage1(instruction, site, options, log);
+    rehearsal::Stage1Plan plan;
+    plan.sequence = std::move(r.sequence);
+    plan.tokens = r.tokens;
+    plan.seconds = r.llm_seconds;
+    plan.details = std::move(r.llm);
+    if (!r.usage_error.empty()) plan.errors.push_back(r.usage_error);
+    if (r.cancelled) plan.errors.push_back("cancelled");
+    if (!plan.sequence && plan.errors.empty()) {
+      const std::string text = log.str();
+      const std::size_t at = text.rfind("error: ");
+      plan.errors.push_back(at == std::string::npos ? "stage 1 wrote no plan" : text.substr(at));
+    }
+    std::cout << log.str();
+    return plan;
+  };
+}
 
 // `--mutants`: the differential test of the verifier on this scenario's plan.
 int run_mutant_campaign(const ScenarioOptions& o, const rehearsal::Scenario& scenario,
@@ -94,8 +120,8 @@ int run(const ScenarioOptions& o) {
   if (!loaded.scenario) return kUsage;
   try {
     if (o.mutants) return run_mutant_campaign(o, *loaded.scenario, *loaded.site);
-    const rehearsal::ScenarioOutcome outcome =
-        rehearsal::run_scenario(*loaded.scenario, *loaded.site, o.out, o.sweep);
+    const rehearsal::ScenarioOutcome outcome = rehearsal::run_scenario(
+        *loaded.scenario, *loaded.site, o.out, o.sweep, stage1_of(o.stage1));
     if (o.json) {
       std::cout << dump_json(outcome.to_json()) << "\n";
     } else {
@@ -128,6 +154,7 @@ Command add_scenario(CLI::App& app) {
                 "mutant that is unsafe on the twin); writes mutants.json under -o");
   cmd->add_option("--limit", o->limit, "With --mutants: only the first N mutants");
   cmd->add_flag("--json", o->json, "Print the outcome as JSON");
+  add_stage1_options(*cmd, o->stage1);
   return [o, cmd]() { return cmd->parsed() ? run(*o) : -1; };
 }
 

@@ -217,6 +217,30 @@ void add_stage1_options(CLI::App& cmd, Stage1Options& o) {
       ->check(CLI::ExistingFile);
 }
 
+std::vector<std::string> stage1_args(const Stage1Options& o) {
+  std::vector<std::string> a = {"--planner",     o.planner,
+                                "--llm",         o.llm,
+                                "--temperature", std::to_string(o.temperature),
+                                "--max-tokens",  std::to_string(o.max_tokens),
+                                "--timeout",     std::to_string(o.timeout_s),
+                                "--repair",      std::to_string(o.repair),
+                                "--flags",       o.flags};
+  const auto add = [&](const char* name, const std::string& value) {
+    if (!value.empty()) {
+      a.push_back(name);
+      a.push_back(value);
+    }
+  };
+  add("--base-url", o.base_url);
+  add("--model", o.model);
+  add("--prompts", o.prompts);
+  add("--record", o.record);
+  add("--replay", o.replay);
+  add("--feedback", o.feedback);
+  if (!o.structured) a.push_back("--no-structured");
+  return a;
+}
+
 Stage1Result run_stage1(const std::string& instruction, const site::Site& site,
                         const Stage1Options& o, std::ostream& out) {
   if (!o.record.empty() && !o.replay.empty()) {

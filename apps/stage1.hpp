@@ -7,6 +7,7 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -49,6 +50,10 @@ struct Stage1Result {
   bool cancelled = false;
   std::string usage_error;  ///< a bad option combination (exit 2)
 };
+
+/// The options as command-line arguments again, for a child process (tandem bench runs
+/// each scenario in one).
+[[nodiscard]] std::vector<std::string> stage1_args(const Stage1Options& o);
 
 /// Runs stage 1, printing diagnostics, the model's rounds and its errors to `out`.
 [[nodiscard]] Stage1Result run_stage1(const std::string& instruction, const site::Site& site,

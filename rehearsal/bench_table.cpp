@@ -30,6 +30,11 @@ BenchTable make_table(std::string planner, std::vector<nlohmann::json> outcomes,
   std::sort(outcomes.begin(), outcomes.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
     return a.value("id", "") < b.value("id", "");
   });
+  for (const nlohmann::json& o : outcomes) {
+    const nlohmann::json stage1 =
+        o.contains("plan") ? o["plan"].value("stage1", nlohmann::json()) : nlohmann::json();
+    if (stage1.is_object() && stage1.value("replayed_hand_written", false)) t.hand_written = true;
+  }
   double worst_fraction = 1;
   for (const char* category : {"single", "coordinated"}) {
     CategoryRow row;
@@ -88,14 +93,19 @@ nlohmann::json BenchTable::to_json() const {
   for (const nlohmann::json& o : outcomes) {
     if (!o.value("success", false)) failed.push_back({{"id", o["id"]}, {"reason", o["reason"]}});
   }
-  return {{"planner", planner},         {"table", rows_json}, {"failed", failed},
-          {"scenarios", outcomes},      {"broken", broken},   {"wall_time_s", wall_s},
-          {"peak_rss_mb", peak_rss_mb}, {"worst", worst}};
+  return {{"planner", planner},    {"hand_written_cassettes", hand_written},
+          {"table", rows_json},    {"failed", failed},
+          {"scenarios", outcomes}, {"broken", broken},
+          {"wall_time_s", wall_s}, {"peak_rss_mb", peak_rss_mb},
+          {"worst", worst}};
 }
 
 std::string BenchTable::to_markdown() const {
   std::string md =
-      "| Planner | Task | SR | NN | NRF | TU | GT (s) |\n|---|---|---|---|---|---|---|\n";
+      hand_written ? "**Replayed from hand-written cassettes: these replies were written by a "
+                     "person, not by a model; the table tests tandem's LLM path, not a model.**\n\n"
+                   : "";
+  md += "| Planner | Task | SR | NN | NRF | TU | GT (s) |\n|---|---|---|---|---|---|---|\n";
   for (const CategoryRow& r : rows) {
     md += "| " + planner + " | " + r.category + " (" + std::to_string(r.scenarios) + ") | " +
           fmt("%.2f", r.sr) + " | " + fmt("%.2f", r.nn) + " | " + fmt("%.2f", r.nrf) + " | " +

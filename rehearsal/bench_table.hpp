@@ -27,6 +27,9 @@ struct BenchTable {
   double wall_s = 0;                     ///< the whole benchmark
   double peak_rss_mb = 0;                ///< the largest of one rehearsal
   std::string worst;                     ///< the scenario with the fewest runs succeeding
+  /// Set when any plan came from hand-written cassettes: the table is then no model's
+  /// result, and its title says so.
+  bool hand_written = false;
 
   [[nodiscard]] nlohmann::json to_json() const;
   [[nodiscard]] std::string to_markdown() const;

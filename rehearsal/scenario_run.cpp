@@ -24,7 +24,7 @@ std::vector<std::string> errors_of(const std::vector<common::Diagnostic>& d) {
 
 }  // namespace
 
-PlanOutcome plan_scenario(const Scenario& s, const site::Site& site) {
+PlanOutcome plan_scenario(const Scenario& s, const site::Site& site, const Stage1& stage1) {
   PlanOutcome out;
   const auto start = std::chrono::steady_clock::now();
   std::optional<planner::ActionSequence> sequence;
@@ -39,6 +39,12 @@ PlanOutcome plan_scenario(const Scenario& s, const site::Site& site) {
     planner::ParseResult parsed = planner::parse_action_sequence(*text, source);
     out.errors = errors_of(parsed.diagnostics);
     sequence = std::move(parsed.sequence);
+  } else if (stage1) {
+    Stage1Plan plan = stage1(s.instruction, site);
+    out.errors = std::move(plan.errors);
+    out.tokens = plan.tokens;
+    out.stage1 = std::move(plan.details);
+    sequence = std::move(plan.sequence);
   } else {
     planner::OfflinePlan plan = planner::plan_offline(s.instruction, site);
     out.errors = errors_of(plan.diagnostics);
@@ -128,13 +134,13 @@ JudgedRun rehearse_judged(const Scenario& s, const site::Site& site,
 }
 
 ScenarioOutcome run_scenario(const Scenario& s, const site::Site& site,
-                             const std::filesystem::path& out_dir, int runs) {
+                             const std::filesystem::path& out_dir, int runs, const Stage1& stage1) {
   ScenarioOutcome o;
   o.id = s.id;
   o.category = s.category;
   o.instruction = s.instruction;
   o.runs_asked = std::max(1, runs);
-  o.plan = plan_scenario(s, site);
+  o.plan = plan_scenario(s, site, stage1);
   if (o.plan.planned) {
     std::vector<TreeSource> trees;
     for (const auto& [machine, xml] : o.plan.trees) trees.push_back({machine + ".xml", xml});
@@ -212,7 +218,8 @@ nlohmann::json ScenarioOutcome::to_json() const {
                         {"nodes", plan.nodes},
                         {"redundant_flags", plan.redundant_flags},
                         {"tokens", plan.tokens},
-                        {"seconds", plan.seconds}}},
+                        {"seconds", plan.seconds},
+                        {"stage1", plan.stage1}}},
                       {"criteria", criteria_json},
                       {"rehearsed", rehearsed}};
   if (category == "broken") j["failed_as_expected"] = failed_as_expected;

@@ -4,14 +4,28 @@
 // scenario` runs and `tandem bench` runs for each file.
 
 #include <filesystem>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "planner/sequence/action_sequence.hpp"
 #include "rehearsal/scenario.hpp"
 
 namespace tandem::rehearsal {
+
+/// What stage 1 made of an instruction: the plan or why not, its LLM tokens and time.
+struct Stage1Plan {
+  std::optional<planner::ActionSequence> sequence;
+  std::vector<std::string> errors;
+  long tokens = 0;
+  double seconds = 0;
+  nlohmann::json details;  ///< the planner's own record (an LLM's rounds), or null
+};
+/// Stage 1 for a scenario's instruction; unset: the offline planner.
+using Stage1 = std::function<Stage1Plan(const std::string& instruction, const site::Site& site)>;
 
 /// The plan of a scenario and the paper's Table II measures of it.
 struct PlanOutcome {
@@ -24,6 +38,7 @@ struct PlanOutcome {
   long tokens = 0;          ///< TU: LLM tokens (0 for the offline planner)
   double seconds = 0;       ///< GT: plan, check and compile
   bool verified = false;    ///< the verifier found no error
+  nlohmann::json stage1;    ///< Stage1Plan::details
 };
 
 /// One rehearsal of a scenario's sweep, judged.
@@ -50,9 +65,10 @@ struct ScenarioOutcome {
   [[nodiscard]] nlohmann::json to_json() const;
 };
 
-/// The scenario's plan (the offline planner's, or its own Action Sequence), checked,
-/// compiled and verified.
-[[nodiscard]] PlanOutcome plan_scenario(const Scenario& scenario, const site::Site& site);
+/// The scenario's plan (stage 1's, or its own Action Sequence), checked, compiled and
+/// verified.
+[[nodiscard]] PlanOutcome plan_scenario(const Scenario& scenario, const site::Site& site,
+                                        const Stage1& stage1 = {});
 
 /// Run `k` of the scenario's sweep of `trees`, judged by its criteria: k = 0 is the
 /// nominal run with the scenario's seed, k > 0 varied as seed + k (rehearsal/sweep.hpp).
@@ -74,6 +90,7 @@ struct JudgedRun {
 /// the scenario become the outcome's reason; it throws only when the output cannot be
 /// written.
 [[nodiscard]] ScenarioOutcome run_scenario(const Scenario& scenario, const site::Site& site,
-                                           const std::filesystem::path& out_dir = {}, int runs = 1);
+                                           const std::filesystem::path& out_dir = {}, int runs = 1,
+                                           const Stage1& stage1 = {});
 
 }  // namespace tandem::rehearsal
