@@ -101,10 +101,10 @@ nlohmann::json BenchTable::to_json() const {
 }
 
 std::string BenchTable::to_markdown() const {
-  std::string md =
-      hand_written ? "**Replayed from hand-written cassettes: these replies were written by a "
-                     "person, not by a model; the table tests tandem's LLM path, not a model.**\n\n"
-                   : "";
+  std::string md = hand_written
+                       ? "**Replayed from hand-written cassettes (origin \"hand\"): no model wrote "
+                         "these replies; the table tests tandem's LLM path, not a model.**\n\n"
+                       : "";
   md += "| Planner | Task | SR | NN | NRF | TU | GT (s) |\n|---|---|---|---|---|---|---|\n";
   for (const CategoryRow& r : rows) {
     md += "| " + planner + " | " + r.category + " (" + std::to_string(r.scenarios) + ") | " +

@@ -44,4 +44,15 @@ if(NOT TANDEM_SANITIZE)
                    -o ${CMAKE_BINARY_DIR}/mutants/06_load_and_transport
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(mutant_sample PROPERTIES TIMEOUT 900)
+  # The LLM path end to end with no network: scenario 6 planned from hand-written
+  # cassettes (scripts/record-stand-in-cassettes.sh), the first reply refused by the
+  # verifier and repaired in round 2, then rehearsed and judged on the twin.
+  add_test(NAME llm_replay_scenario
+           COMMAND $<TARGET_FILE:tandem> scenario scenarios/coordinated/06_load_and_transport.json
+                   --planner openai --model stand-in --no-structured
+                   --base-url http://127.0.0.1:18734/v1 --replay tests/fixtures/cassettes/stand-in
+                   -o ${CMAKE_BINARY_DIR}/llm_replay/06_load_and_transport
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(llm_replay_scenario PROPERTIES TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "round 2: [^\n]*passed[^$]*: SUCCESS")
 endif()

@@ -51,8 +51,9 @@ HttpResponse ReplayTransport::post(const HttpRequest& request) {
   const std::optional<std::string> text = common::read_text_file(file);
   if (!text) {
     throw TransportError(TransportError::Kind::kOther,
-                         file.string() + ": no recorded reply for this request (replay " +
-                             "answers only requests recorded with these settings)");
+                         file.string() + ": no recorded reply for this request (a replay " +
+                             "answers only what was recorded with the same --base-url, --model, " +
+                             "--temperature, --max-tokens, --flags, prompts and instruction)");
   }
   const json j = json::parse(*text, nullptr, false);
   if (!j.is_object() || !j.contains("status") || !j["status"].is_number_integer() ||
