@@ -1,6 +1,7 @@
 #include "planner/verify/model_checker.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <set>
 #include <unordered_map>
@@ -42,8 +43,11 @@ class Checker {
   // The model without `flag` verifies and keeps this one's cross-machine orders.
   bool removable(const std::string& flag) const;
   std::vector<std::string> trace(std::size_t state) const;
-  void report(Finding::Kind kind, bool error, const std::string& message,
-              std::vector<std::string> lines, int step = 0, const std::string& flag = "");
+  // `lines` makes the counter-example, only for a finding not reported before: a
+  // trace costs a walk to the initial state, and a finding recurs in many states.
+  using Lines = std::function<std::vector<std::string>()>;
+  void report(Finding::Kind kind, bool error, const std::string& message, const Lines& lines,
+              int step = 0, const std::string& flag = "");
   // The trace to state `i` and then event `e` into `next`.
   std::vector<std::string> trace_through(std::size_t i, const Event& e, const State& next) const {
     std::vector<std::string> lines = trace(i);
@@ -78,10 +82,11 @@ std::vector<std::string> Checker::trace(std::size_t state) const {
   return lines;
 }
 
-void Checker::report(Finding::Kind kind, bool error, const std::string& message,
-                     std::vector<std::string> lines, int step, const std::string& flag) {
+void Checker::report(Finding::Kind kind, bool error, const std::string& message, const Lines& lines,
+                     int step, const std::string& flag) {
   if (!reported_.insert(std::string(to_string(kind)) + message).second) return;
-  report_.findings.push_back({kind, error, message, step, flag, std::move(lines)});
+  report_.findings.push_back(
+      {kind, error, message, step, flag, lines ? lines() : std::vector<std::string>{}});
 }
 
 void Checker::check_gates(std::size_t i, const State& s, const Event& e, const State& n,
@@ -91,11 +96,12 @@ void Checker::check_gates(std::size_t i, const State& s, const Event& e, const S
       e.kind != EventKind::kEnd && e.kind != EventKind::kHalt && e.kind != EventKind::kFail;
   if (still_running && step.gate && step.reactive_gate && abstract_.gate_holds_settled(s, step) &&
       !abstract_.gate_holds_settled(n, step)) {
-    report(Finding::Kind::kRace, true,
-           "step " + std::to_string(step.number) + " " + step.label + " (" + machine_ids_[m] +
-               ") falsifies its own gate " + print_expr(*step.gate) +
-               " while it runs: only timing decides whether it completes",
-           trace_through(i, e, n), step.number);
+    report(
+        Finding::Kind::kRace, true,
+        "step " + std::to_string(step.number) + " " + step.label + " (" + machine_ids_[m] +
+            ") falsifies its own gate " + print_expr(*step.gate) +
+            " while it runs: only timing decides whether it completes",
+        [&] { return trace_through(i, e, n); }, step.number);
   }
   for (std::size_t o = 0; o < s.machines.size(); ++o) {
     const ModelStep* other = abstract_.current(s, o);
@@ -107,12 +113,13 @@ void Checker::check_gates(std::size_t i, const State& s, const Event& e, const S
     // Under 4.x the other machine is stopped where it is, mid-motion.
     const bool halts =
         other->semantics == GateSemantics::kHalt && other->skill != ModelSkill::kOther;
-    report(Finding::Kind::kInterference, halts,
-           "step " + std::to_string(step.number) + " of " + machine_ids_[m] +
-               " falsifies the gate " + print_expr(*other->gate) + " of running step " +
-               std::to_string(other->number) + " " + other->label + " (" + machine_ids_[o] + ")" +
-               (halts ? ", which halts " + machine_ids_[o] + " mid-motion" : ""),
-           trace_through(i, e, n), other->number);
+    report(
+        Finding::Kind::kInterference, halts,
+        "step " + std::to_string(step.number) + " of " + machine_ids_[m] + " falsifies the gate " +
+            print_expr(*other->gate) + " of running step " + std::to_string(other->number) + " " +
+            other->label + " (" + machine_ids_[o] + ")" +
+            (halts ? ", which halts " + machine_ids_[o] + " mid-motion" : ""),
+        [&] { return trace_through(i, e, n); }, other->number);
   }
 }
 
@@ -184,7 +191,9 @@ VerifyReport Checker::run() {
       if (e.kind == EventKind::kStart)
         started[steps_of_[m][static_cast<std::size_t>(s.machines[m].pc)]] = true;
       for (const std::string& f : found)
-        report(Finding::Kind::kSafety, true, f, trace_through(i, e, n), step ? step->number : 0);
+        report(
+            Finding::Kind::kSafety, true, f, [&] { return trace_through(i, e, n); },
+            step ? step->number : 0);
       if (step != nullptr) check_gates(i, s, e, n, *step);
       auto [it, fresh] = seen.emplace(n.key(), states_.size());
       if (fresh) {
@@ -193,7 +202,8 @@ VerifyReport Checker::run() {
       }
     }
     if (events.empty() && unfinished && !failed)
-      report(Finding::Kind::kDeadlock, true, "deadlock: " + abstract_.waiting(s), trace(i));
+      report(Finding::Kind::kDeadlock, true, "deadlock: " + abstract_.waiting(s),
+             [&] { return trace(i); });
   }
   report_.states = states_.size();
   for (std::size_t a = 0; a < ns; ++a) {

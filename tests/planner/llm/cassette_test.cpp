@@ -2,6 +2,8 @@
 
 #include "planner/llm/cassette.hpp"
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 

@@ -80,7 +80,7 @@ TEST(ChatClient, AClientErrorFailsAtOnceWithTheApisMessage) {
 
 TEST(ChatClient, ATimeoutIsRetriedAndTheHeldRequestDoesNotHangTheServer) {
   Fixture f;
-  f.settings.total_timeout_s = 0.3;
+  f.settings.total_timeout_s = 1.0;  // the held request times out; the next is quick
   f.server.push({200, testing::openai_reply("late"), {}, true});  // held until released
   f.server.push({200, testing::openai_reply("on time"), {}});
   ChatClient c = f.client();

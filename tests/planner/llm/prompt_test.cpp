@@ -3,6 +3,8 @@
 
 #include "planner/llm/prompt.hpp"
 
+#include <unistd.h>
+
 #include <filesystem>
 
 #include <gmock/gmock.h>
