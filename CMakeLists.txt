@@ -41,8 +41,11 @@ if(TANDEM_FUZZ OR TANDEM_BUILD_TESTS)
   add_subdirectory(fuzz)
 endif()
 
-if(TANDEM_BUILD_TESTS)
+# Benchmarks measure optimised code; under the sanitizers they would only cost CI time.
+if(TANDEM_BUILD_TESTS AND NOT TANDEM_SANITIZE)
   add_subdirectory(bench)
+endif()
+if(TANDEM_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
