@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include <CLI/CLI.hpp>
 
@@ -34,21 +33,14 @@ struct ScenarioOptions {
 rehearsal::Stage1 stage1_of(const Stage1Options& options) {
   if (options.planner == "offline") return {};
   return [options](const std::string& instruction, const site::Site& site) {
-    std::ostringstream log;
-    Stage1Result r = run_stage1(instruction, site, options, log);
+    Stage1Result r = run_stage1(instruction, site, options, std::cout);
     rehearsal::Stage1Plan plan;
     plan.sequence = std::move(r.sequence);
     plan.tokens = r.tokens;
-    plan.seconds = r.llm_seconds;
     plan.details = std::move(r.llm);
     if (!r.usage_error.empty()) plan.errors.push_back(r.usage_error);
-    if (r.cancelled) plan.errors.push_back("cancelled");
-    if (!plan.sequence && plan.errors.empty()) {
-      const std::string text = log.str();
-      const std::size_t at = text.rfind("error: ");
-      plan.errors.push_back(at == std::string::npos ? "stage 1 wrote no plan" : text.substr(at));
-    }
-    std::cout << log.str();
+    if (!r.error.empty()) plan.errors.push_back(r.error);
+    if (!plan.sequence && plan.errors.empty()) plan.errors.push_back("stage 1 wrote no plan");
     return plan;
   };
 }

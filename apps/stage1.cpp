@@ -14,7 +14,6 @@
 #include "common/file_io.hpp"
 #include "planner/llm/cassette.hpp"
 #include "planner/llm/llm_planner.hpp"
-#include "planner/llm/structured_plan.hpp"
 #include "planner/offline/offline_planner.hpp"
 
 namespace tandem::apps {
@@ -78,11 +77,8 @@ Stage1Result run_llm(const std::string& instruction, const site::Site& site, con
   if (const char* key = std::getenv(llm::key_variable(api))) s.api_key = key;
   llm::LlmOptions options;
   options.flags = o.flags == "derive" ? llm::FlagMode::kDerive : llm::FlagMode::kLlm;
-  options.structured = o.structured;
   options.repair_rounds = o.repair;
-  if (o.structured)
-    s.schema =
-        options.flags == llm::FlagMode::kDerive ? llm::task_schema() : llm::sequence_schema();
+  if (o.structured) s.schema = llm::schema_for(options.flags);
   try {
     if (!o.prompts.empty()) options.prompts = llm::prompts_with_overrides(o.prompts);
   } catch (const std::runtime_error& e) {
@@ -139,7 +135,8 @@ Stage1Result run_llm(const std::string& instruction, const site::Site& site, con
     try {
       plan = llm::plan_with_llm(instruction, site, client, options);
     } catch (const llm::TransportError&) {
-      out << "cancelled: the request to the model was aborted (Ctrl-C)\n";
+      result.error = "cancelled: the request to the model was aborted (Ctrl-C)";
+      out << result.error << "\n";
       result.cancelled = true;
       return result;
     }
@@ -154,6 +151,7 @@ Stage1Result run_llm(const std::string& instruction, const site::Site& site, con
     for (const std::string& f : r.findings) out << "  " << f << "\n";
   }
   if (!plan.error.empty()) out << "error: " << plan.error << "\n";
+  result.error = plan.error;
   result.sequence = plan.sequence;
   result.tokens = plan.prompt_tokens + plan.completion_tokens;
   result.llm_seconds = plan.seconds;
@@ -256,6 +254,10 @@ Stage1Result run_stage1(const std::string& instruction, const site::Site& site,
       Stage1Result r;
       r.sequence = std::move(plan.sequence);
       r.planner = "offline";
+      for (const common::Diagnostic& d : plan.diagnostics) {
+        if (!r.sequence && r.error.empty() && d.severity == common::Severity::kError)
+          r.error = d.format();
+      }
       return r;
     }
     out << "the offline planner refused; asking the model (" << o.llm << ")\n";

@@ -47,6 +47,7 @@ struct Stage1Result {
   long tokens = 0;      ///< TU: prompt + completion tokens
   double llm_seconds = 0;
   nlohmann::json llm;  ///< the model's rounds for plan.json (no key, no header); null offline
+  std::string error;   ///< why there is no sequence (also printed)
   bool cancelled = false;
   std::string usage_error;  ///< a bad option combination (exit 2)
 };

@@ -16,12 +16,12 @@
 
 namespace tandem::rehearsal {
 
-/// What stage 1 made of an instruction: the plan or why not, its LLM tokens and time.
+/// What stage 1 made of an instruction: the plan or why not, and its LLM tokens (its
+/// time is part of the plan's GT, measured around it).
 struct Stage1Plan {
   std::optional<planner::ActionSequence> sequence;
   std::vector<std::string> errors;
   long tokens = 0;
-  double seconds = 0;
   nlohmann::json details;  ///< the planner's own record (an LLM's rounds), or null
 };
 /// Stage 1 for a scenario's instruction; unset: the offline planner.

@@ -127,16 +127,18 @@ std::string resolve(const Expr& e, const Blackboard& bb) {
   return v ? common::to_string(*v) : std::string();
 }
 
-bool holds_in(const Expr& e, const Blackboard& bb) {
+}  // namespace
+
+bool holds(const ConditionalExpression& e, const Blackboard& bb) {
   switch (e.kind) {
     case Expr::Kind::kOr:
       for (const Expr& p : e.parts) {
-        if (holds_in(p, bb)) return true;
+        if (holds(p, bb)) return true;
       }
       return false;
     case Expr::Kind::kAnd:
       for (const Expr& p : e.parts) {
-        if (!holds_in(p, bb)) return false;
+        if (!holds(p, bb)) return false;
       }
       return true;
     case Expr::Kind::kOperand:
@@ -163,14 +165,8 @@ bool holds_in(const Expr& e, const Blackboard& bb) {
   return false;
 }
 
-}  // namespace
-
 ConditionalExpression parse_conditional_expression(std::string_view text) {
   return Parser(tokenize(text)).parse();
-}
-
-bool holds(const ConditionalExpression& expr, const Blackboard& blackboard) {
-  return holds_in(expr, blackboard);
 }
 
 }  // namespace tandem::executor::ros2tms

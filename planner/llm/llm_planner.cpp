@@ -25,6 +25,10 @@ std::string joined(const std::vector<std::string>& findings) {
 
 }  // namespace
 
+nlohmann::json schema_for(FlagMode mode) {
+  return mode == FlagMode::kDerive ? task_schema() : sequence_schema();
+}
+
 std::vector<std::string> judge_reply(const std::string& reply, bool structured, FlagMode mode,
                                      const site::Site& site,
                                      std::optional<ActionSequence>& sequence, std::string& text) {
@@ -72,9 +76,10 @@ std::vector<std::string> judge_reply(const std::string& reply, bool structured, 
 LlmPlan plan_with_llm(const std::string& instruction, const site::Site& site, ChatClient& client,
                       const LlmOptions& options) {
   LlmPlan out;
+  const bool structured = client.settings().schema.has_value();
   Prompts prompts;
   try {
-    prompts = plan_prompts(options.prompts, site, instruction, options.flags, options.structured);
+    prompts = plan_prompts(options.prompts, site, instruction, options.flags, structured);
   } catch (const std::runtime_error& e) {
     out.error = e.what();
     return out;
@@ -83,7 +88,6 @@ LlmPlan plan_with_llm(const std::string& instruction, const site::Site& site, Ch
   std::vector<ChatMessage> conversation = {{"user", prompts.user}};
   for (int round = 0; round <= options.repair_rounds; ++round) {
     LlmRound r;
-    r.sent = conversation;
     ChatCall call;
     try {
       call = client.complete(prompts.system, conversation);
@@ -102,8 +106,8 @@ LlmPlan plan_with_llm(const std::string& instruction, const site::Site& site, Ch
     out.seconds += r.seconds;
     std::optional<ActionSequence> sequence;
     std::string text;
-    r.findings = judge_reply(r.reply, call.reply.structured || options.structured, options.flags,
-                             site, sequence, text);
+    r.findings = judge_reply(r.reply, call.reply.structured || structured, options.flags, site,
+                             sequence, text);
     if (options.review) r.feedback = options.review(text, r.findings);
     const bool accepted = r.findings.empty() && r.feedback.empty();
     out.rounds.push_back(r);
@@ -117,7 +121,7 @@ LlmPlan plan_with_llm(const std::string& instruction, const site::Site& site, Ch
       why += (why.empty() ? "" : "\n") + std::string("A person says: ") + r.feedback;
     conversation.push_back({"assistant", r.reply});
     conversation.push_back(
-        {"user", repair_prompt(options.prompts, why, options.flags, options.structured)});
+        {"user", repair_prompt(options.prompts, why, options.flags, structured)});
   }
   const LlmRound& last = out.rounds.back();
   out.error = "no plan passed after " + std::to_string(out.rounds.size()) + " rounds; the last: " +

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "planner/llm/chat_client.hpp"
 #include "planner/llm/prompt.hpp"
 #include "planner/sequence/action_sequence.hpp"
@@ -18,9 +20,12 @@
 
 namespace tandem::planner::llm {
 
+/// The structured-output schema for the mode: the sequence's, or (kDerive) the task's.
+/// A client whose settings carry it gets JSON replies; one without, text.
+[[nodiscard]] nlohmann::json schema_for(FlagMode mode);
+
 struct LlmOptions {
   FlagMode flags = FlagMode::kLlm;
-  bool structured = true;  ///< ask for JSON in a schema (the client's settings carry it)
   int repair_rounds = 2;
   PromptSet prompts = builtin_prompts();
   /// Human in the loop: shown each passing plan (its text) and each round's findings;
@@ -30,7 +35,6 @@ struct LlmOptions {
 };
 
 struct LlmRound {
-  std::vector<ChatMessage> sent;  ///< the conversation as sent (the system prompt apart)
   std::string reply;
   std::vector<std::string> findings;  ///< why the round's plan was not taken
   std::string feedback;               ///< a person's words sent after it, if any
@@ -49,8 +53,9 @@ struct LlmPlan {
   double seconds = 0;  ///< wall time in the model's calls
 };
 
-/// Throws TransportError kCancelled when the user cancels a call; every other
-/// failure is the plan's error.
+/// Asks for structured output when the client's settings carry a schema (schema_for).
+/// Throws TransportError kCancelled when the user cancels a call; every other failure
+/// is the plan's error.
 [[nodiscard]] LlmPlan plan_with_llm(const std::string& instruction, const site::Site& site,
                                     ChatClient& client, const LlmOptions& options);
 

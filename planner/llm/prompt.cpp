@@ -93,7 +93,7 @@ std::string safety_text(const site::Site& site) {
 }
 
 // One worked example from the site's own names: a truck loaded once and sent to dump,
-// or, on a site with no truck, one bucket dug to another place.
+// or, on a site with no truck, one bucket dug to its temporary site.
 struct Example {
   std::string instruction;
   Task task;
@@ -110,16 +110,12 @@ Example example_for(const site::Site& site) {
                     {TaskStep::Kind::kTransport, truck, *dump, 1}};
     return e;
   }
-  for (const site::Place& p : site.places) {
-    if (p.kind == site::PlaceKind::kLoadingSite) continue;
-    const site::Machine* excavator = site.machines_of_type(site::MachineType::kExcavator).empty()
-                                         ? nullptr
-                                         : site.machines_of_type(site::MachineType::kExcavator)[0];
-    if (excavator == nullptr || p.name == excavator->initial_place) continue;
-    e.instruction = "Dig one bucket and put it at " + p.name + ", then return to the initial pose.";
-    e.task.steps = {{TaskStep::Kind::kExcavateTo, "", p.name, 1},
+  const auto temporary = first_place_of_kind(site, site::PlaceKind::kTemporarySite);
+  if (temporary && !site.machines_of_type(site::MachineType::kExcavator).empty()) {
+    e.instruction =
+        "Dig one bucket and put it at " + *temporary + ", then return to the initial pose.";
+    e.task.steps = {{TaskStep::Kind::kExcavateTo, "", *temporary, 1},
                     {TaskStep::Kind::kInitialPose, "", "", 1}};
-    return e;
   }
   return e;
 }

@@ -52,7 +52,7 @@ std::string all_files(const std::string& root) {
   return out;
 }
 
-TEST(PlanLlmCli, OpenAiCompatibleServerWritesThePlanAndItsRoundsAndNoKey) {
+TEST(PlanLlmCli, OpenAiCompatibleServerWritesThePlanAndItsRoundsAndReplays) {
   MockLlmServer server;
   server.push({200, openai_reply("```\n" + std::string(kPlan) + "```", "stop", 1200, 300), {}});
   const std::string out = dir("openai");
@@ -60,7 +60,6 @@ TEST(PlanLlmCli, OpenAiCompatibleServerWritesThePlanAndItsRoundsAndNoKey) {
       "plan \"Load the truck once and take it to dump.\" --planner openai "
       "--no-structured --base-url " +
       server.base_url() + " --model local-model -o " + out + " --record " + out + "/cassettes");
-  // The key comes from the environment of the command only.
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_THAT(run.output, HasSubstr("round 1: 1200 + 300 tokens"));
   const nlohmann::json plan =

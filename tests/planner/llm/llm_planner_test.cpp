@@ -50,9 +50,9 @@ struct Fixture {
     settings.base_url = server.base_url();
     settings.model = "mock";
   }
-  LlmPlan plan(LlmOptions options) {
-    if (options.structured)
-      settings.schema = options.flags == FlagMode::kDerive ? task_schema() : sequence_schema();
+  /// `structured`: the client asks for JSON in the mode's schema, else for text.
+  LlmPlan plan(LlmOptions options, bool structured = true) {
+    if (structured) settings.schema = schema_for(options.flags);
     ChatClient client(settings, transport, {}, [](double) {});
     return plan_with_llm("Load the truck once and send it to dump.", paper_site(), client, options);
   }
@@ -65,8 +65,7 @@ TEST(LlmPlanner, ATextReplyInProseAndAFencePasses) {
        testing::openai_reply("Sure! Here it is:\r\n```\r\n" + good_plan() + "```\r\nLet me know."),
        {}});
   LlmOptions o;
-  o.structured = false;
-  const LlmPlan p = f.plan(o);
+  const LlmPlan p = f.plan(o, false);
   ASSERT_TRUE(p.sequence) << p.error;
   EXPECT_EQ(p.rounds.size(), 1u);
   EXPECT_EQ(p.prompt_tokens, 100);
@@ -82,8 +81,7 @@ TEST(LlmPlanner, ADeadlockIsSentBackWithItsCounterExampleAndRepaired) {
   f.server.push({200, testing::openai_reply(kDeadlock), {}});
   f.server.push({200, testing::openai_reply(good_plan()), {}});
   LlmOptions o;
-  o.structured = false;
-  const LlmPlan p = f.plan(o);
+  const LlmPlan p = f.plan(o, false);
   ASSERT_TRUE(p.sequence) << p.error;
   ASSERT_EQ(p.rounds.size(), 2u);
   ASSERT_FALSE(p.rounds[0].findings.empty());
@@ -101,9 +99,8 @@ TEST(LlmPlanner, AReplyThatNeverPassesIsAnErrorWithEveryRound) {
   Fixture f;
   for (int i = 0; i < 3; ++i) f.server.push({200, testing::openai_reply(kDeadlock), {}});
   LlmOptions o;
-  o.structured = false;
   o.repair_rounds = 2;
-  const LlmPlan p = f.plan(o);
+  const LlmPlan p = f.plan(o, false);
   EXPECT_FALSE(p.sequence);
   EXPECT_EQ(p.rounds.size(), 3u);
   EXPECT_THAT(p.error, HasSubstr("no plan passed after 3 rounds"));
@@ -114,9 +111,8 @@ TEST(LlmPlanner, AnUnknownSkillIsALocatedFinding) {
   Fixture f;
   f.server.push({200, testing::openai_reply("1. fly(excavator, mound)\n"), {}});
   LlmOptions o;
-  o.structured = false;
   o.repair_rounds = 0;
-  const LlmPlan p = f.plan(o);
+  const LlmPlan p = f.plan(o, false);
   EXPECT_FALSE(p.sequence);
   ASSERT_EQ(p.rounds.size(), 1u);
   EXPECT_THAT(p.rounds[0].findings.at(0), HasSubstr("reply:1:"));
@@ -156,14 +152,13 @@ TEST(LlmPlanner, APersonsFeedbackStartsAnotherRound) {
   f.server.push({200, testing::openai_reply(good_plan()), {}});
   f.server.push({200, testing::openai_reply(good_plan()), {}});
   LlmOptions o;
-  o.structured = false;
   int asked = 0;
   o.review = [&](const std::string& plan, const std::vector<std::string>& findings) {
     EXPECT_TRUE(findings.empty());
     EXPECT_THAT(plan, HasSubstr("excavate_and_release"));
     return ++asked == 1 ? std::string("Use the other truck path.") : std::string();
   };
-  const LlmPlan p = f.plan(o);
+  const LlmPlan p = f.plan(o, false);
   ASSERT_TRUE(p.sequence) << p.error;
   ASSERT_EQ(p.rounds.size(), 2u);
   EXPECT_EQ(p.rounds[0].feedback, "Use the other truck path.");
