@@ -93,10 +93,6 @@ bool AbstractSite::is_truck(std::size_t m) const {
   return site_.machines[m].type == site::MachineType::kDumpTruck;
 }
 
-bool AbstractSite::is_exclusive(int i) const {
-  return i != kNowhere && site_.is_exclusive(*place(i));
-}
-
 State AbstractSite::initial_state() const {
   State s;
   for (const site::Machine& m : site_.machines) {

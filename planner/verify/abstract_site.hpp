@@ -115,7 +115,6 @@ class AbstractSite {
   const site::Place* place(int i) const;
   bool is_loading(int i) const;
   bool is_truck(std::size_t m) const;
-  bool is_exclusive(int i) const;
   /// The zone a machine is in now (kNowhere between zones).
   int zone_of(const MachineState& ms) const;
   /// What sensing would report for flag `f` now; nullopt when it keeps its value (not
