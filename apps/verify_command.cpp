@@ -22,11 +22,36 @@ struct VerifyOptions {
   std::vector<std::string> files;
   std::string site = "assets/sites/paper_site.json";
   std::string dialect = "btcpp4";  ///< the trees a plan will be compiled to
+  std::string expect_work;         ///< plan.json (or verify --json output) whose work to keep
   bool json = false;
 };
 
 bool is_xml(const std::string& f) {
   return f.size() > 4 && f.compare(f.size() - 4, 4, ".xml") == 0;
+}
+
+// The work a plan.json's verification states (or a `verify --json` report's).
+std::optional<planner::WorkSummary> read_expected_work(const std::string& file,
+                                                       std::string& error) {
+  const auto text = common::read_text_file(file);
+  if (!text) {
+    error = "cannot read the file";
+    return std::nullopt;
+  }
+  const nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
+  const nlohmann::json* work = nullptr;
+  if (j.is_object() && j.contains("verification") && j["verification"].is_object() &&
+      j["verification"].contains("work")) {
+    work = &j["verification"]["work"];
+  } else if (j.is_object() && j.contains("work")) {
+    work = &j["work"];
+  }
+  if (work == nullptr) {
+    error = j.is_discarded() ? "not JSON"
+                             : "states no work (expected plan.json's verification.work, or work)";
+    return std::nullopt;
+  }
+  return work_from_json(*work, error);
 }
 
 int run_verify(const VerifyOptions& o) {
@@ -77,7 +102,16 @@ int run_verify(const VerifyOptions& o) {
         o.dialect == "ros2-tms" ? planner::GateSemantics::kBlock : planner::GateSemantics::kHalt);
   }
   if (common::has_errors(diagnostics)) return fail(kFindings);
-  const planner::VerifyReport report = planner::verify_model(model, *loaded.site);
+  planner::VerifyOptions options;
+  if (!o.expect_work.empty()) {
+    std::string error;
+    options.expected_work = read_expected_work(o.expect_work, error);
+    if (!options.expected_work) {
+      diagnostics.push_back({common::Severity::kError, o.expect_work, 0, 0, "", error});
+      return fail(kUsage);
+    }
+  }
+  const planner::VerifyReport report = planner::verify_model(model, *loaded.site, options);
   if (o.json) {
     nlohmann::json j = verify_json(report);
     j["file"] = label;
@@ -105,6 +139,9 @@ Command add_verify(CLI::App& app) {
                   "For a plan: the trees it will run as (their gates halt, or block)")
       ->check(CLI::IsMember({"btcpp4", "ros2-tms"}))
       ->capture_default_str();
+  cmd->add_option("--expect-work", options->expect_work,
+                  "plan.json (or a verify --json report) whose work the plan must do: other "
+                  "loads, places or final positions are an error");
   cmd->add_flag("--json", options->json, "Print the report as JSON");
   return [options, cmd]() { return cmd->parsed() ? run_verify(*options) : -1; };
 }

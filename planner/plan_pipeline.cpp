@@ -13,7 +13,7 @@ bool PipelineResult::compiled_ok() const {
 
 PipelineResult check_compile_verify(const ActionSequence& sequence, const site::Site& site,
                                     const CompileOptions& options, const std::string& source,
-                                    bool verify) {
+                                    bool verify, const VerifyOptions& verify_options) {
   const auto start = std::chrono::steady_clock::now();
   PipelineResult r;
   r.check = check_plan(sequence, site, source);
@@ -26,7 +26,7 @@ PipelineResult check_compile_verify(const ActionSequence& sequence, const site::
   const PlanModel model = model_of_plan(
       r.check.explicit_sequence, site, source, r.model_diagnostics,
       options.dialect == TreeDialect::kRos2Tms ? GateSemantics::kBlock : GateSemantics::kHalt);
-  r.verified = verify_model(model, site);
+  r.verified = verify_model(model, site, verify_options);
   return r;
 }
 

@@ -27,6 +27,7 @@ struct PipelineResult {
 [[nodiscard]] PipelineResult check_compile_verify(const ActionSequence& sequence,
                                                   const site::Site& site,
                                                   const CompileOptions& options,
-                                                  const std::string& source, bool verify = true);
+                                                  const std::string& source, bool verify = true,
+                                                  const VerifyOptions& verify_options = {});
 
 }  // namespace tandem::planner

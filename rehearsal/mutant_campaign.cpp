@@ -17,12 +17,18 @@ std::string first_error(const std::vector<common::Diagnostic>& d) {
   return "";
 }
 
+// `verify`: the plan's work is what a mutant of it must do (a mutant is the same task
+// synchronized differently; other work is a wrong plan). `work` receives what the
+// verifier found it does.
 MutantOutcome try_mutant(const Scenario& s, const site::Site& site, const planner::Mutant& m,
-                         int runs) {
+                         int runs, const planner::VerifyOptions& verify,
+                         std::optional<planner::WorkSummary>* work = nullptr) {
   MutantOutcome out;
   out.scenario = s.id;
   out.description = m.description;
-  const planner::PipelineResult r = planner::check_compile_verify(m.sequence, site, {}, "mutant");
+  const planner::PipelineResult r =
+      planner::check_compile_verify(m.sequence, site, {}, "mutant", true, verify);
+  if (work != nullptr && r.verified) *work = r.verified->work;
   out.refusal = first_error(r.check.diagnostics);
   if (out.refusal.empty() && r.compiled) out.refusal = first_error(r.compiled->diagnostics);
   if (!r.compiled_ok()) return out;
@@ -71,20 +77,22 @@ std::vector<MutantOutcome> run_mutants(const Scenario& s, const site::Site& site
   const planner::ParseResult parsed =
       planner::parse_action_sequence(plan.sequence_text, "action_sequence.txt");
   if (!parsed.sequence) return out;
-  out.push_back(try_mutant(s, site, {"the plan as written", *parsed.sequence}, runs));
+  planner::VerifyOptions verify;
+  out.push_back(try_mutant(s, site, {"the plan as written", *parsed.sequence}, runs, {},
+                           &verify.expected_work));
   out.back().role = "plan";
   const planner::NormalizeResult normalized = planner::normalize_sequence(*parsed.sequence, site);
   if (normalized.ok && !normalized.removed.empty()) {
     std::string drops;
     for (const std::string& f : normalized.removed) drops += (drops.empty() ? "" : ", ") + f;
-    out.push_back(
-        try_mutant(s, site, {"normalized (drops " + drops + ")", normalized.sequence}, runs));
+    out.push_back(try_mutant(s, site, {"normalized (drops " + drops + ")", normalized.sequence},
+                             runs, verify));
     out.back().role = "normalized";
   }
   const std::vector<planner::Mutant> mutants = planner::mutants_of(*parsed.sequence);
   for (std::size_t i = 0; i < mutants.size(); ++i) {
     if (limit > 0 && static_cast<int>(i) >= limit) break;
-    out.push_back(try_mutant(s, site, mutants[i], runs));
+    out.push_back(try_mutant(s, site, mutants[i], runs, verify));
   }
   return out;
 }

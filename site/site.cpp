@@ -62,6 +62,11 @@ std::optional<PlaceKind> parse_place_kind(std::string_view text) {
   return value_of(kPlaceKinds, text);
 }
 
+bool accepts_soil_by_default(PlaceKind kind) {
+  return kind == PlaceKind::kMound || kind == PlaceKind::kDumpingSite ||
+         kind == PlaceKind::kTemporarySite || kind == PlaceKind::kLevelingArea;
+}
+
 std::string_view to_string(MachineType type) {
   return type == MachineType::kExcavator ? "excavator" : "dump_truck";
 }

@@ -39,6 +39,8 @@ enum class PlaceKind {
 
 [[nodiscard]] std::string_view to_string(PlaceKind kind);
 [[nodiscard]] std::optional<PlaceKind> parse_place_kind(std::string_view text);
+/// Whether a place of `kind` takes soil when its file does not say.
+[[nodiscard]] bool accepts_soil_by_default(PlaceKind kind);
 
 struct Place {
   std::string name;
@@ -50,6 +52,10 @@ struct Place {
   /// under the model_name of the machine that performs the skill. A role qualified as
   /// "release@excavation_point_2" applies when the performer stands at that place.
   std::map<std::string, std::string> records;
+  /// Whether soil may be dumped or released here (`accepts_soil`; by default yes for a
+  /// mound, dumping site, temporary site or leveling area). Soil left on a loading
+  /// site, an excavation point or a parking place is work done in the wrong place.
+  bool accepts_soil = true;
 
   /// The record for `role` performed from `stand`: "role@stand" if given, else "role";
   /// empty when the place has neither.
@@ -72,6 +78,10 @@ struct Machine {
   /// hold_soil_while_elevating, hold_soil_while_turning, release_bucket; dump truck roles:
   /// dump_raise, dump_lower.
   std::map<std::string, std::string> records;
+  /// An excavator's working radius at grade (`reach_m`): the farthest from its swing
+  /// axis it digs, levels, gathers or releases. What the verifier checks the places it
+  /// works on against; unset when the site does not state it.
+  std::optional<double> reach_m;
 };
 
 /// ROS2-TMS joint pose record, radians.
@@ -275,7 +285,6 @@ class Site {
                                                          const common::FlagValue& value) const;
 };
 
-/// Glob match where '*' matches any run of characters (possibly empty).
 /// Whether `p` lies inside `polygon` (even-odd rule; points on an edge may go either way).
 [[nodiscard]] bool point_in_polygon(const std::vector<Point2>& polygon, Point2 p);
 
@@ -283,6 +292,7 @@ class Site {
 /// unknown role.
 [[nodiscard]] std::optional<std::string_view> role_schema(MachineType type, std::string_view role);
 
+/// Glob match where '*' matches any run of characters (possibly empty).
 [[nodiscard]] bool glob_match(std::string_view pattern, std::string_view text);
 
 }  // namespace tandem::site

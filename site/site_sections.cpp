@@ -85,13 +85,16 @@ bool read_role_records(common::JsonReader& in, const json& o, const std::string&
 
 void parse_places(common::JsonReader& in, const json& root, Site& site, SitePointers& where) {
   for_each_object(in, root, "places", true, [&](const json& o, const std::string& here) {
-    in.check_keys(o, here, {"name", "kind", "pose", "zone", "synonyms", "records", "description"});
+    in.check_keys(
+        o, here,
+        {"name", "kind", "pose", "zone", "synonyms", "records", "accepts_soil", "description"});
     Place place;
     auto name = in.string(o, here, "name", true);
     auto kind_text = in.string(o, here, "kind", true);
     auto pose = read_pose(in, o, here, "pose");
     auto zone = read_polygon(in, o, here, "zone");
     auto synonyms = in.strings(o, here, "synonyms", false);
+    const auto accepts_soil = in.boolean(o, here, "accepts_soil", false);
     std::optional<PlaceKind> kind;
     if (kind_text) {
       kind = parse_place_kind(*kind_text);
@@ -108,6 +111,7 @@ void parse_places(common::JsonReader& in, const json& root, Site& site, SitePoin
     place.kind = *kind;
     place.pose = *pose;
     place.zone = std::move(*zone);
+    place.accepts_soil = accepts_soil.value_or(accepts_soil_by_default(*kind));
     if (synonyms) place.synonyms = std::move(*synonyms);
     site.places.push_back(std::move(place));
     where.places.push_back(here);
@@ -118,13 +122,14 @@ void parse_machines(common::JsonReader& in, const json& root, Site& site, SitePo
   for_each_object(in, root, "machines", true, [&](const json& o, const std::string& here) {
     in.check_keys(o, here,
                   {"id", "type", "model_name", "urdf", "initial_pose", "initial_place", "records",
-                   "description"});
+                   "reach_m", "description"});
     auto id = in.string(o, here, "id", true);
     auto type_text = in.string(o, here, "type", true);
     auto model = in.string(o, here, "model_name", true);
     auto urdf = in.string(o, here, "urdf", true);
     auto pose = read_pose(in, o, here, "initial_pose");
     auto place = in.string(o, here, "initial_place", true);
+    const auto reach = in.number(o, here, "reach_m", false);
     std::optional<MachineType> type;
     if (type_text) {
       type = parse_machine_type(*type_text);
@@ -133,10 +138,18 @@ void parse_machines(common::JsonReader& in, const json& root, Site& site, SitePo
                  "unknown machine type '" + *type_text + "' (expected excavator or dump_truck)");
       }
     }
+    bool reach_ok = true;
+    if (reach && type && (*type != MachineType::kExcavator || !(*reach > 0))) {
+      in.error(common::pointer_append(here, "reach_m"),
+               *type != MachineType::kExcavator
+                   ? "reach_m is an excavator's working radius; a dump truck has none"
+                   : "reach_m must be a positive number of metres");
+      reach_ok = false;
+    }
     std::map<std::string, std::string> records;
     const bool records_ok = read_role_records(in, o, here, records);
-    if (!id || !type || !model || !urdf || !pose || !place || !records_ok) return;
-    site.machines.push_back({*id, *type, *model, *urdf, *pose, *place, std::move(records)});
+    if (!id || !type || !model || !urdf || !pose || !place || !records_ok || !reach_ok) return;
+    site.machines.push_back({*id, *type, *model, *urdf, *pose, *place, std::move(records), reach});
     where.machines.push_back(here);
   });
 }

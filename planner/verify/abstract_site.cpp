@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "planner/sequence/action_sequence_printer.hpp"
+#include "site/reach.hpp"
 #include "site/safety_check.hpp"
 
 namespace tandem::planner::internal {
@@ -14,7 +15,9 @@ std::string State::key() const {
          {m.place, m.dest, m.leg, int(m.initial_pose), m.loads, m.pc, m.phase, int(m.failed)})
       k.append(reinterpret_cast<const char*>(&v), sizeof v);
   }
-  for (int v : soil) k.append(reinterpret_cast<const char*>(&v), sizeof v);
+  for (const std::vector<int>* counts : {&soil, &dug}) {
+    for (int v : *counts) k.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
   for (const common::FlagValue& f : flags) {
     k += common::to_string(f);
     k += '\0';
@@ -101,6 +104,7 @@ State AbstractSite::initial_state() const {
     s.machines.push_back(ms);
   }
   s.soil.assign(place_names_.size(), 0);
+  s.dug.assign(place_names_.size(), 0);
   s.flags = initial_flags_;
   for (const Effect& e : model_.initial_writes) {
     auto it = std::find(flag_names_.begin(), flag_names_.end(), e.flag);
@@ -218,8 +222,7 @@ std::vector<Event> AbstractSite::enabled(const State& s) const {
   return out;
 }
 
-State AbstractSite::apply(const State& from, const Event& e,
-                          std::vector<std::string>& found) const {
+State AbstractSite::apply(const State& from, const Event& e, std::vector<Violation>& found) const {
   State s = from;
   if (e.kind == EventKind::kSense) {
     const std::size_t f = static_cast<std::size_t>(e.index);
@@ -239,15 +242,23 @@ State AbstractSite::apply(const State& from, const Event& e,
               truck != nullptr && site_.safety.level_needs_load) {
             const int loads = from.machines[machine_index(truck->id)].loads;
             if (loads <= 0)
-              found.push_back(who + " levels the bed of " + truck->id +
+              found.push_back(
+                  {false, who + " levels the bed of " + truck->id +
                               (loads == 0 ? ", which is empty" : ", which no step has loaded") +
-                              " (step " + std::to_string(step.number) + ")");
+                              " (step " + std::to_string(step.number) + ")"});
           }
+          check_reach(from, m, target_place(from, step.place), "level", step.number, found);
+          ms.initial_pose = false;
+          break;
+        case ModelSkill::kExcavateAndRelease:
+          check_reach(from, m, target_place(from, step.place), "excavate", step.number, found);
+          ms.initial_pose = false;
+          break;
+        case ModelSkill::kGather:
+          check_reach(from, m, target_place(from, step.place), "gather", step.number, found);
           ms.initial_pose = false;
           break;
         case ModelSkill::kInitialPose:
-        case ModelSkill::kExcavateAndRelease:
-        case ModelSkill::kGather:
           ms.initial_pose = false;
           break;
         case ModelSkill::kMove:
@@ -259,7 +270,8 @@ State AbstractSite::apply(const State& from, const Event& e,
           break;
         case ModelSkill::kDumpSoil:
           if (ms.loads == 0 && site_.safety.dump_needs_load)
-            found.push_back(who + " dumps while empty (step " + std::to_string(step.number) + ")");
+            found.push_back(
+                {false, who + " dumps while empty (step " + std::to_string(step.number) + ")"});
           break;
         case ModelSkill::kOther:
           break;
@@ -281,11 +293,21 @@ State AbstractSite::apply(const State& from, const Event& e,
         ms.leg = 0;
       }
       if (step.skill == ModelSkill::kDumpSoil && ms.place != kNowhere) {
+        if (ms.loads != 0 && !place(ms.place)->accepts_soil)
+          found.push_back({true, who + " dumps its load at " + place(ms.place)->name +
+                                     ", where the site takes no soil (step " +
+                                     std::to_string(step.number) + ")"});
         int& soil = s.soil[static_cast<std::size_t>(ms.place)];
         soil = std::min(max_loads_, soil + std::max(ms.loads, 1));
         ms.loads = 0;
       }
-      if (step.skill == ModelSkill::kExcavateAndRelease) release(s, step, who, found);
+      if (step.skill == ModelSkill::kExcavateAndRelease) {
+        if (const int source = place_index(step.place); source != kNowhere) {
+          int& dug = s.dug[static_cast<std::size_t>(source)];
+          dug = std::min(max_loads_, dug + 1);
+        }
+        release(s, m, step, found);
+      }
       break;
     case EventKind::kEnd:
       ms.phase = 0;
@@ -312,8 +334,10 @@ State AbstractSite::apply(const State& from, const Event& e,
 
 // The bucket's soil goes into the named truck, or into whichever truck stands at the
 // named place, or onto the named place when it is not the loading site.
-void AbstractSite::release(State& s, const ModelStep& step, const std::string& who,
-                           std::vector<std::string>& found) const {
+void AbstractSite::release(State& s, std::size_t m, const ModelStep& step,
+                           std::vector<Violation>& found) const {
+  const std::string& who = machine_ids_[m];
+  const std::string number = " (step " + std::to_string(step.number) + ")";
   int truck = -1;
   for (std::size_t t = 0; t < s.machines.size(); ++t) {
     if (!is_truck(t)) continue;
@@ -327,24 +351,77 @@ void AbstractSite::release(State& s, const ModelStep& step, const std::string& w
   if (truck >= 0) {
     MachineState& ts = s.machines[static_cast<std::size_t>(truck)];
     const std::string& name = machine_ids_[static_cast<std::size_t>(truck)];
-    const std::string number = " (step " + std::to_string(step.number) + ")";
     if (ts.dest != kNowhere && is_loading(ts.dest) && site_.safety.release_needs_truck) {
-      found.push_back(who + " releases soil toward " + name +
-                      ", which has not stopped at its loading pose" + number);
+      found.push_back({false, who + " releases soil toward " + name +
+                                  ", which has not stopped at its loading pose" + number});
     } else if ((ts.dest != kNowhere || !is_loading(ts.place)) && site_.safety.release_needs_truck) {
-      found.push_back(who + " releases soil toward " + name + ", which is not in the loading zone" +
-                      number);
+      found.push_back({false, who + " releases soil toward " + name +
+                                  ", which is not in the loading zone" + number});
     } else {
+      check_reach(s, m, place(ts.dest != kNowhere ? ts.dest : ts.place), "release", step.number,
+                  found);
       ts.loads = std::min(max_loads_, std::max(ts.loads, 0) + 1);
     }
-  } else if (const int at = place_index(step.release_place); at != kNowhere && !is_loading(at)) {
-    s.soil[static_cast<std::size_t>(at)] =
-        std::min(max_loads_, s.soil[static_cast<std::size_t>(at)] + 1);
-  } else if (site_.safety.release_needs_truck) {
-    found.push_back(who + " releases soil at " +
-                    (step.release_place.empty() ? step.release_truck : step.release_place) +
-                    " with no truck there (step " + std::to_string(step.number) + ")");
+    return;
   }
+  const int at = place_index(step.release_place);
+  if (at == kNowhere || (is_loading(at) && site_.safety.release_needs_truck)) {
+    if (site_.safety.release_needs_truck)
+      found.push_back(
+          {false, who + " releases soil at " +
+                      (step.release_place.empty() ? step.release_truck : step.release_place) +
+                      " with no truck there" + number});
+    return;
+  }
+  check_reach(s, m, place(at), "release", step.number, found);
+  if (!place(at)->accepts_soil)
+    found.push_back({true, who + " releases soil onto " + place(at)->name +
+                               ", where the site takes no soil" + number});
+  s.soil[static_cast<std::size_t>(at)] =
+      std::min(max_loads_, s.soil[static_cast<std::size_t>(at)] + 1);
+}
+
+const site::Place* AbstractSite::target_place(const State& s, const std::string& name) const {
+  if (const int at = place_index(name); at != kNowhere) return place(at);
+  for (std::size_t t = 0; t < s.machines.size(); ++t) {
+    if (machine_ids_[t] != name) continue;
+    const MachineState& ts = s.machines[t];
+    return place(ts.dest != kNowhere ? ts.dest : ts.place);
+  }
+  return nullptr;
+}
+
+void AbstractSite::check_reach(const State& s, std::size_t m, const site::Place* target,
+                               std::string_view role, int step,
+                               std::vector<Violation>& found) const {
+  const MachineState& ms = s.machines[m];
+  const site::Place* stand = ms.dest == kNowhere ? place(ms.place) : nullptr;
+  if (stand == nullptr || target == nullptr) return;
+  if (auto why = site::out_of_reach(site_, site_.machines[m], *stand, *target, role))
+    found.push_back({true, *why + " (step " + std::to_string(step) + ")"});
+}
+
+bool AbstractSite::finished(const State& s) const {
+  for (std::size_t m = 0; m < s.machines.size(); ++m) {
+    if (s.machines[m].failed || current(s, m) != nullptr) return false;
+  }
+  return true;
+}
+
+WorkSummary AbstractSite::work_of(const State& s) const {
+  WorkSummary w;
+  w.cap = max_loads_;
+  for (std::size_t p = 0; p < s.soil.size(); ++p) {
+    if (s.soil[p] != 0) w.soil[place_names_[p]] = s.soil[p];
+    if (s.dug[p] != 0) w.dug[place_names_[p]] = s.dug[p];
+  }
+  for (std::size_t m = 0; m < s.machines.size(); ++m) {
+    const MachineState& ms = s.machines[m];
+    if (is_truck(m) && ms.loads > 0) w.beds[machine_ids_[m]] = ms.loads;
+    if (const site::Place* at = place(ms.dest != kNowhere ? ms.dest : ms.place))
+      w.places[machine_ids_[m]] = at->name;
+  }
+  return w;
 }
 
 // The abstract state as the site's safety rules see it (site/safety_check.hpp), so the
@@ -352,7 +429,7 @@ void AbstractSite::release(State& s, const ModelStep& step, const std::string& w
 // its destination at once; a truck's move is a drive into (or out of) the loading
 // zone at either end while it runs, and a halted one stops it short inside the zone
 // it is in.
-void AbstractSite::check_state(const State& s, std::vector<std::string>& found) const {
+void AbstractSite::check_state(const State& s, std::vector<Violation>& found) const {
   std::vector<site::MachineSituation> situations;
   for (std::size_t m = 0; m < s.machines.size(); ++m) {
     const MachineState& ms = s.machines[m];
@@ -370,7 +447,7 @@ void AbstractSite::check_state(const State& s, std::vector<std::string>& found) 
     }
   }
   for (site::SafetyFinding& f : site::check_safety(site_, situations))
-    found.push_back(std::move(f.message));
+    found.push_back({false, std::move(f.message)});
 }
 
 std::string AbstractSite::describe(const State& before, const State& after, const Event& e) const {

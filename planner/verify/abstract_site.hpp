@@ -13,6 +13,8 @@
 // machine goes on and the tree waits). A machine's command can fail while it runs: the
 // machine stops where it is and its tree, which has no failure handling the model
 // follows, ends; what the other trees then do to it is explored like anything else.
+// Work is checked too: soil goes only where the site takes it, and an excavator works
+// only on places within its reach of where it stands.
 
 #include <cstddef>
 #include <map>
@@ -23,6 +25,7 @@
 
 #include "common/flag_value.hpp"
 #include "planner/verify/plan_model.hpp"
+#include "planner/verify/work_summary.hpp"
 #include "site/site.hpp"
 
 namespace tandem::planner::internal {
@@ -43,6 +46,7 @@ struct MachineState {
 struct State {
   std::vector<MachineState> machines;
   std::vector<int> soil;                 ///< loads delivered per place
+  std::vector<int> dug;                  ///< bucket loads dug per place
   std::vector<common::FlagValue> flags;  ///< as the trees read them (sensing's possibly late)
 
   /// Bytes that identify the state, for hashing visited states.
@@ -60,6 +64,13 @@ enum class EventKind {
   kFail,   ///< the running step's command fails: the machine stops, its tree fails
 };
 
+/// What an event or a state breaks: a safety rule of the site, or the plan's work
+/// (soil left where the site takes none, a place beyond the excavator's reach).
+struct Violation {
+  bool work = false;
+  std::string message;
+};
+
 struct Event {
   EventKind kind = EventKind::kStart;
   int index = 0;  ///< the machine; for kSense the flag
@@ -75,10 +86,13 @@ class AbstractSite {
   [[nodiscard]] State initial_state() const;
   /// Every event that can happen next in `s`.
   [[nodiscard]] std::vector<Event> enabled(const State& s) const;
-  /// Applies `e`; violations found on the way go to `found` (message only).
-  [[nodiscard]] State apply(const State& from, const Event& e,
-                            std::vector<std::string>& found) const;
-  void check_state(const State& s, std::vector<std::string>& found) const;
+  /// Applies `e`; violations found on the way go to `found`.
+  [[nodiscard]] State apply(const State& from, const Event& e, std::vector<Violation>& found) const;
+  void check_state(const State& s, std::vector<Violation>& found) const;
+  /// Every tree has finished and none failed.
+  [[nodiscard]] bool finished(const State& s) const;
+  /// The work done by `s`.
+  [[nodiscard]] WorkSummary work_of(const State& s) const;
 
   /// What flag `f` reads in `s`.
   [[nodiscard]] common::FlagValue value(const State& s, std::size_t f) const { return s.flags[f]; }
@@ -122,8 +136,12 @@ class AbstractSite {
   std::optional<common::FlagValue> sensed(const State& s, std::size_t f) const;
   bool evaluate_gate(const ModelStep& step, const std::vector<common::FlagValue>& flags) const;
   void write(State& s, const std::vector<Effect>& effects) const;
-  void release(State& s, const ModelStep& step, const std::string& who,
-               std::vector<std::string>& found) const;
+  void release(State& s, std::size_t m, const ModelStep& step, std::vector<Violation>& found) const;
+  /// Reach of excavator `m` from where it stands to `target` for `role`.
+  void check_reach(const State& s, std::size_t m, const site::Place* target, std::string_view role,
+                   int step, std::vector<Violation>& found) const;
+  /// The place a step names: a place, or the place a truck it names stands at.
+  const site::Place* target_place(const State& s, const std::string& name) const;
   std::string gate_text(const State& s, const ModelStep& step) const;
 
   const PlanModel& model_;

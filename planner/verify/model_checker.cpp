@@ -17,6 +17,11 @@ using internal::Event;
 using internal::EventKind;
 using internal::MachineState;
 using internal::State;
+using internal::Violation;
+
+Finding::Kind kind_of(const Violation& v) {
+  return v.work ? Finding::Kind::kWork : Finding::Kind::kSafety;
+}
 
 // Breadth-first search over the abstract site's states, so that every finding comes
 // with the shortest interleaving that reaches it.
@@ -141,9 +146,9 @@ VerifyReport Checker::run() {
     }
   }
   {
-    std::vector<std::string> found;
+    std::vector<Violation> found;
     abstract_.check_state(states_[0], found);
-    for (const std::string& f : found) report(Finding::Kind::kSafety, true, f, {});
+    for (const Violation& v : found) report(kind_of(v), true, v.message, {});
   }
   for (std::size_t i = 0; i < states_.size(); ++i) {
     if (states_.size() > options_.max_states) {
@@ -182,17 +187,28 @@ VerifyReport Checker::run() {
       unfinished = unfinished || abstract_.current(s, m) != nullptr;
       failed = failed || s.machines[m].failed;
     }
+    if (abstract_.finished(s)) {
+      const WorkSummary w = abstract_.work_of(s);
+      if (!report_.work) {
+        report_.work = w;
+      } else if (!(w == *report_.work)) {
+        report(Finding::Kind::kWork, true,
+               "the work depends on timing: one interleaving ends with " + report_.work->text() +
+                   ", this one with " + w.text(),
+               [&] { return trace(i); });
+      }
+    }
     for (const Event& e : events) {
-      std::vector<std::string> found;
+      std::vector<Violation> found;
       const State n = abstract_.apply(s, e, found);
       ++report_.transitions;
       const std::size_t m = static_cast<std::size_t>(e.index);
       const ModelStep* step = e.kind == EventKind::kSense ? nullptr : abstract_.current(s, m);
       if (e.kind == EventKind::kStart)
         started[steps_of_[m][static_cast<std::size_t>(s.machines[m].pc)]] = true;
-      for (const std::string& f : found)
+      for (const Violation& v : found)
         report(
-            Finding::Kind::kSafety, true, f, [&] { return trace_through(i, e, n); },
+            kind_of(v), true, v.message, [&] { return trace_through(i, e, n); },
             step ? step->number : 0);
       if (step != nullptr) check_gates(i, s, e, n, *step);
       auto [it, fresh] = seen.emplace(n.key(), states_.size());
@@ -250,6 +266,20 @@ VerifyReport Checker::run() {
     }
     if (!why.empty()) candidates.emplace_back(name, why);
   }
+  if (options_.expected_work && report_.complete) {
+    if (!report_.work) {
+      if (report_.ok())
+        report(Finding::Kind::kWork, true, "no interleaving finishes, so none does the work", {});
+    } else if (auto diff = work_differences(*options_.expected_work, *report_.work);
+               !diff.empty()) {
+      std::string text;
+      for (const std::string& d : diff) text += (text.empty() ? "" : "; ") + d;
+      report(Finding::Kind::kWork, true,
+             "the plan does other work than expected: " + text + " (expected " +
+                 options_.expected_work->text() + ")",
+             {});
+    }
+  }
   if (!report_.complete) {
     report_.findings.push_back({Finding::Kind::kNeverRuns,
                                 true,
@@ -275,6 +305,7 @@ bool Checker::removable(const std::string& flag) const {
   if (!trial) return false;
   VerifyOptions o = options_;
   o.confirm_redundant = false;
+  o.expected_work = report_.work;
   const VerifyReport without = verify_model(*trial, abstract_.site(), o);
   if (!without.ok()) return false;
   const std::set<std::pair<std::size_t, std::size_t>> kept(without.orders.begin(),
@@ -303,6 +334,8 @@ std::string_view to_string(Finding::Kind kind) {
       return "flag_never_read";
     case Finding::Kind::kRedundantFlag:
       return "redundant_flag";
+    case Finding::Kind::kWork:
+      return "work";
   }
   return "?";
 }

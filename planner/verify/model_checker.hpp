@@ -3,13 +3,17 @@
 // plan_model.hpp (each step starts, has its effect on the site, and ends, after any
 // delay) with state hashing, and reports deadlocks, unsafe states, races on gates,
 // steps that never run, flags read but never set (or set but never read), and
-// redundant flags. Each finding carries the shortest interleaving that reaches it.
+// redundant flags; and the work the plan does when every tree finishes, which must be
+// the same in every interleaving (and the work expected, when that is given). Each
+// finding carries the shortest interleaving that reaches it.
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "planner/verify/plan_model.hpp"
+#include "planner/verify/work_summary.hpp"
 #include "site/site.hpp"
 
 namespace tandem::planner {
@@ -24,6 +28,7 @@ struct Finding {
     kFlagNeverSet,
     kFlagNeverRead,
     kRedundantFlag,
+    kWork,  ///< soil where the site takes none, a place out of reach, work that differs
   };
   Kind kind = Kind::kDeadlock;
   bool error = true;  ///< errors make `tandem verify` fail; the rest are warnings
@@ -45,6 +50,9 @@ struct VerifyOptions {
   /// Any running command may fail: the machine stops where it is and its tree ends.
   /// What follows is checked for safety; that the others then wait is no deadlock.
   bool explore_failures = true;
+  /// The work the plan must do (the task's, or the plan's a mutant or an edit came
+  /// from): other work is an error.
+  std::optional<WorkSummary> expected_work;
 };
 
 struct VerifyReport {
@@ -56,6 +64,9 @@ struct VerifyReport {
   /// Cross-machine orders that hold in every interleaving: (a, b), indices into the
   /// model's steps, when step a has always acted before step b starts.
   std::vector<std::pair<std::size_t, std::size_t>> orders;
+  /// The work done once every tree has finished, when some interleaving finishes (the
+  /// first one found, when they differ: that is an error).
+  std::optional<WorkSummary> work;
   [[nodiscard]] bool ok() const;
 };
 

@@ -292,6 +292,27 @@ TEST(SiteLoader, DigStrokeExtensionsAreReadAndChecked) {
   EXPECT_THAT(at_pointer(bad, at + "/stroke_m")->message, HasSubstr("(0, 10]"));
 }
 
+TEST(SiteLoader, ReachAndWhereSoilGoesAreReadAndChecked) {
+  json j = paper_site_json();
+  const SiteLoadResult ok = parse_json(j);
+  ASSERT_TRUE(ok.site);
+  EXPECT_EQ(ok.site->find_machine("excavator")->reach_m, 8.9);
+  EXPECT_FALSE(ok.site->find_machine("dump_truck")->reach_m);
+  EXPECT_TRUE(ok.site->find_place("parking")->accepts_soil);        // stated in the file
+  EXPECT_FALSE(ok.site->find_place("loading_site")->accepts_soil);  // by its kind
+  EXPECT_TRUE(ok.site->find_place("dumping_site")->accepts_soil);
+  EXPECT_FALSE(ok.site->find_place("excavation_point_2")->accepts_soil);
+  j["machines"][0]["reach_m"] = 0;
+  j["machines"][1]["reach_m"] = 5;
+  j["places"][0]["accepts_soil"] = "yes";
+  const SiteLoadResult bad = parse_json(j);
+  EXPECT_FALSE(bad.site);
+  EXPECT_THAT(at_pointer(bad, "/machines/0/reach_m")->message, HasSubstr("positive"));
+  EXPECT_THAT(at_pointer(bad, "/machines/1/reach_m")->message, HasSubstr("a dump truck has none"));
+  EXPECT_THAT(at_pointer(bad, "/places/0/accepts_soil")->message,
+              HasSubstr("expected true or false"));
+}
+
 TEST(SiteLoader, ARuleReadsOneSensorOrAListOfThem) {
   json j = paper_site_json();
   SiteLoadResult ok = parse_json(j);

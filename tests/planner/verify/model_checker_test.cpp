@@ -6,44 +6,12 @@
 
 #include "common/file_io.hpp"
 #include "planner/offline/offline_planner.hpp"
-#include "planner/sequence/action_sequence_parser.hpp"
-#include "planner/sequence/plan_checker.hpp"
-#include "planner/verify/model_checker.hpp"
-#include "site/site_loader.hpp"
+#include "tests/planner/verify/verify_text.hpp"
 
 namespace tandem::planner {
 namespace {
 
 using ::testing::HasSubstr;
-
-const site::Site& paper_site() {
-  static const site::Site s = *site::load_site_file("assets/sites/paper_site.json").site;
-  return s;
-}
-
-VerifyReport verify_text(const std::string& text, const site::Site& site = paper_site(),
-                         GateSemantics semantics = GateSemantics::kHalt,
-                         const VerifyOptions& options = {}) {
-  ParseResult parsed = parse_action_sequence(text, "plan.txt");
-  EXPECT_TRUE(parsed.sequence);
-  PlanCheck check = check_plan(*parsed.sequence, site, "plan.txt");
-  for (const auto& d : check.diagnostics) {
-    EXPECT_NE(d.severity, common::Severity::kError) << d.format();
-  }
-  std::vector<common::Diagnostic> diagnostics;
-  const PlanModel model =
-      model_of_plan(check.explicit_sequence, site, "plan.txt", diagnostics, semantics);
-  EXPECT_TRUE(diagnostics.empty());
-  return verify_model(model, site, options);
-}
-
-std::vector<const Finding*> of_kind(const VerifyReport& r, Finding::Kind kind) {
-  std::vector<const Finding*> out;
-  for (const Finding& f : r.findings) {
-    if (f.kind == kind) out.push_back(&f);
-  }
-  return out;
-}
 
 constexpr const char* kFlags =
     "EXCAVATOR_INITIAL_POSE_FLG: True when the excavator is in its initial pose; False otherwise.\n"
