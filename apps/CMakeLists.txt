@@ -3,6 +3,7 @@ add_executable(tandem main.cpp check_plan_command.cpp site_command.cpp bt_comman
                       diagnostics_output.cpp verify_command.cpp verify_output.cpp
                       normalize_command.cpp sense_command.cpp fixture_maker.cpp
                       rehearse_command.cpp scenario_command.cpp bench_command.cpp
+                      corpus_command.cpp
                       process_pool.cpp sweep_command.cpp stage1.cpp)
 tandem_target_options(tandem)
 target_compile_definitions(tandem PRIVATE TANDEM_VERSION="${PROJECT_VERSION}")

@@ -17,6 +17,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/commands.hpp"
+#include "apps/corpus_command.hpp"
 #include "apps/diagnostics_output.hpp"
 #include "apps/files.hpp"
 #include "apps/process_pool.hpp"
@@ -35,7 +36,8 @@ struct BenchOptions {
   int jobs = 0;
   int sweep = 5;  ///< rehearsals per scenario
   bool mutants = false;
-  int limit = 0;  ///< mutants per scenario, 0 for all
+  std::string corpus;  ///< judge this instruction corpus instead of the scenarios
+  int limit = 0;       ///< mutants per scenario, 0 for all
 };
 
 struct Job {
@@ -53,25 +55,6 @@ std::vector<std::filesystem::path> scenario_files(const std::filesystem::path& d
   }
   std::sort(files.begin(), files.end());
   return files;
-}
-
-// Creates `dir` and removes the `result` file an earlier run left there: it must not
-// stand in for one this run lost. False, having said why, when it cannot.
-bool fresh_directory(const std::filesystem::path& dir, const char* result) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (!ec) std::filesystem::remove(dir / result, ec);
-  if (ec) std::cout << dir.string() << ": error: cannot create the directory\n";
-  return !ec;
-}
-
-void progress(std::size_t done, std::size_t total, const std::string& last) {
-  const int width = 30;
-  const int filled = total ? static_cast<int>(width * done / total) : width;
-  std::fprintf(stderr, "\r[%s%s] %zu/%zu %-40s", std::string(filled, '#').c_str(),
-               std::string(width - filled, '.').c_str(), done, total, last.c_str());
-  if (!isatty(2) || done == total) std::fprintf(stderr, "\n");
-  std::fflush(stderr);
 }
 
 // The outcome a scenario process left, with its peak memory; a stand-in naming the
@@ -161,6 +144,14 @@ int run_mutants(const BenchOptions& o, const std::vector<std::filesystem::path>&
 
 int run(const BenchOptions& o) {
   const auto start = std::chrono::steady_clock::now();
+  if (!o.corpus.empty()) {
+    CorpusOptions c;
+    c.path = o.corpus;
+    c.out = (std::filesystem::path(o.out) / "corpus").string();
+    c.jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+    c.stage1 = o.stage1;
+    return run_corpus(c);
+  }
   if (o.sweep < 1) {
     std::cout << "error: --sweep needs at least 1\n";
     return kUsage;
@@ -233,6 +224,10 @@ Command add_bench(CLI::App& app) {
   cmd->add_flag("--mutants", o->mutants,
                 "The verifier's differential test instead: every mutant of every plan, "
                 "verified and rehearsed --sweep times; writes mutants.md and mutants.json");
+  cmd->add_option("--corpus", o->corpus,
+                  "Judge this instruction corpus (tests/planner/corpus) instead: each entry "
+                  "planned, held to its expected work and rehearsed; a table per category")
+      ->check(CLI::ExistingPath);
   cmd->add_option("--limit", o->limit, "With --mutants: only the first N mutants per scenario");
   return [o, cmd]() { return cmd->parsed() ? run(*o) : -1; };
 }

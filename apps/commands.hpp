@@ -30,6 +30,7 @@ Command add_rehearse(CLI::App& app);
 Command add_run(CLI::App& app);
 Command add_scenario(CLI::App& app);
 Command add_bench(CLI::App& app);
+Command add_corpus(CLI::App& app);
 /// Rehearses the trees of `inputs` (plan directories or XML files); with `vary`, as run
 /// `seed` of a sweep (rehearsal/sweep.hpp). The exit code.
 int rehearse_trees(const std::vector<std::string>& inputs, const std::string& site_file,

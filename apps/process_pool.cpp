@@ -4,8 +4,13 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdio>
+#include <iostream>
 #include <map>
+#include <string>
 
 extern char** environ;
 
@@ -64,6 +69,23 @@ void run_processes(const std::vector<ProcessJob>& all, int jobs,
 std::string describe_status(int status) {
   return WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
                              : "exited " + std::to_string(WEXITSTATUS(status));
+}
+
+bool fresh_directory(const std::filesystem::path& dir, const char* result) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!ec) std::filesystem::remove(dir / result, ec);
+  if (ec) std::cout << dir.string() << ": error: cannot create the directory\n";
+  return !ec;
+}
+
+void progress(std::size_t done, std::size_t total, const std::string& last) {
+  const int width = 30;
+  const int filled = total ? static_cast<int>(width * done / total) : width;
+  std::fprintf(stderr, "\r[%s%s] %zu/%zu %-40s", std::string(filled, '#').c_str(),
+               std::string(width - filled, '.').c_str(), done, total, last.c_str());
+  if (!isatty(2) || done == total) std::fprintf(stderr, "\n");
+  std::fflush(stderr);
 }
 
 }  // namespace tandem::apps

@@ -28,6 +28,13 @@ struct ProcessEnd {
 void run_processes(const std::vector<ProcessJob>& all, int jobs,
                    const std::function<void(std::size_t, const ProcessEnd&)>& done);
 
+/// Creates `dir` and removes the `result` file an earlier run left there: it must not
+/// stand in for one this run lost. False, having said why on stdout, when it cannot.
+[[nodiscard]] bool fresh_directory(const std::filesystem::path& dir, const char* result);
+
+/// A progress bar on stderr: "[####....] 3/15 last".
+void progress(std::size_t done, std::size_t total, const std::string& last);
+
 /// "exited 3", "killed by signal 11".
 [[nodiscard]] std::string describe_status(int status);
 

@@ -29,22 +29,6 @@ struct ScenarioOptions {
   Stage1Options stage1;
 };
 
-// Stage 1 as the options say; unset (the offline planner's own path) for offline.
-rehearsal::Stage1 stage1_of(const Stage1Options& options) {
-  if (options.planner == "offline") return {};
-  return [options](const std::string& instruction, const site::Site& site) {
-    Stage1Result r = run_stage1(instruction, site, options, std::cout);
-    rehearsal::Stage1Plan plan;
-    plan.sequence = std::move(r.sequence);
-    plan.tokens = r.tokens;
-    plan.details = std::move(r.llm);
-    if (!r.usage_error.empty()) plan.errors.push_back(r.usage_error);
-    if (!r.error.empty()) plan.errors.push_back(r.error);
-    if (!plan.sequence && plan.errors.empty()) plan.errors.push_back("stage 1 wrote no plan");
-    return plan;
-  };
-}
-
 // `--mutants`: the differential test of the verifier on this scenario's plan.
 int run_mutant_campaign(const ScenarioOptions& o, const rehearsal::Scenario& scenario,
                         const site::Site& site) {
@@ -113,7 +97,7 @@ int run(const ScenarioOptions& o) {
   try {
     if (o.mutants) return run_mutant_campaign(o, *loaded.scenario, *loaded.site);
     const rehearsal::ScenarioOutcome outcome = rehearsal::run_scenario(
-        *loaded.scenario, *loaded.site, o.out, o.sweep, stage1_of(o.stage1));
+        *loaded.scenario, *loaded.site, o.out, o.sweep, scenario_stage1(o.stage1));
     if (o.json) {
       std::cout << dump_json(outcome.to_json()) << "\n";
     } else {

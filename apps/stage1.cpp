@@ -274,4 +274,19 @@ Stage1Result run_stage1(const std::string& instruction, const site::Site& site,
   return r;
 }
 
+rehearsal::Stage1 scenario_stage1(const Stage1Options& options) {
+  if (options.planner == "offline") return {};
+  return [options](const std::string& instruction, const site::Site& site) {
+    Stage1Result r = run_stage1(instruction, site, options, std::cout);
+    rehearsal::Stage1Plan plan;
+    plan.sequence = std::move(r.sequence);
+    plan.tokens = r.tokens;
+    plan.details = std::move(r.llm);
+    if (!r.usage_error.empty()) plan.errors.push_back(r.usage_error);
+    if (!r.error.empty()) plan.errors.push_back(r.error);
+    if (!plan.sequence && plan.errors.empty()) plan.errors.push_back("stage 1 wrote no plan");
+    return plan;
+  };
+}
+
 }  // namespace tandem::apps

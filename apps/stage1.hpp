@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/sequence/action_sequence.hpp"
+#include "rehearsal/scenario_run.hpp"
 #include "site/site.hpp"
 
 namespace CLI {
@@ -59,5 +60,9 @@ struct Stage1Result {
 /// Runs stage 1, printing diagnostics, the model's rounds and its errors to `out`.
 [[nodiscard]] Stage1Result run_stage1(const std::string& instruction, const site::Site& site,
                                       const Stage1Options& o, std::ostream& out);
+
+/// Stage 1 as the options say, for a scenario or corpus run; unset (the offline
+/// planner's own path) for offline.
+[[nodiscard]] rehearsal::Stage1 scenario_stage1(const Stage1Options& options);
 
 }  // namespace tandem::apps

@@ -25,10 +25,8 @@ nlohmann::json verify_json(const planner::VerifyReport& r) {
 }
 
 nlohmann::json work_json(const planner::WorkSummary& w) {
-  return {{"dug_loads", w.dug},
-          {"soil_loads", w.soil},
-          {"bed_loads", w.beds},
-          {"final_places", w.places},
+  return {{"dug_loads", w.dug}, {"soil_loads", w.soil}, {"truck_loads", w.loaded},
+          {"dumps", w.dumps},   {"bed_loads", w.beds},  {"final_places", w.places},
           {"text", w.text()}};
 }
 
@@ -42,6 +40,8 @@ std::optional<planner::WorkSummary> work_from_json(const nlohmann::json& j, std:
       }
     }
     if (j.contains("dug_loads")) w.dug = j.at("dug_loads").get<std::map<std::string, int>>();
+    if (j.contains("truck_loads")) w.loaded = j.at("truck_loads").get<std::map<std::string, int>>();
+    if (j.contains("dumps")) w.dumps = j.at("dumps").get<std::map<std::string, int>>();
     w.soil = j.at("soil_loads").get<std::map<std::string, int>>();
     w.beds = j.at("bed_loads").get<std::map<std::string, int>>();
     w.places = j.at("final_places").get<std::map<std::string, std::string>>();

@@ -1,4 +1,5 @@
 tandem_library(rehearsal
   SOURCES sensing_loop.cpp recording_machine.cpp rehearsal.cpp safety_monitor.cpp sweep.cpp
           scenario.cpp scenario_judge.cpp scenario_run.cpp bench_table.cpp mutant_campaign.cpp
+          corpus.cpp
   DEPS tandem_twin tandem_sensing tandem_executor tandem_planner tandem_site nlohmann_json::nlohmann_json)

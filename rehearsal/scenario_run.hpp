@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/sequence/action_sequence.hpp"
+#include "planner/verify/work_summary.hpp"
 #include "rehearsal/scenario.hpp"
 
 namespace tandem::rehearsal {
@@ -34,11 +35,12 @@ struct PlanOutcome {
   std::string sequence_text;        ///< the Action Sequence with explicit effects
   std::vector<std::pair<std::string, std::string>> trees;  ///< machine, XML
   int nodes = 0;                                           ///< NN: nodes of every tree
-  int redundant_flags = 0;  ///< NRF: flags the verifier proves redundant
-  long tokens = 0;          ///< TU: LLM tokens (0 for the offline planner)
-  double seconds = 0;       ///< GT: plan, check and compile
-  bool verified = false;    ///< the verifier found no error
-  nlohmann::json stage1;    ///< Stage1Plan::details
+  int redundant_flags = 0;                   ///< NRF: flags the verifier proves redundant
+  long tokens = 0;                           ///< TU: LLM tokens (0 for the offline planner)
+  double seconds = 0;                        ///< GT: plan, check and compile
+  bool verified = false;                     ///< the verifier found no error
+  std::optional<planner::WorkSummary> work;  ///< the verifier's account of the plan's work
+  nlohmann::json stage1;                     ///< Stage1Plan::details
 };
 
 /// One rehearsal of a scenario's sweep, judged.

@@ -11,8 +11,8 @@ namespace tandem::planner::internal {
 std::string State::key() const {
   std::string k;
   for (const MachineState& m : machines) {
-    for (int v :
-         {m.place, m.dest, m.leg, int(m.initial_pose), m.loads, m.pc, m.phase, int(m.failed)})
+    for (int v : {m.place, m.dest, m.leg, int(m.initial_pose), m.loads, m.pc, m.phase,
+                  int(m.failed), m.received, m.dumps})
       k.append(reinterpret_cast<const char*>(&v), sizeof v);
   }
   for (const std::vector<int>* counts : {&soil, &dug}) {
@@ -300,6 +300,7 @@ State AbstractSite::apply(const State& from, const Event& e, std::vector<Violati
         int& soil = s.soil[static_cast<std::size_t>(ms.place)];
         soil = std::min(max_loads_, soil + std::max(ms.loads, 1));
         ms.loads = 0;
+        ms.dumps = std::min(max_loads_, ms.dumps + 1);
       }
       if (step.skill == ModelSkill::kExcavateAndRelease) {
         if (const int source = place_index(step.place); source != kNowhere) {
@@ -361,6 +362,7 @@ void AbstractSite::release(State& s, std::size_t m, const ModelStep& step,
       check_reach(s, m, place(ts.dest != kNowhere ? ts.dest : ts.place), "release", step.number,
                   found);
       ts.loads = std::min(max_loads_, std::max(ts.loads, 0) + 1);
+      ts.received = std::min(max_loads_, ts.received + 1);
     }
     return;
   }
@@ -418,6 +420,8 @@ WorkSummary AbstractSite::work_of(const State& s) const {
   for (std::size_t m = 0; m < s.machines.size(); ++m) {
     const MachineState& ms = s.machines[m];
     if (is_truck(m) && ms.loads > 0) w.beds[machine_ids_[m]] = ms.loads;
+    if (is_truck(m) && ms.received > 0) w.loaded[machine_ids_[m]] = ms.received;
+    if (is_truck(m) && ms.dumps > 0) w.dumps[machine_ids_[m]] = ms.dumps;
     if (const site::Place* at = place(ms.dest != kNowhere ? ms.dest : ms.place))
       w.places[machine_ids_[m]] = at->name;
   }

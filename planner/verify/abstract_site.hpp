@@ -41,6 +41,8 @@ struct MachineState {
   int pc = 0;                 ///< index into the machine's own steps
   int phase = 0;              ///< 0 idle (or halted), 1 running, 2 had its effect
   bool failed = false;        ///< its command failed: it stands where it stopped, its tree ended
+  int received = 0;           ///< a truck: bucket loads released into its bed so far
+  int dumps = 0;              ///< a truck: times it has dumped
 };
 
 struct State {

@@ -274,10 +274,11 @@ VerifyReport Checker::run() {
                !diff.empty()) {
       std::string text;
       for (const std::string& d : diff) text += (text.empty() ? "" : "; ") + d;
-      report(Finding::Kind::kWork, true,
-             "the plan does other work than expected: " + text + " (expected " +
-                 options_.expected_work->text() + ")",
-             {});
+      const WorkSummary& expected = *options_.expected_work;
+      const WorkSummary& done = *report_.work;
+      report(Finding::Kind::kWork, true, "the plan does other work than expected: " + text, [&] {
+        return std::vector<std::string>{"expected: " + expected.text(), "the plan: " + done.text()};
+      });
     }
   }
   if (!report_.complete) {

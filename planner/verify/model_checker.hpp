@@ -43,7 +43,7 @@ struct Finding {
 
 struct VerifyOptions {
   std::size_t max_states = 2'000'000;  ///< beyond this the search stops and says so
-  int max_loads = 6;                   ///< loads counted per truck and place, then capped
+  int max_loads = 24;                  ///< loads counted per truck and place, then capped
   /// A flag is reported redundant only when the model without it verifies too (one
   /// more search per candidate).
   bool confirm_redundant = true;

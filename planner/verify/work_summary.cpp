@@ -11,6 +11,11 @@ std::string loads(int n, int cap) {
   return count + (n == 1 ? " load" : " loads");
 }
 
+std::string times(int n, int cap) {
+  const std::string count = (cap > 0 && n >= cap ? "at least " : "") + std::to_string(n);
+  return n == 1 ? "once" : count + " times";
+}
+
 std::set<std::string> keys_of(const std::map<std::string, int>& a,
                               const std::map<std::string, int>& b) {
   std::set<std::string> out;
@@ -30,6 +35,8 @@ std::vector<std::string> WorkSummary::lines() const {
   std::vector<std::string> out;
   for (const auto& [place, n] : dug) out.push_back(loads(n, cap) + " dug at " + place);
   for (const auto& [place, n] : soil) out.push_back(loads(n, cap) + " to " + place);
+  for (const auto& [truck, n] : loaded) out.push_back(truck + " loaded with " + loads(n, cap));
+  for (const auto& [truck, n] : dumps) out.push_back(truck + " dumps " + times(n, cap));
   for (const auto& [truck, n] : beds) out.push_back(truck + " holds " + loads(n, cap));
   for (const auto& [machine, place] : places) out.push_back(machine + " ends at " + place);
   return out;
@@ -52,6 +59,16 @@ std::vector<std::string> work_differences(const WorkSummary& expected, const Wor
   for (const std::string& place : keys_of(expected.soil, actual.soil)) {
     const int e = count(expected.soil, place), a = count(actual.soil, place);
     if (e != a) out.push_back(loads(a, cap) + " to " + place + " (expected " + loads(e, cap) + ")");
+  }
+  for (const std::string& truck : keys_of(expected.loaded, actual.loaded)) {
+    const int e = count(expected.loaded, truck), a = count(actual.loaded, truck);
+    if (e != a)
+      out.push_back(truck + " loaded with " + loads(a, cap) + " (expected " + loads(e, cap) + ")");
+  }
+  for (const std::string& truck : keys_of(expected.dumps, actual.dumps)) {
+    const int e = count(expected.dumps, truck), a = count(actual.dumps, truck);
+    if (e != a)
+      out.push_back(truck + " dumps " + times(a, cap) + " (expected " + times(e, cap) + ")");
   }
   for (const std::string& truck : keys_of(expected.beds, actual.beds)) {
     const int e = count(expected.beds, truck), a = count(actual.beds, truck);

@@ -12,9 +12,11 @@
 namespace tandem::planner {
 
 struct WorkSummary {
-  std::map<std::string, int> dug;   ///< place -> bucket loads dug there (only places with any)
-  std::map<std::string, int> soil;  ///< place -> loads delivered there (only places with any)
-  std::map<std::string, int> beds;  ///< truck -> bucket loads in its bed at the end (loaded ones)
+  std::map<std::string, int> dug;     ///< place -> bucket loads dug there (only places with any)
+  std::map<std::string, int> soil;    ///< place -> loads delivered there (only places with any)
+  std::map<std::string, int> loaded;  ///< truck -> bucket loads released into it in all
+  std::map<std::string, int> dumps;   ///< truck -> times it dumped
+  std::map<std::string, int> beds;    ///< truck -> bucket loads in its bed at the end
   std::map<std::string, std::string> places;  ///< machine -> the place it ends at
   int cap = 0;  ///< the model counts loads up to this; a count at it means "at least"
 

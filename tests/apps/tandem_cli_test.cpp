@@ -196,6 +196,42 @@ TEST(TandemCli, VerifyPassesThePaperPlanAndFailsADeadlockWithItsReason) {
   EXPECT_THAT(json.output, HasSubstr("\"kind\": \"deadlock\""));
 }
 
+// `plan` writes the work it verified into plan.json; `verify --expect-work` holds an
+// edited plan to it, and a file that states no work is a usage error naming it.
+TEST(TandemCli, VerifyHoldsAnEditedPlanToTheWorkOfPlanJson) {
+  namespace fs = std::filesystem;
+  const fs::path out = fs::path(testing::TempDir()) / "expect_work";
+  fs::remove_all(out);
+  const CliRun planned = tandem(
+      "plan \"Excavate the soil once and transport it to the dumping site using a dump "
+      "truck.\" -o " +
+      out.string());
+  ASSERT_EQ(planned.exit_code, 0) << planned.output;
+  EXPECT_THAT(planned.output, HasSubstr("work: 1 load dug at mound; 1 load to dumping_site"));
+  const std::string plan_json = (out / "plan.json").string();
+  const std::string same = "verify " + (out / "action_sequence.txt").string() + " --expect-work ";
+  const CliRun kept = tandem(same + plan_json);
+  EXPECT_EQ(kept.exit_code, 0) << kept.output;
+  // The excavator releases onto the temporary site instead: verified on its own, but
+  // not the work the plan was made for.
+  const std::string staged =
+      write_temp("temporary.plan", "1. excavate_and_release(excavator, mound, temporary_site)\n");
+  EXPECT_EQ(tandem("verify " + staged).exit_code, 0);
+  const CliRun other = tandem("verify " + staged + " --expect-work " + plan_json);
+  EXPECT_EQ(other.exit_code, 1) << other.output;
+  EXPECT_THAT(other.output,
+              HasSubstr("error: [work] the plan does other work than expected: 0 loads to "
+                        "dumping_site (expected 1 load); 1 load to temporary_site (expected 0 "
+                        "loads); dump_truck loaded with 0 loads (expected 1 load); dump_truck "
+                        "dumps 0 times (expected once); dump_truck ends at parking (expected "
+                        "dumping_site)\n"
+                        "    expected: 1 load dug at mound; 1 load to dumping_site;"));
+  const std::string no_work = write_temp("no_work.json", "{\"steps\": 3}");
+  const CliRun bad = tandem("verify " + staged + " --expect-work " + no_work);
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_THAT(bad.output, HasSubstr("no_work.json: error: states no work"));
+}
+
 // A small scenario set as a user would lay one out: each scenario runs in its own
 // process, and Table II, the failed list and the broken-plan verdicts are written.
 TEST(TandemCli, BenchRunsEachScenarioAndWritesTableII) {

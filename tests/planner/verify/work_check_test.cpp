@@ -38,11 +38,14 @@ TEST(WorkCheck, ALoadAndHaulPlanStatesItsWork) {
   EXPECT_EQ(r.work->dug, (std::map<std::string, int>{{"mound", 1}}));
   EXPECT_EQ(r.work->soil, (std::map<std::string, int>{{"dumping_site", 1}}));
   EXPECT_TRUE(r.work->beds.empty());
+  EXPECT_EQ(r.work->loaded, (std::map<std::string, int>{{"dump_truck", 1}}));
+  EXPECT_EQ(r.work->dumps, (std::map<std::string, int>{{"dump_truck", 1}}));
   EXPECT_EQ(r.work->places.at("dump_truck"), "dumping_site");
   EXPECT_EQ(r.work->places.at("excavator"), "excavation_point_1");
   EXPECT_EQ(r.work->text(),
-            "1 load dug at mound; 1 load to dumping_site; dump_truck ends at dumping_site; "
-            "excavator ends at excavation_point_1");
+            "1 load dug at mound; 1 load to dumping_site; dump_truck loaded with 1 load; "
+            "dump_truck dumps once; dump_truck ends at dumping_site; excavator ends at "
+            "excavation_point_1");
 }
 
 TEST(WorkCheck, DiggingAPlaceBeyondReachIsAnError) {

@@ -1,0 +1,22 @@
+#pragma once
+// The corpus judge, shared by `tandem corpus` and `tandem bench --corpus`.
+
+#include <string>
+
+#include "apps/stage1.hpp"
+
+namespace tandem::apps {
+
+struct CorpusOptions {
+  std::string path = "tests/planner/corpus";
+  std::string out;
+  bool rehearse = true;
+  int jobs = 2;
+  Stage1Options stage1;
+};
+
+/// Judges the corpus at `o.path`, prints the table per category, writes corpus.md and
+/// corpus.json under `o.out` when set; the exit code (1 when an entry is not right).
+[[nodiscard]] int run_corpus(const CorpusOptions& o);
+
+}  // namespace tandem::apps
