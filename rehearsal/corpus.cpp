@@ -125,14 +125,19 @@ void compare(const char* what, const std::optional<std::map<std::string, int>>& 
 }  // namespace
 
 CorpusLoadResult load_corpus_file(const std::filesystem::path& file) {
-  CorpusLoadResult out;
-  common::JsonReader in(file.string(), out.diagnostics);
   const std::optional<std::string> text = common::read_text_file(file);
   if (!text) {
-    in.error("", "cannot read the file");
+    CorpusLoadResult out;
+    common::JsonReader(file.string(), out.diagnostics).error("", "cannot read the file");
     return out;
   }
-  json j = json::parse(*text, nullptr, false);
+  return parse_corpus(*text, file);
+}
+
+CorpusLoadResult parse_corpus(std::string_view text, const std::filesystem::path& file) {
+  CorpusLoadResult out;
+  common::JsonReader in(file.string(), out.diagnostics);
+  json j = json::parse(text, nullptr, false);
   if (j.is_discarded()) {
     in.error("", "not JSON");
     return out;

@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -42,6 +43,9 @@ struct CorpusLoadResult {
 
 /// One corpus file; every problem is a diagnostic naming the file and JSON pointer.
 [[nodiscard]] CorpusLoadResult load_corpus_file(const std::filesystem::path& file);
+/// The text of a corpus file named `file` (for messages and the entries' `file`).
+[[nodiscard]] CorpusLoadResult parse_corpus(std::string_view text,
+                                            const std::filesystem::path& file);
 /// Every *.json under `dir` (not recursing), in name order; a file itself works too.
 [[nodiscard]] CorpusLoadResult load_corpus(const std::filesystem::path& dir);
 
