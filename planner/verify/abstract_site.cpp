@@ -334,7 +334,9 @@ State AbstractSite::apply(const State& from, const Event& e, std::vector<Violati
 }
 
 // The bucket's soil goes into the named truck, or into whichever truck stands at the
-// named place, or onto the named place when it is not the loading site.
+// named place, or onto the named place (an error where the site takes no soil, and on
+// the loading site when a release needs a truck there); each within the excavator's
+// reach of where it stands.
 void AbstractSite::release(State& s, std::size_t m, const ModelStep& step,
                            std::vector<Violation>& found) const {
   const std::string& who = machine_ids_[m];
