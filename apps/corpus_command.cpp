@@ -25,14 +25,16 @@ namespace {
 // The entries of one load, judged here, one after the other.
 std::vector<rehearsal::CorpusOutcome> judge_here(const rehearsal::CorpusLoadResult& corpus,
                                                  const CorpusOptions& o) {
-  std::map<std::string, site::Site> sites;
+  std::map<std::string, rehearsal::CorpusSite> sites;
   const rehearsal::Stage1 stage1 = scenario_stage1(o.stage1);
   std::vector<rehearsal::CorpusOutcome> out;
   progress(0, corpus.entries.size(), "");
   for (const rehearsal::CorpusEntry& e : corpus.entries) {
     auto it = sites.find(e.site.string());
     if (it == sites.end())
-      it = sites.emplace(e.site.string(), *site::load_site_file(e.site).site).first;
+      it =
+          sites.emplace(e.site.string(), rehearsal::corpus_site(*site::load_site_file(e.site).site))
+              .first;
     out.push_back(rehearsal::judge_entry(e, it->second, o.rehearse, stage1));
     progress(out.size(), corpus.entries.size(), e.id);
   }

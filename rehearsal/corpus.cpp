@@ -114,19 +114,25 @@ Scenario scenario_of(const CorpusEntry& entry, double bucket_m3) {
   return s;
 }
 
-CorpusOutcome judge_entry(const CorpusEntry& entry, const site::Site& site, bool rehearse,
+CorpusSite corpus_site(site::Site site) {
+  CorpusSite out{std::move(site), 0.8};
+  for (const site::Machine& m : out.site.machines) {
+    if (m.type == site::MachineType::kExcavator) {
+      out.bucket_m3 = twin::load_excavator(m.urdf).bucket_capacity_m3;
+      break;
+    }
+  }
+  return out;
+}
+
+CorpusOutcome judge_entry(const CorpusEntry& entry, const CorpusSite& corpus_site, bool rehearse,
                           const Stage1& stage1) {
+  const site::Site& site = corpus_site.site;
+  const double bucket_m3 = corpus_site.bucket_m3;
   CorpusOutcome out;
   out.category = entry.category;
   out.id = entry.id;
   out.instruction = entry.instruction;
-  double bucket_m3 = 0.8;
-  for (const site::Machine& m : site.machines) {
-    if (m.type == site::MachineType::kExcavator) {
-      bucket_m3 = twin::load_excavator(m.urdf).bucket_capacity_m3;
-      break;
-    }
-  }
   const Scenario scenario = scenario_of(entry, bucket_m3);
   const PlanOutcome plan = plan_scenario(scenario, site, stage1);
   const std::string refusal = joined(plan.errors);

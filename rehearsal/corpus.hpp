@@ -54,9 +54,17 @@ struct CorpusOutcome {
 /// to one and a half of it).
 [[nodiscard]] Scenario scenario_of(const CorpusEntry& entry, double bucket_m3);
 
+/// A site as the judge uses it: with its excavator's heaped bucket, read once from the
+/// machine's URDF (0.8 m3 when the site has no excavator; only the twin criteria use it).
+struct CorpusSite {
+  site::Site site;
+  double bucket_m3 = 0.8;
+};
+[[nodiscard]] CorpusSite corpus_site(site::Site site);
+
 /// Plans `entry` on `site` with `stage1` (unset: the offline planner) and judges it;
 /// with `rehearse`, a plan that does the expected work is also rehearsed once.
-[[nodiscard]] CorpusOutcome judge_entry(const CorpusEntry& entry, const site::Site& site,
+[[nodiscard]] CorpusOutcome judge_entry(const CorpusEntry& entry, const CorpusSite& site,
                                         bool rehearse, const Stage1& stage1 = {});
 
 /// Counts per category and over all.

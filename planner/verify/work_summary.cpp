@@ -6,27 +6,34 @@
 namespace tandem::planner {
 namespace {
 
-std::string loads(int n, int cap) {
-  const std::string count = (cap > 0 && n >= cap ? "at least " : "") + std::to_string(n);
-  return count + (n == 1 ? " load" : " loads");
+// A count as the model knows it: at the cap it means "at least".
+std::string counted(int n, int cap) {
+  return (cap > 0 && n >= cap ? "at least " : "") + std::to_string(n);
 }
 
-std::string times(int n, int cap) {
-  const std::string count = (cap > 0 && n >= cap ? "at least " : "") + std::to_string(n);
-  return n == 1 ? "once" : count + " times";
-}
+std::string loads(int n, int cap) { return counted(n, cap) + (n == 1 ? " load" : " loads"); }
 
-std::set<std::string> keys_of(const std::map<std::string, int>& a,
-                              const std::map<std::string, int>& b) {
-  std::set<std::string> out;
-  for (const auto& [k, v] : a) out.insert(k);
-  for (const auto& [k, v] : b) out.insert(k);
-  return out;
-}
+std::string times(int n, int cap) { return n == 1 ? "once" : counted(n, cap) + " times"; }
 
 int count(const std::map<std::string, int>& m, const std::string& key) {
   const auto it = m.find(key);
   return it == m.end() ? 0 : it->second;
+}
+
+// One sentence per name whose count differs: `say(name, amount)` with the actual
+// amount, then the expected one; `amount(n)` words a count.
+template <typename Amount, typename Say>
+void differences(const std::map<std::string, int>& expected,
+                 const std::map<std::string, int>& actual, const Amount& amount, const Say& say,
+                 std::vector<std::string>& out) {
+  std::set<std::string> names;
+  for (const auto* m : {&expected, &actual}) {
+    for (const auto& [k, v] : *m) names.insert(k);
+  }
+  for (const std::string& name : names) {
+    const int e = count(expected, name), a = count(actual, name);
+    if (e != a) out.push_back(say(name, amount(a)) + " (expected " + amount(e) + ")");
+  }
 }
 
 }  // namespace
@@ -51,30 +58,22 @@ std::string WorkSummary::text() const {
 std::vector<std::string> work_differences(const WorkSummary& expected, const WorkSummary& actual) {
   std::vector<std::string> out;
   const int cap = std::max(expected.cap, actual.cap);
-  for (const std::string& place : keys_of(expected.dug, actual.dug)) {
-    const int e = count(expected.dug, place), a = count(actual.dug, place);
-    if (e != a)
-      out.push_back(loads(a, cap) + " dug at " + place + " (expected " + loads(e, cap) + ")");
-  }
-  for (const std::string& place : keys_of(expected.soil, actual.soil)) {
-    const int e = count(expected.soil, place), a = count(actual.soil, place);
-    if (e != a) out.push_back(loads(a, cap) + " to " + place + " (expected " + loads(e, cap) + ")");
-  }
-  for (const std::string& truck : keys_of(expected.loaded, actual.loaded)) {
-    const int e = count(expected.loaded, truck), a = count(actual.loaded, truck);
-    if (e != a)
-      out.push_back(truck + " loaded with " + loads(a, cap) + " (expected " + loads(e, cap) + ")");
-  }
-  for (const std::string& truck : keys_of(expected.dumps, actual.dumps)) {
-    const int e = count(expected.dumps, truck), a = count(actual.dumps, truck);
-    if (e != a)
-      out.push_back(truck + " dumps " + times(a, cap) + " (expected " + times(e, cap) + ")");
-  }
-  for (const std::string& truck : keys_of(expected.beds, actual.beds)) {
-    const int e = count(expected.beds, truck), a = count(actual.beds, truck);
-    if (e != a)
-      out.push_back(truck + " ends holding " + loads(a, cap) + " (expected " + loads(e, cap) + ")");
-  }
+  const auto in_loads = [cap](int n) { return loads(n, cap); };
+  const auto in_times = [cap](int n) { return times(n, cap); };
+  using S = const std::string&;
+  differences(
+      expected.dug, actual.dug, in_loads, [](S place, S n) { return n + " dug at " + place; }, out);
+  differences(
+      expected.soil, actual.soil, in_loads, [](S place, S n) { return n + " to " + place; }, out);
+  differences(
+      expected.loaded, actual.loaded, in_loads,
+      [](S truck, S n) { return truck + " loaded with " + n; }, out);
+  differences(
+      expected.dumps, actual.dumps, in_times, [](S truck, S n) { return truck + " dumps " + n; },
+      out);
+  differences(
+      expected.beds, actual.beds, in_loads,
+      [](S truck, S n) { return truck + " ends holding " + n; }, out);
   for (const auto& [machine, place] : expected.places) {
     const auto it = actual.places.find(machine);
     const std::string at = it == actual.places.end() ? "no place" : it->second;

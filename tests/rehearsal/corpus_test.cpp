@@ -98,12 +98,12 @@ TEST(Corpus, TwinCriteriaFollowFromTheExpectedWork) {
 TEST(Corpus, TheOfflinePlannersStandingDoesNotGetWorse) {
   const CorpusLoadResult c = load_corpus("tests/planner/corpus");
   ASSERT_FALSE(common::has_errors(c.diagnostics));
-  std::map<std::string, site::Site> sites;
+  std::map<std::string, CorpusSite> sites;
   std::vector<CorpusOutcome> outcomes;
   for (const CorpusEntry& e : c.entries) {
     auto it = sites.find(e.site.string());
     if (it == sites.end())
-      it = sites.emplace(e.site.string(), *site::load_site_file(e.site).site).first;
+      it = sites.emplace(e.site.string(), corpus_site(*site::load_site_file(e.site).site)).first;
     outcomes.push_back(judge_entry(e, it->second, /*rehearse=*/false));
   }
   const CorpusTable t = tabulate_corpus(outcomes);
