@@ -47,6 +47,10 @@ int run_plan(const PlanOptions& o) {
   }
   if (plan.cancelled) return 130;  // as a shell reports Ctrl-C
   if (!plan.sequence) return kFindings;
+  if (!plan.restatement.empty()) {
+    std::cout << "understood:\n";
+    for (const std::string& line : plan.restatement) std::cout << "  " << line << "\n";
+  }
   planner::CompileOptions options;
   options.dialect =
       o.dialect == "ros2-tms" ? planner::TreeDialect::kRos2Tms : planner::TreeDialect::kBtcpp4;
@@ -82,6 +86,7 @@ int run_plan(const PlanOptions& o) {
                            {"tokens", plan.tokens},
                            {"llm_seconds", plan.llm_seconds}};
   if (!plan.llm.is_null()) report["llm"] = plan.llm;
+  if (!plan.restatement.empty()) report["understood"] = plan.restatement;
   nlohmann::json trees = nlohmann::json::array();
   int nodes = 0;
   for (const planner::CompiledTree& t : compiled.trees) {

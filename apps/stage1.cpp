@@ -254,6 +254,7 @@ Stage1Result run_stage1(const std::string& instruction, const site::Site& site,
       Stage1Result r;
       r.sequence = std::move(plan.sequence);
       r.planner = "offline";
+      r.restatement = std::move(plan.restatement);
       for (const common::Diagnostic& d : plan.diagnostics) {
         if (!r.sequence && r.error.empty() && d.severity == common::Severity::kError)
           r.error = d.format();

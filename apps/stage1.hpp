@@ -45,7 +45,9 @@ void add_stage1_options(CLI::App& cmd, Stage1Options& o);
 struct Stage1Result {
   std::optional<planner::ActionSequence> sequence;
   std::string planner;  ///< which planner wrote it
-  long tokens = 0;      ///< TU: prompt + completion tokens
+  /// What was understood, in plain English (the offline planner's restatement).
+  std::vector<std::string> restatement;
+  long tokens = 0;  ///< TU: prompt + completion tokens
   double llm_seconds = 0;
   nlohmann::json llm;  ///< the model's rounds for plan.json (no key, no header); null offline
   std::string error;   ///< why there is no sequence (also printed)

@@ -106,16 +106,16 @@ Example example_for(const site::Site& site) {
   if (!trucks.empty() && dump) {
     const std::string& truck = trucks.front()->id;
     e.instruction = "Load " + truck + " with one bucket and send it to " + *dump + " to dump it.";
-    e.task.steps = {{TaskStep::Kind::kLoad, truck, "", 1},
-                    {TaskStep::Kind::kTransport, truck, *dump, 1}};
+    e.task.steps = {{TaskStep::Kind::kLoad, truck, "", 1, ""},
+                    {TaskStep::Kind::kTransport, truck, *dump, 1, ""}};
     return e;
   }
   const auto temporary = first_place_of_kind(site, site::PlaceKind::kTemporarySite);
   if (temporary && !site.machines_of_type(site::MachineType::kExcavator).empty()) {
     e.instruction =
         "Dig one bucket and put it at " + *temporary + ", then return to the initial pose.";
-    e.task.steps = {{TaskStep::Kind::kExcavateTo, "", *temporary, 1},
-                    {TaskStep::Kind::kInitialPose, "", "", 1}};
+    e.task.steps = {{TaskStep::Kind::kExcavateTo, "", *temporary, 1, ""},
+                    {TaskStep::Kind::kInitialPose, "", "", 1, ""}};
   }
   return e;
 }

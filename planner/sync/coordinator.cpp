@@ -44,15 +44,15 @@ class Coordinator {
 
   // --- actions ---------------------------------------------------------------------
 
-  void excavate_to_place(int times, const std::string& dest) {
+  void excavate_to_place(int times, const std::string& dest, const std::string& source) {
     for (int k = 0; k < times; ++k) {
-      add(excavator(), "excavate_and_release", {dig_place(), dest}, std::nullopt,
+      add(excavator(), "excavate_and_release", {dig_place(source), dest}, std::nullopt,
           "Excavate and release the soil at " + dest + ".");
     }
     in_initial_ = false;
   }
 
-  void load(const std::string& truck, int loads) {
+  void load(const std::string& truck, int loads, const std::string& source = "") {
     const std::string loading = place_of_kind(PlaceKind::kLoadingSite);
     if (!ok()) return;
     ensure_initial_pose();
@@ -82,7 +82,7 @@ class Coordinator {
       // repeat the truck is still at the loading site, waiting to leave, when the
       // excavator reaches the next trip's load.
       if (k == 0) gate = conj(std::move(gate), compare(loaded_flag(truck), false));
-      add(excavator(), "excavate_and_release", {dig_place(), truck}, std::move(gate),
+      add(excavator(), "excavate_and_release", {dig_place(source), truck}, std::move(gate),
           "Excavate and load the soil onto " + truck + ".");
       in_initial_ = false;
     }
@@ -285,7 +285,8 @@ class Coordinator {
     loaded_[truck] = false;
   }
 
-  std::string dig_place() {
+  std::string dig_place(const std::string& source) {
+    if (!source.empty()) return source;
     // Dig where the excavator stands: the place it stands at if soil is dug there,
     // else the mound.
     const site::Place* stand = site_.find_place(place_[excavator_]);
@@ -412,10 +413,10 @@ CoordinatedPlan coordinate(const Task& task, const site::Site& site) {
     }
     switch (t.kind) {
       case Kind::kExcavateTo:
-        c.excavate_to_place(t.count, t.place);
+        c.excavate_to_place(t.count, t.place, t.source);
         break;
       case Kind::kLoad:
-        c.load(t.machine, t.count);
+        c.load(t.machine, t.count, t.source);
         break;
       case Kind::kTransport:
         c.transport(t.machine, t.place);

@@ -32,6 +32,9 @@ struct TaskStep {
   std::string machine;
   std::string place;
   int count = 1;
+  /// kExcavateTo, kLoad: where the excavator digs; empty: where it works from where it
+  /// stands (the place it stands at if soil is dug there, else the mound).
+  std::string source;
 };
 
 struct Task {

@@ -135,8 +135,8 @@ TEST(LlmPlanner, AnthropicStructuredOutputThroughAForcedTool) {
 TEST(LlmPlanner, DeriveModeCoordinatesTheModelsTask) {
   Fixture f;
   Task task;
-  task.steps = {{TaskStep::Kind::kLoad, "dump_truck", "", 1},
-                {TaskStep::Kind::kTransport, "dump_truck", "dumping_site", 1}};
+  task.steps = {{TaskStep::Kind::kLoad, "dump_truck", "", 1, ""},
+                {TaskStep::Kind::kTransport, "dump_truck", "dumping_site", 1, ""}};
   f.server.push({200, testing::openai_reply(task_to_json(task).dump()), {}});
   LlmOptions o;
   o.flags = FlagMode::kDerive;

@@ -77,8 +77,8 @@ TEST(StructuredPlan, ANewlineInAMemberCannotStartAStep) {
 
 TEST(StructuredPlan, ATaskRoundTrips) {
   Task task;
-  task.steps = {{TaskStep::Kind::kLoad, "dump_truck", "", 2},
-                {TaskStep::Kind::kTransport, "dump_truck", "dumping_site", 1}};
+  task.steps = {{TaskStep::Kind::kLoad, "dump_truck", "", 2, ""},
+                {TaskStep::Kind::kTransport, "dump_truck", "dumping_site", 1, ""}};
   const Converted<Task> back = task_from_json(task_to_json(task).dump());
   ASSERT_TRUE(back.value) << back.error;
   ASSERT_EQ(back.value->steps.size(), 2u);

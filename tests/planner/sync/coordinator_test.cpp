@@ -48,7 +48,8 @@ std::string errors_of(const VerifyReport& r) {
 TEST(Coordinator, OneLoadCarriedToTheDumpingSiteIsGatedLikeThePapersFigure3) {
   const site::Site& site = load("assets/sites/paper_site.json");
   const CoordinatedPlan plan = coordinate(
-      {{{Kind::kLoad, "dump_truck", "", 1}, {Kind::kTransport, "dump_truck", "", 1}}}, site);
+      {{{Kind::kLoad, "dump_truck", "", 1, ""}, {Kind::kTransport, "dump_truck", "", 1, ""}}},
+      site);
   ASSERT_TRUE(plan.sequence) << plan.error;
   const std::string text = print_action_sequence(*plan.sequence);
   // The truck enters once the excavator is in its initial pose; the bucket is released
@@ -68,8 +69,8 @@ TEST(Coordinator, TwoTrucksTakeTurnsAtTheLoadingSiteOverThreeTrips) {
   const site::Site& site = load("assets/sites/two_trucks.json");
   Task task;
   for (const char* truck : {"dump_truck_1", "dump_truck_2", "dump_truck_1"}) {
-    task.steps.push_back({Kind::kLoad, truck, "", 2});
-    task.steps.push_back({Kind::kTransport, truck, "dumping_site", 1});
+    task.steps.push_back({Kind::kLoad, truck, "", 2, ""});
+    task.steps.push_back({Kind::kTransport, truck, "dumping_site", 1, ""});
   }
   const CoordinatedPlan plan = coordinate(task, site);
   ASSERT_TRUE(plan.sequence) << plan.error;
@@ -88,7 +89,8 @@ TEST(Coordinator, TwoTrucksTakeTurnsAtTheLoadingSiteOverThreeTrips) {
 TEST(Coordinator, SoilReleasedAtAPlaceNeedsNoTruckAndNoFlag) {
   const site::Site& site = load("assets/sites/paper_site.json");
   const CoordinatedPlan plan = coordinate(
-      {{{Kind::kExcavateTo, "", "temporary_site", 2}, {Kind::kInitialPose, "", "", 1}}}, site);
+      {{{Kind::kExcavateTo, "", "temporary_site", 2, ""}, {Kind::kInitialPose, "", "", 1, ""}}},
+      site);
   ASSERT_TRUE(plan.sequence) << plan.error;
   ASSERT_EQ(plan.sequence->steps.size(), 3u);
   for (const Step& s : plan.sequence->steps) {
@@ -100,17 +102,17 @@ TEST(Coordinator, SoilReleasedAtAPlaceNeedsNoTruckAndNoFlag) {
 
 TEST(Coordinator, ATaskItCannotCoordinateIsRefusedWithTheReason) {
   const site::Site& site = load("assets/sites/paper_site.json");
-  const CoordinatedPlan unknown = coordinate({{{Kind::kLoad, "dump_truck_9", "", 1}}}, site);
+  const CoordinatedPlan unknown = coordinate({{{Kind::kLoad, "dump_truck_9", "", 1, ""}}}, site);
   EXPECT_FALSE(unknown.sequence);
   EXPECT_THAT(unknown.error, HasSubstr("'dump_truck_9' is not a dump truck"));
   const CoordinatedPlan excavator_as_truck =
-      coordinate({{{Kind::kTransport, "excavator", "dumping_site", 1}}}, site);
+      coordinate({{{Kind::kTransport, "excavator", "dumping_site", 1, ""}}}, site);
   EXPECT_FALSE(excavator_as_truck.sequence);
   EXPECT_THAT(excavator_as_truck.error, HasSubstr("'excavator' is not a dump truck"));
-  const CoordinatedPlan zero = coordinate({{{Kind::kLoad, "dump_truck", "", 0}}}, site);
+  const CoordinatedPlan zero = coordinate({{{Kind::kLoad, "dump_truck", "", 0, ""}}}, site);
   EXPECT_FALSE(zero.sequence);
   EXPECT_THAT(zero.error, HasSubstr("at least one"));
-  const CoordinatedPlan nowhere = coordinate({{{Kind::kMove, "bulldozer", "mound", 1}}}, site);
+  const CoordinatedPlan nowhere = coordinate({{{Kind::kMove, "bulldozer", "mound", 1, ""}}}, site);
   EXPECT_FALSE(nowhere.sequence);
   EXPECT_THAT(nowhere.error, HasSubstr("no machine 'bulldozer'"));
 }

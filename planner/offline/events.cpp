@@ -1,0 +1,849 @@
+#include "planner/offline/events.hpp"
+
+#include <algorithm>
+
+namespace tandem::planner::offline {
+namespace {
+
+using Kind = Event::Kind;
+using site::MachineType;
+using site::PlaceKind;
+
+bool predicate(const Clause& c) { return c.action || c.light_verb; }
+
+bool only_counts(const Clause& c) {
+  return !predicate(c) && c.machines.empty() && c.places.empty() && !c.counts.empty() && !c.back &&
+         !c.initial_pose;
+}
+
+// --- order -------------------------------------------------------------------------
+
+// The clauses in the order of the work: "before X, Y" and "Y before X" do Y first;
+// "after X, Y", "Y once X" and "Y when X" do X first. A subordinate clause that names
+// work a main clause also names ("before loading the truck, ...; then load it once")
+// only orders and is dropped; "until it has two buckets" gives its count to its main
+// clause.
+std::vector<Clause> in_work_order(std::vector<Clause> clauses) {
+  std::vector<Clause> out;
+  std::vector<Clause> held;        // leading subordinate clauses waiting for their main clause
+  std::vector<Clause> after_main;  // leading "before" clauses: after the next main clause
+  const auto same_work = [](const Clause& a, const Clause& b) {
+    if (a.action != b.action || !a.action) return false;
+    return true;
+  };
+  const auto absorb = [&](Clause& sub, std::vector<Clause>& mains) {
+    // The work a subordinate clause names is already in a main one: it only orders.
+    for (Clause& m : mains) {
+      if (!m.subordinate && same_work(sub, m)) {
+        if (m.counts.empty()) m.counts = sub.counts;
+        return true;
+      }
+    }
+    return false;
+  };
+  for (std::size_t k = 0; k < clauses.size(); ++k) {
+    Clause& c = clauses[k];
+    if (!c.subordinate) {
+      out.push_back(c);
+      for (Clause& h : held) out.push_back(std::move(h));
+      held.clear();
+      continue;
+    }
+    if (!predicate(c) && c.counts.empty()) continue;  // "when that is done", "once it is full"
+    if (c.link == Link::kUntil) {
+      // "keep loading until it has two buckets": the count is the main clause's.
+      Clause* main = c.leading ? nullptr : (out.empty() ? nullptr : &out.back());
+      if (c.leading) {
+        for (std::size_t n = k + 1; n < clauses.size() && !main; ++n) {
+          if (!clauses[n].subordinate) main = &clauses[n];
+        }
+      }
+      if (main != nullptr) {
+        for (Count& n : c.counts) n.total = true;
+        main->counts.insert(main->counts.end(), c.counts.begin(), c.counts.end());
+      }
+      continue;
+    }
+    c.subordinate = false;
+    if (c.link == Link::kAfter) {
+      if (c.leading) {
+        out.push_back(c);  // "after X, Y": X first, as written
+      } else {
+        // "Y once X": X first.
+        std::size_t at = out.size();
+        while (at > 0 && out[at - 1].group == c.group - 1 && false) --at;
+        if (at > 0) --at;
+        // The main clause may itself be several clauses joined by "and"; X comes before
+        // the first of them.
+        while (at > 0 && out[at - 1].group == out[at].group) --at;
+        std::vector<Clause> rest(out.begin() + static_cast<std::ptrdiff_t>(at), out.end());
+        if (absorb(c, rest)) continue;
+        out.insert(out.begin() + static_cast<std::ptrdiff_t>(at), c);
+      }
+      continue;
+    }
+    // kBefore
+    if (c.leading) {
+      // "before X, Y": Y first, then X unless Y names it.
+      std::vector<Clause> later(clauses.begin() + static_cast<std::ptrdiff_t>(k) + 1,
+                                clauses.end());
+      if (absorb(c, later)) {
+        for (std::size_t n = k + 1; n < clauses.size(); ++n) clauses[n] = later[n - k - 1];
+        continue;
+      }
+      held.push_back(c);
+    } else {
+      out.push_back(c);  // "Y before X": Y was written first
+    }
+  }
+  for (Clause& h : held) out.push_back(std::move(h));
+  return out;
+}
+
+// --- resolution --------------------------------------------------------------------
+
+class EventBuilder {
+ public:
+  explicit EventBuilder(const site::Site& site) : site_(site) {
+    for (const site::Machine* m : site.machines_of_type(MachineType::kDumpTruck))
+      trucks_.push_back(m->id);
+    for (const site::Machine* m : site.machines_of_type(MachineType::kExcavator))
+      excavator_ = m->id;
+  }
+
+  EventList build(std::vector<Clause> clauses) {
+    resolve_pronouns(clauses);
+    clauses = in_work_order(std::move(clauses));
+    for (std::size_t k = 0; k < clauses.size() && out_.error.empty(); ++k) {
+      Clause& c = clauses[k];
+      if (c.sentence != sentence_) {
+        sentence_ = c.sentence;
+        instruments_.clear();
+        sentence_begin_ = out_.events.size();
+      }
+      if (c.group != group_) {
+        group_ = c.group;
+        group_begin_ = out_.events.size();
+      }
+      // Counts with nothing else ("one bucket at a time", "with two buckets each")
+      // belong to the clause before; "three times" alone repeats what came before.
+      if (only_counts(c)) {
+        if (repeat_by_counts(c)) continue;
+        if (!out_.events.empty() && k > 0) {
+          apply_counts(out_.events.back(), c.counts, out_.events.back().kind);
+          continue;
+        }
+        if (k + 1 < clauses.size()) {
+          Clause& next = clauses[k + 1];
+          next.counts.insert(next.counts.begin(), c.counts.begin(), c.counts.end());
+          continue;
+        }
+      }
+      // A subject alone: "then truck 2" after a clause with a verb is that verb again
+      // (read as verbless below); otherwise it is the subject of the next clause.
+      const bool subject_only = !predicate(c) && !c.back && c.places.empty() && c.counts.empty() &&
+                                !c.machines.empty() &&
+                                std::none_of(c.machines.begin(), c.machines.end(),
+                                             [](const MachineRef& m) { return m.excluded; });
+      if (subject_only && k + 1 < clauses.size() && !(k > 0 && clauses[k - 1].action) &&
+          predicate(clauses[k + 1])) {
+        Clause& next = clauses[k + 1];
+        next.machines.insert(next.machines.begin(), c.machines.begin(), c.machines.end());
+        continue;
+      }
+      next_ = k + 1 < clauses.size() ? &clauses[k + 1] : nullptr;
+      clause(c, k > 0 ? &clauses[k - 1] : nullptr);
+    }
+    return std::move(out_);
+  }
+
+ private:
+  void fail(const std::string& message) {
+    if (out_.error.empty()) out_.error = message;
+  }
+
+  // "it", "them", "the truck" (of several) name the machines spoken of last, in the
+  // order written: resolved before the clauses are put in the order of the work.
+  void resolve_pronouns(std::vector<Clause>& clauses) const {
+    std::vector<std::string> last;
+    for (Clause& c : clauses) {
+      for (MachineRef& m : c.machines) {
+        if (m.excluded) continue;
+        if (m.pronoun && m.ids.empty()) {
+          if (m.type) {
+            for (const std::string& id : last) {
+              const site::Machine* machine = site_.find_machine(id);
+              if (machine != nullptr && machine->type == *m.type) m.ids.push_back(id);
+            }
+          } else {
+            m.ids = last;
+          }
+        } else if (!m.ids.empty() && !m.pronoun) {
+          last = m.ids;
+        }
+      }
+    }
+  }
+
+  // The machines a clause names (pronouns resolved to those spoken of last).
+  std::vector<std::string> named(const Clause& c, bool* distributive, bool* written) {
+    std::vector<std::string> ids;
+    for (const MachineRef& m : c.machines) {
+      if (m.excluded) continue;
+      std::vector<std::string> these = m.ids;
+      if (m.pronoun && these.empty()) {
+        if (m.type) {
+          these = last_of_type(*m.type);
+          if (these.empty()) {
+            fail("the instruction does not say which dump truck (the site has " +
+                 std::to_string(trucks_.size()) +
+                 "): name it, as 'dump truck 1', 'the second truck' or 'each truck'");
+          }
+        } else {
+          these = last_;
+        }
+      }
+      if (!m.pronoun && written != nullptr) *written = true;
+      if (distributive != nullptr && (m.distributive || (m.pronoun && these.size() > 1)))
+        *distributive = true;
+      for (const std::string& id : these) {
+        if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
+      }
+    }
+    return ids;
+  }
+
+  std::vector<std::string> last_of_type(MachineType type) const {
+    std::vector<std::string> out;
+    for (const std::string& id : last_) {
+      const site::Machine* m = site_.find_machine(id);
+      if (m != nullptr && m->type == type) out.push_back(id);
+    }
+    return out;
+  }
+
+  std::vector<std::string> only_trucks(const std::vector<std::string>& ids) const {
+    std::vector<std::string> out;
+    for (const std::string& id : ids) {
+      if (std::find(trucks_.begin(), trucks_.end(), id) != trucks_.end()) out.push_back(id);
+    }
+    return out;
+  }
+
+  // The trucks the work of a clause is for: those it names, the ones the sentence
+  // uses, those spoken of last, or the site's only truck.
+  std::vector<std::string> trucks_for(const std::vector<std::string>& named_trucks) {
+    if (!named_trucks.empty()) return named_trucks;
+    if (!instruments_.empty()) return instruments_;
+    const std::vector<std::string> last = only_trucks(last_);
+    if (!last.empty()) return last;
+    if (trucks_.size() == 1) return trucks_;
+    if (trucks_.empty()) {
+      fail("the site has no dump truck");
+      return {};
+    }
+    fail("the instruction does not say which dump truck (the site has " +
+         std::to_string(trucks_.size()) +
+         "): name it, as 'dump truck 1', 'the second truck' or 'each truck'");
+    return {};
+  }
+
+  // A place the clause names with one of `preps`, resolved ("there", "its parking").
+  std::string place(const Clause& c, std::initializer_list<Prep> preps,
+                    const std::vector<std::string>& machines, bool* here = nullptr) {
+    for (const PlaceRef& p : c.places) {
+      if (std::find(preps.begin(), preps.end(), p.prep) == preps.end()) continue;
+      if (p.here) {
+        if (here != nullptr) *here = true;
+        continue;
+      }
+      if (!p.name.empty()) return p.name;
+      if (p.own_kind) return own_place(*p.own_kind, machines, p.words);
+    }
+    return "";
+  }
+
+  std::string own_place(PlaceKind kind, const std::vector<std::string>& machines,
+                        const std::string& words) {
+    if (machines.size() == 1) {
+      const site::Machine* m = site_.find_machine(machines.front());
+      const site::Place* start = m ? site_.find_place(m->initial_place) : nullptr;
+      if (start != nullptr && start->kind == kind) return start->name;
+    }
+    fail("'" + words + "': the site has several, and the instruction does not say whose");
+    return "";
+  }
+
+  void remember(const std::vector<std::string>& ids) {
+    if (!ids.empty()) last_ = ids;
+  }
+
+  void emit(Event e) {
+    if (!e.machines.empty() && e.kind != Kind::kForbid) remember(e.machines);
+    out_.events.push_back(std::move(e));
+  }
+
+  // --- counts ---
+  void apply_counts(Event& e, const std::vector<Count>& counts, Kind kind) {
+    for (const Count& n : counts) {
+      // "put another one in it", "dig again into the truck": one more load
+      if (n.more && (kind == Kind::kPut || kind == Kind::kDig) && n.unit != Unit::kTrips) {
+        e.loads = n.n;
+        continue;
+      }
+      if (n.more) continue;
+      if (n.per_trip) {
+        e.per_trip = n.n;
+        continue;
+      }
+      switch (n.unit) {
+        case Unit::kTrips:
+          e.trips = n.n;
+          e.trips_each = n.each;
+          break;
+        case Unit::kBuckets:
+          if (n.each && e.trips) {
+            e.per_trip = n.n;  // "two trips with two buckets each"
+          } else if (n.each && e.loads && !e.trips) {
+            // "three loads, one bucket each": each load a trip of one bucket
+            e.trips = e.loads;
+            e.per_trip = n.n;
+            e.loads.reset();
+          } else {
+            e.loads = n.n;
+            e.loads_each = n.each;
+            e.anaphoric = n.anaphoric;
+          }
+          break;
+        case Unit::kTimes:
+        case Unit::kNone:
+          if (kind == Kind::kCarry) {
+            if (n.unit == Unit::kNone && !e.trips) {
+              e.loads = n.n;  // "carry one", "bring two": buckets
+              e.loads_each = n.each;
+            } else {
+              e.trips = n.n;
+            }
+          } else {
+            e.loads = n.n;
+            e.loads_each = n.each;
+            e.anaphoric = n.anaphoric;
+          }
+          break;
+      }
+    }
+  }
+
+  // --- repetition ---
+  // Whether the clause repeats work ("repeat this", "do it again", "again", "three
+  // times" alone); if so, the events are copied.
+  bool repeat_by_counts(const Clause& c) {
+    const bool more =
+        std::any_of(c.counts.begin(), c.counts.end(), [](const Count& n) { return n.more; });
+    const bool times = std::all_of(c.counts.begin(), c.counts.end(), [](const Count& n) {
+      return n.unit == Unit::kTimes && !n.per_trip;
+    });
+    if (!more && !(times && c.comma_start)) return false;
+    if (more) {
+      const auto [begin, end] = repeated_unit();
+      repeat(c, begin, end, additional(c, true), {});
+    } else {
+      // "Excavate at the mound and put the soil there, three times": the sentence's
+      // work, that many times in all.
+      repeat(c, sentence_begin_, out_.events.size(), c.counts.front().n - 1, {});
+    }
+    return true;
+  }
+
+  // How many more times: "N more", "again", "once more" add N; "N times" in all ("repeat
+  // once" after the work is once more).
+  static int additional(const Clause& c, bool has_work_before) {
+    int more = 0;
+    std::optional<int> in_all;
+    for (const Count& n : c.counts) {
+      if (n.more) {
+        more += n.n;
+      } else if (n.unit == Unit::kTimes || n.unit == Unit::kNone) {
+        in_all = n.n;
+      }
+    }
+    if (more > 0) return more;
+    if (!in_all) return 1;
+    if (!has_work_before) return *in_all;
+    const bool total =
+        std::any_of(c.counts.begin(), c.counts.end(), [](const Count& n) { return n.total; });
+    if (*in_all == 1 && !total) return 1;
+    return *in_all - 1;
+  }
+
+  void repeat(const Clause& c, std::size_t begin, std::size_t end, int times,
+              const std::vector<std::string>& substitute) {
+    if (begin >= end) {
+      fail("'" + c.text + "': repeat what? no work comes before it");
+      return;
+    }
+    const std::vector<Event> unit(out_.events.begin() + static_cast<std::ptrdiff_t>(begin),
+                                  out_.events.begin() + static_cast<std::ptrdiff_t>(end));
+    std::vector<std::string> from;
+    for (const Event& e : unit) {
+      for (const std::string& id : only_trucks(e.machines)) {
+        if (std::find(from.begin(), from.end(), id) == from.end()) from.push_back(id);
+      }
+    }
+    if (!substitute.empty() && from.size() != 1 && from.size() != substitute.size()) {
+      fail("'" + c.text + "': the work before it is for " + std::to_string(from.size()) +
+           " trucks; do the same for which?");
+      return;
+    }
+    for (int n = 0; n < times; ++n) {
+      for (Event e : unit) {
+        if (!substitute.empty()) {
+          for (std::string& id : e.machines) {
+            const auto at = std::find(from.begin(), from.end(), id);
+            if (at != from.end())
+              id = substitute[std::min<std::size_t>(substitute.size() - 1,
+                                                    static_cast<std::size_t>(at - from.begin()))];
+          }
+        }
+        out_.events.push_back(std::move(e));
+      }
+    }
+    if (!substitute.empty()) remember(substitute);
+    // "Again." right after a repetition repeats the same work once more, not all of it.
+    last_unit_ = {begin, end};
+    after_repeat_ = out_.events.size();
+  }
+
+  // The work "repeat this" and "again" repeat: what was repeated last if nothing came
+  // since, else everything before.
+  [[nodiscard]] std::pair<std::size_t, std::size_t> repeated_unit() const {
+    if (after_repeat_ == out_.events.size() && last_unit_.second > last_unit_.first)
+      return last_unit_;
+    return {0, out_.events.size()};
+  }
+
+  // --- clauses ---
+  void clause(const Clause& c, const Clause* before) {
+    bool distributive = false;
+    bool written = false;
+    std::vector<std::string> ids = named(c, &distributive, &written);
+    if (!out_.error.empty()) return;
+    for (const MachineRef& m : c.machines) {
+      if (!m.excluded) continue;
+      for (const std::string& id : m.ids) {
+        Event e;
+        e.kind = Kind::kForbid;
+        e.machines = {id};
+        e.text = c.text;
+        forbid_all(e);
+      }
+    }
+    std::optional<Action> action = c.action;
+    if (c.light_verb && !action) {
+      if (c.named_actions.size() == 1 && !c.anaphor) {
+        action = c.named_actions.front();  // "perform three excavation actions"
+      } else if (c.trip_word || has_unit(c, Unit::kTrips)) {
+        action = Action::kCarry;  // "make three trips"
+      } else {
+        action = Action::kRepeat;  // "do it again", "do the same for dump truck 2"
+      }
+    }
+    if (!action) {
+      verbless(c, ids, before);
+      return;
+    }
+    if (c.negated) {
+      negated(c, *action, ids);
+      return;
+    }
+    switch (*action) {
+      case Action::kDig:
+        dig(c, ids);
+        return;
+      case Action::kPut:
+        put(c, ids, written);
+        return;
+      case Action::kReceive:
+        put(c, ids, true);
+        return;
+      case Action::kCarry:
+        carry(c, only_trucks(ids), distributive);
+        return;
+      case Action::kConvey:
+        convey(c, ids, distributive, written);
+        return;
+      case Action::kDrive:
+      case Action::kArrive:
+        move(c, ids.empty() ? last_ : ids, c.back);
+        return;
+      case Action::kReturn:
+        if (c.initial_pose) {
+          pose();
+          return;
+        }
+        move(c, ids.empty() ? last_ : ids, true);
+        return;
+      case Action::kDump:
+        dump(c, only_trucks(ids), distributive);
+        return;
+      case Action::kLevel:
+        level(c, ids);
+        return;
+      case Action::kGather: {
+        Event e;
+        e.kind = Kind::kGather;
+        e.dest = place(c, {Prep::kAt, Prep::kNone, Prep::kFrom}, {});
+        e.text = c.text;
+        emit(e);
+        return;
+      }
+      case Action::kRepeat:
+        repeat_clause(c, ids, written);
+        return;
+      case Action::kStay:
+        stay(c, ids.empty() ? last_ : ids);
+        return;
+      case Action::kLeave:
+        if (c.soil && ids.empty()) {
+          put(c, ids, false);
+        } else if (place(c, {Prep::kTo}, ids) != "") {
+          move(c, ids.empty() ? last_ : ids, false);  // "leaves for the dumping site"
+        } else {
+          stay(c, ids.empty() ? last_ : ids);
+        }
+        return;
+      case Action::kUse:
+        instruments_ = only_trucks(ids);
+        if (!ids.empty()) remember(ids);
+        return;
+      case Action::kFinish:
+        return;
+    }
+  }
+
+  static bool has_unit(const Clause& c, Unit u) {
+    return std::any_of(c.counts.begin(), c.counts.end(),
+                       [&](const Count& n) { return n.unit == u; });
+  }
+
+  void verbless(const Clause& c, const std::vector<std::string>& ids, const Clause* before) {
+    if (c.initial_pose) {
+      pose();
+      return;
+    }
+    const bool buckets = has_unit(c, Unit::kBuckets);
+    const bool into = std::any_of(c.machines.begin(), c.machines.end(),
+                                  [](const MachineRef& m) { return m.destination; });
+    if (buckets && into) {
+      put(c, ids, true);  // "two buckets into the truck"
+      return;
+    }
+    if (!c.places.empty() || c.back) {
+      // "then off to the dumping site", "and back to excavation point 1"
+      move(c, ids.empty() ? last_ : ids, c.back);
+      return;
+    }
+    // "then truck 2", "and dump truck 2 once": the verb before, for these machines.
+    if (before != nullptr && before->action && !ids.empty()) {
+      Clause again = c;
+      again.action = before->action;
+      again.lemma = before->lemma;
+      again.light_verb = false;
+      for (MachineRef& m : again.machines) m.after_verb = true;
+      clause(again, nullptr);
+    }
+  }
+
+  void negated(const Clause& c, Action action, const std::vector<std::string>& ids) {
+    Event e;
+    e.kind = Kind::kForbid;
+    e.machines = ids;
+    e.text = c.text;
+    switch (action) {
+      case Action::kDig:
+        e.forbidden = c.machines.empty() ? Kind::kDig : Kind::kPut;
+        break;
+      case Action::kPut:
+      case Action::kReceive:
+        e.forbidden = Kind::kPut;
+        break;
+      case Action::kDump:
+        e.forbidden = Kind::kDump;
+        break;
+      case Action::kLevel:
+        e.forbidden = Kind::kLevel;
+        break;
+      case Action::kGather:
+        e.forbidden = Kind::kGather;
+        break;
+      case Action::kUse:
+        forbid_all(e);
+        return;
+      default:
+        e.forbidden = Kind::kMove;
+        e.dest = place(c, {Prep::kTo, Prep::kNone, Prep::kAt}, ids);
+        if (e.machines.empty()) e.machines = only_trucks(last_);
+        break;
+    }
+    out_.events.push_back(std::move(e));
+  }
+
+  void forbid_all(Event e) {
+    for (Kind k : {Kind::kPut, Kind::kMove, Kind::kDump, Kind::kLevel}) {
+      e.forbidden = k;
+      out_.events.push_back(e);
+    }
+  }
+
+  void dig(const Clause& c, const std::vector<std::string>& ids) {
+    Event e;
+    e.kind = Kind::kDig;
+    e.text = c.text;
+    e.source = place(c, {Prep::kAt, Prep::kFrom, Prep::kNone}, {});
+    e.dest = place(c, {Prep::kInto, Prep::kTo}, {});
+    const std::vector<std::string> trucks = only_trucks(ids);
+    if (!trucks.empty() && e.dest.empty()) {
+      e.machines = trucks;
+      e.into_trucks = true;
+    }
+    apply_counts(e, c.counts, Kind::kDig);
+    emit(e);
+  }
+
+  void put(const Clause& c, const std::vector<std::string>& ids, bool machines_written) {
+    Event e;
+    e.kind = Kind::kPut;
+    e.text = c.text;
+    e.source = place(c, {Prep::kFrom}, {});
+    std::vector<std::string> trucks = only_trucks(ids);
+    // "load it onto the truck": the pronoun is the soil; "load it twice": the truck.
+    const bool container_verb =
+        c.lemma == "load" || c.lemma == "fill" || c.lemma == "get" || c.lemma == "receive";
+    const bool pronoun_only = std::all_of(c.machines.begin(), c.machines.end(),
+                                          [](const MachineRef& m) { return m.pronoun; });
+    const bool into_pronoun = std::any_of(c.machines.begin(), c.machines.end(),
+                                          [](const MachineRef& m) { return m.destination; });
+    if (!machines_written && pronoun_only && !container_verb && !c.passive && !into_pronoun)
+      trucks.clear();
+    e.dest = place(c, {Prep::kAt, Prep::kTo, Prep::kInto, Prep::kNone}, trucks);
+    const site::Place* dest = site_.find_place(e.dest);
+    if (!trucks.empty() && dest != nullptr && dest->kind == PlaceKind::kLoadingSite) {
+      e.dest.clear();  // "load the truck at the loading site": where the truck stands
+    }
+    if (!trucks.empty() && e.dest.empty()) {
+      e.machines = trucks;
+      e.into_trucks = true;
+    } else if (e.dest.empty() && container_verb && trucks.empty()) {
+      // "load twice", "load the soil": into the truck the instruction is about
+      e.machines = trucks_for({});
+      e.into_trucks = true;
+    }
+    e.distributive = std::any_of(c.machines.begin(), c.machines.end(),
+                                 [](const MachineRef& m) { return m.distributive; }) ||
+                     e.machines.size() > 1;
+    apply_counts(e, c.counts, Kind::kPut);
+    if (e.dest.empty() && !e.into_trucks) {
+      fail("'" + c.text + "': put the soil where? name a place of the site or a truck");
+      return;
+    }
+    emit(e);
+  }
+
+  void carry(const Clause& c, const std::vector<std::string>& ids, bool distributive) {
+    Event e;
+    e.kind = Kind::kCarry;
+    e.text = c.text;
+    e.trucks_named = !ids.empty();
+    e.machines = trucks_for(ids);
+    e.distributive = distributive;
+    e.source = place(c, {Prep::kFrom}, {});
+    e.dest = place(c, {Prep::kTo, Prep::kNone, Prep::kAt, Prep::kInto}, e.machines);
+    apply_counts(e, c.counts, Kind::kCarry);
+    emit(e);
+  }
+
+  // move, bring, take, send: a machine, or soil ("move them to the temporary site",
+  // "take soil from the temporary site").
+  void convey(const Clause& c, const std::vector<std::string>& ids, bool distributive,
+              bool written) {
+    const bool soil_object =
+        c.soil || has_unit(c, Unit::kBuckets) || (!written && last_.empty() && !c.machines.empty());
+    if (!soil_object) {
+      move(c, ids.empty() ? last_ : ids, c.back);
+      return;
+    }
+    const std::string from = place(c, {Prep::kFrom}, {});
+    const std::string to = place(c, {Prep::kTo, Prep::kInto, Prep::kAt}, {});
+    if (!from.empty() && to.empty()) {
+      Clause dig_clause = c;
+      dig(dig_clause, {});
+      return;
+    }
+    const site::Place* dest = site_.find_place(to);
+    const bool excavator_reaches = dest != nullptr && !dest->record_for("release", "").empty();
+    const std::vector<std::string> trucks = only_trucks(ids);
+    if (trucks.empty() && excavator_reaches) {
+      Clause put_clause = c;
+      put(put_clause, {}, false);
+      return;
+    }
+    carry(c, trucks, distributive);
+  }
+
+  void move(const Clause& c, const std::vector<std::string>& ids, bool back) {
+    const bool own = std::any_of(c.places.begin(), c.places.end(),
+                                 [](const PlaceRef& p) { return p.own_kind.has_value(); });
+    if (own && ids.size() > 1) {
+      for (const std::string& m : ids) move(c, {m}, back);  // "each to its parking place"
+      return;
+    }
+    Event e;
+    e.kind = Kind::kMove;
+    e.text = c.text;
+    e.back = back;
+    e.dest = place(c, {Prep::kTo, Prep::kNone, Prep::kAt, Prep::kInto}, ids);
+    std::vector<std::string> machines = ids;
+    const site::Place* dest = site_.find_place(e.dest);
+    // "move to the second excavation point": the excavator stands at excavation points.
+    if (dest != nullptr && dest->kind == PlaceKind::kExcavationPoint) {
+      machines = {excavator_};
+    } else if (machines.empty()) {
+      machines = only_trucks(last_);
+      if (machines.empty() && trucks_.size() == 1) machines = trucks_;
+    }
+    if (machines.empty()) {
+      fail("'" + c.text + "': which machine moves?");
+      return;
+    }
+    if (e.dest.empty() && !back && next_ != nullptr && next_->action == Action::kDump &&
+        next_->places.empty()) {
+      purpose_dump_ = true;  // "send it to dump": to the dumping site, to dump there
+      return;
+    }
+    if (e.dest.empty() && !back) {
+      fail("'" + c.text + "': move where? name a place of the site");
+      return;
+    }
+    e.machines = machines;
+    emit(e);
+  }
+
+  void dump(const Clause& c, const std::vector<std::string>& ids, bool distributive) {
+    Event e;
+    e.kind = Kind::kDump;
+    e.text = c.text;
+    e.machines = trucks_for(ids);
+    e.distributive = distributive;
+    bool here = false;
+    e.dest = place(c, {Prep::kAt, Prep::kTo, Prep::kInto, Prep::kNone}, e.machines, &here);
+    if (e.dest.empty() && !here && purpose_dump_) {
+      for (const site::Place& p : site_.places) {
+        if (p.kind == PlaceKind::kDumpingSite && e.dest.empty()) e.dest = p.name;
+      }
+    }
+    purpose_dump_ = false;
+    emit(e);
+  }
+
+  void level(const Clause& c, const std::vector<std::string>& ids) {
+    Event e;
+    e.kind = Kind::kLevel;
+    e.text = c.text;
+    if (c.bed || !only_trucks(ids).empty()) {
+      e.bed = true;
+      e.machines = trucks_for(only_trucks(ids));
+      if (!e.machines.empty()) e.machines.resize(1);
+    } else {
+      e.dest = place(c, {Prep::kAt, Prep::kNone, Prep::kTo, Prep::kInto}, {});
+    }
+    emit(e);
+  }
+
+  void pose() {
+    Event e;
+    e.kind = Kind::kPose;
+    e.machines = {excavator_};
+    out_.events.push_back(e);
+  }
+
+  void stay(const Clause& c, const std::vector<std::string>& ids) {
+    Event e;
+    e.kind = Kind::kStay;
+    e.text = c.text;
+    e.machines = ids;
+    e.dest = place(c, {Prep::kAt, Prep::kNone, Prep::kTo}, ids);
+    if (ids.empty()) {
+      fail("'" + c.text + "': which machine stays?");
+      return;
+    }
+    out_.events.push_back(e);
+  }
+
+  void repeat_clause(const Clause& c, const std::vector<std::string>& ids, bool written) {
+    const bool before = !out_.events.empty();
+    // "Repeat the loading and hauling sequence three times": the named work, N times.
+    if (!before || (!c.named_actions.empty() && out_.events.empty())) {
+      if (c.named_actions.empty()) {
+        fail("'" + c.text + "': repeat what? no work comes before it");
+        return;
+      }
+      std::vector<std::string> machines = ids;
+      const std::size_t start = out_.events.size();
+      Clause work = c;
+      work.counts.clear();
+      for (Action a : c.named_actions) {
+        work.action = a;
+        work.lemma = a == Action::kDig ? "excavate" : "";
+        work.light_verb = false;
+        work.named_actions.clear();
+        clause(work, nullptr);
+      }
+      repeat(c, start, out_.events.size(), additional(c, false) - 1, {});
+      return;
+    }
+    // "do the same for dump truck 2": the work before, with that truck.
+    std::vector<std::string> substitute;
+    if (written) {
+      for (const std::string& id : only_trucks(ids)) {
+        bool in_unit = false;
+        for (std::size_t k = 0; k < out_.events.size(); ++k) {
+          const auto& m = out_.events[k].machines;
+          in_unit = in_unit || std::find(m.begin(), m.end(), id) != m.end();
+        }
+        if (!in_unit) substitute.push_back(id);
+      }
+    }
+    // "move to another excavation point and repeat": the move is where, not what.
+    const std::size_t end = out_.events.size();
+    if (end > 1 && out_.events[end - 1].kind == Kind::kMove && group_begin_ == end - 1) {
+      const auto [begin, stop] = std::pair<std::size_t, std::size_t>{0, end - 1};
+      repeat(c, begin, stop, additional(c, true), substitute);
+      return;
+    }
+    const auto [begin, stop] = repeated_unit();
+    repeat(c, begin, stop, additional(c, true), substitute);
+  }
+
+  const site::Site& site_;
+  std::vector<std::string> trucks_;
+  std::string excavator_;
+  std::vector<std::string> last_;         // the machines spoken of last
+  std::vector<std::string> instruments_;  // "using both trucks": this sentence's trucks
+  int sentence_ = -1;
+  int group_ = -1;
+  std::size_t sentence_begin_ = 0;
+  std::size_t group_begin_ = 0;
+  std::pair<std::size_t, std::size_t> last_unit_{0, 0};  // the work repeated last
+  std::size_t after_repeat_ = 0;  // the event count right after that repetition
+  const Clause* next_ = nullptr;  // the clause after the one being read
+  bool purpose_dump_ = false;     // "send it to dump": the dump that follows is there
+  EventList out_;
+};
+
+}  // namespace
+
+EventList to_events(const Reading& reading, const site::Site& site) {
+  return EventBuilder(site).build(reading.clauses);
+}
+
+}  // namespace tandem::planner::offline

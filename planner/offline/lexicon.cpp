@@ -1,0 +1,209 @@
+#include "planner/offline/lexicon.hpp"
+
+#include <algorithm>
+#include <map>
+
+namespace tandem::planner::offline {
+namespace {
+
+using C = WordClass;
+using A = Action;
+
+struct Entry {
+  WordClass word_class;
+  std::optional<Action> action;
+  std::optional<site::MachineType> machine;
+};
+
+const std::map<std::string, Entry, std::less<>>& table() {
+  static const std::map<std::string, Entry, std::less<>> kTable = [] {
+    std::map<std::string, Entry, std::less<>> t;
+    const auto verbs = [&](Action a, std::initializer_list<const char*> words) {
+      for (const char* w : words) t[w] = {C::kVerb, a, std::nullopt};
+    };
+    const auto nouns = [&](Action a, std::initializer_list<const char*> words) {
+      for (const char* w : words) t[w] = {C::kActionNoun, a, std::nullopt};
+    };
+    const auto words = [&](WordClass c, std::initializer_list<const char*> list) {
+      for (const char* w : list) t[w] = {c, std::nullopt, std::nullopt};
+    };
+    verbs(A::kDig, {"excavate", "dig", "scoop"});
+    verbs(A::kPut, {"load", "put", "drop", "deposit", "release", "place", "pile", "stockpile",
+                    "fill", "heap", "stack"});
+    verbs(A::kCarry, {"transport", "haul", "carry", "deliver", "ferry", "shift"});
+    verbs(A::kConvey, {"move", "bring", "take", "send", "relocate"});
+    verbs(A::kDrive,
+          {"drive", "go", "travel", "head", "park", "come", "proceed", "reposition", "steer"});
+    verbs(A::kDump, {"dump", "unload", "tip", "empty", "discharge", "pour"});
+    verbs(A::kLevel, {"level", "flatten", "smooth", "grade", "even"});
+    verbs(A::kGather, {"gather", "collect"});
+    verbs(A::kReturn, {"return"});
+    verbs(A::kRepeat, {"repeat", "redo"});
+    verbs(A::kStay, {"stay", "remain", "wait"});
+    verbs(A::kLeave, {"leave"});
+    verbs(A::kUse, {"use", "employ", "utilize", "utilise"});
+    verbs(A::kReceive, {"get", "receive"});
+    verbs(A::kArrive, {"arrive", "reach"});
+    verbs(A::kFinish, {"finish", "complete"});
+    nouns(A::kDig, {"excavation", "digging"});
+    nouns(A::kCarry, {"transportation", "haulage", "delivery"});
+    nouns(A::kDump, {"dumping", "unloading"});
+    nouns(A::kLevel, {"leveling", "levelling"});
+    words(C::kLightVerb, {"perform", "do", "make", "execute", "conduct"});
+    words(C::kCausative, {"have", "let"});
+    words(C::kAttitude, {"need", "want", "like", "wish", "require"});
+    words(C::kKeep, {"keep", "continue", "start", "begin"});
+    words(C::kModal,
+          {"should", "could", "would", "can", "must", "will", "shall", "may", "might", "ought"});
+    words(C::kAuxiliary, {"be", "am", "is", "are", "was", "were", "been", "being", "has", "had"});
+    words(C::kPoliteness, {"please", "kindly", "thanks", "thank", "okay", "ok", "right", "great",
+                           "sure", "fine", "well", "alright", "good", "nice"});
+    words(C::kSpeaker, {"i", "we", "you", "us", "me", "my", "your", "our"});
+    words(C::kDiscourse, {"job", "task", "plan", "goal", "aim", "today", "instruction", "order",
+                          "mission", "assignment"});
+    words(C::kGenericWork,
+          {"action", "sequence", "thing", "cycle", "operation", "work", "step", "routine",
+           "process", "procedure", "pass", "pair", "team", "fleet", "combination"});
+    for (const char* w : {"truck", "dumptruck", "carrier", "hauler", "lorry"})
+      t[w] = {C::kMachine, std::nullopt, site::MachineType::kDumpTruck};
+    for (const char* w : {"excavator", "digger"})
+      t[w] = {C::kMachine, std::nullopt, site::MachineType::kExcavator};
+    words(C::kSoil, {"soil", "dirt", "earth", "material", "spoil", "muck"});
+    words(C::kBed, {"bed", "vessel"});
+    words(C::kPose, {"pose", "posture"});
+    words(C::kBucket, {"bucket", "bucketful", "scoop", "scoopful"});
+    words(C::kTrip, {"trip", "truckload", "journey", "round", "run"});
+    words(C::kTime, {"time"});
+    words(C::kPlaceWord,
+          {"site", "area", "zone", "place", "spot", "location", "position", "point", "ground"});
+    words(C::kDeterminer, {"the", "a", "an", "this", "that", "these", "those", "some", "any"});
+    words(C::kPossessive, {"its", "their"});
+    words(C::kPronoun,
+          {"it", "them", "they", "one", "everything", "anything", "nothing", "none", "that"});
+    words(C::kPreposition, {"at",     "to",      "into", "onto", "from",    "with",   "by",
+                            "of",     "for",     "in",   "on",   "near",    "beside", "between",
+                            "toward", "towards", "next", "via",  "through", "inside"});
+    words(C::kConjunction, {"and", "but", "or", "so"});
+    words(C::kSequencer, {"then", "afterwards", "afterward", "finally", "later", "lastly",
+                          "subsequently", "meanwhile"});
+    words(C::kSubordinator,
+          {"before", "after", "once", "when", "until", "till", "while", "as", "if", "soon"});
+    words(C::kNegation, {"not", "never", "no", "without"});
+    words(C::kQuantifier, {"each", "every", "both", "all", "total", "another", "more", "again",
+                           "only", "single", "altogether", "per", "either", "else"});
+    words(C::kOrdinal, {"first", "second", "third", "fourth", "fifth", "other"});
+    words(C::kAdverb,
+          {"there", "here",     "back",     "away",     "out",      "off",      "up",  "down",
+           "over",  "anywhere", "just",     "also",     "too",      "ahead",    "now", "around",
+           "where", "instead",  "together", "directly", "straight", "currently"});
+    words(C::kAdjective, {"full", "current", "same", "whole", "entire", "initial", "home", "parked",
+                          "done", "ready", "great", "empty"});
+    t["empty"] = {C::kVerb, A::kDump, std::nullopt};
+    t["great"] = {C::kPoliteness, std::nullopt, std::nullopt};
+    t["load"] = {C::kVerb, A::kPut, std::nullopt};  // also a noun: see the reader
+    return t;
+  }();
+  return kTable;
+}
+
+const std::map<std::string, std::string, std::less<>>& irregular() {
+  static const std::map<std::string, std::string, std::less<>> kIrregular = {
+      {"dug", "dig"},      {"took", "take"},    {"taken", "take"},   {"brought", "bring"},
+      {"sent", "send"},    {"went", "go"},      {"gone", "go"},      {"drove", "drive"},
+      {"driven", "drive"}, {"made", "make"},    {"left", "leave"},   {"got", "get"},
+      {"gotten", "get"},   {"kept", "keep"},    {"came", "come"},    {"did", "do"},
+      {"done", "do"},      {"does", "do"},      {"has", "has"},      {"had", "had"},
+      {"goes", "go"},      {"leaves", "leave"}, {"began", "begin"},  {"begun", "begin"},
+      {"held", "hold"},    {"ran", "run"},      {"emptied", "empty"}};
+  return kIrregular;
+}
+
+bool known(std::string_view w) { return table().find(w) != table().end(); }
+
+}  // namespace
+
+std::optional<int> number_word(std::string_view word) {
+  static const std::map<std::string, int, std::less<>> kNumbers = {
+      {"zero", 0},     {"one", 1},      {"two", 2},        {"three", 3},     {"four", 4},
+      {"five", 5},     {"six", 6},      {"seven", 7},      {"eight", 8},     {"nine", 9},
+      {"ten", 10},     {"eleven", 11},  {"twelve", 12},    {"thirteen", 13}, {"fourteen", 14},
+      {"fifteen", 15}, {"sixteen", 16}, {"seventeen", 17}, {"eighteen", 18}, {"nineteen", 19},
+      {"twenty", 20}};
+  if (auto it = kNumbers.find(word); it != kNumbers.end()) return it->second;
+  if (!word.empty() && word.size() <= 3 &&
+      std::all_of(word.begin(), word.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+    return std::stoi(std::string(word));
+  }
+  return std::nullopt;
+}
+
+std::optional<Word> look_up(std::string_view word) {
+  using Form = Word::Form;
+  const auto make = [](std::string lemma, Form form) -> std::optional<Word> {
+    const Entry& e = table().find(lemma)->second;
+    return Word{e.word_class, e.action, e.machine, std::move(lemma), form};
+  };
+  if (known(word)) return make(std::string(word), Form::kBase);
+  if (auto it = irregular().find(word); it != irregular().end() && known(it->second)) {
+    const bool past = word != "goes" && word != "leaves" && word != "does";
+    return make(it->second, past ? Form::kPast : Form::kThird);
+  }
+  const std::string w(word);
+  const auto ends = [&](std::string_view s) {
+    return w.size() > s.size() + 1 && w.compare(w.size() - s.size(), s.size(), s) == 0;
+  };
+  const auto stem = [&](std::size_t cut) { return w.substr(0, w.size() - cut); };
+  // Candidate lemmas for each suffix, most likely first; "digging" -> "dig",
+  // "placing" -> "place", "carried" -> "carry", "trucks" -> "truck".
+  struct Candidate {
+    std::string lemma;
+    Form form;
+  };
+  std::vector<Candidate> candidates;
+  if (ends("ing")) {
+    const std::string s = stem(3);
+    candidates.push_back({s, Form::kGerund});
+    candidates.push_back({s + "e", Form::kGerund});
+    if (s.size() > 2 && s[s.size() - 1] == s[s.size() - 2])
+      candidates.push_back({s.substr(0, s.size() - 1), Form::kGerund});
+  }
+  if (ends("ied")) candidates.push_back({stem(3) + "y", Form::kPast});
+  if (ends("ed")) {
+    const std::string s = stem(2);
+    candidates.push_back({s, Form::kPast});
+    candidates.push_back({s + "e", Form::kPast});
+    if (s.size() > 2 && s[s.size() - 1] == s[s.size() - 2])
+      candidates.push_back({s.substr(0, s.size() - 1), Form::kPast});
+  }
+  if (ends("ies")) candidates.push_back({stem(3) + "y", Form::kThird});
+  if (ends("es")) candidates.push_back({stem(2), Form::kThird});
+  if (ends("s") && !ends("ss")) candidates.push_back({stem(1), Form::kThird});
+  for (Candidate& c : candidates) {
+    if (!known(c.lemma)) continue;
+    std::optional<Word> out = make(std::move(c.lemma), c.form);
+    // "-s" on a noun is a plural, on a verb the third person.
+    const bool noun =
+        out->word_class != WordClass::kVerb && out->word_class != WordClass::kLightVerb &&
+        out->word_class != WordClass::kCausative && out->word_class != WordClass::kKeep &&
+        out->word_class != WordClass::kAttitude;
+    if (out->form == Form::kThird && noun) out->form = Form::kPlural;
+    // Only verbs and action nouns inflect as -ing/-ed ("loading", "loaded").
+    if ((out->form == Form::kGerund || out->form == Form::kPast) && noun &&
+        out->word_class != WordClass::kActionNoun) {
+      continue;
+    }
+    return out;
+  }
+  return std::nullopt;
+}
+
+const std::vector<std::string>& lexicon_lemmas() {
+  static const std::vector<std::string> kLemmas = [] {
+    std::vector<std::string> out;
+    for (const auto& [w, e] : table()) out.push_back(w);
+    return out;
+  }();
+  return kLemmas;
+}
+
+}  // namespace tandem::planner::offline

@@ -1,0 +1,93 @@
+#pragma once
+// The offline reader's vocabulary: every English word it knows, by word class, with
+// the action a verb or an action noun stands for. Words that carry no work (politeness,
+// the speaker, modal verbs, determiners) are known by their class, so the reader skips
+// a class, never a word picked for one sentence. Place and machine names are not here:
+// they come from the site file.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "site/site.hpp"
+
+namespace tandem::planner::offline {
+
+/// What a verb (or the noun made from it: "the loading") asks for.
+enum class Action {
+  kDig,      ///< excavate, dig, scoop: soil out of the ground
+  kPut,      ///< load, put, release, drop, fill: soil into a truck or onto a place
+  kCarry,    ///< transport, haul, carry, deliver: soil taken somewhere by truck
+  kConvey,   ///< move, bring, take, send: a machine, or soil, to a place
+  kDrive,    ///< drive, go, travel, head, park, come: a machine to a place
+  kDump,     ///< dump, unload, tip, empty: a truck's load out of its bed
+  kLevel,    ///< level, flatten, smooth, grade
+  kGather,   ///< gather, collect
+  kReturn,   ///< return: back to where it was, or its initial pose
+  kRepeat,   ///< repeat, redo
+  kStay,     ///< stay, remain, wait: no move
+  kLeave,    ///< leave: soil somewhere (put), a machine where it is (stay), or depart
+  kUse,      ///< use, employ: the machines that do the work
+  kReceive,  ///< get, receive: a truck given buckets ("gets two buckets", "gets loaded")
+  kArrive,   ///< arrive, reach: a machine at a place
+  kFinish,   ///< finish, complete (done): a state that orders, asks for nothing
+};
+
+enum class WordClass {
+  kVerb,          ///< an action verb (`action` says which)
+  kLightVerb,     ///< perform, do, make, execute: the work is in its object
+  kCausative,     ///< have, let: "have the excavator dig" (the agent follows)
+  kAttitude,      ///< need, want, like, wish: the speaker's wish; the work is in what follows
+  kKeep,          ///< keep, continue: "keep loading" (the work is the gerund)
+  kModal,         ///< should, could, would, can, must, will, shall, may, might
+  kAuxiliary,     ///< be, have (aux), get (passive)
+  kPoliteness,    ///< please, kindly, thanks, okay, right, great, sure
+  kSpeaker,       ///< I, we, you, us, me, my, your, our
+  kDiscourse,     ///< job, task, plan, goal, today: framing nouns of a heading
+  kActionNoun,    ///< excavation, loading, hauling (`action` says which)
+  kGenericWork,   ///< action, sequence, thing, cycle, operation, work: "the whole thing"
+  kMachine,       ///< truck, carrier, excavator (`machine` says which type)
+  kSoil,          ///< soil, dirt, earth, material, spoil
+  kBed,           ///< bed, vessel: the body of a dump truck
+  kPose,          ///< pose, posture: "the initial pose"
+  kBucket,        ///< bucket, bucketful, scoop, load: a count of bucket loads
+  kTrip,          ///< trip, truckload, run, round, journey: a count of trips
+  kTime,          ///< time: "three times"
+  kPlaceWord,     ///< site, area, zone, place, spot, location, position
+  kDeterminer,    ///< the, a, an, this, that, these, those, some, any
+  kPossessive,    ///< its, their
+  kPronoun,       ///< it, them, they, one ("the first one")
+  kPreposition,   ///< at, to, into, onto, from, with, by, of, for, in, on, near, between
+  kConjunction,   ///< and, but, or, as well
+  kSequencer,     ///< then, afterwards, next, finally, later
+  kSubordinator,  ///< before, after, once, when, until, while, as soon as, if
+  kNegation,      ///< not, never, no, without
+  kQuantifier,    ///< each, every, both, all, total, another, more, again, only, single
+  kOrdinal,       ///< first, second, third, other
+  kAdverb,        ///< there, here, back, away, out, off, up, anywhere, just, also
+  kAdjective,     ///< full, empty (state), loaded, current, same, whole, else
+  kNumber,        ///< one, two, 3
+};
+
+struct Word {
+  WordClass word_class = WordClass::kAdverb;
+  std::optional<Action> action;              ///< for verbs and action nouns
+  std::optional<site::MachineType> machine;  ///< for machine nouns
+  std::string lemma;
+  /// How the word was inflected: a past participle ("loaded") or gerund ("loading")
+  /// reads differently from a finite verb.
+  enum class Form { kBase, kThird, kPast, kGerund, kPlural } form = Form::kBase;
+};
+
+/// The word as the lexicon knows it (its lemma found through inflections: "digging",
+/// "dug", "trucks", "carries"), or nullopt when the lexicon has no such word.
+[[nodiscard]] std::optional<Word> look_up(std::string_view word);
+
+/// "three" -> 3, "12" -> 12; nullopt for anything else (and for numbers above 999).
+[[nodiscard]] std::optional<int> number_word(std::string_view word);
+
+/// Every lemma of the lexicon, for "did you mean" suggestions.
+[[nodiscard]] const std::vector<std::string>& lexicon_lemmas();
+
+}  // namespace tandem::planner::offline

@@ -1,0 +1,113 @@
+#pragma once
+// What the offline reader makes of an instruction before any planning: clauses, each
+// one predicate with its arguments (machines, places, counts) and how it is ordered
+// against the others. Internal to the offline planner; the interpreter turns clauses
+// into a task.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "planner/offline/lexicon.hpp"
+#include "site/site.hpp"
+
+namespace tandem::planner::offline {
+
+/// A reference to machines: "dump truck 2", "both trucks", "each of the two trucks",
+/// "it", "the first one".
+struct MachineRef {
+  std::vector<std::string> ids;  ///< resolved site ids; empty for a pronoun not yet resolved
+  bool distributive = false;     ///< each, both, all: a count applies to every one
+  bool pronoun = false;          ///< it, them, one: refers to machines named before
+  bool excluded = false;         ///< "not dump truck 1", "truck 1 is not used"
+  bool after_verb = false;       ///< object (or instrument) rather than subject
+  bool instrument = false;       ///< with, by, using: the machine that does the work
+  bool destination = false;      ///< into, onto: "into the truck"
+  std::optional<site::MachineType> type;
+  std::string words;  ///< as written, for messages
+};
+
+enum class Prep { kNone, kAt, kFrom, kTo, kInto, kNear };
+
+/// A place: a site place, "there" (the place named last), "here" (where the machine is).
+struct PlaceRef {
+  std::string name;  ///< site place name; empty for "here"
+  Prep prep = Prep::kNone;
+  bool after_verb = false;
+  bool here = false;  ///< here, its current location, where it is
+  /// "its parking", "the parking" on a site with several: the place of this kind where
+  /// the machine spoken of started.
+  std::optional<site::PlaceKind> own_kind;
+  std::string words;
+};
+
+enum class Unit { kNone, kTimes, kBuckets, kTrips };
+
+/// "three times", "two buckets each", "one per trip", "a total of four", "twice more".
+struct Count {
+  int n = 1;
+  Unit unit = Unit::kNone;
+  bool per_trip = false;   ///< per trip, at a time
+  bool each = false;       ///< "N ... each": per truck or per trip
+  bool total = false;      ///< a total of, in total, in all
+  bool more = false;       ///< more, again, another: beyond what was done
+  bool anaphoric = false;  ///< "both buckets", "the two loads": what was dug already
+  std::string words;
+};
+
+/// How a clause is ordered against its neighbours.
+enum class Link {
+  kSequence,  ///< in the order written (and, then, a new sentence)
+  kBefore,    ///< "before X, Y" / "Y before X": this clause (X) happens after the main one
+  kAfter,     ///< "after X", "once X", "when X": this clause happens before the main one
+  kUntil,     ///< "until X": X bounds the main clause's count
+};
+
+struct Clause {
+  std::optional<Action> action;
+  std::string lemma;  ///< the verb as the lexicon knows it ("load", "put", "take")
+  Word::Form form = Word::Form::kBase;
+  bool negated = false;
+  bool passive = false;  ///< "the truck is loaded", "gets loaded", "the truck loaded once"
+  /// Action nouns the clause names ("the loading and hauling sequence").
+  std::vector<Action> named_actions;
+  bool generic_work = false;  ///< action, sequence, the whole thing
+  bool light_verb = false;    ///< perform, do, make (with no action of its own)
+  bool soil = false;          ///< soil, the load, everything, it (as soil)
+  bool anaphor = false;       ///< it, this, that, the same (as the object of do/repeat)
+  bool nothing = false;       ///< anything, anywhere, nothing
+  bool back = false;          ///< back (return to where it was)
+  bool initial_pose = false;
+  bool bed = false;        ///< the bed, its vessel
+  bool full = false;       ///< "once it is full"
+  bool trip_word = false;  ///< "make trips", a trip noun without a count
+  std::vector<MachineRef> machines;
+  std::vector<PlaceRef> places;
+  std::vector<Count> counts;
+  Link link = Link::kSequence;
+  bool subordinate = false;
+  bool leading = false;         ///< a subordinate clause written before its main clause
+  bool sentence_start = false;  ///< first clause of a sentence
+  bool comma_start = false;     ///< follows a comma inside a sentence
+  int sentence = 0;             ///< which sentence (0-based)
+  int group = 0;                ///< clauses joined by "and" share a group
+  std::string text;             ///< the clause's words, for messages
+};
+
+/// Something the reader could not place: a word not in the lexicon or the site, a
+/// number naming no machine or place. `suggestion` is the nearest known word, if any.
+struct Unplaced {
+  std::string word;
+  std::string reason;
+  std::string suggestion;
+};
+
+struct Reading {
+  std::vector<Clause> clauses;
+  std::vector<Unplaced> unplaced;
+};
+
+[[nodiscard]] Reading read_clauses(std::string_view instruction, const site::Site& site);
+
+}  // namespace tandem::planner::offline
