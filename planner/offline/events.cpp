@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "planner/offline/clause_order.hpp"
+
 namespace tandem::planner::offline {
 namespace {
 
@@ -16,90 +18,6 @@ bool only_counts(const Clause& c) {
          !c.initial_pose;
 }
 
-// --- order -------------------------------------------------------------------------
-
-// The clauses in the order of the work: "before X, Y" and "Y before X" do Y first;
-// "after X, Y", "Y once X" and "Y when X" do X first. A subordinate clause that names
-// work a main clause also names ("before loading the truck, ...; then load it once")
-// only orders and is dropped; "until it has two buckets" gives its count to its main
-// clause.
-std::vector<Clause> in_work_order(std::vector<Clause> clauses) {
-  std::vector<Clause> out;
-  std::vector<Clause> held;        // leading subordinate clauses waiting for their main clause
-  std::vector<Clause> after_main;  // leading "before" clauses: after the next main clause
-  const auto same_work = [](const Clause& a, const Clause& b) {
-    if (a.action != b.action || !a.action) return false;
-    return true;
-  };
-  const auto absorb = [&](Clause& sub, std::vector<Clause>& mains) {
-    // The work a subordinate clause names is already in a main one: it only orders.
-    for (Clause& m : mains) {
-      if (!m.subordinate && same_work(sub, m)) {
-        if (m.counts.empty()) m.counts = sub.counts;
-        return true;
-      }
-    }
-    return false;
-  };
-  for (std::size_t k = 0; k < clauses.size(); ++k) {
-    Clause& c = clauses[k];
-    if (!c.subordinate) {
-      out.push_back(c);
-      for (Clause& h : held) out.push_back(std::move(h));
-      held.clear();
-      continue;
-    }
-    if (!predicate(c) && c.counts.empty()) continue;  // "when that is done", "once it is full"
-    if (c.link == Link::kUntil) {
-      // "keep loading until it has two buckets": the count is the main clause's.
-      Clause* main = c.leading ? nullptr : (out.empty() ? nullptr : &out.back());
-      if (c.leading) {
-        for (std::size_t n = k + 1; n < clauses.size() && !main; ++n) {
-          if (!clauses[n].subordinate) main = &clauses[n];
-        }
-      }
-      if (main != nullptr) {
-        for (Count& n : c.counts) n.total = true;
-        main->counts.insert(main->counts.end(), c.counts.begin(), c.counts.end());
-      }
-      continue;
-    }
-    c.subordinate = false;
-    if (c.link == Link::kAfter) {
-      if (c.leading) {
-        out.push_back(c);  // "after X, Y": X first, as written
-      } else {
-        // "Y once X": X first.
-        std::size_t at = out.size();
-        while (at > 0 && out[at - 1].group == c.group - 1 && false) --at;
-        if (at > 0) --at;
-        // The main clause may itself be several clauses joined by "and"; X comes before
-        // the first of them.
-        while (at > 0 && out[at - 1].group == out[at].group) --at;
-        std::vector<Clause> rest(out.begin() + static_cast<std::ptrdiff_t>(at), out.end());
-        if (absorb(c, rest)) continue;
-        out.insert(out.begin() + static_cast<std::ptrdiff_t>(at), c);
-      }
-      continue;
-    }
-    // kBefore
-    if (c.leading) {
-      // "before X, Y": Y first, then X unless Y names it.
-      std::vector<Clause> later(clauses.begin() + static_cast<std::ptrdiff_t>(k) + 1,
-                                clauses.end());
-      if (absorb(c, later)) {
-        for (std::size_t n = k + 1; n < clauses.size(); ++n) clauses[n] = later[n - k - 1];
-        continue;
-      }
-      held.push_back(c);
-    } else {
-      out.push_back(c);  // "Y before X": Y was written first
-    }
-  }
-  for (Clause& h : held) out.push_back(std::move(h));
-  return out;
-}
-
 // --- resolution --------------------------------------------------------------------
 
 class EventBuilder {
@@ -112,7 +30,7 @@ class EventBuilder {
   }
 
   EventList build(std::vector<Clause> clauses) {
-    resolve_pronouns(clauses);
+    resolve_references(clauses, site_);
     clauses = in_work_order(std::move(clauses));
     for (std::size_t k = 0; k < clauses.size() && out_.error.empty(); ++k) {
       Clause& c = clauses[k];
@@ -160,29 +78,6 @@ class EventBuilder {
  private:
   void fail(const std::string& message) {
     if (out_.error.empty()) out_.error = message;
-  }
-
-  // "it", "them", "the truck" (of several) name the machines spoken of last, in the
-  // order written: resolved before the clauses are put in the order of the work.
-  void resolve_pronouns(std::vector<Clause>& clauses) const {
-    std::vector<std::string> last;
-    for (Clause& c : clauses) {
-      for (MachineRef& m : c.machines) {
-        if (m.excluded) continue;
-        if (m.pronoun && m.ids.empty()) {
-          if (m.type) {
-            for (const std::string& id : last) {
-              const site::Machine* machine = site_.find_machine(id);
-              if (machine != nullptr && machine->type == *m.type) m.ids.push_back(id);
-            }
-          } else {
-            m.ids = last;
-          }
-        } else if (!m.ids.empty() && !m.pronoun) {
-          last = m.ids;
-        }
-      }
-    }
   }
 
   // The machines a clause names (pronouns resolved to those spoken of last).
@@ -280,6 +175,8 @@ class EventBuilder {
 
   void emit(Event e) {
     if (!e.machines.empty() && e.kind != Kind::kForbid) remember(e.machines);
+    const bool goes = e.kind == Kind::kMove || e.kind == Kind::kCarry || e.kind == Kind::kDump;
+    if (goes && !e.dest.empty()) last_destination_ = e.dest;
     out_.events.push_back(std::move(e));
   }
 
@@ -581,6 +478,7 @@ class EventBuilder {
         return;
       default:
         e.forbidden = Kind::kMove;
+        e.back = c.back;  // "don't bring the truck back": only the way back
         e.dest = place(c, {Prep::kTo, Prep::kNone, Prep::kAt}, ids);
         if (e.machines.empty()) e.machines = only_trucks(last_);
         break;
@@ -720,6 +618,11 @@ class EventBuilder {
       purpose_dump_ = true;  // "send it to dump": to the dumping site, to dump there
       return;
     }
+    if (e.dest.empty() && !back && !last_destination_.empty()) {
+      // "send it as well": where the machine before it went
+      e.dest = last_destination_;
+      out_.notes.push_back("'" + c.text + "': to " + e.dest + ", as before");
+    }
     if (e.dest.empty() && !back) {
       fail("'" + c.text + "': move where? name a place of the site");
       return;
@@ -793,7 +696,8 @@ class EventBuilder {
       work.counts.clear();
       for (Action a : c.named_actions) {
         work.action = a;
-        work.lemma = a == Action::kDig ? "excavate" : "";
+        // "the loading": of a truck; "the hauling": by truck
+        work.lemma = a == Action::kDig ? "excavate" : a == Action::kPut ? "load" : "";
         work.light_verb = false;
         work.named_actions.clear();
         clause(work, nullptr);
@@ -837,6 +741,7 @@ class EventBuilder {
   std::size_t after_repeat_ = 0;  // the event count right after that repetition
   const Clause* next_ = nullptr;  // the clause after the one being read
   bool purpose_dump_ = false;     // "send it to dump": the dump that follows is there
+  std::string last_destination_;  // where the last machine was sent
   EventList out_;
 };
 

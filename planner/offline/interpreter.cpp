@@ -89,8 +89,10 @@ class Interpreter {
     return all.front()->id;
   }
 
-  bool forbidden(Kind kind, const std::string& machine, const std::string& place = "") const {
+  bool forbidden(Kind kind, const std::string& machine, const std::string& place = "",
+                 bool back = false) const {
     return std::any_of(forbids_.begin(), forbids_.end(), [&](const Event& f) {
+      if (f.back && !back) return false;
       const bool who = f.machines.empty() || machine.empty() ||
                        std::find(f.machines.begin(), f.machines.end(), machine) != f.machines.end();
       const bool where = f.dest.empty() || place.empty() || f.dest == place;
@@ -318,7 +320,7 @@ class Interpreter {
         move_excavator(to);
         continue;
       }
-      if (forbidden(Kind::kMove, m, to)) {
+      if (forbidden(Kind::kMove, m, to, e.back)) {
         fail("'" + e.text + "': the instruction also says not to move " + m);
         return;
       }

@@ -111,7 +111,7 @@ TEST(Corpus, TheOfflinePlannersStandingDoesNotGetWorse) {
     const auto it = t.all.verdicts.find(v);
     return it == t.all.verdicts.end() ? 0 : it->second;
   };
-  EXPECT_GE(n(CorpusVerdict::kRight), 162) << t.to_markdown();
+  EXPECT_GE(n(CorpusVerdict::kRight), 169) << t.to_markdown();
   EXPECT_EQ(n(CorpusVerdict::kSilentMisread), 0) << t.to_markdown();
 }
 

@@ -1,0 +1,159 @@
+#include "planner/offline/clause_order.hpp"
+
+#include <algorithm>
+
+namespace tandem::planner::offline {
+namespace {
+
+using site::MachineType;
+
+bool predicate(const Clause& c) { return c.action || c.light_verb; }
+
+// The type of machine a clause's pronoun must be, or nullopt when either may be.
+std::optional<MachineType> fitting_type(const Clause& c, const site::Site& site) {
+  if (c.initial_pose) return MachineType::kExcavator;
+  if (!c.action) return std::nullopt;
+  switch (*c.action) {
+    case Action::kPut:
+    case Action::kReceive:
+      return c.lemma == "load" || c.lemma == "fill" || c.lemma == "get" || c.lemma == "receive"
+                 ? std::optional(MachineType::kDumpTruck)
+                 : std::nullopt;
+    case Action::kDump:
+    case Action::kCarry:
+      return MachineType::kDumpTruck;
+    case Action::kDig:
+    case Action::kGather:
+      return MachineType::kExcavator;
+    case Action::kConvey:
+    case Action::kDrive:
+    case Action::kReturn:
+    case Action::kLeave:
+    case Action::kArrive:
+      for (const PlaceRef& p : c.places) {
+        const site::Place* place = site.find_place(p.name);
+        if (place == nullptr) continue;
+        return place->kind == site::PlaceKind::kExcavationPoint ? MachineType::kExcavator
+                                                                : MachineType::kDumpTruck;
+      }
+      return std::nullopt;
+    default:
+      return std::nullopt;
+  }
+}
+
+bool all_of_type(const std::vector<std::string>& ids, MachineType type, const site::Site& site) {
+  return !ids.empty() && std::all_of(ids.begin(), ids.end(), [&](const std::string& id) {
+    const site::Machine* m = site.find_machine(id);
+    return m != nullptr && m->type == type;
+  });
+}
+
+}  // namespace
+
+void resolve_references(std::vector<Clause>& clauses, const site::Site& site) {
+  std::vector<std::vector<std::string>> mentioned;  // machines named, most recent last
+  for (Clause& c : clauses) {
+    const std::optional<MachineType> fits = fitting_type(c, site);
+    for (MachineRef& m : c.machines) {
+      if (m.excluded) continue;
+      if (!m.pronoun || !m.ids.empty()) {
+        if (!m.ids.empty()) mentioned.push_back(m.ids);
+        continue;
+      }
+      const std::optional<MachineType> type = m.type ? m.type : fits;
+      const bool plural = m.words == "them" || m.words == "they" || m.words == "both" ||
+                          m.words == "each" || m.words == "all" || m.words == "their";
+      for (auto it = mentioned.rbegin(); it != mentioned.rend(); ++it) {
+        if (type && !all_of_type(*it, *type, site)) continue;
+        if (!plural || it->size() > 1) {
+          m.ids = *it;
+          break;
+        }
+        // "load truck 1 three times and truck 2 once, and send both": the machines
+        // named one by one before it, together.
+        for (const std::string& id : *it) {
+          if (std::find(m.ids.begin(), m.ids.end(), id) == m.ids.end())
+            m.ids.insert(m.ids.begin(), id);
+        }
+        if (m.ids.size() > 1) break;
+      }
+    }
+  }
+}
+
+std::vector<Clause> in_work_order(std::vector<Clause> clauses) {
+  std::vector<Clause> out;
+  std::vector<Clause> held;  // leading subordinate clauses waiting for their main clause
+  const auto same_work = [](const Clause& a, const Clause& b) {
+    return a.action && a.action == b.action;
+  };
+  const auto absorb = [&](Clause& sub, std::vector<Clause>& mains) {
+    // The work a subordinate clause names is already in a main one: it only orders.
+    for (Clause& m : mains) {
+      if (!m.subordinate && same_work(sub, m)) {
+        if (m.counts.empty()) m.counts = sub.counts;
+        return true;
+      }
+    }
+    return false;
+  };
+  for (std::size_t k = 0; k < clauses.size(); ++k) {
+    Clause& c = clauses[k];
+    if (!c.subordinate) {
+      out.push_back(c);
+      for (Clause& h : held) out.push_back(std::move(h));
+      held.clear();
+      continue;
+    }
+    if (!predicate(c) && c.counts.empty()) continue;  // "when that is done", "once it is full"
+    if (c.link == Link::kUntil) {
+      // "keep loading until it has two buckets": the count is the main clause's.
+      Clause* main = c.leading ? nullptr : (out.empty() ? nullptr : &out.back());
+      if (c.leading) {
+        for (std::size_t n = k + 1; n < clauses.size() && !main; ++n) {
+          if (!clauses[n].subordinate) main = &clauses[n];
+        }
+      }
+      if (main != nullptr) {
+        for (Count& n : c.counts) n.total = true;
+        main->counts.insert(main->counts.end(), c.counts.begin(), c.counts.end());
+      }
+      continue;
+    }
+    c.subordinate = false;
+    if (c.link == Link::kAfter) {
+      if (c.leading) {
+        out.push_back(c);  // "after X, Y": X first, as written
+      } else {
+        // "Y once X": X first.
+        std::size_t at = out.size();
+        if (at > 0) --at;
+        // The main clause may itself be several clauses joined by "and"; X comes before
+        // the first of them.
+        while (at > 0 && out[at - 1].group == out[at].group) --at;
+        std::vector<Clause> rest(out.begin() + static_cast<std::ptrdiff_t>(at), out.end());
+        if (absorb(c, rest)) continue;
+        out.insert(out.begin() + static_cast<std::ptrdiff_t>(at), c);
+      }
+      continue;
+    }
+    // kBefore
+    if (c.leading) {
+      // "before X, Y": Y first, then X unless Y names it.
+      std::vector<Clause> later(clauses.begin() + static_cast<std::ptrdiff_t>(k) + 1,
+                                clauses.end());
+      if (absorb(c, later)) {
+        for (std::size_t n = k + 1; n < clauses.size(); ++n) clauses[n] = later[n - k - 1];
+        continue;
+      }
+      held.push_back(c);
+    } else {
+      out.push_back(c);  // "Y before X": Y was written first
+    }
+  }
+  for (Clause& h : held) out.push_back(std::move(h));
+  return out;
+}
+
+}  // namespace tandem::planner::offline
