@@ -292,17 +292,24 @@ class EventBuilder {
            " trucks; do the same for which?");
       return;
     }
-    for (int n = 0; n < times; ++n) {
-      for (Event e : unit) {
-        if (!substitute.empty()) {
+    // "do the same for carrier 2 and carrier 3": the work of one truck, once for each;
+    // for as many trucks as did it: each takes the place of one.
+    std::vector<std::vector<std::string>> rounds;
+    if (from.size() == 1 && substitute.size() > 1) {
+      for (const std::string& s : substitute) rounds.push_back({s});
+    } else {
+      rounds.push_back(substitute);
+    }
+    for (const std::vector<std::string>& with : rounds) {
+      for (int n = 0; n < times; ++n) {
+        for (Event e : unit) {
           for (std::string& id : e.machines) {
             const auto at = std::find(from.begin(), from.end(), id);
-            if (at != from.end())
-              id = substitute[std::min<std::size_t>(substitute.size() - 1,
-                                                    static_cast<std::size_t>(at - from.begin()))];
+            if (at != from.end() && !with.empty())
+              id = with[static_cast<std::size_t>(at - from.begin())];
           }
+          out_.events.push_back(std::move(e));
         }
-        out_.events.push_back(std::move(e));
       }
     }
     if (!substitute.empty()) remember(substitute);
@@ -401,7 +408,9 @@ class EventBuilder {
         stay(c, ids.empty() ? last_ : ids);
         return;
       case Action::kLeave:
-        if (c.soil && ids.empty()) {
+        // "leave the soil at the yard", "dug and left in the yard": the soil; "leave it
+        // at the loading site", "leave dump truck 2 where it is": the machine.
+        if (c.soil || c.machines.empty()) {
           put(c, ids, false);
         } else if (place(c, {Prep::kTo}, ids) != "") {
           move(c, ids.empty() ? last_ : ids, false);  // "leaves for the dumping site"
@@ -670,6 +679,12 @@ class EventBuilder {
   }
 
   void stay(const Clause& c, const std::vector<std::string>& ids) {
+    const bool own = std::any_of(c.places.begin(), c.places.end(),
+                                 [](const PlaceRef& p) { return p.own_kind.has_value(); });
+    if (own && ids.size() > 1) {
+      for (const std::string& m : ids) stay(c, {m});  // "stay in their depots"
+      return;
+    }
     Event e;
     e.kind = Kind::kStay;
     e.text = c.text;

@@ -307,8 +307,10 @@ class Interpreter {
   }
 
   void move(const Event& e) {
+    std::vector<std::string> carried;  // trucks whose haul this move already carries
     for (const std::string& m : e.machines) {
       if (!ok()) return;
+      if (contains(carried, m)) continue;
       std::string to = e.dest;
       if (to.empty() && e.back) {
         to = previous_.count(m) ? previous_[m] : site_.find_machine(m)->initial_place;
@@ -337,6 +339,7 @@ class Interpreter {
           c.dest = to;
           c.trucks_named = true;
           c.text = e.text;
+          carried.insert(carried.end(), h->trucks.begin(), h->trucks.end());
           carry(c);
           continue;
         }

@@ -41,6 +41,17 @@ std::vector<SitePhrase> site_phrases(const site::Site& site) {
   }
   for (const site::Machine& m : site.machines)
     out.push_back({split(m.id), SitePhrase::Kind::kMachine, m.id});
+  // Places numbered as a group ("depot_1", "depot_2") make the group's word a word for
+  // one of them ("its depot", "their depots"), read like a kind.
+  for (const site::Place& p : site.places) {
+    std::vector<std::string> words = split(p.name);
+    if (words.size() < 2 || !number_word(words.back())) continue;
+    words.pop_back();
+    out.push_back({words, SitePhrase::Kind::kPlaceKind, "", p.kind});
+    std::vector<std::string> plural = words;
+    plural.back() += "s";
+    out.push_back({plural, SitePhrase::Kind::kPlaceKind, "", p.kind});
+  }
   for (site::PlaceKind k :
        {site::PlaceKind::kMound, site::PlaceKind::kLoadingSite, site::PlaceKind::kDumpingSite,
         site::PlaceKind::kTemporarySite, site::PlaceKind::kExcavationPoint,
@@ -483,7 +494,7 @@ class Reader {
       if (ids.empty()) unplaced("other", have);
     } else if (quant_.distributive || quant_.count > 0 || plural) {
       if (quant_.count > 0 && quant_.count != static_cast<int>(all.size())) {
-        unplaced(std::to_string(quant_.count), have);
+        unplaced(quant_.count_word, have);
       } else if (all.size() < 2 && (quant_.distributive || plural || quant_.count > 1)) {
         unplaced(quant_.words.empty() ? text(i_) : quant_.first_word, have);
       }
@@ -535,6 +546,7 @@ class Reader {
     if (!times) {
       if (machine_noun_at(j)) {  // "two dump trucks", "the two trucks"
         quant_.count = n;
+        quant_.count_word = text(i_);
         quant_.words += (quant_.words.empty() ? "" : " ") + text(i_);
         if (quant_.first_word.empty()) quant_.first_word = text(i_);
         return;
@@ -671,6 +683,12 @@ class Reader {
             count_phrase(1);
             return;
           }
+        }
+        if ((text(i_) == "any" || text(i_) == "every") && machine_noun_at(skip_modifiers(i_ + 1))) {
+          quant_.distributive = true;  // "without using any carrier"
+          quant_.words += (quant_.words.empty() ? "" : " ") + text(i_);
+          if (quant_.first_word.empty()) quant_.first_word = text(i_);
+          return;
         }
         if (text(i_) == "the" && text(i_ + 1) == "dump" && !machine_noun_at(i_ + 1)) {
           append_text(i_ + 1);
@@ -931,7 +949,7 @@ class Reader {
       m.words = w;
       m.after_verb = has_predicate();
       const auto trucks = site_.machines_of_type(site::MachineType::kDumpTruck);
-      if (w == "both" && trucks.size() != 2) {
+      if (w == "both" && trucks.size() < 2) {
         unplaced(w, "the site has " + std::to_string(trucks.size()) + " dump truck" +
                         (trucks.size() == 1 ? "" : "s"));
       }
@@ -1007,6 +1025,7 @@ class Reader {
     bool other = false;
     std::string words;
     std::string first_word;
+    std::string count_word;  // "four" in "all four carriers"
   };
 
   std::vector<Token> tokens_;

@@ -93,11 +93,11 @@ TEST(Corpus, TwinCriteriaFollowFromTheExpectedWork) {
   EXPECT_DOUBLE_EQ(s.criteria.loads[0].min_each_m3, 0.6);  // half of 1.5 buckets a trip
 }
 
-// The offline planner on the corpus, judged by the verifier's count: its standing may
-// only improve. Silent misreads are the worst outcome and have a ceiling of their own.
-TEST(Corpus, TheOfflinePlannersStandingDoesNotGetWorse) {
-  const CorpusLoadResult c = load_corpus("tests/planner/corpus");
-  ASSERT_FALSE(common::has_errors(c.diagnostics));
+// The offline planner on the corpus (both sites), judged by the verifier's count: its
+// standing may only improve. Silent misreads are the worst outcome: there may be none.
+CorpusTable judge_directory(const std::string& dir) {
+  const CorpusLoadResult c = load_corpus(dir);
+  EXPECT_FALSE(common::has_errors(c.diagnostics));
   std::map<std::string, CorpusSite> sites;
   std::vector<CorpusOutcome> outcomes;
   for (const CorpusEntry& e : c.entries) {
@@ -106,13 +106,21 @@ TEST(Corpus, TheOfflinePlannersStandingDoesNotGetWorse) {
       it = sites.emplace(e.site.string(), corpus_site(*site::load_site_file(e.site).site)).first;
     outcomes.push_back(judge_entry(e, it->second, /*rehearse=*/false));
   }
-  const CorpusTable t = tabulate_corpus(outcomes);
-  const auto n = [&](CorpusVerdict v) {
-    const auto it = t.all.verdicts.find(v);
-    return it == t.all.verdicts.end() ? 0 : it->second;
-  };
-  EXPECT_GE(n(CorpusVerdict::kRight), 169) << t.to_markdown();
-  EXPECT_EQ(n(CorpusVerdict::kSilentMisread), 0) << t.to_markdown();
+  return tabulate_corpus(outcomes);
+}
+
+int count(const CorpusTable& t, CorpusVerdict v) {
+  const auto it = t.all.verdicts.find(v);
+  return it == t.all.verdicts.end() ? 0 : it->second;
+}
+
+TEST(Corpus, TheOfflinePlannersStandingDoesNotGetWorse) {
+  const CorpusTable paper = judge_directory("tests/planner/corpus");
+  EXPECT_GE(count(paper, CorpusVerdict::kRight), 169) << paper.to_markdown();
+  EXPECT_EQ(count(paper, CorpusVerdict::kSilentMisread), 0) << paper.to_markdown();
+  const CorpusTable second = judge_directory("tests/planner/corpus/three_carriers");
+  EXPECT_GE(count(second, CorpusVerdict::kRight), 48) << second.to_markdown();
+  EXPECT_EQ(count(second, CorpusVerdict::kSilentMisread), 0) << second.to_markdown();
 }
 
 }  // namespace
