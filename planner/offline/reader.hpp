@@ -1,0 +1,170 @@
+#pragma once
+// The clause reader's state and its steps, shared by reader.cpp (tokens, clauses, site
+// names, machines, counts) and reader_words.cpp (the words of each class). Internal to
+// the offline planner: read_clauses() in reading.hpp is its interface.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "planner/offline/reading.hpp"
+#include "planner/offline/tokens.hpp"
+
+namespace tandem::planner::offline::reader {
+
+using C = WordClass;
+using Form = Word::Form;
+
+/// The words of a name ("dump_truck_1" -> dump, truck, 1).
+[[nodiscard]] std::vector<std::string> split(std::string_view name);
+
+// A name of the site as words: a place (name or synonym), a machine id, or the words
+// of a place kind ("parking", "dumping site") for a site that names its places otherwise.
+struct SitePhrase {
+  std::vector<std::string> words;
+  enum class Kind { kPlace, kMachine, kPlaceKind } kind;
+  std::string id;
+  site::PlaceKind place_kind = site::PlaceKind::kParking;
+};
+
+/// Every name of the site as words, longest first.
+[[nodiscard]] std::vector<SitePhrase> site_phrases(const site::Site& site);
+
+class Reader {
+ public:
+  Reader(std::string_view instruction, const site::Site& site);
+
+  Reading run();
+
+ private:
+  // --- tokens ------------------------------------------------------------------------
+  [[nodiscard]] const std::string& text(std::size_t i) const;
+  [[nodiscard]] bool punct(std::size_t i) const { return i < tokens_.size() && tokens_[i].punct; }
+  [[nodiscard]] bool is(std::size_t i, C c) const;
+  [[nodiscard]] const Word* word(std::size_t i) const;
+  [[nodiscard]] bool verb_at(std::size_t i) const;
+  // The first index from i that is not a determiner, possessive or adjective.
+  [[nodiscard]] std::size_t skip_modifiers(std::size_t i) const;
+  [[nodiscard]] bool machine_noun_at(std::size_t i) const;
+
+  // --- clauses -----------------------------------------------------------------------
+  [[nodiscard]] bool has_predicate() const { return cur_.action || cur_.light_verb; }
+  [[nodiscard]] bool empty_clause() const;
+  void close();
+  // Starts a clause; a clause cut by "and" inside a subordinate one stays subordinate.
+  void next_clause(bool keep_subordinate);
+  void mark_clause_start();
+  void append_text(std::size_t i);
+
+  void unplaced(std::string word, std::string reason, std::string suggestion = "");
+
+  // --- the pass ----------------------------------------------------------------------
+  void step();
+
+  void on_punct(char mark);
+
+  void drop_framing_heading();
+
+  // Fixed expressions: read as one unit.
+  bool multiword();
+
+  bool relation(std::size_t n);
+
+  bool sequencer(std::size_t n);
+
+  void subordinate(Link link);
+
+  // "once" opens a clause ("once it is full", "once the truck has arrived") when a
+  // subject and a verb follow; otherwise it is a count ("load it once and haul it").
+  [[nodiscard]] bool once_as_conjunction() const;
+
+  std::size_t site_phrase();
+
+  static std::string join(const std::vector<std::string>& words);
+
+  void add_place(const std::string& name, const std::vector<std::string>& words);
+  // "the parking", "its parking place": the only place of that kind, or for a site with
+  // several, the one the machine spoken of started at.
+  void add_place_of_kind(site::PlaceKind kind, const std::string& words);
+
+  // --- machines ----------------------------------------------------------------------
+  MachineRef machine_ref(std::vector<std::string> ids, std::optional<site::MachineType> type,
+                         std::string words);
+  void add_machine(MachineRef m);
+
+  void machine_phrase();
+
+  // The machines of `all` not spoken of last ("the other truck").
+  std::vector<std::string> other_than(const std::vector<const site::Machine*>& all) const;
+
+  // --- counts ------------------------------------------------------------------------
+  void count_phrase(int n, bool times = false);
+
+  // --- words -------------------------------------------------------------------------
+  void unknown_word();
+
+  // Whether the token at i is a noun in a verb's spelling: "the load", "its place",
+  // "two loads", "the loading and hauling sequence".
+  [[nodiscard]] bool noun_use(std::size_t i) const;
+
+  void on_word(const Word& w);
+
+  void set_action(const Word& w, Form form);
+
+  void on_verb(const Word& w);
+
+  void on_pronoun();
+
+  void on_preposition();
+
+  void on_conjunction();
+
+  // Whether the machine phrase at j is followed by a count or a verb of its own ("and
+  // dump truck 2 once", "and truck 2 dumps"): a clause of its own.
+  [[nodiscard]] bool counted_after_machine(std::size_t j) const;
+
+  void on_subordinator();
+
+  void on_quantifier();
+
+  void on_ordinal();
+
+  void on_adverb();
+
+  struct Quant {
+    bool distributive = false;
+    int count = 0;
+    int ordinal = -1;
+    bool other = false;
+    std::string words;
+    std::string first_word;
+    std::string count_word;  // "four" in "all four carriers"
+  };
+
+  std::vector<Token> tokens_;
+  std::vector<std::optional<Word>> words_;
+  const site::Site& site_;
+  std::vector<SitePhrase> phrases_;
+  std::size_t i_ = 0;
+  Reading out_;
+  Clause cur_;
+  Quant quant_;
+  Prep prep_ = Prep::kNone;
+  bool negation_ = false;
+  bool passive_aux_ = false;
+  bool instrument_ = false;
+  bool possessive_ = false;
+  bool total_next_ = false;
+  bool sentence_ended_ = true;
+  bool comma_ = false;
+  bool group_cut_ = false;  // a sequencer or subordinator starts a new group
+  int sentence_ = 0;
+  int group_ = 0;
+  std::size_t sentence_begin_ = 0;
+  std::string last_place_;
+  std::string last_place_words_;
+  std::vector<std::string> last_machines_;
+};
+
+}  // namespace tandem::planner::offline::reader

@@ -1,0 +1,433 @@
+// The clause reader's handling of each word class: verbs and the nouns spelt like
+// them, pronouns, prepositions, conjunctions, quantifiers, ordinals and adverbs.
+
+#include <algorithm>
+
+#include "common/suggest.hpp"
+#include "planner/offline/reader.hpp"
+
+namespace tandem::planner::offline::reader {
+
+void Reader::unknown_word() {
+  std::vector<std::string> candidates = lexicon_lemmas();
+  for (const SitePhrase& p : phrases_) {
+    for (const std::string& w : p.words) candidates.push_back(w);
+  }
+  unplaced(text(i_), "no verb, machine, place or count of the site means that",
+           common::closest_name(text(i_), candidates));
+}
+
+bool Reader::noun_use(std::size_t i) const {
+  if (i == 0) return false;
+  const std::size_t p = i - 1;
+  const bool counted = number_word(text(p)).has_value() && !word(i)->lemma.empty() &&
+                       (word(i)->form == Form::kThird || word(i)->form == Form::kPlural) &&
+                       !(p > 0 && machine_noun_at(p - 1));
+  return is(p, C::kDeterminer) || is(p, C::kPossessive) || counted || is(p, C::kAdjective) ||
+         is(p, C::kQuantifier) || is(p, C::kActionNoun) ||
+         (text(p) == "and" && !cur_.named_actions.empty());
+}
+
+void Reader::on_word(const Word& w) {
+  switch (w.word_class) {
+    case C::kVerb:
+      on_verb(w);
+      return;
+    case C::kActionNoun:
+      if (!negation_ || has_predicate()) {
+        cur_.named_actions.push_back(*w.action);
+        return;
+      }
+      // "without levelling": the negated action itself.
+      set_action(w, Form::kGerund);
+      return;
+    case C::kLightVerb:
+      if (text(i_ + 1) == "not" || (text(i_ + 1) == "never")) return;  // "do not"
+      if (has_predicate() && !cur_.light_verb) next_clause(true);
+      cur_.light_verb = true;
+      if (negation_) {
+        cur_.negated = true;
+        negation_ = false;
+      }
+      return;
+    case C::kCausative:
+    case C::kAttitude:
+    case C::kKeep:
+    case C::kModal:
+    case C::kPoliteness:
+    case C::kSpeaker:
+    case C::kDiscourse:
+      return;
+    case C::kAuxiliary:
+      passive_aux_ = true;
+      return;
+    case C::kGenericWork:
+      cur_.generic_work = true;
+      return;
+    case C::kMachine:
+      return;  // handled as a phrase
+    case C::kSoil:
+      cur_.soil = true;
+      prep_ = Prep::kNone;
+      return;
+    case C::kBed:
+      cur_.bed = true;
+      prep_ = Prep::kNone;
+      return;
+    case C::kPose:
+      return;
+    case C::kBucket:
+      cur_.soil = true;  // "the bucket", "every bucket", "that bucket"
+      return;
+    case C::kTrip:
+      cur_.trip_word = true;
+      return;
+    case C::kTime:
+    case C::kPlaceWord:
+      return;
+    case C::kDeterminer:
+      if (text(i_) == "a" || text(i_) == "an") {
+        if (is(i_ + 1, C::kBucket) || is(i_ + 1, C::kTrip) || text(i_ + 1) == "load") {
+          count_phrase(1);
+          return;
+        }
+        if (text(i_ + 1) == "single" && (is(i_ + 2, C::kTrip) || is(i_ + 2, C::kBucket))) {
+          ++i_;
+          append_text(i_);
+          count_phrase(1);
+          return;
+        }
+      }
+      if ((text(i_) == "any" || text(i_) == "every") && machine_noun_at(skip_modifiers(i_ + 1))) {
+        quant_.distributive = true;  // "without using any carrier"
+        quant_.words += (quant_.words.empty() ? "" : " ") + text(i_);
+        if (quant_.first_word.empty()) quant_.first_word = text(i_);
+        return;
+      }
+      if (text(i_) == "the" && text(i_ + 1) == "dump" && !machine_noun_at(i_ + 1)) {
+        append_text(i_ + 1);
+        ++i_;
+        add_place_of_kind(site::PlaceKind::kDumpingSite, "dump");
+        return;
+      }
+      if (text(i_) == "that" || text(i_) == "this") {
+        const std::size_t j = i_ + 1;
+        const bool noun = is(j, C::kBucket) || is(j, C::kSoil) || is(j, C::kGenericWork) ||
+                          machine_noun_at(j) || is(j, C::kTrip) || text(j) == "load";
+        if (!noun) cur_.anaphor = true;
+      }
+      return;
+    case C::kPossessive:
+      possessive_ = true;
+      return;
+    case C::kPronoun:
+      on_pronoun();
+      return;
+    case C::kPreposition:
+      on_preposition();
+      return;
+    case C::kConjunction:
+      on_conjunction();
+      return;
+    case C::kSequencer:
+      sequencer(1);
+      return;
+    case C::kSubordinator:
+      on_subordinator();
+      return;
+    case C::kNegation:
+      if (text(i_) == "no" && is(i_ + 1, C::kPlaceWord)) return;
+      negation_ = true;
+      if (text(i_) == "without" && !verb_at(i_ + 1) && !is(i_ + 1, C::kActionNoun)) {
+        // "without the truck": the machine is excluded (read at the phrase)
+      }
+      return;
+    case C::kQuantifier:
+      on_quantifier();
+      return;
+    case C::kOrdinal:
+      on_ordinal();
+      return;
+    case C::kAdverb:
+      on_adverb();
+      return;
+    case C::kAdjective:
+      if (text(i_) == "full") cur_.full = true;
+      if (text(i_) == "same") cur_.anaphor = true;
+      if (text(i_) == "whole" || text(i_) == "entire") cur_.generic_work = true;
+      if (text(i_) == "parked") {
+        cur_.places.push_back({"", Prep::kAt, has_predicate(), true, std::nullopt, "parked"});
+      }
+      return;
+    case C::kNumber:
+      return;
+  }
+}
+
+void Reader::set_action(const Word& w, Form form) {
+  const Action a = *w.action;
+  cur_.lemma = w.lemma;
+  cur_.action = a;
+  cur_.form = form;
+  if (negation_) cur_.negated = true;
+  negation_ = false;
+  const bool after_subject = !cur_.machines.empty() || passive_aux_;
+  cur_.passive = form == Form::kPast && after_subject;
+  passive_aux_ = false;
+  prep_ = Prep::kNone;
+}
+
+void Reader::on_verb(const Word& w) {
+  // Nouns spelt like verbs: "the load", "two loads", "its place", "the dumping".
+  if (noun_use(i_) && (w.form != Form::kPast || text(i_ - 1) != "the")) {
+    if (w.lemma == "load" && w.form != Form::kGerund) {
+      cur_.soil = true;  // "the load", "its load"
+      return;
+    }
+    if (w.lemma == "place" || w.lemma == "park") return;      // "its parking place"
+    if (w.lemma == "empty" || w.form == Form::kPast) return;  // "the empty truck"
+    if (w.form == Form::kGerund || w.form == Form::kBase || w.form == Form::kPlural) {
+      cur_.named_actions.push_back(*w.action);  // "the loading and hauling sequence"
+      return;
+    }
+  }
+  // "the truck loaded once": a past participle right after its object is passive.
+  if (*w.action == Action::kReceive && verb_at(i_ + 1) && word(i_ + 1)->form == Form::kPast) {
+    passive_aux_ = true;  // "gets loaded"
+    return;
+  }
+  if (*w.action == Action::kUse && has_predicate() && !negation_) {
+    instrument_ = true;  // "carry five buckets ... using dump truck 1"
+    return;
+  }
+  if (has_predicate()) {
+    if (cur_.action == Action::kUse && !cur_.light_verb) {
+      // "use two dump trucks to excavate": the machines do the work that follows.
+      for (MachineRef& m : cur_.machines) {
+        m.instrument = true;
+        m.distributive = false;  // the trucks share the work
+      }
+      set_action(w, w.form);
+      return;
+    }
+    if (cur_.light_verb && !cur_.action && cur_.named_actions.empty()) {
+      set_action(w, w.form);
+      return;
+    }
+    // A second verb: a new clause ("send it to the dumping site to unload").
+    const bool negation = negation_;
+    next_clause(true);
+    negation_ = negation;
+  }
+  set_action(w, w.form);
+}
+
+void Reader::on_pronoun() {
+  const std::string& w = text(i_);
+  if (w == "everything" || w == "anything" || w == "nothing" || w == "none") {
+    if (w == "everything") cur_.soil = true;
+    if (w == "anything" || w == "nothing") cur_.nothing = true;
+    return;
+  }
+  if (w == "that" || w == "this") {
+    cur_.anaphor = true;
+    return;
+  }
+  MachineRef m;
+  m.pronoun = true;
+  m.words = w;
+  m.after_verb = has_predicate();
+  m.instrument = instrument_;
+  m.destination = prep_ == Prep::kInto || prep_ == Prep::kTo;
+  if (w == "one" && quant_.ordinal >= 0) {
+    // "the first one", "the second one": the trucks spoken of
+    const auto all = site_.machines_of_type(site::MachineType::kDumpTruck);
+    if (quant_.ordinal < static_cast<int>(all.size())) {
+      m.ids = {all[static_cast<std::size_t>(quant_.ordinal)]->id};
+      m.pronoun = false;
+    }
+  } else if (w == "one" && quant_.other) {
+    m.ids = other_than(site_.machines_of_type(site::MachineType::kDumpTruck));
+    m.pronoun = m.ids.empty();
+  } else if (w == "one") {
+    return;  // "another one": the count was read
+  }
+  if (negation_ && !has_predicate()) {
+    m.excluded = true;
+    negation_ = false;
+  }
+  cur_.anaphor = cur_.anaphor || (w == "it" && cur_.light_verb);
+  cur_.machines.push_back(std::move(m));
+  prep_ = Prep::kNone;
+  quant_ = {};
+}
+
+void Reader::on_preposition() {
+  const std::string& w = text(i_);
+  if (w == "to" && (verb_at(i_ + 1) || is(i_ + 1, C::kKeep))) return;  // an infinitive
+  if (w == "of" || w == "via" || w == "through") return;
+  if (w == "with" || w == "by") {
+    instrument_ = true;
+    return;
+  }
+  if (w == "between" || w == "near" || w == "beside") {
+    relation(1);
+    return;
+  }
+  if (w == "in" && is(i_ + 1, C::kTrip)) return;
+  prep_ = w == "at" || w == "in" || w == "on"           ? Prep::kAt
+          : w == "into" || w == "onto" || w == "inside" ? Prep::kInto
+          : w == "from"                                 ? Prep::kFrom
+                                                        : Prep::kTo;
+  if (w == "in" || w == "on") {
+    // "put it in the truck", "load it on the truck": a container is a destination.
+    const std::size_t j = skip_modifiers(i_ + 1);
+    if (machine_noun_at(j) || is(j, C::kBed) || is(j, C::kPronoun)) prep_ = Prep::kInto;
+  }
+}
+
+void Reader::on_conjunction() {
+  if (!has_predicate()) return;  // "truck 1 and truck 2", "dump trucks 1 and 2"
+  std::size_t j = skip_modifiers(i_ + 1);
+  while (j < tokens_.size() && (text(j) == "then" || is(j, C::kPoliteness))) ++j;
+  const bool prev_action_noun =
+      !cur_.named_actions.empty() && i_ > 0 && (is(i_ - 1, C::kActionNoun) || is(i_ - 1, C::kVerb));
+  // "the excavator and dump truck pair", "truck 1 and truck 2": machines joined.
+  const bool after_machine = i_ > 0 && !cur_.machines.empty() &&
+                             (machine_noun_at(i_ - 1) || number_word(text(i_ - 1)).has_value());
+  if (after_machine && machine_noun_at(j) && !counted_after_machine(j)) return;
+  if (prev_action_noun &&
+      (is(j, C::kActionNoun) || (is(j, C::kVerb) && word(j)->form == Form::kGerund))) {
+    return;  // "the loading and hauling sequence"
+  }
+  const bool predicate =
+      verb_at(j) || is(j, C::kNegation) || is(j, C::kModal) || is(j, C::kCausative) ||
+      is(j, C::kSubordinator) || is(j, C::kAdverb) || is(j, C::kSequencer) || is(j, C::kKeep) ||
+      is(j, C::kPronoun) || machine_noun_at(j) || text(j) == "once" || text(j) == "twice" ||
+      text(j) == "again" || text(j) == "another" || punct(j) || j >= tokens_.size() ||
+      is(j, C::kOrdinal) || is(j, C::kQuantifier) || is(j, C::kSpeaker);
+  if (predicate) next_clause(true);
+}
+
+bool Reader::counted_after_machine(std::size_t j) const {
+  std::size_t k = j;
+  while (k < tokens_.size() && (machine_noun_at(k) || is(k, C::kMachine))) ++k;
+  if (number_word(text(k)) && !is(k + 1, C::kTime) && !is(k + 1, C::kBucket)) ++k;
+  return verb_at(k) || number_word(text(k)).has_value() || text(k) == "once" ||
+         text(k) == "twice" || text(k) == "thrice" || is(k, C::kModal) || is(k, C::kQuantifier);
+}
+
+void Reader::on_subordinator() {
+  const std::string& w = text(i_);
+  if (w == "as" || w == "soon") return;
+  if (w == "if") {
+    if (has_predicate()) {
+      unplaced("if", "a plan does not branch on a condition; say what to do in every case");
+    } else {
+      cur_ = Clause{};  // "it would be great if ...": the wish frames what follows
+      negation_ = false;
+    }
+    return;
+  }
+  if (w == "while") {
+    sequencer(1);
+    return;
+  }
+  subordinate(w == "before"                   ? Link::kBefore
+              : (w == "until" || w == "till") ? Link::kUntil
+                                              : Link::kAfter);
+}
+
+void Reader::on_quantifier() {
+  const std::string& w = text(i_);
+  if (w == "each" || w == "every" || w == "both" || w == "all" || w == "either") {
+    std::size_t j = i_ + 1;
+    if (text(j) == "of") j = skip_modifiers(j + 1);
+    if (number_word(text(j)) && machine_noun_at(j + 1)) ++j;
+    if (machine_noun_at(skip_modifiers(j))) {
+      quant_.distributive = true;
+      quant_.words += (quant_.words.empty() ? "" : " ") + w;
+      if (quant_.first_word.empty()) quant_.first_word = w;
+      return;
+    }
+    if (is(j, C::kBucket) || is(j, C::kSoil) || number_word(text(j)) || is(j, C::kTrip) ||
+        text(j) == "load" || text(j) == "loads") {
+      return;  // "each bucket", "both buckets": read with the noun
+    }
+    // "send both", "both go", "load each once": the trucks spoken of, each of them.
+    MachineRef m;
+    m.pronoun = true;
+    m.distributive = true;
+    m.words = w;
+    m.after_verb = has_predicate();
+    const auto trucks = site_.machines_of_type(site::MachineType::kDumpTruck);
+    if (w == "both" && trucks.size() < 2) {
+      unplaced(w, "the site has " + std::to_string(trucks.size()) + " dump truck" +
+                      (trucks.size() == 1 ? "" : "s"));
+    }
+    cur_.machines.push_back(std::move(m));
+    return;
+  }
+  if (w == "another") {
+    Count c;
+    c.n = 1;
+    c.more = true;
+    c.words = w;
+    if (is(i_ + 1, C::kBucket) || text(i_ + 1) == "load") {
+      c.unit = Unit::kBuckets;
+    } else if (is(i_ + 1, C::kTrip)) {
+      c.unit = Unit::kTrips;
+    }
+    if (text(i_ + 1) == "one" || c.unit != Unit::kNone || is(i_ + 1, C::kTime)) {
+      ++i_;
+      append_text(i_);
+    }
+    cur_.counts.push_back(c);
+    return;
+  }
+  if (w == "again") {
+    cur_.counts.push_back({1, Unit::kTimes, false, false, false, true, false, w});
+    return;
+  }
+  if (w == "single" && (is(i_ + 1, C::kTrip) || is(i_ + 1, C::kBucket))) {
+    count_phrase(1);
+    return;
+  }
+  // only, more, else, total, per: restrictive or read with a count
+}
+
+void Reader::on_ordinal() {
+  const std::string& w = text(i_);
+  static const char* kOrdinals[] = {"first", "second", "third", "fourth", "fifth"};
+  // "First, ...", "second, load it": the order of the clauses, as written.
+  const bool discourse =
+      empty_clause() && (punct(i_ + 1) || verb_at(i_ + 1) || is(i_ + 1, C::kLightVerb));
+  if (discourse) return;
+  if (w == "other") {
+    quant_.other = true;
+  } else {
+    for (int k = 0; k < 5; ++k) {
+      if (w == kOrdinals[k]) quant_.ordinal = k;
+    }
+  }
+  quant_.words += (quant_.words.empty() ? "" : " ") + w;
+  if (quant_.first_word.empty()) quant_.first_word = w;
+}
+
+void Reader::on_adverb() {
+  const std::string& w = text(i_);
+  if (w == "there") {
+    if (!last_place_.empty()) {
+      cur_.places.push_back(
+          {last_place_, Prep::kAt, has_predicate(), false, std::nullopt, "there"});
+    }
+  } else if (w == "here") {
+    cur_.places.push_back({"", Prep::kAt, has_predicate(), true, std::nullopt, "here"});
+  } else if (w == "back") {
+    cur_.back = true;
+  } else if (w == "anywhere") {
+    cur_.nothing = true;
+  }
+}
+
+}  // namespace tandem::planner::offline::reader
