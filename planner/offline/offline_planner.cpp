@@ -4,6 +4,7 @@
 
 #include "planner/offline/interpreter.hpp"
 #include "planner/offline/reading.hpp"
+#include "planner/sequence/plan_checker.hpp"
 #include "planner/sync/restate.hpp"
 
 namespace tandem::planner {
@@ -91,6 +92,13 @@ OfflinePlan plan_offline(std::string_view instruction, const site::Site& site) {
     out.diagnostics.push_back(error(plan.error));
     return out;
   }
+  // A plan that fails its own check is not returned: the check says why.
+  const PlanCheck check = check_plan(*plan.sequence, site);
+  for (const common::Diagnostic& d : check.diagnostics) {
+    if (d.severity != common::Severity::kError) continue;
+    out.diagnostics.push_back(error("the site cannot do what the instruction asks: " + d.message));
+    return out;
+  }
   for (const offline::StayConstraint& stay : meaning.stays) {
     const std::string ends = final_place(*plan.sequence, site, stay.machine);
     if (ends != stay.place) {
@@ -100,7 +108,9 @@ OfflinePlan plan_offline(std::string_view instruction, const site::Site& site) {
       return out;
     }
   }
-  out.restatement = restate(meaning.task, site);
+  Restatement said = restate(meaning.task, *plan.sequence, site);
+  out.restatement = std::move(said.lines);
+  out.stated_work = std::move(said.work);
   for (const std::string& n : meaning.notes) out.restatement.push_back("note: " + n);
   out.sequence = std::move(plan.sequence);
   return out;

@@ -14,6 +14,7 @@
 
 #include "common/diagnostic.hpp"
 #include "planner/sequence/action_sequence.hpp"
+#include "planner/sync/restate.hpp"
 #include "site/site.hpp"
 
 namespace tandem::planner {
@@ -24,6 +25,7 @@ struct OfflinePlan {
   /// What was understood, in plain English, one line per machine and a line per note
   /// ("dump_truck: 2 trips; trip 1: 2 buckets from mound, dump at dumping_site; ...").
   std::vector<std::string> restatement;
+  StatedWork stated_work;  ///< the work the restatement states, to hold it to the plan's
 };
 
 [[nodiscard]] OfflinePlan plan_offline(std::string_view instruction, const site::Site& site);

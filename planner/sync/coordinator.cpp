@@ -45,6 +45,7 @@ class Coordinator {
   // --- actions ---------------------------------------------------------------------
 
   void excavate_to_place(int times, const std::string& dest, const std::string& source) {
+    if (!reachable("excavate", dig_place(source)) || !reachable("release", dest)) return;
     for (int k = 0; k < times; ++k) {
       add(excavator(), "excavate_and_release", {dig_place(source), dest}, std::nullopt,
           "Excavate and release the soil at " + dest + ".");
@@ -54,7 +55,8 @@ class Coordinator {
 
   void load(const std::string& truck, int loads, const std::string& source = "") {
     const std::string loading = place_of_kind(PlaceKind::kLoadingSite);
-    if (!ok()) return;
+    if (!ok() || !reachable("excavate", dig_place(source)) || !reachable("release", loading))
+      return;
     ensure_initial_pose();
     if (place_[truck] != loading) {
       FlagExpr gate = compare(initial_flag(), true);
@@ -178,6 +180,22 @@ class Coordinator {
     in_initial_ = false;
   }
 
+  // Whether the excavator, where it stands, has a record for `role` at `place` (the
+  // pose to dig or release there); fails with the reason when not.
+  bool reachable(const std::string& role, const std::string& place) {
+    const site::Place* p = site_.find_place(place);
+    if (!ok() || excavator_.empty()) return false;
+    if (p == nullptr) {
+      fail("the site has no place '" + place + "'");
+      return false;
+    }
+    if (!p->record_for(role, place_[excavator_]).empty()) return true;
+    fail("the excavator cannot " +
+         std::string(role == "excavate" ? "dig at " : "release soil at ") + place + " from " +
+         place_[excavator_] + ": the site has no '" + role + "' record for it");
+    return false;
+  }
+
   [[nodiscard]] const std::string& excavator() {
     if (excavator_.empty()) fail("the site has no excavator");
     return excavator_;
@@ -230,6 +248,14 @@ class Coordinator {
   void add(const std::string& machine, const std::string& skill, std::vector<std::string> args,
            std::optional<FlagExpr> gate, std::string reasoning) {
     if (!ok() || machine.empty()) return;
+    // A machine drives only along the site's paths: a move with none is refused here,
+    // with the places named, rather than planned and refused by the compiler.
+    if (skill == "move" && !args.empty() && place_[machine] != args.front() &&
+        site_.find_path(machine, place_[machine], args.front()) == nullptr) {
+      fail("the site has no path for " + machine + " from " + place_[machine] + " to " +
+           args.front());
+      return;
+    }
     Step s;
     s.number = static_cast<int>(seq_.steps.size()) + 1;
     s.skill = skill;
