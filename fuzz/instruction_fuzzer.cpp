@@ -1,25 +1,36 @@
-// Fuzzes the offline planner's reading of English instructions (untrusted text):
-// it must plan or report, never crash; a plan it makes must validate without errors
-// and compile.
+// Fuzzes the offline planner's reading of English instructions (untrusted text) on the
+// three sites: it must plan or report, never crash; and a plan it returns must pass its
+// own check, compile and verify (the planner returns an error instead of a plan that
+// fails any of them).
 
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string_view>
 
-#include "planner/compile/bt_compiler.hpp"
 #include "planner/offline/offline_planner.hpp"
-#include "planner/sequence/plan_checker.hpp"
+#include "planner/plan_pipeline.hpp"
 #include "site/site_loader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace tandem;
-  static const auto loaded = site::load_site_file("assets/sites/two_trucks.json");
-  if (!loaded.site) return 0;
+  static const site::SiteLoadResult kSites[] = {
+      site::load_site_file("assets/sites/paper_site.json"),
+      site::load_site_file("assets/sites/two_trucks.json"),
+      site::load_site_file("assets/sites/three_carriers.json")};
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  planner::OfflinePlan plan = planner::plan_offline(text, *loaded.site);
-  if (!plan.sequence) return 0;
-  planner::PlanCheck check = planner::check_plan(*plan.sequence, *loaded.site);
-  (void)planner::compile_trees(check.explicit_sequence, *loaded.site);
+  for (const site::SiteLoadResult& loaded : kSites) {
+    if (!loaded.site) continue;
+    const planner::OfflinePlan plan = planner::plan_offline(text, *loaded.site);
+    if (!plan.sequence) continue;
+    const planner::PipelineResult r =
+        planner::check_compile_verify(*plan.sequence, *loaded.site, {}, "fuzz");
+    if (!r.compiled_ok() || !r.verified || !r.verified->ok()) {
+      std::fprintf(stderr, "the offline planner returned a plan that fails its own %s on %s\n",
+                   !r.compiled_ok() ? "check or compiler" : "verification",
+                   loaded.site->name.c_str());
+      std::abort();
+    }
+  }
   return 0;
 }

@@ -45,10 +45,9 @@ const std::map<std::string, Entry, std::less<>>& table() {
     verbs(A::kReceive, {"get", "receive"});
     verbs(A::kArrive, {"arrive", "reach"});
     verbs(A::kFinish, {"finish", "complete"});
-    nouns(A::kDig, {"excavation", "digging"});
+    // Nouns of their own; gerunds ("digging", "the loading") are read from their verb.
+    nouns(A::kDig, {"excavation"});
     nouns(A::kCarry, {"transportation", "haulage", "delivery"});
-    nouns(A::kDump, {"dumping", "unloading"});
-    nouns(A::kLevel, {"leveling", "levelling"});
     words(C::kLightVerb, {"perform", "do", "make", "execute", "conduct"});
     words(C::kCausative, {"have", "let"});
     words(C::kAttitude, {"need", "want", "like", "wish", "require"});
@@ -71,11 +70,12 @@ const std::map<std::string, Entry, std::less<>>& table() {
     words(C::kSoil, {"soil", "dirt", "earth", "material", "spoil", "muck"});
     words(C::kBed, {"bed", "vessel"});
     words(C::kPose, {"pose", "posture"});
-    words(C::kBucket, {"bucket", "bucketful", "scoop", "scoopful"});
+    words(C::kBucket, {"bucket", "bucketful", "scoopful"});
     words(C::kTrip, {"trip", "truckload", "journey", "round", "run"});
     words(C::kTime, {"time"});
+    // "place" is a verb here; its noun ("its parking place") is read as a noun use.
     words(C::kPlaceWord,
-          {"site", "area", "zone", "place", "spot", "location", "position", "point", "ground"});
+          {"site", "area", "zone", "spot", "location", "position", "point", "ground"});
     words(C::kDeterminer, {"the", "a", "an", "this", "that", "these", "those", "some", "any"});
     words(C::kPossessive, {"its", "their"});
     words(C::kPronoun,
@@ -97,9 +97,7 @@ const std::map<std::string, Entry, std::less<>>& table() {
            "over",  "anywhere", "just",     "also",     "too",      "ahead",    "now", "around",
            "where", "instead",  "together", "directly", "straight", "currently"});
     words(C::kAdjective, {"full", "current", "same", "whole", "entire", "initial", "home", "parked",
-                          "done", "ready", "great", "empty"});
-    t["empty"] = {C::kVerb, A::kDump, std::nullopt};
-    t["great"] = {C::kPoliteness, std::nullopt, std::nullopt};
+                          "done", "ready"});
     t["load"] = {C::kVerb, A::kPut, std::nullopt};  // also a noun: see the reader
     return t;
   }();

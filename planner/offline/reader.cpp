@@ -357,7 +357,7 @@ std::size_t Reader::site_phrase() {
         add_place_of_kind(p.place_kind, join(p.words));
         break;
     }
-    last_place_words_ = join(p.words);
+    after_place_ = i_ + p.words.size();
     return p.words.size();
   }
   return 0;
@@ -533,7 +533,8 @@ void Reader::count_phrase(int n, bool times) {
     if (is(j, C::kTime)) {
       c.unit = Unit::kTimes;
       eat(j + 1);
-    } else if (is(j, C::kBucket) || text(j) == "load" || text(j) == "loads") {
+    } else if (is(j, C::kBucket) || text(j) == "load" || text(j) == "loads" || text(j) == "scoop" ||
+               text(j) == "scoops") {
       c.unit = Unit::kBuckets;
       eat(j + 1);
     } else if (is(j, C::kTrip)) {

@@ -163,7 +163,7 @@ class Reader {
   int group_ = 0;
   std::size_t sentence_begin_ = 0;
   std::string last_place_;
-  std::string last_place_words_;
+  std::size_t after_place_ = 0;  // the token after the last place name
   std::vector<std::string> last_machines_;
 };
 

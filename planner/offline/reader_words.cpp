@@ -13,6 +13,8 @@ void Reader::unknown_word() {
   for (const SitePhrase& p : phrases_) {
     for (const std::string& w : p.words) candidates.push_back(w);
   }
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
   unplaced(text(i_), "no verb, machine, place or count of the site means that",
            common::closest_name(text(i_), candidates));
 }
@@ -23,8 +25,10 @@ bool Reader::noun_use(std::size_t i) const {
   const bool counted = number_word(text(p)).has_value() && !word(i)->lemma.empty() &&
                        (word(i)->form == Form::kThird || word(i)->form == Form::kPlural) &&
                        !(p > 0 && machine_noun_at(p - 1));
+  // "its parking place": a verb's spelling right after a place's name names that place
+  const bool after_place = i == after_place_ && word(i)->lemma == "place";
   return is(p, C::kDeterminer) || is(p, C::kPossessive) || counted || is(p, C::kAdjective) ||
-         is(p, C::kQuantifier) || is(p, C::kActionNoun) ||
+         after_place || is(p, C::kQuantifier) || is(p, C::kActionNoun) ||
          (text(p) == "and" && !cur_.named_actions.empty());
 }
 
@@ -400,8 +404,8 @@ void Reader::on_ordinal() {
   const std::string& w = text(i_);
   static const char* kOrdinals[] = {"first", "second", "third", "fourth", "fifth"};
   // "First, ...", "second, load it": the order of the clauses, as written.
-  const bool discourse =
-      empty_clause() && (punct(i_ + 1) || verb_at(i_ + 1) || is(i_ + 1, C::kLightVerb));
+  const bool discourse = empty_clause() && !machine_noun_at(i_ + 1) &&
+                         (punct(i_ + 1) || verb_at(i_ + 1) || is(i_ + 1, C::kLightVerb));
   if (discourse) return;
   if (w == "other") {
     quant_.other = true;

@@ -45,7 +45,11 @@ class Coordinator {
   // --- actions ---------------------------------------------------------------------
 
   void excavate_to_place(int times, const std::string& dest, const std::string& source) {
-    if (!reachable("excavate", dig_place(source)) || !reachable("release", dest)) return;
+    if (!reachable("excavate", dig_place(source)) || !reachable("release", dest) ||
+        !has_soil(dig_place(source))) {
+      return;
+    }
+    soil_at_[dest] = true;
     for (int k = 0; k < times; ++k) {
       add(excavator(), "excavate_and_release", {dig_place(source), dest}, std::nullopt,
           "Excavate and release the soil at " + dest + ".");
@@ -55,8 +59,10 @@ class Coordinator {
 
   void load(const std::string& truck, int loads, const std::string& source = "") {
     const std::string loading = place_of_kind(PlaceKind::kLoadingSite);
-    if (!ok() || !reachable("excavate", dig_place(source)) || !reachable("release", loading))
+    if (!ok() || !reachable("excavate", dig_place(source)) || !reachable("release", loading) ||
+        !has_soil(dig_place(source))) {
       return;
+    }
     ensure_initial_pose();
     if (place_[truck] != loading) {
       FlagExpr gate = compare(initial_flag(), true);
@@ -165,9 +171,16 @@ class Coordinator {
     }
     if (truck) {
       const std::string loading = place_of_kind(PlaceKind::kLoadingSite);
+      if (ok() && place_[*truck] != loading) {
+        fail(*truck + " is at " + place_[*truck] +
+             " when its bed is to be levelled: the excavator " + "levels a bed only at " + loading);
+        return;
+      }
+      if (!reachable("level", loading)) return;
       add(excavator(), "level", {*truck}, compare(at_flag(*truck, loading), true),
           "Level the soil on the bed of " + *truck + ".");
     } else {
+      if (!reachable("level", place)) return;
       add(excavator(), "level", {place}, std::nullopt, "Level the soil at " + place + ".");
     }
     in_initial_ = false;
@@ -176,6 +189,7 @@ class Coordinator {
   }
 
   void gather(const std::string& place) {
+    if (!reachable("gather", place)) return;
     add(excavator(), "gather", {place}, std::nullopt, "Gather the soil at " + place + ".");
     in_initial_ = false;
   }
@@ -190,9 +204,27 @@ class Coordinator {
       return false;
     }
     if (!p->record_for(role, place_[excavator_]).empty()) return true;
-    fail("the excavator cannot " +
-         std::string(role == "excavate" ? "dig at " : "release soil at ") + place + " from " +
-         place_[excavator_] + ": the site has no '" + role + "' record for it");
+    const std::string what = role == "excavate"  ? "dig at "
+                             : role == "release" ? "release soil at "
+                                                 : role + " at ";
+    fail("the excavator cannot " + what + place + " from " + place_[excavator_] +
+         ": the site has no '" + role + "' record for it");
+    return false;
+  }
+
+  // Whether there is soil to dig at `place`: the ground of an excavation point, a pile
+  // of the site's terrain, or soil the plan put there before. A bucket dug elsewhere
+  // scrapes bare ground: on the twin it carries too little for sensing to see a truck
+  // loaded, and the truck waits for ever.
+  bool has_soil(const std::string& place) {
+    const site::Place* p = site_.find_place(place);
+    if (!ok() || p == nullptr) return false;
+    if (p->kind == PlaceKind::kExcavationPoint || soil_at_[place]) return true;
+    for (const site::Pile& pile : site_.terrain.piles) {
+      if (pile.place == place && pile.height_m > 0) return true;
+    }
+    fail("there is no soil to dig at " + place +
+         ": the site's terrain has no pile there, and no earlier step puts soil there");
     return false;
   }
 
@@ -307,6 +339,7 @@ class Coordinator {
   }
 
   void dump_soil(const std::string& truck) {
+    if (loaded_[truck]) soil_at_[place_[truck]] = true;
     add(truck, "dump_soil", {}, std::nullopt, "Dump the soil here.");
     loaded_[truck] = false;
   }
@@ -398,6 +431,7 @@ class Coordinator {
   std::string excavator_;
   std::map<std::string, std::string> place_;
   std::map<std::string, bool> loaded_;
+  std::map<std::string, bool> soil_at_;  // places the plan has put soil on
   bool in_initial_ = false;
   std::string last_truck_at_loading_;
   std::size_t last_visit_done_ = 0;   // the initial_pose step ending the last loading visit

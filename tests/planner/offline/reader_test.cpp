@@ -1,0 +1,146 @@
+// The reader's parts on their own: tokens, lemmas, word classes and clauses.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "planner/offline/lexicon.hpp"
+#include "planner/offline/offline_planner.hpp"
+#include "planner/offline/reading.hpp"
+#include "planner/offline/tokens.hpp"
+#include "site/site_loader.hpp"
+
+namespace tandem::planner::offline {
+namespace {
+
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
+
+std::vector<std::string> words(std::string_view text) {
+  std::vector<std::string> out;
+  for (const Token& t : tokenize(text)) out.push_back(t.text);
+  return out;
+}
+
+const site::Site& paper() {
+  static const site::Site kSite = *site::load_site_file("assets/sites/paper_site.json").site;
+  return kSite;
+}
+
+TEST(Tokens, ContractionsAreSpeltOutAndPossessivesDropped) {
+  EXPECT_THAT(words("Don't load it; let's go."),
+              ElementsAre("do", "not", "load", "it", ";", "let", "us", "go", "."));
+  EXPECT_THAT(words("I'd like the truck's bed levelled"),
+              ElementsAre("i", "would", "like", "the", "truck", "bed", "levelled"));
+  // U+2019, as word processors write the apostrophe; U+2013 between words separates them.
+  EXPECT_THAT(words("won\xE2\x80\x99t excavator\xE2\x80\x93truck"),
+              ElementsAre("will", "not", "excavator", "truck"));
+  EXPECT_THAT(words("dump_truck_2, 3 times!"),
+              ElementsAre("dump", "truck", "2", ",", "3", "times", "!"));
+}
+
+TEST(Lexicon, InflectionsFindTheirLemma) {
+  const auto lemma = [](std::string_view w) {
+    const auto found = look_up(w);
+    return found ? found->lemma : std::string("?");
+  };
+  EXPECT_EQ(lemma("digging"), "dig");
+  EXPECT_EQ(lemma("dug"), "dig");
+  EXPECT_EQ(lemma("placing"), "place");
+  EXPECT_EQ(lemma("carries"), "carry");
+  EXPECT_EQ(lemma("carried"), "carry");
+  EXPECT_EQ(lemma("dropped"), "drop");
+  EXPECT_EQ(lemma("trucks"), "truck");
+  EXPECT_EQ(lemma("truckloads"), "truckload");
+  EXPECT_EQ(lemma("brought"), "bring");
+  // Not every ending is an inflection: a loader is not a load, a bulldozer is no word.
+  EXPECT_EQ(lemma("loader"), "?");
+  EXPECT_EQ(lemma("bulldozer"), "?");
+  EXPECT_EQ(look_up("loaded")->form, Word::Form::kPast);
+  EXPECT_EQ(look_up("loading")->form, Word::Form::kGerund);
+  EXPECT_EQ(look_up("trucks")->form, Word::Form::kPlural);
+  EXPECT_EQ(look_up("please")->word_class, WordClass::kPoliteness);
+  EXPECT_EQ(look_up("should")->word_class, WordClass::kModal);
+  EXPECT_EQ(number_word("twelve"), 12);
+  EXPECT_EQ(number_word("1000"), std::nullopt);
+}
+
+TEST(Reader, CutsClausesWhereANewPredicateBegins) {
+  const Reading r = read_clauses(
+      "Load the truck twice and haul it to the dumping site, then bring it back.", paper());
+  ASSERT_EQ(r.clauses.size(), 3u);
+  EXPECT_EQ(r.clauses[0].action, Action::kPut);
+  ASSERT_EQ(r.clauses[0].counts.size(), 1u);
+  EXPECT_EQ(r.clauses[0].counts[0].n, 2);
+  EXPECT_EQ(r.clauses[1].action, Action::kCarry);
+  ASSERT_EQ(r.clauses[1].places.size(), 1u);
+  EXPECT_EQ(r.clauses[1].places[0].name, "dumping_site");
+  EXPECT_EQ(r.clauses[1].places[0].prep, Prep::kTo);
+  EXPECT_TRUE(r.clauses[2].back);
+  // "and" between machines or action nouns joins them; between predicates it cuts.
+  EXPECT_EQ(read_clauses("Repeat the loading and hauling sequence twice.", paper()).clauses.size(),
+            1u);
+}
+
+TEST(Reader, SubordinateClausesSayWhichWayTheyOrder) {
+  const Reading r =
+      read_clauses("Send the truck to the dumping site once it has been loaded twice.", paper());
+  ASSERT_EQ(r.clauses.size(), 2u);
+  EXPECT_FALSE(r.clauses[0].subordinate);
+  EXPECT_TRUE(r.clauses[1].subordinate);
+  EXPECT_EQ(r.clauses[1].link, Link::kAfter);
+  EXPECT_TRUE(r.clauses[1].passive);
+  // "once" as a count is no conjunction.
+  const Reading count = read_clauses("Load it once and haul it.", paper());
+  ASSERT_FALSE(count.clauses.empty());
+  EXPECT_FALSE(count.clauses[0].subordinate);
+  EXPECT_EQ(count.clauses[0].counts.at(0).n, 1);
+}
+
+TEST(Reader, UnknownWordsAreQuotedWithTheNearestKnownWord) {
+  const OfflinePlan plan =
+      plan_offline("Excavate once and dumpp it at the temporary site.", paper());
+  ASSERT_FALSE(plan.sequence);
+  EXPECT_THAT(plan.diagnostics.at(0).message, HasSubstr("'dumpp'"));
+  EXPECT_THAT(plan.diagnostics.at(0).message, HasSubstr("did you mean 'dump'"));
+}
+
+TEST(Reader, PlaceNamesComeFromTheSiteNotTheCode) {
+  const site::Site three = *site::load_site_file("assets/sites/three_carriers.json").site;
+  const OfflinePlan plan =
+      plan_offline("Dig twice at the spoil heap and drop it in the yard.", three);
+  ASSERT_TRUE(plan.sequence) << plan.diagnostics.at(0).message;
+  EXPECT_THAT(plan.restatement.at(0), HasSubstr("2 buckets from spoil_heap to stockpile_yard"));
+  // The paper site's names mean nothing there; the words of a place kind ("the mound")
+  // name the site's one place of that kind.
+  EXPECT_FALSE(plan_offline("Dig once at the temporary storage.", three).sequence);
+  const OfflinePlan by_kind = plan_offline("Dig once at the mound into the yard.", three);
+  ASSERT_TRUE(by_kind.sequence);
+  EXPECT_EQ(by_kind.stated_work.dug.at("spoil_heap"), 1);
+}
+
+TEST(Interpreter, CountsThatDoNotDivideAreDistributedAndSaid) {
+  const OfflinePlan plan =
+      plan_offline("Excavate the soil three times and transport it in 2 trips.", paper());
+  ASSERT_TRUE(plan.sequence);
+  EXPECT_EQ(plan.stated_work.loaded.at("dump_truck"), 3);
+  EXPECT_EQ(plan.stated_work.dumps.at("dump_truck"), 2);
+  std::string said;
+  for (const std::string& line : plan.restatement) said += line + "\n";
+  EXPECT_THAT(said, HasSubstr("3 buckets in 2 trips: 2 + 1"));
+  EXPECT_THAT(said, HasSubstr("trip 1: 2 buckets"));
+  EXPECT_THAT(said, HasSubstr("trip 2: 1 bucket"));
+}
+
+TEST(Interpreter, NegationsAreConstraintsThePlanKeeps) {
+  EXPECT_FALSE(plan_offline("Load the truck once and send it to the dumping site, but do not send "
+                            "it to the dumping site.",
+                            paper())
+                   .sequence);
+  const OfflinePlan kept = plan_offline("Load the truck twice without dumping.", paper());
+  ASSERT_TRUE(kept.sequence);
+  EXPECT_TRUE(kept.stated_work.dumps.empty());
+  EXPECT_EQ(kept.stated_work.beds.at("dump_truck"), 2);
+}
+
+}  // namespace
+}  // namespace tandem::planner::offline
