@@ -6,6 +6,7 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 
 #include <CLI/CLI.hpp>
@@ -54,6 +55,10 @@ std::vector<rehearsal::CorpusOutcome> judge_in_processes(
       continue;
     }
     std::vector<std::string> args = {"corpus", f.string(), "-o", dir.string(), "-j", "1"};
+    if (o.sample > 0) {
+      args.push_back("--sample");
+      args.push_back(std::to_string(o.sample));
+    }
     if (!o.rehearse) args.push_back("--no-rehearse");
     if (o.stage1.planner != "offline") {
       for (std::string& a : stage1_args(o.stage1)) args.push_back(std::move(a));
@@ -83,10 +88,16 @@ std::vector<rehearsal::CorpusOutcome> judge_in_processes(
 
 int run_corpus(const CorpusOptions& o) {
   const auto start = std::chrono::steady_clock::now();
-  const rehearsal::CorpusLoadResult corpus = rehearsal::load_corpus(o.path);
+  rehearsal::CorpusLoadResult corpus = rehearsal::load_corpus(o.path);
   if (common::has_errors(corpus.diagnostics)) {
     print_diagnostics(std::cout, corpus.diagnostics);
     return kUsage;
+  }
+  if (o.sample > 0) {
+    // A fixed sample: the first N entries of every file (each file is a category).
+    std::map<std::filesystem::path, int> taken;
+    std::erase_if(corpus.entries,
+                  [&](const rehearsal::CorpusEntry& e) { return ++taken[e.file] > o.sample; });
   }
   std::vector<std::filesystem::path> files;
   for (const rehearsal::CorpusEntry& e : corpus.entries) {
@@ -136,6 +147,10 @@ Command add_corpus(CLI::App& app) {
   cmd->add_option("-o,--output", o->out, "Write corpus.md and corpus.json here");
   cmd->add_flag("!--no-rehearse", o->rehearse,
                 "Judge by the verifier's count of the work only (no rehearsal)");
+  cmd->add_option("--sample", o->sample,
+                  "Judge only the first N entries of each corpus file (a fixed sample of every "
+                  "category)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("-j,--jobs", o->jobs, "Corpus files at once, one process each (needs -o)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -12,6 +12,7 @@ struct CorpusOptions {
   std::string out;
   bool rehearse = true;
   int jobs = 2;
+  int sample = 0;  ///< judge only the first N entries of each file (0: all)
   Stage1Options stage1;
 };
 

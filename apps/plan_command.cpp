@@ -139,12 +139,25 @@ Command add_run(CLI::App& app) {
   cmd->add_option("-o,--output", o->out_dir, "Directory for the plan files and result.json")
       ->capture_default_str();
   cmd->add_option("--seed", *seed, "Seed of the twin and sensing")->capture_default_str();
+  auto confirm = std::make_shared<bool>(false);
+  cmd->add_flag("--confirm", *confirm,
+                "Ask before rehearsing, once the plan and what was understood are printed");
   add_stage1_options(*cmd, o->stage1);
   o->out_dir = "out/run";
-  return [o, seed, cmd]() {
+  return [o, seed, confirm, cmd]() -> int {
     if (!cmd->parsed()) return -1;
     const int planned = run_plan(*o);
     if (planned != kOk) return planned;
+    if (*confirm) {
+      // The person who gave the instruction reads what was understood, then decides.
+      std::cout << "\nrehearse this plan on the twin? [y/N] " << std::flush;
+      std::string answer;
+      std::getline(std::cin, answer);
+      if (answer != "y" && answer != "Y" && answer != "yes" && answer != "Yes") {
+        std::cout << "\nnot rehearsed: the plan is in " << o->out_dir << "\n";
+        return kOk;
+      }
+    }
     std::cout << "\nrehearsing on the twin...\n";
     return rehearse_trees({o->out_dir}, o->site,
                           (std::filesystem::path(o->out_dir) / "result.json").string(), *seed,

@@ -9,7 +9,8 @@ target_link_libraries(terrain_bench PRIVATE tandem_terrain benchmark::benchmark)
 
 add_executable(planner_bench planner_bench.cpp)
 tandem_target_options(planner_bench)
-target_link_libraries(planner_bench PRIVATE tandem_planner benchmark::benchmark)
+target_link_libraries(planner_bench PRIVATE tandem_planner tandem_rehearsal_corpus_file
+                      benchmark::benchmark)
 
 add_executable(twin_bench twin_bench.cpp)
 tandem_target_options(twin_bench)

@@ -3,10 +3,14 @@
 
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
+
 #include "planner/compile/bt_compiler.hpp"
 #include "planner/offline/offline_planner.hpp"
+#include "planner/plan_pipeline.hpp"
 #include "planner/sequence/plan_checker.hpp"
 #include "planner/verify/model_checker.hpp"
+#include "rehearsal/corpus_file.hpp"
 #include "site/site_loader.hpp"
 
 namespace tandem::planner {
@@ -47,6 +51,51 @@ void BM_VerifyScenario10(benchmark::State& state) {
   state.counters["steps"] = static_cast<double>(model.steps.size());
 }
 BENCHMARK(BM_VerifyScenario10)->Unit(benchmark::kMillisecond);
+
+// The longest instruction of the developed corpus (both sites), found in the corpus
+// files, not written here: reading it (plan_offline: reader, interpreter, coordination),
+// and reading, checking, compiling and verifying it. Goal: under 10 ms for the whole.
+struct Longest {
+  rehearsal::CorpusEntry entry;
+  site::Site site;
+};
+const Longest& longest_corpus_instruction() {
+  static const Longest kLongest = [] {
+    Longest out;
+    for (const char* dir : {"tests/planner/corpus", "tests/planner/corpus/three_carriers"}) {
+      for (const rehearsal::CorpusEntry& e : rehearsal::load_corpus(dir).entries) {
+        if (e.work && e.instruction.size() > out.entry.instruction.size()) out.entry = e;
+      }
+    }
+    out.site = *site::load_site_file(out.entry.site).site;
+    return out;
+  }();
+  return kLongest;
+}
+
+void BM_ReadLongestCorpusInstruction(benchmark::State& state) {
+  const Longest& l = longest_corpus_instruction();
+  for (auto _ : state) {
+    OfflinePlan plan = plan_offline(l.entry.instruction, l.site);
+    benchmark::DoNotOptimize(plan.sequence->steps.size());
+  }
+  state.SetLabel(l.entry.id + ", " + std::to_string(l.entry.instruction.size()) + " characters");
+}
+BENCHMARK(BM_ReadLongestCorpusInstruction)->Unit(benchmark::kMicrosecond);
+
+void BM_PlanCheckCompileVerifyLongestCorpusInstruction(benchmark::State& state) {
+  const Longest& l = longest_corpus_instruction();
+  std::size_t states = 0;
+  for (auto _ : state) {
+    OfflinePlan plan = plan_offline(l.entry.instruction, l.site);
+    const PipelineResult r = check_compile_verify(*plan.sequence, l.site, {}, l.entry.id);
+    states = r.verified->states;
+    benchmark::DoNotOptimize(r.verified->ok());
+  }
+  state.counters["states"] = static_cast<double>(states);
+  state.SetLabel(l.entry.id);
+}
+BENCHMARK(BM_PlanCheckCompileVerifyLongestCorpusInstruction)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace tandem::planner

@@ -44,6 +44,20 @@ if(NOT TANDEM_SANITIZE)
                    -o ${CMAKE_BINARY_DIR}/mutants/06_load_and_transport
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(mutant_sample PROPERTIES TIMEOUT 900)
+  # The instruction corpus rehearsed on the twin: a fixed sample of every category on
+  # both sites (the first two entries of each paper-site file, the first of each
+  # three-carrier file). In full it takes about eight minutes here: `tandem corpus
+  # tests/planner/corpus` and `... /three_carriers`. The verifier's count of every entry
+  # is rehearsal_test's Corpus test.
+  add_test(NAME corpus_sample
+           COMMAND $<TARGET_FILE:tandem> corpus tests/planner/corpus --sample 2
+                   -o ${CMAKE_BINARY_DIR}/corpus_sample/paper
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME corpus_sample_three_carriers
+           COMMAND $<TARGET_FILE:tandem> corpus tests/planner/corpus/three_carriers --sample 1
+                   -o ${CMAKE_BINARY_DIR}/corpus_sample/three_carriers
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(corpus_sample corpus_sample_three_carriers PROPERTIES TIMEOUT 600)
   # The LLM path end to end with no network: scenario 6 planned from hand-written
   # cassettes (scripts/record-stand-in-cassettes.sh), the first reply refused by the
   # verifier and repaired in round 2, then rehearsed and judged on the twin.

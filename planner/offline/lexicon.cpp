@@ -41,7 +41,7 @@ const std::map<std::string, Entry, std::less<>>& table() {
     verbs(A::kRepeat, {"repeat", "redo"});
     verbs(A::kStay, {"stay", "remain", "wait"});
     verbs(A::kLeave, {"leave"});
-    verbs(A::kUse, {"use", "employ", "utilize", "utilise"});
+    verbs(A::kUse, {"use", "employ", "utilize", "utilise", "alternate", "rotate"});
     verbs(A::kReceive, {"get", "receive"});
     verbs(A::kArrive, {"arrive", "reach"});
     verbs(A::kFinish, {"finish", "complete"});
@@ -92,10 +92,11 @@ const std::map<std::string, Entry, std::less<>>& table() {
     words(C::kQuantifier, {"each", "every", "both", "all", "total", "another", "more", "again",
                            "only", "single", "altogether", "per", "either", "else"});
     words(C::kOrdinal, {"first", "second", "third", "fourth", "fifth", "other"});
-    words(C::kAdverb,
-          {"there", "here",     "back",     "away",     "out",      "off",      "up",  "down",
-           "over",  "anywhere", "just",     "also",     "too",      "ahead",    "now", "around",
-           "where", "instead",  "together", "directly", "straight", "currently"});
+    words(C::kAdverb, {"there",    "here",      "back",        "away",         "out",
+                       "off",      "up",        "down",        "over",         "anywhere",
+                       "just",     "also",      "too",         "ahead",        "now",
+                       "around",   "where",     "instead",     "together",     "directly",
+                       "straight", "currently", "alternately", "successively", "consecutively"});
     words(C::kAdjective, {"full", "current", "same", "whole", "entire", "initial", "home", "parked",
                           "done", "ready"});
     t["load"] = {C::kVerb, A::kPut, std::nullopt};  // also a noun: see the reader

@@ -237,6 +237,8 @@ bool Reader::multiword() {
   }
   if (w == "one" && text(i_ + 1) == "by" && text(i_ + 2) == "one") return take(3);
   if (w == "in" && (text(i_ + 1) == "turn" || text(i_ + 1) == "turns")) return take(2);
+  // "taking turns", "take turns": the trucks share the trips, as they do anyway
+  if ((w == "take" || w == "taking" || w == "takes") && text(i_ + 1) == "turns") return take(2);
   if (w == "go" && text(i_ + 1) == "ahead") return take(2);
   if (w == "make" && text(i_ + 1) == "sure") return take(2);
   if (w == "carry" && text(i_ + 1) == "out") {

@@ -232,6 +232,28 @@ TEST(TandemCli, VerifyHoldsAnEditedPlanToTheWorkOfPlanJson) {
   EXPECT_THAT(bad.output, HasSubstr("no_work.json: error: states no work"));
 }
 
+// `run --confirm` shows what was understood and rehearses only when told to.
+TEST(TandemCli, RunConfirmAsksBeforeRehearsing) {
+  namespace fs = std::filesystem;
+  const fs::path out = fs::path(testing::TempDir()) / "confirm";
+  fs::remove_all(out);
+  const std::string no = write_temp("no.txt", "n\n");
+  const CliRun declined =
+      tandem("run \"Excavate the soil three times and transport it in 2 trips.\" --confirm -o " +
+             out.string() + " < " + no);
+  EXPECT_EQ(declined.exit_code, 0) << declined.output;
+  EXPECT_THAT(declined.output, HasSubstr("understood:\n  dump_truck: 2 trips; trip 1: 2 buckets"));
+  EXPECT_THAT(declined.output, HasSubstr("note: 3 buckets in 2 trips: 2 + 1"));
+  EXPECT_THAT(declined.output, HasSubstr("rehearse this plan on the twin? [y/N]"));
+  EXPECT_THAT(declined.output, HasSubstr("not rehearsed"));
+  EXPECT_TRUE(fs::exists(out / "plan.json"));
+  EXPECT_FALSE(fs::exists(out / "result.json"));
+  std::ifstream plan(out / "plan.json");
+  const nlohmann::json report = nlohmann::json::parse(plan);
+  ASSERT_TRUE(report.contains("understood"));
+  EXPECT_THAT(report["understood"][0].get<std::string>(), HasSubstr("dump_truck: 2 trips"));
+}
+
 // A small scenario set as a user would lay one out: each scenario runs in its own
 // process, and Table II, the failed list and the broken-plan verdicts are written.
 TEST(TandemCli, BenchRunsEachScenarioAndWritesTableII) {
