@@ -283,6 +283,7 @@ rehearsal::Stage1 scenario_stage1(const Stage1Options& options) {
     plan.sequence = std::move(r.sequence);
     plan.tokens = r.tokens;
     plan.details = std::move(r.llm);
+    plan.understood = std::move(r.restatement);
     if (!r.usage_error.empty()) plan.errors.push_back(r.usage_error);
     if (!r.error.empty()) plan.errors.push_back(r.error);
     if (!plan.sequence && plan.errors.empty()) plan.errors.push_back("stage 1 wrote no plan");

@@ -44,10 +44,12 @@ PlanOutcome plan_scenario(const Scenario& s, const site::Site& site, const Stage
     out.errors = std::move(plan.errors);
     out.tokens = plan.tokens;
     out.stage1 = std::move(plan.details);
+    out.understood = std::move(plan.understood);
     sequence = std::move(plan.sequence);
   } else {
     planner::OfflinePlan plan = planner::plan_offline(s.instruction, site);
     out.errors = errors_of(plan.diagnostics);
+    out.understood = std::move(plan.restatement);
     sequence = std::move(plan.sequence);
   }
   if (!sequence) return out;
@@ -220,7 +222,8 @@ nlohmann::json ScenarioOutcome::to_json() const {
                         {"redundant_flags", plan.redundant_flags},
                         {"tokens", plan.tokens},
                         {"seconds", plan.seconds},
-                        {"stage1", plan.stage1}}},
+                        {"stage1", plan.stage1},
+                        {"understood", plan.understood}}},
                       {"criteria", criteria_json},
                       {"rehearsed", rehearsed}};
   if (category == "broken") j["failed_as_expected"] = failed_as_expected;

@@ -23,7 +23,8 @@ struct Stage1Plan {
   std::optional<planner::ActionSequence> sequence;
   std::vector<std::string> errors;
   long tokens = 0;
-  nlohmann::json details;  ///< the planner's own record (an LLM's rounds), or null
+  nlohmann::json details;               ///< the planner's own record (an LLM's rounds), or null
+  std::vector<std::string> understood;  ///< the planner's restatement, if it gives one
 };
 /// Stage 1 for a scenario's instruction; unset: the offline planner.
 using Stage1 = std::function<Stage1Plan(const std::string& instruction, const site::Site& site)>;
@@ -41,6 +42,7 @@ struct PlanOutcome {
   bool verified = false;                     ///< the verifier found no error
   std::optional<planner::WorkSummary> work;  ///< the verifier's account of the plan's work
   nlohmann::json stage1;                     ///< Stage1Plan::details
+  std::vector<std::string> understood;       ///< what stage 1 understood, in plain English
 };
 
 /// One rehearsal of a scenario's sweep, judged.

@@ -139,6 +139,19 @@ TEST(Scenario, AWrongPlaceFailsOnTheMeasuredSoil) {
   EXPECT_TRUE(fs::exists(out / "bt" / "dump_truck.xml"));
 }
 
+// A scenario planned by the offline planner carries what it understood into its outcome.
+TEST(Scenario, ThePlanSaysWhatWasUnderstood) {
+  const ScenarioLoadResult loaded =
+      load_scenario_file("scenarios/coordinated/21_two_loads_one_trip.json");
+  ASSERT_TRUE(loaded.scenario && loaded.site) << messages(loaded);
+  const PlanOutcome plan = plan_scenario(*loaded.scenario, *loaded.site, {});
+  ASSERT_TRUE(plan.planned);
+  ASSERT_FALSE(plan.understood.empty());
+  EXPECT_NE(plan.understood.front().find("dump_truck: 1 trip; trip 1: 2 buckets from mound"),
+            std::string::npos)
+      << plan.understood.front();
+}
+
 TEST(BenchTable, TableIIIsTheMeanOverEachCategory) {
   const auto outcome = [](const char* id, const char* category, bool ok, int nodes, int nrf) {
     return nlohmann::json{
