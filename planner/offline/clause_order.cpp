@@ -16,7 +16,8 @@ std::optional<MachineType> fitting_type(const Clause& c, const site::Site& site)
   switch (*c.action) {
     case Action::kPut:
     case Action::kReceive:
-      return c.lemma == "load" || c.lemma == "fill" || c.lemma == "get" || c.lemma == "receive"
+      return c.lemma == "load" || c.lemma == "fill" || c.lemma == "get" || c.lemma == "receive" ||
+                     c.lemma == "give"
                  ? std::optional(MachineType::kDumpTruck)
                  : std::nullopt;
     case Action::kDump:

@@ -37,6 +37,7 @@ class EventBuilder {
       if (c.sentence != sentence_) {
         sentence_ = c.sentence;
         instruments_.clear();
+        previous_sentence_begin_ = sentence_begin_;
         sentence_begin_ = out_.events.size();
       }
       if (c.group != group_) {
@@ -48,7 +49,16 @@ class EventBuilder {
       if (only_counts(c)) {
         if (repeat_by_counts(c)) continue;
         if (!out_.events.empty() && k > 0) {
-          apply_counts(out_.events.back(), c.counts, out_.events.back().kind);
+          Event& last = out_.events.back();
+          const bool counts_mean_nothing = last.kind != Kind::kDig && last.kind != Kind::kPut &&
+                                           last.kind != Kind::kCarry && last.kind != Kind::kForbid;
+          if (counts_mean_nothing && std::any_of(c.counts.begin(), c.counts.end(),
+                                                 [](const Count& n) { return n.n != 1; })) {
+            fail("'" + c.text + "': a count for '" + last.text +
+                 "' says nothing tandem can plan; say what is to be done that many times");
+            continue;
+          }
+          apply_counts(last, c.counts, last.kind);
           continue;
         }
         if (k + 1 < clauses.size()) {
@@ -240,14 +250,15 @@ class EventBuilder {
     const bool times = std::all_of(c.counts.begin(), c.counts.end(), [](const Count& n) {
       return n.unit == Unit::kTimes && !n.per_trip;
     });
-    if (!more && !(times && c.comma_start)) return false;
+    if (!more && !(times && (c.comma_start || c.sentence_start))) return false;
     if (more) {
       const auto [begin, end] = repeated_unit();
       repeat(c, begin, end, additional(c, true), {});
     } else {
       // "Excavate at the mound and put the soil there, three times": the sentence's
-      // work, that many times in all.
-      repeat(c, sentence_begin_, out_.events.size(), c.counts.front().n - 1, {});
+      // work, that many times in all ("...; twice.": the sentence before).
+      const std::size_t begin = c.sentence_start ? previous_sentence_begin_ : sentence_begin_;
+      repeat(c, begin, out_.events.size(), c.counts.front().n - 1, {});
     }
     return true;
   }
@@ -343,6 +354,17 @@ class EventBuilder {
       }
     }
     std::optional<Action> action = c.action;
+    if (c.light_verb && !action && c.nothing) {
+      // "dump truck 2 has nothing to do": no work for it
+      for (const std::string& id : ids) {
+        Event e;
+        e.kind = Kind::kForbid;
+        e.machines = {id};
+        e.text = c.text;
+        forbid_all(e);
+      }
+      return;
+    }
     if (c.light_verb && !action) {
       if (c.named_actions.size() == 1 && !c.anaphor) {
         action = c.named_actions.front();  // "perform three excavation actions"
@@ -444,6 +466,14 @@ class EventBuilder {
       put(c, ids, true);  // "two buckets into the truck"
       return;
     }
+    if (buckets && !c.places.empty() && c.machines.empty()) {
+      put(c, ids, false);  // "what I want is two buckets on the temporary site"
+      return;
+    }
+    if (c.anaphor && !ids.empty() && !out_.events.empty()) {
+      repeat_clause(c, ids, true);  // "then the same with dump truck 1"
+      return;
+    }
     if (!c.places.empty() || c.back) {
       // "then off to the dumping site", "and back to excavation point 1"
       move(c, ids.empty() ? last_ : ids, c.back);
@@ -518,14 +548,27 @@ class EventBuilder {
   }
 
   void put(const Clause& c, const std::vector<std::string>& ids, bool machines_written) {
+    // "put the truck at the loading site": a machine put somewhere is moved there.
+    const bool machine_object =
+        std::any_of(c.machines.begin(), c.machines.end(), [](const MachineRef& m) {
+          return !m.pronoun && m.after_verb && !m.destination && !m.instrument;
+        });
+    const bool at_place = std::any_of(c.places.begin(), c.places.end(), [](const PlaceRef& p) {
+      return p.prep == Prep::kAt || p.prep == Prep::kTo;
+    });
+    if ((c.lemma == "put" || c.lemma == "place") && machine_object && at_place && !c.soil &&
+        c.counts.empty()) {
+      move(c, ids, false);
+      return;
+    }
     Event e;
     e.kind = Kind::kPut;
     e.text = c.text;
     e.source = place(c, {Prep::kFrom}, {});
     std::vector<std::string> trucks = only_trucks(ids);
     // "load it onto the truck": the pronoun is the soil; "load it twice": the truck.
-    const bool container_verb =
-        c.lemma == "load" || c.lemma == "fill" || c.lemma == "get" || c.lemma == "receive";
+    const bool container_verb = c.lemma == "load" || c.lemma == "fill" || c.lemma == "get" ||
+                                c.lemma == "receive" || c.lemma == "give";
     const bool pronoun_only = std::all_of(c.machines.begin(), c.machines.end(),
                                           [](const MachineRef& m) { return m.pronoun; });
     const bool into_pronoun = std::any_of(c.machines.begin(), c.machines.end(),
@@ -751,6 +794,7 @@ class EventBuilder {
   int sentence_ = -1;
   int group_ = -1;
   std::size_t sentence_begin_ = 0;
+  std::size_t previous_sentence_begin_ = 0;
   std::size_t group_begin_ = 0;
   std::pair<std::size_t, std::size_t> last_unit_{0, 0};  // the work repeated last
   std::size_t after_repeat_ = 0;  // the event count right after that repetition

@@ -29,7 +29,7 @@ const std::map<std::string, Entry, std::less<>>& table() {
     };
     verbs(A::kDig, {"excavate", "dig", "scoop"});
     verbs(A::kPut, {"load", "put", "drop", "deposit", "release", "place", "pile", "stockpile",
-                    "fill", "heap", "stack"});
+                    "give", "fill", "heap", "stack"});
     verbs(A::kCarry, {"transport", "haul", "carry", "deliver", "ferry", "shift"});
     verbs(A::kConvey, {"move", "bring", "take", "send", "relocate"});
     verbs(A::kDrive,
@@ -41,7 +41,7 @@ const std::map<std::string, Entry, std::less<>>& table() {
     verbs(A::kRepeat, {"repeat", "redo"});
     verbs(A::kStay, {"stay", "remain", "wait"});
     verbs(A::kLeave, {"leave"});
-    verbs(A::kUse, {"use", "employ", "utilize", "utilise", "alternate", "rotate"});
+    verbs(A::kUse, {"use", "employ", "utilize", "utilise", "alternate", "rotate", "touch"});
     verbs(A::kReceive, {"get", "receive"});
     verbs(A::kArrive, {"arrive", "reach"});
     verbs(A::kFinish, {"finish", "complete"});
@@ -55,8 +55,9 @@ const std::map<std::string, Entry, std::less<>>& table() {
     words(C::kModal,
           {"should", "could", "would", "can", "must", "will", "shall", "may", "might", "ought"});
     words(C::kAuxiliary, {"be", "am", "is", "are", "was", "were", "been", "being", "has", "had"});
-    words(C::kPoliteness, {"please", "kindly", "thanks", "thank", "okay", "ok", "right", "great",
-                           "sure", "fine", "well", "alright", "good", "nice"});
+    words(C::kPoliteness, {"please", "kindly", "thanks", "thank", "okay",    "ok",   "right",
+                           "great",  "hi",     "hello",  "hey",   "simple",  "easy", "possible",
+                           "what",   "sure",   "fine",   "well",  "alright", "good", "nice"});
     words(C::kSpeaker, {"i", "we", "you", "us", "me", "my", "your", "our"});
     words(C::kDiscourse, {"job", "task", "plan", "goal", "aim", "today", "instruction", "order",
                           "mission", "assignment"});
@@ -88,7 +89,7 @@ const std::map<std::string, Entry, std::less<>>& table() {
                           "subsequently", "meanwhile"});
     words(C::kSubordinator,
           {"before", "after", "once", "when", "until", "till", "while", "as", "if", "soon"});
-    words(C::kNegation, {"not", "never", "no", "without"});
+    words(C::kNegation, {"not", "never", "no", "without", "skip", "omit"});
     words(C::kQuantifier, {"each", "every", "both", "all", "total", "another", "more", "again",
                            "only", "single", "altogether", "per", "either", "else"});
     words(C::kOrdinal, {"first", "second", "third", "fourth", "fifth", "other"});

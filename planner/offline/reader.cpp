@@ -336,6 +336,12 @@ std::size_t Reader::site_phrase() {
     for (std::size_t k = 0; k < p.words.size() && match; ++k)
       match = !punct(i_ + k) && text(i_ + k) == p.words[k];
     if (!match) continue;
+    // "the second excavator": an id that is also a machine noun, with an ordinal or a
+    // count before it, is read as the noun (which checks how many the site has).
+    const bool quantified = quant_.ordinal >= 0 || quant_.other || quant_.count > 0;
+    if (p.kind == SitePhrase::Kind::kMachine && quantified && p.words.size() == 1 &&
+        is(i_, C::kMachine))
+      continue;
     const std::size_t after = i_ + p.words.size();
     switch (p.kind) {
       case SitePhrase::Kind::kPlace:

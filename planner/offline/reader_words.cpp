@@ -195,6 +195,15 @@ void Reader::on_verb(const Word& w) {
       return;
     }
   }
+  // "get the excavator to dig": the machine does the verb that follows.
+  if (*w.action == Action::kReceive) {
+    for (std::size_t k = i_ + 1; k < std::min(tokens_.size(), i_ + 7) && !punct(k); ++k) {
+      if (text(k) == "to" && verb_at(k + 1)) return;
+      if (!(is(k, C::kDeterminer) || machine_noun_at(k) || is(k, C::kMachine) ||
+            number_word(text(k)) || is(k, C::kOrdinal)))
+        break;
+    }
+  }
   // "the truck loaded once": a past participle right after its object is passive.
   if (*w.action == Action::kReceive && verb_at(i_ + 1) && word(i_ + 1)->form == Form::kPast) {
     passive_aux_ = true;  // "gets loaded"
@@ -354,8 +363,14 @@ void Reader::on_quantifier() {
       if (quant_.first_word.empty()) quant_.first_word = w;
       return;
     }
-    if (is(j, C::kBucket) || is(j, C::kSoil) || number_word(text(j)) || is(j, C::kTrip) ||
-        text(j) == "load" || text(j) == "loads") {
+    // "each one", "each of them": the machines spoken of, each of them
+    const bool each_one =
+        text(i_ + 1) == "one" || (text(i_ + 1) == "of" && is(i_ + 2, C::kPronoun));
+    if (each_one) {
+      const std::size_t end = text(i_ + 1) == "one" ? i_ + 1 : i_ + 2;
+      while (i_ < end) append_text(++i_);
+    } else if (is(j, C::kBucket) || is(j, C::kSoil) || number_word(text(j)) || is(j, C::kTrip) ||
+               text(j) == "load" || text(j) == "loads") {
       return;  // "each bucket", "both buckets": read with the noun
     }
     // "send both", "both go", "load each once": the trucks spoken of, each of them.
@@ -407,6 +422,27 @@ void Reader::on_ordinal() {
   const bool discourse = empty_clause() && !machine_noun_at(i_ + 1) &&
                          (punct(i_ + 1) || verb_at(i_ + 1) || is(i_ + 1, C::kLightVerb));
   if (discourse) return;
+  // "load the first truck with two buckets and the second with two": the noun left out
+  // is a truck's, as in "the second one".
+  const std::size_t j = i_ + 1;
+  const bool noun_follows = machine_noun_at(j) || text(j) == "one" || is(j, C::kPlaceWord) ||
+                            is(j, C::kBucket) || is(j, C::kTrip) || is(j, C::kTime) ||
+                            is(j, C::kAdjective) || is(j, C::kSoil);
+  if (!noun_follows && w != "other" && (has_predicate() || !out_.clauses.empty())) {
+    const auto trucks = site_.machines_of_type(site::MachineType::kDumpTruck);
+    for (int k = 0; k < 5; ++k) {
+      if (w != kOrdinals[k]) continue;
+      if (k >= static_cast<int>(trucks.size())) {
+        unplaced(w, "the site has " + std::to_string(trucks.size()) + " dump truck" +
+                        (trucks.size() == 1 ? "" : "s"));
+        return;
+      }
+      MachineRef m = machine_ref({trucks[static_cast<std::size_t>(k)]->id},
+                                 site::MachineType::kDumpTruck, "the " + w);
+      add_machine(std::move(m));
+    }
+    return;
+  }
   if (w == "other") {
     quant_.other = true;
   } else {

@@ -158,6 +158,9 @@ class Coordinator {
   }
 
   void initial_pose() {
+    // Already there: a second initial_pose would clear the flag the trucks move on
+    // while it runs, for nothing.
+    if (in_initial_) return;
     add(excavator(), "initial_pose", {}, std::nullopt, "Return to the initial pose.");
     in_initial_ = true;
   }
