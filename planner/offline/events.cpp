@@ -502,6 +502,8 @@ class EventBuilder {
       case Action::kPut:
       case Action::kReceive:
         e.forbidden = Kind::kPut;
+        e.machines = only_trucks(ids);  // "don't put anything in the truck": that truck
+        e.dest = place(c, {Prep::kAt, Prep::kTo, Prep::kInto, Prep::kNone}, ids);
         break;
       case Action::kDump:
         e.forbidden = Kind::kDump;

@@ -177,8 +177,14 @@ class Interpreter {
 
   void release_at(const std::string& place, int loads, const std::string& source,
                   const std::string& text) {
-    if (forbidden(Kind::kPut, "", place) && false) return;
-    (void)text;
+    // "do not put anything on the temporary site": a forbid of no machine, at this place
+    const bool forbids = std::any_of(forbids_.begin(), forbids_.end(), [&](const Event& f) {
+      return f.forbidden == Kind::kPut && f.machines.empty() && (f.dest.empty() || f.dest == place);
+    });
+    if (forbids) {
+      fail("'" + text + "': the instruction also says not to put soil at " + place);
+      return;
+    }
     add(Step::kExcavateTo, "", place, loads, source);
   }
 

@@ -141,10 +141,7 @@ void Reader::on_word(const Word& w) {
       return;
     case C::kNegation:
       if (text(i_) == "no" && is(i_ + 1, C::kPlaceWord)) return;
-      negation_ = true;
-      if (text(i_) == "without" && !verb_at(i_ + 1) && !is(i_ + 1, C::kActionNoun)) {
-        // "without the truck": the machine is excluded (read at the phrase)
-      }
+      negation_ = true;  // "without the truck": the machine phrase that follows is excluded
       return;
     case C::kQuantifier:
       on_quantifier();

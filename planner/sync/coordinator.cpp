@@ -67,6 +67,13 @@ class Coordinator {
     if (place_[truck] != loading) {
       FlagExpr gate = compare(initial_flag(), true);
       const bool turn = !last_truck_at_loading_.empty() && last_truck_at_loading_ != truck;
+      if (turn && place_[last_truck_at_loading_] == loading) {
+        // The loading site holds one truck, and the one there is never sent on first.
+        fail(last_truck_at_loading_ + " stays at " + loading + " (nothing sends it on before " +
+             truck + " is to be loaded), and " + loading + " holds one truck: send " +
+             last_truck_at_loading_ + " somewhere first, or load " + truck + " before it");
+        return;
+      }
       if (turn) queue(truck, loading);
       if (turn) {
         // Trucks take turns: this one goes in once the excavator is done with the one

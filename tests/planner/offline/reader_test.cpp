@@ -136,6 +136,15 @@ TEST(Interpreter, NegationsAreConstraintsThePlanKeeps) {
                             "it to the dumping site.",
                             paper())
                    .sequence);
+  const OfflinePlan nowhere =
+      plan_offline("Excavate twice and do not put anything on the temporary site.", paper());
+  ASSERT_FALSE(nowhere.sequence);
+  EXPECT_THAT(nowhere.diagnostics.at(0).message, HasSubstr("not to put soil at temporary_site"));
+  // A forbid for the truck does not forbid the place.
+  EXPECT_TRUE(plan_offline("Excavate twice but don't put anything in the truck; release the soil "
+                           "at the temporary site.",
+                           paper())
+                  .sequence);
   const OfflinePlan kept = plan_offline("Load the truck twice without dumping.", paper());
   ASSERT_TRUE(kept.sequence);
   EXPECT_TRUE(kept.stated_work.dumps.empty());
