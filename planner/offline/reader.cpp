@@ -339,8 +339,8 @@ std::size_t Reader::site_phrase() {
     // "the second excavator": an id that is also a machine noun, with an ordinal or a
     // count before it, is read as the noun (which checks how many the site has).
     const bool quantified = quant_.ordinal >= 0 || quant_.other || quant_.count > 0;
-    if (p.kind == SitePhrase::Kind::kMachine && quantified && p.words.size() == 1 &&
-        is(i_, C::kMachine))
+    if (p.kind == SitePhrase::Kind::kMachine && quantified &&
+        is(i_ + p.words.size() - 1, C::kMachine))
       continue;
     const std::size_t after = i_ + p.words.size();
     switch (p.kind) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <utility>
 
 #include "planner/sequence/effect_inference.hpp"
 
@@ -51,7 +52,7 @@ class Coordinator {
     }
     soil_at_[dest] = true;
     for (int k = 0; k < times; ++k) {
-      add(excavator(), "excavate_and_release", {dig_place(source), dest}, std::nullopt,
+      add(excavator(), "excavate_and_release", {dig_place(source), dest}, until_loading_clear(),
           "Excavate and release the soil at " + dest + ".");
     }
     in_initial_ = false;
@@ -63,6 +64,7 @@ class Coordinator {
         !has_soil(dig_place(source))) {
       return;
     }
+    leaving_.clear();  // a load waits on its own truck's arrival, not on the last one leaving
     ensure_initial_pose();
     if (place_[truck] != loading) {
       FlagExpr gate = compare(initial_flag(), true);
@@ -153,7 +155,7 @@ class Coordinator {
       return;
     }
     if (m->type == MachineType::kExcavator) {
-      add(machine, "move", {to}, std::nullopt, "Move to " + to + ".");
+      add(machine, "move", {to}, until_loading_clear(), "Move to " + to + ".");
       place_[machine] = to;
       return;
     }
@@ -191,7 +193,7 @@ class Coordinator {
           "Level the soil on the bed of " + *truck + ".");
     } else {
       if (!reachable("level", place)) return;
-      add(excavator(), "level", {place}, std::nullopt, "Level the soil at " + place + ".");
+      add(excavator(), "level", {place}, until_loading_clear(), "Level the soil at " + place + ".");
     }
     in_initial_ = false;
     // The truck leaves only once the excavator is clear again.
@@ -200,7 +202,7 @@ class Coordinator {
 
   void gather(const std::string& place) {
     if (!reachable("gather", place)) return;
-    add(excavator(), "gather", {place}, std::nullopt, "Gather the soil at " + place + ".");
+    add(excavator(), "gather", {place}, until_loading_clear(), "Gather the soil at " + place + ".");
     in_initial_ = false;
   }
 
@@ -236,6 +238,32 @@ class Coordinator {
     fail("there is no soil to dig at " + place +
          ": the site's terrain has no pile there, and no earlier step puts soil there");
     return false;
+  }
+
+  // The gate of the excavator's first work away from the loading site after a truck was
+  // sent off from it: the truck leaves only while the excavator is in its initial pose,
+  // so the excavator waits until it has left. Nullopt when no truck is leaving.
+  std::optional<FlagExpr> until_loading_clear() {
+    if (leaving_.empty()) return std::nullopt;
+    const std::string truck = std::exchange(leaving_, "");
+    // Its LEFT flag says "left and not heading back": between two of its trips it never
+    // turns true, and there is no flag yet for "out of the loading zone this trip".
+    if (loads_after(truck)) {
+      fail("the excavator's work between two trips of " + truck +
+           " is not coordinated (it would wait for the truck to leave for good, and the truck "
+           "for the excavator): put that work before the first trip or after the last");
+      return std::nullopt;
+    }
+    return compare(left_flag(truck, place_of_kind(PlaceKind::kLoadingSite)), true);
+  }
+
+  /// The task's steps still to come, so that a gate can tell a truck's last trip.
+  void set_remaining(std::vector<TaskStep> steps) { remaining_ = std::move(steps); }
+  bool loads_after(const std::string& truck) const {
+    return std::any_of(remaining_.begin(), remaining_.end(), [&](const TaskStep& t) {
+      return t.machine == truck &&
+             (t.kind == TaskStep::Kind::kLoad || t.kind == TaskStep::Kind::kTransport);
+    });
   }
 
   [[nodiscard]] const std::string& excavator() {
@@ -321,6 +349,7 @@ class Coordinator {
   // excavator is back in its initial pose.
   void leave(const std::string& truck, const std::string& to) {
     const std::string loading = place_of_kind(PlaceKind::kLoadingSite);
+    if (place_[truck] == loading) leaving_ = truck;
     std::optional<FlagExpr> gate;
     // A dumping site holds one truck: one still standing there where it dumped goes
     // back to its parking place first, and this one sets off once it has left.
@@ -442,6 +471,8 @@ class Coordinator {
   std::map<std::string, std::string> place_;
   std::map<std::string, bool> loaded_;
   std::map<std::string, bool> soil_at_;  // places the plan has put soil on
+  std::string leaving_;  // a truck sent off the loading site the excavator has not waited for
+  std::vector<TaskStep> remaining_;  // the task's steps after the one being written
   bool in_initial_ = false;
   std::string last_truck_at_loading_;
   std::size_t last_visit_done_ = 0;   // the initial_pose step ending the last loading visit
@@ -468,8 +499,10 @@ std::optional<std::string> first_place_of_kind(const site::Site& site, site::Pla
 
 CoordinatedPlan coordinate(const Task& task, const site::Site& site) {
   Coordinator c(site);
-  for (const TaskStep& t : task.steps) {
+  for (std::size_t k = 0; k < task.steps.size(); ++k) {
+    const TaskStep& t = task.steps[k];
     if (!c.ok()) break;
+    c.set_remaining({task.steps.begin() + static_cast<std::ptrdiff_t>(k) + 1, task.steps.end()});
     using Kind = TaskStep::Kind;
     const bool truck_step = t.kind == Kind::kLoad || t.kind == Kind::kTransport ||
                             t.kind == Kind::kDumpAt || t.kind == Kind::kLevelBed;

@@ -86,6 +86,45 @@ TEST(Coordinator, TwoTrucksTakeTurnsAtTheLoadingSiteOverThreeTrips) {
   EXPECT_TRUE(r.complete);
 }
 
+// Work away from the loading site after a truck is sent off waits until the truck has
+// left (it leaves only while the excavator is in its initial pose); between two trips of
+// the same truck there is no flag for that, and the coordinator says so.
+TEST(Coordinator, ExcavatorWorkAfterATruckIsSentOffWaitsUntilItHasLeft) {
+  const site::Site& site = load("assets/sites/paper_site.json");
+  const CoordinatedPlan plan = coordinate({{{Kind::kLoad, "dump_truck", "", 1, ""},
+                                            {Kind::kTransport, "dump_truck", "", 1, ""},
+                                            {Kind::kLevelPlace, "", "leveling_area", 1, ""}}},
+                                          site);
+  ASSERT_TRUE(plan.sequence) << plan.error;
+  EXPECT_THAT(print_action_sequence(*plan.sequence),
+              HasSubstr("level(excavator, leveling_area) depends_on "
+                        "DUMPTRUCK_LEFT_LOADING_SITE_FLG==true"));
+  const VerifyReport r = verify(*plan.sequence, site);
+  EXPECT_TRUE(r.ok()) << errors_of(r);
+  const CoordinatedPlan between = coordinate({{{Kind::kLoad, "dump_truck", "", 1, ""},
+                                               {Kind::kTransport, "dump_truck", "", 1, ""},
+                                               {Kind::kLevelPlace, "", "leveling_area", 1, ""},
+                                               {Kind::kLoad, "dump_truck", "", 1, ""},
+                                               {Kind::kTransport, "dump_truck", "", 1, ""}}},
+                                             site);
+  EXPECT_FALSE(between.sequence);
+  EXPECT_THAT(between.error, HasSubstr("between two trips of dump_truck"));
+}
+
+// There is no soil to dig at a place with no pile where nothing was put before.
+TEST(Coordinator, NoDigWhereThereIsNoSoil) {
+  const site::Site& site = load("assets/sites/paper_site.json");
+  const CoordinatedPlan bare =
+      coordinate({{{Kind::kLoad, "dump_truck", "", 1, "temporary_site"}}}, site);
+  EXPECT_FALSE(bare.sequence);
+  EXPECT_THAT(bare.error, HasSubstr("no soil to dig at temporary_site"));
+  const CoordinatedPlan stocked =
+      coordinate({{{Kind::kExcavateTo, "", "temporary_site", 1, ""},
+                   {Kind::kLoad, "dump_truck", "", 1, "temporary_site"}}},
+                 site);
+  EXPECT_TRUE(stocked.sequence) << stocked.error;
+}
+
 TEST(Coordinator, SoilReleasedAtAPlaceNeedsNoTruckAndNoFlag) {
   const site::Site& site = load("assets/sites/paper_site.json");
   const CoordinatedPlan plan = coordinate(
