@@ -107,6 +107,12 @@ std::vector<Clause> in_work_order(std::vector<Clause> clauses) {
       held.clear();
       continue;
     }
+    if (c.link == Link::kUntil && c.counts.empty()) {
+      c.subordinate = false;
+      c.condition = true;  // "until it is full": refused where it is read as an event
+      out.push_back(c);
+      continue;
+    }
     if (!predicate(c) && c.counts.empty()) continue;  // "when that is done", "once it is full"
     if (c.link == Link::kUntil) {
       // "keep loading until it has two buckets": the count is the main clause's.

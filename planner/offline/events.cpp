@@ -339,6 +339,12 @@ class EventBuilder {
 
   // --- clauses ---
   void clause(const Clause& c, const Clause* before) {
+    if (c.condition) {
+      fail("'until " + c.text +
+           "': a plan counts buckets and trips; it cannot wait for a "
+           "condition sensing does not report: say how many buckets");
+      return;
+    }
     bool distributive = false;
     bool written = false;
     std::vector<std::string> ids = named(c, &distributive, &written);

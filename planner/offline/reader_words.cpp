@@ -66,8 +66,7 @@ void Reader::on_word(const Word& w) {
       passive_aux_ = true;
       return;
     case C::kGenericWork:
-      cur_.generic_work = true;
-      return;
+      return;  // "the whole thing", "the same sequence": read with the verb
     case C::kMachine:
       return;  // handled as a phrase
     case C::kSoil:
@@ -153,9 +152,7 @@ void Reader::on_word(const Word& w) {
       on_adverb();
       return;
     case C::kAdjective:
-      if (text(i_) == "full") cur_.full = true;
       if (text(i_) == "same") cur_.anaphor = true;
-      if (text(i_) == "whole" || text(i_) == "entire") cur_.generic_work = true;
       if (text(i_) == "parked") {
         cur_.places.push_back({"", Prep::kAt, has_predicate(), true, std::nullopt, "parked"});
       }

@@ -72,15 +72,15 @@ struct Clause {
   bool passive = false;  ///< "the truck is loaded", "gets loaded", "the truck loaded once"
   /// Action nouns the clause names ("the loading and hauling sequence").
   std::vector<Action> named_actions;
-  bool generic_work = false;  ///< action, sequence, the whole thing
-  bool light_verb = false;    ///< perform, do, make (with no action of its own)
-  bool soil = false;          ///< soil, the load, everything, it (as soil)
-  bool anaphor = false;       ///< it, this, that, the same (as the object of do/repeat)
-  bool nothing = false;       ///< anything, anywhere, nothing
-  bool back = false;          ///< back (return to where it was)
+  bool light_verb = false;  ///< perform, do, make (with no action of its own)
+  bool soil = false;        ///< soil, the load, everything, it (as soil)
+  bool anaphor = false;     ///< it, this, that, the same (as the object of do/repeat)
+  bool nothing = false;     ///< anything, anywhere, nothing
+  bool back = false;        ///< back (return to where it was)
   bool initial_pose = false;
-  bool bed = false;        ///< the bed, its vessel
-  bool full = false;       ///< "once it is full"
+  bool bed = false;  ///< the bed, its vessel
+  /// "until it is full": a condition with no count, which tandem cannot plan to
+  bool condition = false;
   bool trip_word = false;  ///< "make trips", a trip noun without a count
   std::vector<MachineRef> machines;
   std::vector<PlaceRef> places;

@@ -145,6 +145,11 @@ TEST(Interpreter, NegationsAreConstraintsThePlanKeeps) {
                            "at the temporary site.",
                            paper())
                   .sequence);
+  // A condition with no count is refused, not read as one load.
+  const OfflinePlan full = plan_offline(
+      "Keep loading the truck until it is full, then send it to the dumping site.", paper());
+  ASSERT_FALSE(full.sequence);
+  EXPECT_THAT(full.diagnostics.at(0).message, HasSubstr("'until it is full'"));
   const OfflinePlan kept = plan_offline("Load the truck twice without dumping.", paper());
   ASSERT_TRUE(kept.sequence);
   EXPECT_TRUE(kept.stated_work.dumps.empty());
