@@ -351,7 +351,7 @@ class Interpreter {
         }
       }
       if (p != nullptr && p->kind == PlaceKind::kLoadingSite) {
-        approach_.push_back(m);  // goes there to be loaded, if a load follows
+        approach_.push_back({m, hauls_.size()});  // to be loaded there, if a load follows
         continue;
       }
       flush();
@@ -423,17 +423,22 @@ class Interpreter {
   }
 
   void flush_haul() {
-    for (const std::string& t : approach_) {
-      if (last_haul_for({t}, true) != nullptr) continue;
-      add(Step::kMove, t, of_kind(PlaceKind::kLoadingSite));
-      place_[t] = of_kind(PlaceKind::kLoadingSite);
+    // In the order described: an approach with no load of its truck after it is a move,
+    // written where it came among the hauls.
+    const auto approaches_before = [&](std::size_t haul) {
+      for (const auto& [t, before] : approach_) {
+        if (before != haul || last_haul_for({t}, true) != nullptr) continue;
+        add(Step::kMove, t, of_kind(PlaceKind::kLoadingSite));
+        place_[t] = of_kind(PlaceKind::kLoadingSite);
+      }
+    };
+    for (std::size_t k = 0; k < hauls_.size() && ok(); ++k) {
+      approaches_before(k);
+      expand(hauls_[k]);
     }
+    approaches_before(hauls_.size());
     approach_.clear();
-    std::vector<Haul> hauls = std::move(hauls_);
     hauls_.clear();
-    for (const Haul& h : hauls) {
-      if (ok()) expand(h);
-    }
     dests_.clear();
   }
 
@@ -549,7 +554,9 @@ class Interpreter {
   std::vector<Event> forbids_;
   std::vector<Haul> hauls_;  // described, not yet written as steps
   std::optional<PendingDig> pending_;
-  std::vector<std::string> approach_;  // trucks sent to the loading site, not yet loaded
+  // Trucks sent to the loading site, not yet loaded, with the number of hauls described
+  // before them.
+  std::vector<std::pair<std::string, std::size_t>> approach_;
   std::map<std::string, std::string> dests_;
   std::map<std::string, std::string> place_;
   std::map<std::string, std::string> previous_;

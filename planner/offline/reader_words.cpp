@@ -422,7 +422,9 @@ void Reader::on_ordinal() {
   const bool noun_follows = machine_noun_at(j) || text(j) == "one" || is(j, C::kPlaceWord) ||
                             is(j, C::kBucket) || is(j, C::kTrip) || is(j, C::kTime) ||
                             is(j, C::kAdjective) || is(j, C::kSoil);
-  if (!noun_follows && w != "other" && (has_predicate() || !out_.clauses.empty())) {
+  const bool after_the = i_ > 0 && text(i_ - 1) == "the";
+  if (!noun_follows && !after_the) return;  // "first the truck goes ...": the order written
+  if (!noun_follows && after_the && w != "other" && (has_predicate() || !out_.clauses.empty())) {
     const auto trucks = site_.machines_of_type(site::MachineType::kDumpTruck);
     for (int k = 0; k < 5; ++k) {
       if (w != kOrdinals[k]) continue;

@@ -160,7 +160,19 @@ class Coordinator {
       return;
     }
     if (to == place_of_kind(PlaceKind::kLoadingSite)) {
-      move(machine, to, compare(initial_flag(), true), "Move to the loading site once it is safe.");
+      // The loading site holds one truck: one there already must have been sent on, and
+      // this one goes in once it has left.
+      FlagExpr gate = compare(initial_flag(), true);
+      for (const auto& [other, at] : place_) {
+        if (other == machine || at != to) continue;
+        fail(other + " is at " + to + " and nothing sends it on before " + machine +
+             " is to go there: " + to + " holds one truck");
+        return;
+      }
+      if (!last_truck_at_loading_.empty() && last_truck_at_loading_ != machine)
+        gate = conj(std::move(gate), compare(left_flag(last_truck_at_loading_, to), true));
+      move(machine, to, std::move(gate), "Move to the loading site once it is safe.");
+      last_truck_at_loading_ = machine;
     } else {
       leave(machine, to);
     }
