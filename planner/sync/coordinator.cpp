@@ -52,6 +52,7 @@ class Coordinator {
     }
     soil_at_[dest] = true;
     for (int k = 0; k < times; ++k) {
+      worked_elsewhere_ = true;
       add(excavator(), "excavate_and_release", {dig_place(source), dest}, until_loading_clear(),
           "Excavate and release the soil at " + dest + ".");
     }
@@ -86,9 +87,23 @@ class Coordinator {
         gate = conj(conj(std::move(gate), compare(ready, true)),
                     compare(left_flag(last_truck_at_loading_, loading), true));
       }
+      // The excavator worked elsewhere before this visit: its initial-pose flag was true
+      // before that work too, and a truck moving in on it then would meet the excavator
+      // leaving the pose. The truck waits for the pose that ends the work.
+      const bool after_work = !turn && worked_elsewhere_;
+      if (after_work) {
+        const std::string ready = ready_flag(truck);
+        for (std::size_t k = seq_.steps.size(); k-- > 0;) {
+          if (seq_.steps[k].machine() != excavator_) continue;
+          seq_.steps[k].on_done.push_back({ready, true, {}});
+          break;
+        }
+        gate = conj(std::move(gate), compare(ready, true));
+      }
+      worked_elsewhere_ = false;
       move(truck, loading, std::move(gate), "Move next to the excavator once it is safe.");
       // Cleared once it is in, not as it starts: the move's gate reads it while it runs.
-      if (turn) seq_.steps.back().on_done.push_back({ready_flag(truck), false, {}});
+      if (turn || after_work) seq_.steps.back().on_done.push_back({ready_flag(truck), false, {}});
     }
     last_truck_at_loading_ = truck;
     ++trips_[truck];
@@ -155,6 +170,7 @@ class Coordinator {
       return;
     }
     if (m->type == MachineType::kExcavator) {
+      worked_elsewhere_ = true;
       add(machine, "move", {to}, until_loading_clear(), "Move to " + to + ".");
       place_[machine] = to;
       return;
@@ -205,6 +221,7 @@ class Coordinator {
           "Level the soil on the bed of " + *truck + ".");
     } else {
       if (!reachable("level", place)) return;
+      worked_elsewhere_ = true;
       add(excavator(), "level", {place}, until_loading_clear(), "Level the soil at " + place + ".");
     }
     in_initial_ = false;
@@ -214,6 +231,7 @@ class Coordinator {
 
   void gather(const std::string& place) {
     if (!reachable("gather", place)) return;
+    worked_elsewhere_ = true;
     add(excavator(), "gather", {place}, until_loading_clear(), "Gather the soil at " + place + ".");
     in_initial_ = false;
   }
@@ -484,6 +502,8 @@ class Coordinator {
   std::map<std::string, bool> loaded_;
   std::map<std::string, bool> soil_at_;  // places the plan has put soil on
   std::string leaving_;  // a truck sent off the loading site the excavator has not waited for
+  bool worked_elsewhere_ =
+      false;  // the excavator did work away from the loading site since the last visit
   std::vector<TaskStep> remaining_;  // the task's steps after the one being written
   bool in_initial_ = false;
   std::string last_truck_at_loading_;
