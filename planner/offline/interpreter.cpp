@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 
 #include "planner/offline/events.hpp"
 
@@ -391,7 +392,16 @@ class Interpreter {
         continue;
       }
       flush();
+      // A truck the plan did not load dumps what it carries at the start, once; after a
+      // dump it holds nothing until it is loaded again.
+      if (emptied_.count(t)) {
+        fail("'" + e.text + "': " + t +
+             " has nothing left to dump (it dumped before and "
+             "nothing loads it since)");
+        return;
+      }
       add(Step::kDumpAt, t, e.dest);
+      emptied_.insert(t);
       place_[t] = e.dest.empty() ? place_[t] : e.dest;
     }
   }
@@ -514,12 +524,14 @@ class Interpreter {
     if (!ok()) return;
     for (const auto& [truck, loads] : trips) {
       add(Step::kLoad, truck, "", loads, h.source);
+      emptied_.erase(truck);
       place_[truck] = of_kind(PlaceKind::kLoadingSite);
       if (h.level_bed) add(Step::kLevelBed, truck);
       if (!h.carry) continue;
       const std::string dest = dests_.count(truck) ? dests_[truck] : h.dest;
       if (h.dump || dests_.count(truck)) {
         add(Step::kTransport, truck, dest);
+        emptied_.insert(truck);
       } else {
         add(Step::kMove, truck, dest);
       }
@@ -560,6 +572,7 @@ class Interpreter {
   std::map<std::string, std::string> dests_;
   std::map<std::string, std::string> place_;
   std::map<std::string, std::string> previous_;
+  std::set<std::string> emptied_;  // trucks that dumped and were not loaded since
 };
 
 }  // namespace
