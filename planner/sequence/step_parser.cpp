@@ -53,8 +53,11 @@ class StepParser {
     while (true) {
       const Token& t = peek();
       if (t.kind == Kind::kComment) {
+        // An empty comment adds nothing (not even the space that joins comments).
+        const std::string text = next().text;
+        if (text.empty()) continue;
         if (!step.reasoning.empty()) step.reasoning += ' ';
-        step.reasoning += next().text;
+        step.reasoning += text;
         continue;
       }
       if (t.kind == Kind::kEnd) break;

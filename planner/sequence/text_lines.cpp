@@ -38,6 +38,9 @@ std::size_t decode_utf8(std::string_view s, std::size_t i, std::uint32_t& cp) {
 
 // The ASCII replacement of `cp`: nullptr keeps it, "" drops it.
 const char* fold(std::uint32_t cp) {
+  // Control characters (a NUL in a model's reply) read as spaces, so that a sequence
+  // prints as it was read.
+  if ((cp < 0x20 && cp != '\n' && cp != '\r') || cp == 0x7F) return " ";
   switch (cp) {
     case '\t':
       return " ";
