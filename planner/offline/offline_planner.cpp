@@ -52,18 +52,6 @@ std::string zero_count(const offline::Reading& reading) {
   return "";
 }
 
-// Where each machine ends: its last move's destination, else where it started.
-std::string final_place(const ActionSequence& seq, const site::Site& site,
-                        const std::string& machine) {
-  std::string place;
-  if (const site::Machine* m = site.find_machine(machine)) place = m->initial_place;
-  for (const Step& s : seq.steps) {
-    if (s.machine() == machine && s.skill == "move" && s.arguments.size() > 1)
-      place = s.arguments[1].value;
-  }
-  return place;
-}
-
 }  // namespace
 
 OfflinePlan plan_offline(std::string_view instruction, const site::Site& site) {
@@ -99,8 +87,9 @@ OfflinePlan plan_offline(std::string_view instruction, const site::Site& site) {
     out.diagnostics.push_back(error("the site cannot do what the instruction asks: " + d.message));
     return out;
   }
+  Restatement said = restate(meaning.task, *plan.sequence, site);
   for (const offline::StayConstraint& stay : meaning.stays) {
-    const std::string ends = final_place(*plan.sequence, site, stay.machine);
+    const std::string& ends = said.work.ends[stay.machine];
     if (ends != stay.place) {
       out.diagnostics.push_back(error("'" + stay.words + "': " + stay.machine + " must stay at " +
                                       stay.place + ", but the rest of the work takes it to " +
@@ -108,7 +97,6 @@ OfflinePlan plan_offline(std::string_view instruction, const site::Site& site) {
       return out;
     }
   }
-  Restatement said = restate(meaning.task, *plan.sequence, site);
   out.restatement = std::move(said.lines);
   out.stated_work = std::move(said.work);
   for (const std::string& n : meaning.notes) out.restatement.push_back("note: " + n);
