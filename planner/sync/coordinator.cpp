@@ -414,12 +414,9 @@ class Coordinator {
   }
 
   std::string dig_place(const std::string& source) {
-    if (!source.empty()) return source;
-    // Dig where the excavator stands: the place it stands at if soil is dug there,
-    // else the mound.
-    const site::Place* stand = site_.find_place(place_[excavator_]);
-    if (stand != nullptr && !stand->record_for("excavate", stand->name).empty()) return stand->name;
-    return place_of_kind(PlaceKind::kMound);
+    std::string place = planner::dig_place(site_, place_[excavator_], source);
+    if (place.empty()) fail("the site has no mound");
+    return place;
   }
 
   static FlagExpr compare(const std::string& flag, bool value) {
@@ -521,6 +518,13 @@ bool is_truck(const site::Site& site, const std::string& id) {
 }
 
 }  // namespace
+
+std::string dig_place(const site::Site& site, const std::string& stand, const std::string& source) {
+  if (!source.empty()) return source;
+  const site::Place* at = site.find_place(stand);
+  if (at != nullptr && !at->record_for("excavate", at->name).empty()) return at->name;
+  return first_place_of_kind(site, PlaceKind::kMound).value_or("");
+}
 
 std::optional<std::string> first_place_of_kind(const site::Site& site, site::PlaceKind kind) {
   for (const site::Place& p : site.places) {

@@ -107,11 +107,10 @@ class Restater {
 
   // Where the excavator digs when a step does not say: as the coordinator decides.
   std::string dig_place(const std::string& source) const {
-    if (!source.empty()) return source;
     const auto at = place_.find(excavator_);
-    const site::Place* stand = at == place_.end() ? nullptr : site_.find_place(at->second);
-    if (stand != nullptr && !stand->record_for("excavate", stand->name).empty()) return stand->name;
-    return first_place_of_kind(site_, site::PlaceKind::kMound).value_or("the mound");
+    const std::string place =
+        planner::dig_place(site_, at == place_.end() ? "" : at->second, source);
+    return place.empty() ? "the mound" : place;
   }
   std::string dumping_site() const {
     return first_place_of_kind(site_, site::PlaceKind::kDumpingSite).value_or("the dumping site");

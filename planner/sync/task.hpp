@@ -51,6 +51,12 @@ struct CoordinatedPlan {
 [[nodiscard]] std::optional<std::string> first_place_of_kind(const site::Site& site,
                                                              site::PlaceKind kind);
 
+/// Where the excavator digs when a step names no place: `source` if given, else the
+/// place it stands at if soil is dug there (an excavate record), else the site's mound;
+/// empty when there is none.
+[[nodiscard]] std::string dig_place(const site::Site& site, const std::string& stand,
+                                    const std::string& source);
+
 /// The task as an Action Sequence: the steps in order, with only the flags the
 /// cross-machine order needs (trucks enter and leave the loading site while the
 /// excavator is in its initial pose, a load is released only onto a truck that has
