@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cstdio>
+#include <numbers>
 #include <utility>
 
 namespace tandem::site {
@@ -89,6 +91,51 @@ std::string_view record_schema_name(const RecordValue& value) {
     std::string_view operator()(const TargetAngle&) const { return "target_angle"; }
   };
   return std::visit(Visitor{}, value);
+}
+
+double Pile::volume_m3() const { return std::numbers::pi * radius_m * radius_m * height_m / 3; }
+
+double Site::bucket_m3() const {
+  double largest = 0;
+  for (const Machine& m : machines) largest = std::max(largest, m.bucket_m3.value_or(0));
+  return largest;
+}
+
+double Site::pile_m3(std::string_view place) const {
+  double m3 = 0;
+  for (const Pile& pile : terrain.piles) {
+    if (pile.place == place) m3 += pile.volume_m3();
+  }
+  return m3;
+}
+
+std::optional<int> Site::pile_buckets(std::string_view place) const {
+  const Place* p = find_place(place);
+  if (p != nullptr && p->kind == PlaceKind::kExcavationPoint) return std::nullopt;
+  const double m3 = pile_m3(place);
+  if (m3 <= 0) return 0;
+  if (bucket_m3() <= 0) return std::nullopt;
+  // Slack for a volume stated to the bucket: 1.6 m3 is two buckets of 0.8.
+  return static_cast<int>(m3 / bucket_m3() + 1e-9);
+}
+
+std::string Site::why_dug_out(std::string_view place, int put, int dug) const {
+  const double m3 = pile_m3(place);
+  std::string why;
+  if (m3 > 0) {
+    char pile[160];
+    std::snprintf(pile, sizeof pile, "its pile of %.1f m3 holds %d buckets of %.1f m3", m3,
+                  pile_buckets(place).value_or(0), bucket_m3());
+    why = pile;
+  } else {
+    why = "the site's terrain has no pile there";
+  }
+  if (put > 0) {
+    why += ", earlier steps put " + std::to_string(put) + " there";
+  } else if (m3 <= 0) {
+    why += " and no earlier step puts soil there";
+  }
+  return why + ", and " + std::to_string(dug) + (dug == 1 ? " has" : " have") + " been dug";
 }
 
 const Place* Site::find_place(std::string_view place_name) const {

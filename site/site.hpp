@@ -82,6 +82,9 @@ struct Machine {
   /// axis it digs, levels, gathers or releases. What the verifier checks the places it
   /// works on against; unset when the site does not state it.
   std::optional<double> reach_m;
+  /// An excavator's heaped bucket volume (`bucket_m3`): what one dig takes from a pile.
+  /// The verifier counts a pile's buckets with it; unset when the site does not state it.
+  std::optional<double> bucket_m3;
 };
 
 /// ROS2-TMS joint pose record, radians.
@@ -219,6 +222,9 @@ struct Pile {
   std::string place;
   double height_m = 0;
   double radius_m = 0;
+
+  /// The cone's volume, pi r^2 h / 3.
+  [[nodiscard]] double volume_m3() const;
 };
 
 /// The ground the twin simulates: a heightfield over `min`..`max` (site frame) at
@@ -276,6 +282,17 @@ class Site {
   /// loading and dumping site).
   [[nodiscard]] bool is_exclusive(const Place& place) const;
   [[nodiscard]] const DefaultFlag* find_default_flag(std::string_view name) const;
+  /// The largest bucket an excavator of the site states (`bucket_m3`); 0 when none does.
+  [[nodiscard]] double bucket_m3() const;
+  /// Soil of the terrain's piles at `place` at the start, m3.
+  [[nodiscard]] double pile_m3(std::string_view place) const;
+  /// Whole buckets (of bucket_m3()) the terrain holds at `place` at the start, for the
+  /// planner and the verifier to count digs against: 0 where there is no pile; nullopt
+  /// where the ground does not run out (an excavation point) or no bucket is stated.
+  [[nodiscard]] std::optional<int> pile_buckets(std::string_view place) const;
+  /// Why nothing is left to dig at `place` after `put` loads were put there and `dug`
+  /// dug: "its pile of 18.8 m3 holds 23 buckets of 0.8 m3, and 23 have been dug".
+  [[nodiscard]] std::string why_dug_out(std::string_view place, int put, int dug) const;
   [[nodiscard]] std::vector<const Machine*> machines_of_type(MachineType type) const;
 
   /// Why `writer` may not write `value` to `flag`, or nullopt when it may. Default

@@ -122,7 +122,7 @@ void parse_machines(common::JsonReader& in, const json& root, Site& site, SitePo
   for_each_object(in, root, "machines", true, [&](const json& o, const std::string& here) {
     in.check_keys(o, here,
                   {"id", "type", "model_name", "urdf", "initial_pose", "initial_place", "records",
-                   "reach_m", "description"});
+                   "reach_m", "bucket_m3", "description"});
     auto id = in.string(o, here, "id", true);
     auto type_text = in.string(o, here, "type", true);
     auto model = in.string(o, here, "model_name", true);
@@ -130,6 +130,7 @@ void parse_machines(common::JsonReader& in, const json& root, Site& site, SitePo
     auto pose = read_pose(in, o, here, "initial_pose");
     auto place = in.string(o, here, "initial_place", true);
     const auto reach = in.number(o, here, "reach_m", false);
+    const auto bucket = in.number(o, here, "bucket_m3", false);
     std::optional<MachineType> type;
     if (type_text) {
       type = parse_machine_type(*type_text);
@@ -138,18 +139,26 @@ void parse_machines(common::JsonReader& in, const json& root, Site& site, SitePo
                  "unknown machine type '" + *type_text + "' (expected excavator or dump_truck)");
       }
     }
-    bool reach_ok = true;
+    bool sizes_ok = true;
     if (reach && type && (*type != MachineType::kExcavator || !(*reach > 0))) {
       in.error(common::pointer_append(here, "reach_m"),
                *type != MachineType::kExcavator
                    ? "reach_m is an excavator's working radius; a dump truck has none"
                    : "reach_m must be a positive number of metres");
-      reach_ok = false;
+      sizes_ok = false;
+    }
+    if (bucket && type && (*type != MachineType::kExcavator || !(*bucket > 0))) {
+      in.error(common::pointer_append(here, "bucket_m3"),
+               *type != MachineType::kExcavator
+                   ? "bucket_m3 is an excavator's bucket volume; a dump truck has none"
+                   : "bucket_m3 must be a positive number of cubic metres");
+      sizes_ok = false;
     }
     std::map<std::string, std::string> records;
     const bool records_ok = read_role_records(in, o, here, records);
-    if (!id || !type || !model || !urdf || !pose || !place || !records_ok || !reach_ok) return;
-    site.machines.push_back({*id, *type, *model, *urdf, *pose, *place, std::move(records), reach});
+    if (!id || !type || !model || !urdf || !pose || !place || !records_ok || !sizes_ok) return;
+    site.machines.push_back(
+        {*id, *type, *model, *urdf, *pose, *place, std::move(records), reach, bucket});
     where.machines.push_back(here);
   });
 }

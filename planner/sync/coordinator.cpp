@@ -47,10 +47,11 @@ class Coordinator {
 
   void excavate_to_place(int times, const std::string& dest, const std::string& source) {
     if (!reachable("excavate", dig_place(source)) || !reachable("release", dest) ||
-        !has_soil(dig_place(source))) {
+        !has_soil(dig_place(source), times)) {
       return;
     }
-    soil_at_[dest] = true;
+    dug_[dig_place(source)] += times;
+    put_[dest] += times;
     for (int k = 0; k < times; ++k) {
       worked_elsewhere_ = true;
       add(excavator(), "excavate_and_release", {dig_place(source), dest}, until_loading_clear(),
@@ -62,9 +63,11 @@ class Coordinator {
   void load(const std::string& truck, int loads, const std::string& source = "") {
     const std::string loading = place_of_kind(PlaceKind::kLoadingSite);
     if (!ok() || !reachable("excavate", dig_place(source)) || !reachable("release", loading) ||
-        !has_soil(dig_place(source))) {
+        !has_soil(dig_place(source), loads)) {
       return;
     }
+    dug_[dig_place(source)] += loads;
+    bed_[truck] += loads;
     leaving_.clear();  // a load waits on its own truck's arrival, not on the last one leaving
     ensure_initial_pose();
     if (place_[truck] != loading) {
@@ -254,19 +257,18 @@ class Coordinator {
     return false;
   }
 
-  // Whether there is soil to dig at `place`: the ground of an excavation point, a pile
-  // of the site's terrain, or soil the plan put there before. A bucket dug elsewhere
-  // scrapes bare ground: on the twin it carries too little for sensing to see a truck
-  // loaded, and the truck waits for ever.
-  bool has_soil(const std::string& place) {
-    const site::Place* p = site_.find_place(place);
-    if (!ok() || p == nullptr) return false;
-    if (p->kind == PlaceKind::kExcavationPoint || soil_at_[place]) return true;
-    for (const site::Pile& pile : site_.terrain.piles) {
-      if (pile.place == place && pile.height_m > 0) return true;
-    }
-    fail("there is no soil to dig at " + place +
-         ": the site's terrain has no pile there, and no earlier step puts soil there");
+  // Whether there is soil for `buckets` more digs at `place`: the ground of an
+  // excavation point, the buckets of a pile of the site's terrain, or soil the plan put
+  // there before, less what it dug there. A bucket dug elsewhere scrapes bare ground: on
+  // the twin it carries too little for sensing to see a truck loaded, and the truck
+  // waits for ever. The verifier counts the same way (site::Site::pile_buckets).
+  bool has_soil(const std::string& place, int buckets) {
+    if (!ok() || site_.find_place(place) == nullptr) return false;
+    const std::optional<int> pile = site_.pile_buckets(place);
+    if (!pile || *pile + put_[place] - dug_[place] >= buckets) return true;
+    fail("there is no soil for " + std::to_string(buckets) + " more bucket" +
+         (buckets == 1 ? "" : "s") + " at " + place + ": " +
+         site_.why_dug_out(place, put_[place], dug_[place]));
     return false;
   }
 
@@ -408,7 +410,8 @@ class Coordinator {
   }
 
   void dump_soil(const std::string& truck) {
-    if (loaded_[truck]) soil_at_[place_[truck]] = true;
+    put_[place_[truck]] += bed_[truck];
+    bed_[truck] = 0;
     add(truck, "dump_soil", {}, std::nullopt, "Dump the soil here.");
     loaded_[truck] = false;
   }
@@ -497,7 +500,8 @@ class Coordinator {
   std::string excavator_;
   std::map<std::string, std::string> place_;
   std::map<std::string, bool> loaded_;
-  std::map<std::string, bool> soil_at_;  // places the plan has put soil on
+  std::map<std::string, int> put_, dug_;  // bucket loads the plan put on / dug at each place
+  std::map<std::string, int> bed_;        // bucket loads in each truck's bed
   std::string leaving_;  // a truck sent off the loading site the excavator has not waited for
   bool worked_elsewhere_ =
       false;  // the excavator did work away from the loading site since the last visit

@@ -34,6 +34,7 @@ AbstractSite::AbstractSite(const PlanModel& model, const site::Site& site, int m
     steps_of_[machine_index(model.steps[i].machine)].push_back(i);
   }
   for (const site::Place& p : site.places) place_names_.push_back(p.name);
+  for (const std::string& p : place_names_) pile_buckets_.push_back(site.pile_buckets(p));
   // Flags: every one a gate reads or a step writes, and every default flag.
   for (const site::DefaultFlag& d : site.default_flags) add_flag(d.name);
   for (const Effect& e : model.initial_writes) {
@@ -135,9 +136,19 @@ std::optional<common::FlagValue> AbstractSite::sensed(const State& s, std::size_
   const site::SensingRule& r = *d->rule;
   const int at = place_index(r.place);
   if (r.kind == site::SensingRuleKind::kPileVolume) {
-    const bool initially = std::get_if<bool>(&d->initial) && std::get<bool>(d->initial);
-    if (initially || at == kNowhere) return std::nullopt;
-    return common::FlagValue{s.soil[static_cast<std::size_t>(at)] > 0};
+    if (at == kNowhere) return std::nullopt;
+    const std::optional<double> m3 = pile_volume(s, at);
+    if (!m3) {
+      // No bucket stated: nothing to count a pile's volume by. A flag that starts true
+      // stays true; one that starts false turns true once soil is put there.
+      const bool initially = std::get_if<bool>(&d->initial) && std::get<bool>(d->initial);
+      if (initially) return std::nullopt;
+      return common::FlagValue{s.soil[static_cast<std::size_t>(at)] > 0};
+    }
+    // The twin's rule: on at the threshold, off only below threshold - hysteresis.
+    const bool* last = std::get_if<bool>(&s.flags[f]);
+    const bool on = last != nullptr && *last;
+    return common::FlagValue{*m3 >= r.threshold_m3 - (on ? r.hysteresis_m3 : 0)};
   }
   bool present = false, loaded = false, unknown = false;
   for (std::size_t m = 0; m < s.machines.size(); ++m) {
@@ -303,10 +314,8 @@ State AbstractSite::apply(const State& from, const Event& e, std::vector<Violati
         ms.dumps = std::min(max_loads_, ms.dumps + 1);
       }
       if (step.skill == ModelSkill::kExcavateAndRelease) {
-        if (const int source = place_index(step.place); source != kNowhere) {
-          int& dug = s.dug[static_cast<std::size_t>(source)];
-          dug = std::min(max_loads_, dug + 1);
-        }
+        if (const int source = place_index(step.place); source != kNowhere)
+          dig(s, m, source, step, found);
         release(s, m, step, found);
       }
       break;
@@ -383,6 +392,33 @@ void AbstractSite::release(State& s, std::size_t m, const ModelStep& step,
                                ", where the site takes no soil" + number});
   s.soil[static_cast<std::size_t>(at)] =
       std::min(max_loads_, s.soil[static_cast<std::size_t>(at)] + 1);
+}
+
+std::optional<int> AbstractSite::loads_left(const State& s, int p) const {
+  const std::size_t i = static_cast<std::size_t>(p);
+  if (!pile_buckets_[i]) return std::nullopt;
+  return *pile_buckets_[i] + s.soil[i] - s.dug[i];
+}
+
+std::optional<double> AbstractSite::pile_volume(const State& s, int p) const {
+  const double bucket = site_.bucket_m3();
+  if (bucket <= 0) return std::nullopt;
+  const std::size_t i = static_cast<std::size_t>(p);
+  return site_.pile_m3(place_names_[i]) + (s.soil[i] - s.dug[i]) * bucket;
+}
+
+void AbstractSite::dig(State& s, std::size_t m, int source, const ModelStep& step,
+                       std::vector<Violation>& found) const {
+  const std::size_t i = static_cast<std::size_t>(source);
+  if (const std::optional<int> left = loads_left(s, source); left && *left <= 0) {
+    std::string why = machine_ids_[m] + " digs at " + place_names_[i] + " (step " +
+                      std::to_string(step.number) + "), where no soil is left: ";
+    why += site_.why_dug_out(place_names_[i], s.soil[i], s.dug[i]);
+    found.push_back({true, why});
+  }
+  // Counted past max_loads_ where a pile holds more, so that running out is seen.
+  const int cap = std::max(max_loads_, loads_left(s, source).value_or(0) + s.dug[i] + 1);
+  s.dug[i] = std::min(cap, s.dug[i] + 1);
 }
 
 const site::Place* AbstractSite::target_place(const State& s, const std::string& name) const {

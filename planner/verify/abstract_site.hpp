@@ -13,8 +13,9 @@
 // machine goes on and the tree waits). A machine's command can fail while it runs: the
 // machine stops where it is and its tree, which has no failure handling the model
 // follows, ends; what the other trees then do to it is explored like anything else.
-// Work is checked too: soil goes only where the site takes it, and an excavator works
-// only on places within its reach of where it stands.
+// Work is checked too: soil goes only where the site takes it, an excavator works
+// only on places within its reach of where it stands, and a pile gives out: it holds
+// its volume in buckets, and a pile-volume flag reads what is left of it.
 
 #include <cstddef>
 #include <map>
@@ -145,12 +146,23 @@ class AbstractSite {
   /// The place a step names: a place, or the place a truck it names stands at.
   const site::Place* target_place(const State& s, const std::string& name) const;
   std::string gate_text(const State& s, const ModelStep& step) const;
+  /// Bucket loads left to dig at place `p`: its pile's (whole buckets of the largest
+  /// stated bucket) plus loads put there minus loads dug; nullopt where they are not
+  /// counted (the ground of an excavation point, or a pile when no bucket is stated).
+  std::optional<int> loads_left(const State& s, int p) const;
+  /// Soil at place `p` above its reference, m3 (its pile, plus loads put there minus
+  /// loads dug); nullopt when no bucket is stated.
+  std::optional<double> pile_volume(const State& s, int p) const;
+  /// A dig at `source`: counted, and an error when nothing is left there.
+  void dig(State& s, std::size_t m, int source, const ModelStep& step,
+           std::vector<Violation>& found) const;
 
   const PlanModel& model_;
   const site::Site& site_;
   int max_loads_;
   bool failures_;
   std::vector<std::string> machine_ids_, place_names_, flag_names_;
+  std::vector<std::optional<int>> pile_buckets_;  ///< per place: site::Site::pile_buckets
   std::vector<common::FlagValue> initial_flags_;
   std::vector<const site::DefaultFlag*> rules_;  ///< per flag: its sensing rule's flag, or null
   std::vector<std::vector<std::size_t>> steps_of_;

@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <regex>
 
+#include <numbers>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -311,6 +313,38 @@ TEST(SiteLoader, ReachAndWhereSoilGoesAreReadAndChecked) {
   EXPECT_THAT(at_pointer(bad, "/machines/1/reach_m")->message, HasSubstr("a dump truck has none"));
   EXPECT_THAT(at_pointer(bad, "/places/0/accepts_soil")->message,
               HasSubstr("expected true or false"));
+}
+
+TEST(SiteLoader, TheBucketCountsAPilesBuckets) {
+  json j = paper_site_json();
+  const SiteLoadResult ok = parse_json(j);
+  ASSERT_TRUE(ok.site);
+  const Site& s = *ok.site;
+  EXPECT_EQ(s.find_machine("excavator")->bucket_m3, 0.8);
+  EXPECT_EQ(s.bucket_m3(), 0.8);
+  // The mound is a cone 2 m high over 3 m: 6 pi = 18.85 m3, 23 whole buckets.
+  EXPECT_NEAR(s.pile_m3("mound"), 6 * std::numbers::pi, 1e-9);
+  EXPECT_EQ(s.pile_buckets("mound"), 23);
+  EXPECT_EQ(s.pile_buckets("temporary_site"), 0);                 // no pile
+  EXPECT_EQ(s.pile_buckets("excavation_point_2"), std::nullopt);  // the ground
+  EXPECT_EQ(s.why_dug_out("mound", 2, 25),
+            "its pile of 18.8 m3 holds 23 buckets of 0.8 m3, earlier steps put 2 there, and 25 "
+            "have been dug");
+  EXPECT_EQ(s.why_dug_out("temporary_site", 0, 0),
+            "the site's terrain has no pile there and no earlier step puts soil there, and 0 "
+            "have been dug");
+  Site unstated = s;
+  for (Machine& m : unstated.machines) m.bucket_m3.reset();
+  EXPECT_EQ(unstated.pile_buckets("mound"), std::nullopt);  // nothing to count it by
+  EXPECT_EQ(unstated.pile_buckets("temporary_site"), 0);
+
+  j["machines"][0]["bucket_m3"] = -1;
+  j["machines"][1]["bucket_m3"] = 6;
+  const SiteLoadResult bad = parse_json(j);
+  EXPECT_FALSE(bad.site);
+  EXPECT_THAT(at_pointer(bad, "/machines/0/bucket_m3")->message, HasSubstr("positive"));
+  EXPECT_THAT(at_pointer(bad, "/machines/1/bucket_m3")->message,
+              HasSubstr("a dump truck has none"));
 }
 
 TEST(SiteLoader, ARuleReadsOneSensorOrAListOfThem) {

@@ -41,5 +41,23 @@ TEST(SiteReach, EveryStatedReachIsReachedAtEachDigRecordsHeightAndAngle) {
   EXPECT_GE(checked, 6);
 }
 
+// The bucket a site states (what the verifier and the planner count a pile's buckets
+// by) is the twin's machine's heaped bucket.
+TEST(SiteReach, EveryStatedBucketIsTheMachinesBucket) {
+  int checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator("assets/sites")) {
+    if (entry.path().extension() != ".json") continue;
+    const site::SiteLoadResult loaded = site::load_site_file(entry.path().string());
+    ASSERT_TRUE(loaded.site) << entry.path();
+    for (const site::Machine& m : loaded.site->machines) {
+      if (!m.bucket_m3) continue;
+      EXPECT_DOUBLE_EQ(*m.bucket_m3, load_excavator(m.urdf).bucket_capacity_m3)
+          << entry.path() << ": " << m.id;
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 3);
+}
+
 }  // namespace
 }  // namespace tandem::twin

@@ -117,12 +117,32 @@ TEST(Coordinator, NoDigWhereThereIsNoSoil) {
   const CoordinatedPlan bare =
       coordinate({{{Kind::kLoad, "dump_truck", "", 1, "temporary_site"}}}, site);
   EXPECT_FALSE(bare.sequence);
-  EXPECT_THAT(bare.error, HasSubstr("no soil to dig at temporary_site"));
+  EXPECT_THAT(bare.error, HasSubstr("no soil for 1 more bucket at temporary_site"));
   const CoordinatedPlan stocked =
       coordinate({{{Kind::kExcavateTo, "", "temporary_site", 1, ""},
                    {Kind::kLoad, "dump_truck", "", 1, "temporary_site"}}},
                  site);
   EXPECT_TRUE(stocked.sequence) << stocked.error;
+  // One bucket put there is one bucket to dig.
+  const CoordinatedPlan twice = coordinate({{{Kind::kExcavateTo, "", "temporary_site", 1, ""},
+                                             {Kind::kLoad, "dump_truck", "", 2, "temporary_site"}}},
+                                           site);
+  EXPECT_FALSE(twice.sequence);
+  EXPECT_THAT(twice.error, HasSubstr("no soil for 2 more buckets at temporary_site"));
+}
+
+// A pile holds its volume in buckets (the mound: 18.85 m3, 23 of 0.8 m3), counted over
+// the whole plan, and soil dumped on it can be dug again.
+TEST(Coordinator, APileGivesOut) {
+  const site::Site& site = load("assets/sites/paper_site.json");
+  EXPECT_TRUE(coordinate({{{Kind::kExcavateTo, "", "temporary_site", 23, ""}}}, site).sequence);
+  const CoordinatedPlan more = coordinate(
+      {{{Kind::kExcavateTo, "", "temporary_site", 20, ""}, {Kind::kLoad, "dump_truck", "", 4, ""}}},
+      site);
+  EXPECT_FALSE(more.sequence);
+  EXPECT_EQ(more.error,
+            "there is no soil for 4 more buckets at mound: its pile of 18.8 m3 holds 23 buckets "
+            "of 0.8 m3, and 20 have been dug");
 }
 
 TEST(Coordinator, SoilReleasedAtAPlaceNeedsNoTruckAndNoFlag) {

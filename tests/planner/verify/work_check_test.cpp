@@ -139,6 +139,75 @@ TEST(WorkCheck, OtherWorkThanExpectedIsAnError) {
                   "load); 1 load to loading_site (expected 0 loads)")));
 }
 
+std::string digs_to_temporary_site(int n) {
+  std::string text;
+  for (int i = 1; i <= n; ++i)
+    text += std::to_string(i) + ". excavate_and_release(excavator, mound, temporary_site)\n";
+  return text;
+}
+
+TEST(WorkCheck, APileGivesOutAtItsVolumeInBuckets) {
+  // The paper's mound: a cone 2.0 m high over a radius of 3.0 m, pi 3^2 2 / 3 = 18.85 m3,
+  // holds 23 whole buckets of 0.8 m3.
+  const VerifyReport all = verify_text(digs_to_temporary_site(23));
+  EXPECT_TRUE(all.ok()) << ::testing::PrintToString(messages(all, Finding::Kind::kWork));
+  const VerifyReport more = verify_text(digs_to_temporary_site(24));
+  EXPECT_FALSE(more.ok());
+  EXPECT_THAT(messages(more, Finding::Kind::kWork),
+              ::testing::ElementsAre("excavator digs at mound (step 24), where no soil is left: "
+                                     "its pile of 18.8 m3 holds 23 buckets of 0.8 m3, and 23 "
+                                     "have been dug"));
+}
+
+TEST(WorkCheck, SoilPutOnAPileCanBeDugAgain) {
+  std::string text = digs_to_temporary_site(23);
+  text += "24. excavate_and_release(excavator, temporary_site, mound)\n";
+  text += "25. excavate_and_release(excavator, mound, temporary_site)\n";
+  const VerifyReport r = verify_text(text);
+  EXPECT_TRUE(r.ok()) << ::testing::PrintToString(messages(r, Finding::Kind::kWork));
+}
+
+TEST(WorkCheck, DiggingBareGroundIsAnError) {
+  // The temporary site has no pile: a bucket dug there scrapes the ground, until a step
+  // puts soil there.
+  const VerifyReport bare =
+      verify_text("1. excavate_and_release(excavator, temporary_site, mound)\n");
+  EXPECT_THAT(messages(bare, Finding::Kind::kWork),
+              ::testing::ElementsAre(
+                  "excavator digs at temporary_site (step 1), where no soil is left: the site's "
+                  "terrain has no pile there and no earlier step puts soil there, and 0 have been "
+                  "dug"));
+  const VerifyReport put = verify_text(
+      "1. excavate_and_release(excavator, mound, temporary_site)\n"
+      "2. excavate_and_release(excavator, temporary_site, mound)\n");
+  EXPECT_TRUE(put.ok()) << ::testing::PrintToString(messages(put, Finding::Kind::kWork));
+}
+
+TEST(WorkCheck, AnExcavationPointsGroundDoesNotRunOut) {
+  std::string text = "1. move(excavator, excavation_point_2)\n";
+  for (int i = 2; i <= 30; ++i)
+    text += std::to_string(i) +
+            ". excavate_and_release(excavator, excavation_point_2, temporary_site)\n";
+  const VerifyReport r = verify_text(text);
+  EXPECT_TRUE(r.ok()) << ::testing::PrintToString(messages(r, Finding::Kind::kWork));
+}
+
+TEST(WorkCheck, APileFlagTurnsFalseWhenThePileIsDugOut) {
+  // The excavator waits for the mound flag before each dig: the 23rd bucket leaves
+  // 18.85 - 23 x 0.8 = 0.45 m3, under the flag's 0.8 - 0.1 m3, so a 24th waits for ever.
+  std::string text;
+  for (int i = 1; i <= 24; ++i)
+    text += std::to_string(i) +
+            ". excavate_and_release(excavator, mound, temporary_site) depends_on "
+            "SENSING_CHECK_MOUND_FLG==true\n";
+  const VerifyReport r = verify_text(text);
+  EXPECT_FALSE(r.ok());
+  bool waits = false;
+  for (const Finding& f : r.findings)
+    waits = waits || (f.error && f.message.find("SENSING_CHECK_MOUND_FLG") != std::string::npos);
+  EXPECT_TRUE(waits) << ::testing::PrintToString(messages(r, Finding::Kind::kDeadlock));
+}
+
 TEST(WorkCheck, DifferencesNameEachCount) {
   WorkSummary expected, actual;
   expected.cap = actual.cap = 6;
