@@ -9,6 +9,7 @@
 
 #include "apps/commands.hpp"
 #include "apps/diagnostics_output.hpp"
+#include "executor/flag_writers.hpp"
 #include "executor/global_blackboard.hpp"
 #include "executor/services.hpp"
 #include "executor/trace.hpp"
@@ -66,7 +67,11 @@ int run_bt(const BtRunOptions& o) {
   executor::Tree& tree = *loaded.tree;
 
   hal::ManualClock clock;
-  executor::MemoryGlobalBlackboard flags(&*site.site);
+  // The tree's writer may write what the tree writes (the operator: what the site lets it).
+  std::map<std::string, executor::TreeFlagWrites> writes;
+  if (o.writer != "operator") writes[o.writer] = executor::flag_writes(tree, o.writer);
+  const std::unique_ptr<site::Site> permissions = executor::with_tree_writers(*site.site, writes);
+  executor::MemoryGlobalBlackboard flags(permissions.get());
   executor::AutoConfirmGate auto_gate;
   executor::TerminalGate terminal_gate(std::cin, std::cerr);
   executor::ExecutorServices services;

@@ -6,6 +6,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "executor/flag_writers.hpp"
 #include "executor/global_blackboard.hpp"
 #include "executor/multi_tree_runner.hpp"
 #include "executor/services.hpp"
@@ -73,7 +74,24 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
     if (world.load_bed(truck, m3) > 1e-9)
       throw std::runtime_error(truck + ": " + std::to_string(m3) + " m3 do not fit in its bed");
   }
-  executor::MemoryGlobalBlackboard flags(&site);
+  // The trees first: each machine may write what its own tree writes.
+  std::vector<std::pair<std::string, std::unique_ptr<executor::Tree>>> loaded_trees;
+  std::map<std::string, executor::TreeFlagWrites> writes;
+  for (const TreeSource& t : trees) {
+    const std::string machine = machine_of_tree(t, site);
+    if (machine.empty())
+      throw std::runtime_error(t.file + ": cannot tell which machine this tree drives");
+    executor::TreeLoadResult loaded = executor::load_tree_xml(t.xml, t.file);
+    if (!loaded.tree) {
+      std::string why;
+      for (const auto& d : loaded.diagnostics) why += "\n  " + d.format();
+      throw std::runtime_error(t.file + ": the tree does not load:" + why);
+    }
+    writes[machine] = executor::flag_writes(*loaded.tree, machine);
+    loaded_trees.emplace_back(machine, std::move(loaded.tree));
+  }
+  const std::unique_ptr<site::Site> permissions = executor::with_tree_writers(site, writes);
+  executor::MemoryGlobalBlackboard flags(permissions.get());
   SensingLoop sensing(site, world, flags, o.seed + 1, o.sensing_timing);
   SafetyMonitor monitor(site, world);
   // Checked at 10 Hz: a truck drives a few centimetres between checks.
@@ -93,24 +111,14 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
   result.soil_total_start = world.soil().total();
 
   executor::MultiTreeRunner runner(world.clock(), o.tick_hz);
-  for (const TreeSource& t : trees) {
-    const std::string machine = machine_of_tree(t, site);
-    if (machine.empty())
-      throw std::runtime_error(t.file + ": cannot tell which machine this tree drives");
-    executor::TreeLoadResult loaded = executor::load_tree_xml(t.xml, t.file);
-    if (!loaded.tree) {
-      std::string why;
-      for (const auto& d : loaded.diagnostics) why += "\n  " + d.format();
-      throw std::runtime_error(t.file + ": the tree does not load:" + why);
-    }
+  for (auto& [machine, tree] : loaded_trees) {
     executor::ExecutorServices s;
     s.flags = &flags;
     s.site = &site;
     s.gate = &gate;
     s.machines = by_model;
     const auto phase = o.tick_phase_s.find(machine);
-    runner.add(machine, std::move(loaded.tree), s,
-               phase == o.tick_phase_s.end() ? 0.0 : phase->second);
+    runner.add(machine, std::move(tree), s, phase == o.tick_phase_s.end() ? 0.0 : phase->second);
   }
 
   double last_change = 0;

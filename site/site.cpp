@@ -202,11 +202,7 @@ std::vector<const Machine*> Site::machines_of_type(MachineType type) const {
 
 std::optional<std::string> Site::write_refusal(std::string_view writer, std::string_view flag,
                                                const common::FlagValue& value) const {
-  if (const DefaultFlag* d = find_default_flag(flag)) {
-    if (d->owner == writer) return std::nullopt;
-    return std::string(flag) + " is a default flag owned by '" + d->owner + "'; '" +
-           std::string(writer) + "' may not write it";
-  }
+  if (find_default_flag(flag) != nullptr) return default_flag_refusal(writer, flag);
   bool name_matched = false;
   for (const WriteRule& rule : write_rules) {
     if (rule.writer != writer) continue;
@@ -231,6 +227,14 @@ std::optional<std::string> Site::write_refusal(std::string_view writer, std::str
            common::to_string(value) + hint;
   }
   return "no write rule lets '" + std::string(writer) + "' write " + std::string(flag) + hint;
+}
+
+std::optional<std::string> Site::default_flag_refusal(std::string_view writer,
+                                                      std::string_view flag) const {
+  const DefaultFlag* d = find_default_flag(flag);
+  if (d == nullptr || d->owner == writer) return std::nullopt;
+  return std::string(flag) + " is a default flag owned by '" + d->owner + "'; '" +
+         std::string(writer) + "' may not write it";
 }
 
 bool glob_match(std::string_view pattern, std::string_view text) {

@@ -300,6 +300,11 @@ class Site {
   [[nodiscard]] std::optional<std::string> write_refusal(std::string_view writer,
                                                          std::string_view flag,
                                                          const common::FlagValue& value) const;
+  /// Why `writer` may not write `flag` because it is a default flag of another owner;
+  /// nullopt for the owner and for every other flag. What a plan is held to: its own
+  /// flags belong to the machines whose steps write them, whatever their names.
+  [[nodiscard]] std::optional<std::string> default_flag_refusal(std::string_view writer,
+                                                                std::string_view flag) const;
 };
 
 /// Whether `p` lies inside `polygon` (even-odd rule; points on an edge may go either way).

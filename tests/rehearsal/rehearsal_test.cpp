@@ -84,6 +84,47 @@ TEST(Rehearsal, ABrokenPlanFailsForItsReason) {
   EXPECT_NE(r.outcome.find("dump_truck waits at"), std::string::npos) << r.outcome;
 }
 
+void rename_flags(planner::FlagExpr& e, const std::map<std::string, std::string>& names) {
+  if (auto it = names.find(e.flag); it != names.end()) e.flag = it->second;
+  for (planner::FlagExpr& o : e.operands) rename_flags(o, names);
+}
+
+// A plan names its flags as it likes: each machine's tree may write what it writes,
+// though no write rule of the site names the flag (the site's rules would let a truck
+// write F1_FLG only false).
+TEST(Rehearsal, FlagsNamedAsThePlanLikesAreWrittenByTheirOwnTrees) {
+  const planner::OfflinePlan plan = planner::plan_offline(
+      "Excavate the soil once and transport it to the dumping site using a dump truck.",
+      paper_site());
+  ASSERT_TRUE(plan.sequence);
+  planner::ActionSequence seq = planner::check_plan(*plan.sequence, paper_site()).explicit_sequence;
+  std::map<std::string, std::string> names;
+  for (planner::Step& s : seq.steps) {
+    for (auto* effects : {&s.on_start, &s.on_done}) {
+      for (planner::Effect& e : *effects) {
+        if (paper_site().find_default_flag(e.flag) != nullptr) continue;
+        names.emplace(e.flag, "F" + std::to_string(names.size() + 1) + "_FLG");
+        e.flag = names.at(e.flag);
+      }
+    }
+  }
+  for (planner::Step& s : seq.steps) {
+    if (s.depends_on) rename_flags(*s.depends_on, names);
+  }
+  ASSERT_GE(names.size(), 2u);
+  const planner::CompileResult trees = planner::compile_trees(seq, paper_site());
+  std::vector<TreeSource> sources;
+  for (const planner::CompiledTree& t : trees.trees) sources.push_back({t.machine + ".xml", t.xml});
+  const RehearsalResult r = rehearse(paper_site(), sources);
+  EXPECT_TRUE(r.success) << r.outcome;
+  int written = 0;
+  for (const FlagChange& c : r.flags) {
+    EXPECT_TRUE(c.accepted) << c.flag << "=" << c.value << " by " << c.writer;
+    written += c.flag.starts_with("F") && c.accepted;
+  }
+  EXPECT_GE(written, 2);
+}
+
 // Trees that all return SUCCESS over a broken synchronization rule are not a success
 // (sensed_arrival_plan.hpp).
 TEST(Rehearsal, TreesThatSucceedOverAViolationAreAFailure) {

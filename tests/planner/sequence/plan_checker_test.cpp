@@ -161,14 +161,21 @@ TEST(PlanChecker, InterpretableFlagThatNoStepMakesTrue) {
               HasSubstr("reads as 'dump_truck is at dumping_site', but no step makes that true"));
 }
 
-TEST(PlanChecker, WritesTheSiteDoesNotPermit) {
-  EXPECT_THAT(errors_of("1. move(dump_truck, loading_site) on_done "
-                        "EXCAVATOR_INITIAL_POSE_FLG=true\n"),
-              HasSubstr("1:43: error: step 1 may not set EXCAVATOR_INITIAL_POSE_FLG: 'dump_truck' "
-                        "may write EXCAVATOR_INITIAL_POSE_FLG but not the value true"));
+// A plan's own flags belong to the machines whose steps write them, whatever their
+// names; only default (sensing) flags are the site's to give.
+TEST(PlanChecker, OnlyDefaultFlagsAreProtected) {
   EXPECT_THAT(errors_of("1. excavate_and_release(excavator, mound, dump_truck) on_done "
                         "SENSING_LOADED_FLG=true\n"),
-              HasSubstr("SENSING_LOADED_FLG is a default flag owned by 'sensing'"));
+              HasSubstr("1:63: error: step 1 may not set SENSING_LOADED_FLG: SENSING_LOADED_FLG is "
+                        "a default flag owned by 'sensing'; 'excavator' may not write it"));
+  EXPECT_EQ(
+      errors_of("1. move(dump_truck, loading_site) on_done EXCAVATOR_INITIAL_POSE_FLG=true\n"), "");
+  EXPECT_EQ(errors_of("1. move(dump_truck_1, loading_site) on_done "
+                      "DUMPTRUCK1_AT_LOADING_SITE_FLG=true\n"
+                      "2. excavate_and_release(excavator, mound, dump_truck_1) depends_on "
+                      "DUMPTRUCK1_AT_LOADING_SITE_FLG==true\n",
+                      two_trucks()),
+            "");
 }
 
 TEST(PlanChecker, StepNumbersMustBeConsecutive) {
@@ -214,13 +221,18 @@ TEST(PlanChecker, TwoTruckFlagsResolveByIndex) {
               HasSubstr("on_start DUMPTRUCK_1_AT_LOADING_SITE_FLG=false"));
 }
 
-TEST(PlanChecker, AFlagNamedForAnotherMachineIsRefusedWhereInferred) {
-  EXPECT_THAT(errors_of("1. excavate_and_release(excavator, mound, dump_truck_1)\n"
-                        "2. move(dump_truck_1, dumping_site) depends_on TRUCK_1_LOADED_FLG==true\n",
-                        two_trucks()),
-              HasSubstr("step 1 may not set TRUCK_1_LOADED_FLG: 'excavator' may write "
-                        "TRUCK_1_LOADED_FLG but not the value true (its own flags: EXCAVATOR_*, "
-                        "ZX200_*)"));
+// The flag reads as "dump_truck_1 is loaded": the excavator's load makes it true, so
+// the excavator's step sets it, though its name is the truck's.
+TEST(PlanChecker, AFlagNamedForAnotherMachineIsSetByTheStepThatMakesItTrue) {
+  const PlanCheck c = check(
+      "1. excavate_and_release(excavator, mound, dump_truck_1)\n"
+      "2. move(dump_truck_1, dumping_site) depends_on TRUCK_1_LOADED_FLG==true\n",
+      two_trucks());
+  EXPECT_TRUE(formatted(c, common::Severity::kError).empty())
+      << ::testing::PrintToString(formatted(c, common::Severity::kError));
+  ASSERT_EQ(c.inferred.size(), 1u);
+  EXPECT_EQ(c.inferred[0].step_index, 0u);
+  EXPECT_EQ(c.inferred[0].effect.flag, "TRUCK_1_LOADED_FLG");
 }
 
 TEST(PlanChecker, AmbiguousTruckIsNotGuessed) {
