@@ -93,6 +93,7 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
   const std::unique_ptr<site::Site> permissions = executor::with_tree_writers(site, writes);
   executor::MemoryGlobalBlackboard flags(permissions.get());
   SensingLoop sensing(site, world, flags, o.seed + 1, o.sensing_timing);
+  sensing.set_full_scans(o.full_scans);
   SafetyMonitor monitor(site, world);
   // Checked at 10 Hz: a truck drives a few centimetres between checks.
   const int monitor_every = std::max(1, static_cast<int>(std::lround(0.1 / twin_options.step_s)));

@@ -29,6 +29,9 @@ struct RehearsalOptions {
   std::map<std::string, RuleTiming> sensing_timing;  ///< per sensing flag
   std::map<std::string, double> tick_phase_s;        ///< per machine, in [0, 1 / tick_hz)
   std::map<std::string, double> speed_scale;         ///< per machine, about 1
+  /// Scans cast every ray rather than only those over what the rules read (slower; the
+  /// readings are the same, which a test checks).
+  bool full_scans = false;
 };
 
 struct TreeSource {

@@ -44,6 +44,12 @@ SensingLoop::SensingLoop(const site::Site& site, twin::World& world,
       throw std::invalid_argument(site.source + ": " + f.name +
                                   " needs a LiDAR, and the site has none (\"sensors\")");
     }
+    const site::Place* place = site.find_place(f.rule->place);
+    if (place == nullptr)
+      throw std::invalid_argument(f.name + ": the rule's place '" + f.rule->place +
+                                  "' is not on the site");
+    const sensing::Box2 b = sensing::reading_bounds(*f.rule, *place);
+    for (const site::LidarSpec* l : lidars) regions_[l].push_back({b.x0, b.y0, b.x1, b.y1});
     const auto t = timing.find(f.name);
     rules_.push_back({f.name, lidars, 1.0 / f.rule->rate_hz,
                       t == timing.end() ? f.rule->latency_s : t->second.latency_s,
@@ -64,7 +70,10 @@ void SensingLoop::update() {
       auto it = scans.find(lidar);
       if (it == scans.end()) {
         if (!caster) caster.emplace(world_.scene_view());
-        it = scans.emplace(lidar, twin::scan(world_, *caster, *lidar, rng_)).first;
+        it = scans
+                 .emplace(lidar, twin::scan(world_, *caster, *lidar, rng_,
+                                            full_scans_ ? nullptr : &regions_.at(lidar)))
+                 .first;
         ++scans_;
       }
       add_scan(cloud, it->second);

@@ -55,6 +55,10 @@ class SensingLoop {
   };
   [[nodiscard]] const std::vector<Entry>& log() const { return log_; }
 
+  /// Scans cast every ray, instead of only those over what the rules read (for checking
+  /// that the regions change no reading).
+  void set_full_scans(bool full) { full_scans_ = full; }
+
  private:
   struct Rule {
     std::string flag;
@@ -76,6 +80,9 @@ class SensingLoop {
   std::deque<Pending> pending_;
   std::vector<Entry> log_;
   std::size_t scans_ = 0;
+  /// Per LiDAR, the union of what the rules reading it read (sensing::reading_bounds).
+  std::map<const site::LidarSpec*, std::vector<twin::ScanRegion>> regions_;
+  bool full_scans_ = false;
 };
 
 }  // namespace tandem::rehearsal

@@ -15,7 +15,7 @@ Box2 zone_bounds(const std::vector<site::Point2>& zone, double margin) {
 
 std::vector<Cluster> clusters_near(const Cloud& cloud, const std::vector<site::Point2>& zone,
                                    double min_z, double max_z, double cell) {
-  const Box2 b = zone_bounds(zone, 4.0);
+  const Box2 b = zone_bounds(zone, kClusterMargin_m);
   const int nx = static_cast<int>(std::ceil((b.x1 - b.x0) / cell)),
             ny = static_cast<int>(std::ceil((b.y1 - b.y0) / cell));
   const auto at = [nx](int i, int j) {

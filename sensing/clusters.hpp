@@ -16,6 +16,10 @@ struct Box2 {
   double x0, y0, x1, y1;
 };
 
+/// How far beyond a zone's bounds clusters_near() gathers points: a machine standing
+/// half in the zone is seen whole.
+inline constexpr double kClusterMargin_m = 4.0;
+
 /// The bounds of `zone`, grown by `margin` on every side.
 [[nodiscard]] Box2 zone_bounds(const std::vector<site::Point2>& zone, double margin);
 

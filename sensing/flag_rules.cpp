@@ -1,5 +1,7 @@
 #include "sensing/flag_rules.hpp"
 
+#include <cmath>
+
 #include <cstdio>
 
 #include "sensing/volume.hpp"
@@ -60,6 +62,13 @@ std::optional<FlagReading> FlagEvaluator::evaluate_flag(const std::string& flag,
   if (r.updated) last_[f->name] = r.value;
   r.value = last_[f->name];
   return r;
+}
+
+Box2 reading_bounds(const site::SensingRule& rule, const site::Place& place) {
+  double margin = 0.5;
+  if (rule.kind != site::SensingRuleKind::kPileVolume) margin += kClusterMargin_m;
+  if (rule.container) margin += std::hypot(rule.container->length_m, rule.container->width_m);
+  return zone_bounds(place.zone, margin);
 }
 
 FlagReading FlagEvaluator::evaluate_rule(const site::DefaultFlag& flag, const Cloud& cloud,

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sensing/cloud.hpp"
+#include "sensing/clusters.hpp"
 #include "site/site.hpp"
 
 namespace tandem::sensing {
@@ -22,6 +23,12 @@ struct FlagReading {
   std::size_t points = 0;    ///< points of the machine found, for object_in_zone
   std::string detail;        ///< what was seen, or why nothing could be
 };
+
+/// The box of the ground plane outside which no point changes what `rule` reads (at any
+/// height): its zone, grown by the cluster margin and, for a bed, by the bed's diagonal
+/// (a truck half in the zone is measured whole), with half a metre for range noise. A
+/// scan may leave out what lies outside (twin::ScanRegion).
+[[nodiscard]] Box2 reading_bounds(const site::SensingRule& rule, const site::Place& place);
 
 class FlagEvaluator {
  public:

@@ -1,6 +1,8 @@
 #include "twin/lidar.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace tandem::twin {
 namespace {
@@ -37,8 +39,36 @@ Frame sensor_frame(const World& world, const site::LidarSpec& s) {
   return f;
 }
 
+namespace {
+
+// How far along `d` from `o` the ray runs over any of `regions` (in the ground plane),
+// within `range`; 0 when it crosses none.
+double extent_over(const std::vector<ScanRegion>& regions, const Vec3& o, const Vec3& d,
+                   double range) {
+  double far = 0;
+  for (const ScanRegion& r : regions) {
+    double t0 = 0, t1 = range;
+    bool crosses = true;
+    for (const auto& [p, v, lo, hi] :
+         {std::tuple{o.x, d.x, r.x0, r.x1}, std::tuple{o.y, d.y, r.y0, r.y1}}) {
+      if (std::abs(v) < 1e-12) {
+        crosses = crosses && p >= lo && p <= hi;
+        continue;
+      }
+      double a = (lo - p) / v, b = (hi - p) / v;
+      if (a > b) std::swap(a, b);
+      t0 = std::max(t0, a);
+      t1 = std::min(t1, b);
+    }
+    if (crosses && t0 <= t1) far = std::max(far, t1);
+  }
+  return far;
+}
+
+}  // namespace
+
 Scan scan(const World& world, const RayCaster& caster, const site::LidarSpec& s,
-          std::mt19937_64& rng) {
+          std::mt19937_64& rng, const std::vector<ScanRegion>* regions) {
   const Frame f = sensor_frame(world, s);
   Scan out;
   out.time = world.time();
@@ -63,16 +93,25 @@ Scan scan(const World& world, const RayCaster& caster, const site::LidarSpec& s,
       const Vec3 d{f.axis[0].x * l.x + f.axis[1].x * l.y + f.axis[2].x * l.z,
                    f.axis[0].y * l.x + f.axis[1].y * l.y + f.axis[2].y * l.z,
                    f.axis[0].z * l.x + f.axis[1].z * l.y + f.axis[2].z * l.z};
-      const std::optional<double> t = caster.cast(f.origin, d, s.range_m);
+      // Past the last region along it, a ray can only return a point outside them all.
+      const double range = regions ? extent_over(*regions, f.origin, d, s.range_m) : s.range_m;
+      if (range <= 0) ++out.skipped;
+      const std::optional<double> t =
+          range > 0 ? caster.cast(f.origin, d, range) : std::optional<double>{};
       // Draw both numbers for every ray, so a change in one ray's fate does not shift
       // the noise of all the rays after it.
       const double n = s.noise_m > 0 ? noise(rng) : 0.0;
       const double u = uniform(rng);
       if (!t || u < s.dropout) continue;
       const double r = *t + n;
-      out.points.push_back({static_cast<float>(f.origin.x + d.x * r),
-                            static_cast<float>(f.origin.y + d.y * r),
-                            static_cast<float>(f.origin.z + d.z * r)});
+      const ScanPoint p{static_cast<float>(f.origin.x + d.x * r),
+                        static_cast<float>(f.origin.y + d.y * r),
+                        static_cast<float>(f.origin.z + d.z * r)};
+      if (regions && !std::any_of(regions->begin(), regions->end(), [&](const ScanRegion& g) {
+            return p.x >= g.x0 && p.x <= g.x1 && p.y >= g.y0 && p.y <= g.y1;
+          }))
+        continue;  // it hit something before it reached a region
+      out.points.push_back(p);
     }
   }
   return out;

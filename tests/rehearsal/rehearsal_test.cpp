@@ -84,6 +84,31 @@ TEST(Rehearsal, ABrokenPlanFailsForItsReason) {
   EXPECT_NE(r.outcome.find("dump_truck waits at"), std::string::npos) << r.outcome;
 }
 
+// Scans cast only the rays over what the rules read: every reading, to the last digit
+// of its volume, is what scans of every ray give.
+TEST(Rehearsal, ScansOfWhatTheRulesReadChangeNoReading) {
+  const std::vector<TreeSource> authors = {
+      read("tests/fixtures/ros2-tms/0818_155923_ZX200_BT_formed.xml"),
+      read("tests/fixtures/ros2-tms/0818_155923_MST110CR_BT_formed.xml")};
+  RehearsalOptions full;
+  full.full_scans = true;
+  const RehearsalResult a = rehearse(paper_site(), authors),
+                        b = rehearse(paper_site(), authors, full);
+  EXPECT_TRUE(a.success) << a.outcome;
+  ASSERT_EQ(a.readings.size(), b.readings.size());
+  ASSERT_GT(a.readings.size(), 100u);
+  for (std::size_t i = 0; i < a.readings.size(); ++i) {
+    const SensingReading &x = a.readings[i], &y = b.readings[i];
+    EXPECT_EQ(x.time, y.time);
+    EXPECT_EQ(x.flag, y.flag);
+    EXPECT_EQ(x.value, y.value);
+    EXPECT_EQ(x.updated, y.updated);
+    EXPECT_EQ(x.m3, y.m3) << x.flag << " at " << x.time;
+    EXPECT_EQ(x.detail, y.detail);
+  }
+  EXPECT_EQ(a.sim_time_s, b.sim_time_s);
+}
+
 void rename_flags(planner::FlagExpr& e, const std::map<std::string, std::string>& names) {
   if (auto it = names.find(e.flag); it != names.end()) e.flag = it->second;
   for (planner::FlagExpr& o : e.operands) rename_flags(o, names);
