@@ -160,6 +160,20 @@ std::vector<Clause> in_work_order(std::vector<Clause> clauses) {
     }
   }
   for (Clause& h : held) out.push_back(std::move(h));
+  // "before that, Y": Y, to the end of its sentence, goes before what "that" is.
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const int that = out[k].earlier_than;
+    if (that < 0) continue;
+    out[k].earlier_than = -1;
+    std::size_t end = k;
+    while (end < out.size() && out[end].sentence == out[k].sentence) ++end;
+    std::size_t at = 0;
+    while (at < k && out[at].sentence != that) ++at;
+    if (at == k) continue;  // nothing said before it: the order written
+    std::rotate(out.begin() + static_cast<std::ptrdiff_t>(at),
+                out.begin() + static_cast<std::ptrdiff_t>(k),
+                out.begin() + static_cast<std::ptrdiff_t>(end));
+  }
   return out;
 }
 

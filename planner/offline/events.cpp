@@ -51,7 +51,8 @@ class EventBuilder {
         if (!out_.events.empty() && k > 0) {
           Event& last = out_.events.back();
           const bool counts_mean_nothing = last.kind != Kind::kDig && last.kind != Kind::kPut &&
-                                           last.kind != Kind::kCarry && last.kind != Kind::kForbid;
+                                           last.kind != Kind::kCarry && last.kind != Kind::kDump &&
+                                           last.kind != Kind::kForbid;
           if (counts_mean_nothing && std::any_of(c.counts.begin(), c.counts.end(),
                                                  [](const Count& n) { return n.n != 1; })) {
             fail("'" + c.text + "': a count for '" + last.text +
@@ -224,7 +225,9 @@ class EventBuilder {
           break;
         case Unit::kTimes:
         case Unit::kNone:
-          if (kind == Kind::kCarry) {
+          if (kind == Kind::kDump && n.unit == Unit::kTimes) {
+            e.trips = n.n;  // "empty it at the dumping site twice": two dumps, two trips
+          } else if (kind == Kind::kCarry) {
             if (n.unit == Unit::kNone && !e.trips) {
               e.loads = n.n;  // "carry one", "bring two": buckets
               e.loads_each = n.each;
@@ -422,6 +425,7 @@ class EventBuilder {
         level(c, ids);
         return;
       case Action::kGather: {
+        if (!counts_nothing(c, "gather")) return;
         Event e;
         e.kind = Kind::kGather;
         e.dest = place(c, {Prep::kAt, Prep::kNone, Prep::kFrom}, {});
@@ -688,6 +692,7 @@ class EventBuilder {
       return;
     }
     e.machines = machines;
+    apply_counts(e, c.counts, Kind::kCarry);  // "drive it there in two trips": a haul's
     emit(e);
   }
 
@@ -705,10 +710,24 @@ class EventBuilder {
       }
     }
     purpose_dump_ = false;
+    apply_counts(e, c.counts, Kind::kDump);
     emit(e);
   }
 
+  // Work no count changes (leveling a place, gathering, staying): a count other than
+  // "once" says something the plan would not do, so it is refused rather than dropped.
+  bool counts_nothing(const Clause& c, const char* what) {
+    for (const Count& n : c.counts) {
+      if (n.n == 1 && !n.more) continue;
+      fail("'" + c.text + "': '" + n.words + "' for " + what +
+           " says nothing tandem can plan; it " + what + "s once");
+      return false;
+    }
+    return true;
+  }
+
   void level(const Clause& c, const std::vector<std::string>& ids) {
+    if (!counts_nothing(c, "level")) return;
     Event e;
     e.kind = Kind::kLevel;
     e.text = c.text;
@@ -736,6 +755,7 @@ class EventBuilder {
       for (const std::string& m : ids) stay(c, {m});  // "stay in their depots"
       return;
     }
+    if (!counts_nothing(c, "stay")) return;
     Event e;
     e.kind = Kind::kStay;
     e.text = c.text;

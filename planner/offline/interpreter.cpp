@@ -346,6 +346,10 @@ class Interpreter {
           c.dest = to;
           c.trucks_named = true;
           c.text = e.text;
+          c.loads = e.loads;
+          c.trips = e.trips;
+          c.trips_each = e.trips_each;
+          c.per_trip = e.per_trip;
           carried.insert(carried.end(), h->trucks.begin(), h->trucks.end());
           carry(c);
           continue;
@@ -355,11 +359,21 @@ class Interpreter {
         approach_.push_back({m, hauls_.size()});  // to be loaded there, if a load follows
         continue;
       }
+      if (counted(e)) {
+        fail("'" + e.text + "': " + m + " carries nothing there, so the count says nothing " +
+             "tandem can plan");
+        return;
+      }
       flush();
       add(Step::kMove, m, to);
       previous_[m] = place_[m];
       place_[m] = to;
     }
+  }
+
+  // Whether an event carries a count of loads or trips (more than one trip).
+  static bool counted(const Event& e) {
+    return e.loads || e.per_trip || (e.trips && *e.trips != 1);
   }
 
   void dump(const Event& e) {
@@ -372,6 +386,9 @@ class Interpreter {
           c.trucks_named = true;
           c.dest = e.dest;
           c.text = e.text;
+          // "empty it at the dumping site twice", "... two buckets at a time": the trips.
+          c.trips = e.trips;
+          c.per_trip = e.per_trip;
           carry(c);
           h = last_haul_for({t}, true);
           if (forbidden(Kind::kDump, t)) {
@@ -389,7 +406,17 @@ class Interpreter {
         } else {
           h->dump = true;
         }
+        if (h->carry && (e.trips || e.per_trip) && (h->trips || h->per_trip) &&
+            (h->trips != e.trips || h->per_trip != e.per_trip)) {
+          fail("'" + e.text + "': the trips are counted twice, differently");
+          return;
+        }
         continue;
+      }
+      if (counted(e)) {
+        fail("'" + e.text + "': " + t + " dumps what it carries once; the count says nothing " +
+             "tandem can plan");
+        return;
       }
       flush();
       // A truck the plan did not load dumps what it carries at the start, once; after a

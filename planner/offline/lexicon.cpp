@@ -122,6 +122,14 @@ bool known(std::string_view w) { return table().find(w) != table().end(); }
 
 }  // namespace
 
+std::optional<int> ordinal_word(std::string_view word) {
+  static constexpr std::string_view kOrdinals[] = {"first", "second", "third", "fourth", "fifth"};
+  for (int k = 0; k < 5; ++k) {
+    if (word == kOrdinals[k]) return k + 1;
+  }
+  return std::nullopt;
+}
+
 std::optional<int> number_word(std::string_view word) {
   static const std::map<std::string, int, std::less<>> kNumbers = {
       {"zero", 0},     {"one", 1},      {"two", 2},        {"three", 3},     {"four", 4},

@@ -87,6 +87,9 @@ struct Word {
 /// "three" -> 3, "12" -> 12; nullopt for anything else (and for numbers above 999).
 [[nodiscard]] std::optional<int> number_word(std::string_view word);
 
+/// "first" -> 1, "second" -> 2, ... "fifth" -> 5; nullopt for anything else.
+[[nodiscard]] std::optional<int> ordinal_word(std::string_view word);
+
 /// Every lemma of the lexicon, for "did you mean" suggestions.
 [[nodiscard]] const std::vector<std::string>& lexicon_lemmas();
 

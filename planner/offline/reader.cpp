@@ -98,11 +98,16 @@ bool Reader::empty_clause() const {
 }
 
 void Reader::close() {
-  if (!empty_clause()) {
+  // "before that," alone: it orders the clause that follows.
+  const bool ordering_only = cur_.earlier_than >= 0 && !has_predicate() && cur_.machines.empty() &&
+                             cur_.places.empty() && cur_.counts.empty();
+  const int earlier_than = ordering_only ? cur_.earlier_than : -1;
+  if (!empty_clause() && !ordering_only) {
     if (negation_ && !cur_.action) cur_.negated = true;
     out_.clauses.push_back(std::move(cur_));
   }
   cur_ = Clause{};
+  cur_.earlier_than = earlier_than;
   negation_ = false;
   prep_ = Prep::kNone;
   passive_aux_ = false;
@@ -225,6 +230,12 @@ bool Reader::multiword() {
     return true;
   };
   if (w == "after" && text(i_ + 1) == "that") return sequencer(2);
+  if (w == "before" &&
+      (text(i_ + 1) == "that" || text(i_ + 1) == "this" || text(i_ + 1) == "then")) {
+    sequencer(2);
+    cur_.earlier_than = cur_.sentence_start ? cur_.sentence - 1 : cur_.sentence;
+    return true;
+  }
   if (w == "as" && text(i_ + 1) == "soon" && text(i_ + 2) == "as") {
     i_ += 2;
     subordinate(Link::kAfter);
@@ -266,6 +277,23 @@ bool Reader::multiword() {
     return take(2);
   }
   if (w == "each" && text(i_ + 1) == "time") return take(2);
+  // "every two buckets", "after every second bucket", "every bucket": a trip each time
+  // that many are loaded.
+  if (w == "every") {
+    std::optional<int> n =
+        is(i_ + 1, C::kBucket) ? std::optional<int>(1) : number_word(text(i_ + 1));
+    if (!n) n = ordinal_word(text(i_ + 1));  // "every second": every two
+    const std::size_t unit = is(i_ + 1, C::kBucket) ? i_ + 1 : i_ + 2;
+    if (n && *n > 0 && (is(unit, C::kBucket) || text(unit) == "load" || text(unit) == "loads")) {
+      Count c;
+      c.n = *n;
+      c.unit = Unit::kBuckets;
+      c.per_trip = true;
+      for (std::size_t k = i_; k <= unit; ++k) c.words += (k == i_ ? "" : " ") + text(k);
+      cur_.counts.push_back(std::move(c));
+      return take(unit + 1 - i_);
+    }
+  }
   if (w == "where" && (text(i_ + 1) == "it" || text(i_ + 1) == "they") &&
       (text(i_ + 2) == "is" || text(i_ + 2) == "are" || text(i_ + 2) == "stands")) {
     cur_.places.push_back({"", Prep::kAt, has_predicate(), true, std::nullopt, "where it is"});

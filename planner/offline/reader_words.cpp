@@ -411,7 +411,6 @@ void Reader::on_quantifier() {
 
 void Reader::on_ordinal() {
   const std::string& w = text(i_);
-  static const char* kOrdinals[] = {"first", "second", "third", "fourth", "fifth"};
   // "First, ...", "second, load it": the order of the clauses, as written.
   const bool discourse = empty_clause() && !machine_noun_at(i_ + 1) &&
                          (punct(i_ + 1) || verb_at(i_ + 1) || is(i_ + 1, C::kLightVerb));
@@ -426,8 +425,8 @@ void Reader::on_ordinal() {
   if (!noun_follows && !after_the) return;  // "first the truck goes ...": the order written
   if (!noun_follows && after_the && w != "other" && (has_predicate() || !out_.clauses.empty())) {
     const auto trucks = site_.machines_of_type(site::MachineType::kDumpTruck);
-    for (int k = 0; k < 5; ++k) {
-      if (w != kOrdinals[k]) continue;
+    if (const std::optional<int> n = ordinal_word(w)) {
+      const int k = *n - 1;
       if (k >= static_cast<int>(trucks.size())) {
         unplaced(w, "the site has " + std::to_string(trucks.size()) + " dump truck" +
                         (trucks.size() == 1 ? "" : "s"));
@@ -442,9 +441,7 @@ void Reader::on_ordinal() {
   if (w == "other") {
     quant_.other = true;
   } else {
-    for (int k = 0; k < 5; ++k) {
-      if (w == kOrdinals[k]) quant_.ordinal = k;
-    }
+    if (const std::optional<int> n = ordinal_word(w)) quant_.ordinal = *n - 1;
   }
   quant_.words += (quant_.words.empty() ? "" : " ") + w;
   if (quant_.first_word.empty()) quant_.first_word = w;

@@ -90,9 +90,13 @@ struct Clause {
   bool leading = false;         ///< a subordinate clause written before its main clause
   bool sentence_start = false;  ///< first clause of a sentence
   bool comma_start = false;     ///< follows a comma inside a sentence
-  int sentence = 0;             ///< which sentence (0-based)
-  int group = 0;                ///< clauses joined by "and" share a group
-  std::string text;             ///< the clause's words, for messages
+  /// "X; before that, Y" / "X. Before that, Y.": Y and the rest of its sentence happen
+  /// before X, what was said of the sentence this one names (the sentence so far, or
+  /// the one before when Y starts a sentence); -1 for none.
+  int earlier_than = -1;
+  int sentence = 0;  ///< which sentence (0-based)
+  int group = 0;     ///< clauses joined by "and" share a group
+  std::string text;  ///< the clause's words, for messages
 };
 
 /// Something the reader could not place: a word not in the lexicon or the site, a

@@ -156,5 +156,56 @@ TEST(Interpreter, NegationsAreConstraintsThePlanKeeps) {
   EXPECT_EQ(kept.stated_work.beds.at("dump_truck"), 2);
 }
 
+// A count in a clause is used or refused: "every second bucket", "two at a time" on the
+// dump, "twice" on the dump are trips; a count for a drive or a leveling is refused.
+TEST(Interpreter, EveryCountIsUsedOrRefused) {
+  struct Case {
+    const char* text;
+    int loads, dumps;
+  };
+  for (const Case& c : {
+           Case{"Load the truck four times and empty it at the dumping site after every second "
+                "bucket.",
+                4, 2},
+           Case{"Load the truck six times and send it to the dumping site after every three "
+                "buckets.",
+                6, 2},
+           Case{"Load the truck three times and dump it at the dumping site after every bucket.", 3,
+                3},
+           Case{"Load the truck four times and empty it at the dumping site two buckets at a time.",
+                4, 2},
+           Case{"Load the truck twice and empty it at the dumping site twice.", 2, 2},
+           Case{"Load the truck four times and drive it to the dumping site in two trips.", 4, 2},
+       }) {
+    const OfflinePlan plan = plan_offline(c.text, paper());
+    ASSERT_TRUE(plan.sequence) << c.text << ": " << plan.diagnostics.at(0).message;
+    EXPECT_EQ(plan.stated_work.loaded.at("dump_truck"), c.loads) << c.text;
+    EXPECT_EQ(plan.stated_work.dumps.at("dump_truck"), c.dumps) << c.text;
+  }
+  const OfflinePlan drive = plan_offline("Drive the truck to the dumping site twice.", paper());
+  ASSERT_FALSE(drive.sequence);
+  EXPECT_THAT(drive.diagnostics.at(0).message, HasSubstr("carries nothing there"));
+  const OfflinePlan level = plan_offline("Level the leveling area three times.", paper());
+  ASSERT_FALSE(level.sequence);
+  EXPECT_THAT(level.diagnostics.at(0).message, HasSubstr("'three times' for level"));
+}
+
+// "before that": what follows it, to the end of its sentence, goes before what was said.
+TEST(Interpreter, BeforeThatPutsTheRestOfItsSentenceFirst) {
+  const OfflinePlan after = plan_offline(
+      "After unloading at the dumping site, the truck goes back to parking; before that, it is "
+      "loaded once.",
+      paper());
+  ASSERT_TRUE(after.sequence) << after.diagnostics.at(0).message;
+  EXPECT_EQ(after.stated_work.loaded.at("dump_truck"), 1);
+  EXPECT_EQ(after.stated_work.ends.at("dump_truck"), "parking");
+  const OfflinePlan sentence =
+      plan_offline("Send the truck to the dumping site. Before that, load it twice.", paper());
+  ASSERT_TRUE(sentence.sequence) << sentence.diagnostics.at(0).message;
+  EXPECT_EQ(sentence.stated_work.loaded.at("dump_truck"), 2);
+  EXPECT_EQ(sentence.stated_work.dumps.at("dump_truck"), 1);
+  EXPECT_EQ(sentence.stated_work.ends.at("dump_truck"), "dumping_site");
+}
+
 }  // namespace
 }  // namespace tandem::planner::offline
