@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "planner/offline/lexicon.hpp"
+
 namespace tandem::planner::offline {
 namespace {
 
@@ -16,10 +18,7 @@ std::optional<MachineType> fitting_type(const Clause& c, const site::Site& site)
   switch (*c.action) {
     case Action::kPut:
     case Action::kReceive:
-      return c.lemma == "load" || c.lemma == "fill" || c.lemma == "get" || c.lemma == "receive" ||
-                     c.lemma == "give"
-                 ? std::optional(MachineType::kDumpTruck)
-                 : std::nullopt;
+      return fills_its_object(c.lemma) ? std::optional(MachineType::kDumpTruck) : std::nullopt;
     case Action::kDump:
     case Action::kCarry:
       return MachineType::kDumpTruck;

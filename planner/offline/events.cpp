@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "planner/offline/clause_order.hpp"
+#include "planner/offline/lexicon.hpp"
 
 namespace tandem::planner::offline {
 namespace {
@@ -579,8 +580,7 @@ class EventBuilder {
     e.source = place(c, {Prep::kFrom}, {});
     std::vector<std::string> trucks = only_trucks(ids);
     // "load it onto the truck": the pronoun is the soil; "load it twice": the truck.
-    const bool container_verb = c.lemma == "load" || c.lemma == "fill" || c.lemma == "get" ||
-                                c.lemma == "receive" || c.lemma == "give";
+    const bool container_verb = fills_its_object(c.lemma);
     const bool pronoun_only = std::all_of(c.machines.begin(), c.machines.end(),
                                           [](const MachineRef& m) { return m.pronoun; });
     const bool into_pronoun = std::any_of(c.machines.begin(), c.machines.end(),

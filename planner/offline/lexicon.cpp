@@ -122,6 +122,17 @@ bool known(std::string_view w) { return table().find(w) != table().end(); }
 
 }  // namespace
 
+NounSense noun_sense(std::string_view lemma) {
+  if (lemma == "load") return NounSense::kSoil;
+  if (lemma == "place" || lemma == "park" || lemma == "empty") return NounSense::kNothing;
+  return NounSense::kWork;
+}
+
+bool fills_its_object(std::string_view lemma) {
+  static constexpr std::string_view kFilling[] = {"load", "fill", "give", "get", "receive"};
+  return std::find(std::begin(kFilling), std::end(kFilling), lemma) != std::end(kFilling);
+}
+
 std::optional<int> ordinal_word(std::string_view word) {
   static constexpr std::string_view kOrdinals[] = {"first", "second", "third", "fourth", "fifth"};
   for (int k = 0; k < 5; ++k) {

@@ -84,6 +84,20 @@ struct Word {
 /// "dug", "trucks", "carries"), or nullopt when the lexicon has no such word.
 [[nodiscard]] std::optional<Word> look_up(std::string_view word);
 
+/// Whether a verb's object is the container the soil goes into, not the soil: "load the
+/// truck", "fill it", "give it a bucket", "it gets / receives a bucket". Its pronoun is
+/// a truck's.
+[[nodiscard]] bool fills_its_object(std::string_view lemma);
+
+/// What a verb means where it is used as a noun or an adjective ("the load", "its
+/// place", "the empty truck", "the loading and hauling sequence").
+enum class NounSense {
+  kWork,     ///< the work it names: "the loading", "two excavations"
+  kSoil,     ///< the soil: "the load", "its load"
+  kNothing,  ///< no work: "its parking place", "the empty truck"
+};
+[[nodiscard]] NounSense noun_sense(std::string_view lemma);
+
 /// "three" -> 3, "12" -> 12; nullopt for anything else (and for numbers above 999).
 [[nodiscard]] std::optional<int> number_word(std::string_view word);
 

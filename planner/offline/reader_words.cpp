@@ -178,12 +178,12 @@ void Reader::set_action(const Word& w, Form form) {
 void Reader::on_verb(const Word& w) {
   // Nouns spelt like verbs: "the load", "two loads", "its place", "the dumping".
   if (noun_use(i_) && (w.form != Form::kPast || text(i_ - 1) != "the")) {
-    if (w.lemma == "load" && w.form != Form::kGerund) {
+    const NounSense sense = noun_sense(w.lemma);
+    if (sense == NounSense::kSoil && w.form != Form::kGerund) {
       cur_.soil = true;  // "the load", "its load"
       return;
     }
-    if (w.lemma == "place" || w.lemma == "park") return;      // "its parking place"
-    if (w.lemma == "empty" || w.form == Form::kPast) return;  // "the empty truck"
+    if (sense == NounSense::kNothing || w.form == Form::kPast) return;  // "the empty truck"
     if (w.form == Form::kGerund || w.form == Form::kBase || w.form == Form::kPlural) {
       cur_.named_actions.push_back(*w.action);  // "the loading and hauling sequence"
       return;
