@@ -3,839 +3,668 @@
 #include <algorithm>
 
 #include "planner/offline/clause_order.hpp"
+#include "planner/offline/event_builder.hpp"
 #include "planner/offline/lexicon.hpp"
 
 namespace tandem::planner::offline {
-namespace {
+namespace detail {
 
 using Kind = Event::Kind;
 using site::MachineType;
 using site::PlaceKind;
 
-bool predicate(const Clause& c) { return c.action || c.light_verb; }
-
-bool only_counts(const Clause& c) {
-  return !predicate(c) && c.machines.empty() && c.places.empty() && !c.counts.empty() && !c.back &&
-         !c.initial_pose;
+EventBuilder::EventBuilder(const site::Site& site) : site_(site) {
+  for (const site::Machine* m : site.machines_of_type(MachineType::kDumpTruck))
+    trucks_.push_back(m->id);
+  for (const site::Machine* m : site.machines_of_type(MachineType::kExcavator)) excavator_ = m->id;
 }
 
-// --- resolution --------------------------------------------------------------------
-
-class EventBuilder {
- public:
-  explicit EventBuilder(const site::Site& site) : site_(site) {
-    for (const site::Machine* m : site.machines_of_type(MachineType::kDumpTruck))
-      trucks_.push_back(m->id);
-    for (const site::Machine* m : site.machines_of_type(MachineType::kExcavator))
-      excavator_ = m->id;
-  }
-
-  EventList build(std::vector<Clause> clauses) {
-    resolve_references(clauses, site_);
-    clauses = in_work_order(std::move(clauses));
-    for (std::size_t k = 0; k < clauses.size() && out_.error.empty(); ++k) {
-      Clause& c = clauses[k];
-      if (c.sentence != sentence_) {
-        sentence_ = c.sentence;
-        instruments_.clear();
-        previous_sentence_begin_ = sentence_begin_;
-        sentence_begin_ = out_.events.size();
-      }
-      if (c.group != group_) {
-        group_ = c.group;
-        group_begin_ = out_.events.size();
-      }
-      // Counts with nothing else ("one bucket at a time", "with two buckets each")
-      // belong to the clause before; "three times" alone repeats what came before.
-      if (only_counts(c)) {
-        if (repeat_by_counts(c)) continue;
-        if (!out_.events.empty() && k > 0) {
-          Event& last = out_.events.back();
-          const bool counts_mean_nothing = last.kind != Kind::kDig && last.kind != Kind::kPut &&
-                                           last.kind != Kind::kCarry && last.kind != Kind::kDump &&
-                                           last.kind != Kind::kForbid;
-          if (counts_mean_nothing && std::any_of(c.counts.begin(), c.counts.end(),
-                                                 [](const Count& n) { return n.n != 1; })) {
-            fail("'" + c.text + "': a count for '" + last.text +
-                 "' says nothing tandem can plan; say what is to be done that many times");
-            continue;
-          }
-          apply_counts(last, c.counts, last.kind);
+EventList EventBuilder::build(std::vector<Clause> clauses) {
+  resolve_references(clauses, site_);
+  clauses = in_work_order(std::move(clauses));
+  for (std::size_t k = 0; k < clauses.size() && out_.error.empty(); ++k) {
+    Clause& c = clauses[k];
+    if (c.sentence != sentence_) {
+      sentence_ = c.sentence;
+      instruments_.clear();
+      previous_sentence_begin_ = sentence_begin_;
+      sentence_begin_ = out_.events.size();
+    }
+    if (c.group != group_) {
+      group_ = c.group;
+      group_begin_ = out_.events.size();
+    }
+    // Counts with nothing else ("one bucket at a time", "with two buckets each")
+    // belong to the clause before; "three times" alone repeats what came before.
+    if (only_counts(c)) {
+      if (repeat_by_counts(c)) continue;
+      if (!out_.events.empty() && k > 0) {
+        Event& last = out_.events.back();
+        const bool counts_mean_nothing = last.kind != Kind::kDig && last.kind != Kind::kPut &&
+                                         last.kind != Kind::kCarry && last.kind != Kind::kDump &&
+                                         last.kind != Kind::kForbid;
+        if (counts_mean_nothing && std::any_of(c.counts.begin(), c.counts.end(),
+                                               [](const Count& n) { return n.n != 1; })) {
+          fail("'" + c.text + "': a count for '" + last.text +
+               "' says nothing tandem can plan; say what is to be done that many times");
           continue;
         }
-        if (k + 1 < clauses.size()) {
-          Clause& next = clauses[k + 1];
-          next.counts.insert(next.counts.begin(), c.counts.begin(), c.counts.end());
-          continue;
-        }
-      }
-      // A subject alone: "then truck 2" after a clause with a verb is that verb again
-      // (read as verbless below); otherwise it is the subject of the next clause.
-      const bool subject_only = !predicate(c) && !c.back && c.places.empty() && c.counts.empty() &&
-                                !c.machines.empty() &&
-                                std::none_of(c.machines.begin(), c.machines.end(),
-                                             [](const MachineRef& m) { return m.excluded; });
-      if (subject_only && k + 1 < clauses.size() && !(k > 0 && clauses[k - 1].action) &&
-          predicate(clauses[k + 1])) {
-        Clause& next = clauses[k + 1];
-        next.machines.insert(next.machines.begin(), c.machines.begin(), c.machines.end());
+        apply_counts(last, c.counts, last.kind);
         continue;
       }
-      next_ = k + 1 < clauses.size() ? &clauses[k + 1] : nullptr;
-      clause(c, k > 0 ? &clauses[k - 1] : nullptr);
+      if (k + 1 < clauses.size()) {
+        Clause& next = clauses[k + 1];
+        next.counts.insert(next.counts.begin(), c.counts.begin(), c.counts.end());
+        continue;
+      }
     }
-    return std::move(out_);
+    // A subject alone: "then truck 2" after a clause with a verb is that verb again
+    // (read as verbless below); otherwise it is the subject of the next clause.
+    const bool subject_only = !predicate(c) && !c.back && c.places.empty() && c.counts.empty() &&
+                              !c.machines.empty() &&
+                              std::none_of(c.machines.begin(), c.machines.end(),
+                                           [](const MachineRef& m) { return m.excluded; });
+    if (subject_only && k + 1 < clauses.size() && !(k > 0 && clauses[k - 1].action) &&
+        predicate(clauses[k + 1])) {
+      Clause& next = clauses[k + 1];
+      next.machines.insert(next.machines.begin(), c.machines.begin(), c.machines.end());
+      continue;
+    }
+    next_ = k + 1 < clauses.size() ? &clauses[k + 1] : nullptr;
+    clause(c, k > 0 ? &clauses[k - 1] : nullptr);
   }
+  return std::move(out_);
+}
 
- private:
-  void fail(const std::string& message) {
-    if (out_.error.empty()) out_.error = message;
-  }
+void EventBuilder::fail(const std::string& message) {
+  if (out_.error.empty()) out_.error = message;
+}
 
-  // The machines a clause names (pronouns resolved to those spoken of last).
-  std::vector<std::string> named(const Clause& c, bool* distributive, bool* written) {
-    std::vector<std::string> ids;
-    for (const MachineRef& m : c.machines) {
-      if (m.excluded) continue;
-      std::vector<std::string> these = m.ids;
-      if (m.pronoun && these.empty()) {
-        if (m.type) {
-          these = last_of_type(*m.type);
-          if (these.empty()) {
-            fail("the instruction does not say which dump truck (the site has " +
-                 std::to_string(trucks_.size()) +
-                 "): name it, as 'dump truck 1', 'the second truck' or 'each truck'");
-          }
-        } else {
-          these = last_;
+// The machines a clause names (pronouns resolved to those spoken of last).
+std::vector<std::string> EventBuilder::named(const Clause& c, bool* distributive, bool* written) {
+  std::vector<std::string> ids;
+  for (const MachineRef& m : c.machines) {
+    if (m.excluded) continue;
+    std::vector<std::string> these = m.ids;
+    if (m.pronoun && these.empty()) {
+      if (m.type) {
+        these = last_of_type(*m.type);
+        if (these.empty()) {
+          fail("the instruction does not say which dump truck (the site has " +
+               std::to_string(trucks_.size()) +
+               "): name it, as 'dump truck 1', 'the second truck' or 'each truck'");
         }
-      }
-      if (!m.pronoun && written != nullptr) *written = true;
-      if (distributive != nullptr && (m.distributive || (m.pronoun && these.size() > 1)))
-        *distributive = true;
-      for (const std::string& id : these) {
-        if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
+      } else {
+        these = last_;
       }
     }
-    return ids;
-  }
-
-  std::vector<std::string> last_of_type(MachineType type) const {
-    std::vector<std::string> out;
-    for (const std::string& id : last_) {
-      const site::Machine* m = site_.find_machine(id);
-      if (m != nullptr && m->type == type) out.push_back(id);
+    if (!m.pronoun && written != nullptr) *written = true;
+    if (distributive != nullptr && (m.distributive || (m.pronoun && these.size() > 1)))
+      *distributive = true;
+    for (const std::string& id : these) {
+      if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
     }
-    return out;
   }
+  return ids;
+}
 
-  std::vector<std::string> only_trucks(const std::vector<std::string>& ids) const {
-    std::vector<std::string> out;
-    for (const std::string& id : ids) {
-      if (std::find(trucks_.begin(), trucks_.end(), id) != trucks_.end()) out.push_back(id);
-    }
-    return out;
+std::vector<std::string> EventBuilder::last_of_type(MachineType type) const {
+  std::vector<std::string> out;
+  for (const std::string& id : last_) {
+    const site::Machine* m = site_.find_machine(id);
+    if (m != nullptr && m->type == type) out.push_back(id);
   }
+  return out;
+}
 
-  // The trucks the work of a clause is for: those it names, the ones the sentence
-  // uses, those spoken of last, or the site's only truck.
-  std::vector<std::string> trucks_for(const std::vector<std::string>& named_trucks) {
-    if (!named_trucks.empty()) return named_trucks;
-    if (!instruments_.empty()) return instruments_;
-    const std::vector<std::string> last = only_trucks(last_);
-    if (!last.empty()) return last;
-    if (trucks_.size() == 1) return trucks_;
-    if (trucks_.empty()) {
-      fail("the site has no dump truck");
-      return {};
-    }
-    fail("the instruction does not say which dump truck (the site has " +
-         std::to_string(trucks_.size()) +
-         "): name it, as 'dump truck 1', 'the second truck' or 'each truck'");
+std::vector<std::string> EventBuilder::only_trucks(const std::vector<std::string>& ids) const {
+  std::vector<std::string> out;
+  for (const std::string& id : ids) {
+    if (std::find(trucks_.begin(), trucks_.end(), id) != trucks_.end()) out.push_back(id);
+  }
+  return out;
+}
+
+// The trucks the work of a clause is for: those it names, the ones the sentence
+// uses, those spoken of last, or the site's only truck.
+std::vector<std::string> EventBuilder::trucks_for(const std::vector<std::string>& named_trucks) {
+  if (!named_trucks.empty()) return named_trucks;
+  if (!instruments_.empty()) return instruments_;
+  const std::vector<std::string> last = only_trucks(last_);
+  if (!last.empty()) return last;
+  if (trucks_.size() == 1) return trucks_;
+  if (trucks_.empty()) {
+    fail("the site has no dump truck");
     return {};
   }
+  fail("the instruction does not say which dump truck (the site has " +
+       std::to_string(trucks_.size()) +
+       "): name it, as 'dump truck 1', 'the second truck' or 'each truck'");
+  return {};
+}
 
-  // A place the clause names with one of `preps`, resolved ("there", "its parking").
-  std::string place(const Clause& c, std::initializer_list<Prep> preps,
-                    const std::vector<std::string>& machines, bool* here = nullptr) {
-    for (const PlaceRef& p : c.places) {
-      if (std::find(preps.begin(), preps.end(), p.prep) == preps.end()) continue;
-      if (p.here) {
-        if (here != nullptr) *here = true;
-        continue;
-      }
-      if (!p.name.empty()) return p.name;
-      if (p.own_kind) return own_place(*p.own_kind, machines, p.words);
+// A place the clause names with one of `preps`, resolved ("there", "its parking").
+std::string EventBuilder::place(const Clause& c, std::initializer_list<Prep> preps,
+                                const std::vector<std::string>& machines, bool* here) {
+  for (const PlaceRef& p : c.places) {
+    if (std::find(preps.begin(), preps.end(), p.prep) == preps.end()) continue;
+    if (p.here) {
+      if (here != nullptr) *here = true;
+      continue;
     }
-    return "";
+    if (!p.name.empty()) return p.name;
+    if (p.own_kind) return own_place(*p.own_kind, machines, p.words);
   }
+  return "";
+}
 
-  std::string own_place(PlaceKind kind, const std::vector<std::string>& machines,
-                        const std::string& words) {
-    if (machines.size() == 1) {
-      const site::Machine* m = site_.find_machine(machines.front());
-      const site::Place* start = m ? site_.find_place(m->initial_place) : nullptr;
-      if (start != nullptr && start->kind == kind) return start->name;
-    }
-    fail("'" + words + "': the site has several, and the instruction does not say whose");
-    return "";
+std::string EventBuilder::own_place(PlaceKind kind, const std::vector<std::string>& machines,
+                                    const std::string& words) {
+  if (machines.size() == 1) {
+    const site::Machine* m = site_.find_machine(machines.front());
+    const site::Place* start = m ? site_.find_place(m->initial_place) : nullptr;
+    if (start != nullptr && start->kind == kind) return start->name;
   }
+  fail("'" + words + "': the site has several, and the instruction does not say whose");
+  return "";
+}
 
-  void remember(const std::vector<std::string>& ids) {
-    if (!ids.empty()) last_ = ids;
-  }
+void EventBuilder::remember(const std::vector<std::string>& ids) {
+  if (!ids.empty()) last_ = ids;
+}
 
-  void emit(Event e) {
-    if (!e.machines.empty() && e.kind != Kind::kForbid) remember(e.machines);
-    const bool goes = e.kind == Kind::kMove || e.kind == Kind::kCarry || e.kind == Kind::kDump;
-    if (goes && !e.dest.empty()) last_destination_ = e.dest;
-    out_.events.push_back(std::move(e));
-  }
+void EventBuilder::emit(Event e) {
+  if (!e.machines.empty() && e.kind != Kind::kForbid) remember(e.machines);
+  const bool goes = e.kind == Kind::kMove || e.kind == Kind::kCarry || e.kind == Kind::kDump;
+  if (goes && !e.dest.empty()) last_destination_ = e.dest;
+  out_.events.push_back(std::move(e));
+}
 
-  // --- counts ---
-  void apply_counts(Event& e, const std::vector<Count>& counts, Kind kind) {
-    for (const Count& n : counts) {
-      // "put another one in it", "dig again into the truck": one more load
-      if (n.more && (kind == Kind::kPut || kind == Kind::kDig) && n.unit != Unit::kTrips) {
-        e.loads = n.n;
-        continue;
-      }
-      if (n.more) continue;
-      if (n.per_trip) {
-        e.per_trip = n.n;
-        continue;
-      }
-      switch (n.unit) {
-        case Unit::kTrips:
-          e.trips = n.n;
-          e.trips_each = n.each;
-          break;
-        case Unit::kBuckets:
-          if (n.each && e.trips) {
-            e.per_trip = n.n;  // "two trips with two buckets each"
-          } else if (n.each && e.loads && !e.trips) {
-            // "three loads, one bucket each": each load a trip of one bucket
-            e.trips = e.loads;
-            e.per_trip = n.n;
-            e.loads.reset();
-          } else {
-            e.loads = n.n;
-            e.loads_each = n.each;
-            e.anaphoric = n.anaphoric;
-          }
-          break;
-        case Unit::kTimes:
-        case Unit::kNone:
-          if (kind == Kind::kDump && n.unit == Unit::kTimes) {
-            e.trips = n.n;  // "empty it at the dumping site twice": two dumps, two trips
-          } else if (kind == Kind::kCarry) {
-            if (n.unit == Unit::kNone && !e.trips) {
-              e.loads = n.n;  // "carry one", "bring two": buckets
-              e.loads_each = n.each;
-            } else {
-              e.trips = n.n;
-            }
-          } else {
-            e.loads = n.n;
-            e.loads_each = n.each;
-            e.anaphoric = n.anaphoric;
-          }
-          break;
-      }
+// --- counts ---
+void EventBuilder::apply_counts(Event& e, const std::vector<Count>& counts, Kind kind) {
+  for (const Count& n : counts) {
+    // "put another one in it", "dig again into the truck": one more load
+    if (n.more && (kind == Kind::kPut || kind == Kind::kDig) && n.unit != Unit::kTrips) {
+      e.loads = n.n;
+      continue;
     }
-  }
-
-  // --- repetition ---
-  // Whether the clause repeats work ("repeat this", "do it again", "again", "three
-  // times" alone); if so, the events are copied.
-  bool repeat_by_counts(const Clause& c) {
-    const bool more =
-        std::any_of(c.counts.begin(), c.counts.end(), [](const Count& n) { return n.more; });
-    const bool times = std::all_of(c.counts.begin(), c.counts.end(), [](const Count& n) {
-      return n.unit == Unit::kTimes && !n.per_trip;
-    });
-    if (!more && !(times && (c.comma_start || c.sentence_start))) return false;
-    if (more) {
-      const auto [begin, end] = repeated_unit();
-      repeat(c, begin, end, additional(c, true), {});
-    } else {
-      // "Excavate at the mound and put the soil there, three times": the sentence's
-      // work, that many times in all ("...; twice.": the sentence before).
-      const std::size_t begin = c.sentence_start ? previous_sentence_begin_ : sentence_begin_;
-      repeat(c, begin, out_.events.size(), c.counts.front().n - 1, {});
+    if (n.more) continue;
+    if (n.per_trip) {
+      e.per_trip = n.n;
+      continue;
     }
-    return true;
-  }
-
-  // How many more times: "N more", "again", "once more" add N; "N times" in all ("repeat
-  // once" after the work is once more).
-  static int additional(const Clause& c, bool has_work_before) {
-    int more = 0;
-    std::optional<int> in_all;
-    for (const Count& n : c.counts) {
-      if (n.more) {
-        more += n.n;
-      } else if (n.unit == Unit::kTimes || n.unit == Unit::kNone) {
-        in_all = n.n;
-      }
-    }
-    if (more > 0) return more;
-    if (!in_all) return 1;
-    if (!has_work_before) return *in_all;
-    const bool total =
-        std::any_of(c.counts.begin(), c.counts.end(), [](const Count& n) { return n.total; });
-    if (*in_all == 1 && !total) return 1;
-    return *in_all - 1;
-  }
-
-  void repeat(const Clause& c, std::size_t begin, std::size_t end, int times,
-              const std::vector<std::string>& substitute) {
-    if (begin >= end) {
-      fail("'" + c.text + "': repeat what? no work comes before it");
-      return;
-    }
-    const std::vector<Event> unit(out_.events.begin() + static_cast<std::ptrdiff_t>(begin),
-                                  out_.events.begin() + static_cast<std::ptrdiff_t>(end));
-    std::vector<std::string> from;
-    for (const Event& e : unit) {
-      for (const std::string& id : only_trucks(e.machines)) {
-        if (std::find(from.begin(), from.end(), id) == from.end()) from.push_back(id);
-      }
-    }
-    if (!substitute.empty() && from.size() != 1 && from.size() != substitute.size()) {
-      fail("'" + c.text + "': the work before it is for " + std::to_string(from.size()) +
-           " trucks; do the same for which?");
-      return;
-    }
-    // "do the same for carrier 2 and carrier 3": the work of one truck, once for each;
-    // for as many trucks as did it: each takes the place of one.
-    std::vector<std::vector<std::string>> rounds;
-    if (from.size() == 1 && substitute.size() > 1) {
-      for (const std::string& s : substitute) rounds.push_back({s});
-    } else {
-      rounds.push_back(substitute);
-    }
-    for (const std::vector<std::string>& with : rounds) {
-      for (int n = 0; n < times; ++n) {
-        for (Event e : unit) {
-          for (std::string& id : e.machines) {
-            const auto at = std::find(from.begin(), from.end(), id);
-            if (at != from.end() && !with.empty())
-              id = with[static_cast<std::size_t>(at - from.begin())];
-          }
-          out_.events.push_back(std::move(e));
-        }
-      }
-    }
-    if (!substitute.empty()) remember(substitute);
-    // "Again." right after a repetition repeats the same work once more, not all of it.
-    last_unit_ = {begin, end};
-    after_repeat_ = out_.events.size();
-  }
-
-  // The work "repeat this" and "again" repeat: what was repeated last if nothing came
-  // since, else everything before.
-  [[nodiscard]] std::pair<std::size_t, std::size_t> repeated_unit() const {
-    if (after_repeat_ == out_.events.size() && last_unit_.second > last_unit_.first)
-      return last_unit_;
-    return {0, out_.events.size()};
-  }
-
-  // --- clauses ---
-  void clause(const Clause& c, const Clause* before) {
-    if (c.condition) {
-      fail("'until " + c.text +
-           "': a plan counts buckets and trips; it cannot wait for a "
-           "condition sensing does not report: say how many buckets");
-      return;
-    }
-    bool distributive = false;
-    bool written = false;
-    std::vector<std::string> ids = named(c, &distributive, &written);
-    if (!out_.error.empty()) return;
-    for (const MachineRef& m : c.machines) {
-      if (!m.excluded) continue;
-      for (const std::string& id : m.ids) {
-        Event e;
-        e.kind = Kind::kForbid;
-        e.machines = {id};
-        e.text = c.text;
-        forbid_all(e);
-      }
-    }
-    std::optional<Action> action = c.action;
-    if (c.light_verb && !action && c.nothing) {
-      // "dump truck 2 has nothing to do": no work for it
-      for (const std::string& id : ids) {
-        Event e;
-        e.kind = Kind::kForbid;
-        e.machines = {id};
-        e.text = c.text;
-        forbid_all(e);
-      }
-      return;
-    }
-    if (c.light_verb && !action) {
-      if (c.named_actions.size() == 1 && !c.anaphor) {
-        action = c.named_actions.front();  // "perform three excavation actions"
-      } else if (c.trip_word || has_unit(c, Unit::kTrips)) {
-        action = Action::kCarry;  // "make three trips"
-      } else {
-        action = Action::kRepeat;  // "do it again", "do the same for dump truck 2"
-      }
-    }
-    if (!action) {
-      verbless(c, ids, before);
-      return;
-    }
-    if (c.negated) {
-      negated(c, *action, ids);
-      return;
-    }
-    switch (*action) {
-      case Action::kDig:
-        dig(c, ids);
-        return;
-      case Action::kPut:
-        put(c, ids, written);
-        return;
-      case Action::kReceive:
-        put(c, ids, true);
-        return;
-      case Action::kCarry:
-        carry(c, only_trucks(ids), distributive);
-        return;
-      case Action::kConvey:
-        convey(c, ids, distributive, written);
-        return;
-      case Action::kDrive:
-      case Action::kArrive:
-        move(c, ids.empty() ? last_ : ids, c.back);
-        return;
-      case Action::kReturn:
-        if (c.initial_pose) {
-          pose();
-          return;
-        }
-        move(c, ids.empty() ? last_ : ids, true);
-        return;
-      case Action::kDump:
-        dump(c, only_trucks(ids), distributive);
-        return;
-      case Action::kLevel:
-        level(c, ids);
-        return;
-      case Action::kGather: {
-        if (!counts_nothing(c, "gather")) return;
-        Event e;
-        e.kind = Kind::kGather;
-        e.dest = place(c, {Prep::kAt, Prep::kNone, Prep::kFrom}, {});
-        e.text = c.text;
-        emit(e);
-        return;
-      }
-      case Action::kRepeat:
-        repeat_clause(c, ids, written);
-        return;
-      case Action::kStay:
-        stay(c, ids.empty() ? last_ : ids);
-        return;
-      case Action::kLeave:
-        // "leave the soil at the yard", "dug and left in the yard": the soil; "leave it
-        // at the loading site", "leave dump truck 2 where it is": the machine.
-        if (c.soil || c.machines.empty()) {
-          put(c, ids, false);
-        } else if (place(c, {Prep::kTo}, ids) != "") {
-          move(c, ids.empty() ? last_ : ids, false);  // "leaves for the dumping site"
+    switch (n.unit) {
+      case Unit::kTrips:
+        e.trips = n.n;
+        e.trips_each = n.each;
+        break;
+      case Unit::kBuckets:
+        if (n.each && e.trips) {
+          e.per_trip = n.n;  // "two trips with two buckets each"
+        } else if (n.each && e.loads && !e.trips) {
+          // "three loads, one bucket each": each load a trip of one bucket
+          e.trips = e.loads;
+          e.per_trip = n.n;
+          e.loads.reset();
         } else {
-          stay(c, ids.empty() ? last_ : ids);
+          e.loads = n.n;
+          e.loads_each = n.each;
+          e.anaphoric = n.anaphoric;
         }
-        return;
-      case Action::kUse:
-        instruments_ = only_trucks(ids);
-        if (!ids.empty()) remember(ids);
-        return;
-      case Action::kFinish:
-        return;
-    }
-  }
-
-  static bool has_unit(const Clause& c, Unit u) {
-    return std::any_of(c.counts.begin(), c.counts.end(),
-                       [&](const Count& n) { return n.unit == u; });
-  }
-
-  void verbless(const Clause& c, const std::vector<std::string>& ids, const Clause* before) {
-    if (c.initial_pose) {
-      pose();
-      return;
-    }
-    const bool buckets = has_unit(c, Unit::kBuckets);
-    const bool into = std::any_of(c.machines.begin(), c.machines.end(),
-                                  [](const MachineRef& m) { return m.destination; });
-    if (buckets && into) {
-      put(c, ids, true);  // "two buckets into the truck"
-      return;
-    }
-    if (buckets && !c.places.empty() && c.machines.empty()) {
-      put(c, ids, false);  // "what I want is two buckets on the temporary site"
-      return;
-    }
-    if (c.anaphor && !ids.empty() && !out_.events.empty()) {
-      repeat_clause(c, ids, true);  // "then the same with dump truck 1"
-      return;
-    }
-    if (!c.places.empty() || c.back) {
-      // "then off to the dumping site", "and back to excavation point 1"
-      move(c, ids.empty() ? last_ : ids, c.back);
-      return;
-    }
-    // "then truck 2", "and dump truck 2 once": the verb before, for these machines.
-    if (before != nullptr && before->action && !ids.empty()) {
-      Clause again = c;
-      again.action = before->action;
-      again.lemma = before->lemma;
-      again.light_verb = false;
-      for (MachineRef& m : again.machines) m.after_verb = true;
-      clause(again, nullptr);
-    }
-  }
-
-  void negated(const Clause& c, Action action, const std::vector<std::string>& ids) {
-    Event e;
-    e.kind = Kind::kForbid;
-    e.machines = ids;
-    e.text = c.text;
-    switch (action) {
-      case Action::kDig:
-        e.forbidden = c.machines.empty() ? Kind::kDig : Kind::kPut;
         break;
-      case Action::kPut:
-      case Action::kReceive:
-        e.forbidden = Kind::kPut;
-        e.machines = only_trucks(ids);  // "don't put anything in the truck": that truck
-        e.dest = place(c, {Prep::kAt, Prep::kTo, Prep::kInto, Prep::kNone}, ids);
-        break;
-      case Action::kDump:
-        e.forbidden = Kind::kDump;
-        break;
-      case Action::kLevel:
-        e.forbidden = Kind::kLevel;
-        break;
-      case Action::kGather:
-        e.forbidden = Kind::kGather;
-        break;
-      case Action::kUse:
-        forbid_all(e);
-        return;
-      default:
-        e.forbidden = Kind::kMove;
-        e.back = c.back;  // "don't bring the truck back": only the way back
-        e.dest = place(c, {Prep::kTo, Prep::kNone, Prep::kAt}, ids);
-        if (e.machines.empty()) e.machines = only_trucks(last_);
+      case Unit::kTimes:
+      case Unit::kNone:
+        if (kind == Kind::kDump && n.unit == Unit::kTimes) {
+          e.trips = n.n;  // "empty it at the dumping site twice": two dumps, two trips
+        } else if (kind == Kind::kCarry) {
+          if (n.unit == Unit::kNone && !e.trips) {
+            e.loads = n.n;  // "carry one", "bring two": buckets
+            e.loads_each = n.each;
+          } else {
+            e.trips = n.n;
+          }
+        } else {
+          e.loads = n.n;
+          e.loads_each = n.each;
+          e.anaphoric = n.anaphoric;
+        }
         break;
     }
-    out_.events.push_back(std::move(e));
   }
+}
 
-  void forbid_all(Event e) {
-    for (Kind k : {Kind::kPut, Kind::kMove, Kind::kDump, Kind::kLevel}) {
-      e.forbidden = k;
-      out_.events.push_back(e);
+// --- clauses ---
+void EventBuilder::clause(const Clause& c, const Clause* before) {
+  if (c.condition) {
+    fail("'until " + c.text +
+         "': a plan counts buckets and trips; it cannot wait for a "
+         "condition sensing does not report: say how many buckets");
+    return;
+  }
+  bool distributive = false;
+  bool written = false;
+  std::vector<std::string> ids = named(c, &distributive, &written);
+  if (!out_.error.empty()) return;
+  for (const MachineRef& m : c.machines) {
+    if (!m.excluded) continue;
+    for (const std::string& id : m.ids) {
+      Event e;
+      e.kind = Kind::kForbid;
+      e.machines = {id};
+      e.text = c.text;
+      forbid_all(e);
     }
   }
-
-  void dig(const Clause& c, const std::vector<std::string>& ids) {
-    Event e;
-    e.kind = Kind::kDig;
-    e.text = c.text;
-    e.source = place(c, {Prep::kAt, Prep::kFrom, Prep::kNone}, {});
-    e.dest = place(c, {Prep::kInto, Prep::kTo}, {});
-    const std::vector<std::string> trucks = only_trucks(ids);
-    if (!trucks.empty() && e.dest.empty()) {
-      e.machines = trucks;
-      e.into_trucks = true;
+  std::optional<Action> action = c.action;
+  if (c.light_verb && !action && c.nothing) {
+    // "dump truck 2 has nothing to do": no work for it
+    for (const std::string& id : ids) {
+      Event e;
+      e.kind = Kind::kForbid;
+      e.machines = {id};
+      e.text = c.text;
+      forbid_all(e);
     }
-    apply_counts(e, c.counts, Kind::kDig);
-    emit(e);
+    return;
   }
-
-  void put(const Clause& c, const std::vector<std::string>& ids, bool machines_written) {
-    // "put the truck at the loading site": a machine put somewhere is moved there.
-    const bool machine_object =
-        std::any_of(c.machines.begin(), c.machines.end(), [](const MachineRef& m) {
-          return !m.pronoun && m.after_verb && !m.destination && !m.instrument;
-        });
-    const bool at_place = std::any_of(c.places.begin(), c.places.end(), [](const PlaceRef& p) {
-      return p.prep == Prep::kAt || p.prep == Prep::kTo;
-    });
-    if ((c.lemma == "put" || c.lemma == "place") && machine_object && at_place && !c.soil &&
-        c.counts.empty()) {
-      move(c, ids, false);
-      return;
-    }
-    Event e;
-    e.kind = Kind::kPut;
-    e.text = c.text;
-    e.source = place(c, {Prep::kFrom}, {});
-    std::vector<std::string> trucks = only_trucks(ids);
-    // "load it onto the truck": the pronoun is the soil; "load it twice": the truck.
-    const bool container_verb = fills_its_object(c.lemma);
-    const bool pronoun_only = std::all_of(c.machines.begin(), c.machines.end(),
-                                          [](const MachineRef& m) { return m.pronoun; });
-    const bool into_pronoun = std::any_of(c.machines.begin(), c.machines.end(),
-                                          [](const MachineRef& m) { return m.destination; });
-    if (!machines_written && pronoun_only && !container_verb && !c.passive && !into_pronoun)
-      trucks.clear();
-    e.dest = place(c, {Prep::kAt, Prep::kTo, Prep::kInto, Prep::kNone}, trucks);
-    const site::Place* dest = site_.find_place(e.dest);
-    if (!trucks.empty() && dest != nullptr && dest->kind == PlaceKind::kLoadingSite) {
-      e.dest.clear();  // "load the truck at the loading site": where the truck stands
-    }
-    if (!trucks.empty() && e.dest.empty()) {
-      e.machines = trucks;
-      e.into_trucks = true;
-    } else if (e.dest.empty() && container_verb && trucks.empty()) {
-      // "load twice", "load the soil": into the truck the instruction is about
-      e.machines = trucks_for({});
-      e.into_trucks = true;
-    }
-    e.distributive = std::any_of(c.machines.begin(), c.machines.end(),
-                                 [](const MachineRef& m) { return m.distributive; }) ||
-                     e.machines.size() > 1;
-    apply_counts(e, c.counts, Kind::kPut);
-    if (e.dest.empty() && !e.into_trucks) {
-      fail("'" + c.text + "': put the soil where? name a place of the site or a truck");
-      return;
-    }
-    emit(e);
-  }
-
-  void carry(const Clause& c, const std::vector<std::string>& ids, bool distributive) {
-    Event e;
-    e.kind = Kind::kCarry;
-    e.text = c.text;
-    e.trucks_named = !ids.empty();
-    e.machines = trucks_for(ids);
-    e.distributive = distributive;
-    e.source = place(c, {Prep::kFrom}, {});
-    e.dest = place(c, {Prep::kTo, Prep::kNone, Prep::kAt, Prep::kInto}, e.machines);
-    apply_counts(e, c.counts, Kind::kCarry);
-    emit(e);
-  }
-
-  // move, bring, take, send: a machine, or soil ("move them to the temporary site",
-  // "take soil from the temporary site").
-  void convey(const Clause& c, const std::vector<std::string>& ids, bool distributive,
-              bool written) {
-    const bool soil_object =
-        c.soil || has_unit(c, Unit::kBuckets) || (!written && last_.empty() && !c.machines.empty());
-    if (!soil_object) {
-      move(c, ids.empty() ? last_ : ids, c.back);
-      return;
-    }
-    const std::string from = place(c, {Prep::kFrom}, {});
-    const std::string to = place(c, {Prep::kTo, Prep::kInto, Prep::kAt}, {});
-    if (!from.empty() && to.empty()) {
-      Clause dig_clause = c;
-      dig(dig_clause, {});
-      return;
-    }
-    const site::Place* dest = site_.find_place(to);
-    const bool excavator_reaches = dest != nullptr && !dest->record_for("release", "").empty();
-    const std::vector<std::string> trucks = only_trucks(ids);
-    if (trucks.empty() && excavator_reaches) {
-      Clause put_clause = c;
-      put(put_clause, {}, false);
-      return;
-    }
-    carry(c, trucks, distributive);
-  }
-
-  void move(const Clause& c, const std::vector<std::string>& ids, bool back) {
-    const bool own = std::any_of(c.places.begin(), c.places.end(),
-                                 [](const PlaceRef& p) { return p.own_kind.has_value(); });
-    if (own && ids.size() > 1) {
-      for (const std::string& m : ids) move(c, {m}, back);  // "each to its parking place"
-      return;
-    }
-    Event e;
-    e.kind = Kind::kMove;
-    e.text = c.text;
-    e.back = back;
-    e.dest = place(c, {Prep::kTo, Prep::kNone, Prep::kAt, Prep::kInto}, ids);
-    std::vector<std::string> machines = ids;
-    const site::Place* dest = site_.find_place(e.dest);
-    // "move to the second excavation point": the excavator stands at excavation points.
-    if (dest != nullptr && dest->kind == PlaceKind::kExcavationPoint) {
-      machines = {excavator_};
-    } else if (machines.empty()) {
-      machines = only_trucks(last_);
-      if (machines.empty() && trucks_.size() == 1) machines = trucks_;
-    }
-    if (machines.empty()) {
-      fail("'" + c.text + "': which machine moves?");
-      return;
-    }
-    if (e.dest.empty() && !back && next_ != nullptr && next_->action == Action::kDump &&
-        next_->places.empty()) {
-      purpose_dump_ = true;  // "send it to dump": to the dumping site, to dump there
-      return;
-    }
-    if (e.dest.empty() && !back && !last_destination_.empty()) {
-      // "send it as well": where the machine before it went
-      e.dest = last_destination_;
-      out_.notes.push_back("'" + c.text + "': to " + e.dest + ", as before");
-    }
-    if (e.dest.empty() && !back) {
-      fail("'" + c.text + "': move where? name a place of the site");
-      return;
-    }
-    e.machines = machines;
-    apply_counts(e, c.counts, Kind::kCarry);  // "drive it there in two trips": a haul's
-    emit(e);
-  }
-
-  void dump(const Clause& c, const std::vector<std::string>& ids, bool distributive) {
-    Event e;
-    e.kind = Kind::kDump;
-    e.text = c.text;
-    e.machines = trucks_for(ids);
-    e.distributive = distributive;
-    bool here = false;
-    e.dest = place(c, {Prep::kAt, Prep::kTo, Prep::kInto, Prep::kNone}, e.machines, &here);
-    if (e.dest.empty() && !here && purpose_dump_) {
-      for (const site::Place& p : site_.places) {
-        if (p.kind == PlaceKind::kDumpingSite && e.dest.empty()) e.dest = p.name;
-      }
-    }
-    purpose_dump_ = false;
-    apply_counts(e, c.counts, Kind::kDump);
-    emit(e);
-  }
-
-  // Work no count changes (leveling a place, gathering, staying): a count other than
-  // "once" says something the plan would not do, so it is refused rather than dropped.
-  bool counts_nothing(const Clause& c, const char* what) {
-    for (const Count& n : c.counts) {
-      if (n.n == 1 && !n.more) continue;
-      fail("'" + c.text + "': '" + n.words + "' for " + what +
-           " says nothing tandem can plan; it " + what + "s once");
-      return false;
-    }
-    return true;
-  }
-
-  void level(const Clause& c, const std::vector<std::string>& ids) {
-    if (!counts_nothing(c, "level")) return;
-    Event e;
-    e.kind = Kind::kLevel;
-    e.text = c.text;
-    if (c.bed || !only_trucks(ids).empty()) {
-      e.bed = true;
-      e.machines = trucks_for(only_trucks(ids));
-      if (!e.machines.empty()) e.machines.resize(1);
+  if (c.light_verb && !action) {
+    if (c.named_actions.size() == 1 && !c.anaphor) {
+      action = c.named_actions.front();  // "perform three excavation actions"
+    } else if (c.trip_word || has_unit(c, Unit::kTrips)) {
+      action = Action::kCarry;  // "make three trips"
     } else {
-      e.dest = place(c, {Prep::kAt, Prep::kNone, Prep::kTo, Prep::kInto}, {});
+      action = Action::kRepeat;  // "do it again", "do the same for dump truck 2"
     }
-    emit(e);
   }
-
-  void pose() {
-    Event e;
-    e.kind = Kind::kPose;
-    e.machines = {excavator_};
-    out_.events.push_back(e);
+  if (!action) {
+    verbless(c, ids, before);
+    return;
   }
-
-  void stay(const Clause& c, const std::vector<std::string>& ids) {
-    const bool own = std::any_of(c.places.begin(), c.places.end(),
-                                 [](const PlaceRef& p) { return p.own_kind.has_value(); });
-    if (own && ids.size() > 1) {
-      for (const std::string& m : ids) stay(c, {m});  // "stay in their depots"
+  if (c.negated) {
+    negated(c, *action, ids);
+    return;
+  }
+  switch (*action) {
+    case Action::kDig:
+      dig(c, ids);
       return;
-    }
-    if (!counts_nothing(c, "stay")) return;
-    Event e;
-    e.kind = Kind::kStay;
-    e.text = c.text;
-    e.machines = ids;
-    e.dest = place(c, {Prep::kAt, Prep::kNone, Prep::kTo}, ids);
-    if (ids.empty()) {
-      fail("'" + c.text + "': which machine stays?");
+    case Action::kPut:
+      put(c, ids, written);
       return;
-    }
-    out_.events.push_back(e);
-  }
-
-  void repeat_clause(const Clause& c, const std::vector<std::string>& ids, bool written) {
-    const bool before = !out_.events.empty();
-    // "Repeat the loading and hauling sequence three times": the named work, N times.
-    if (!before || (!c.named_actions.empty() && out_.events.empty())) {
-      if (c.named_actions.empty()) {
-        fail("'" + c.text + "': repeat what? no work comes before it");
+    case Action::kReceive:
+      put(c, ids, true);
+      return;
+    case Action::kCarry:
+      carry(c, only_trucks(ids), distributive);
+      return;
+    case Action::kConvey:
+      convey(c, ids, distributive, written);
+      return;
+    case Action::kDrive:
+    case Action::kArrive:
+      move(c, ids.empty() ? last_ : ids, c.back);
+      return;
+    case Action::kReturn:
+      if (c.initial_pose) {
+        pose();
         return;
       }
-      std::vector<std::string> machines = ids;
-      const std::size_t start = out_.events.size();
-      Clause work = c;
-      work.counts.clear();
-      for (Action a : c.named_actions) {
-        work.action = a;
-        // "the loading": of a truck; "the hauling": by truck
-        work.lemma = a == Action::kDig ? "excavate" : a == Action::kPut ? "load" : "";
-        work.light_verb = false;
-        work.named_actions.clear();
-        clause(work, nullptr);
-      }
-      repeat(c, start, out_.events.size(), additional(c, false) - 1, {});
+      move(c, ids.empty() ? last_ : ids, true);
+      return;
+    case Action::kDump:
+      dump(c, only_trucks(ids), distributive);
+      return;
+    case Action::kLevel:
+      level(c, ids);
+      return;
+    case Action::kGather: {
+      if (!counts_nothing(c, "gather")) return;
+      Event e;
+      e.kind = Kind::kGather;
+      e.dest = place(c, {Prep::kAt, Prep::kNone, Prep::kFrom}, {});
+      e.text = c.text;
+      emit(e);
       return;
     }
-    // "do the same for dump truck 2": the work before, with that truck.
-    std::vector<std::string> substitute;
-    if (written) {
-      for (const std::string& id : only_trucks(ids)) {
-        bool in_unit = false;
-        for (std::size_t k = 0; k < out_.events.size(); ++k) {
-          const auto& m = out_.events[k].machines;
-          in_unit = in_unit || std::find(m.begin(), m.end(), id) != m.end();
-        }
-        if (!in_unit) substitute.push_back(id);
-      }
-    }
-    // "move to another excavation point and repeat": the move is where, not what.
-    const std::size_t end = out_.events.size();
-    if (end > 1 && out_.events[end - 1].kind == Kind::kMove && group_begin_ == end - 1) {
-      const auto [begin, stop] = std::pair<std::size_t, std::size_t>{0, end - 1};
-      repeat(c, begin, stop, additional(c, true), substitute);
+    case Action::kRepeat:
+      repeat_clause(c, ids, written);
       return;
-    }
-    const auto [begin, stop] = repeated_unit();
-    repeat(c, begin, stop, additional(c, true), substitute);
+    case Action::kStay:
+      stay(c, ids.empty() ? last_ : ids);
+      return;
+    case Action::kLeave:
+      // "leave the soil at the yard", "dug and left in the yard": the soil; "leave it
+      // at the loading site", "leave dump truck 2 where it is": the machine.
+      if (c.soil || c.machines.empty()) {
+        put(c, ids, false);
+      } else if (place(c, {Prep::kTo}, ids) != "") {
+        move(c, ids.empty() ? last_ : ids, false);  // "leaves for the dumping site"
+      } else {
+        stay(c, ids.empty() ? last_ : ids);
+      }
+      return;
+    case Action::kUse:
+      instruments_ = only_trucks(ids);
+      if (!ids.empty()) remember(ids);
+      return;
+    case Action::kFinish:
+      return;
   }
+}
 
-  const site::Site& site_;
-  std::vector<std::string> trucks_;
-  std::string excavator_;
-  std::vector<std::string> last_;         // the machines spoken of last
-  std::vector<std::string> instruments_;  // "using both trucks": this sentence's trucks
-  int sentence_ = -1;
-  int group_ = -1;
-  std::size_t sentence_begin_ = 0;
-  std::size_t previous_sentence_begin_ = 0;
-  std::size_t group_begin_ = 0;
-  std::pair<std::size_t, std::size_t> last_unit_{0, 0};  // the work repeated last
-  std::size_t after_repeat_ = 0;  // the event count right after that repetition
-  const Clause* next_ = nullptr;  // the clause after the one being read
-  bool purpose_dump_ = false;     // "send it to dump": the dump that follows is there
-  std::string last_destination_;  // where the last machine was sent
-  EventList out_;
-};
+bool EventBuilder::has_unit(const Clause& c, Unit u) {
+  return std::any_of(c.counts.begin(), c.counts.end(), [&](const Count& n) { return n.unit == u; });
+}
 
-}  // namespace
+void EventBuilder::verbless(const Clause& c, const std::vector<std::string>& ids,
+                            const Clause* before) {
+  if (c.initial_pose) {
+    pose();
+    return;
+  }
+  const bool buckets = has_unit(c, Unit::kBuckets);
+  const bool into = std::any_of(c.machines.begin(), c.machines.end(),
+                                [](const MachineRef& m) { return m.destination; });
+  if (buckets && into) {
+    put(c, ids, true);  // "two buckets into the truck"
+    return;
+  }
+  if (buckets && !c.places.empty() && c.machines.empty()) {
+    put(c, ids, false);  // "what I want is two buckets on the temporary site"
+    return;
+  }
+  if (c.anaphor && !ids.empty() && !out_.events.empty()) {
+    repeat_clause(c, ids, true);  // "then the same with dump truck 1"
+    return;
+  }
+  if (!c.places.empty() || c.back) {
+    // "then off to the dumping site", "and back to excavation point 1"
+    move(c, ids.empty() ? last_ : ids, c.back);
+    return;
+  }
+  // "then truck 2", "and dump truck 2 once": the verb before, for these machines.
+  if (before != nullptr && before->action && !ids.empty()) {
+    Clause again = c;
+    again.action = before->action;
+    again.lemma = before->lemma;
+    again.light_verb = false;
+    for (MachineRef& m : again.machines) m.after_verb = true;
+    clause(again, nullptr);
+  }
+}
+
+void EventBuilder::negated(const Clause& c, Action action, const std::vector<std::string>& ids) {
+  Event e;
+  e.kind = Kind::kForbid;
+  e.machines = ids;
+  e.text = c.text;
+  switch (action) {
+    case Action::kDig:
+      e.forbidden = c.machines.empty() ? Kind::kDig : Kind::kPut;
+      break;
+    case Action::kPut:
+    case Action::kReceive:
+      e.forbidden = Kind::kPut;
+      e.machines = only_trucks(ids);  // "don't put anything in the truck": that truck
+      e.dest = place(c, {Prep::kAt, Prep::kTo, Prep::kInto, Prep::kNone}, ids);
+      break;
+    case Action::kDump:
+      e.forbidden = Kind::kDump;
+      break;
+    case Action::kLevel:
+      e.forbidden = Kind::kLevel;
+      break;
+    case Action::kGather:
+      e.forbidden = Kind::kGather;
+      break;
+    case Action::kUse:
+      forbid_all(e);
+      return;
+    default:
+      e.forbidden = Kind::kMove;
+      e.back = c.back;  // "don't bring the truck back": only the way back
+      e.dest = place(c, {Prep::kTo, Prep::kNone, Prep::kAt}, ids);
+      if (e.machines.empty()) e.machines = only_trucks(last_);
+      break;
+  }
+  out_.events.push_back(std::move(e));
+}
+
+void EventBuilder::forbid_all(Event e) {
+  for (Kind k : {Kind::kPut, Kind::kMove, Kind::kDump, Kind::kLevel}) {
+    e.forbidden = k;
+    out_.events.push_back(e);
+  }
+}
+
+void EventBuilder::dig(const Clause& c, const std::vector<std::string>& ids) {
+  Event e;
+  e.kind = Kind::kDig;
+  e.text = c.text;
+  e.source = place(c, {Prep::kAt, Prep::kFrom, Prep::kNone}, {});
+  e.dest = place(c, {Prep::kInto, Prep::kTo}, {});
+  const std::vector<std::string> trucks = only_trucks(ids);
+  if (!trucks.empty() && e.dest.empty()) {
+    e.machines = trucks;
+    e.into_trucks = true;
+  }
+  apply_counts(e, c.counts, Kind::kDig);
+  emit(e);
+}
+
+void EventBuilder::put(const Clause& c, const std::vector<std::string>& ids,
+                       bool machines_written) {
+  // "put the truck at the loading site": a machine put somewhere is moved there.
+  const bool machine_object =
+      std::any_of(c.machines.begin(), c.machines.end(), [](const MachineRef& m) {
+        return !m.pronoun && m.after_verb && !m.destination && !m.instrument;
+      });
+  const bool at_place = std::any_of(c.places.begin(), c.places.end(), [](const PlaceRef& p) {
+    return p.prep == Prep::kAt || p.prep == Prep::kTo;
+  });
+  if ((c.lemma == "put" || c.lemma == "place") && machine_object && at_place && !c.soil &&
+      c.counts.empty()) {
+    move(c, ids, false);
+    return;
+  }
+  Event e;
+  e.kind = Kind::kPut;
+  e.text = c.text;
+  e.source = place(c, {Prep::kFrom}, {});
+  std::vector<std::string> trucks = only_trucks(ids);
+  // "load it onto the truck": the pronoun is the soil; "load it twice": the truck.
+  const bool container_verb = fills_its_object(c.lemma);
+  const bool pronoun_only = std::all_of(c.machines.begin(), c.machines.end(),
+                                        [](const MachineRef& m) { return m.pronoun; });
+  const bool into_pronoun = std::any_of(c.machines.begin(), c.machines.end(),
+                                        [](const MachineRef& m) { return m.destination; });
+  if (!machines_written && pronoun_only && !container_verb && !c.passive && !into_pronoun)
+    trucks.clear();
+  e.dest = place(c, {Prep::kAt, Prep::kTo, Prep::kInto, Prep::kNone}, trucks);
+  const site::Place* dest = site_.find_place(e.dest);
+  if (!trucks.empty() && dest != nullptr && dest->kind == PlaceKind::kLoadingSite) {
+    e.dest.clear();  // "load the truck at the loading site": where the truck stands
+  }
+  if (!trucks.empty() && e.dest.empty()) {
+    e.machines = trucks;
+    e.into_trucks = true;
+  } else if (e.dest.empty() && container_verb && trucks.empty()) {
+    // "load twice", "load the soil": into the truck the instruction is about
+    e.machines = trucks_for({});
+    e.into_trucks = true;
+  }
+  e.distributive = std::any_of(c.machines.begin(), c.machines.end(),
+                               [](const MachineRef& m) { return m.distributive; }) ||
+                   e.machines.size() > 1;
+  apply_counts(e, c.counts, Kind::kPut);
+  if (e.dest.empty() && !e.into_trucks) {
+    fail("'" + c.text + "': put the soil where? name a place of the site or a truck");
+    return;
+  }
+  emit(e);
+}
+
+void EventBuilder::carry(const Clause& c, const std::vector<std::string>& ids, bool distributive) {
+  Event e;
+  e.kind = Kind::kCarry;
+  e.text = c.text;
+  e.trucks_named = !ids.empty();
+  e.machines = trucks_for(ids);
+  e.distributive = distributive;
+  e.source = place(c, {Prep::kFrom}, {});
+  e.dest = place(c, {Prep::kTo, Prep::kNone, Prep::kAt, Prep::kInto}, e.machines);
+  apply_counts(e, c.counts, Kind::kCarry);
+  emit(e);
+}
+
+// move, bring, take, send: a machine, or soil ("move them to the temporary site",
+// "take soil from the temporary site").
+void EventBuilder::convey(const Clause& c, const std::vector<std::string>& ids, bool distributive,
+                          bool written) {
+  const bool soil_object =
+      c.soil || has_unit(c, Unit::kBuckets) || (!written && last_.empty() && !c.machines.empty());
+  if (!soil_object) {
+    move(c, ids.empty() ? last_ : ids, c.back);
+    return;
+  }
+  const std::string from = place(c, {Prep::kFrom}, {});
+  const std::string to = place(c, {Prep::kTo, Prep::kInto, Prep::kAt}, {});
+  if (!from.empty() && to.empty()) {
+    Clause dig_clause = c;
+    dig(dig_clause, {});
+    return;
+  }
+  const site::Place* dest = site_.find_place(to);
+  const bool excavator_reaches = dest != nullptr && !dest->record_for("release", "").empty();
+  const std::vector<std::string> trucks = only_trucks(ids);
+  if (trucks.empty() && excavator_reaches) {
+    Clause put_clause = c;
+    put(put_clause, {}, false);
+    return;
+  }
+  carry(c, trucks, distributive);
+}
+
+void EventBuilder::move(const Clause& c, const std::vector<std::string>& ids, bool back) {
+  const bool own = std::any_of(c.places.begin(), c.places.end(),
+                               [](const PlaceRef& p) { return p.own_kind.has_value(); });
+  if (own && ids.size() > 1) {
+    for (const std::string& m : ids) move(c, {m}, back);  // "each to its parking place"
+    return;
+  }
+  Event e;
+  e.kind = Kind::kMove;
+  e.text = c.text;
+  e.back = back;
+  e.dest = place(c, {Prep::kTo, Prep::kNone, Prep::kAt, Prep::kInto}, ids);
+  std::vector<std::string> machines = ids;
+  const site::Place* dest = site_.find_place(e.dest);
+  // "move to the second excavation point": the excavator stands at excavation points.
+  if (dest != nullptr && dest->kind == PlaceKind::kExcavationPoint) {
+    machines = {excavator_};
+  } else if (machines.empty()) {
+    machines = only_trucks(last_);
+    if (machines.empty() && trucks_.size() == 1) machines = trucks_;
+  }
+  if (machines.empty()) {
+    fail("'" + c.text + "': which machine moves?");
+    return;
+  }
+  if (e.dest.empty() && !back && next_ != nullptr && next_->action == Action::kDump &&
+      next_->places.empty()) {
+    purpose_dump_ = true;  // "send it to dump": to the dumping site, to dump there
+    return;
+  }
+  if (e.dest.empty() && !back && !last_destination_.empty()) {
+    // "send it as well": where the machine before it went
+    e.dest = last_destination_;
+    out_.notes.push_back("'" + c.text + "': to " + e.dest + ", as before");
+  }
+  if (e.dest.empty() && !back) {
+    fail("'" + c.text + "': move where? name a place of the site");
+    return;
+  }
+  e.machines = machines;
+  apply_counts(e, c.counts, Kind::kCarry);  // "drive it there in two trips": a haul's
+  emit(e);
+}
+
+void EventBuilder::dump(const Clause& c, const std::vector<std::string>& ids, bool distributive) {
+  Event e;
+  e.kind = Kind::kDump;
+  e.text = c.text;
+  e.machines = trucks_for(ids);
+  e.distributive = distributive;
+  bool here = false;
+  e.dest = place(c, {Prep::kAt, Prep::kTo, Prep::kInto, Prep::kNone}, e.machines, &here);
+  if (e.dest.empty() && !here && purpose_dump_) {
+    for (const site::Place& p : site_.places) {
+      if (p.kind == PlaceKind::kDumpingSite && e.dest.empty()) e.dest = p.name;
+    }
+  }
+  purpose_dump_ = false;
+  apply_counts(e, c.counts, Kind::kDump);
+  emit(e);
+}
+
+// Work no count changes (leveling a place, gathering, staying): a count other than
+// "once" says something the plan would not do, so it is refused rather than dropped.
+bool EventBuilder::counts_nothing(const Clause& c, const char* what) {
+  for (const Count& n : c.counts) {
+    if (n.n == 1 && !n.more) continue;
+    fail("'" + c.text + "': '" + n.words + "' for " + what + " says nothing tandem can plan; it " +
+         what + "s once");
+    return false;
+  }
+  return true;
+}
+
+void EventBuilder::level(const Clause& c, const std::vector<std::string>& ids) {
+  if (!counts_nothing(c, "level")) return;
+  Event e;
+  e.kind = Kind::kLevel;
+  e.text = c.text;
+  if (c.bed || !only_trucks(ids).empty()) {
+    e.bed = true;
+    e.machines = trucks_for(only_trucks(ids));
+    if (!e.machines.empty()) e.machines.resize(1);
+  } else {
+    e.dest = place(c, {Prep::kAt, Prep::kNone, Prep::kTo, Prep::kInto}, {});
+  }
+  emit(e);
+}
+
+void EventBuilder::pose() {
+  Event e;
+  e.kind = Kind::kPose;
+  e.machines = {excavator_};
+  out_.events.push_back(e);
+}
+
+void EventBuilder::stay(const Clause& c, const std::vector<std::string>& ids) {
+  const bool own = std::any_of(c.places.begin(), c.places.end(),
+                               [](const PlaceRef& p) { return p.own_kind.has_value(); });
+  if (own && ids.size() > 1) {
+    for (const std::string& m : ids) stay(c, {m});  // "stay in their depots"
+    return;
+  }
+  if (!counts_nothing(c, "stay")) return;
+  Event e;
+  e.kind = Kind::kStay;
+  e.text = c.text;
+  e.machines = ids;
+  e.dest = place(c, {Prep::kAt, Prep::kNone, Prep::kTo}, ids);
+  if (ids.empty()) {
+    fail("'" + c.text + "': which machine stays?");
+    return;
+  }
+  out_.events.push_back(e);
+}
+
+}  // namespace detail
 
 EventList to_events(const Reading& reading, const site::Site& site) {
-  return EventBuilder(site).build(reading.clauses);
+  return detail::EventBuilder(site).build(reading.clauses);
 }
 
 }  // namespace tandem::planner::offline

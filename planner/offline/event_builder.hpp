@@ -1,0 +1,136 @@
+#pragma once
+// The builder of events from clauses, internal to the offline planner: its state (the
+// machines spoken of last, the sentence and group being read, the work repeated last)
+// and its steps. events.cpp resolves clauses and counts; repetition.cpp copies work
+// ("repeat this", "N more times", "do the same for").
+
+#include <cstddef>
+#include <initializer_list>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "planner/offline/events.hpp"
+#include "site/site.hpp"
+
+namespace tandem::planner::offline::detail {
+
+inline bool predicate(const Clause& c) { return c.action || c.light_verb; }
+
+/// Counts with nothing else: "one bucket at a time", "three times".
+inline bool only_counts(const Clause& c) {
+  return !predicate(c) && c.machines.empty() && c.places.empty() && !c.counts.empty() && !c.back &&
+         !c.initial_pose;
+}
+
+class EventBuilder {
+  using Kind = Event::Kind;
+  using MachineType = site::MachineType;
+  using PlaceKind = site::PlaceKind;
+
+ public:
+  explicit EventBuilder(const site::Site& site);
+
+  EventList build(std::vector<Clause> clauses);
+
+ private:
+  void fail(const std::string& message);
+
+  // The machines a clause names (pronouns resolved to those spoken of last).
+  std::vector<std::string> named(const Clause& c, bool* distributive, bool* written);
+
+  std::vector<std::string> last_of_type(MachineType type) const;
+
+  std::vector<std::string> only_trucks(const std::vector<std::string>& ids) const;
+
+  // The trucks the work of a clause is for: those it names, the ones the sentence
+  // uses, those spoken of last, or the site's only truck.
+  std::vector<std::string> trucks_for(const std::vector<std::string>& named_trucks);
+
+  // A place the clause names with one of `preps`, resolved ("there", "its parking").
+  std::string place(const Clause& c, std::initializer_list<Prep> preps,
+                    const std::vector<std::string>& machines, bool* here = nullptr);
+
+  std::string own_place(PlaceKind kind, const std::vector<std::string>& machines,
+                        const std::string& words);
+
+  void remember(const std::vector<std::string>& ids);
+
+  void emit(Event e);
+
+  // --- counts ---
+  void apply_counts(Event& e, const std::vector<Count>& counts, Kind kind);
+
+  // --- repetition ---
+  // Whether the clause repeats work ("repeat this", "do it again", "again", "three
+  // times" alone); if so, the events are copied.
+  bool repeat_by_counts(const Clause& c);
+
+  // How many more times: "N more", "again", "once more" add N; "N times" in all ("repeat
+  // once" after the work is once more).
+  static int additional(const Clause& c, bool has_work_before);
+
+  void repeat(const Clause& c, std::size_t begin, std::size_t end, int times,
+              const std::vector<std::string>& substitute);
+
+  // The work "repeat this" and "again" repeat: what was repeated last if nothing came
+  // since, else everything before.
+  [[nodiscard]] std::pair<std::size_t, std::size_t> repeated_unit() const;
+
+  // --- clauses ---
+  void clause(const Clause& c, const Clause* before);
+
+  static bool has_unit(const Clause& c, Unit u);
+
+  void verbless(const Clause& c, const std::vector<std::string>& ids, const Clause* before);
+
+  void negated(const Clause& c, Action action, const std::vector<std::string>& ids);
+
+  void forbid_all(Event e);
+
+  void dig(const Clause& c, const std::vector<std::string>& ids);
+
+  void put(const Clause& c, const std::vector<std::string>& ids, bool machines_written);
+
+  void carry(const Clause& c, const std::vector<std::string>& ids, bool distributive);
+
+  // move, bring, take, send: a machine, or soil ("move them to the temporary site",
+  // "take soil from the temporary site").
+  void convey(const Clause& c, const std::vector<std::string>& ids, bool distributive,
+              bool written);
+
+  void move(const Clause& c, const std::vector<std::string>& ids, bool back);
+
+  void dump(const Clause& c, const std::vector<std::string>& ids, bool distributive);
+
+  // Work no count changes (leveling a place, gathering, staying): a count other than
+  // "once" says something the plan would not do, so it is refused rather than dropped.
+  bool counts_nothing(const Clause& c, const char* what);
+
+  void level(const Clause& c, const std::vector<std::string>& ids);
+
+  void pose();
+
+  void stay(const Clause& c, const std::vector<std::string>& ids);
+
+  void repeat_clause(const Clause& c, const std::vector<std::string>& ids, bool written);
+
+  const site::Site& site_;
+  std::vector<std::string> trucks_;
+  std::string excavator_;
+  std::vector<std::string> last_;         // the machines spoken of last
+  std::vector<std::string> instruments_;  // "using both trucks": this sentence's trucks
+  int sentence_ = -1;
+  int group_ = -1;
+  std::size_t sentence_begin_ = 0;
+  std::size_t previous_sentence_begin_ = 0;
+  std::size_t group_begin_ = 0;
+  std::pair<std::size_t, std::size_t> last_unit_{0, 0};  // the work repeated last
+  std::size_t after_repeat_ = 0;  // the event count right after that repetition
+  const Clause* next_ = nullptr;  // the clause after the one being read
+  bool purpose_dump_ = false;     // "send it to dump": the dump that follows is there
+  std::string last_destination_;  // where the last machine was sent
+  EventList out_;
+};
+
+}  // namespace tandem::planner::offline::detail

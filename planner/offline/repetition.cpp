@@ -1,0 +1,156 @@
+// Repetition: "repeat this", "do it again", "N more times", "three times" alone, and
+// "do the same for dump truck 2": the events of the work repeated, copied (with the
+// machines substituted).
+
+#include <algorithm>
+
+#include "planner/offline/event_builder.hpp"
+
+namespace tandem::planner::offline::detail {
+
+using Kind = Event::Kind;
+
+// --- repetition ---
+// Whether the clause repeats work ("repeat this", "do it again", "again", "three
+// times" alone); if so, the events are copied.
+bool EventBuilder::repeat_by_counts(const Clause& c) {
+  const bool more =
+      std::any_of(c.counts.begin(), c.counts.end(), [](const Count& n) { return n.more; });
+  const bool times = std::all_of(c.counts.begin(), c.counts.end(), [](const Count& n) {
+    return n.unit == Unit::kTimes && !n.per_trip;
+  });
+  if (!more && !(times && (c.comma_start || c.sentence_start))) return false;
+  if (more) {
+    const auto [begin, end] = repeated_unit();
+    repeat(c, begin, end, additional(c, true), {});
+  } else {
+    // "Excavate at the mound and put the soil there, three times": the sentence's
+    // work, that many times in all ("...; twice.": the sentence before).
+    const std::size_t begin = c.sentence_start ? previous_sentence_begin_ : sentence_begin_;
+    repeat(c, begin, out_.events.size(), c.counts.front().n - 1, {});
+  }
+  return true;
+}
+
+// How many more times: "N more", "again", "once more" add N; "N times" in all ("repeat
+// once" after the work is once more).
+int EventBuilder::additional(const Clause& c, bool has_work_before) {
+  int more = 0;
+  std::optional<int> in_all;
+  for (const Count& n : c.counts) {
+    if (n.more) {
+      more += n.n;
+    } else if (n.unit == Unit::kTimes || n.unit == Unit::kNone) {
+      in_all = n.n;
+    }
+  }
+  if (more > 0) return more;
+  if (!in_all) return 1;
+  if (!has_work_before) return *in_all;
+  const bool total =
+      std::any_of(c.counts.begin(), c.counts.end(), [](const Count& n) { return n.total; });
+  if (*in_all == 1 && !total) return 1;
+  return *in_all - 1;
+}
+
+void EventBuilder::repeat(const Clause& c, std::size_t begin, std::size_t end, int times,
+                          const std::vector<std::string>& substitute) {
+  if (begin >= end) {
+    fail("'" + c.text + "': repeat what? no work comes before it");
+    return;
+  }
+  const std::vector<Event> unit(out_.events.begin() + static_cast<std::ptrdiff_t>(begin),
+                                out_.events.begin() + static_cast<std::ptrdiff_t>(end));
+  std::vector<std::string> from;
+  for (const Event& e : unit) {
+    for (const std::string& id : only_trucks(e.machines)) {
+      if (std::find(from.begin(), from.end(), id) == from.end()) from.push_back(id);
+    }
+  }
+  if (!substitute.empty() && from.size() != 1 && from.size() != substitute.size()) {
+    fail("'" + c.text + "': the work before it is for " + std::to_string(from.size()) +
+         " trucks; do the same for which?");
+    return;
+  }
+  // "do the same for carrier 2 and carrier 3": the work of one truck, once for each;
+  // for as many trucks as did it: each takes the place of one.
+  std::vector<std::vector<std::string>> rounds;
+  if (from.size() == 1 && substitute.size() > 1) {
+    for (const std::string& s : substitute) rounds.push_back({s});
+  } else {
+    rounds.push_back(substitute);
+  }
+  for (const std::vector<std::string>& with : rounds) {
+    for (int n = 0; n < times; ++n) {
+      for (Event e : unit) {
+        for (std::string& id : e.machines) {
+          const auto at = std::find(from.begin(), from.end(), id);
+          if (at != from.end() && !with.empty())
+            id = with[static_cast<std::size_t>(at - from.begin())];
+        }
+        out_.events.push_back(std::move(e));
+      }
+    }
+  }
+  if (!substitute.empty()) remember(substitute);
+  // "Again." right after a repetition repeats the same work once more, not all of it.
+  last_unit_ = {begin, end};
+  after_repeat_ = out_.events.size();
+}
+
+// The work "repeat this" and "again" repeat: what was repeated last if nothing came
+// since, else everything before.
+std::pair<std::size_t, std::size_t> EventBuilder::repeated_unit() const {
+  if (after_repeat_ == out_.events.size() && last_unit_.second > last_unit_.first)
+    return last_unit_;
+  return {0, out_.events.size()};
+}
+
+void EventBuilder::repeat_clause(const Clause& c, const std::vector<std::string>& ids,
+                                 bool written) {
+  const bool before = !out_.events.empty();
+  // "Repeat the loading and hauling sequence three times": the named work, N times.
+  if (!before || (!c.named_actions.empty() && out_.events.empty())) {
+    if (c.named_actions.empty()) {
+      fail("'" + c.text + "': repeat what? no work comes before it");
+      return;
+    }
+    std::vector<std::string> machines = ids;
+    const std::size_t start = out_.events.size();
+    Clause work = c;
+    work.counts.clear();
+    for (Action a : c.named_actions) {
+      work.action = a;
+      // "the loading": of a truck; "the hauling": by truck
+      work.lemma = a == Action::kDig ? "excavate" : a == Action::kPut ? "load" : "";
+      work.light_verb = false;
+      work.named_actions.clear();
+      clause(work, nullptr);
+    }
+    repeat(c, start, out_.events.size(), additional(c, false) - 1, {});
+    return;
+  }
+  // "do the same for dump truck 2": the work before, with that truck.
+  std::vector<std::string> substitute;
+  if (written) {
+    for (const std::string& id : only_trucks(ids)) {
+      bool in_unit = false;
+      for (std::size_t k = 0; k < out_.events.size(); ++k) {
+        const auto& m = out_.events[k].machines;
+        in_unit = in_unit || std::find(m.begin(), m.end(), id) != m.end();
+      }
+      if (!in_unit) substitute.push_back(id);
+    }
+  }
+  // "move to another excavation point and repeat": the move is where, not what.
+  const std::size_t end = out_.events.size();
+  if (end > 1 && out_.events[end - 1].kind == Kind::kMove && group_begin_ == end - 1) {
+    const auto [begin, stop] = std::pair<std::size_t, std::size_t>{0, end - 1};
+    repeat(c, begin, stop, additional(c, true), substitute);
+    return;
+  }
+  const auto [begin, stop] = repeated_unit();
+  repeat(c, begin, stop, additional(c, true), substitute);
+}
+
+}  // namespace tandem::planner::offline::detail
