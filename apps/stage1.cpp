@@ -153,6 +153,7 @@ Stage1Result run_llm(const std::string& instruction, const site::Site& site, con
   if (!plan.error.empty()) out << "error: " << plan.error << "\n";
   result.error = plan.error;
   result.sequence = plan.sequence;
+  result.restatement = plan.restatement;
   result.tokens = plan.prompt_tokens + plan.completion_tokens;
   result.llm_seconds = plan.seconds;
   result.llm = {{"api", api == llm::Api::kAnthropic ? "anthropic" : "openai"},

@@ -4,6 +4,7 @@
 #include "planner/sequence/action_sequence_parser.hpp"
 #include "planner/sequence/action_sequence_printer.hpp"
 #include "planner/sequence/plan_checker.hpp"
+#include "planner/sync/restate.hpp"
 #include "planner/sync/task.hpp"
 #include "planner/verify/model_checker.hpp"
 #include "planner/verify/plan_model.hpp"
@@ -31,15 +32,18 @@ nlohmann::json schema_for(FlagMode mode) {
 
 std::vector<std::string> judge_reply(const std::string& reply, bool structured, FlagMode mode,
                                      const site::Site& site,
-                                     std::optional<ActionSequence>& sequence, std::string& text) {
+                                     std::optional<ActionSequence>& sequence, std::string& text,
+                                     std::vector<std::string>* restatement) {
   std::vector<std::string> findings;
   sequence.reset();
+  if (restatement != nullptr) restatement->clear();
   if (mode == FlagMode::kDerive) {
     const Converted<Task> task = task_from_json(reply);
     if (!task.value) return {"the reply is not a task: " + task.error};
     const CoordinatedPlan plan = coordinate(*task.value, site);
     if (!plan.sequence) return {"the task cannot be coordinated: " + plan.error};
     text = print_action_sequence(*plan.sequence);
+    if (restatement != nullptr) *restatement = restate(*task.value, *plan.sequence, site).lines;
   } else if (structured ||
              (json_object_in(reply) && reply.find("\"steps\"") != std::string::npos)) {
     const Converted<std::string> converted = sequence_text_from_json(reply);
@@ -106,14 +110,16 @@ LlmPlan plan_with_llm(const std::string& instruction, const site::Site& site, Ch
     out.seconds += r.seconds;
     std::optional<ActionSequence> sequence;
     std::string text;
+    std::vector<std::string> understood;
     r.findings = judge_reply(r.reply, call.reply.structured || structured, options.flags, site,
-                             sequence, text);
+                             sequence, text, &understood);
     if (options.review) r.feedback = options.review(text, r.findings);
     const bool accepted = r.findings.empty() && r.feedback.empty();
     out.rounds.push_back(r);
     if (accepted) {
       out.sequence = std::move(sequence);
       out.sequence_text = std::move(text);
+      out.restatement = std::move(understood);
       return out;
     }
     std::string why = joined(r.findings);

@@ -46,6 +46,9 @@ struct LlmRound {
 struct LlmPlan {
   std::optional<ActionSequence> sequence;  ///< set when a round's plan passed
   std::string sequence_text;               ///< the text it was read from
+  /// What was understood, one line per machine (planner/sync/restate.hpp): set in
+  /// derive mode, where the model's task is known; a model's own flags state no task.
+  std::vector<std::string> restatement;
   std::string system_prompt;
   std::vector<LlmRound> rounds;
   std::string error;  ///< why there is no plan
@@ -60,10 +63,12 @@ struct LlmPlan {
                                     ChatClient& client, const LlmOptions& options);
 
 /// Why a reply's plan cannot be taken: the reader's, the checker's and the verifier's
-/// errors (with counter-examples); empty when it passes. Sets `sequence` and `text`.
+/// errors (with counter-examples); empty when it passes. Sets `sequence` and `text`,
+/// and in derive mode `restatement` (when given) to what the task states.
 [[nodiscard]] std::vector<std::string> judge_reply(const std::string& reply, bool structured,
                                                    FlagMode mode, const site::Site& site,
                                                    std::optional<ActionSequence>& sequence,
-                                                   std::string& text);
+                                                   std::string& text,
+                                                   std::vector<std::string>* restatement = nullptr);
 
 }  // namespace tandem::planner::llm

@@ -101,7 +101,8 @@ json task_schema() {
   const json step = strict_object({{"kind", {{"type", "string"}, {"enum", kinds}}},
                                    {"machine", {{"type", "string"}}},
                                    {"place", {{"type", "string"}}},
-                                   {"count", {{"type", "integer"}}}});
+                                   {"count", {{"type", "integer"}}},
+                                   {"source", {{"type", "string"}}}});
   return strict_object({{"steps", {{"type", "array"}, {"items", step}}}});
 }
 
@@ -130,8 +131,11 @@ json task_to_json(const Task& task) {
     for (const auto& [k, name] : kKinds) {
       if (k == s.kind) kind = name;
     }
-    steps.push_back(
-        {{"kind", kind}, {"machine", s.machine}, {"place", s.place}, {"count", s.count}});
+    steps.push_back({{"kind", kind},
+                     {"machine", s.machine},
+                     {"place", s.place},
+                     {"count", s.count},
+                     {"source", s.source}});
   }
   return {{"steps", steps}};
 }
@@ -241,6 +245,8 @@ Converted<Task> task_from_json(const std::string& reply) {
       out.error = at + "/kind: unknown kind of work '" + kind + "'";
       return out;
     }
+    // Where the excavator digs (excavate_to, load); absent or empty: where it works.
+    if (!read_string(s, "source", at, step.source, out.error)) return out;
     if (s.contains("count")) {
       if (!s["count"].is_number_integer() || s["count"].get<long long>() < 1 ||
           s["count"].get<long long>() > 1000) {

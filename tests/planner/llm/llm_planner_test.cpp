@@ -145,6 +145,17 @@ TEST(LlmPlanner, DeriveModeCoordinatesTheModelsTask) {
   EXPECT_FALSE(p.sequence->flags.empty());  // the flags are planner/sync's
   const json sent = json::parse(f.server.received().at(0).body);
   EXPECT_EQ(sent["response_format"]["json_schema"]["schema"], task_schema());
+  // What was understood of the model's task, as the offline planner says it of its own.
+  ASSERT_EQ(p.restatement.size(), 1u);
+  EXPECT_THAT(p.restatement[0], HasSubstr("dump_truck: 1 trip; trip 1: 1 bucket from mound"));
+}
+
+TEST(LlmPlanner, ModelsOwnFlagsStateNoTask) {
+  Fixture f;
+  f.server.push({200, testing::openai_reply(good_plan()), {}});
+  const LlmPlan p = f.plan({}, false);
+  ASSERT_TRUE(p.sequence) << p.error;
+  EXPECT_TRUE(p.restatement.empty());
 }
 
 TEST(LlmPlanner, APersonsFeedbackStartsAnotherRound) {

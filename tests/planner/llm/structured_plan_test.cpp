@@ -63,6 +63,26 @@ TEST(StructuredPlan, ErrorsNameTheJsonPath) {
   EXPECT_EQ(task_from_json(R"({"steps": [{"kind": "load", "count": 0}]})").error,
             "/steps/0/count: expected a whole number from 1 to 1000");
   EXPECT_EQ(task_from_json(R"({"steps": []})").error, "/steps: the task has no work in it");
+  EXPECT_EQ(task_from_json(R"({"steps": [{"kind": "load", "source": 2}]})").error,
+            "/steps/0/source: expected a string");
+}
+
+// Where the excavator digs travels with the task both ways; absent, it digs where it
+// works.
+TEST(StructuredPlan, ATaskSaysWhereTheExcavatorDigs) {
+  Task task;
+  task.steps = {{TaskStep::Kind::kExcavateTo, "", "temporary_site", 2, "excavation_point_2"},
+                {TaskStep::Kind::kLoad, "dump_truck", "", 1, ""}};
+  const Converted<Task> back = task_from_json(task_to_json(task).dump());
+  ASSERT_TRUE(back.value) << back.error;
+  ASSERT_EQ(back.value->steps.size(), 2u);
+  EXPECT_EQ(back.value->steps[0].source, "excavation_point_2");
+  EXPECT_EQ(back.value->steps[0].count, 2);
+  EXPECT_EQ(back.value->steps[1].source, "");
+  const Converted<Task> bare = task_from_json(R"({"steps": [{"kind": "load", "machine": "t"}]})");
+  ASSERT_TRUE(bare.value) << bare.error;
+  EXPECT_EQ(bare.value->steps[0].source, "");
+  EXPECT_TRUE(task_schema()["properties"]["steps"]["items"]["properties"].contains("source"));
 }
 
 TEST(StructuredPlan, ANewlineInAMemberCannotStartAStep) {
