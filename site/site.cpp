@@ -138,6 +138,23 @@ std::string Site::why_dug_out(std::string_view place, int put, int dug) const {
   return why + ", and " + std::to_string(dug) + (dug == 1 ? " has" : " have") + " been dug";
 }
 
+std::optional<int> Site::bed_buckets(const Machine& truck) const {
+  if (!truck.payload_t || !terrain.soil_density_t_m3 || bucket_m3() <= 0) return std::nullopt;
+  // Slack for a payload stated to the bucket.
+  return static_cast<int>(*truck.payload_t / (*terrain.soil_density_t_m3 * bucket_m3()) + 1e-9);
+}
+
+std::string Site::why_overloaded(const Machine& truck, int buckets) const {
+  const double density = terrain.soil_density_t_m3.value_or(0);
+  char why[200];
+  std::snprintf(why, sizeof why,
+                "%d buckets of %.1f m3 at %.1f t/m3 are %.1f t, over its payload of %.1f t (%d "
+                "buckets)",
+                buckets, bucket_m3(), density, buckets * bucket_m3() * density,
+                truck.payload_t.value_or(0), bed_buckets(truck).value_or(0));
+  return why;
+}
+
 const Place* Site::find_place(std::string_view place_name) const {
   for (const Place& p : places) {
     if (p.name == place_name) return &p;

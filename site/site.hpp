@@ -85,6 +85,9 @@ struct Machine {
   /// An excavator's heaped bucket volume (`bucket_m3`): what one dig takes from a pile.
   /// The verifier counts a pile's buckets with it; unset when the site does not state it.
   std::optional<double> bucket_m3;
+  /// A dump truck's rated payload (`payload_t`): the verifier and the planner count the
+  /// buckets a bed may take with it and the soil's density; unset: not counted.
+  std::optional<double> payload_t;
 };
 
 /// ROS2-TMS joint pose record, radians.
@@ -234,6 +237,8 @@ struct TerrainSpec {
   Point2 max{40, 25};
   double cell_size_m = 0.1;
   double repose_rad = 0.61;  ///< Angle of repose of the loose soil (35 degrees).
+  /// Bulk density of the loose soil (`soil_density_t_m3`), for a truck's payload.
+  std::optional<double> soil_density_t_m3;
   std::vector<Pile> piles;
 };
 
@@ -293,6 +298,12 @@ class Site {
   /// Why nothing is left to dig at `place` after `put` loads were put there and `dug`
   /// dug: "its pile of 18.8 m3 holds 23 buckets of 0.8 m3, and 23 have been dug".
   [[nodiscard]] std::string why_dug_out(std::string_view place, int put, int dug) const;
+  /// The most buckets (of bucket_m3()) `truck`'s payload carries at the soil's density;
+  /// nullopt when the site does not state the payload, the density or a bucket.
+  [[nodiscard]] std::optional<int> bed_buckets(const Machine& truck) const;
+  /// Why `buckets` overload `truck`: "8 buckets of 0.8 m3 at 1.8 t/m3 are 11.5 t, over
+  /// its payload of 11.0 t (7 buckets)".
+  [[nodiscard]] std::string why_overloaded(const Machine& truck, int buckets) const;
   [[nodiscard]] std::vector<const Machine*> machines_of_type(MachineType type) const;
 
   /// Why `writer` may not write `value` to `flag`, or nullopt when it may. Default

@@ -122,7 +122,7 @@ void parse_machines(common::JsonReader& in, const json& root, Site& site, SitePo
   for_each_object(in, root, "machines", true, [&](const json& o, const std::string& here) {
     in.check_keys(o, here,
                   {"id", "type", "model_name", "urdf", "initial_pose", "initial_place", "records",
-                   "reach_m", "bucket_m3", "description"});
+                   "reach_m", "bucket_m3", "payload_t", "description"});
     auto id = in.string(o, here, "id", true);
     auto type_text = in.string(o, here, "type", true);
     auto model = in.string(o, here, "model_name", true);
@@ -131,6 +131,7 @@ void parse_machines(common::JsonReader& in, const json& root, Site& site, SitePo
     auto place = in.string(o, here, "initial_place", true);
     const auto reach = in.number(o, here, "reach_m", false);
     const auto bucket = in.number(o, here, "bucket_m3", false);
+    const auto payload = in.number(o, here, "payload_t", false);
     std::optional<MachineType> type;
     if (type_text) {
       type = parse_machine_type(*type_text);
@@ -154,11 +155,18 @@ void parse_machines(common::JsonReader& in, const json& root, Site& site, SitePo
                    : "bucket_m3 must be a positive number of cubic metres");
       sizes_ok = false;
     }
+    if (payload && type && (*type != MachineType::kDumpTruck || !(*payload > 0))) {
+      in.error(common::pointer_append(here, "payload_t"),
+               *type != MachineType::kDumpTruck
+                   ? "payload_t is a dump truck's rated payload; an excavator has none"
+                   : "payload_t must be a positive number of tonnes");
+      sizes_ok = false;
+    }
     std::map<std::string, std::string> records;
     const bool records_ok = read_role_records(in, o, here, records);
     if (!id || !type || !model || !urdf || !pose || !place || !records_ok || !sizes_ok) return;
     site.machines.push_back(
-        {*id, *type, *model, *urdf, *pose, *place, std::move(records), reach, bucket});
+        {*id, *type, *model, *urdf, *pose, *place, std::move(records), reach, bucket, payload});
     where.machines.push_back(here);
   });
 }

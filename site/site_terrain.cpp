@@ -76,14 +76,22 @@ void parse_terrain(common::JsonReader& in, const json& root, Site& site, SitePoi
   if (terrain == nullptr) return;
   const std::string here = "/terrain";
   if (!in.expect_object(*terrain, here)) return;
-  in.check_keys(*terrain, here,
-                {"min", "max", "cell_size_m", "repose_rad", "piles", "description"});
+  in.check_keys(
+      *terrain, here,
+      {"min", "max", "cell_size_m", "repose_rad", "soil_density_t_m3", "piles", "description"});
   TerrainSpec& spec = site.terrain;
   if (auto v = in.numbers(*terrain, here, "min", 2, false)) spec.min = {(*v)[0], (*v)[1]};
   if (auto v = in.numbers(*terrain, here, "max", 2, false)) spec.max = {(*v)[0], (*v)[1]};
   spec.cell_size_m = in.number(*terrain, here, "cell_size_m", false).value_or(spec.cell_size_m);
   spec.repose_rad = in.number(*terrain, here, "repose_rad", false).value_or(spec.repose_rad);
+  spec.soil_density_t_m3 = in.number(*terrain, here, "soil_density_t_m3", false);
   bool ok = true;
+  if (spec.soil_density_t_m3 &&
+      !(*spec.soil_density_t_m3 >= 0.5 && *spec.soil_density_t_m3 <= 3.0)) {
+    in.error(common::pointer_append(here, "soil_density_t_m3"),
+             "expected a bulk density of 0.5 to 3 t/m3");
+    ok = false;
+  }
   if (!(spec.max.x > spec.min.x) || !(spec.max.y > spec.min.y)) {
     in.error(common::pointer_append(here, "max"), "must lie above and right of min");
     ok = false;

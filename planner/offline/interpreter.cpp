@@ -1,6 +1,7 @@
 #include "planner/offline/interpreter.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <map>
 #include <set>
 
@@ -479,9 +480,23 @@ class Interpreter {
     dests_.clear();
   }
 
-  // Loads per trip for `loads` buckets in `trips` trips of at most `per_trip`.
+  // The truck of `trucks` whose payload takes the fewest buckets, or null when none
+  // states one.
+  const site::Machine* smallest_bed(const std::vector<std::string>& trucks) const {
+    const site::Machine* smallest = nullptr;
+    for (const std::string& t : trucks) {
+      const site::Machine* m = site_.find_machine(t);
+      const std::optional<int> cap = m ? site_.bed_buckets(*m) : std::nullopt;
+      if (cap && (smallest == nullptr || *cap < *site_.bed_buckets(*smallest))) smallest = m;
+    }
+    return smallest;
+  }
+
+  // Loads per trip for `loads` buckets in `trips` trips of at most `per_trip`, each
+  // within the payload of `truck` (the haul's smallest bed, when known).
   std::vector<int> trip_sizes(std::optional<int> loads, std::optional<int> trips,
-                              std::optional<int> per_trip, bool carry, const std::string& text) {
+                              std::optional<int> per_trip, bool carry, const std::string& text,
+                              const site::Machine* truck) {
     for (const std::optional<int>* n : {&loads, &trips, &per_trip}) {
       if (*n && **n < 1) {
         fail("'" + text + "' asks for a count of " + std::to_string(**n) +
@@ -498,6 +513,19 @@ class Interpreter {
     if (!loads && trips) loads = *trips;  // a trip carries a bucket unless told more
     if (!loads) loads = per_trip.value_or(1);
     if (!trips && per_trip) trips = (*loads + *per_trip - 1) / *per_trip;
+    // The payload's buckets; 0 when not known.
+    const int cap = truck ? site_.bed_buckets(*truck).value_or(0) : 0;
+    if (!trips && carry && cap > 0 && *loads > cap) {
+      // As many trips as the payload needs, said.
+      trips = (*loads + cap - 1) / cap;
+      char why[200];
+      std::snprintf(why, sizeof why,
+                    "%d buckets in %d trips: %s carries at most %d buckets of %.1f m3 at %.1f "
+                    "t/m3 (a payload of %.1f t)",
+                    *loads, *trips, truck->id.c_str(), cap, site_.bucket_m3(),
+                    site_.terrain.soil_density_t_m3.value_or(0), truck->payload_t.value_or(0));
+      note(why);
+    }
     if (!trips) trips = 1;
     if (!carry && *trips > 1 && !per_trip) trips = 1;
     if (*trips > *loads) {
@@ -509,6 +537,12 @@ class Interpreter {
     for (int k = 0; k < *trips; ++k) {
       sizes.push_back(per_trip ? std::min(*per_trip, *loads - *per_trip * k)
                                : *loads / *trips + (k < *loads % *trips ? 1 : 0));
+    }
+    if (cap > 0 && sizes.front() > cap) {
+      fail("'" + text + "': " + truck->id + " cannot take " + std::to_string(sizes.front()) +
+           " buckets at once: " + site_.why_overloaded(*truck, sizes.front()) +
+           (carry ? "; carry them in more trips" : ""));
+      return {};
     }
     if (*loads % *trips != 0 && !per_trip) {
       std::string split;
@@ -534,7 +568,8 @@ class Interpreter {
     std::vector<std::pair<std::string, int>> trips;
     if (h.distributive || h.loads_each) {
       // Each truck does the stated work: trips taken in turn.
-      const std::vector<int> sizes = trip_sizes(h.loads, h.trips, h.per_trip, h.carry, h.text);
+      const std::vector<int> sizes =
+          trip_sizes(h.loads, h.trips, h.per_trip, h.carry, h.text, smallest_bed(h.trucks));
       for (std::size_t r = 0; r < sizes.size(); ++r) {
         for (const std::string& t : h.trucks) trips.push_back({t, sizes[r]});
       }
@@ -545,7 +580,8 @@ class Interpreter {
         total_trips = static_cast<int>(k);  // each truck one trip
       }
       if (k > 1 && !total_trips && !h.carry) total_trips = static_cast<int>(k);
-      const std::vector<int> sizes = trip_sizes(h.loads, total_trips, h.per_trip, h.carry, h.text);
+      const std::vector<int> sizes =
+          trip_sizes(h.loads, total_trips, h.per_trip, h.carry, h.text, smallest_bed(h.trucks));
       for (std::size_t r = 0; r < sizes.size(); ++r) trips.push_back({h.trucks[r % k], sizes[r]});
     }
     if (!ok()) return;

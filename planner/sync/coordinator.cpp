@@ -66,6 +66,14 @@ class Coordinator {
         !has_soil(dig_place(source), loads)) {
       return;
     }
+    if (const site::Machine* m = site_.find_machine(truck)) {
+      const std::optional<int> cap = site_.bed_buckets(*m);
+      if (cap && bed_[truck] + loads > *cap) {
+        fail(truck + " cannot take " + std::to_string(bed_[truck] + loads) +
+             " buckets: " + site_.why_overloaded(*m, bed_[truck] + loads));
+        return;
+      }
+    }
     dug_[dig_place(source)] += loads;
     bed_[truck] += loads;
     leaving_.clear();  // a load waits on its own truck's arrival, not on the last one leaving

@@ -35,6 +35,7 @@ AbstractSite::AbstractSite(const PlanModel& model, const site::Site& site, int m
   }
   for (const site::Place& p : site.places) place_names_.push_back(p.name);
   for (const std::string& p : place_names_) pile_buckets_.push_back(site.pile_buckets(p));
+  for (const site::Machine& m : site.machines) bed_buckets_.push_back(site.bed_buckets(m));
   // Flags: every one a gate reads or a step writes, and every default flag.
   for (const site::DefaultFlag& d : site.default_flags) add_flag(d.name);
   for (const Effect& e : model.initial_writes) {
@@ -374,6 +375,11 @@ void AbstractSite::release(State& s, std::size_t m, const ModelStep& step,
                   found);
       ts.loads = std::min(max_loads_, std::max(ts.loads, 0) + 1);
       ts.received = std::min(max_loads_, ts.received + 1);
+      const std::optional<int> cap = bed_buckets_[static_cast<std::size_t>(truck)];
+      if (cap && ts.loads > *cap)
+        found.push_back({true, who + " loads " + name + " beyond its payload" + number + ": " +
+                                   site_.why_overloaded(
+                                       site_.machines[static_cast<std::size_t>(truck)], ts.loads)});
     }
     return;
   }

@@ -15,7 +15,8 @@
 // follows, ends; what the other trees then do to it is explored like anything else.
 // Work is checked too: soil goes only where the site takes it, an excavator works
 // only on places within its reach of where it stands, and a pile gives out: it holds
-// its volume in buckets, and a pile-volume flag reads what is left of it.
+// its volume in buckets, and a pile-volume flag reads what is left of it; a truck's bed
+// takes no more buckets than its payload carries.
 
 #include <cstddef>
 #include <map>
@@ -163,6 +164,7 @@ class AbstractSite {
   bool failures_;
   std::vector<std::string> machine_ids_, place_names_, flag_names_;
   std::vector<std::optional<int>> pile_buckets_;  ///< per place: site::Site::pile_buckets
+  std::vector<std::optional<int>> bed_buckets_;   ///< per machine: site::Site::bed_buckets
   std::vector<common::FlagValue> initial_flags_;
   std::vector<const site::DefaultFlag*> rules_;  ///< per flag: its sensing rule's flag, or null
   std::vector<std::vector<std::size_t>> steps_of_;

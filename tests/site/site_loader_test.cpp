@@ -315,6 +315,30 @@ TEST(SiteLoader, ReachAndWhereSoilGoesAreReadAndChecked) {
               HasSubstr("expected true or false"));
 }
 
+TEST(SiteLoader, APayloadCountsABedsBuckets) {
+  json j = paper_site_json();
+  const SiteLoadResult ok = parse_json(j);
+  ASSERT_TRUE(ok.site);
+  const Site& s = *ok.site;
+  const Machine& truck = *s.find_machine("dump_truck");
+  EXPECT_EQ(truck.payload_t, 11.0);
+  EXPECT_EQ(s.terrain.soil_density_t_m3, 1.8);
+  // 11 t / (1.8 t/m3 x 0.8 m3) = 7.6: seven whole buckets.
+  EXPECT_EQ(s.bed_buckets(truck), 7);
+  EXPECT_EQ(s.bed_buckets(*s.find_machine("excavator")), std::nullopt);
+  EXPECT_EQ(s.why_overloaded(truck, 8),
+            "8 buckets of 0.8 m3 at 1.8 t/m3 are 11.5 t, over its payload of 11.0 t (7 buckets)");
+  j["machines"][0]["payload_t"] = 3;
+  j["machines"][1]["payload_t"] = 0;
+  j["terrain"]["soil_density_t_m3"] = 9;
+  const SiteLoadResult bad = parse_json(j);
+  EXPECT_FALSE(bad.site);
+  EXPECT_THAT(at_pointer(bad, "/machines/0/payload_t")->message,
+              HasSubstr("an excavator has none"));
+  EXPECT_THAT(at_pointer(bad, "/machines/1/payload_t")->message, HasSubstr("positive"));
+  EXPECT_THAT(at_pointer(bad, "/terrain/soil_density_t_m3")->message, HasSubstr("0.5 to 3"));
+}
+
 TEST(SiteLoader, TheBucketCountsAPilesBuckets) {
   json j = paper_site_json();
   const SiteLoadResult ok = parse_json(j);

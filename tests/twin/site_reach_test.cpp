@@ -59,5 +59,23 @@ TEST(SiteReach, EveryStatedBucketIsTheMachinesBucket) {
   EXPECT_GE(checked, 3);
 }
 
+// A truck's payload the site states (what a bed's buckets are counted by) is the
+// twin's carrier's.
+TEST(SiteReach, EveryStatedPayloadIsTheCarriersPayload) {
+  int checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator("assets/sites")) {
+    if (entry.path().extension() != ".json") continue;
+    const site::SiteLoadResult loaded = site::load_site_file(entry.path().string());
+    ASSERT_TRUE(loaded.site) << entry.path();
+    for (const site::Machine& m : loaded.site->machines) {
+      if (!m.payload_t) continue;
+      EXPECT_DOUBLE_EQ(*m.payload_t * 1000, load_carrier(m.urdf).payload_kg)
+          << entry.path() << ": " << m.id;
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 6);
+}
+
 }  // namespace
 }  // namespace tandem::twin

@@ -190,6 +190,25 @@ TEST(Interpreter, EveryCountIsUsedOrRefused) {
   EXPECT_THAT(level.diagnostics.at(0).message, HasSubstr("'three times' for level"));
 }
 
+// Buckets beyond a truck's payload (7 of 0.8 m3 at 1.8 t/m3 in 11 t) go in more trips
+// when the instruction does not count them, said; counted trips that overload it are
+// refused.
+TEST(Interpreter, TripsKeepWithinThePayload) {
+  const OfflinePlan ten = plan_offline("Carry ten buckets to the dumping site.", paper());
+  ASSERT_TRUE(ten.sequence) << ten.diagnostics.at(0).message;
+  EXPECT_EQ(ten.stated_work.loaded.at("dump_truck"), 10);
+  EXPECT_EQ(ten.stated_work.dumps.at("dump_truck"), 2);
+  std::string said;
+  for (const std::string& line : ten.restatement) said += line + "\n";
+  EXPECT_THAT(said, HasSubstr("10 buckets in 2 trips: dump_truck carries at most 7 buckets"));
+  const OfflinePlan one = plan_offline("Take 9 buckets to the dumping site in one trip.", paper());
+  ASSERT_FALSE(one.sequence);
+  EXPECT_THAT(one.diagnostics.at(0).message,
+              HasSubstr("dump_truck cannot take 9 buckets at once: 9 buckets of 0.8 m3 at 1.8 "
+                        "t/m3 are 13.0 t"));
+  EXPECT_FALSE(plan_offline("Load the truck eight times.", paper()).sequence);
+}
+
 // "before that": what follows it, to the end of its sentence, goes before what was said.
 TEST(Interpreter, BeforeThatPutsTheRestOfItsSentenceFirst) {
   const OfflinePlan after = plan_offline(

@@ -131,6 +131,21 @@ TEST(Coordinator, NoDigWhereThereIsNoSoil) {
   EXPECT_THAT(twice.error, HasSubstr("no soil for 2 more buckets at temporary_site"));
 }
 
+// A truck takes no more buckets than its payload carries, counted over a trip.
+TEST(Coordinator, ABedTakesNoMoreThanItsPayload) {
+  const site::Site& site = load("assets/sites/paper_site.json");
+  EXPECT_TRUE(coordinate({{{Kind::kLoad, "dump_truck", "", 7, ""}}}, site).sequence);
+  const CoordinatedPlan more = coordinate(
+      {{{Kind::kLoad, "dump_truck", "", 4, ""}, {Kind::kLoad, "dump_truck", "", 4, ""}}}, site);
+  EXPECT_FALSE(more.sequence);
+  EXPECT_THAT(more.error, HasSubstr("dump_truck cannot take 8 buckets: 8 buckets of 0.8 m3"));
+  EXPECT_TRUE(coordinate({{{Kind::kLoad, "dump_truck", "", 4, ""},
+                           {Kind::kTransport, "dump_truck", "", 1, ""},
+                           {Kind::kLoad, "dump_truck", "", 4, ""}}},
+                         site)
+                  .sequence);
+}
+
 // A pile holds its volume in buckets (the mound: 18.85 m3, 23 of 0.8 m3), counted over
 // the whole plan, and soil dumped on it can be dug again.
 TEST(Coordinator, APileGivesOut) {

@@ -208,6 +208,28 @@ TEST(WorkCheck, APileFlagTurnsFalseWhenThePileIsDugOut) {
   EXPECT_TRUE(waits) << ::testing::PrintToString(messages(r, Finding::Kind::kDeadlock));
 }
 
+TEST(WorkCheck, ABedTakesNoMoreThanItsPayload) {
+  // 11 t of soil at 1.8 t/m3 is 7 buckets of 0.8 m3.
+  const auto loads = [](int n) {
+    std::string text =
+        "1. initial_pose(excavator) on_done EXCAVATOR_INITIAL_POSE_FLG=true\n"
+        "2. move(dump_truck, loading_site) depends_on EXCAVATOR_INITIAL_POSE_FLG==true on_done "
+        "DUMPTRUCK_AT_LOADING_SITE_FLG=true\n";
+    for (int i = 0; i < n; ++i)
+      text += std::to_string(i + 3) +
+              ". excavate_and_release(excavator, mound, dump_truck) depends_on "
+              "DUMPTRUCK_AT_LOADING_SITE_FLG==true and SENSING_ARRIVAL_FLG==true\n";
+    return text;
+  };
+  const VerifyReport seven = verify_text(loads(7));
+  EXPECT_TRUE(seven.ok()) << ::testing::PrintToString(messages(seven, Finding::Kind::kWork));
+  const VerifyReport eight = verify_text(loads(8));
+  EXPECT_THAT(messages(eight, Finding::Kind::kWork),
+              ::testing::ElementsAre(
+                  "excavator loads dump_truck beyond its payload (step 10): 8 buckets of 0.8 m3 "
+                  "at 1.8 t/m3 are 11.5 t, over its payload of 11.0 t (7 buckets)"));
+}
+
 TEST(WorkCheck, DifferencesNameEachCount) {
   WorkSummary expected, actual;
   expected.cap = actual.cap = 6;
