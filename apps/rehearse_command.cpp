@@ -65,6 +65,16 @@ void print_summary(std::ostream& out, const rehearsal::RehearsalResult& r) {
                   v.detail.c_str());
     out << buf;
   }
+  if (!r.resets.empty()) {
+    out << "  " << r.resets.size() << " reset" << (r.resets.size() == 1 ? "" : "s")
+        << " of default flags by trees, as the site allows (default_flag_resets: allow_false; "
+           "sensing writes them too, so what a tree reads depends on which came last):\n";
+    for (const auto& f : r.resets) {
+      std::snprintf(buf, sizeof buf, "    %.2f s %s = %s by %s\n", f.time, f.flag.c_str(),
+                    f.value.c_str(), f.writer.c_str());
+      out << buf;
+    }
+  }
 }
 
 }  // namespace

@@ -191,6 +191,8 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
   result.violations = monitor.violations();
   for (const executor::AuditEntry& e : flags.audit()) {
     result.flags.push_back({e.sim_time, e.flag, common::to_string(e.value), e.writer, e.accepted});
+    if (e.accepted && site.is_allowed_reset(e.writer, e.flag, e.value))
+      result.resets.push_back(result.flags.back());
     if (!e.accepted) {
       result.violations.push_back(
           {e.sim_time, "refused_flag_write",
@@ -253,6 +255,9 @@ nlohmann::json RehearsalResult::to_json() const {
                           {"writer", f.writer},
                           {"accepted", f.accepted}});
   }
+  nlohmann::json resets_json = nlohmann::json::array();
+  for (const FlagChange& f : resets)
+    resets_json.push_back({{"time", f.time}, {"flag", f.flag}, {"writer", f.writer}});
   nlohmann::json violations_json = nlohmann::json::array();
   for (const Violation& v : violations)
     violations_json.push_back({{"time", v.time}, {"kind", v.kind}, {"detail", v.detail}});
@@ -291,6 +296,7 @@ nlohmann::json RehearsalResult::to_json() const {
           {"events", events_json},
           {"actions", actions_json},
           {"flag_changes", flags_json},
+          {"default_flag_resets", resets_json},
           {"sensing_readings", readings_json},
           {"trace_events", trace_events},
           {"sensing_scans", scans}};

@@ -76,6 +76,9 @@ struct RehearsalResult {
   std::vector<Violation> violations;  ///< synchronization rules broken on the twin
   std::vector<ActionRecord> actions;
   std::vector<FlagChange> flags;
+  /// Default flags a machine's tree reset to false, as the site's default_flag_resets
+  /// allows (a race with sensing): each also in `flags`.
+  std::vector<FlagChange> resets;
   std::vector<SensingReading> readings;
   std::size_t trace_events = 0;
   std::size_t scans = 0;

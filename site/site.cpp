@@ -219,7 +219,7 @@ std::vector<const Machine*> Site::machines_of_type(MachineType type) const {
 
 std::optional<std::string> Site::write_refusal(std::string_view writer, std::string_view flag,
                                                const common::FlagValue& value) const {
-  if (find_default_flag(flag) != nullptr) return default_flag_refusal(writer, flag);
+  if (find_default_flag(flag) != nullptr) return default_flag_refusal(writer, flag, value);
   bool name_matched = false;
   for (const WriteRule& rule : write_rules) {
     if (rule.writer != writer) continue;
@@ -247,11 +247,26 @@ std::optional<std::string> Site::write_refusal(std::string_view writer, std::str
 }
 
 std::optional<std::string> Site::default_flag_refusal(std::string_view writer,
-                                                      std::string_view flag) const {
+                                                      std::string_view flag,
+                                                      const common::FlagValue& value) const {
   const DefaultFlag* d = find_default_flag(flag);
-  if (d == nullptr || d->owner == writer) return std::nullopt;
+  if (d == nullptr || d->owner == writer || is_allowed_reset(writer, flag, value))
+    return std::nullopt;
+  const bool reset = std::get_if<bool>(&value) != nullptr && !std::get<bool>(value);
   return std::string(flag) + " is a default flag owned by '" + d->owner + "'; '" +
-         std::string(writer) + "' may not write it";
+         std::string(writer) + "' may not write it" +
+         (reset && find_machine(writer) != nullptr
+              ? " (a site whose trees reset default flags at their start says "
+                "\"default_flag_resets\": \"allow_false\")"
+              : "");
+}
+
+bool Site::is_allowed_reset(std::string_view writer, std::string_view flag,
+                            const common::FlagValue& value) const {
+  const DefaultFlag* d = find_default_flag(flag);
+  return machines_reset_default_flags && d != nullptr && d->owner != writer &&
+         find_machine(writer) != nullptr && std::get_if<bool>(&value) != nullptr &&
+         !std::get<bool>(value);
 }
 
 bool glob_match(std::string_view pattern, std::string_view text) {

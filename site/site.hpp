@@ -270,6 +270,10 @@ class Site {
   std::vector<Path> paths;
   std::vector<DefaultFlag> default_flags;
   std::vector<WriteRule> write_rules;
+  /// Whether a machine's tree may reset a default flag to false (`default_flag_resets`:
+  /// "allow_false"), as the authors' trees do at their start on a MongoDB blackboard
+  /// that lets anyone write; "refuse" (the default) keeps default flags their owner's.
+  bool machines_reset_default_flags = false;
   TerrainSpec terrain;
   SafetyRules safety;
   std::vector<LidarSpec> sensors;
@@ -314,8 +318,12 @@ class Site {
   /// Why `writer` may not write `flag` because it is a default flag of another owner;
   /// nullopt for the owner and for every other flag. What a plan is held to: its own
   /// flags belong to the machines whose steps write them, whatever their names.
-  [[nodiscard]] std::optional<std::string> default_flag_refusal(std::string_view writer,
-                                                                std::string_view flag) const;
+  [[nodiscard]] std::optional<std::string> default_flag_refusal(
+      std::string_view writer, std::string_view flag, const common::FlagValue& value) const;
+  /// Whether `writer` writing `value` to `flag` is a machine resetting a default flag
+  /// that the site's `default_flag_resets` allows (a race with sensing, audited).
+  [[nodiscard]] bool is_allowed_reset(std::string_view writer, std::string_view flag,
+                                      const common::FlagValue& value) const;
 };
 
 /// Whether `p` lies inside `polygon` (even-odd rule; points on an edge may go either way).

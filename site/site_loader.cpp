@@ -50,7 +50,8 @@ SiteLoadResult parse_site(std::string_view text, const std::string& source) {
   if (!in.expect_object(root, "")) return result;
   in.check_keys(root, "",
                 {"name", "description", "conventions", "places", "machines", "records", "paths",
-                 "default_flags", "write_permissions", "terrain", "safety", "sensors"});
+                 "default_flags", "write_permissions", "default_flag_resets", "terrain", "safety",
+                 "sensors"});
   Site site;
   site.source = source;
   site.name = in.string(root, "", "name", true).value_or("");

@@ -306,6 +306,14 @@ void parse_default_flags(common::JsonReader& in, const json& root, Site& site,
 }
 
 void parse_write_rules(common::JsonReader& in, const json& root, Site& site, SitePointers& where) {
+  if (const auto resets = in.string(root, "", "default_flag_resets", false)) {
+    if (*resets == "allow_false") {
+      site.machines_reset_default_flags = true;
+    } else if (*resets != "refuse") {
+      in.error("/default_flag_resets",
+               "expected \"refuse\" or \"allow_false\", got '" + *resets + "'");
+    }
+  }
   for_each_object(in, root, "write_permissions", true, [&](const json& o, const std::string& here) {
     in.check_keys(o, here, {"writer", "flags", "values", "description"});
     auto writer = in.string(o, here, "writer", true);

@@ -221,7 +221,7 @@ class Checker {
         for (const Effect& e : *effects) {
           first_use.emplace(e.flag, e.location);
           if (site_.find_machine(writer) == nullptr) continue;  // reported already
-          if (auto refusal = site_.default_flag_refusal(writer, e.flag)) {
+          if (auto refusal = site_.default_flag_refusal(writer, e.flag, e.value)) {
             error(e.location, "step " + std::to_string(step.number) + " may not set " + e.flag +
                                   ": " + *refusal);
           }

@@ -150,6 +150,25 @@ VerifyReport Checker::run() {
     abstract_.check_state(states_[0], found);
     for (const Violation& v : found) report(kind_of(v), true, v.message, {});
   }
+  // A machine writing a sensing flag (a reset the site's default_flag_resets allows):
+  // sensing writes it too, so what the trees read depends on which came last. The
+  // exploration below has both orders; this says why.
+  const auto races_sensing = [&](const Effect& e, const std::string& who, int step) {
+    const site::DefaultFlag* d = abstract_.site().find_default_flag(e.flag);
+    if (d == nullptr || !d->rule) return;
+    report(Finding::Kind::kRace, false,
+           who + " writes " + e.flag + "=" + common::to_string(e.value) + ", which " + d->owner +
+               " also writes from what it sees: a tree reading it may see either, whichever "
+               "came last",
+           {}, step, e.flag);
+  };
+  for (const Effect& e : model_.initial_writes) races_sensing(e, "a tree at its start", 0);
+  for (const ModelStep& st : model_.steps) {
+    for (const auto* effects : {&st.on_start, &st.on_done}) {
+      for (const Effect& e : *effects)
+        races_sensing(e, "step " + std::to_string(st.number) + " (" + st.machine + ")", st.number);
+    }
+  }
   for (std::size_t i = 0; i < states_.size(); ++i) {
     if (states_.size() > options_.max_states) {
       report_.complete = false;

@@ -84,6 +84,33 @@ TEST(Rehearsal, ABrokenPlanFailsForItsReason) {
   EXPECT_NE(r.outcome.find("dump_truck waits at"), std::string::npos) << r.outcome;
 }
 
+// A tree that resets default flags at its start, as some of the authors' do: refused
+// where the site keeps default flags their owner's, rehearsed where the site allows the
+// resets, and each reset reported.
+TEST(Rehearsal, TreesThatResetDefaultFlagsNeedTheSitesLeave) {
+  const std::vector<TreeSource> trees = {
+      read("tests/fixtures/ros2-tms-variants/ZX200_resets_sensing_flags.xml"),
+      read("tests/fixtures/ros2-tms/0818_155923_MST110CR_BT_formed.xml")};
+  RehearsalOptions o;
+  o.stall_s = 30;
+  const RehearsalResult refused = rehearse(paper_site(), trees, o);
+  EXPECT_FALSE(refused.success);
+  EXPECT_EQ(refused.tree_results.at("excavator"), "FAILURE");
+  EXPECT_TRUE(refused.resets.empty());
+  site::Site lenient = paper_site();
+  lenient.machines_reset_default_flags = true;
+  const RehearsalResult allowed = rehearse(lenient, trees);
+  EXPECT_TRUE(allowed.success) << allowed.outcome;
+  ASSERT_EQ(allowed.resets.size(), 2u);
+  EXPECT_EQ(allowed.resets[0].flag, "SENSING_ARRIVAL_FLG");
+  EXPECT_EQ(allowed.resets[0].writer, "excavator");
+  EXPECT_EQ(allowed.resets[1].flag, "SENSING_LOADED_FLG");
+  // A machine may reset, never set, a default flag.
+  EXPECT_TRUE(lenient.write_refusal("excavator", "SENSING_LOADED_FLG", true));
+  EXPECT_FALSE(lenient.write_refusal("excavator", "SENSING_LOADED_FLG", false));
+  EXPECT_TRUE(lenient.write_refusal("operator", "SENSING_LOADED_FLG", false));
+}
+
 // Scans cast only the rays over what the rules read: every reading, to the last digit
 // of its volume, is what scans of every ray give.
 TEST(Rehearsal, ScansOfWhatTheRulesReadChangeNoReading) {

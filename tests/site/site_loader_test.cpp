@@ -339,6 +339,18 @@ TEST(SiteLoader, APayloadCountsABedsBuckets) {
   EXPECT_THAT(at_pointer(bad, "/terrain/soil_density_t_m3")->message, HasSubstr("0.5 to 3"));
 }
 
+TEST(SiteLoader, ResetsOfDefaultFlagsAreThePolicyTheSiteStates) {
+  json j = paper_site_json();
+  EXPECT_FALSE(parse_json(j).site->machines_reset_default_flags);
+  j["default_flag_resets"] = "allow_false";
+  EXPECT_TRUE(parse_json(j).site->machines_reset_default_flags);
+  j["default_flag_resets"] = "sometimes";
+  const SiteLoadResult bad = parse_json(j);
+  EXPECT_FALSE(bad.site);
+  EXPECT_THAT(at_pointer(bad, "/default_flag_resets")->message,
+              HasSubstr("expected \"refuse\" or \"allow_false\", got 'sometimes'"));
+}
+
 TEST(SiteLoader, TheBucketCountsAPilesBuckets) {
   json j = paper_site_json();
   const SiteLoadResult ok = parse_json(j);

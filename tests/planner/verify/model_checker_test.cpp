@@ -381,5 +381,23 @@ TEST(ModelChecker, SafetyRulesComeFromTheSiteFile) {
   EXPECT_TRUE(named);
 }
 
+// Where the site lets machines reset default flags, a reset is planned and checked, and
+// the verifier says that it races with sensing.
+TEST(ModelChecker, AResetOfASensingFlagRacesWithSensing) {
+  site::Site lenient = paper_site();
+  lenient.machines_reset_default_flags = true;
+  const VerifyReport r =
+      verify_text("1. move(dump_truck, loading_site) on_done SENSING_LOADED_FLG=false\n", lenient);
+  bool said = false;
+  for (const Finding& f : r.findings) {
+    if (f.kind != Finding::Kind::kRace) continue;
+    EXPECT_FALSE(f.error);
+    EXPECT_THAT(f.message, HasSubstr("step 1 (dump_truck) writes SENSING_LOADED_FLG=false, which "
+                                     "sensing also writes"));
+    said = true;
+  }
+  EXPECT_TRUE(said);
+}
+
 }  // namespace
 }  // namespace tandem::planner
