@@ -1,8 +1,9 @@
-// The reach a site states for an excavator (what the verifier checks the places it
-// works on against) is reached by the twin's machine: whatever the verifier calls
-// within reach, the twin's inverse kinematics can dig at.
+// What a site states of its machines (what the verifier and the planner count with)
+// is what the twin's machines are: whatever the verifier calls within reach, the
+// twin's inverse kinematics can dig at; a stated bucket and payload are the URDF's.
 
 #include <filesystem>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -13,13 +14,21 @@
 namespace tandem::twin {
 namespace {
 
-TEST(SiteReach, EveryStatedReachIsReachedAtEachDigRecordsHeightAndAngle) {
-  int checked = 0;
+// Every shipped site file, loaded.
+std::vector<site::Site> shipped_sites() {
+  std::vector<site::Site> out;
   for (const auto& entry : std::filesystem::directory_iterator("assets/sites")) {
     if (entry.path().extension() != ".json") continue;
-    const site::SiteLoadResult loaded = site::load_site_file(entry.path().string());
-    ASSERT_TRUE(loaded.site) << entry.path();
-    const site::Site& s = *loaded.site;
+    site::SiteLoadResult loaded = site::load_site_file(entry.path().string());
+    EXPECT_TRUE(loaded.site) << entry.path();
+    if (loaded.site) out.push_back(std::move(*loaded.site));
+  }
+  return out;
+}
+
+TEST(SiteReach, EveryStatedReachIsReachedAtEachDigRecordsHeightAndAngle) {
+  int checked = 0;
+  for (const site::Site& s : shipped_sites()) {
     for (const site::Machine& m : s.machines) {
       if (m.type != site::MachineType::kExcavator || !m.reach_m) continue;
       const ExcavatorSpec spec = load_excavator(m.urdf);
@@ -31,8 +40,8 @@ TEST(SiteReach, EveryStatedReachIsReachedAtEachDigRecordsHeightAndAngle) {
           const auto& at = std::get<site::PositionWithAngle>(r->value);
           // Straight ahead at the stated reach, at the record's depth and angle.
           const IkSolution ik = solve_tip(spec, {}, {*m.reach_m, 0, at.z}, at.theta_w);
-          EXPECT_TRUE(ik.joints) << entry.path() << ": " << m.id << " reach_m " << *m.reach_m
-                                 << " for " << record << ": " << ik.why;
+          EXPECT_TRUE(ik.joints) << s.source << ": " << m.id << " reach_m " << *m.reach_m << " for "
+                                 << record << ": " << ik.why;
           ++checked;
         }
       }
@@ -41,40 +50,27 @@ TEST(SiteReach, EveryStatedReachIsReachedAtEachDigRecordsHeightAndAngle) {
   EXPECT_GE(checked, 6);
 }
 
-// The bucket a site states (what the verifier and the planner count a pile's buckets
-// by) is the twin's machine's heaped bucket.
-TEST(SiteReach, EveryStatedBucketIsTheMachinesBucket) {
-  int checked = 0;
-  for (const auto& entry : std::filesystem::directory_iterator("assets/sites")) {
-    if (entry.path().extension() != ".json") continue;
-    const site::SiteLoadResult loaded = site::load_site_file(entry.path().string());
-    ASSERT_TRUE(loaded.site) << entry.path();
-    for (const site::Machine& m : loaded.site->machines) {
-      if (!m.bucket_m3) continue;
-      EXPECT_DOUBLE_EQ(*m.bucket_m3, load_excavator(m.urdf).bucket_capacity_m3)
-          << entry.path() << ": " << m.id;
-      ++checked;
+// The bucket a site states (what a pile's buckets are counted by) is the twin's
+// machine's heaped bucket; a truck's payload (what a bed's buckets are counted by) is
+// the twin's carrier's.
+TEST(SiteReach, EveryStatedBucketAndPayloadIsTheMachinesOwn) {
+  int buckets = 0, payloads = 0;
+  for (const site::Site& s : shipped_sites()) {
+    for (const site::Machine& m : s.machines) {
+      if (m.bucket_m3) {
+        EXPECT_DOUBLE_EQ(*m.bucket_m3, load_excavator(m.urdf).bucket_capacity_m3)
+            << s.source << ": " << m.id;
+        ++buckets;
+      }
+      if (m.payload_t) {
+        EXPECT_DOUBLE_EQ(*m.payload_t * 1000, load_carrier(m.urdf).payload_kg)
+            << s.source << ": " << m.id;
+        ++payloads;
+      }
     }
   }
-  EXPECT_GE(checked, 3);
-}
-
-// A truck's payload the site states (what a bed's buckets are counted by) is the
-// twin's carrier's.
-TEST(SiteReach, EveryStatedPayloadIsTheCarriersPayload) {
-  int checked = 0;
-  for (const auto& entry : std::filesystem::directory_iterator("assets/sites")) {
-    if (entry.path().extension() != ".json") continue;
-    const site::SiteLoadResult loaded = site::load_site_file(entry.path().string());
-    ASSERT_TRUE(loaded.site) << entry.path();
-    for (const site::Machine& m : loaded.site->machines) {
-      if (!m.payload_t) continue;
-      EXPECT_DOUBLE_EQ(*m.payload_t * 1000, load_carrier(m.urdf).payload_kg)
-          << entry.path() << ": " << m.id;
-      ++checked;
-    }
-  }
-  EXPECT_GE(checked, 6);
+  EXPECT_GE(buckets, 3);
+  EXPECT_GE(payloads, 6);
 }
 
 }  // namespace
