@@ -121,6 +121,14 @@ std::vector<Clause> in_work_order(std::vector<Clause> clauses) {
           if (!clauses[n].subordinate) main = &clauses[n];
         }
       }
+      if (main != nullptr && !c.leading && main->action == Action::kStay && predicate(c)) {
+        // "the truck should wait until it has been loaded once": the waiting is the order
+        // the plan keeps anyway; the work waited for is the work.
+        c.subordinate = false;
+        c.link = Link::kSequence;
+        *main = c;
+        continue;
+      }
       if (main != nullptr) {
         for (Count& n : c.counts) n.total = true;
         main->counts.insert(main->counts.end(), c.counts.begin(), c.counts.end());

@@ -427,6 +427,20 @@ void EventBuilder::negated(const Clause& c, Action action, const std::vector<std
       if (e.machines.empty()) e.machines = only_trucks(last_);
       break;
   }
+  if (c.elsewhere) {
+    // "do not dump them anywhere else": not where the sentence sends the work.
+    if (!e.dest.empty()) e.except.push_back(e.dest);
+    for (std::size_t k = sentence_begin_; k < out_.events.size() && e.except.empty(); ++k) {
+      const Event& before = out_.events[k];
+      if (before.kind != Kind::kForbid && !before.dest.empty()) e.except.push_back(before.dest);
+    }
+    if (e.except.empty() && !last_destination_.empty()) e.except.push_back(last_destination_);
+    if (e.except.empty()) {
+      fail("'" + c.text + "': anywhere else than where? name the place");
+      return;
+    }
+    e.dest.clear();
+  }
   out_.events.push_back(std::move(e));
 }
 

@@ -41,6 +41,9 @@ struct Event {
   bool trips_each = false;     ///< "three trips each": per truck
   bool anaphoric = false;      ///< "both buckets": the loads dug before
   std::optional<Kind> forbidden;
+  /// A forbid "anywhere else": the places it does not forbid (the ones the instruction
+  /// names for the work); empty: `dest` (or everywhere) is forbidden.
+  std::vector<std::string> except;
   std::string text;  ///< the clause, for messages
 };
 

@@ -97,7 +97,9 @@ class Interpreter {
       if (f.back && !back) return false;
       const bool who = f.machines.empty() || machine.empty() ||
                        std::find(f.machines.begin(), f.machines.end(), machine) != f.machines.end();
-      const bool where = f.dest.empty() || place.empty() || f.dest == place;
+      // "anywhere else": every place but those named (an unknown place may be one).
+      const bool where = !f.except.empty() ? place.empty() || !contains(f.except, place)
+                                           : f.dest.empty() || place.empty() || f.dest == place;
       return f.forbidden == kind && who && where;
     });
   }
@@ -309,7 +311,7 @@ class Interpreter {
     const site::Place* p = site_.find_place(place);
     const bool dumping = p != nullptr && p->kind == PlaceKind::kDumpingSite;
     for (const std::string& t : trucks) {
-      if (forbidden(Kind::kDump, t)) return false;
+      if (forbidden(Kind::kDump, t, place)) return false;
     }
     return dumping;
   }
@@ -392,7 +394,7 @@ class Interpreter {
           c.per_trip = e.per_trip;
           carry(c);
           h = last_haul_for({t}, true);
-          if (forbidden(Kind::kDump, t)) {
+          if (forbidden(Kind::kDump, t, h->dest)) {
             fail("'" + e.text + "': the instruction also says not to dump");
             return;
           }
@@ -558,7 +560,9 @@ class Interpreter {
       return;
     }
     for (const std::string& t : h.trucks) {
-      if (forbidden(Kind::kPut, t)) {
+      // A load is a put into the truck at the loading site ("never put soil on the
+      // temporary site" does not forbid it).
+      if (forbidden(Kind::kPut, t, of_kind(PlaceKind::kLoadingSite))) {
         fail("'" + h.text + "': the instruction also says not to load " + t);
         return;
       }

@@ -59,8 +59,10 @@ const std::map<std::string, Entry, std::less<>>& table() {
                            "great",  "hi",     "hello",  "hey",   "simple",  "easy", "possible",
                            "what",   "sure",   "fine",   "well",  "alright", "good", "nice"});
     words(C::kSpeaker, {"i", "we", "you", "us", "me", "my", "your", "our"});
-    words(C::kDiscourse, {"job", "task", "plan", "goal", "aim", "today", "instruction", "order",
-                          "mission", "assignment"});
+    // Framing and the time it is said for: "the goal for this morning", "today's job".
+    words(C::kDiscourse,
+          {"job", "task", "plan", "goal", "aim", "today", "instruction", "order", "mission",
+           "assignment", "morning", "afternoon", "evening", "tonight", "tomorrow", "shift"});
     words(C::kGenericWork,
           {"action", "sequence", "thing", "cycle", "operation", "work", "step", "routine",
            "process", "procedure", "pass", "pair", "team", "fleet", "combination"});
@@ -93,11 +95,12 @@ const std::map<std::string, Entry, std::less<>>& table() {
     words(C::kQuantifier, {"each", "every", "both", "all", "total", "another", "more", "again",
                            "only", "single", "altogether", "per", "either", "else"});
     words(C::kOrdinal, {"first", "second", "third", "fourth", "fifth", "other"});
-    words(C::kAdverb, {"there",    "here",      "back",        "away",         "out",
-                       "off",      "up",        "down",        "over",         "anywhere",
-                       "just",     "also",      "too",         "ahead",        "now",
-                       "around",   "where",     "instead",     "together",     "directly",
-                       "straight", "currently", "alternately", "successively", "consecutively"});
+    words(C::kAdverb,
+          {"there",        "here",         "back",     "away",     "out",       "off",
+           "up",           "down",         "over",     "anywhere", "elsewhere", "just",
+           "also",         "too",          "ahead",    "now",      "around",    "where",
+           "instead",      "together",     "directly", "straight", "currently", "alternately",
+           "successively", "consecutively"});
     words(C::kAdjective, {"full", "current", "same", "whole", "entire", "initial", "home", "parked",
                           "done", "ready"});
     t["load"] = {C::kVerb, A::kPut, std::nullopt};  // also a noun: see the reader

@@ -277,6 +277,12 @@ bool Reader::multiword() {
     return take(2);
   }
   if (w == "each" && text(i_ + 1) == "time") return take(2);
+  // "at any other place", "in another spot": elsewhere than the places named
+  if ((w == "other" || w == "another") && (text(i_ + 1) == "place" || text(i_ + 1) == "places" ||
+                                           text(i_ + 1) == "spot" || text(i_ + 1) == "location")) {
+    cur_.elsewhere = true;
+    return take(2);
+  }
   // "every two buckets", "after every second bucket", "every bucket": a trip each time
   // that many are loaded.
   if (w == "every") {

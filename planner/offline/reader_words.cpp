@@ -460,6 +460,9 @@ void Reader::on_adverb() {
     cur_.back = true;
   } else if (w == "anywhere") {
     cur_.nothing = true;
+    if (text(i_ + 1) == "else") cur_.elsewhere = true;
+  } else if (w == "elsewhere") {
+    cur_.elsewhere = true;
   }
 }
 

@@ -76,7 +76,10 @@ struct Clause {
   bool soil = false;        ///< soil, the load, everything, it (as soil)
   bool anaphor = false;     ///< it, this, that, the same (as the object of do/repeat)
   bool nothing = false;     ///< anything, anywhere, nothing
-  bool back = false;        ///< back (return to where it was)
+  /// "anywhere else", "elsewhere", "any other place": a negation of the work at places
+  /// other than those named, not of the work
+  bool elsewhere = false;
+  bool back = false;  ///< back (return to where it was)
   bool initial_pose = false;
   bool bed = false;  ///< the bed, its vessel
   /// "until it is full": a condition with no count, which tandem cannot plan to

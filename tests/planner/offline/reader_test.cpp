@@ -226,5 +226,47 @@ TEST(Interpreter, BeforeThatPutsTheRestOfItsSentenceFirst) {
   EXPECT_EQ(sentence.stated_work.ends.at("dump_truck"), "dumping_site");
 }
 
+// Negations that name where they apply: "anywhere else" forbids the other places, not
+// the work; a put forbidden at a place does not forbid loading the truck.
+TEST(Interpreter, ANegationKeepsToWhereItApplies) {
+  for (const char* text :
+       {"Take two buckets to the dumping site by truck, and do not dump them anywhere else.",
+        "Load the truck twice and send it to the dumping site; do not dump it elsewhere.",
+        "Load the truck twice, send it to the dumping site and do not dump it at any other "
+        "place."}) {
+    const OfflinePlan plan = plan_offline(text, paper());
+    ASSERT_TRUE(plan.sequence) << text << ": " << plan.diagnostics.at(0).message;
+    EXPECT_EQ(plan.stated_work.dumps.at("dump_truck"), 1) << text;
+    EXPECT_EQ(plan.stated_work.delivered.at("dumping_site"), 2) << text;
+  }
+  const OfflinePlan where =
+      plan_offline("Load the truck once and don't dump it anywhere else.", paper());
+  ASSERT_FALSE(where.sequence);
+  EXPECT_THAT(where.diagnostics.at(0).message, HasSubstr("anywhere else than where?"));
+  const OfflinePlan place = plan_offline(
+      "Never put soil on the temporary site: load the truck once and send it to the dumping site.",
+      paper());
+  ASSERT_TRUE(place.sequence) << place.diagnostics.at(0).message;
+  EXPECT_EQ(place.stated_work.loaded.at("dump_truck"), 1);
+  EXPECT_FALSE(
+      plan_offline("Load the truck once but don't put soil in the truck.", paper()).sequence);
+}
+
+// "wait until X": X is the work, and the waiting the order the plan keeps anyway.
+TEST(Interpreter, WaitingUntilWorkIsDoneOrdersIt) {
+  const OfflinePlan plan = plan_offline(
+      "The truck should wait until it has been loaded once, and only then head to the dumping "
+      "site.",
+      paper());
+  ASSERT_TRUE(plan.sequence) << plan.diagnostics.at(0).message;
+  EXPECT_EQ(plan.stated_work.loaded.at("dump_truck"), 1);
+  EXPECT_EQ(plan.stated_work.dumps.at("dump_truck"), 1);
+  // Framing with the time it is said for carries no work.
+  EXPECT_TRUE(plan_offline("The goal for this morning is simple: two scoops from the mound onto "
+                           "the truck, then off to the dumping site.",
+                           paper())
+                  .sequence);
+}
+
 }  // namespace
 }  // namespace tandem::planner::offline
