@@ -206,7 +206,11 @@ void Reader::on_punct(char mark) {
 }
 
 void Reader::drop_framing_heading() {
-  const bool work = has_predicate() ||
+  // "Only the second truck is needed: load it ...": a heading that names machines is
+  // kept, as the subject of what follows.
+  const bool names_machines = std::any_of(cur_.machines.begin(), cur_.machines.end(),
+                                          [](const MachineRef& m) { return !m.excluded; });
+  const bool work = has_predicate() || names_machines ||
                     std::any_of(out_.clauses.begin() + static_cast<std::ptrdiff_t>(sentence_begin_),
                                 out_.clauses.end(), [](const Clause& c) {
                                   return c.action || c.light_verb || !c.places.empty();

@@ -261,6 +261,13 @@ TEST(Interpreter, WaitingUntilWorkIsDoneOrdersIt) {
   ASSERT_TRUE(plan.sequence) << plan.diagnostics.at(0).message;
   EXPECT_EQ(plan.stated_work.loaded.at("dump_truck"), 1);
   EXPECT_EQ(plan.stated_work.dumps.at("dump_truck"), 1);
+  // A heading that names a machine is the subject of what follows.
+  const site::Site two = *site::load_site_file("assets/sites/two_trucks.json").site;
+  const OfflinePlan second = plan_offline(
+      "Only the second truck is needed: load it with one bucket and send it to the dump site.",
+      two);
+  ASSERT_TRUE(second.sequence) << second.diagnostics.at(0).message;
+  EXPECT_EQ(second.stated_work.loaded, (std::map<std::string, int>{{"dump_truck_2", 1}}));
   // Framing with the time it is said for carries no work.
   EXPECT_TRUE(plan_offline("The goal for this morning is simple: two scoops from the mound onto "
                            "the truck, then off to the dumping site.",
