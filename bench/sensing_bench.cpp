@@ -1,6 +1,8 @@
 // One 32 x 1,024 scan from the loading-site pole, cast in the twin and turned into the
-// site's three sensing flags (goal: under 10 ms), and the flags alone on a recorded
-// fixture cloud.
+// site's three sensing flags (goal: under 10 ms), casting every ray (/0) against only
+// the rays over what the rules read (/1, what a rehearsal does; the readings are the
+// same, tests/rehearsal/rehearsal_test.cpp): read the ratio. And the flags alone on a
+// recorded fixture cloud.
 
 #include <random>
 
@@ -30,10 +32,18 @@ void BM_ScanToFlags32x1024(benchmark::State& state) {
   spec.channels = 32;
   spec.columns = 1024;
   sensing::FlagEvaluator evaluator(paper_site());
+  std::vector<twin::ScanRegion> regions;
+  for (const site::DefaultFlag& f : paper_site().default_flags) {
+    if (!f.rule || !f.rule->reads(spec.name)) continue;
+    const sensing::Box2 b =
+        sensing::reading_bounds(*f.rule, *paper_site().find_place(f.rule->place));
+    regions.push_back({b.x0, b.y0, b.x1, b.y1});
+  }
   std::mt19937_64 rng(1);
   std::size_t points = 0;
   for (auto _ : state) {
-    const twin::Scan scan = twin::scan(world, twin::RayCaster(world.scene_view()), spec, rng);
+    const twin::Scan scan = twin::scan(world, twin::RayCaster(world.scene_view()), spec, rng,
+                                       state.range(0) == 1 ? &regions : nullptr);
     sensing::Cloud cloud;
     rehearsal::add_scan(cloud, scan);
     points = cloud.points.size();
@@ -41,7 +51,7 @@ void BM_ScanToFlags32x1024(benchmark::State& state) {
   }
   state.counters["points"] = static_cast<double>(points);
 }
-BENCHMARK(BM_ScanToFlags32x1024)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScanToFlags32x1024)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_FlagsFromRecordedCloud(benchmark::State& state) {
   const sensing::Cloud cloud = sensing::read_pcd("tests/fixtures/sensing/one_bucket.pcd");
