@@ -430,6 +430,12 @@ class Interpreter {
              "nothing loads it since)");
         return;
       }
+      // Where it dumps must take soil (a truck may start loaded).
+      const std::string at = e.dest.empty() ? place_[t] : e.dest;
+      if (const site::Place* p = site_.find_place(at); p != nullptr && !p->accepts_soil) {
+        fail("'" + e.text + "': " + t + " would dump at " + at + ", where the site takes no soil");
+        return;
+      }
       add(Step::kDumpAt, t, e.dest);
       emptied_.insert(t);
       place_[t] = e.dest.empty() ? place_[t] : e.dest;

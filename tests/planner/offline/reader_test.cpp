@@ -268,6 +268,12 @@ TEST(Interpreter, WaitingUntilWorkIsDoneOrdersIt) {
       two);
   ASSERT_TRUE(second.sequence) << second.diagnostics.at(0).message;
   EXPECT_EQ(second.stated_work.loaded, (std::map<std::string, int>{{"dump_truck_2", 1}}));
+  // A truck dumps where it stands only where the site takes soil (found by the fuzzer:
+  // the plan failed its own verification).
+  const OfflinePlan parked = plan_offline("Dump truck 1 dumps the soil where it stands.", two);
+  ASSERT_FALSE(parked.sequence);
+  EXPECT_THAT(parked.diagnostics.at(0).message,
+              HasSubstr("dump_truck_1 would dump at parking_1, where the site takes no soil"));
   // Framing with the time it is said for carries no work.
   EXPECT_TRUE(plan_offline("The goal for this morning is simple: two scoops from the mound onto "
                            "the truck, then off to the dumping site.",
