@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <tuple>
 
 namespace tandem::twin {
 namespace {
@@ -48,19 +47,7 @@ double extent_over(const std::vector<ScanRegion>& regions, const Vec3& o, const 
   double far = 0;
   for (const ScanRegion& r : regions) {
     double t0 = 0, t1 = range;
-    bool crosses = true;
-    for (const auto& [p, v, lo, hi] :
-         {std::tuple{o.x, d.x, r.x0, r.x1}, std::tuple{o.y, d.y, r.y0, r.y1}}) {
-      if (std::abs(v) < 1e-12) {
-        crosses = crosses && p >= lo && p <= hi;
-        continue;
-      }
-      double a = (lo - p) / v, b = (hi - p) / v;
-      if (a > b) std::swap(a, b);
-      t0 = std::max(t0, a);
-      t1 = std::min(t1, b);
-    }
-    if (crosses && t0 <= t1) far = std::max(far, t1);
+    if (clip_xy(o, d, r.x0, r.x1, r.y0, r.y1, t0, t1)) far = std::max(far, t1);
   }
   return far;
 }

@@ -32,22 +32,6 @@ std::optional<double> hit_box(const OrientedBox& b, const Vec3& o, const Vec3& d
   return t0;
 }
 
-// Clips t to where the ray's (x, y) lies inside [x0, x1) x [y0, y1).
-bool clip_xy(const Vec3& o, const Vec3& d, double x0, double x1, double y0, double y1, double& t0,
-             double& t1) {
-  for (const auto& [p, v, lo, hi] : {std::tuple{o.x, d.x, x0, x1}, std::tuple{o.y, d.y, y0, y1}}) {
-    if (std::abs(v) < 1e-12) {
-      if (p < lo || p >= hi) return false;
-      continue;
-    }
-    double a = (lo - p) / v, b = (hi - p) / v;
-    if (a > b) std::swap(a, b);
-    t0 = std::max(t0, a);
-    t1 = std::min(t1, b);
-  }
-  return t0 <= t1;
-}
-
 // 2D DDA over cells of size `cell` from t0 to t1; calls visit(i, j, t_enter, t_exit)
 // until it returns true (a hit).
 template <typename Visit>
@@ -122,6 +106,21 @@ std::optional<double> hit_square(const Vec3& o, const Vec3& d, double x0, double
 }
 
 }  // namespace
+
+bool clip_xy(const Vec3& o, const Vec3& d, double x0, double x1, double y0, double y1, double& t0,
+             double& t1) {
+  for (const auto& [p, v, lo, hi] : {std::tuple{o.x, d.x, x0, x1}, std::tuple{o.y, d.y, y0, y1}}) {
+    if (std::abs(v) < 1e-12) {
+      if (p < lo || p >= hi) return false;
+      continue;
+    }
+    double a = (lo - p) / v, b = (hi - p) / v;
+    if (a > b) std::swap(a, b);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+  }
+  return t0 <= t1;
+}
 
 RayCaster::RayCaster(const SceneView& scene) : scene_(scene) {
   for (std::size_t k = 0; k < scene.boxes.size(); ++k) {

@@ -26,6 +26,11 @@ struct SceneView {
   std::vector<BedSurface> beds;
 };
 
+/// Clips [t0, t1] to where the ray's (x, y) lies inside [x0, x1) x [y0, y1); false when
+/// it never does.
+[[nodiscard]] bool clip_xy(const Vec3& o, const Vec3& d, double x0, double x1, double y0, double y1,
+                           double& t0, double& t1);
+
 class RayCaster {
  public:
   explicit RayCaster(const SceneView& scene);

@@ -34,7 +34,12 @@ AbstractSite::AbstractSite(const PlanModel& model, const site::Site& site, int m
     steps_of_[machine_index(model.steps[i].machine)].push_back(i);
   }
   for (const site::Place& p : site.places) place_names_.push_back(p.name);
-  for (const std::string& p : place_names_) pile_buckets_.push_back(site.pile_buckets(p));
+  // What sensing a pile's volume needs, once: sensed() runs for every flag of every state.
+  bucket_m3_ = site.bucket_m3();
+  for (const std::string& p : place_names_) {
+    pile_buckets_.push_back(site.pile_buckets(p));
+    pile_m3_.push_back(site.pile_m3(p));
+  }
   for (const site::Machine& m : site.machines) bed_buckets_.push_back(site.bed_buckets(m));
   // Flags: every one a gate reads or a step writes, and every default flag.
   for (const site::DefaultFlag& d : site.default_flags) add_flag(d.name);
@@ -407,10 +412,9 @@ std::optional<int> AbstractSite::loads_left(const State& s, int p) const {
 }
 
 std::optional<double> AbstractSite::pile_volume(const State& s, int p) const {
-  const double bucket = site_.bucket_m3();
-  if (bucket <= 0) return std::nullopt;
+  if (bucket_m3_ <= 0) return std::nullopt;
   const std::size_t i = static_cast<std::size_t>(p);
-  return site_.pile_m3(place_names_[i]) + (s.soil[i] - s.dug[i]) * bucket;
+  return pile_m3_[i] + (s.soil[i] - s.dug[i]) * bucket_m3_;
 }
 
 void AbstractSite::dig(State& s, std::size_t m, int source, const ModelStep& step,

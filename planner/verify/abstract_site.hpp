@@ -164,6 +164,8 @@ class AbstractSite {
   bool failures_;
   std::vector<std::string> machine_ids_, place_names_, flag_names_;
   std::vector<std::optional<int>> pile_buckets_;  ///< per place: site::Site::pile_buckets
+  std::vector<double> pile_m3_;                   ///< per place: site::Site::pile_m3
+  double bucket_m3_ = 0;                          ///< site::Site::bucket_m3
   std::vector<std::optional<int>> bed_buckets_;   ///< per machine: site::Site::bed_buckets
   std::vector<common::FlagValue> initial_flags_;
   std::vector<const site::DefaultFlag*> rules_;  ///< per flag: its sensing rule's flag, or null
