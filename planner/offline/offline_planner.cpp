@@ -19,7 +19,9 @@ common::Diagnostic error(std::string message) {
 std::string unplaced_message(const std::vector<offline::Unplaced>& words) {
   if (words.size() == 1) {
     const offline::Unplaced& u = words.front();
-    return "could not place the word '" + u.word + "' (" + u.reason +
+    const bool several = u.word.find(' ') != std::string::npos;
+    return std::string(several ? "could not place the words '" : "could not place the word '") +
+           u.word + "' (" + u.reason +
            (u.suggestion.empty() ? "" : "; did you mean '" + u.suggestion + "'?") + ")";
   }
   std::string quoted;

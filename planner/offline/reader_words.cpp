@@ -282,6 +282,19 @@ void Reader::on_preposition() {
     return;
   }
   if (w == "in" && is(i_ + 1, C::kTrip)) return;
+  // "send it to the." names no destination: the clause's end comes where its place
+  // should be. Refused, not planned to a default place (a bare "from." is left alone:
+  // "where it came from" ends a clause so).
+  const std::size_t object = skip_modifiers(i_ + 1);
+  const bool at_end = object >= tokens_.size() || punct(object);
+  const bool destination =
+      w == "to" || w == "into" || w == "onto" || w == "toward" || w == "towards" || w == "inside";
+  if (at_end && (destination || object > i_ + 1)) {
+    std::string words = w;
+    for (std::size_t k = i_ + 1; k < object; ++k) words += " " + text(k);
+    unplaced(words, "nothing after it names the place or machine it means");
+    return;
+  }
   prep_ = w == "at" || w == "in" || w == "on"           ? Prep::kAt
           : w == "into" || w == "onto" || w == "inside" ? Prep::kInto
           : w == "from"                                 ? Prep::kFrom

@@ -366,6 +366,7 @@ class Coordinator {
            args.front());
       return;
     }
+    if (skill == "move" && !args.empty()) ++visits_[machine][args.front()];
     Step s;
     s.number = static_cast<int>(seq_.steps.size()) + 1;
     s.skill = skill;
@@ -400,10 +401,23 @@ class Coordinator {
       if (other != truck && at == to && dest != nullptr && dest->kind == PlaceKind::kDumpingSite)
         standing.push_back(other);
     }
+    std::vector<std::string> handoffs;  // flags this move clears once it is in
     for (const std::string& other : standing) {
+      // A truck back at `to` for a second time has had its LEFT flag true since it left
+      // the first time, until it set off again: read then, it would let this truck in
+      // while the other still stands there. Its parking move says so instead, for this
+      // visit only.
+      const bool stale_left = visits_[other][to] > 1;
+      const std::size_t before = seq_.steps.size();
       if (!park(other, "Make way at " + to + " for the next truck.")) continue;
-      const FlagExpr left = compare(left_flag(other, to), true);
-      clear = clear ? conj(std::move(*clear), left) : left;
+      FlagExpr left = compare(left_flag(other, to), true);
+      if (stale_left && seq_.steps.size() > before) {
+        const std::string made_way = made_way_flag(other, truck);
+        seq_.steps.back().on_done.push_back({made_way, true, {}});
+        handoffs.push_back(made_way);
+        left = compare(made_way, true);
+      }
+      clear = clear ? conj(std::move(*clear), std::move(left)) : std::move(left);
     }
     if (place_[truck] == loading && loaded_[truck]) {
       // SENSING_LOADED_FLG alone is not enough on a second trip: right after the truck
@@ -415,6 +429,8 @@ class Coordinator {
     if (clear) gate = gate ? conj(std::move(*gate), std::move(*clear)) : std::move(*clear);
     add(truck, "move", {to}, std::move(gate), "Carry the load to " + to + ".");
     place_[truck] = to;
+    // Cleared once it is in, not as it starts: the move's gate reads them while it runs.
+    for (std::string& f : handoffs) seq_.steps.back().on_done.push_back({std::move(f), false, {}});
   }
 
   void dump_soil(const std::string& truck) {
@@ -496,6 +512,21 @@ class Coordinator {
     }
     return name;
   }
+  // Set by `other`'s move away from a dumping site it stood at, cleared once `truck`
+  // is in: "other has made way for truck there on this visit".
+  std::string made_way_flag(const std::string& other, const std::string& truck) {
+    const std::string name = machine_word(other) + "_MADE_WAY_FOR_" + machine_word(truck) + "_FLG";
+    const bool known = std::any_of(flags_.begin(), flags_.end(),
+                                   [&](const GeneratedFlag& f) { return f.name == name; });
+    if (!known) {
+      flags_.push_back({name,
+                        {},
+                        "True when " + other + " has moved off the dumping site it stood at for " +
+                            truck + "; False once " + truck + " is in.",
+                        true});
+    }
+    return name;
+  }
   std::string left_flag(const std::string& truck, const std::string& place) {
     return remember(machine_word(truck) + "_LEFT_" + upper(place) + "_FLG",
                     {Predicate::kLeft, truck, place},
@@ -518,6 +549,7 @@ class Coordinator {
   std::string last_truck_at_loading_;
   std::size_t last_visit_done_ = 0;   // the initial_pose step ending the last loading visit
   std::map<std::string, int> trips_;  // loading visits per truck
+  std::map<std::string, std::map<std::string, int>> visits_;  // moves per machine and place
   std::vector<GeneratedFlag> flags_;
   ActionSequence seq_;
   std::string error_;

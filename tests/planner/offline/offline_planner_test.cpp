@@ -180,6 +180,22 @@ TEST(OfflinePlanner, UnknownWordsAreQuoted) {
   EXPECT_THAT(plan.diagnostics[0].message, HasSubstr("'teleport', 'mars'"));
 }
 
+// A destination cut off by the end of its clause ("to the." and then a stray fragment)
+// is refused with the words, not planned to the site's default dumping place.
+TEST(OfflinePlanner, ADestinationWithNothingAfterItIsRefused) {
+  for (const char* instruction :
+       {"Load the dump truck and send it to the.", "Load the dump truck and send it to the; area.",
+        "Load the dump truck and drive it into."}) {
+    const OfflinePlan plan = plan_offline(instruction, site_named(kPaper));
+    EXPECT_FALSE(plan.sequence) << instruction;
+    ASSERT_FALSE(plan.diagnostics.empty()) << instruction;
+    EXPECT_THAT(plan.diagnostics[0].message, HasSubstr("could not place the word")) << instruction;
+  }
+  EXPECT_TRUE(
+      plan_offline("Load the dump truck and send it to the dumping site.", site_named(kPaper))
+          .sequence);
+}
+
 // A count of zero is no work to plan (and the reader once divided by it): an error that
 // names the count, on both sites.
 TEST(OfflinePlanner, ACountOfZeroIsAnErrorThatNamesIt) {

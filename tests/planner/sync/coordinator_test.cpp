@@ -86,6 +86,29 @@ TEST(Coordinator, TwoTrucksTakeTurnsAtTheLoadingSiteOverThreeTrips) {
   EXPECT_TRUE(r.complete);
 }
 
+// Three carriers dump in turn at one dumping site, then each drives back to it: on a
+// carrier's second visit its LEFT flag has been true since its first, so the truck after
+// it waits for the move that makes way this time (found by the instruction fuzzer:
+// "send each one to the tipping area, then to the tipping area").
+TEST(Coordinator, ASecondVisitToTheDumpingSiteWaitsForThisVisitsHandoff) {
+  const site::Site& site = load("assets/sites/three_carriers.json");
+  Task task;
+  for (const char* truck : {"carrier_1", "carrier_2", "carrier_3"}) {
+    task.steps.push_back({Kind::kLoad, truck, "", 2, ""});
+    task.steps.push_back({Kind::kTransport, truck, "fill_zone", 1, ""});
+  }
+  for (const char* truck : {"carrier_1", "carrier_2", "carrier_3"})
+    task.steps.push_back({Kind::kMove, truck, "fill_zone", 1, ""});
+  const CoordinatedPlan plan = coordinate(task, site);
+  ASSERT_TRUE(plan.sequence) << plan.error;
+  EXPECT_THAT(print_action_sequence(*plan.sequence),
+              HasSubstr("move(carrier_2, fill_zone) depends_on "
+                        "DUMPTRUCK_1_MADE_WAY_FOR_DUMPTRUCK_2_FLG==true"));
+  const VerifyReport r = verify(*plan.sequence, site);
+  EXPECT_TRUE(r.ok()) << errors_of(r);
+  EXPECT_TRUE(r.complete);
+}
+
 // Work away from the loading site after a truck is sent off waits until the truck has
 // left (it leaves only while the excavator is in its initial pose); between two trips of
 // the same truck there is no flag for that, and the coordinator says so.
