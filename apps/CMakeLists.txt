@@ -4,7 +4,8 @@ add_executable(tandem main.cpp check_plan_command.cpp site_command.cpp bt_comman
                       normalize_command.cpp sense_command.cpp fixture_maker.cpp
                       rehearse_command.cpp scenario_command.cpp bench_command.cpp
                       corpus_command.cpp
-                      process_pool.cpp sweep_command.cpp stage1.cpp)
+                      process_pool.cpp sweep_command.cpp stage1.cpp
+                      model_connection.cpp stage2.cpp)
 tandem_target_options(tandem)
 target_compile_definitions(tandem PRIVATE TANDEM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tandem PRIVATE tandem_rehearsal tandem_planner tandem_executor tandem_twin tandem_sensing tandem_site

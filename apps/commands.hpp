@@ -45,6 +45,10 @@ int sweep_trees(const std::vector<std::string>& inputs, const std::string& site_
 /// `sense make-fixture`, under the sense command.
 Command add_make_fixture(CLI::App& sense);
 
+/// The node catalog as a prompt lists it: one line per node with its kind, children
+/// and ports (direction, type, default or required).
+[[nodiscard]] std::string node_catalog_text();
+
 /// Prints the node catalog (exactly one of json / groot); the exit code.
 int print_node_catalog(bool json, bool groot);
 

@@ -75,6 +75,28 @@ std::string node_catalog_groot() {
   return printer.CStr();
 }
 
+std::string node_catalog_text() {
+  std::string out;
+  for (const executor::NodeManifest& m : executor::builtin_registry().all()) {
+    out += "- " + m.id + " (" + std::string(executor::to_string(m.kind));
+    if (m.max_children != 0) {
+      out += ", " + std::to_string(m.min_children) + ".." +
+             (m.max_children < 0 ? std::string("any") : std::to_string(m.max_children)) +
+             " children";
+    }
+    out += "): " + m.description;
+    for (const executor::PortInfo& p : m.ports) {
+      out += "\n    " + p.name + " (" + direction(p.direction) + ", " + p.type +
+             (p.default_value ? ", default " + *p.default_value
+              : p.required    ? ", required"
+                              : "") +
+             ")" + (p.description.empty() ? "" : ": " + p.description);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
 int print_node_catalog(bool json, bool groot) {
   if (json == groot) {
     std::cerr << "bt nodes: give exactly one of --json or --groot\n";

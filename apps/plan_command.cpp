@@ -1,6 +1,7 @@
 // tandem plan "INSTRUCTION" [--site SITE] -o DIR [--planner offline|openai|anthropic|auto]
-// [--dialect ...]: stage 1 (apps/stage1.hpp) + check + stage 2 (compiler); writes
-// action_sequence.txt, bt/<machine>.xml and plan.json.
+// [--dialect ...] [--bt-stage compiler|llm]: stage 1 (apps/stage1.hpp) + check + stage 2
+// (the compiler, or the model: apps/stage2.hpp); writes action_sequence.txt,
+// bt/<machine>.xml and plan.json.
 
 #include <chrono>
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include "apps/diagnostics_output.hpp"
 #include "apps/files.hpp"
 #include "apps/stage1.hpp"
+#include "apps/stage2.hpp"
 #include "apps/verify_output.hpp"
 #include "common/file_io.hpp"
 #include "planner/plan_pipeline.hpp"
@@ -32,7 +34,24 @@ struct PlanOptions {
   std::string out_dir;
   Stage1Options stage1;
   std::string dialect = "btcpp4";
+  std::string bt_stage = "compiler";  ///< compiler, or llm (the paper's stage 2, to compare)
   bool verify = true;
+};
+
+void add_bt_stage_option(CLI::App& cmd, PlanOptions& o) {
+  cmd.add_option("--bt-stage", o.bt_stage,
+                 "Stage 2: compiler (deterministic), or llm (the model writes the trees, as in "
+                 "the paper; taken only when they load, verify and do the plan's work)")
+      ->check(CLI::IsMember({"compiler", "llm"}))
+      ->capture_default_str();
+}
+
+// The trees a plan directory gets: the compiler's, or the model's in their place.
+struct TreeFile {
+  std::string machine;
+  std::string model_name;
+  std::string xml;
+  int nodes = 0;
 };
 
 int run_plan(const PlanOptions& o) {
@@ -67,6 +86,35 @@ int run_plan(const PlanOptions& o) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
+  std::vector<TreeFile> tree_files;
+  for (const planner::CompiledTree& t : compiled.trees)
+    tree_files.push_back({t.machine, t.model_name, t.xml, t.node_count});
+  long tokens = plan.tokens;
+  double llm_seconds = plan.llm_seconds;
+  std::optional<Stage2Result> stage2;
+  if (o.bt_stage == "llm") {
+    if (verified && !verified->ok()) {
+      std::cout << "error: stage 2 by the model needs a verified plan; the plan above is not\n";
+      return kFindings;
+    }
+    stage2 = run_llm_trees(check.explicit_sequence, *site.site, o.stage1, o.dialect, std::cout);
+    if (!stage2->usage_error.empty()) {
+      std::cout << "error: " << stage2->usage_error << "\n";
+      return kUsage;
+    }
+    if (stage2->cancelled) return 130;
+    // Nothing is written: a directory with the compiler's trees would pass for the model's.
+    if (stage2->trees.empty()) return kFindings;
+    print_verify(std::cout, "the model's trees", *stage2->verified);
+    tree_files.clear();
+    for (std::size_t k = 0; k < stage2->trees.size(); ++k) {
+      const planner::llm::WrittenTree& t = stage2->trees[k];
+      const site::Machine* m = site.site->find_machine(t.machine);
+      tree_files.push_back({t.machine, m ? m->model_name : "", t.xml, stage2->node_counts.at(k)});
+    }
+    tokens += stage2->tokens;
+    llm_seconds += stage2->llm_seconds;
+  }
   const std::string text = planner::print_action_sequence(check.explicit_sequence);
   std::cout << text;
   std::set<std::string> generated;
@@ -83,18 +131,23 @@ int run_plan(const PlanOptions& o) {
                            {"flags", all_flags},
                            {"generated_flags", generated},
                            {"seconds", seconds},
-                           {"tokens", plan.tokens},
-                           {"llm_seconds", plan.llm_seconds}};
+                           {"bt_stage", o.bt_stage},
+                           {"tokens", tokens},
+                           {"llm_seconds", llm_seconds}};
   if (!plan.llm.is_null()) report["llm"] = plan.llm;
+  if (stage2) {
+    report["bt_llm"] = stage2->llm;
+    report["tree_verification"] = verify_json(*stage2->verified);
+  }
   if (!plan.restatement.empty()) report["understood"] = plan.restatement;
   nlohmann::json trees = nlohmann::json::array();
   int nodes = 0;
-  for (const planner::CompiledTree& t : compiled.trees) {
+  for (const TreeFile& t : tree_files) {
     trees.push_back({{"machine", t.machine},
                      {"model_name", t.model_name},
                      {"file", "bt/" + t.machine + ".xml"},
-                     {"nodes", t.node_count}});
-    nodes += t.node_count;
+                     {"nodes", t.nodes}});
+    nodes += t.nodes;
   }
   report["trees"] = trees;
   report["nodes"] = nodes;
@@ -112,7 +165,7 @@ int run_plan(const PlanOptions& o) {
   }
   const std::filesystem::path dir(o.out_dir);
   bool ok = write_file_atomically(dir / "action_sequence.txt", text);
-  for (const planner::CompiledTree& t : compiled.trees) {
+  for (const TreeFile& t : tree_files) {
     ok = ok && write_file_atomically(dir / "bt" / (t.machine + ".xml"), t.xml);
   }
   ok = ok && write_file_atomically(dir / "plan.json", dump_json(report) + "\n");
@@ -120,9 +173,10 @@ int run_plan(const PlanOptions& o) {
     std::cout << o.out_dir << ": error: cannot write the plan files\n";
     return kUsage;
   }
-  std::cout << "\nwrote " << (dir / "action_sequence.txt").string() << ", " << compiled.trees.size()
-            << " trees under " << (dir / "bt").string() << " (" << nodes << " nodes), "
-            << (dir / "plan.json").string() << " in " << seconds * 1000 << " ms\n";
+  std::cout << "\nwrote " << (dir / "action_sequence.txt").string() << ", " << tree_files.size()
+            << (stage2 ? " trees by the model" : " trees") << " under " << (dir / "bt").string()
+            << " (" << nodes << " nodes), " << (dir / "plan.json").string() << " in "
+            << seconds * 1000 << " ms\n";
   return code;
 }
 
@@ -143,6 +197,7 @@ Command add_run(CLI::App& app) {
   cmd->add_flag("--confirm", *confirm,
                 "Ask before rehearsing, once the plan and what was understood are printed");
   add_stage1_options(*cmd, o->stage1);
+  add_bt_stage_option(*cmd, *o);
   o->out_dir = "out/run";
   return [o, seed, confirm, cmd]() -> int {
     if (!cmd->parsed()) return -1;
@@ -173,6 +228,7 @@ Command add_plan(CLI::App& app) {
   cmd->add_option("--site", o->site, "Site file")->capture_default_str();
   cmd->add_option("-o,--output", o->out_dir, "Directory for the plan files (else print)");
   add_stage1_options(*cmd, o->stage1);
+  add_bt_stage_option(*cmd, *o);
   cmd->add_option("--dialect", o->dialect, "Tree dialect")
       ->check(CLI::IsMember({"btcpp4", "ros2-tms"}))
       ->capture_default_str();

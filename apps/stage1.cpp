@@ -1,8 +1,5 @@
 #include "apps/stage1.hpp"
 
-#include <atomic>
-#include <csignal>
-#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -11,8 +8,8 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/diagnostics_output.hpp"
+#include "apps/model_connection.hpp"
 #include "common/file_io.hpp"
-#include "planner/llm/cassette.hpp"
 #include "planner/llm/llm_planner.hpp"
 #include "planner/offline/offline_planner.hpp"
 
@@ -22,63 +19,12 @@ namespace {
 namespace llm = planner::llm;
 using nlohmann::json;
 
-std::atomic<bool> g_cancel{false};
-extern "C" void on_interrupt(int) { g_cancel.store(true); }
-
-// Ctrl-C cancels the model's request instead of killing the program mid-write.
-class InterruptGuard {
- public:
-  InterruptGuard() {
-    g_cancel.store(false);
-    previous_ = std::signal(SIGINT, on_interrupt);
-  }
-  ~InterruptGuard() { std::signal(SIGINT, previous_); }
-  InterruptGuard(const InterruptGuard&) = delete;
-  InterruptGuard& operator=(const InterruptGuard&) = delete;
-
- private:
-  void (*previous_)(int) = SIG_DFL;
-};
-
-// "https://user:secret@host/v1" -> "https://host/v1": nothing secret is stored.
-std::string without_userinfo(const std::string& url) {
-  const std::size_t scheme = url.find("://");
-  const std::size_t start = scheme == std::string::npos ? 0 : scheme + 3;
-  const std::size_t at = url.find('@', start);
-  const std::size_t slash = url.find('/', start);
-  if (at == std::string::npos || (slash != std::string::npos && at > slash)) return url;
-  return url.substr(0, start) + url.substr(at + 1);
-}
-
-json rounds_json(const llm::LlmPlan& p) {
-  json rounds = json::array();
-  for (const llm::LlmRound& r : p.rounds) {
-    rounds.push_back({{"reply", r.reply},
-                      {"findings", r.findings},
-                      {"feedback", r.feedback},
-                      {"prompt_tokens", r.prompt_tokens},
-                      {"completion_tokens", r.completion_tokens},
-                      {"seconds", r.seconds},
-                      {"attempts", r.attempts}});
-  }
-  return rounds;
-}
-
 Stage1Result run_llm(const std::string& instruction, const site::Site& site, const Stage1Options& o,
-                     llm::Api api, std::ostream& out) {
+                     const std::string& api, std::ostream& out) {
   Stage1Result result;
-  llm::ChatSettings s;
-  s.api = api;
-  s.base_url = o.base_url.empty() ? llm::default_base_url(api) : o.base_url;
-  s.model = o.model;
-  s.temperature = o.temperature;
-  s.max_tokens = o.max_tokens;
-  s.total_timeout_s = o.timeout_s;
-  if (const char* key = std::getenv(llm::key_variable(api))) s.api_key = key;
   llm::LlmOptions options;
   options.flags = o.flags == "derive" ? llm::FlagMode::kDerive : llm::FlagMode::kLlm;
   options.repair_rounds = o.repair;
-  if (o.structured) s.schema = llm::schema_for(options.flags);
   try {
     if (!o.prompts.empty()) options.prompts = llm::prompts_with_overrides(o.prompts);
   } catch (const std::runtime_error& e) {
@@ -113,27 +59,19 @@ Stage1Result run_llm(const std::string& instruction, const site::Site& site, con
       return answer;
     };
   }
-  std::unique_ptr<llm::HttpTransport> curl = std::make_unique<llm::CurlTransport>(&g_cancel);
-  std::unique_ptr<llm::HttpTransport> wrapper;
-  llm::ReplayTransport* replay = nullptr;
-  if (!o.replay.empty()) {
-    auto r = std::make_unique<llm::ReplayTransport>(o.replay);
-    replay = r.get();
-    wrapper = std::move(r);
-  } else if (!o.record.empty()) {
-    try {
-      wrapper = std::make_unique<llm::RecordingTransport>(*curl, o.record);
-    } catch (const std::runtime_error& e) {
-      result.usage_error = e.what();
-      return result;
-    }
+  std::unique_ptr<ModelConnection> connection;
+  try {
+    connection = std::make_unique<ModelConnection>(
+        o, api, o.structured ? std::optional(llm::schema_for(options.flags)) : std::nullopt);
+  } catch (const std::runtime_error& e) {
+    result.usage_error = e.what();
+    return result;
   }
-  llm::ChatClient client(s, wrapper ? *wrapper : *curl);
   llm::LlmPlan plan;
   {
     InterruptGuard guard;
     try {
-      plan = llm::plan_with_llm(instruction, site, client, options);
+      plan = llm::plan_with_llm(instruction, site, connection->client(), options);
     } catch (const llm::TransportError&) {
       result.error = "cancelled: the request to the model was aborted (Ctrl-C)";
       out << result.error << "\n";
@@ -141,38 +79,22 @@ Stage1Result run_llm(const std::string& instruction, const site::Site& site, con
       return result;
     }
   }
-  for (std::size_t k = 0; k < plan.rounds.size(); ++k) {
-    const llm::LlmRound& r = plan.rounds[k];
-    out << "round " << k + 1 << ": " << r.prompt_tokens << " + " << r.completion_tokens
-        << " tokens, " << r.seconds << " s" << (r.attempts > 1 ? ", retried" : "")
-        << (r.findings.empty() ? ", passed"
-                               : ", " + std::to_string(r.findings.size()) + " findings")
-        << "\n";
-    for (const std::string& f : r.findings) out << "  " << f << "\n";
-  }
+  print_rounds(out, plan.rounds);
   if (!plan.error.empty()) out << "error: " << plan.error << "\n";
   result.error = plan.error;
   result.sequence = plan.sequence;
   result.restatement = plan.restatement;
   result.tokens = plan.prompt_tokens + plan.completion_tokens;
   result.llm_seconds = plan.seconds;
-  result.llm = {{"api", api == llm::Api::kAnthropic ? "anthropic" : "openai"},
-                {"base_url", without_userinfo(s.base_url)},
-                {"model", s.model},
-                {"temperature", s.temperature},
-                {"flags", o.flags},
-                {"structured", o.structured},
-                {"repair", o.repair},
-                {"system_prompt", plan.system_prompt},
-                {"rounds", rounds_json(plan)},
-                {"prompt_tokens", plan.prompt_tokens},
-                {"completion_tokens", plan.completion_tokens},
-                {"seconds", plan.seconds},
-                {"error", plan.error}};
-  if (replay != nullptr) {
-    result.llm["replayed_from"] = o.replay;
-    result.llm["replayed_hand_written"] = replay->replayed_hand_written();
-  }
+  result.llm = connection->describe();
+  result.llm.update({{"flags", o.flags},
+                     {"repair", o.repair},
+                     {"system_prompt", plan.system_prompt},
+                     {"rounds", rounds_json(plan.rounds)},
+                     {"prompt_tokens", plan.prompt_tokens},
+                     {"completion_tokens", plan.completion_tokens},
+                     {"seconds", plan.seconds},
+                     {"error", plan.error}});
   return result;
 }
 
@@ -270,8 +192,7 @@ Stage1Result run_stage1(const std::string& instruction, const site::Site& site,
     r.usage_error = "--planner " + o.planner + " needs --model";
     return r;
   }
-  Stage1Result r = run_llm(instruction, site, o,
-                           api == "anthropic" ? llm::Api::kAnthropic : llm::Api::kOpenAi, out);
+  Stage1Result r = run_llm(instruction, site, o, api, out);
   r.planner = api;
   return r;
 }

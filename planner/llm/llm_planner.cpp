@@ -1,6 +1,7 @@
 #include "planner/llm/llm_planner.hpp"
 
 #include "planner/llm/structured_plan.hpp"
+#include "planner/llm/tree_stage.hpp"
 #include "planner/sequence/action_sequence_parser.hpp"
 #include "planner/sequence/action_sequence_printer.hpp"
 #include "planner/sequence/plan_checker.hpp"
@@ -16,12 +17,6 @@ void add_errors(const std::vector<common::Diagnostic>& diagnostics, std::vector<
   for (const common::Diagnostic& d : diagnostics) {
     if (d.severity == common::Severity::kError) out.push_back(d.format());
   }
-}
-
-std::string joined(const std::vector<std::string>& findings) {
-  std::string out;
-  for (const std::string& f : findings) out += "- " + f + "\n";
-  return out;
 }
 
 }  // namespace
@@ -66,13 +61,7 @@ std::vector<std::string> judge_reply(const std::string& reply, bool structured, 
   const PlanModel model = model_of_plan(check.explicit_sequence, site, "reply", model_diagnostics);
   add_errors(model_diagnostics, findings);
   if (!findings.empty()) return findings;
-  const VerifyReport report = verify_model(model, site);
-  for (const Finding& f : report.findings) {
-    if (!f.error) continue;
-    std::string line = std::string(to_string(f.kind)) + ": " + f.message;
-    for (const std::string& event : f.counter_example) line += "\n    " + event;
-    findings.push_back(line);
-  }
+  findings = verifier_findings(verify_model(model, site));
   if (findings.empty()) sequence = check.explicit_sequence;
   return findings;
 }
@@ -89,50 +78,34 @@ LlmPlan plan_with_llm(const std::string& instruction, const site::Site& site, Ch
     return out;
   }
   out.system_prompt = prompts.system;
-  std::vector<ChatMessage> conversation = {{"user", prompts.user}};
-  for (int round = 0; round <= options.repair_rounds; ++round) {
-    LlmRound r;
-    ChatCall call;
-    try {
-      call = client.complete(prompts.system, conversation);
-    } catch (const ChatError& e) {
-      out.error = std::string("round ") + std::to_string(round + 1) + ": " + e.what();
-      out.rounds.push_back(std::move(r));
-      return out;
-    }
-    r.reply = call.reply.text;
-    r.prompt_tokens = call.reply.prompt_tokens;
-    r.completion_tokens = call.reply.completion_tokens;
-    r.seconds = call.seconds;
-    r.attempts = call.attempts;
-    out.prompt_tokens += r.prompt_tokens;
-    out.completion_tokens += r.completion_tokens;
-    out.seconds += r.seconds;
-    std::optional<ActionSequence> sequence;
-    std::string text;
-    std::vector<std::string> understood;
-    r.findings = judge_reply(r.reply, call.reply.structured || structured, options.flags, site,
-                             sequence, text, &understood);
-    if (options.review) r.feedback = options.review(text, r.findings);
-    const bool accepted = r.findings.empty() && r.feedback.empty();
-    out.rounds.push_back(r);
-    if (accepted) {
-      out.sequence = std::move(sequence);
-      out.sequence_text = std::move(text);
-      out.restatement = std::move(understood);
-      return out;
-    }
-    std::string why = joined(r.findings);
-    if (!r.feedback.empty())
-      why += (why.empty() ? "" : "\n") + std::string("A person says: ") + r.feedback;
-    conversation.push_back({"assistant", r.reply});
-    conversation.push_back(
-        {"user", repair_prompt(options.prompts, why, options.flags, structured)});
+  // The latest round's reading; the rounds end at the first one accepted.
+  std::optional<ActionSequence> sequence;
+  std::string text;
+  std::vector<std::string> understood;
+  RoundHooks hooks;
+  hooks.judge = [&](const std::string& reply, bool as_json) {
+    return judge_reply(reply, as_json, options.flags, site, sequence, text, &understood);
+  };
+  if (options.review) {
+    hooks.review = [&](const std::vector<std::string>& findings) {
+      return options.review(text, findings);
+    };
   }
-  const LlmRound& last = out.rounds.back();
-  out.error = "no plan passed after " + std::to_string(out.rounds.size()) + " rounds; the last: " +
-              (last.findings.empty() ? "a person asked for: " + last.feedback + "\n"
-                                     : "\n" + joined(last.findings));
+  hooks.repair = [&](const std::string& why) {
+    return repair_prompt(options.prompts, why, options.flags, structured);
+  };
+  Rounds rounds =
+      run_rounds(client, prompts.system, prompts.user, options.repair_rounds, hooks, "plan");
+  out.rounds = std::move(rounds.rounds);
+  out.error = std::move(rounds.error);
+  out.prompt_tokens = rounds.prompt_tokens;
+  out.completion_tokens = rounds.completion_tokens;
+  out.seconds = rounds.seconds;
+  if (rounds.passed) {
+    out.sequence = std::move(sequence);
+    out.sequence_text = std::move(text);
+    out.restatement = std::move(understood);
+  }
   return out;
 }
 

@@ -15,6 +15,7 @@
 
 #include "planner/llm/chat_client.hpp"
 #include "planner/llm/prompt.hpp"
+#include "planner/llm/repair_loop.hpp"
 #include "planner/sequence/action_sequence.hpp"
 #include "site/site.hpp"
 
@@ -32,15 +33,6 @@ struct LlmOptions {
   /// returns feedback for another round, or empty to accept. Unset: accept what passes.
   std::function<std::string(const std::string& plan, const std::vector<std::string>& findings)>
       review;
-};
-
-struct LlmRound {
-  std::string reply;
-  std::vector<std::string> findings;  ///< why the round's plan was not taken
-  std::string feedback;               ///< a person's words sent after it, if any
-  long prompt_tokens = 0, completion_tokens = 0;
-  double seconds = 0;
-  int attempts = 0;
 };
 
 struct LlmPlan {

@@ -144,6 +144,13 @@ std::string reply_format(const PromptSet& set, FlagMode mode, bool structured) {
 
 PromptSet builtin_prompts() { return embedded_prompts(); }
 
+std::optional<ActionSequence> example_plan(const site::Site& site) {
+  const Example example = example_for(site);
+  if (example.task.steps.empty()) return std::nullopt;
+  CoordinatedPlan plan = coordinate(example.task, site);
+  return std::move(plan.sequence);
+}
+
 PromptSet prompts_with_overrides(const std::filesystem::path& dir) {
   PromptSet set = builtin_prompts();
   std::error_code ec;
@@ -215,6 +222,32 @@ std::string repair_prompt(const PromptSet& set, const std::string& findings, Fla
                           bool structured) {
   return fill(get(set, "repair"),
               {{"findings", findings}, {"reply_format", reply_format(set, mode, structured)}});
+}
+
+Prompts tree_prompts(const PromptSet& set, const site::Site& site, const std::string& sequence,
+                     const TreePromptInputs& inputs, bool structured) {
+  const std::map<std::string, std::string> values = {
+      {"dialect", inputs.dialect == "ros2-tms"
+                      ? "in the 3.x form ROS2-TMS writes (main_tree_to_execute, <Action ID=...>)"
+                      : "version 4 (BTCPP_format=\"4\", a node's name as its element)"},
+      {"site_name", site.name},
+      {"site_description", site.description},
+      {"machines", machines_text(site)},
+      {"places", places_text(site)},
+      {"default_flags", default_flags_text(site)},
+      {"catalog", inputs.catalog},
+      {"safety_rules", safety_text(site)},
+      {"example_sequence", inputs.example_sequence},
+      {"example_trees", inputs.example_trees},
+      {"reply_format", get(set, structured ? "reply_trees_json" : "reply_trees_text")},
+      {"sequence", sequence}};
+  return {fill(get(set, "trees"), values), fill(get(set, "trees_user"), values)};
+}
+
+std::string tree_repair_prompt(const PromptSet& set, const std::string& findings, bool structured) {
+  return fill(get(set, "repair_trees"),
+              {{"findings", findings},
+               {"reply_format", get(set, structured ? "reply_trees_json" : "reply_trees_text")}});
 }
 
 }  // namespace tandem::planner::llm

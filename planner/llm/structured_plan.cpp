@@ -1,6 +1,7 @@
 #include "planner/llm/structured_plan.hpp"
 
 #include <array>
+#include <string_view>
 #include <utility>
 
 #include "planner/sequence/action_sequence_printer.hpp"
@@ -262,6 +263,68 @@ Converted<Task> task_from_json(const std::string& reply) {
     return out;
   }
   out.value = std::move(task);
+  return out;
+}
+
+json trees_schema() {
+  const json tree =
+      strict_object({{"machine", {{"type", "string"}}}, {"xml", {{"type", "string"}}}});
+  return strict_object({{"trees", {{"type", "array"}, {"items", tree}}}});
+}
+
+Converted<std::vector<WrittenTree>> trees_from_json(const std::string& reply) {
+  Converted<std::vector<WrittenTree>> out;
+  const std::optional<std::string> object = json_object_in(reply);
+  const json j = object ? json::parse(*object, nullptr, false) : json();
+  if (!j.is_object()) {
+    out.error = "the reply is not a JSON object";
+    return out;
+  }
+  if (!j.contains("trees") || !j["trees"].is_array()) {
+    out.error = "/trees: expected a list of trees";
+    return out;
+  }
+  std::vector<WrittenTree> trees;
+  for (std::size_t i = 0; i < j["trees"].size(); ++i) {
+    const json& t = j["trees"][i];
+    const std::string at = "/trees/" + std::to_string(i);
+    if (!t.is_object()) {
+      out.error = at + ": expected an object";
+      return out;
+    }
+    WrittenTree w;
+    if (!read_string(t, "machine", at, w.machine, out.error) ||
+        !read_string(t, "xml", at, w.xml, out.error)) {
+      return out;
+    }
+    if (w.xml.empty()) {
+      out.error = at + "/xml: expected the tree's XML";
+      return out;
+    }
+    trees.push_back(std::move(w));
+  }
+  out.value = std::move(trees);
+  return out;
+}
+
+std::vector<WrittenTree> trees_from_text(const std::string& reply) {
+  std::vector<WrittenTree> out;
+  std::size_t at = 0;
+  while (true) {
+    const std::size_t open = reply.find("<root", at);
+    if (open == std::string::npos) break;
+    const std::size_t close = reply.find("</root>", open);
+    if (close == std::string::npos) break;
+    // An XML declaration just before the root belongs to the document.
+    std::size_t start = open;
+    const std::size_t declaration = reply.rfind("<?xml", open);
+    if (declaration != std::string::npos && declaration >= at &&
+        reply.find('>', declaration) < open)
+      start = declaration;
+    const std::size_t end = close + std::string_view("</root>").size();
+    out.push_back({"", reply.substr(start, end - start)});
+    at = end;
+  }
   return out;
 }
 

@@ -7,6 +7,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -36,6 +37,19 @@ struct Converted {
 [[nodiscard]] Converted<std::string> sequence_text_from_json(const std::string& reply);
 /// A JSON reply (text) in task_schema() as a task.
 [[nodiscard]] Converted<Task> task_from_json(const std::string& reply);
+
+/// One behavior tree of stage 2 as the model wrote it.
+struct WrittenTree {
+  std::string machine;  ///< as the model named it (empty from a text reply)
+  std::string xml;
+};
+
+/// {"trees": [{"machine", "xml"}]}: stage 2's reply, one tree per machine.
+[[nodiscard]] nlohmann::json trees_schema();
+/// A JSON reply in trees_schema() as its trees.
+[[nodiscard]] Converted<std::vector<WrittenTree>> trees_from_json(const std::string& reply);
+/// Every <root>...</root> document in a text reply (in prose, fences or not), in order.
+[[nodiscard]] std::vector<WrittenTree> trees_from_text(const std::string& reply);
 
 /// The JSON object in a reply that may wrap it in prose or a code fence, or nullopt.
 [[nodiscard]] std::optional<std::string> json_object_in(const std::string& reply);

@@ -74,10 +74,31 @@ class Coordinator {
         return;
       }
     }
+    // Loaded again before it dumps, still standing at the loading site: the same visit
+    // goes on when nothing came between, else the truck could not tell which load
+    // completes it (its way out opens after the first).
+    const bool topping_up = loaded_[truck] && place_[truck] == loading;
+    if (topping_up) {
+      const bool same_visit = last_truck_at_loading_ == truck && !seq_.steps.empty() &&
+                              seq_.steps.size() - 1 == last_visit_done_ &&
+                              seq_.steps.back().skill == "initial_pose" &&
+                              seq_.steps.back().on_done.empty();
+      if (!same_visit) {
+        fail(truck +
+             " is loaded again before it dumps, with other work of the excavator "
+             "between the loads: nothing would tell " +
+             truck +
+             " which load completes it, "
+             "and it could leave after the first. Load it in one go, or send it off between "
+             "the loads");
+        return;
+      }
+      seq_.steps.pop_back();  // the pose that let it leave comes after the last load
+    }
     dug_[dig_place(source)] += loads;
     bed_[truck] += loads;
     leaving_.clear();  // a load waits on its own truck's arrival, not on the last one leaving
-    ensure_initial_pose();
+    if (!topping_up) ensure_initial_pose();
     if (place_[truck] != loading) {
       FlagExpr gate = compare(initial_flag(), true);
       const bool turn = !last_truck_at_loading_.empty() && last_truck_at_loading_ != truck;
@@ -117,14 +138,14 @@ class Coordinator {
       if (turn || after_work) seq_.steps.back().on_done.push_back({ready_flag(truck), false, {}});
     }
     last_truck_at_loading_ = truck;
-    ++trips_[truck];
+    if (!topping_up) ++trips_[truck];
     for (int k = 0; k < loads; ++k) {
       FlagExpr gate =
           conj(compare(at_flag(truck, loading), true), compare("SENSING_ARRIVAL_FLG", true));
       // The first load of a trip waits until the truck has dumped the last one: on a
       // repeat the truck is still at the loading site, waiting to leave, when the
       // excavator reaches the next trip's load.
-      if (k == 0) gate = conj(std::move(gate), compare(loaded_flag(truck), false));
+      if (k == 0 && !topping_up) gate = conj(std::move(gate), compare(loaded_flag(truck), false));
       add(excavator(), "excavate_and_release", {dig_place(source), truck}, std::move(gate),
           "Excavate and load the soil onto " + truck + ".");
       in_initial_ = false;

@@ -325,6 +325,15 @@ PlanModel lift_trees(const std::vector<TreeSource>& trees, const site::Site& sit
                      std::vector<common::Diagnostic>& diagnostics) {
   PlanModel model;
   for (const TreeSource& t : trees) {
+    // A tree the executor would not load (an unknown node, a missing or unknown port, a
+    // bad value) gets no verdict: the model would be of a program that never runs.
+    const executor::TreeLoadResult loaded = executor::load_tree_xml(t.xml, t.file);
+    if (!loaded.tree) {
+      for (const common::Diagnostic& d : loaded.diagnostics) {
+        if (d.severity == common::Severity::kError) diagnostics.push_back(d);
+      }
+      continue;
+    }
     tinyxml2::XMLDocument doc;
     if (doc.Parse(t.xml.c_str(), t.xml.size()) != tinyxml2::XML_SUCCESS) {
       diagnostics.push_back({common::Severity::kError, t.file, doc.ErrorLineNum(), 0, "",

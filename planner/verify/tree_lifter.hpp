@@ -21,8 +21,9 @@ struct TreeSource {
   std::string xml;
 };
 
-/// One model of all the trees together (one tree per machine). Problems (bad XML, a
-/// tree whose machine cannot be told, a gate that does not parse) are diagnostics.
+/// One model of all the trees together (one tree per machine). Problems (a tree the
+/// executor would not load: bad XML, a node or port not in its catalog; a tree whose
+/// machine cannot be told; a gate that does not parse) are diagnostics.
 [[nodiscard]] PlanModel lift_trees(const std::vector<TreeSource>& trees, const site::Site& site,
                                    std::vector<common::Diagnostic>& diagnostics);
 

@@ -99,6 +99,54 @@ TEST(PlanLlmCli, TheKeyFromTheEnvironmentIsSentAndNeverWritten) {
   EXPECT_THAT(all_files(out), HasSubstr("\"claude-mock\""));
 }
 
+// Stage 2 by the model: its trees are written when they verify and do the plan's work;
+// trees that never pass leave no directory behind (the compiler's trees there would
+// pass for the model's).
+TEST(PlanLlmCli, BtStageLlmWritesTheModelsTreesOnlyWhenTheyPass) {
+  const std::string instruction =
+      "\"Excavate the soil once and transport it to the dumping site using a dump truck.\"";
+  const std::string compiled = dir("bt_compiled");
+  ASSERT_EQ(tandem("plan " + instruction + " -o " + compiled).exit_code, 0);
+  nlohmann::json trees = nlohmann::json::array();
+  for (const char* machine : {"excavator", "dump_truck"}) {
+    trees.push_back(
+        {{"machine", machine},
+         {"xml", *tandem::common::read_text_file(compiled + "/bt/" + machine + ".xml")}});
+  }
+  MockLlmServer server;
+  server.push({200, openai_reply(nlohmann::json{{"trees", trees}}.dump()), {}});
+  const std::string out = dir("bt_llm");
+  const auto run = tandem("plan " + instruction + " --bt-stage llm --base-url " +
+                          server.base_url() + " --model tree-model -o " + out);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("stage 2: the model writes the trees"));
+  EXPECT_THAT(run.output, HasSubstr("trees by the model"));
+  const nlohmann::json plan =
+      nlohmann::json::parse(*tandem::common::read_text_file(out + "/plan.json"));
+  EXPECT_EQ(plan["planner"], "offline");
+  EXPECT_EQ(plan["bt_stage"], "llm");
+  EXPECT_EQ(plan["bt_llm"]["model"], "tree-model");
+  EXPECT_EQ(plan["bt_llm"]["rounds"].size(), 1u);
+  EXPECT_EQ(plan["tokens"], 150);
+  EXPECT_EQ(plan["tree_verification"]["ok"], true);
+  EXPECT_EQ(*tandem::common::read_text_file(out + "/bt/dump_truck.xml"),
+            trees[1]["xml"].get<std::string>());
+  const nlohmann::json sent = nlohmann::json::parse(server.received().at(0).body);
+  EXPECT_EQ(sent["response_format"]["json_schema"]["name"], "trees");
+
+  trees.erase(1);  // the truck's tree left out, every round
+  for (int i = 0; i < 2; ++i)
+    server.push({200, openai_reply(nlohmann::json{{"trees", trees}}.dump()), {}});
+  const std::string failed = dir("bt_llm_failed");
+  const auto refused = tandem("plan " + instruction + " --bt-stage llm --repair 1 --base-url " +
+                              server.base_url() + " --model tree-model -o " + failed);
+  EXPECT_EQ(refused.exit_code, 1) << refused.output;
+  EXPECT_THAT(refused.output, HasSubstr("no trees passed after 2 rounds"));
+  EXPECT_THAT(refused.output, HasSubstr("no tree for dump_truck"));
+  EXPECT_FALSE(std::filesystem::exists(failed));
+  EXPECT_EQ(tandem("plan " + instruction + " --bt-stage llm").exit_code, 2);  // no --model
+}
+
 TEST(PlanLlmCli, BadOptionsAreUsageErrors) {
   EXPECT_EQ(tandem("plan \"x\" --planner openai").exit_code, 2);  // no --model
   EXPECT_THAT(tandem("plan \"x\" --planner openai").output, HasSubstr("needs --model"));

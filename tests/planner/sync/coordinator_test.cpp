@@ -109,6 +109,32 @@ TEST(Coordinator, ASecondVisitToTheDumpingSiteWaitsForThisVisitsHandoff) {
   EXPECT_TRUE(r.complete);
 }
 
+// A truck loaded twice before it dumps: one visit when nothing comes between the loads;
+// with other work of the excavator between them, refused (its way out would open after
+// the first load; found by the instruction fuzzer).
+TEST(Coordinator, ATruckLoadedAgainBeforeItDumpsIsOneVisitOrRefused) {
+  const site::Site& site = load("assets/sites/two_trucks.json");
+  const CoordinatedPlan plan = coordinate({{{Kind::kLoad, "dump_truck_2", "", 1, ""},
+                                            {Kind::kLoad, "dump_truck_2", "", 2, ""},
+                                            {Kind::kTransport, "dump_truck_2", "", 1, ""}}},
+                                          site);
+  ASSERT_TRUE(plan.sequence) << plan.error;
+  int poses = 0;
+  for (const Step& s : plan.sequence->steps) poses += s.skill == "initial_pose";
+  EXPECT_EQ(poses, 2);  // one before the visit, one after its last load
+  const VerifyReport r = verify(*plan.sequence, site);
+  EXPECT_TRUE(r.ok()) << errors_of(r);
+  ASSERT_TRUE(r.work);
+  EXPECT_EQ(r.work->loaded.at("dump_truck_2"), 3);
+  const CoordinatedPlan between = coordinate({{{Kind::kLoad, "dump_truck_2", "", 1, ""},
+                                               {Kind::kLevelPlace, "", "leveling_area", 1, ""},
+                                               {Kind::kLoad, "dump_truck_2", "", 2, ""},
+                                               {Kind::kTransport, "dump_truck_2", "", 1, ""}}},
+                                             site);
+  EXPECT_FALSE(between.sequence);
+  EXPECT_THAT(between.error, HasSubstr("loaded again before it dumps"));
+}
+
 // Work away from the loading site after a truck is sent off waits until the truck has
 // left (it leaves only while the excavator is in its initial pose); between two trips of
 // the same truck there is no flag for that, and the coordinator says so.

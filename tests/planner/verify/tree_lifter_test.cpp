@@ -126,9 +126,19 @@ TEST(TreeLifter, BrokenTreesAreDiagnosticsWithFileAndLine) {
         "subtask_name='st_mst110cr_follow_waypoints'/></ReactiveSequence></BehaviorTree></root>"}},
       site, d);
   ASSERT_FALSE(d.empty());
-  EXPECT_THAT(d[0].message, HasSubstr("cannot model the gate 'A == == true' at "
-                                      "T/ReactiveSequence/RetryUntilSuccessful/Sequence/"
-                                      "ConditionalExpression: it does not parse"));
+  // The executor would not load it: its own parser names the gate's node and the error.
+  EXPECT_THAT(d[0].message, HasSubstr("T/ReactiveSequence/RetryUntilSuccessful/Sequence/"
+                                      "ConditionalExpression: conditional_expression "
+                                      "'A == == true': expected a key or a value"));
+  d.clear();
+  // Nor a node the executor does not have, or a port its node does not take.
+  (void)lift_trees({{"unknown.xml",
+                     "<root BTCPP_format='4' main_tree_to_execute='T'><BehaviorTree ID='T'>"
+                     "<Sequence><Teleport/></Sequence></BehaviorTree></root>"}},
+                   site, d);
+  ASSERT_FALSE(d.empty());
+  EXPECT_EQ(d[0].file, "unknown.xml");
+  EXPECT_THAT(d[0].message, HasSubstr("Teleport"));
 }
 
 // The gate is read as the executor evaluates it: its local keys are the readers'
@@ -193,7 +203,9 @@ TEST(TreeLifter, NodesItCannotModelAreNamedWithTheirPathAndGiveNoVerdict) {
     (void)lift_trees({{"t.xml",
                        "<root BTCPP_format='4' main_tree_to_execute='T'>"
                        "<BehaviorTree ID='T'><Sequence>" +
-                           body + "</Sequence></BehaviorTree></root>"}},
+                           body +
+                           "</Sequence></BehaviorTree>"
+                           "<BehaviorTree ID='Other'><AlwaysSuccess/></BehaviorTree></root>"}},
                      site, d);
     ASSERT_FALSE(d.empty()) << c.body;
     EXPECT_TRUE(common::has_errors(d)) << c.body;

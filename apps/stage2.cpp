@@ -1,0 +1,108 @@
+#include "apps/stage2.hpp"
+
+#include <memory>
+#include <ostream>
+#include <stdexcept>
+
+#include "apps/commands.hpp"
+#include "apps/model_connection.hpp"
+#include "executor/xml_loader.hpp"
+#include "planner/compile/bt_compiler.hpp"
+#include "planner/llm/tree_stage.hpp"
+#include "planner/sequence/action_sequence_printer.hpp"
+#include "planner/sequence/plan_checker.hpp"
+
+namespace tandem::apps {
+namespace {
+
+namespace llm = planner::llm;
+
+planner::TreeDialect tree_dialect(const std::string& dialect) {
+  return dialect == "ros2-tms" ? planner::TreeDialect::kRos2Tms : planner::TreeDialect::kBtcpp4;
+}
+
+// The prompt's worked example: the site's own small plan and the compiler's trees for it.
+void add_example(const site::Site& site, const std::string& dialect,
+                 llm::TreePromptInputs& inputs) {
+  const std::optional<planner::ActionSequence> example = llm::example_plan(site);
+  if (!example) {
+    inputs.example_sequence = "(this site has no example)";
+    inputs.example_trees = "(none)";
+    return;
+  }
+  const planner::PlanCheck check = planner::check_plan(*example, site, "example");
+  planner::CompileOptions options;
+  options.dialect = tree_dialect(dialect);
+  const planner::CompileResult compiled =
+      planner::compile_trees(check.explicit_sequence, site, options, "example");
+  inputs.example_sequence = planner::print_action_sequence(check.explicit_sequence);
+  for (const planner::CompiledTree& t : compiled.trees)
+    inputs.example_trees += "The tree of " + t.machine + ":\n" + t.xml + "\n";
+}
+
+}  // namespace
+
+Stage2Result run_llm_trees(const planner::ActionSequence& plan, const site::Site& site,
+                           const Stage1Options& o, const std::string& dialect, std::ostream& out) {
+  Stage2Result result;
+  const std::string api = o.planner == "openai" || o.planner == "anthropic" ? o.planner : o.llm;
+  if (o.model.empty()) {
+    result.usage_error = "--bt-stage llm needs --model";
+    return result;
+  }
+  llm::TreeStageOptions options;
+  options.repair_rounds = o.repair;
+  try {
+    if (!o.prompts.empty()) options.prompts = llm::prompts_with_overrides(o.prompts);
+  } catch (const std::runtime_error& e) {
+    result.usage_error = e.what();
+    return result;
+  }
+  options.inputs.dialect = dialect;
+  options.inputs.catalog = node_catalog_text();
+  add_example(site, dialect, options.inputs);
+  std::unique_ptr<ModelConnection> connection;
+  try {
+    connection = std::make_unique<ModelConnection>(
+        o, api, o.structured ? std::optional(llm::trees_schema()) : std::nullopt, "trees");
+  } catch (const std::runtime_error& e) {
+    result.usage_error = e.what();
+    return result;
+  }
+  out << "stage 2: the model writes the trees (" << api << ", " << o.model << ")\n";
+  llm::LlmTrees trees;
+  {
+    InterruptGuard guard;
+    try {
+      trees = llm::trees_with_llm(plan, site, connection->client(), options);
+    } catch (const llm::TransportError&) {
+      result.error = "cancelled: the request to the model was aborted (Ctrl-C)";
+      out << result.error << "\n";
+      result.cancelled = true;
+      return result;
+    }
+  }
+  print_rounds(out, trees.rounds);
+  if (!trees.error.empty()) out << "error: " << trees.error << "\n";
+  for (const llm::WrittenTree& t : trees.trees) {
+    const executor::TreeLoadResult loaded = executor::load_tree_xml(t.xml, t.machine + ".xml");
+    result.node_counts.push_back(loaded.tree ? static_cast<int>(loaded.tree->nodes().size()) : 0);
+  }
+  result.error = trees.error;
+  result.trees = std::move(trees.trees);
+  result.verified = std::move(trees.verified);
+  result.tokens = trees.prompt_tokens + trees.completion_tokens;
+  result.llm_seconds = trees.seconds;
+  result.llm = connection->describe();
+  result.llm.update({{"dialect", dialect},
+                     {"repair", o.repair},
+                     {"system_prompt", trees.system_prompt},
+                     {"rounds", rounds_json(trees.rounds)},
+                     {"prompt_tokens", trees.prompt_tokens},
+                     {"completion_tokens", trees.completion_tokens},
+                     {"seconds", trees.seconds},
+                     {"error", trees.error}});
+  return result;
+}
+
+}  // namespace tandem::apps
