@@ -1,5 +1,6 @@
 #include "apps/stage2.hpp"
 
+#include <iostream>
 #include <memory>
 #include <ostream>
 #include <stdexcept>
@@ -57,6 +58,18 @@ Stage2Result run_llm_trees(const planner::ActionSequence& plan, const site::Site
   } catch (const std::runtime_error& e) {
     result.usage_error = e.what();
     return result;
+  }
+  if (o.hitl) {
+    // A person reads each round's trees and findings (stage 1's --feedback file scripts
+    // stage 1 only).
+    options.review = [&out](const std::string& reply, const std::vector<std::string>& findings) {
+      out << "\n--- the model's trees ---\n" << reply << "\n";
+      for (const std::string& f : findings) out << "finding: " << f << "\n";
+      out << "Type feedback for the model, or press Enter to accept: " << std::flush;
+      std::string answer;
+      if (!std::getline(std::cin, answer)) answer.clear();
+      return answer;
+    };
   }
   options.inputs.dialect = dialect;
   options.inputs.catalog = node_catalog_text();

@@ -87,7 +87,7 @@ LlmPlan plan_with_llm(const std::string& instruction, const site::Site& site, Ch
     return judge_reply(reply, as_json, options.flags, site, sequence, text, &understood);
   };
   if (options.review) {
-    hooks.review = [&](const std::vector<std::string>& findings) {
+    hooks.review = [&](const std::string&, const std::vector<std::string>& findings) {
       return options.review(text, findings);
     };
   }

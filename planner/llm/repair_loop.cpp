@@ -35,7 +35,7 @@ Rounds run_rounds(ChatClient& client, const std::string& system, const std::stri
     out.completion_tokens += r.completion_tokens;
     out.seconds += r.seconds;
     r.findings = hooks.judge(r.reply, call.reply.structured || structured);
-    if (hooks.review) r.feedback = hooks.review(r.findings);
+    if (hooks.review) r.feedback = hooks.review(r.reply, r.findings);
     const bool accepted = r.findings.empty() && r.feedback.empty();
     out.rounds.push_back(r);
     if (accepted) {

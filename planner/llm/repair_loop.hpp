@@ -24,9 +24,10 @@ struct RoundHooks {
   /// Why a reply cannot be taken; empty when it passes. `structured`: the reply is
   /// JSON in the client's schema.
   std::function<std::vector<std::string>(const std::string& reply, bool structured)> judge;
-  /// A person's feedback on the round just judged, or empty to accept; unset: accept
-  /// what passes.
-  std::function<std::string(const std::vector<std::string>& findings)> review;
+  /// A person's feedback on the round just judged (its reply and findings), or empty to
+  /// accept; unset: accept what passes.
+  std::function<std::string(const std::string& reply, const std::vector<std::string>& findings)>
+      review;
   /// The message that sends `why` back to the model.
   std::function<std::string(const std::string& why)> repair;
 };

@@ -139,6 +139,11 @@ LlmTrees trees_with_llm(const ActionSequence& plan, const site::Site& site, Chat
   hooks.judge = [&](const std::string& reply, bool as_json) {
     return judge_trees(reply, as_json, plan, site, dialect, expected, trees, report);
   };
+  if (options.review) {
+    hooks.review = [&](const std::string& reply, const std::vector<std::string>& findings) {
+      return options.review(reply, findings);
+    };
+  }
   hooks.repair = [&](const std::string& why) {
     return tree_repair_prompt(options.prompts, why, structured);
   };

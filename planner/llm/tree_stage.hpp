@@ -6,6 +6,7 @@
 // plan's work; what is wrong goes back to the model as in stage 1. The deterministic
 // compiler stays the default; this stage is for comparison.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +25,11 @@ struct TreeStageOptions {
   int repair_rounds = 2;
   PromptSet prompts = builtin_prompts();
   TreePromptInputs inputs;  ///< the dialect, the node catalog and the worked example
+  /// Human in the loop: shown each round's reply (the trees as the model wrote them)
+  /// and findings; returns feedback for another round, or empty to accept. Unset:
+  /// accept what passes.
+  std::function<std::string(const std::string& reply, const std::vector<std::string>& findings)>
+      review;
 };
 
 struct LlmTrees {

@@ -135,9 +135,8 @@ struct Fixture {
     settings.schema = trees_schema();
     settings.schema_name = "trees";
   }
-  LlmTrees run(int repair_rounds) {
+  LlmTrees run(int repair_rounds, TreeStageOptions o = {}) {
     ChatClient client(settings, transport, {}, [](double) {});
-    TreeStageOptions o;
     o.repair_rounds = repair_rounds;
     o.inputs.catalog = "- MachineCommand (Action): ...";
     o.inputs.example_sequence = "(example)";
@@ -167,6 +166,24 @@ TEST(TreeStage, ABadTreeIsSentBackAndRepaired) {
   EXPECT_THAT(second["messages"][3]["content"].get<std::string>(),
               HasSubstr("no tree for excavator"));
   EXPECT_EQ(t.prompt_tokens, 200);
+}
+
+TEST(TreeStage, APersonsFeedbackOnTheTreesStartsAnotherRound) {
+  Fixture f;
+  for (int i = 0; i < 2; ++i) f.server.push({200, testing::openai_reply(as_json(compiled())), {}});
+  TreeStageOptions o;
+  int asked = 0;
+  o.review = [&](const std::string& reply, const std::vector<std::string>& findings) {
+    EXPECT_TRUE(findings.empty());
+    EXPECT_THAT(reply, HasSubstr("BehaviorTree"));
+    return ++asked == 1 ? std::string("Name the trees after the machines.") : std::string();
+  };
+  const LlmTrees t = f.run(2, o);
+  ASSERT_EQ(t.trees.size(), 2u) << t.error;
+  ASSERT_EQ(t.rounds.size(), 2u);
+  const json second = json::parse(f.server.received().at(1).body);
+  EXPECT_THAT(second["messages"][3]["content"].get<std::string>(),
+              HasSubstr("A person says: Name the trees after the machines."));
 }
 
 TEST(TreeStage, TreesThatNeverPassAreAnErrorNotTrees) {
