@@ -173,7 +173,7 @@ int run(const BenchOptions& o) {
       args.push_back("--sweep");
       args.push_back(std::to_string(o.sweep));
     }
-    if (o.stage1.planner != "offline") {
+    if (o.stage1.planner != "offline" || o.stage1.bt_stage != "compiler") {
       for (std::string& a : stage1_args(o.stage1)) args.push_back(std::move(a));
     }
     processes.push_back({args, j.out / "log.txt"});
@@ -190,8 +190,9 @@ int run(const BenchOptions& o) {
   });
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const std::string planner =
+  std::string planner =
       o.stage1.planner == "offline" ? "offline" : o.stage1.planner + " " + o.stage1.model;
+  if (o.stage1.bt_stage == "llm") planner += ", trees by " + o.stage1.model;
   const rehearsal::BenchTable table = rehearsal::make_table(planner, outcomes, wall);
   const std::filesystem::path out(o.out);
   const std::string md = table.to_markdown();

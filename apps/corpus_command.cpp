@@ -88,6 +88,10 @@ std::vector<rehearsal::CorpusOutcome> judge_in_processes(
 
 int run_corpus(const CorpusOptions& o) {
   const auto start = std::chrono::steady_clock::now();
+  if (o.stage1.bt_stage != "compiler") {
+    std::cout << "error: the corpus judges stage 1; --bt-stage llm is for plans and scenarios\n";
+    return kUsage;
+  }
   rehearsal::CorpusLoadResult corpus = rehearsal::load_corpus(o.path);
   if (common::has_errors(corpus.diagnostics)) {
     print_diagnostics(std::cout, corpus.diagnostics);

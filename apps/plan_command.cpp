@@ -34,17 +34,8 @@ struct PlanOptions {
   std::string out_dir;
   Stage1Options stage1;
   std::string dialect = "btcpp4";
-  std::string bt_stage = "compiler";  ///< compiler, or llm (the paper's stage 2, to compare)
   bool verify = true;
 };
-
-void add_bt_stage_option(CLI::App& cmd, PlanOptions& o) {
-  cmd.add_option("--bt-stage", o.bt_stage,
-                 "Stage 2: compiler (deterministic), or llm (the model writes the trees, as in "
-                 "the paper; taken only when they load, verify and do the plan's work)")
-      ->check(CLI::IsMember({"compiler", "llm"}))
-      ->capture_default_str();
-}
 
 // The trees a plan directory gets: the compiler's, or the model's in their place.
 struct TreeFile {
@@ -92,7 +83,7 @@ int run_plan(const PlanOptions& o) {
   long tokens = plan.tokens;
   double llm_seconds = plan.llm_seconds;
   std::optional<Stage2Result> stage2;
-  if (o.bt_stage == "llm") {
+  if (o.stage1.bt_stage == "llm") {
     if (verified && !verified->ok()) {
       std::cout << "error: stage 2 by the model needs a verified plan; the plan above is not\n";
       return kFindings;
@@ -131,7 +122,7 @@ int run_plan(const PlanOptions& o) {
                            {"flags", all_flags},
                            {"generated_flags", generated},
                            {"seconds", seconds},
-                           {"bt_stage", o.bt_stage},
+                           {"bt_stage", o.stage1.bt_stage},
                            {"tokens", tokens},
                            {"llm_seconds", llm_seconds}};
   if (!plan.llm.is_null()) report["llm"] = plan.llm;
@@ -197,7 +188,6 @@ Command add_run(CLI::App& app) {
   cmd->add_flag("--confirm", *confirm,
                 "Ask before rehearsing, once the plan and what was understood are printed");
   add_stage1_options(*cmd, o->stage1);
-  add_bt_stage_option(*cmd, *o);
   o->out_dir = "out/run";
   return [o, seed, confirm, cmd]() -> int {
     if (!cmd->parsed()) return -1;
@@ -228,7 +218,6 @@ Command add_plan(CLI::App& app) {
   cmd->add_option("--site", o->site, "Site file")->capture_default_str();
   cmd->add_option("-o,--output", o->out_dir, "Directory for the plan files (else print)");
   add_stage1_options(*cmd, o->stage1);
-  add_bt_stage_option(*cmd, *o);
   cmd->add_option("--dialect", o->dialect, "Tree dialect")
       ->check(CLI::IsMember({"btcpp4", "ros2-tms"}))
       ->capture_default_str();

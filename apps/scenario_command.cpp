@@ -13,6 +13,7 @@
 #include "apps/diagnostics_output.hpp"
 #include "apps/files.hpp"
 #include "apps/stage1.hpp"
+#include "apps/stage2.hpp"
 #include "rehearsal/mutant_campaign.hpp"
 #include "rehearsal/scenario_run.hpp"
 
@@ -96,8 +97,9 @@ int run(const ScenarioOptions& o) {
   if (!loaded.scenario) return kUsage;
   try {
     if (o.mutants) return run_mutant_campaign(o, *loaded.scenario, *loaded.site);
-    const rehearsal::ScenarioOutcome outcome = rehearsal::run_scenario(
-        *loaded.scenario, *loaded.site, o.out, o.sweep, scenario_stage1(o.stage1));
+    const rehearsal::ScenarioOutcome outcome =
+        rehearsal::run_scenario(*loaded.scenario, *loaded.site, o.out, o.sweep,
+                                scenario_stage1(o.stage1), scenario_stage2(o.stage1));
     if (o.json) {
       std::cout << dump_json(outcome.to_json()) << "\n";
     } else {

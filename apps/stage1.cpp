@@ -136,6 +136,11 @@ void add_stage1_options(CLI::App& cmd, Stage1Options& o) {
   cmd.add_flag("--hitl", o.hitl, "Show each round's plan and findings and ask for feedback");
   cmd.add_option("--feedback", o.feedback, "A file of feedback, one line per round (empty: accept)")
       ->check(CLI::ExistingFile);
+  cmd.add_option("--bt-stage", o.bt_stage,
+                 "Stage 2: compiler (deterministic), or llm (the model writes the trees, as in "
+                 "the paper; taken only when they load, verify and do the plan's work)")
+      ->check(CLI::IsMember({"compiler", "llm"}))
+      ->capture_default_str();
 }
 
 std::vector<std::string> stage1_args(const Stage1Options& o) {
@@ -145,7 +150,8 @@ std::vector<std::string> stage1_args(const Stage1Options& o) {
                                 "--max-tokens",  std::to_string(o.max_tokens),
                                 "--timeout",     std::to_string(o.timeout_s),
                                 "--repair",      std::to_string(o.repair),
-                                "--flags",       o.flags};
+                                "--flags",       o.flags,
+                                "--bt-stage",    o.bt_stage};
   const auto add = [&](const char* name, const std::string& value) {
     if (!value.empty()) {
       a.push_back(name);

@@ -37,9 +37,11 @@ struct Stage1Options {
   std::string replay;    ///< a cassette directory to answer from
   bool hitl = false;     ///< ask a person after each round (stdin)
   std::string feedback;  ///< a file of a person's answers, one line per round
+  /// Stage 2: "compiler" (deterministic) or "llm" (the same model writes the trees).
+  std::string bt_stage = "compiler";
 };
 
-/// Registers --planner and the LLM options on `cmd`.
+/// Registers --planner, the LLM options and --bt-stage on `cmd`.
 void add_stage1_options(CLI::App& cmd, Stage1Options& o);
 
 struct Stage1Result {

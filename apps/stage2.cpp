@@ -118,4 +118,21 @@ Stage2Result run_llm_trees(const planner::ActionSequence& plan, const site::Site
   return result;
 }
 
+rehearsal::Stage2 scenario_stage2(const Stage1Options& options) {
+  if (options.bt_stage != "llm") return {};
+  return [options](const planner::ActionSequence& plan, const site::Site& site) {
+    Stage2Result r = run_llm_trees(plan, site, options, "btcpp4", std::cout);
+    rehearsal::Stage2Trees out;
+    for (std::size_t k = 0; k < r.trees.size(); ++k) {
+      out.trees.emplace_back(r.trees[k].machine, r.trees[k].xml);
+      out.nodes += r.node_counts.at(k);
+    }
+    out.tokens = r.tokens;
+    out.details = std::move(r.llm);
+    if (!r.usage_error.empty()) out.errors.push_back(r.usage_error);
+    if (!r.error.empty()) out.errors.push_back("stage 2: " + r.error);
+    return out;
+  };
+}
+
 }  // namespace tandem::apps

@@ -14,6 +14,7 @@
 #include "planner/llm/structured_plan.hpp"
 #include "planner/sequence/action_sequence.hpp"
 #include "planner/verify/model_checker.hpp"
+#include "rehearsal/scenario_run.hpp"
 #include "site/site.hpp"
 
 namespace tandem::apps {
@@ -35,5 +36,9 @@ struct Stage2Result {
 [[nodiscard]] Stage2Result run_llm_trees(const planner::ActionSequence& plan,
                                          const site::Site& site, const Stage1Options& o,
                                          const std::string& dialect, std::ostream& out);
+
+/// Stage 2 as the options say, for a scenario run: the model's trees (btcpp4) under
+/// --bt-stage llm; unset (the compiler) otherwise.
+[[nodiscard]] rehearsal::Stage2 scenario_stage2(const Stage1Options& options);
 
 }  // namespace tandem::apps

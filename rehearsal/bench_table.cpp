@@ -31,9 +31,12 @@ BenchTable make_table(std::string planner, std::vector<nlohmann::json> outcomes,
     return a.value("id", "") < b.value("id", "");
   });
   for (const nlohmann::json& o : outcomes) {
-    const nlohmann::json stage1 =
-        o.contains("plan") ? o["plan"].value("stage1", nlohmann::json()) : nlohmann::json();
-    if (stage1.is_object() && stage1.value("replayed_hand_written", false)) t.hand_written = true;
+    for (const char* stage : {"stage1", "stage2"}) {
+      const nlohmann::json details =
+          o.contains("plan") ? o["plan"].value(stage, nlohmann::json()) : nlohmann::json();
+      if (details.is_object() && details.value("replayed_hand_written", false))
+        t.hand_written = true;
+    }
   }
   double worst_fraction = 1;
   for (const char* category : {"single", "coordinated"}) {

@@ -24,7 +24,8 @@ std::vector<std::string> errors_of(const std::vector<common::Diagnostic>& d) {
 
 }  // namespace
 
-PlanOutcome plan_scenario(const Scenario& s, const site::Site& site, const Stage1& stage1) {
+PlanOutcome plan_scenario(const Scenario& s, const site::Site& site, const Stage1& stage1,
+                          const Stage2& stage2) {
   PlanOutcome out;
   const auto start = std::chrono::steady_clock::now();
   std::optional<planner::ActionSequence> sequence;
@@ -75,6 +76,22 @@ PlanOutcome plan_scenario(const Scenario& s, const site::Site& site, const Stage
   out.work = r.verified->work;
   for (const planner::Finding& f : r.verified->findings) {
     if (f.error) out.errors.push_back("verifier: " + f.message);
+  }
+  if (stage2 && out.verified) {
+    const auto stage2_start = std::chrono::steady_clock::now();
+    Stage2Trees trees = stage2(r.check.explicit_sequence, site);
+    out.seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - stage2_start).count();
+    out.tokens += trees.tokens;
+    out.stage2 = std::move(trees.details);
+    if (trees.trees.empty()) {
+      out.planned = false;
+      out.errors = trees.errors.empty() ? std::vector<std::string>{"stage 2 wrote no trees"}
+                                        : std::move(trees.errors);
+      return out;
+    }
+    out.trees = std::move(trees.trees);
+    out.nodes = trees.nodes;
   }
   return out;
 }
@@ -137,13 +154,14 @@ JudgedRun rehearse_judged(const Scenario& s, const site::Site& site,
 }
 
 ScenarioOutcome run_scenario(const Scenario& s, const site::Site& site,
-                             const std::filesystem::path& out_dir, int runs, const Stage1& stage1) {
+                             const std::filesystem::path& out_dir, int runs, const Stage1& stage1,
+                             const Stage2& stage2) {
   ScenarioOutcome o;
   o.id = s.id;
   o.category = s.category;
   o.instruction = s.instruction;
   o.runs_asked = std::max(1, runs);
-  o.plan = plan_scenario(s, site, stage1);
+  o.plan = plan_scenario(s, site, stage1, stage2);
   if (o.plan.planned) {
     std::vector<TreeSource> trees;
     for (const auto& [machine, xml] : o.plan.trees) trees.push_back({machine + ".xml", xml});
@@ -223,6 +241,7 @@ nlohmann::json ScenarioOutcome::to_json() const {
                         {"tokens", plan.tokens},
                         {"seconds", plan.seconds},
                         {"stage1", plan.stage1},
+                        {"stage2", plan.stage2},
                         {"understood", plan.understood}}},
                       {"criteria", criteria_json},
                       {"rehearsed", rehearsed}};

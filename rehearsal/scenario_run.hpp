@@ -29,6 +29,19 @@ struct Stage1Plan {
 /// Stage 1 for a scenario's instruction; unset: the offline planner.
 using Stage1 = std::function<Stage1Plan(const std::string& instruction, const site::Site& site)>;
 
+/// What stage 2 made of a verified plan when it is not the compiler (a model's trees,
+/// taken only once they verify and do the plan's work), or why not.
+struct Stage2Trees {
+  std::vector<std::pair<std::string, std::string>> trees;  ///< machine, XML
+  int nodes = 0;
+  long tokens = 0;
+  std::vector<std::string> errors;
+  nlohmann::json details;  ///< the model's rounds
+};
+/// Stage 2 for a checked plan (effects explicit); unset: the compiler's trees.
+using Stage2 =
+    std::function<Stage2Trees(const planner::ActionSequence& plan, const site::Site& site)>;
+
 /// The plan of a scenario and the paper's Table II measures of it.
 struct PlanOutcome {
   bool planned = false;             ///< trees were compiled
@@ -42,6 +55,7 @@ struct PlanOutcome {
   bool verified = false;                     ///< the verifier found no error
   std::optional<planner::WorkSummary> work;  ///< the verifier's account of the plan's work
   nlohmann::json stage1;                     ///< Stage1Plan::details
+  nlohmann::json stage2;                     ///< Stage2Trees::details (null: the compiler)
   std::vector<std::string> understood;       ///< what stage 1 understood, in plain English
 };
 
@@ -70,9 +84,9 @@ struct ScenarioOutcome {
 };
 
 /// The scenario's plan (stage 1's, or its own Action Sequence), checked, compiled and
-/// verified.
+/// verified; with `stage2`, its trees in place of the compiler's once the plan verifies.
 [[nodiscard]] PlanOutcome plan_scenario(const Scenario& scenario, const site::Site& site,
-                                        const Stage1& stage1 = {});
+                                        const Stage1& stage1 = {}, const Stage2& stage2 = {});
 
 /// Run `k` of the scenario's sweep of `trees`, judged by its criteria: k = 0 is the
 /// nominal run with the scenario's seed, k > 0 varied as seed + k (rehearsal/sweep.hpp).
@@ -95,6 +109,6 @@ struct JudgedRun {
 /// written.
 [[nodiscard]] ScenarioOutcome run_scenario(const Scenario& scenario, const site::Site& site,
                                            const std::filesystem::path& out_dir = {}, int runs = 1,
-                                           const Stage1& stage1 = {});
+                                           const Stage1& stage1 = {}, const Stage2& stage2 = {});
 
 }  // namespace tandem::rehearsal

@@ -15,7 +15,7 @@ trap 'kill $server' EXIT
 for _ in $(seq 50); do (echo > /dev/tcp/127.0.0.1/$port) 2>/dev/null && break; sleep 0.1; done
 rm -rf "$dir"
 "$tandem" bench scenarios -o out/stand-in-record --sweep 1 --planner openai --model stand-in \
-  --no-structured --base-url "http://127.0.0.1:$port/v1" --record "$dir" || true
+  --no-structured --bt-stage llm --base-url "http://127.0.0.1:$port/v1" --record "$dir" || true
 python3 - "$dir" <<'PY'
 import json, pathlib, sys
 for f in pathlib.Path(sys.argv[1]).glob('*.json'):

@@ -69,4 +69,15 @@ if(NOT TANDEM_SANITIZE)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(llm_replay_scenario PROPERTIES TIMEOUT 300
                        PASS_REGULAR_EXPRESSION "round 2: [^\n]*passed[^$]*: SUCCESS")
+  # The same with the model writing the trees too (--bt-stage llm): its first trees
+  # leave a machine out and are sent back; the second round's are rehearsed.
+  add_test(NAME llm_replay_trees_scenario
+           COMMAND $<TARGET_FILE:tandem> scenario scenarios/coordinated/06_load_and_transport.json
+                   --planner openai --model stand-in --no-structured --bt-stage llm
+                   --base-url http://127.0.0.1:18734/v1 --replay tests/fixtures/cassettes/stand-in
+                   -o ${CMAKE_BINARY_DIR}/llm_replay/06_load_and_transport_trees
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(llm_replay_trees_scenario PROPERTIES TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION
+                       "stage 2: the model writes the trees[^$]*no tree for[^$]*round 2: [^\n]*passed[^$]*: SUCCESS")
 endif()

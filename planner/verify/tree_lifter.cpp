@@ -184,25 +184,45 @@ class Lifter {
         return;
       }
       note_model(e);
-      split_after_writes(blocks);
-      current(e).actions.push_back(
-          {std::string(spec->command), attr(e, "record_name"), spec->plan_only});
+      add_action(e, {std::string(spec->command), attr(e, "record_name"), spec->plan_only}, blocks);
       return;
     }
     if (const char* command = e.Attribute("command"); command && e.Attribute("record_name")) {
       note_model(e);
-      split_after_writes(blocks);
-      current(e).actions.push_back({command, attr(e, "record_name"), e.BoolAttribute("plan_only")});
+      add_action(e, {command, attr(e, "record_name"), e.BoolAttribute("plan_only")}, blocks);
       return;
     }
     for (const XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement())
       walk(*c, blocks);
   }
 
-  // An ungated action after an ungated step's closing writes starts the next step, so
-  // the writes keep their place between the two.
-  void split_after_writes(std::vector<Block>& blocks) {
-    if (open_ == nullptr && loose_ && !loose_->on_done.empty()) close(blocks);
+  // An ungated action starts the next step after an ungated step's closing writes (so
+  // the writes keep their place between the two), and when it begins a skill and the
+  // run already holds one: three digs in a row, with no flag between them, are three
+  // steps (and three loads), not one.
+  void add_action(const XMLElement& e, Action action, std::vector<Block>& blocks) {
+    if (open_ == nullptr && loose_) {
+      const bool begun =
+          std::any_of(loose_->actions.begin(), loose_->actions.end(),
+                      [&](const Action& a) { return !a.plan_only && begins_skill(a); });
+      if (!loose_->on_done.empty() || (begun && begins_skill(action))) close(blocks);
+    }
+    current(e).actions.push_back(std::move(action));
+  }
+
+  // The first motion of a skill: a dig (of excavate_and_release, level, gather), a
+  // drive, the bed raised to dump, the excavator's initial pose. What follows one within
+  // its skill (turning, releasing, the swing at the end of a drive, the bed lowered)
+  // does not begin one.
+  bool begins_skill(const Action& a) const {
+    if (a.command == "excavate" || a.command == "follow_waypoints") return true;
+    if (machine_ == nullptr) return false;
+    const auto record = [&](const char* role) {
+      const auto it = machine_->records.find(role);
+      return it != machine_->records.end() && it->second == a.record;
+    };
+    return (a.command == "set_vessel_angle" && record("dump_raise")) ||
+           (a.command == "change_pose" && record("initial_pose"));
   }
 
   void close(std::vector<Block>& blocks) {
