@@ -87,8 +87,12 @@ LlmPlan plan_with_llm(const std::string& instruction, const site::Site& site, Ch
     return judge_reply(reply, as_json, options.flags, site, sequence, text, &understood);
   };
   if (options.review) {
+    // The person sees the plan as read and, in derive mode, what it was understood to do.
     hooks.review = [&](const std::string&, const std::vector<std::string>& findings) {
-      return options.review(text, findings);
+      std::string shown = text;
+      if (!understood.empty()) shown += "understood:\n";
+      for (const std::string& line : understood) shown += "  " + line + "\n";
+      return options.review(shown, findings);
     };
   }
   hooks.repair = [&](const std::string& why) {

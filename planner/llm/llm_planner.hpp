@@ -29,8 +29,9 @@ struct LlmOptions {
   FlagMode flags = FlagMode::kLlm;
   int repair_rounds = 2;
   PromptSet prompts = builtin_prompts();
-  /// Human in the loop: shown each passing plan (its text) and each round's findings;
-  /// returns feedback for another round, or empty to accept. Unset: accept what passes.
+  /// Human in the loop: shown each round's plan (its text, and in derive mode what was
+  /// understood of it) and findings; returns feedback for another round, or empty to
+  /// accept. Unset: accept what passes.
   std::function<std::string(const std::string& plan, const std::vector<std::string>& findings)>
       review;
 };

@@ -150,6 +150,25 @@ TEST(LlmPlanner, DeriveModeCoordinatesTheModelsTask) {
   EXPECT_THAT(p.restatement[0], HasSubstr("dump_truck: 1 trip; trip 1: 1 bucket from mound"));
 }
 
+TEST(LlmPlanner, APersonSeesWhatTheTaskWasUnderstoodToDo) {
+  Fixture f;
+  Task task;
+  task.steps = {{TaskStep::Kind::kLoad, "dump_truck", "", 1, ""},
+                {TaskStep::Kind::kTransport, "dump_truck", "dumping_site", 1, ""}};
+  f.server.push({200, testing::openai_reply(task_to_json(task).dump()), {}});
+  LlmOptions o;
+  o.flags = FlagMode::kDerive;
+  std::string shown;
+  o.review = [&](const std::string& plan, const std::vector<std::string>&) {
+    shown = plan;
+    return std::string();
+  };
+  const LlmPlan p = f.plan(o);
+  ASSERT_TRUE(p.sequence) << p.error;
+  EXPECT_THAT(shown, HasSubstr("move(dump_truck, loading_site)"));
+  EXPECT_THAT(shown, HasSubstr("understood:\n  dump_truck: 1 trip"));
+}
+
 TEST(LlmPlanner, ModelsOwnFlagsStateNoTask) {
   Fixture f;
   f.server.push({200, testing::openai_reply(good_plan()), {}});
