@@ -25,6 +25,12 @@ std::string_view to_string(CommandState state) {
       return "failed";
     case CommandState::kCancelled:
       return "cancelled";
+    case CommandState::kRejected:
+      return "rejected";
+    case CommandState::kTimedOut:
+      return "timed out";
+    case CommandState::kLinkLost:
+      return "link lost";
   }
   return "?";
 }

@@ -69,7 +69,23 @@ struct Command {
 /// "change_pose", "excavate", ... for messages and traces.
 [[nodiscard]] std::string_view command_name(const CommandBody& body);
 
-enum class CommandState { kRunning, kSucceeded, kFailed, kCancelled };
+/// What became of a command. kRejected: the machine refused it (with its reason); kTimedOut:
+/// no status came within the controller's bound; kLinkLost: the link to the machine went
+/// silent while it ran (the machine stops itself; what it did since is unknown).
+enum class CommandState {
+  kRunning,
+  kSucceeded,
+  kFailed,
+  kCancelled,
+  kRejected,
+  kTimedOut,
+  kLinkLost
+};
+
+/// Whether a command has ended, one way or another.
+[[nodiscard]] constexpr bool finished(CommandState state) {
+  return state != CommandState::kRunning;
+}
 
 [[nodiscard]] std::string_view to_string(CommandState state);
 
@@ -82,6 +98,9 @@ using CommandId = std::uint64_t;
 
 /// What a machine reports about itself; fields a type lacks stay at zero.
 struct MachineState {
+  double stamp_s = 0;                 ///< when the machine measured it, on the controller's clock
+  bool valid = true;                  ///< false until a first report, or once the link is lost
+  std::vector<std::uint16_t> faults;  ///< the machine's active fault codes
   double x = 0, y = 0, yaw = 0;
   JointTargets joints;
   double vessel_angle = 0;

@@ -1,5 +1,6 @@
 add_subdirectory(common)
 add_subdirectory(site)
+add_subdirectory(hal)
 add_subdirectory(terrain)
 add_subdirectory(twin)
 add_subdirectory(sensing)

@@ -153,6 +153,9 @@ NodeStatus MachineActionNode::tick() {
       return NodeStatus::kSuccess;
     case hal::CommandState::kFailed:
     case hal::CommandState::kCancelled:
+    case hal::CommandState::kRejected:
+    case hal::CommandState::kTimedOut:
+    case hal::CommandState::kLinkLost:
       log("command " + std::string(hal::to_string(st.state)) + ": " + st.reason);
       command_.reset();
       return NodeStatus::kFailure;

@@ -1,0 +1,4 @@
+tandem_test(hal_can_test
+  SOURCES can_codec_test.cpp can_e2e_test.cpp can_multi_frame_test.cpp can_cannelloni_test.cpp
+          can_udp_transport_test.cpp can_machine_test.cpp
+  DEPS tandem_hal_can)
