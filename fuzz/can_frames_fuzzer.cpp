@@ -11,8 +11,8 @@
 
 #include "hal/can/can_machine.hpp"
 #include "hal/can/cannelloni.hpp"
-#include "hal/can/ecu.hpp"
 #include "hal/can/e2e.hpp"
+#include "hal/can/ecu.hpp"
 #include "hal/can/multi_frame.hpp"
 #include "hal/scripted_machine.hpp"
 

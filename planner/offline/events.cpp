@@ -417,9 +417,17 @@ void EventBuilder::negated(const Clause& c, Action action, const std::vector<std
     case Action::kGather:
       e.forbidden = Kind::kGather;
       break;
-    case Action::kUse:
+    case Action::kUse: {
+      // "don't use the temporary site": no machine takes soil or goes there; "don't use
+      // the truck": that truck does nothing.
+      const std::string at = place(c, {Prep::kNone, Prep::kAt, Prep::kTo}, {});
+      if (!at.empty() && c.machines.empty()) {
+        e.machines.clear();
+        e.dest = at;
+      }
       forbid_all(e);
       return;
+    }
     default:
       e.forbidden = Kind::kMove;
       e.back = c.back;  // "don't bring the truck back": only the way back
@@ -617,6 +625,31 @@ void EventBuilder::dump(const Clause& c, const std::vector<std::string>& ids, bo
     }
   }
   purpose_dump_ = false;
+  // "dig once and dump it at ...", no truck named, the soil just dug with nowhere to go
+  // yet: "it" is that soil. Where a truck drives, the truck carries it there and dumps
+  // it ("excavate once and dump it at the dumping site"); at a place no truck drives to
+  // but the excavator releases at, the excavator puts it there ("scoop up a bucket and
+  // tip it at the temporary storage"). Not the dump of some load the truck had before.
+  if (ids.empty() && !e.dest.empty() && !out_.events.empty() && c.counts.empty() &&
+      out_.events.back().kind == Kind::kDig && out_.events.back().dest.empty() &&
+      !out_.events.back().into_trucks) {
+    Event& dug = out_.events.back();
+    const site::Place* at = site_.find_place(e.dest);
+    const bool trucks_reach =
+        std::any_of(site_.paths.begin(), site_.paths.end(), [&](const site::Path& p) {
+          const site::Machine* m = site_.find_machine(p.machine);
+          return p.to == e.dest && m != nullptr && m->type == MachineType::kDumpTruck;
+        });
+    const bool released_there =
+        at != nullptr && std::any_of(at->records.begin(), at->records.end(), [](const auto& r) {
+          return r.first == "release" || r.first.rfind("release@", 0) == 0;
+        });
+    if (!trucks_reach && released_there) {
+      dug.dest = e.dest;
+      return;
+    }
+    if (trucks_reach) e.kind = Kind::kCarry;
+  }
   apply_counts(e, c.counts, Kind::kDump);
   emit(e);
 }

@@ -55,14 +55,17 @@ const std::map<std::string, Entry, std::less<>>& table() {
     words(C::kModal,
           {"should", "could", "would", "can", "must", "will", "shall", "may", "might", "ought"});
     words(C::kAuxiliary, {"be", "am", "is", "are", "was", "were", "been", "being", "has", "had"});
-    words(C::kPoliteness, {"please", "kindly", "thanks", "thank", "okay",    "ok",   "right",
-                           "great",  "hi",     "hello",  "hey",   "simple",  "easy", "possible",
-                           "what",   "sure",   "fine",   "well",  "alright", "good", "nice"});
+    // "would you mind", "if it's not too much trouble", "quick one:".
+    words(C::kPoliteness,
+          {"please",  "kindly", "thanks", "thank", "okay",     "ok",     "right", "great", "hi",
+           "hello",   "hey",    "simple", "easy",  "possible", "what",   "sure",  "fine",  "well",
+           "alright", "good",   "nice",   "mind",  "trouble",  "bother", "quick"});
     words(C::kSpeaker, {"i", "we", "you", "us", "me", "my", "your", "our"});
     // Framing and the time it is said for: "the goal for this morning", "today's job".
     words(C::kDiscourse,
-          {"job", "task", "plan", "goal", "aim", "today", "instruction", "order", "mission",
-           "assignment", "morning", "afternoon", "evening", "tonight", "tomorrow", "shift"});
+          {"job",      "task",    "plan",       "goal",     "aim",       "today",   "instruction",
+           "order",    "mission", "assignment", "morning",  "afternoon", "evening", "tonight",
+           "tomorrow", "shift",   "meeting",    "briefing", "discussed", "agreed",  "mentioned"});
     words(C::kGenericWork,
           {"action", "sequence", "thing", "cycle", "operation", "work", "step", "routine",
            "process", "procedure", "pass", "pair", "team", "fleet", "combination"});

@@ -208,8 +208,10 @@ void Reader::on_punct(char mark) {
 void Reader::drop_framing_heading() {
   // "Only the second truck is needed: load it ...": a heading that names machines is
   // kept, as the subject of what follows.
-  const bool names_machines = std::any_of(cur_.machines.begin(), cur_.machines.end(),
-                                          [](const MachineRef& m) { return !m.excluded; });
+  // A bare pronoun names nobody: "Quick one: ..." is a heading.
+  const bool names_machines =
+      std::any_of(cur_.machines.begin(), cur_.machines.end(),
+                  [](const MachineRef& m) { return !m.excluded && !m.pronoun; });
   const bool work = has_predicate() || names_machines ||
                     std::any_of(out_.clauses.begin() + static_cast<std::ptrdiff_t>(sentence_begin_),
                                 out_.clauses.end(), [](const Clause& c) {
@@ -255,6 +257,14 @@ bool Reader::multiword() {
   // "taking turns", "take turns": the trucks share the trips, as they do anyway
   if ((w == "take" || w == "taking" || w == "takes") && text(i_ + 1) == "turns") return take(2);
   if (w == "go" && text(i_ + 1) == "ahead") return take(2);
+  // "if it's not too much trouble", "if it's no bother": politeness, not a condition.
+  if (w == "if" && text(i_ + 1) == "it" && text(i_ + 2) == "is") {
+    std::size_t k = i_ + 3;
+    if (text(k) == "not" || text(k) == "no") ++k;
+    if (text(k) == "too" && text(k + 1) == "much") k += 2;
+    if (text(k) == "trouble" || text(k) == "bother" || text(k) == "problem")
+      return take(k + 1 - i_);
+  }
   if (w == "make" && text(i_ + 1) == "sure") return take(2);
   if (w == "carry" && text(i_ + 1) == "out") {
     take(2);
@@ -367,13 +377,46 @@ bool Reader::once_as_conjunction() const {
   return false;
 }
 
+// "the temporary stock area": a word of one of a place's names that the lexicon does
+// not know, before another of its names, is part of that name. The number of such
+// words before `p`'s words at `at`, or 0.
+std::size_t Reader::blended_prefix(const SitePhrase& p, std::size_t at) const {
+  if (p.kind != SitePhrase::Kind::kPlace) return 0;
+  for (std::size_t lead = 1; lead <= 2; ++lead) {
+    const std::size_t start = at + lead;
+    if (start + p.words.size() > tokens_.size()) return 0;
+    bool match = true;
+    for (std::size_t k = 0; k < p.words.size() && match; ++k)
+      match = !punct(start + k) && text(start + k) == p.words[k];
+    if (!match) continue;
+    for (std::size_t k = at; k < start && match; ++k) {
+      match = !punct(k) && !word(k) &&
+              std::any_of(phrases_.begin(), phrases_.end(), [&](const SitePhrase& q) {
+                return q.kind == SitePhrase::Kind::kPlace && q.id == p.id &&
+                       std::find(q.words.begin(), q.words.end(), text(k)) != q.words.end();
+              });
+    }
+    if (match) return lead;
+  }
+  return 0;
+}
+
 std::size_t Reader::site_phrase() {
   for (const SitePhrase& p : phrases_) {
     if (p.words.empty() || i_ + p.words.size() > tokens_.size()) continue;
     bool match = true;
     for (std::size_t k = 0; k < p.words.size() && match; ++k)
       match = !punct(i_ + k) && text(i_ + k) == p.words[k];
-    if (!match) continue;
+    if (!match) {
+      if (const std::size_t lead = blended_prefix(p, i_); lead > 0) {
+        std::vector<std::string> words;
+        for (std::size_t k = 0; k < lead + p.words.size(); ++k) words.push_back(text(i_ + k));
+        add_place(p.id, words);
+        after_place_ = i_ + words.size();
+        return words.size();
+      }
+      continue;
+    }
     // "the second excavator": an id that is also a machine noun, with an ordinal or a
     // count before it, is read as the noun (which checks how many the site has).
     const bool quantified = quant_.ordinal >= 0 || quant_.other || quant_.count > 0;

@@ -123,6 +123,9 @@ class Reader {
   // Whether the machine phrase at j is followed by a count or a verb of its own ("and
   // dump truck 2 once", "and truck 2 dumps"): a clause of its own.
   [[nodiscard]] bool counted_after_machine(std::size_t j) const;
+  /// Only a count of trips from `j` to the clause's end ("two runs", "a single trip").
+  [[nodiscard]] bool only_trip_count_from(std::size_t j) const;
+  [[nodiscard]] std::size_t blended_prefix(const SitePhrase& p, std::size_t at) const;
 
   void on_subordinator();
 
@@ -164,6 +167,8 @@ class Reader {
   std::size_t sentence_begin_ = 0;
   std::string last_place_;
   std::size_t after_place_ = 0;  // the token after the last place name
+  std::size_t floating_quantifier_ =
+      static_cast<std::size_t>(-1);  ///< "carriers 1 and 3 each take"
   std::vector<std::string> last_machines_;
 };
 

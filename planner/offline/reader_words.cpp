@@ -2,6 +2,7 @@
 // them, pronouns, prepositions, conjunctions, quantifiers, ordinals and adverbs.
 
 #include <algorithm>
+#include <cctype>
 
 #include "common/suggest.hpp"
 #include "planner/offline/reader.hpp"
@@ -9,19 +10,30 @@
 namespace tandem::planner::offline::reader {
 
 void Reader::unknown_word() {
+  const std::string& word = text(i_);
+  if (word.size() > 1 && word[0] == '-' && std::all_of(word.begin() + 1, word.end(), ::isdigit)) {
+    unplaced(word, "a count cannot be negative");
+    return;
+  }
   std::vector<std::string> candidates = lexicon_lemmas();
   for (const SitePhrase& p : phrases_) {
     for (const std::string& w : p.words) candidates.push_back(w);
   }
   std::sort(candidates.begin(), candidates.end());
   candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
-  unplaced(text(i_), "no verb, machine, place or count of the site means that",
-           common::closest_name(text(i_), candidates));
+  std::string suggestion = common::closest_name(text(i_), candidates);
+  if (suggestion == text(i_)) {
+    // A word of a place's name, without the rest of one.
+    unplaced(text(i_), "it is part of a place's name here, but no name of the site follows it");
+    return;
+  }
+  unplaced(text(i_), "no verb, machine, place or count of the site means that", suggestion);
 }
 
 bool Reader::noun_use(std::size_t i) const {
   if (i == 0) return false;
   const std::size_t p = i - 1;
+  if (p == floating_quantifier_) return false;
   const bool counted = number_word(text(p)).has_value() && !word(i)->lemma.empty() &&
                        (word(i)->form == Form::kThird || word(i)->form == Form::kPlural) &&
                        !(p > 0 && machine_noun_at(p - 1));
@@ -47,6 +59,14 @@ void Reader::on_word(const Word& w) {
       return;
     case C::kLightVerb:
       if (text(i_ + 1) == "not" || (text(i_ + 1) == "never")) return;  // "do not"
+      // "haul four buckets, making two runs": a participle that only counts the trips of
+      // the clause before it is part of that clause, not more work.
+      if (w.form == Form::kGerund && cur_.comma_start && empty_clause() && !out_.clauses.empty() &&
+          only_trip_count_from(i_ + 1)) {
+        cur_ = std::move(out_.clauses.back());
+        out_.clauses.pop_back();
+        return;
+      }
       if (has_predicate() && !cur_.light_verb) next_clause(true);
       cur_.light_verb = true;
       if (negation_) {
@@ -329,6 +349,14 @@ void Reader::on_conjunction() {
   if (predicate) next_clause(true);
 }
 
+bool Reader::only_trip_count_from(std::size_t j) const {
+  const bool counted = text(j) == "a" || number_word(text(j)).has_value();
+  if (!counted) return false;
+  ++j;
+  if (text(j) == "single") ++j;
+  return is(j, C::kTrip) && (j + 1 >= tokens_.size() || punct(j + 1));
+}
+
 bool Reader::counted_after_machine(std::size_t j) const {
   std::size_t k = j;
   while (k < tokens_.size() && (machine_noun_at(k) || is(k, C::kMachine))) ++k;
@@ -379,6 +407,16 @@ void Reader::on_quantifier() {
     } else if (is(j, C::kBucket) || is(j, C::kSoil) || number_word(text(j)) || is(j, C::kTrip) ||
                text(j) == "load" || text(j) == "loads") {
       return;  // "each bucket", "both buckets": read with the noun
+    }
+    // "carriers 1 and 3 each take two buckets": a quantifier after the machines it
+    // counts, before their verb, makes them each do the work; it names no one more.
+    if (!has_predicate() && !cur_.machines.empty() && verb_at(i_ + 1) &&
+        (w == "each" || w == "both" || w == "all")) {
+      for (MachineRef& named : cur_.machines) {
+        if (!named.excluded) named.distributive = true;
+      }
+      floating_quantifier_ = i_;  // the verb after it is a verb, not a noun
+      return;
     }
     // "send both", "both go", "load each once": the trucks spoken of, each of them.
     MachineRef m;

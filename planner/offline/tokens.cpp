@@ -54,7 +54,11 @@ std::vector<Token> tokenize(std::string_view instruction) {
     const bool curly = c == 0xE2 && i + 2 < instruction.size() &&
                        static_cast<unsigned char>(instruction[i + 1]) == 0x80 &&
                        static_cast<unsigned char>(instruction[i + 2]) == 0x99;
-    if (c < 0x80 && std::isalnum(c)) {
+    const bool minus = c == '-' && word.empty() && i + 1 < instruction.size() &&
+                       std::isdigit(static_cast<unsigned char>(instruction[i + 1]));
+    if (minus) {
+      word += '-';  // "-2 buckets": a negative count, refused by name, not read as 2
+    } else if (c < 0x80 && std::isalnum(c)) {
       word += static_cast<char>(std::tolower(c));
     } else if ((c == '\'' || curly) && !word.empty()) {
       word += '\'';

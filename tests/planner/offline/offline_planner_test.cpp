@@ -196,6 +196,62 @@ TEST(OfflinePlanner, ADestinationWithNothingAfterItIsRefused) {
           .sequence);
 }
 
+// Readings found by the third held-out part (session 19), each as a general rule.
+TEST(OfflinePlanner, ReadingsOfTheThirdHeldOutPart) {
+  struct Case {
+    const char* site;
+    const char* instruction;
+    const char* understood;  ///< a line of what was understood, or the refusal's words
+    bool refused = false;
+  };
+  const Case cases[] = {
+      // A negative count is refused by name, not read as its digits.
+      {kPaper, "Load the truck with -2 buckets and send it to the dumping site.",
+       "'-2' (a count cannot be negative)", true},
+      // A participle that only counts trips belongs to the clause before it.
+      {kPaper, "Haul four buckets of soil with the truck, making two runs.",
+       "dump_truck: 2 trips; trip 1: 2 buckets"},
+      // A quantifier after the machines it counts makes each of them do the work.
+      {kTwo, "The trucks each take two buckets to the dumping site.",
+       "dump_truck_2: 1 trip; trip 1: 2 buckets"},
+      // "dump it" after a dig, no truck named: the dug soil, carried where trucks go...
+      {kPaper, "Excavate once and dump it at the dumping site.",
+       "dump_truck: 1 trip; trip 1: 1 bucket from mound, dumped at dumping_site"},
+      // ...and released by the excavator where no truck goes.
+      {kPaper, "Scoop up one bucket of dirt and tip it at the temporary storage.",
+       "excavator: 1 bucket from mound to temporary_site"},
+      // "don't use" a place forbids the place, not the machines.
+      {kPaper,
+       "Load two buckets onto the truck and send it to the dumping site, but don't use the "
+       "temporary site.",
+       "dump_truck: 1 trip; trip 1: 2 buckets from mound, dumped at dumping_site"},
+      {kPaper, "Don't use the temporary site: put one bucket there.",
+       "not to put soil at temporary_site", true},
+      // Words of two names of one place make that place; of two places, nothing.
+      {kPaper, "Take one bucket from the soil pile to the temporary stock area.",
+       "excavator: 1 bucket from mound to temporary_site"},
+      {kPaper, "Put a bucket at the temporary dumping site.", "'temporary'", true},
+      // Politeness around the work.
+      {kPaper,
+       "If it's not too much trouble, please dig twice and leave the soil at the "
+       "temporary storage.",
+       "excavator: 2 buckets from mound to temporary_site"},
+  };
+  for (const Case& c : cases) {
+    const OfflinePlan plan = plan_offline(c.instruction, site_named(c.site));
+    if (c.refused) {
+      EXPECT_FALSE(plan.sequence) << c.instruction;
+      ASSERT_FALSE(plan.diagnostics.empty()) << c.instruction;
+      EXPECT_THAT(plan.diagnostics[0].message, HasSubstr(c.understood)) << c.instruction;
+      continue;
+    }
+    ASSERT_TRUE(plan.sequence) << c.instruction << ": " << plan.diagnostics[0].message;
+    std::string said;
+    for (const std::string& line : plan.restatement) said += line + "\n";
+    EXPECT_THAT(said, HasSubstr(c.understood)) << c.instruction;
+  }
+}
+
 // A count of zero is no work to plan (and the reader once divided by it): an error that
 // names the count, on both sites.
 TEST(OfflinePlanner, ACountOfZeroIsAnErrorThatNamesIt) {
