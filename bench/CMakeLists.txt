@@ -19,3 +19,7 @@ target_link_libraries(twin_bench PRIVATE tandem_twin benchmark::benchmark)
 add_executable(sensing_bench sensing_bench.cpp)
 tandem_target_options(sensing_bench)
 target_link_libraries(sensing_bench PRIVATE tandem_rehearsal benchmark::benchmark)
+
+add_executable(can_bench can_bench.cpp)
+tandem_target_options(can_bench)
+target_link_libraries(can_bench PRIVATE tandem_hal_can benchmark::benchmark)
