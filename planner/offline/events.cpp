@@ -182,6 +182,7 @@ void EventBuilder::emit(Event e) {
 
 // --- counts ---
 void EventBuilder::apply_counts(Event& e, const std::vector<Count>& counts, Kind kind) {
+  bool repeated = false;  // a carry counted in times: "send two buckets there twice"
   for (const Count& n : counts) {
     // "put another one in it", "dig again into the truck": one more load
     if (n.more && (kind == Kind::kPut || kind == Kind::kDig) && n.unit != Unit::kTrips) {
@@ -222,6 +223,7 @@ void EventBuilder::apply_counts(Event& e, const std::vector<Count>& counts, Kind
             e.loads_each = n.each;
           } else {
             e.trips = n.n;
+            repeated = n.unit == Unit::kTimes;
           }
         } else {
           e.loads = n.n;
@@ -230,6 +232,12 @@ void EventBuilder::apply_counts(Event& e, const std::vector<Count>& counts, Kind
         }
         break;
     }
+  }
+  // "send two buckets to the dumping site twice" does it twice: two buckets each time,
+  // not two in all ("in two trips" splits a total; "twice" repeats).
+  if (repeated && e.loads && !e.per_trip && !e.loads_each && !e.anaphoric) {
+    e.per_trip = *e.loads;
+    e.loads.reset();
   }
 }
 

@@ -211,6 +211,13 @@ TEST(OfflinePlanner, ReadingsOfTheThirdHeldOutPart) {
       // A participle that only counts trips belongs to the clause before it.
       {kPaper, "Haul four buckets of soil with the truck, making two runs.",
        "dump_truck: 2 trips; trip 1: 2 buckets"},
+      // "twice" repeats a carry; "in two trips" splits its total.
+      {kPaper, "Send two buckets to the dumping site twice.",
+       "dump_truck: 2 trips; trip 1: 2 buckets from mound, dumped at dumping_site; trip 2: 2 "
+       "buckets"},
+      {kPaper, "Carry four buckets to the dumping site in two trips.",
+       "dump_truck: 2 trips; trip 1: 2 buckets from mound, dumped at dumping_site; trip 2: 2 "
+       "buckets"},
       // A quantifier after the machines it counts makes each of them do the work.
       {kTwo, "The trucks each take two buckets to the dumping site.",
        "dump_truck_2: 1 trip; trip 1: 2 buckets"},
