@@ -54,6 +54,22 @@ std::string zero_count(const offline::Reading& reading) {
   return "";
 }
 
+// The first clause that asks for soil to be dug, put or carried (a verb of soil work,
+// or buckets counted), not negated; null when none does.
+const offline::Clause* soil_work_asked(const offline::Reading& reading) {
+  using offline::Action;
+  for (const offline::Clause& c : reading.clauses) {
+    if (c.negated) continue;
+    const bool verb = c.action && (*c.action == Action::kDig || *c.action == Action::kPut ||
+                                   *c.action == Action::kCarry);
+    const bool buckets = std::any_of(c.counts.begin(), c.counts.end(), [](const offline::Count& n) {
+      return n.unit == offline::Unit::kBuckets;
+    });
+    if (verb || buckets) return &c;
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 OfflinePlan plan_offline(std::string_view instruction, const site::Site& site) {
@@ -90,6 +106,16 @@ OfflinePlan plan_offline(std::string_view instruction, const site::Site& site) {
     return out;
   }
   Restatement said = restate(meaning.task, *plan.sequence, site);
+  // Soil work asked for and none understood: refused, never planned as drives alone.
+  const offline::Clause* asks = soil_work_asked(reading);
+  const bool does_soil =
+      !said.work.dug.empty() || !said.work.dumps.empty() || !said.work.delivered.empty();
+  if (asks != nullptr && !does_soil) {
+    out.diagnostics.push_back(error("'" + asks->text +
+                                    "' asks for soil to be moved, but nothing was understood "
+                                    "to dig, carry or dump it"));
+    return out;
+  }
   for (const offline::StayConstraint& stay : meaning.stays) {
     const std::string& ends = said.work.ends[stay.machine];
     if (ends != stay.place) {
