@@ -26,14 +26,20 @@ std::string without_userinfo(const std::string& url) {
   return url.substr(0, start) + url.substr(at + 1);
 }
 
+// While alive, Ctrl-C cancels the model's request in flight (TransportError
+// kCancelled) instead of ending the program.
+class InterruptGuard {
+ public:
+  InterruptGuard() : previous_(std::signal(SIGINT, on_interrupt)) { g_cancel.store(false); }
+  ~InterruptGuard() { std::signal(SIGINT, previous_ == SIG_ERR ? SIG_DFL : previous_); }
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+ private:
+  void (*previous_)(int);
+};
+
 }  // namespace
-
-InterruptGuard::InterruptGuard() {
-  g_cancel.store(false);
-  previous_ = std::signal(SIGINT, on_interrupt);
-}
-
-InterruptGuard::~InterruptGuard() { std::signal(SIGINT, previous_ ? previous_ : SIG_DFL); }
 
 ModelConnection::ModelConnection(const Stage1Options& o, const std::string& api,
                                  std::optional<nlohmann::json> schema,
@@ -76,29 +82,50 @@ nlohmann::json ModelConnection::describe() const {
   return j;
 }
 
-nlohmann::json rounds_json(const std::vector<llm::LlmRound>& rounds) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const llm::LlmRound& r : rounds) {
-    out.push_back({{"reply", r.reply},
-                   {"findings", r.findings},
-                   {"feedback", r.feedback},
-                   {"prompt_tokens", r.prompt_tokens},
-                   {"completion_tokens", r.completion_tokens},
-                   {"seconds", r.seconds},
-                   {"attempts", r.attempts}});
+nlohmann::json conversation_json(const ModelConnection& connection, const llm::Rounds& r,
+                                 const std::string& system_prompt) {
+  nlohmann::json rounds = nlohmann::json::array();
+  for (const llm::LlmRound& round : r.rounds) {
+    rounds.push_back({{"reply", round.reply},
+                      {"findings", round.findings},
+                      {"feedback", round.feedback},
+                      {"prompt_tokens", round.prompt_tokens},
+                      {"completion_tokens", round.completion_tokens},
+                      {"seconds", round.seconds},
+                      {"attempts", round.attempts}});
   }
-  return out;
+  nlohmann::json j = connection.describe();
+  j.update({{"system_prompt", system_prompt},
+            {"rounds", rounds},
+            {"prompt_tokens", r.prompt_tokens},
+            {"completion_tokens", r.completion_tokens},
+            {"seconds", r.seconds},
+            {"error", r.error}});
+  return j;
 }
 
-void print_rounds(std::ostream& out, const std::vector<llm::LlmRound>& rounds) {
-  for (std::size_t k = 0; k < rounds.size(); ++k) {
-    const llm::LlmRound& r = rounds[k];
-    out << "round " << k + 1 << ": " << r.prompt_tokens << " + " << r.completion_tokens
-        << " tokens, " << r.seconds << " s" << (r.attempts > 1 ? ", retried" : "")
-        << (r.findings.empty() ? ", passed"
-                               : ", " + std::to_string(r.findings.size()) + " findings")
+void print_rounds(std::ostream& out, const llm::Rounds& r) {
+  for (std::size_t k = 0; k < r.rounds.size(); ++k) {
+    const llm::LlmRound& round = r.rounds[k];
+    out << "round " << k + 1 << ": " << round.prompt_tokens << " + " << round.completion_tokens
+        << " tokens, " << round.seconds << " s" << (round.attempts > 1 ? ", retried" : "")
+        << (round.findings.empty() ? ", passed"
+                                   : ", " + std::to_string(round.findings.size()) + " findings")
         << "\n";
-    for (const std::string& f : r.findings) out << "  " << f << "\n";
+    for (const std::string& f : round.findings) out << "  " << f << "\n";
+  }
+  if (!r.error.empty()) out << "error: " << r.error << "\n";
+}
+
+bool ask_cancellably(std::ostream& out, std::string& error, const std::function<void()>& ask) {
+  InterruptGuard guard;
+  try {
+    ask();
+    return true;
+  } catch (const llm::TransportError&) {
+    error = "cancelled: the request to the model was aborted (Ctrl-C)";
+    out << error << "\n";
+    return false;
   }
 }
 

@@ -5,6 +5,8 @@
 // replayed) and Ctrl-C, which cancels a request instead of killing the program
 // mid-write.
 
+#include <functional>
+#include <iosfwd>
 #include <memory>
 #include <optional>
 #include <string>
@@ -47,23 +49,19 @@ class ModelConnection {
   std::unique_ptr<planner::llm::ChatClient> client_;
 };
 
-/// While alive, Ctrl-C cancels the model's request in flight (TransportError
-/// kCancelled) instead of ending the program.
-class InterruptGuard {
- public:
-  InterruptGuard();
-  ~InterruptGuard();
-  InterruptGuard(const InterruptGuard&) = delete;
-  InterruptGuard& operator=(const InterruptGuard&) = delete;
+/// A conversation for plan.json: the connection (describe()), the system prompt, every
+/// round (reply, findings, feedback, tokens, time), the totals and the error. No key.
+[[nodiscard]] nlohmann::json conversation_json(const ModelConnection& connection,
+                                               const planner::llm::Rounds& rounds,
+                                               const std::string& system_prompt);
 
- private:
-  void (*previous_)(int) = nullptr;
-};
+/// Prints one line per round (tokens, time, retried, passed or its findings), then the
+/// error if there is one.
+void print_rounds(std::ostream& out, const planner::llm::Rounds& rounds);
 
-/// Every round of a conversation for plan.json: reply, findings, feedback, tokens, time.
-[[nodiscard]] nlohmann::json rounds_json(const std::vector<planner::llm::LlmRound>& rounds);
-
-/// Prints one line per round (tokens, time, retried, passed or its findings).
-void print_rounds(std::ostream& out, const std::vector<planner::llm::LlmRound>& rounds);
+/// Runs `ask` with Ctrl-C cancelling the request in flight; false when it was cancelled
+/// (the reason printed and put in `error`).
+[[nodiscard]] bool ask_cancellably(std::ostream& out, std::string& error,
+                                   const std::function<void()>& ask);
 
 }  // namespace tandem::apps

@@ -68,33 +68,20 @@ Stage1Result run_llm(const std::string& instruction, const site::Site& site, con
     return result;
   }
   llm::LlmPlan plan;
-  {
-    InterruptGuard guard;
-    try {
-      plan = llm::plan_with_llm(instruction, site, connection->client(), options);
-    } catch (const llm::TransportError&) {
-      result.error = "cancelled: the request to the model was aborted (Ctrl-C)";
-      out << result.error << "\n";
-      result.cancelled = true;
-      return result;
-    }
+  if (!ask_cancellably(out, result.error, [&] {
+        plan = llm::plan_with_llm(instruction, site, connection->client(), options);
+      })) {
+    result.cancelled = true;
+    return result;
   }
-  print_rounds(out, plan.rounds);
-  if (!plan.error.empty()) out << "error: " << plan.error << "\n";
+  print_rounds(out, plan);
   result.error = plan.error;
   result.sequence = plan.sequence;
   result.restatement = plan.restatement;
   result.tokens = plan.prompt_tokens + plan.completion_tokens;
   result.llm_seconds = plan.seconds;
-  result.llm = connection->describe();
-  result.llm.update({{"flags", o.flags},
-                     {"repair", o.repair},
-                     {"system_prompt", plan.system_prompt},
-                     {"rounds", rounds_json(plan.rounds)},
-                     {"prompt_tokens", plan.prompt_tokens},
-                     {"completion_tokens", plan.completion_tokens},
-                     {"seconds", plan.seconds},
-                     {"error", plan.error}});
+  result.llm = conversation_json(*connection, plan, plan.system_prompt);
+  result.llm.update({{"flags", o.flags}, {"repair", o.repair}});
   return result;
 }
 

@@ -84,19 +84,13 @@ Stage2Result run_llm_trees(const planner::ActionSequence& plan, const site::Site
   }
   out << "stage 2: the model writes the trees (" << api << ", " << o.model << ")\n";
   llm::LlmTrees trees;
-  {
-    InterruptGuard guard;
-    try {
-      trees = llm::trees_with_llm(plan, site, connection->client(), options);
-    } catch (const llm::TransportError&) {
-      result.error = "cancelled: the request to the model was aborted (Ctrl-C)";
-      out << result.error << "\n";
-      result.cancelled = true;
-      return result;
-    }
+  if (!ask_cancellably(out, result.error, [&] {
+        trees = llm::trees_with_llm(plan, site, connection->client(), options);
+      })) {
+    result.cancelled = true;
+    return result;
   }
-  print_rounds(out, trees.rounds);
-  if (!trees.error.empty()) out << "error: " << trees.error << "\n";
+  print_rounds(out, trees);
   for (const llm::WrittenTree& t : trees.trees) {
     const executor::TreeLoadResult loaded = executor::load_tree_xml(t.xml, t.machine + ".xml");
     result.node_counts.push_back(loaded.tree ? static_cast<int>(loaded.tree->nodes().size()) : 0);
@@ -106,15 +100,8 @@ Stage2Result run_llm_trees(const planner::ActionSequence& plan, const site::Site
   result.verified = std::move(trees.verified);
   result.tokens = trees.prompt_tokens + trees.completion_tokens;
   result.llm_seconds = trees.seconds;
-  result.llm = connection->describe();
-  result.llm.update({{"dialect", dialect},
-                     {"repair", o.repair},
-                     {"system_prompt", trees.system_prompt},
-                     {"rounds", rounds_json(trees.rounds)},
-                     {"prompt_tokens", trees.prompt_tokens},
-                     {"completion_tokens", trees.completion_tokens},
-                     {"seconds", trees.seconds},
-                     {"error", trees.error}});
+  result.llm = conversation_json(*connection, trees, trees.system_prompt);
+  result.llm.update({{"dialect", dialect}, {"repair", o.repair}});
   return result;
 }
 

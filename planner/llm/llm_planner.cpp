@@ -98,14 +98,9 @@ LlmPlan plan_with_llm(const std::string& instruction, const site::Site& site, Ch
   hooks.repair = [&](const std::string& why) {
     return repair_prompt(options.prompts, why, options.flags, structured);
   };
-  Rounds rounds =
+  static_cast<Rounds&>(out) =
       run_rounds(client, prompts.system, prompts.user, options.repair_rounds, hooks, "plan");
-  out.rounds = std::move(rounds.rounds);
-  out.error = std::move(rounds.error);
-  out.prompt_tokens = rounds.prompt_tokens;
-  out.completion_tokens = rounds.completion_tokens;
-  out.seconds = rounds.seconds;
-  if (rounds.passed) {
+  if (out.passed) {
     out.sequence = std::move(sequence);
     out.sequence_text = std::move(text);
     out.restatement = std::move(understood);

@@ -36,17 +36,14 @@ struct LlmOptions {
       review;
 };
 
-struct LlmPlan {
+/// The conversation's rounds, tokens and time (Rounds), and what came of it.
+struct LlmPlan : Rounds {
   std::optional<ActionSequence> sequence;  ///< set when a round's plan passed
   std::string sequence_text;               ///< the text it was read from
   /// What was understood, one line per machine (planner/sync/restate.hpp): set in
   /// derive mode, where the model's task is known; a model's own flags state no task.
   std::vector<std::string> restatement;
   std::string system_prompt;
-  std::vector<LlmRound> rounds;
-  std::string error;  ///< why there is no plan
-  long prompt_tokens = 0, completion_tokens = 0;
-  double seconds = 0;  ///< wall time in the model's calls
 };
 
 /// Asks for structured output when the client's settings carry a schema (schema_for).

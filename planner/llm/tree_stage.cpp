@@ -147,14 +147,9 @@ LlmTrees trees_with_llm(const ActionSequence& plan, const site::Site& site, Chat
   hooks.repair = [&](const std::string& why) {
     return tree_repair_prompt(options.prompts, why, structured);
   };
-  Rounds rounds =
+  static_cast<Rounds&>(out) =
       run_rounds(client, prompts.system, prompts.user, options.repair_rounds, hooks, "trees");
-  out.rounds = std::move(rounds.rounds);
-  out.error = std::move(rounds.error);
-  out.prompt_tokens = rounds.prompt_tokens;
-  out.completion_tokens = rounds.completion_tokens;
-  out.seconds = rounds.seconds;
-  if (rounds.passed) {
+  if (out.passed) {
     out.trees = std::move(trees);
     out.verified = std::move(report);
   }

@@ -32,14 +32,11 @@ struct TreeStageOptions {
       review;
 };
 
-struct LlmTrees {
+/// The conversation's rounds, tokens and time (Rounds), and what came of it.
+struct LlmTrees : Rounds {
   std::vector<WrittenTree> trees;        ///< one per machine, named; set when a round passed
   std::optional<VerifyReport> verified;  ///< the verifier's report on those trees
   std::string system_prompt;
-  std::vector<LlmRound> rounds;
-  std::string error;  ///< why there are no trees
-  long prompt_tokens = 0, completion_tokens = 0;
-  double seconds = 0;
 };
 
 /// `plan` is the checked plan with its effects explicit (PlanCheck::explicit_sequence).
