@@ -3,6 +3,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdlib>
+#include <iostream>
 #include <ostream>
 #include <stdexcept>
 
@@ -115,6 +116,13 @@ void print_rounds(std::ostream& out, const llm::Rounds& r) {
     for (const std::string& f : round.findings) out << "  " << f << "\n";
   }
   if (!r.error.empty()) out << "error: " << r.error << "\n";
+}
+
+std::string ask_person(std::ostream& out) {
+  out << "Type feedback for the model, or press Enter to accept: " << std::flush;
+  std::string answer;
+  if (!std::getline(std::cin, answer)) answer.clear();
+  return answer;
 }
 
 bool ask_cancellably(std::ostream& out, std::string& error, const std::function<void()>& ask) {

@@ -59,6 +59,10 @@ class ModelConnection {
 /// error if there is one.
 void print_rounds(std::ostream& out, const planner::llm::Rounds& rounds);
 
+/// Asks the person at the terminal for feedback on a round: a line typed, or empty
+/// (Enter, or the end of input) to accept.
+[[nodiscard]] std::string ask_person(std::ostream& out);
+
 /// Runs `ask` with Ctrl-C cancelling the request in flight; false when it was cancelled
 /// (the reason printed and put in `error`).
 [[nodiscard]] bool ask_cancellably(std::ostream& out, std::string& error,

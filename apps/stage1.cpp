@@ -52,8 +52,7 @@ Stage1Result run_llm(const std::string& instruction, const site::Site& site, con
         out << "feedback (from " << o.feedback << "): " << (answer.empty() ? "(accept)" : answer)
             << "\n";
       } else {
-        out << "Type feedback for the model, or press Enter to accept: " << std::flush;
-        if (!std::getline(std::cin, answer)) answer.clear();
+        answer = ask_person(out);
       }
       ++next_feedback;
       return answer;

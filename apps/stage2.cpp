@@ -65,10 +65,7 @@ Stage2Result run_llm_trees(const planner::ActionSequence& plan, const site::Site
     options.review = [&out](const std::string& reply, const std::vector<std::string>& findings) {
       out << "\n--- the model's trees ---\n" << reply << "\n";
       for (const std::string& f : findings) out << "finding: " << f << "\n";
-      out << "Type feedback for the model, or press Enter to accept: " << std::flush;
-      std::string answer;
-      if (!std::getline(std::cin, answer)) answer.clear();
-      return answer;
+      return ask_person(out);
     };
   }
   options.inputs.dialect = dialect;

@@ -212,7 +212,8 @@ void Reader::drop_framing_heading() {
   const bool names_machines =
       std::any_of(cur_.machines.begin(), cur_.machines.end(),
                   [](const MachineRef& m) { return !m.excluded && !m.pronoun; });
-  const bool work = has_predicate() || names_machines ||
+  // Counts are work too: "Two buckets: drive the truck there" is not framed away.
+  const bool work = has_predicate() || names_machines || !cur_.counts.empty() ||
                     std::any_of(out_.clauses.begin() + static_cast<std::ptrdiff_t>(sentence_begin_),
                                 out_.clauses.end(), [](const Clause& c) {
                                   return c.action || c.light_verb || !c.places.empty();

@@ -41,6 +41,14 @@ constexpr const char* kDeadlock =
     "EXCAVATOR_INITIAL_POSE_FLG: True when the excavator is in its initial pose.\n"
     "DUMPTRUCK_AT_LOADING_SITE_FLG: True when the dump truck is at the loading site.\n";
 
+// The task of one bucket loaded and carried to the dumping site, as a model writes it.
+Task one_trip() {
+  Task task;
+  task.steps = {{TaskStep::Kind::kLoad, "dump_truck", "", 1, ""},
+                {TaskStep::Kind::kTransport, "dump_truck", "dumping_site", 1, ""}};
+  return task;
+}
+
 struct Fixture {
   testing::MockLlmServer server;
   CurlTransport transport;
@@ -134,10 +142,7 @@ TEST(LlmPlanner, AnthropicStructuredOutputThroughAForcedTool) {
 
 TEST(LlmPlanner, DeriveModeCoordinatesTheModelsTask) {
   Fixture f;
-  Task task;
-  task.steps = {{TaskStep::Kind::kLoad, "dump_truck", "", 1, ""},
-                {TaskStep::Kind::kTransport, "dump_truck", "dumping_site", 1, ""}};
-  f.server.push({200, testing::openai_reply(task_to_json(task).dump()), {}});
+  f.server.push({200, testing::openai_reply(task_to_json(one_trip()).dump()), {}});
   LlmOptions o;
   o.flags = FlagMode::kDerive;
   const LlmPlan p = f.plan(o);
@@ -152,10 +157,7 @@ TEST(LlmPlanner, DeriveModeCoordinatesTheModelsTask) {
 
 TEST(LlmPlanner, APersonSeesWhatTheTaskWasUnderstoodToDo) {
   Fixture f;
-  Task task;
-  task.steps = {{TaskStep::Kind::kLoad, "dump_truck", "", 1, ""},
-                {TaskStep::Kind::kTransport, "dump_truck", "dumping_site", 1, ""}};
-  f.server.push({200, testing::openai_reply(task_to_json(task).dump()), {}});
+  f.server.push({200, testing::openai_reply(task_to_json(one_trip()).dump()), {}});
   LlmOptions o;
   o.flags = FlagMode::kDerive;
   std::string shown;

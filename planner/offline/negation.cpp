@@ -1,0 +1,77 @@
+// Negation: a negated clause becomes a constraint the task must keep ("do not dump",
+// "don't use the temporary site", "never put soil there", "do not dump them anywhere
+// else"), never work of its own.
+
+#include "planner/offline/event_builder.hpp"
+
+namespace tandem::planner::offline::detail {
+
+using Kind = Event::Kind;
+
+void EventBuilder::negated(const Clause& c, Action action, const std::vector<std::string>& ids) {
+  Event e;
+  e.kind = Kind::kForbid;
+  e.machines = ids;
+  e.text = c.text;
+  switch (action) {
+    case Action::kDig:
+      e.forbidden = c.machines.empty() ? Kind::kDig : Kind::kPut;
+      break;
+    case Action::kPut:
+    case Action::kReceive:
+      e.forbidden = Kind::kPut;
+      e.machines = only_trucks(ids);  // "don't put anything in the truck": that truck
+      e.dest = place(c, {Prep::kAt, Prep::kTo, Prep::kInto, Prep::kNone}, ids);
+      break;
+    case Action::kDump:
+      e.forbidden = Kind::kDump;
+      break;
+    case Action::kLevel:
+      e.forbidden = Kind::kLevel;
+      break;
+    case Action::kGather:
+      e.forbidden = Kind::kGather;
+      break;
+    case Action::kUse: {
+      // "don't use the temporary site": no machine takes soil or goes there; "don't use
+      // the truck": that truck does nothing.
+      const std::string at = place(c, {Prep::kNone, Prep::kAt, Prep::kTo}, {});
+      if (!at.empty() && c.machines.empty()) {
+        e.machines.clear();
+        e.dest = at;
+      }
+      forbid_all(e);
+      return;
+    }
+    default:
+      e.forbidden = Kind::kMove;
+      e.back = c.back;  // "don't bring the truck back": only the way back
+      e.dest = place(c, {Prep::kTo, Prep::kNone, Prep::kAt}, ids);
+      if (e.machines.empty()) e.machines = only_trucks(last_);
+      break;
+  }
+  if (c.elsewhere) {
+    // "do not dump them anywhere else": not where the sentence sends the work.
+    if (!e.dest.empty()) e.except.push_back(e.dest);
+    for (std::size_t k = sentence_begin_; k < out_.events.size() && e.except.empty(); ++k) {
+      const Event& before = out_.events[k];
+      if (before.kind != Kind::kForbid && !before.dest.empty()) e.except.push_back(before.dest);
+    }
+    if (e.except.empty() && !last_destination_.empty()) e.except.push_back(last_destination_);
+    if (e.except.empty()) {
+      fail("'" + c.text + "': anywhere else than where? name the place");
+      return;
+    }
+    e.dest.clear();
+  }
+  out_.events.push_back(std::move(e));
+}
+
+void EventBuilder::forbid_all(Event e) {
+  for (Kind k : {Kind::kPut, Kind::kMove, Kind::kDump, Kind::kLevel}) {
+    e.forbidden = k;
+    out_.events.push_back(e);
+  }
+}
+
+}  // namespace tandem::planner::offline::detail
