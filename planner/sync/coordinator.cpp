@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "planner/sequence/effect_inference.hpp"
+#include "site/reach.hpp"
 
 namespace tandem::planner {
 namespace {
@@ -277,10 +278,20 @@ class Coordinator {
       fail("the site has no place '" + place + "'");
       return false;
     }
-    if (!p->record_for(role, place_[excavator_]).empty()) return true;
     const std::string what = role == "excavate"  ? "dig at "
                              : role == "release" ? "release soil at "
                                                  : role + " at ";
+    if (!p->record_for(role, place_[excavator_]).empty()) {
+      // The record is not enough: the place must lie within the excavator's reach of
+      // where it stands, as the verifier holds it (site::out_of_reach, one definition).
+      const site::Machine* m = site_.find_machine(excavator_);
+      const site::Place* stand = site_.find_place(place_[excavator_]);
+      if (m == nullptr || stand == nullptr) return true;
+      const std::optional<std::string> why = site::out_of_reach(site_, *m, *stand, *p, role);
+      if (!why) return true;
+      fail(*why);
+      return false;
+    }
     fail("the excavator cannot " + what + place + " from " + place_[excavator_] +
          ": the site has no '" + role + "' record for it");
     return false;

@@ -135,6 +135,19 @@ TEST(Coordinator, ATruckLoadedAgainBeforeItDumpsIsOneVisitOrRefused) {
   EXPECT_THAT(between.error, HasSubstr("loaded again before it dumps"));
 }
 
+// A record for a release is not enough: the place must be within the excavator's reach
+// of where it stands, as the verifier holds it (found by the CI fuzz run: the excavator
+// moved to excavation point 2 and was to load a truck at the loading site, 18 m away).
+TEST(Coordinator, WorkBeyondTheExcavatorsReachIsRefused) {
+  const site::Site& site = load("assets/sites/paper_site.json");
+  const CoordinatedPlan plan = coordinate({{{Kind::kMove, "excavator", "excavation_point_2", 1, ""},
+                                            {Kind::kLoad, "dump_truck", "", 1, ""},
+                                            {Kind::kTransport, "dump_truck", "", 1, ""}}},
+                                          site);
+  EXPECT_FALSE(plan.sequence);
+  EXPECT_THAT(plan.error, HasSubstr("beyond its reach"));
+}
+
 // Work away from the loading site after a truck is sent off waits until the truck has
 // left (it leaves only while the excavator is in its initial pose); between two trips of
 // the same truck there is no flag for that, and the coordinator says so.
