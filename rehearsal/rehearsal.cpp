@@ -94,6 +94,7 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
   executor::MemoryGlobalBlackboard flags(permissions.get());
   SensingLoop sensing(site, world, flags, o.seed + 1, o.sensing_timing);
   sensing.set_full_scans(o.full_scans);
+  sensing.set_scan_mode(o.scan_mode);
   SafetyMonitor monitor(site, world);
   // Checked at 10 Hz: a truck drives a few centimetres between checks.
   const int monitor_every = std::max(1, static_cast<int>(std::lround(0.1 / twin_options.step_s)));
@@ -218,6 +219,8 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
   }
   result.trace_events = runner.trace().size();
   result.scans = sensing.scans();
+  result.rays_aimed = sensing.rays_aimed();
+  result.rays_cast = sensing.rays_cast();
   for (const SensingLoop::Entry& e : sensing.log()) {
     result.readings.push_back({e.scan_time, e.reading.flag, e.reading.value, e.reading.updated,
                                e.reading.m3, e.reading.detail});
@@ -299,7 +302,8 @@ nlohmann::json RehearsalResult::to_json() const {
           {"default_flag_resets", resets_json},
           {"sensing_readings", readings_json},
           {"trace_events", trace_events},
-          {"sensing_scans", scans}};
+          {"sensing_scans", scans},
+          {"sensing_rays", {{"aimed", rays_aimed}, {"cast", rays_cast}}}};
 }
 
 }  // namespace tandem::rehearsal

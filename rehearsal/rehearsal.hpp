@@ -32,6 +32,7 @@ struct RehearsalOptions {
   /// Scans cast every ray rather than only those over what the rules read (slower; the
   /// readings are the same, which a test checks).
   bool full_scans = false;
+  SensingLoop::ScanMode scan_mode = SensingLoop::ScanMode::kIncremental;
 };
 
 struct TreeSource {
@@ -82,6 +83,9 @@ struct RehearsalResult {
   std::vector<SensingReading> readings;
   std::size_t trace_events = 0;
   std::size_t scans = 0;
+  /// Rays of those scans over what the rules read, and of them those cast (the rest
+  /// were reused: nothing had changed along their path).
+  std::size_t rays_aimed = 0, rays_cast = 0;
 
   [[nodiscard]] double real_time_factor() const { return wall_s > 0 ? sim_time_s / wall_s : 0; }
   [[nodiscard]] nlohmann::json to_json() const;

@@ -57,11 +57,36 @@ SensingLoop::SensingLoop(const site::Site& site, twin::World& world,
   }
 }
 
+twin::Scan SensingLoop::scan(const site::LidarSpec& lidar) {
+  const std::vector<twin::ScanRegion>* regions = full_scans_ ? nullptr : &regions_.at(&lidar);
+  twin::LidarMemory* memory = mode_ == ScanMode::kEveryRay ? nullptr : &memory_[&lidar];
+  std::mt19937_64 again = rng_;
+  twin::Scan out = twin::scan(world_, *caster_, lidar, rng_, regions, memory);
+  ++scans_;
+  rays_aimed_ += static_cast<std::size_t>(out.rays - out.skipped);
+  rays_cast_ += static_cast<std::size_t>(out.rays - out.skipped - out.reused);
+  if (mode_ != ScanMode::kChecked) return out;
+  const twin::Scan full = twin::scan(world_, *caster_, lidar, again, regions);
+  const std::size_t n = std::min(out.points.size(), full.points.size());
+  std::size_t k = 0;
+  while (k < n && out.points[k].x == full.points[k].x && out.points[k].y == full.points[k].y &&
+         out.points[k].z == full.points[k].z)
+    ++k;
+  if (k < n || out.points.size() != full.points.size() || !(again == rng_)) {
+    throw std::logic_error("the incremental scan of " + lidar.name + " at " +
+                           std::to_string(world_.time()) +
+                           " s differs from a full scan: " + std::to_string(out.points.size()) +
+                           " points against " + std::to_string(full.points.size()) +
+                           ", the first difference at point " + std::to_string(k));
+  }
+  return out;
+}
+
 void SensingLoop::update() {
   const double now = world_.time();
   // Rules due now share one scan per LiDAR.
   std::map<const site::LidarSpec*, twin::Scan> scans;
-  std::optional<twin::RayCaster> caster;
+  bool scene_taken = false;
   for (Rule& r : rules_) {
     if (now + 1e-9 < r.next) continue;
     r.next += r.period * std::max(1.0, std::floor((now - r.next) / r.period + 1e-9) + 1);
@@ -69,12 +94,13 @@ void SensingLoop::update() {
     for (const site::LidarSpec* lidar : r.lidars) {
       auto it = scans.find(lidar);
       if (it == scans.end()) {
-        if (!caster) caster.emplace(world_.scene_view());
-        it = scans
-                 .emplace(lidar, twin::scan(world_, *caster, *lidar, rng_,
-                                            full_scans_ ? nullptr : &regions_.at(lidar)))
-                 .first;
-        ++scans_;
+        if (!caster_) {
+          caster_.emplace(world_.scene_view());
+        } else if (!scene_taken) {
+          caster_->update(world_.scene_view());
+        }
+        scene_taken = true;
+        it = scans.emplace(lidar, scan(*lidar)).first;
       }
       add_scan(cloud, it->second);
     }

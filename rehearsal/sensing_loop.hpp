@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <deque>
 #include <map>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -58,6 +59,17 @@ class SensingLoop {
   /// Scans cast every ray, instead of only those over what the rules read (for checking
   /// that the regions change no reading).
   void set_full_scans(bool full) { full_scans_ = full; }
+  /// How scans are cast. kIncremental (the default) casts again only the rays whose
+  /// paths cross what changed since that sensor's last scan (twin::LidarMemory);
+  /// kEveryRay casts every ray every time; kChecked does both and throws
+  /// std::logic_error, naming the sensor, the time and the first point that differs,
+  /// unless they agree to the bit.
+  enum class ScanMode { kIncremental, kEveryRay, kChecked };
+  void set_scan_mode(ScanMode mode) { mode_ = mode; }
+  /// Rays cast so far, over every scan (in kChecked, by the incremental scans).
+  [[nodiscard]] std::size_t rays_cast() const { return rays_cast_; }
+  /// Of the rays of every scan so far, those over what the rules read.
+  [[nodiscard]] std::size_t rays_aimed() const { return rays_aimed_; }
 
  private:
   struct Rule {
@@ -65,6 +77,8 @@ class SensingLoop {
     std::vector<const site::LidarSpec*> lidars;  ///< its sensor, or every sensor of the site
     double period = 1, latency = 0, next = 0;
   };
+  [[nodiscard]] twin::Scan scan(const site::LidarSpec& lidar);
+
   struct Pending {
     double due = 0;
     std::string flag;
@@ -83,6 +97,10 @@ class SensingLoop {
   /// Per LiDAR, the union of what the rules reading it read (sensing::reading_bounds).
   std::map<const site::LidarSpec*, std::vector<twin::ScanRegion>> regions_;
   bool full_scans_ = false;
+  ScanMode mode_ = ScanMode::kIncremental;
+  std::size_t rays_cast_ = 0, rays_aimed_ = 0;
+  std::optional<twin::RayCaster> caster_;  ///< the scene at the last scan, kept up to date
+  std::map<const site::LidarSpec*, twin::LidarMemory> memory_;
 };
 
 }  // namespace tandem::rehearsal

@@ -1,11 +1,22 @@
 #include "terrain/heightfield.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 #include <cmath>
 #include <stdexcept>
 
 namespace tandem::terrain {
+namespace {
+
+// Serials are unique in the process, so that one heightfield's serial never names
+// another's heights (a snapshot restored, a copy edited apart).
+std::uint64_t next_serial() {
+  static std::atomic<std::uint64_t> last{0};
+  return last.fetch_add(1, std::memory_order_relaxed) + 1;
+}
+
+}  // namespace
 
 void CellWindow::include(int i, int j) {
   if (empty()) {
@@ -16,6 +27,12 @@ void CellWindow::include(int i, int j) {
   j0 = std::min(j0, j);
   i1 = std::max(i1, i + 1);
   j1 = std::max(j1, j + 1);
+}
+
+void CellWindow::include(const CellWindow& other) {
+  if (other.empty()) return;
+  include(other.i0, other.j0);
+  include(other.i1 - 1, other.j1 - 1);
 }
 
 CellWindow CellWindow::grown(int cells, int nx, int ny) const {
@@ -30,11 +47,35 @@ Heightfield::Heightfield(double x0, double y0, int nx, int ny, double cell_size,
     throw std::invalid_argument("a heightfield needs a positive size and cell size");
   }
   h_.assign(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), height);
+  serial_ = next_serial();
+  journal_.push_back({serial_, {}});
+}
+
+void Heightfield::record(const CellWindow& changed) {
+  if (changed.empty()) return;
+  serial_ = next_serial();
+  journal_.push_back({serial_, changed});
+  if (journal_.size() > kJournal) journal_.pop_front();
+}
+
+std::optional<CellWindow> Heightfield::changed_since(std::uint64_t serial) const {
+  if (serial == serial_) return CellWindow{};
+  for (auto it = journal_.rbegin(); it != journal_.rend(); ++it) {
+    if (it->serial != serial) continue;
+    CellWindow since;
+    for (auto later = it.base(); later != journal_.end(); ++later) {
+      since.include(later->cells);
+    }
+    return since;
+  }
+  return std::nullopt;
 }
 
 void Heightfield::set_height(int i, int j, double h) {
-  h_[index(i, j)] = h;
   dirty_.include(i, j);
+  if (h_[index(i, j)] == h) return;
+  h_[index(i, j)] = h;
+  record({i, j, i + 1, j + 1});
 }
 
 bool Heightfield::cell_of(double x, double y, int& i, int& j) const {
@@ -75,11 +116,14 @@ double Heightfield::deposit(double x, double y, double radius, double volume) {
   }
   if (cells.empty()) cells.push_back(index(ci, cj));
   const double rise = volume / (static_cast<double>(cells.size()) * cell_ * cell_);
+  CellWindow changed;
   for (std::size_t k : cells) {
     h_[k] += rise;
-    dirty_.include(static_cast<int>(k % static_cast<std::size_t>(nx_)),
-                   static_cast<int>(k / static_cast<std::size_t>(nx_)));
+    changed.include(static_cast<int>(k % static_cast<std::size_t>(nx_)),
+                    static_cast<int>(k / static_cast<std::size_t>(nx_)));
   }
+  dirty_.include(changed);
+  record(changed);
   return volume;
 }
 
@@ -94,6 +138,7 @@ double Heightfield::cut(double ax, double ay, double az, double bx, double by, d
   const double dx = bx - ax, dy = by - ay;
   const double length2 = dx * dx + dy * dy;
   double removed = 0;
+  CellWindow changed;
   for (int j = j0; j <= j1; ++j) {
     for (int i = i0; i <= i1; ++i) {
       const double px = cell_x(i), py = cell_y(j);
@@ -106,10 +151,12 @@ double Heightfield::cut(double ax, double ay, double az, double bx, double by, d
       if (h > edge) {
         removed += (h - edge) * cell_ * cell_;
         h = edge;
-        dirty_.include(i, j);
+        changed.include(i, j);
       }
     }
   }
+  dirty_.include(changed);
+  record(changed);
   return removed;
 }
 
@@ -120,6 +167,7 @@ int Heightfield::relax(double repose_rad, double tolerance_m, int max_iterations
   const double limits[] = {slope * cell_, slope * cell_, slope * cell_ * std::sqrt(2.0),
                            slope * cell_ * std::sqrt(2.0)};
   CellWindow window = dirty_.grown(1, nx_, ny_);
+  CellWindow changed;
   int passes = 0;
   while (!window.empty() && passes < max_iterations) {
     // Gauss-Seidel: each pair steeper than the angle is levelled to it at once (half
@@ -151,9 +199,11 @@ int Heightfield::relax(double repose_rad, double tolerance_m, int max_iterations
       }
     }
     if (moved.empty()) break;
+    changed.include(moved);
     window = moved.grown(1, nx_, ny_);
   }
   dirty_ = {};
+  record(changed);
   return passes;
 }
 

@@ -5,6 +5,9 @@
 // edit reports exactly the volume it moved, so that soil can be accounted for.
 
 #include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <optional>
 #include <vector>
 
 namespace tandem::terrain {
@@ -14,6 +17,7 @@ struct CellWindow {
   int i0 = 0, j0 = 0, i1 = 0, j1 = 0;
   [[nodiscard]] bool empty() const { return i0 >= i1 || j0 >= j1; }
   void include(int i, int j);
+  void include(const CellWindow& other);
   [[nodiscard]] CellWindow grown(int cells, int nx, int ny) const;
 };
 
@@ -60,6 +64,18 @@ class Heightfield {
   /// Cells edited since the last relax().
   [[nodiscard]] const CellWindow& dirty() const { return dirty_; }
 
+  /// Names the heights as they stand: every edit that changes a cell takes a serial no
+  /// other edit in the process has taken, and a copy keeps its original's. Readers that
+  /// keep what they derived from the heights (the ray caster's block bounds, a LiDAR's
+  /// last returns) ask changed_since() instead of comparing every cell.
+  [[nodiscard]] std::uint64_t serial() const { return serial_; }
+  /// The cells edited since the heights stood at `serial`: an empty window when they are
+  /// unchanged; std::nullopt when this heightfield's recent history does not reach back
+  /// to it (another heightfield's serial, a snapshot restored over newer edits, or more
+  /// than kJournal edits ago), and the reader must take every cell as changed.
+  [[nodiscard]] std::optional<CellWindow> changed_since(std::uint64_t serial) const;
+  static constexpr std::size_t kJournal = 1024;
+
  private:
   [[nodiscard]] std::size_t index(int i, int j) const {
     return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) +
@@ -70,8 +86,17 @@ class Heightfield {
   double x0_, y0_;
   int nx_, ny_;
   double cell_;
+  /// Gives the heights a new serial and journals the cells the edit changed.
+  void record(const CellWindow& changed);
+
   std::vector<double> h_;
   CellWindow dirty_;
+  struct Edit {
+    std::uint64_t serial = 0;
+    CellWindow cells;
+  };
+  std::uint64_t serial_ = 0;
+  std::deque<Edit> journal_;  ///< the last kJournal edits, oldest first
 };
 
 }  // namespace tandem::terrain

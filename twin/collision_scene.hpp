@@ -21,12 +21,14 @@ struct OrientedBox {
   Vec3 axis[3];
   double half[3] = {0, 0, 0};
   int machine = 0;
+  [[nodiscard]] bool operator==(const OrientedBox&) const = default;
 };
 
 /// A rigid frame in the site frame: origin and unit axes.
 struct Frame {
   Vec3 origin;
   Vec3 axis[3];
+  [[nodiscard]] bool operator==(const Frame&) const = default;
 };
 
 struct JointValue {

@@ -13,6 +13,7 @@ namespace tandem::twin {
 
 struct Vec3 {
   double x = 0, y = 0, z = 0;
+  [[nodiscard]] bool operator==(const Vec3&) const = default;
 };
 
 /// A point of the arm plane: `r` from the swing axis, `z` above the ground.

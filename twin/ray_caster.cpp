@@ -122,7 +122,92 @@ bool clip_xy(const Vec3& o, const Vec3& d, double x0, double x1, double y0, doub
   return t0 <= t1;
 }
 
+bool SceneChanges::crosses(const Vec3& o, const Vec3& d, double length) const {
+  constexpr double kMargin = 1e-6;
+  const auto meets = [&](const Sphere& s) {
+    const Vec3 rel = sub(s.centre, o);
+    const double along = dot(rel, d), r = s.radius + kMargin;
+    return along >= -r && along - r <= length && dot(rel, rel) - along * along <= r * r;
+  };
+  for (const Moved& m : machines) {
+    if (!meets(m.before) && !meets(m.after)) continue;
+    for (const OrientedBox& b : m.boxes) {
+      OrientedBox grown = b;
+      for (double& h : grown.half) h += kMargin;
+      if (hit_box(grown, o, d, length + kMargin)) return true;
+    }
+  }
+  for (const Sphere& s : volumes) {
+    if (meets(s)) return true;
+  }
+  for (const GroundRect& g : ground) {
+    double t0 = 0, t1 = length + kMargin;
+    if (!clip_xy(o, d, g.x0, g.x1, g.y0, g.y1, t0, t1)) continue;
+    // Over the rectangle, the ray must come within the heights the ground had there.
+    const double za = o.z + d.z * t0, zb = o.z + d.z * t1;
+    if (std::min(za, zb) <= g.z1 + kMargin && std::max(za, zb) >= g.z0 - kMargin) return true;
+  }
+  return false;
+}
+
+std::vector<Sphere> SceneChanges::bounds() const {
+  std::vector<Sphere> out;
+  for (const Moved& m : machines) {
+    for (const OrientedBox& b : m.boxes) {
+      out.push_back({b.centre, std::sqrt(b.half[0] * b.half[0] + b.half[1] * b.half[1] +
+                                         b.half[2] * b.half[2])});
+    }
+  }
+  out.insert(out.end(), volumes.begin(), volumes.end());
+  for (const GroundRect& g : ground) {
+    const double hx = (g.x1 - g.x0) / 2, hy = (g.y1 - g.y0) / 2, hz = (g.z1 - g.z0) / 2;
+    out.push_back({{g.x0 + hx, g.y0 + hy, g.z0 + hz}, std::sqrt(hx * hx + hy * hy + hz * hz)});
+  }
+  return out;
+}
+
 RayCaster::RayCaster(const SceneView& scene) : scene_(scene) {
+  build_bounds();
+  const terrain::Heightfield& g = *scene.ground;
+  chunks_x_ = (g.nx() + kBlock - 1) / kBlock;
+  chunks_y_ = (g.ny() + kBlock - 1) / kBlock;
+  const std::size_t chunks =
+      static_cast<std::size_t>(chunks_x_) * static_cast<std::size_t>(chunks_y_);
+  chunk_max_.assign(chunks, -kInf);
+  chunk_min_.assign(chunks, kInf);
+  blocks_x_ = std::max(1, (g.nx() - 1 + kBlock - 1) / kBlock);
+  blocks_y_ = std::max(1, (g.ny() - 1 + kBlock - 1) / kBlock);
+  const std::size_t blocks =
+      static_cast<std::size_t>(blocks_x_) * static_cast<std::size_t>(blocks_y_);
+  block_max_.assign(blocks, -kInf);
+  block_min_.assign(blocks, kInf);
+  build_blocks({0, 0, g.nx(), g.ny()});
+  ground_serial_ = g.serial();
+}
+
+void RayCaster::update(const SceneView& scene) {
+  const terrain::Heightfield& g = *scene.ground;
+  const terrain::Heightfield& was = *scene_.ground;
+  std::optional<terrain::CellWindow> changed;
+  if (&g == &was && g.nx() == was.nx() && g.ny() == was.ny())
+    changed = g.changed_since(ground_serial_);
+  if (!changed && !(g.nx() == was.nx() && g.ny() == was.ny())) {
+    *this = RayCaster(scene);
+    return;
+  }
+  scene_ = scene;
+  build_bounds();
+  if (!changed) {
+    build_blocks({0, 0, g.nx(), g.ny()});
+  } else if (!changed->empty()) {
+    build_blocks(*changed);
+  }
+  ground_serial_ = g.serial();
+}
+
+void RayCaster::build_bounds() {
+  const SceneView& scene = scene_;
+  bounds_.clear();
   for (std::size_t k = 0; k < scene.boxes.size(); ++k) {
     const std::size_t m = static_cast<std::size_t>(scene.boxes[k].machine);
     if (bounds_.size() <= m) bounds_.resize(m + 1);
@@ -167,46 +252,125 @@ RayCaster::RayCaster(const SceneView& scene) : scene_(scene) {
     b.beds.push_back(k);
     bounds_.push_back(std::move(b));
   }
-  const terrain::Heightfield& g = *scene.ground;
-  // Blocks of kBlock x kBlock squares between cell centres. A block's squares reach
-  // the first centres of the next blocks, so its bound is the maximum of the cells of
-  // its own and the next blocks (safe, if a little loose).
-  blocks_x_ = std::max(1, (g.nx() - 1 + kBlock - 1) / kBlock);
-  blocks_y_ = std::max(1, (g.ny() - 1 + kBlock - 1) / kBlock);
-  const int cx = (g.nx() + kBlock - 1) / kBlock, cy = (g.ny() + kBlock - 1) / kBlock;
-  const std::size_t chunks = static_cast<std::size_t>(cx) * static_cast<std::size_t>(cy);
-  std::vector<double> cells_max(chunks, -kInf), cells_min(chunks, kInf);
+}
+
+void RayCaster::build_blocks(const terrain::CellWindow& cells) {
+  const terrain::Heightfield& g = *scene_.ground;
   const double* h = g.data();
-  for (int j = 0; j < g.ny(); ++j) {
-    const std::size_t row = static_cast<std::size_t>(j / kBlock) * static_cast<std::size_t>(cx);
-    const double* cells = h + static_cast<std::size_t>(j) * static_cast<std::size_t>(g.nx());
-    for (int i = 0; i < g.nx(); ++i) {
-      const std::size_t k = row + static_cast<std::size_t>(i / kBlock);
-      cells_max[k] = std::max(cells_max[k], cells[i]);
-      cells_min[k] = std::min(cells_min[k], cells[i]);
+  // The chunks of kBlock x kBlock cells the window touches.
+  const int ci0 = cells.i0 / kBlock, ci1 = (cells.i1 - 1) / kBlock;
+  const int cj0 = cells.j0 / kBlock, cj1 = (cells.j1 - 1) / kBlock;
+  for (int cj = cj0; cj <= cj1; ++cj) {
+    for (int ci = ci0; ci <= ci1; ++ci) {
+      double top = -kInf, bottom = kInf;
+      for (int j = cj * kBlock; j < std::min(g.ny(), (cj + 1) * kBlock); ++j) {
+        const double* row = h + static_cast<std::size_t>(j) * static_cast<std::size_t>(g.nx());
+        for (int i = ci * kBlock; i < std::min(g.nx(), (ci + 1) * kBlock); ++i) {
+          top = std::max(top, row[i]);
+          bottom = std::min(bottom, row[i]);
+        }
+      }
+      const std::size_t k = static_cast<std::size_t>(cj) * static_cast<std::size_t>(chunks_x_) +
+                            static_cast<std::size_t>(ci);
+      chunk_max_[k] = top;
+      chunk_min_[k] = bottom;
     }
   }
-  const std::size_t blocks =
-      static_cast<std::size_t>(blocks_x_) * static_cast<std::size_t>(blocks_y_);
-  block_max_.assign(blocks, -kInf);
-  block_min_.assign(blocks, kInf);
-  for (int bj = 0; bj < blocks_y_; ++bj) {
-    for (int bi = 0; bi < blocks_x_; ++bi) {
+  // Blocks of kBlock x kBlock squares between cell centres. A block's squares reach
+  // the first centres of the next blocks, so its bound is the maximum of the cells of
+  // its own chunk and the next ones (safe, if a little loose): chunk c bounds blocks
+  // c - 1 and c.
+  for (int bj = std::max(0, cj0 - 1); bj <= std::min(blocks_y_ - 1, cj1); ++bj) {
+    for (int bi = std::max(0, ci0 - 1); bi <= std::min(blocks_x_ - 1, ci1); ++bi) {
       const std::size_t b = static_cast<std::size_t>(bj) * static_cast<std::size_t>(blocks_x_) +
                             static_cast<std::size_t>(bi);
+      block_max_[b] = -kInf;
+      block_min_[b] = kInf;
       for (int dj = 0; dj <= 1; ++dj) {
         for (int di = 0; di <= 1; ++di) {
-          if (bi + di >= cx || bj + dj >= cy) continue;
-          const std::size_t k = static_cast<std::size_t>(bj + dj) * static_cast<std::size_t>(cx) +
-                                static_cast<std::size_t>(bi + di);
-          block_max_[b] = std::max(block_max_[b], cells_max[k]);
-          block_min_[b] = std::min(block_min_[b], cells_min[k]);
+          if (bi + di >= chunks_x_ || bj + dj >= chunks_y_) continue;
+          const std::size_t k =
+              static_cast<std::size_t>(bj + dj) * static_cast<std::size_t>(chunks_x_) +
+              static_cast<std::size_t>(bi + di);
+          block_max_[b] = std::max(block_max_[b], chunk_max_[k]);
+          block_min_[b] = std::min(block_min_[b], chunk_min_[k]);
         }
       }
     }
   }
   ground_max_ = -kInf;
+  ground_min_ = kInf;
   for (double v : block_max_) ground_max_ = std::max(ground_max_, v);
+  for (double v : block_min_) ground_min_ = std::min(ground_min_, v);
+}
+
+GroundRect RayCaster::blocks_over(const terrain::CellWindow& cells) const {
+  const terrain::Heightfield& g = *scene_.ground;
+  const double c = g.cell_size(), span = c * kBlock;
+  const int bi0 = std::max(0, cells.i0 / kBlock - 1),
+            bi1 = std::min(blocks_x_ - 1, (cells.i1 - 1) / kBlock);
+  const int bj0 = std::max(0, cells.j0 / kBlock - 1),
+            bj1 = std::min(blocks_y_ - 1, (cells.j1 - 1) / kBlock);
+  // A cell of margin on every side: the squares of a block run to the next centres.
+  return {g.cell_x(0) + bi0 * span - c, g.cell_y(0) + bj0 * span - c,
+          g.cell_x(0) + (bi1 + 1) * span + c, g.cell_y(0) + (bj1 + 1) * span + c};
+}
+
+SceneMark RayCaster::mark() const {
+  SceneMark m;
+  m.ground = scene_.ground;
+  m.ground_serial = ground_serial_;
+  m.ground_min = ground_min_;
+  m.ground_max = ground_max_;
+  m.boxes = scene_.boxes;
+  for (const BedSurface& b : scene_.beds) {
+    m.bed_frames.push_back(b.frame);
+    m.bed_serials.push_back(b.soil->serial());
+  }
+  for (const Bound& b : bounds_) m.bounds.push_back({b.centre, b.radius});
+  return m;
+}
+
+std::optional<SceneChanges> RayCaster::changes_since(const SceneMark& m) const {
+  if (m.ground != scene_.ground || m.boxes.size() != scene_.boxes.size() ||
+      m.bed_frames.size() != scene_.beds.size() || m.bounds.size() != bounds_.size())
+    return std::nullopt;
+  const std::optional<terrain::CellWindow> cells = scene_.ground->changed_since(m.ground_serial);
+  if (!cells) return std::nullopt;
+  SceneChanges out;
+  if (!cells->empty()) {
+    // Between the lowest and highest ground then or now: above and below the heights
+    // the changed cells had, a ray's path over them is decided by nothing they changed.
+    GroundRect g = blocks_over(*cells);
+    g.z0 = std::min(m.ground_min, ground_min_);
+    g.z1 = std::max(m.ground_max, ground_max_);
+    out.ground.push_back(g);
+  }
+  // A ray that meets neither place of a box that moved meets what it met before: a
+  // machine's bound only culls boxes the ray misses anyway.
+  const std::size_t machines = bounds_.size() - scene_.beds.size();
+  std::vector<SceneChanges::Moved> moved(machines);
+  for (std::size_t k = 0; k < m.boxes.size(); ++k) {
+    if (m.boxes[k].machine != scene_.boxes[k].machine) return std::nullopt;
+    if (m.boxes[k] == scene_.boxes[k]) continue;
+    std::vector<OrientedBox>& boxes = moved[static_cast<std::size_t>(m.boxes[k].machine)].boxes;
+    boxes.push_back(m.boxes[k]);
+    boxes.push_back(scene_.boxes[k]);
+  }
+  for (std::size_t k = 0; k < machines; ++k) {
+    if (moved[k].boxes.empty()) continue;
+    moved[k].before = m.bounds[k];
+    moved[k].after = {bounds_[k].centre, bounds_[k].radius};
+    out.machines.push_back(std::move(moved[k]));
+  }
+  for (std::size_t k = 0; k < scene_.beds.size(); ++k) {
+    if (m.bed_frames[k] == scene_.beds[k].frame &&
+        m.bed_serials[k] == scene_.beds[k].soil->serial())
+      continue;
+    out.volumes.push_back(m.bounds[machines + k]);
+    out.volumes.push_back({bounds_[machines + k].centre, bounds_[machines + k].radius});
+  }
+  return out;
 }
 
 std::optional<double> RayCaster::cast_ground(const Vec3& o, const Vec3& d, double t0,
@@ -218,12 +382,10 @@ std::optional<double> RayCaster::cast_ground(const Vec3& o, const Vec3& d, doubl
   const int sx = g.nx() - 1, sy = g.ny() - 1;
   if (sx < 1 || sy < 1) return std::nullopt;
   if (!clip_xy(o, d, gx, gx + sx * c, gy, gy + sy * c, t0, t1)) return std::nullopt;
-  // Nothing above the highest point: start where the ray comes down to it.
-  if (d.z < 0)
-    t0 = std::max(t0, (ground_max_ - o.z) / d.z);
-  else if (o.z + d.z * t0 > ground_max_)
-    return std::nullopt;
-  if (t0 > t1) return std::nullopt;
+  // Nothing above the highest point. The walk still starts where the ray enters the
+  // grid, not where it comes down to that height: the distance found must not depend
+  // on the ground elsewhere (an incremental scan reuses it while that changes).
+  if (d.z < 0 ? (ground_max_ - o.z) / d.z > t1 : o.z + d.z * t0 > ground_max_) return std::nullopt;
   std::optional<double> found;
   const double* h = g.data();
   const std::size_t stride = static_cast<std::size_t>(g.nx());

@@ -136,6 +136,24 @@ TEST(Rehearsal, ScansOfWhatTheRulesReadChangeNoReading) {
   EXPECT_EQ(a.sim_time_s, b.sim_time_s);
 }
 
+// Over the authors' whole scenario, every scan that casts again only the rays near
+// what changed gives the points a scan of every ray gives, to the bit (the loop checks
+// each one and throws on a difference), and most rays are reused.
+TEST(Rehearsal, IncrementalScansEqualFullScansOverAWholeScenario) {
+  const std::vector<TreeSource> authors = {
+      read("tests/fixtures/ros2-tms/0818_155923_ZX200_BT_formed.xml"),
+      read("tests/fixtures/ros2-tms/0818_155923_MST110CR_BT_formed.xml")};
+  RehearsalOptions checked;
+  checked.scan_mode = SensingLoop::ScanMode::kChecked;
+  const RehearsalResult r = rehearse(paper_site(), authors, checked);
+  EXPECT_TRUE(r.success) << r.outcome;
+  EXPECT_GT(r.scans, 300u);
+  EXPECT_LT(r.rays_cast * 5, r.rays_aimed) << r.rays_cast << " of " << r.rays_aimed;
+  const RehearsalResult plain = rehearse(paper_site(), authors);
+  EXPECT_EQ(plain.sim_time_s, r.sim_time_s);
+  EXPECT_EQ(plain.rays_cast, r.rays_cast);
+}
+
 void rename_flags(planner::FlagExpr& e, const std::map<std::string, std::string>& names) {
   if (auto it = names.find(e.flag); it != names.end()) e.flag = it->second;
   for (planner::FlagExpr& o : e.operands) rename_flags(o, names);

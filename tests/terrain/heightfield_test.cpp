@@ -3,6 +3,7 @@
 #include "terrain/heightfield.hpp"
 
 #include <cmath>
+#include <cstdint>
 
 #include <gtest/gtest.h>
 
@@ -93,6 +94,52 @@ TEST(Heightfield, RelaxationStaysNearTheEdit) {
   const double r = std::cbrt(3 * 1.0 / (kPi * std::tan(35.0 * kPi / 180)));
   EXPECT_EQ(field.height_at(50 + r + 0.5, 50), 0.0);
   EXPECT_GT(field.height_at(50, 50), 0.0);
+}
+
+// The journal names what each edit changed: readers that keep what they derived from
+// the heights ask for the cells changed since, and learn when they cannot know.
+TEST(HeightfieldJournal, NamesTheCellsEditedSinceASerial) {
+  Heightfield g(0, 0, 100, 80, 0.1, 0.0);
+  const std::uint64_t fresh = g.serial();
+  ASSERT_TRUE(g.changed_since(fresh));
+  EXPECT_TRUE(g.changed_since(fresh)->empty());
+  // A cut that removes nothing is no edit.
+  EXPECT_EQ(g.cut(1, 1, 1.0, 2, 1, 1.0, 0.2), 0);
+  EXPECT_EQ(g.serial(), fresh);
+  (void)g.deposit(2.05, 3.05, 0.1, 0.5);
+  const std::uint64_t after_deposit = g.serial();
+  EXPECT_NE(after_deposit, fresh);
+  const CellWindow d = *g.changed_since(fresh);
+  EXPECT_LE(d.i0, 20);
+  EXPECT_GE(d.i1, 21);
+  EXPECT_LE(d.j0, 30);
+  EXPECT_GE(d.j1, 31);
+  EXPECT_LE(d.i1 - d.i0, 3) << "only the cells under the deposit";
+  (void)g.cut(6.0, 5.0, -0.1, 7.0, 5.0, -0.1, 0.15);
+  const CellWindow both = *g.changed_since(fresh), cut_only = *g.changed_since(after_deposit);
+  EXPECT_LE(both.i0, d.i0);
+  EXPECT_GE(both.i1, 70);
+  EXPECT_GE(cut_only.i0, 58) << "the deposit is before this serial";
+  // A copy keeps the serial and history; edited apart, each tells its own.
+  Heightfield copy = g;
+  EXPECT_EQ(copy.serial(), g.serial());
+  copy.set_height(50, 40, 1.0);
+  EXPECT_NE(copy.serial(), g.serial());
+  EXPECT_TRUE(copy.changed_since(g.serial()));
+  EXPECT_FALSE(g.changed_since(copy.serial())) << "another heightfield's later serial";
+  // Restored over newer edits: the newer serial is no longer in the history.
+  const Heightfield snapshot = g;
+  const std::uint64_t before_relax = g.serial();
+  (void)g.deposit(5.05, 5.05, 0.05, 2.0);
+  (void)g.relax(0.6);
+  const std::uint64_t newest = g.serial();
+  g = snapshot;
+  EXPECT_EQ(g.serial(), before_relax);
+  EXPECT_FALSE(g.changed_since(newest));
+  // More edits than the journal holds: the oldest serial is forgotten.
+  for (std::size_t k = 0; k <= Heightfield::kJournal; ++k)
+    g.set_height(static_cast<int>(k % 100), 0, static_cast<double>(k + 1));
+  EXPECT_FALSE(g.changed_since(before_relax));
 }
 
 }  // namespace

@@ -1,8 +1,12 @@
 // The hand-written ray caster against Bullet's, and the simulated LiDAR against the
 // geometry it looks at.
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <optional>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -127,6 +131,86 @@ TEST(Lidar, SeesTheSoilInTheBedAndIsSeededAndHonestAboutDropout) {
   };
   EXPECT_GT(in_bed(empty, 1.5), 200);
   EXPECT_LT(in_bed(empty, 1.75), 20) << "nothing above the floor in an empty bed";
+}
+
+// Rays at every angle over the whole site, from a pole and from above the mound.
+std::vector<std::optional<double>> cast_many(const RayCaster& caster) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> az(-M_PI, M_PI), el(-1.4, -0.05);
+  std::vector<std::optional<double>> out;
+  for (const Vec3& o : {Vec3{1.5, -11.5, 9}, Vec3{8.5, 8.5, 9}, Vec3{6, 2, 4}}) {
+    for (int k = 0; k < 3000; ++k) {
+      const double a = az(rng), e = el(rng);
+      out.push_back(
+          caster.cast(o, {std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e)}, 40));
+    }
+  }
+  return out;
+}
+
+// A caster brought up to date after digging, loading and driving (its block bounds
+// rebuilt only where the ground changed) casts every ray as one built afresh, to the
+// bit; so after a snapshot is restored over newer edits.
+TEST(RayCaster, UpdatedInPlaceCastsAsOneBuiltAfresh) {
+  TwinRun run;
+  World& w = run.world();
+  RayCaster caster(w.scene_view());
+  const WorldState start = w.snapshot();
+  run.full_cycle();
+  EXPECT_NE(w.ground().serial(), start.ground.serial());
+  caster.update(w.scene_view());
+  EXPECT_EQ(cast_many(caster), cast_many(RayCaster(w.scene_view())));
+  w.restore(start);
+  caster.update(w.scene_view());
+  EXPECT_EQ(cast_many(caster), cast_many(RayCaster(w.scene_view())));
+}
+
+// A LiDAR that remembers its last scan casts again only the rays near what changed,
+// and every point is what a full scan with the same generator gives, to the bit:
+// after the arm moves, a truck drives in and tips its bed, soil is dug and dumped, and
+// a snapshot is restored.
+TEST(Lidar, IncrementalScansEqualFullScansToTheBit) {
+  TwinRun run;
+  World& w = run.world();
+  const site::LidarSpec& spec = run.site().sensors.at(0);
+  RayCaster caster(w.scene_view());
+  LidarMemory memory;
+  std::mt19937_64 rng(21);
+  const WorldState start = w.snapshot();
+  const int rays = spec.channels * spec.columns;
+  // Scans after `after`; returns the rays cast again.
+  const auto check = [&](const char* after) {
+    caster.update(w.scene_view());
+    std::mt19937_64 again = rng;
+    const Scan a = scan(w, caster, spec, rng, nullptr, &memory);
+    const Scan b = scan(w, RayCaster(w.scene_view()), spec, again);
+    EXPECT_EQ(a.points.size(), b.points.size()) << after;
+    for (std::size_t k = 0; k < std::min(a.points.size(), b.points.size()); ++k) {
+      if (a.points[k].x == b.points[k].x && a.points[k].y == b.points[k].y &&
+          a.points[k].z == b.points[k].z)
+        continue;
+      ADD_FAILURE() << after << ": point " << k << " differs";
+      break;
+    }
+    const int cast = a.rays - a.reused - a.skipped;
+    std::printf("%s: %d rays cast again, %d reused\n", after, cast, a.reused);
+    return cast;
+  };
+  EXPECT_EQ(check("the first scan"), rays);
+  EXPECT_EQ(check("nothing"), 0) << "nothing changed, nothing cast";
+  run.expect_ok(run.run("zx200", run.pose("target_release_pose")));
+  EXPECT_LT(check("the arm moved"), rays / 10);
+  run.expect_ok(run.run("mst110cr_2", run.path("mst110cr_2", "LOAD_PATH")));
+  EXPECT_LT(check("the truck drove in"), rays / 10);
+  run.expect_ok(run.run("zx200", run.excavate("target_excavate_pose")));
+  EXPECT_LT(check("the mound was dug"), rays / 10);
+  run.expect_ok(run.run("zx200", run.pose("target_release_pose")));
+  run.expect_ok(run.run("zx200", run.release()));
+  EXPECT_LT(check("the bucket emptied into the bed"), rays / 10);
+  run.expect_ok(run.run("mst110cr_2", run.vessel("mst110cr_2", "release_angle_1")));
+  EXPECT_LT(check("the bed tipped"), rays / 10);
+  w.restore(start);
+  EXPECT_EQ(check("a snapshot was restored"), rays) << "the ground's history does not reach back";
 }
 
 }  // namespace
