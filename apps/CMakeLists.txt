@@ -2,7 +2,7 @@ add_executable(tandem main.cpp check_plan_command.cpp site_command.cpp bt_comman
                       compile_command.cpp plan_command.cpp node_catalog.cpp
                       diagnostics_output.cpp verify_command.cpp verify_output.cpp
                       normalize_command.cpp sense_command.cpp fixture_maker.cpp
-                      rehearse_command.cpp scenario_command.cpp bench_command.cpp
+                      rehearse_command.cpp execute_command.cpp scenario_command.cpp bench_command.cpp
                       corpus_command.cpp
                       process_pool.cpp sweep_command.cpp stage1.cpp
                       model_connection.cpp stage2.cpp)

@@ -27,15 +27,21 @@ Command add_verify(CLI::App& app);
 Command add_normalize(CLI::App& app);
 Command add_sense(CLI::App& app);
 Command add_rehearse(CLI::App& app);
+Command add_execute(CLI::App& app);
 Command add_run(CLI::App& app);
 Command add_scenario(CLI::App& app);
 Command add_bench(CLI::App& app);
 Command add_corpus(CLI::App& app);
 /// Rehearses the trees of `inputs` (plan directories or XML files); with `vary`, as run
 /// `seed` of a sweep (rehearsal/sweep.hpp). The exit code.
+/// With `wall`, on the wall clock run `wall->speed` times faster, with the interlock
+/// (`tandem execute --hal twin`).
+struct WallClockRun {
+  double speed = 1;
+};
 int rehearse_trees(const std::vector<std::string>& inputs, const std::string& site_file,
-                   const std::string& out, std::uint64_t seed, double time_limit,
-                   bool vary = false);
+                   const std::string& out, std::uint64_t seed, double time_limit, bool vary = false,
+                   const WallClockRun* wall = nullptr);
 /// `tandem rehearse ... --sweep N`: N varied runs of the trees, a few processes at a
 /// time; prints the success fraction and each distinct failure with the seed that
 /// replays it, and writes sweep.json under `out_dir`. The exit code.

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 
@@ -11,6 +12,8 @@
 #include "apps/diagnostics_output.hpp"
 #include "apps/files.hpp"
 #include "common/file_io.hpp"
+#include "hal/steady_clock.hpp"
+#include "hal/tick_scheduler.hpp"
 #include "rehearsal/rehearsal.hpp"
 #include "rehearsal/sweep.hpp"
 #include "site/site_loader.hpp"
@@ -77,10 +80,57 @@ void print_summary(std::ostream& out, const rehearsal::RehearsalResult& r) {
   }
 }
 
+// How well the wall clock's ticks were kept: lateness percentiles in wall milliseconds,
+// and every overrun.
+std::vector<double> lateness_ms(const hal::TickScheduler& ticks, double speed) {
+  std::vector<double> ms;
+  for (double late : ticks.lateness()) ms.push_back(1000 * late / speed);
+  std::sort(ms.begin(), ms.end());
+  return ms;
+}
+
+double percentile(const std::vector<double>& sorted, double p) {
+  if (sorted.empty()) return 0;
+  const auto k = static_cast<std::size_t>(p * static_cast<double>(sorted.size() - 1) + 0.5);
+  return sorted[std::min(k, sorted.size() - 1)];
+}
+
+nlohmann::json ticks_json(const hal::TickScheduler& ticks, double speed) {
+  const std::vector<double> ms = lateness_ms(ticks, speed);
+  nlohmann::json overruns = nlohmann::json::array();
+  for (const hal::Overrun& o : ticks.overruns())
+    overruns.push_back({{"due_s", o.due_s}, {"late_s", o.late_s}, {"skipped", o.skipped}});
+  return {{"speed", speed},
+          {"ticks", ms.size()},
+          {"lateness_ms",
+           {{"median", percentile(ms, 0.5)},
+            {"p99", percentile(ms, 0.99)},
+            {"max", ms.empty() ? 0.0 : ms.back()}}},
+          {"overruns", overruns}};
+}
+
+void print_ticks(std::ostream& out, const hal::TickScheduler& ticks, double speed) {
+  const std::vector<double> ms = lateness_ms(ticks, speed);
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "  wall clock at %gx: %zu ticks, late by %.2f ms median, %.2f ms p99, %.2f ms at "
+                "most; %zu overrun%s\n",
+                speed, ms.size(), percentile(ms, 0.5), percentile(ms, 0.99),
+                ms.empty() ? 0.0 : ms.back(), ticks.overruns().size(),
+                ticks.overruns().size() == 1 ? "" : "s");
+  out << buf;
+  for (const hal::Overrun& o : ticks.overruns()) {
+    std::snprintf(buf, sizeof buf, "    tick at %.2f s: %.1f ms late, %ld skipped\n", o.due_s,
+                  1000 * o.late_s / speed, o.skipped);
+    out << buf;
+  }
+}
+
 }  // namespace
 
 int rehearse_trees(const std::vector<std::string>& inputs, const std::string& site_file,
-                   const std::string& out, std::uint64_t seed, double time_limit, bool vary) {
+                   const std::string& out, std::uint64_t seed, double time_limit, bool vary,
+                   const WallClockRun* wall) {
   site::SiteLoadResult loaded = site::load_site_file(site_file);
   print_diagnostics(std::cout, loaded.diagnostics);
   if (!loaded.site) return kFindings;
@@ -116,14 +166,25 @@ int rehearse_trees(const std::vector<std::string>& inputs, const std::string& si
   options.time_limit_s = time_limit;
   if (vary) options = rehearsal::vary(*loaded.site, options, seed);
   try {
+    std::optional<hal::SteadyClock> clock;
+    std::optional<hal::TickScheduler> ticks;
+    if (wall != nullptr) {
+      clock.emplace(wall->speed);
+      ticks.emplace(
+          *clock, [&](double t) { clock->sleep_until(t); }, 1.0 / options.tick_hz);
+      options.pace = &*ticks;
+      options.interlock = true;
+    }
     const rehearsal::RehearsalResult r = rehearsal::rehearse(*loaded.site, trees, options);
     print_summary(std::cout, r);
+    if (wall != nullptr) print_ticks(std::cout, *ticks, wall->speed);
     if (!out.empty()) {
       nlohmann::json j = r.to_json();
       j["site"] = site_file;
       j["seed"] = seed;
       if (vary) j["variation"] = rehearsal::variation_json(options);
       j["failure_kind"] = rehearsal::failure_kind(r);
+      if (wall != nullptr) j["wall_clock"] = ticks_json(*ticks, wall->speed);
       if (!write_file_atomically(out, dump_json(j) + "\n")) {
         std::cout << out << ": error: cannot write the file\n";
         return kUsage;

@@ -1,5 +1,8 @@
 #include "executor/multi_tree_runner.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <stdexcept>
 
 #include "hal/clock.hpp"
@@ -33,7 +36,11 @@ bool MultiTreeRunner::step() {
   for (auto& slot : slots_) {
     // A small tolerance so that accumulated clock steps do not skip a tick.
     if (slot->result != NodeStatus::kIdle || clock_.now() + 1e-9 < slot->next_tick) continue;
-    slot->next_tick += period_s_;
+    // After a late step (the wall clock overran), the ticks passed are skipped, never
+    // run in a burst.
+    slot->next_tick +=
+        period_s_ *
+        std::max(1.0, std::floor((clock_.now() - slot->next_tick) / period_s_ + 1e-9) + 1);
     const NodeStatus s = slot->tree->tick();
     if (is_completed(s)) slot->result = s;
   }

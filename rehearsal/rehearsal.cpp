@@ -11,6 +11,7 @@
 #include "executor/multi_tree_runner.hpp"
 #include "executor/services.hpp"
 #include "executor/xml_loader.hpp"
+#include "hal/tick_scheduler.hpp"
 #include "rehearsal/sensing_loop.hpp"
 #include "twin/world.hpp"
 
@@ -124,18 +125,33 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
   }
 
   double last_change = 0;
-  std::size_t seen_audit = 0;
-  while (true) {
+  std::size_t seen_audit = 0, seen_violations = 0;
+  // Ticks the trees due; true when the run has ended.
+  const auto tick_trees = [&] {
     const bool finished = runner.step();
     bool failed = false;
     for (std::size_t i = 0; i < runner.size(); ++i)
       failed = failed || runner.result(i) == executor::NodeStatus::kFailure;
-    if (finished || failed) {
-      result.outcome = failed ? "a tree failed" : "every tree succeeded";
-      break;
-    }
+    if (finished || failed) result.outcome = failed ? "a tree failed" : "every tree succeeded";
+    return finished || failed;
+  };
+  // One physics step and what watches it; true when the run has ended.
+  const auto step_world = [&] {
     world.step();
     if (++steps % monitor_every == 0) monitor.check();
+    if (o.interlock && monitor.violations().size() > seen_violations) {
+      // The broken rule stops the machines it names, at once, and ends the run.
+      std::string stopped;
+      for (std::size_t k = seen_violations; k < monitor.violations().size(); ++k) {
+        for (const std::string& id : monitor.violations()[k].machines) {
+          (void)world.machine(id).send(hal::Command{hal::Stop{}});
+          if (stopped.find(id) == std::string::npos) stopped += (stopped.empty() ? "" : ", ") + id;
+        }
+      }
+      result.outcome =
+          "interlock: " + monitor.violations()[seen_violations].detail + "; stopped " + stopped;
+      return true;
+    }
     sensing.update();
     for (auto& r : recorders) r->poll();
     // Progress: a flag changed or a machine runs a command. Trees polling their gates
@@ -148,13 +164,28 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
     if (world.time() - last_change > o.stall_s) {
       result.outcome = "deadlock: nothing moved for " +
                        std::to_string(static_cast<int>(o.stall_s)) + " s; " + waiting(runner);
-      break;
+      return true;
     }
     if (world.time() >= o.time_limit_s) {
       result.outcome = "time limit of " + std::to_string(static_cast<int>(o.time_limit_s)) +
                        " s; " + waiting(runner);
-      break;
+      return true;
     }
+    return false;
+  };
+  if (o.pace == nullptr) {
+    while (!tick_trees() && !step_world()) {
+    }
+  } else {
+    // On the wall clock: the twin steps up to each tick the scheduler keeps (physics
+    // cannot skip), and the trees tick once there; ticks it skipped are not made up.
+    bool ended = false;
+    while (!ended) {
+      const double t = o.pace->wait();
+      while (!ended && world.time() + 1e-9 < t) ended = step_world();
+      ended = ended || tick_trees();
+    }
+    result.overruns = o.pace->overruns();
   }
   result.success = runner.finished();
   for (std::size_t i = 0; i < runner.size(); ++i) {
@@ -196,8 +227,10 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
       result.resets.push_back(result.flags.back());
     if (!e.accepted) {
       result.violations.push_back(
-          {e.sim_time, "refused_flag_write",
-           e.writer + " may not write " + e.flag + " = " + result.flags.back().value});
+          {e.sim_time,
+           "refused_flag_write",
+           e.writer + " may not write " + e.flag + " = " + result.flags.back().value,
+           {e.writer}});
     }
   }
   // Trees that all succeeded are not yet a safe run: a collision, a machine off the

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "hal/tick_scheduler.hpp"
 #include "rehearsal/recording_machine.hpp"
 #include "rehearsal/safety_monitor.hpp"
 #include "rehearsal/sensing_loop.hpp"
@@ -33,6 +34,14 @@ struct RehearsalOptions {
   /// readings are the same, which a test checks).
   bool full_scans = false;
   SensingLoop::ScanMode scan_mode = SensingLoop::ScanMode::kIncremental;
+  /// Paces the run to a clock of its own (`tandem execute --hal twin`, the wall clock):
+  /// the trees tick when the scheduler says, the twin steps up to each tick's time, and
+  /// a tick the scheduler skipped after an overrun is not made up. Its period must be
+  /// the trees' (1 / tick_hz). Null: as fast as the computer goes.
+  hal::TickScheduler* pace = nullptr;
+  /// A broken safety rule stops the machines it names at once and ends the run, as on a
+  /// real site; otherwise it is recorded and the run goes on (rehearsal).
+  bool interlock = false;
 };
 
 struct TreeSource {
@@ -86,6 +95,8 @@ struct RehearsalResult {
   /// Rays of those scans over what the rules read, and of them those cast (the rest
   /// were reused: nothing had changed along their path).
   std::size_t rays_aimed = 0, rays_cast = 0;
+  /// Ticks the wall clock could not keep (paced runs only).
+  std::vector<hal::Overrun> overruns;
 
   [[nodiscard]] double real_time_factor() const { return wall_s > 0 ? sim_time_s / wall_s : 0; }
   [[nodiscard]] nlohmann::json to_json() const;

@@ -95,7 +95,7 @@ void SafetyMonitor::check() {
   std::set<std::string> now;
   for (site::SafetyFinding& f : site::check_safety(site_, situations)) {
     if (!ongoing_.count(f.key))
-      violations_.push_back({world_.time(), f.rule, std::move(f.message)});
+      violations_.push_back({world_.time(), f.rule, std::move(f.message), f.machines});
     now.insert(f.key);
   }
   ongoing_ = std::move(now);

@@ -22,6 +22,7 @@ struct Violation {
   double time = 0;
   std::string kind;  ///< a site::SafetyFinding rule: "exclusive_place", ...
   std::string detail;
+  std::vector<std::string> machines;  ///< the machines involved
 };
 
 class SafetyMonitor {

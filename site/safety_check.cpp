@@ -36,12 +36,16 @@ std::vector<SafetyFinding> check_safety(const Site& site,
       if (m.machine->type != MachineType::kDumpTruck) continue;
       const std::string& id = m.machine->id;
       if (m.drive != Drive::kNone && is_loading(m.drive_place)) {
-        out.push_back({"truck_moved_near_working_excavator", "moving:" + id,
-                       id + " " + std::string(verb(m.drive)) + " " + m.drive_place->name + why});
+        out.push_back({"truck_moved_near_working_excavator",
+                       "moving:" + id,
+                       id + " " + std::string(verb(m.drive)) + " " + m.drive_place->name + why,
+                       {id, working}});
       } else if (is_loading(m.stopped_short_in)) {
         out.push_back(
-            {"truck_stopped_short_near_working_excavator", "short:" + id,
-             id + " is stopped in " + m.stopped_short_in->name + " short of its stop" + why});
+            {"truck_stopped_short_near_working_excavator",
+             "short:" + id,
+             id + " is stopped in " + m.stopped_short_in->name + " short of its stop" + why,
+             {id, working}});
       }
     }
   }
@@ -57,7 +61,7 @@ std::vector<SafetyFinding> check_safety(const Site& site,
     std::string who;
     for (const std::string& id : inside) who += (who.empty() ? "" : " and ") + id;
     out.push_back(
-        {"exclusive_place", "exclusive:" + p.name, who + " are in " + p.name + " at once"});
+        {"exclusive_place", "exclusive:" + p.name, who + " are in " + p.name + " at once", inside});
   }
   return out;
 }

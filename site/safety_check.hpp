@@ -36,6 +36,7 @@ struct SafetyFinding {
   std::string rule;     ///< "exclusive_place", "truck_moved_near_working_excavator", ...
   std::string key;      ///< the ongoing condition ("exclusive:loading_site"), for reporting once
   std::string message;  ///< "dump_truck enters loading_site while excavator is out of ..."
+  std::vector<std::string> machines;  ///< the machines involved (an interlock stops them)
 };
 
 /// Every state rule of `site.safety` that `machines` break now. Trucks driving in or

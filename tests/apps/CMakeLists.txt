@@ -8,3 +8,7 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 tandem_test(plan_llm_cli_test SOURCES plan_llm_cli_test.cpp DEPS tandem_common PkgConfig::HTTPLIB)
 target_compile_definitions(plan_llm_cli_test PRIVATE TANDEM_BINARY="$<TARGET_FILE:tandem>")
 add_dependencies(plan_llm_cli_test tandem)
+
+tandem_test(execute_cli_test SOURCES execute_cli_test.cpp DEPS tandem_common)
+target_compile_definitions(execute_cli_test PRIVATE TANDEM_BINARY="$<TARGET_FILE:tandem>")
+add_dependencies(execute_cli_test tandem)

@@ -89,7 +89,8 @@ TEST(Scenario, CriteriaAreJudgedOnWhatTheTwinMeasured) {
   r.loads_m3 = {{"dump_truck", {0.8, 0.4}}};
   r.final_machines["dump_truck"] = {0, 0, 0, "dumping_site", 0.2};
   r.events.push_back({12.5, "collision", "dump_truck/cab", "excavator/bucket", ""});
-  r.violations.push_back({3.0, "exclusive_place", "a and b are in dumping_site at once"});
+  r.violations.push_back(
+      {3.0, "exclusive_place", "a and b are in dumping_site at once", {"a", "b"}});
   const std::vector<CriterionResult> c = judge(s, r);
   ASSERT_EQ(c.size(), 7u);
   EXPECT_TRUE(c[0].passed) << c[0].name;  // trees

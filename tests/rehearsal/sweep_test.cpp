@@ -50,7 +50,7 @@ TEST(Sweep, RunsVaryWithinTheSitesBoundsAndTheSameSeedGivesTheSameRun) {
 TEST(Sweep, AFailureKindHasNoTimesOrAmounts) {
   RehearsalResult r;
   r.outcome = "deadlock: nothing moved for 120 s; excavator waits at T/Sequence";
-  r.violations.push_back({10.8, "truck_moved_near_working_excavator", "at 10.8 s"});
+  r.violations.push_back({10.8, "truck_moved_near_working_excavator", "at 10.8 s", {"dump_truck"}});
   r.events.push_back({36.65, "collision", "excavator/bucket", "dump_truck/cab", "0.02 m deep"});
   r.events.push_back({40.0, "spill", "dump_truck/vessel", "", "0.1 m3"});
   const std::string kind = failure_kind(r);

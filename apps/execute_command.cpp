@@ -1,0 +1,57 @@
+// tandem execute DIR|TREE.xml... --hal twin [--site SITE] [--speed K] [-o result.json]
+// Runs one behavior tree per machine on the wall clock: the trees tick at their rate
+// however long a tick takes (a late tick skips what it passed, never bursts), and the
+// site's safety rules are an interlock that stops the machines they name.
+
+#include <iostream>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/commands.hpp"
+
+namespace tandem::apps {
+namespace {
+
+struct ExecuteOptions {
+  std::vector<std::string> inputs;
+  std::string site = "assets/sites/paper_site.json";
+  std::string out;
+  std::string hal = "twin";
+  std::uint64_t seed = 1;
+  double time_limit = 1800;
+  double speed = 1;
+};
+
+}  // namespace
+
+Command add_execute(CLI::App& app) {
+  auto o = std::make_shared<ExecuteOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "execute", "Run behavior trees on the wall clock against machines (the twin in-process)");
+  cmd->add_option("trees", o->inputs,
+                  "A plan directory (its bt/), a directory of XML trees, or tree files")
+      ->required();
+  cmd->add_option("--site", o->site, "Site file")->capture_default_str();
+  cmd->add_option("--hal", o->hal,
+                  "The machines: twin (the digital twin in this process, stepped on the wall "
+                  "clock)")
+      ->check(CLI::IsMember({"twin"}))
+      ->capture_default_str();
+  cmd->add_option("--speed", o->speed,
+                  "Run the wall clock K times faster (the machines and the ticks alike), so a "
+                  "test runs a scenario in seconds")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("-o,--output", o->out, "Write result.json here");
+  cmd->add_option("--seed", o->seed, "Seed of the twin and sensing")->capture_default_str();
+  cmd->add_option("--time-limit", o->time_limit, "Seconds (of the scaled clock) before giving up")
+      ->capture_default_str();
+  return [o, cmd]() {
+    if (!cmd->parsed()) return -1;
+    const WallClockRun wall{o->speed};
+    return rehearse_trees(o->inputs, o->site, o->out, o->seed, o->time_limit, false, &wall);
+  };
+}
+
+}  // namespace tandem::apps
