@@ -11,6 +11,10 @@ namespace CLI {
 class App;
 }
 
+namespace tandem::rehearsal {
+struct TreeSource;
+}
+
 namespace tandem::apps {
 
 /// Exit codes shared by every subcommand.
@@ -28,12 +32,17 @@ Command add_normalize(CLI::App& app);
 Command add_sense(CLI::App& app);
 Command add_rehearse(CLI::App& app);
 Command add_execute(CLI::App& app);
+Command add_ecu(CLI::App& app);
 Command add_run(CLI::App& app);
 Command add_scenario(CLI::App& app);
 Command add_bench(CLI::App& app);
 Command add_corpus(CLI::App& app);
 /// Rehearses the trees of `inputs` (plan directories or XML files); with `vary`, as run
 /// `seed` of a sweep (rehearsal/sweep.hpp). The exit code.
+/// The trees of `inputs` (plan directories, directories of XML trees, tree files), in
+/// file order; the exit code (kUsage, with the reason printed, when none can be read).
+int collect_trees(const std::vector<std::string>& inputs,
+                  std::vector<rehearsal::TreeSource>& trees);
 /// With `wall`, on the wall clock run `wall->speed` times faster, with the interlock
 /// (`tandem execute --hal twin`).
 struct WallClockRun {

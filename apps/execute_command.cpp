@@ -1,4 +1,5 @@
-// tandem execute DIR|TREE.xml... --hal twin [--site SITE] [--speed K] [-o result.json]
+// tandem execute DIR|TREE.xml... --hal twin|can [--bus udp://...] [--only M] [--site SITE]
+//                [--speed K] [-o result.json]
 // Runs one behavior tree per machine on the wall clock: the trees tick at their rate
 // however long a tick takes (a late tick skips what it passed, never bursts), and the
 // site's safety rules are an interlock that stops the machines they name.
@@ -8,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/can_execution.hpp"
 #include "apps/commands.hpp"
 
 namespace tandem::apps {
@@ -18,6 +20,8 @@ struct ExecuteOptions {
   std::string site = "assets/sites/paper_site.json";
   std::string out;
   std::string hal = "twin";
+  std::string bus;
+  std::string only;
   std::uint64_t seed = 1;
   double time_limit = 1800;
   double speed = 1;
@@ -35,20 +39,42 @@ Command add_execute(CLI::App& app) {
   cmd->add_option("--site", o->site, "Site file")->capture_default_str();
   cmd->add_option("--hal", o->hal,
                   "The machines: twin (the digital twin in this process, stepped on the wall "
-                  "clock)")
-      ->check(CLI::IsMember({"twin"}))
+                  "clock) or can (machines on CAN at --bus: tandem ecu, or real ECUs)")
+      ->check(CLI::IsMember({"twin", "can"}))
       ->capture_default_str();
   cmd->add_option("--speed", o->speed,
                   "Run the wall clock K times faster (the machines and the ticks alike), so a "
                   "test runs a scenario in seconds")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  cmd->add_option("--bus", o->bus, "With --hal can: udp://HOST:PORT[,PEER_HOST:PEER_PORT]");
+  cmd->add_option("--only", o->only,
+                  "With --hal can: run this machine's tree alone (one process per machine)");
   cmd->add_option("-o,--output", o->out, "Write result.json here");
   cmd->add_option("--seed", o->seed, "Seed of the twin and sensing")->capture_default_str();
   cmd->add_option("--time-limit", o->time_limit, "Seconds (of the scaled clock) before giving up")
       ->capture_default_str();
   return [o, cmd]() {
     if (!cmd->parsed()) return -1;
+    if (o->hal == "can") {
+      if (o->bus.empty()) {
+        std::cout << "error: --hal can needs --bus udp://HOST:PORT[,PEER]\n";
+        return static_cast<int>(kUsage);
+      }
+      CanExecution c;
+      c.inputs = o->inputs;
+      c.site = o->site;
+      c.bus = o->bus;
+      c.only = o->only;
+      c.out = o->out;
+      c.speed = o->speed;
+      c.time_limit_s = o->time_limit;
+      return execute_over_can(c);
+    }
+    if (!o->bus.empty() || !o->only.empty()) {
+      std::cout << "error: --bus and --only go with --hal can\n";
+      return static_cast<int>(kUsage);
+    }
     const WallClockRun wall{o->speed};
     return rehearse_trees(o->inputs, o->site, o->out, o->seed, o->time_limit, false, &wall);
   };

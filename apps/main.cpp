@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   const std::vector<Command> commands = {
       add_check_plan(app), add_site_check(app), add_bt(app),     add_compile(app),  add_plan(app),
       add_verify(app),     add_normalize(app),  add_sense(app),  add_rehearse(app), add_run(app),
-      add_scenario(app),   add_bench(app),      add_corpus(app), add_execute(app)};
+      add_scenario(app),   add_bench(app),      add_corpus(app), add_execute(app),  add_ecu(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -128,13 +128,8 @@ void print_ticks(std::ostream& out, const hal::TickScheduler& ticks, double spee
 
 }  // namespace
 
-int rehearse_trees(const std::vector<std::string>& inputs, const std::string& site_file,
-                   const std::string& out, std::uint64_t seed, double time_limit, bool vary,
-                   const WallClockRun* wall) {
-  site::SiteLoadResult loaded = site::load_site_file(site_file);
-  print_diagnostics(std::cout, loaded.diagnostics);
-  if (!loaded.site) return kFindings;
-  std::vector<rehearsal::TreeSource> trees;
+int collect_trees(const std::vector<std::string>& inputs,
+                  std::vector<rehearsal::TreeSource>& trees) {
   for (const std::string& in : inputs) {
     std::vector<std::filesystem::path> files;
     if (std::filesystem::is_directory(in)) {
@@ -158,9 +153,20 @@ int rehearse_trees(const std::vector<std::string>& inputs, const std::string& si
     }
   }
   if (trees.empty()) {
-    std::cout << "error: no tree files (.xml) to rehearse\n";
+    std::cout << "error: no tree files (.xml) to run\n";
     return kUsage;
   }
+  return kOk;
+}
+
+int rehearse_trees(const std::vector<std::string>& inputs, const std::string& site_file,
+                   const std::string& out, std::uint64_t seed, double time_limit, bool vary,
+                   const WallClockRun* wall) {
+  site::SiteLoadResult loaded = site::load_site_file(site_file);
+  print_diagnostics(std::cout, loaded.diagnostics);
+  if (!loaded.site) return kFindings;
+  std::vector<rehearsal::TreeSource> trees;
+  if (const int code = collect_trees(inputs, trees); code != kOk) return code;
   rehearsal::RehearsalOptions options;
   options.seed = seed;
   options.time_limit_s = time_limit;

@@ -109,7 +109,7 @@ void SensingLoop::update() {
     log_.push_back({now, *reading});
     if (reading->updated) {
       // Kept in order of when each result is due; equal times in the order computed.
-      const Pending p{now + r.latency, r.flag, reading->value};
+      const Pending p{now + r.latency, r.flag, reading->value, now};
       pending_.insert(
           std::upper_bound(pending_.begin(), pending_.end(), p,
                            [](const Pending& a, const Pending& b) { return a.due < b.due; }),
@@ -119,6 +119,7 @@ void SensingLoop::update() {
   while (!pending_.empty() && pending_.front().due <= now + 1e-9) {
     const Pending p = pending_.front();
     pending_.pop_front();
+    if (confirming_) confirmed_.push_back({p.flag, p.value, p.scan_time});
     const std::optional<executor::FlagRecord> current = flags_.read(p.flag);
     const bool* was = current ? std::get_if<bool>(&current->value) : nullptr;
     if (was != nullptr && *was == p.value) continue;  // unchanged: no write, no version

@@ -10,6 +10,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "executor/global_blackboard.hpp"
@@ -59,6 +60,18 @@ class SensingLoop {
   /// Scans cast every ray, instead of only those over what the rules read (for checking
   /// that the regions change no reading).
   void set_full_scans(bool full) { full_scans_ = full; }
+  /// Each result that came due since the last call, changed or not, with the time of
+  /// the scan behind it: what a sensing process sends its controllers at the rule's
+  /// rate, so that they can tell a fresh flag from a stale one (tandem ecu).
+  struct Confirmation {
+    std::string flag;
+    bool value = false;
+    double scan_time = 0;
+  };
+  /// Kept only once asked for (set_confirming(true)).
+  void set_confirming(bool keep) { confirming_ = keep; }
+  [[nodiscard]] std::vector<Confirmation> take_confirmed() { return std::exchange(confirmed_, {}); }
+
   /// How scans are cast. kIncremental (the default) casts again only the rays whose
   /// paths cross what changed since that sensor's last scan (twin::LidarMemory);
   /// kEveryRay casts every ray every time; kChecked does both and throws
@@ -83,6 +96,7 @@ class SensingLoop {
     double due = 0;
     std::string flag;
     bool value = false;
+    double scan_time = 0;
   };
 
   const site::Site& site_;
@@ -92,6 +106,8 @@ class SensingLoop {
   std::mt19937_64 rng_;
   std::vector<Rule> rules_;
   std::deque<Pending> pending_;
+  std::vector<Confirmation> confirmed_;
+  bool confirming_ = false;
   std::vector<Entry> log_;
   std::size_t scans_ = 0;
   /// Per LiDAR, the union of what the rules reading it read (sensing::reading_bounds).

@@ -7,6 +7,7 @@ configure_file(dbc_embedded.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/dbc_embedded.cpp 
 
 tandem_library(hal_can
   SOURCES frame.cpp dbc.cpp e2e.cpp multi_frame.cpp cannelloni.cpp messages.cpp link.cpp
-          in_process_bus.cpp udp_transport.cpp socketcan_transport.cpp can_machine.cpp ecu.cpp
+          in_process_bus.cpp bus_bridge.cpp udp_transport.cpp socketcan_transport.cpp can_machine.cpp
+          ecu.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/dbc_embedded.cpp
   DEPS tandem_hal)

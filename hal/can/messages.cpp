@@ -344,4 +344,15 @@ bool apply_state(const DbcMessage& spec, const std::vector<std::uint8_t>& bytes,
   return true;
 }
 
+WireMessage encode_sensing_flag(const SensingFlag& f) {
+  return packed_or_throw("SENSING_FLAG", {{"flag", f.flag},
+                                          {"value", f.value ? 1.0 : 0.0},
+                                          {"age", std::clamp(f.age_s, 0.0, 65.535)}});
+}
+
+SensingFlag decode_sensing_flag(const std::vector<std::uint8_t>& bytes) {
+  const SignalValues v = unpack(message_named("SENSING_FLAG"), bytes);
+  return {byte_of(v, "flag"), byte_of(v, "value") != 0, v.at("age")};
+}
+
 }  // namespace tandem::hal::can

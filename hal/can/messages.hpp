@@ -81,4 +81,14 @@ struct StatusReport {
 bool apply_state(const DbcMessage& spec, const std::vector<std::uint8_t>& bytes,
                  MachineState& state);
 
+/// A sensing rule's result, as sensing confirmed it: the flag's index among the site's
+/// default_flags, its value, and the age of the scan behind it (s, at most 65.535).
+struct SensingFlag {
+  std::uint8_t flag = 0;
+  bool value = false;
+  double age_s = 0;
+};
+[[nodiscard]] WireMessage encode_sensing_flag(const SensingFlag& flag);
+[[nodiscard]] SensingFlag decode_sensing_flag(const std::vector<std::uint8_t>& bytes);
+
 }  // namespace tandem::hal::can

@@ -1,8 +1,18 @@
 // `tandem execute --hal twin`: the trees on the wall clock (run ten times faster so the
 // test takes seconds), against the twin in-process, with the safety interlock.
 
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
+#include <regex>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -88,7 +98,117 @@ TEST(ExecuteCli, TheInterlockStopsTheMachinesARuleNames) {
   EXPECT_THAT(executed.output, HasSubstr("tree excavator: RUNNING"));
 }
 
+// A free UDP port on 127.0.0.1 (bound and released; the test's own ports only).
+int free_udp_port() {
+  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = 0;
+  socklen_t size = sizeof a;
+  if (fd < 0 || bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 ||
+      getsockname(fd, reinterpret_cast<sockaddr*>(&a), &size) != 0)
+    return -1;
+  close(fd);
+  return ntohs(a.sin_port);
+}
+
+// `tandem ecu` in a process of its own, its output to `log`.
+class EcuProcess {
+ public:
+  EcuProcess(const std::vector<std::string>& args, const std::string& log) {
+    pid_ = fork();
+    if (pid_ == 0) {
+      const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      dup2(fd, 1);
+      dup2(fd, 2);
+      std::vector<char*> argv{const_cast<char*>(TANDEM_BINARY), const_cast<char*>("ecu")};
+      for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+      argv.push_back(nullptr);
+      execv(TANDEM_BINARY, argv.data());
+      _exit(127);
+    }
+  }
+  /// Stops it (SIGTERM) if it still runs; its exit code.
+  int stop() {
+    if (pid_ <= 0) return -1;
+    kill(pid_, SIGTERM);
+    int status = 0;
+    waitpid(pid_, &status, 0);
+    pid_ = -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  ~EcuProcess() { stop(); }
+
+ private:
+  pid_t pid_ = -1;
+};
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Scenario 6 with both machines over UDP-CAN: the twin and sensing behind their ECUs in
+// one process (tandem ecu), the trees in another. The soil arrives, and the flags change
+// in the rehearsal's order.
+TEST(ExecuteCli, ScenarioSixOverUdpCanThroughEcusInAnotherProcess) {
+  const std::string dir = temp_path("execute_can");
+  ASSERT_EQ(tandem("plan \"Excavate the soil once and transport it to the dumping site using a "
+                   "dump truck.\" -o " +
+                   dir)
+                .exit_code,
+            0);
+  ASSERT_EQ(tandem("rehearse " + dir + " -o " + dir + "/rehearsal.json").exit_code, 0);
+  const int ecu_port = free_udp_port(), controller_port = free_udp_port();
+  ASSERT_GT(ecu_port, 0);
+  const std::string ecu_bus = "udp://127.0.0.1:" + std::to_string(ecu_port) +
+                              ",127.0.0.1:" + std::to_string(controller_port),
+                    controller_bus = "udp://127.0.0.1:" + std::to_string(controller_port) +
+                                     ",127.0.0.1:" + std::to_string(ecu_port);
+  EcuProcess ecu({"--bus", ecu_bus, "--speed", "10"}, dir + "/ecu.log");
+  const CliRun executed = tandem("execute " + dir + " --hal can --bus " + controller_bus +
+                                 " --speed 10 -o " + dir + "/execution.json");
+  EXPECT_EQ(ecu.stop(), 0);
+  const std::string log = read_text(dir + "/ecu.log");
+  ASSERT_EQ(executed.exit_code, 0) << executed.output << log;
+  EXPECT_THAT(executed.output, HasSubstr("SUCCESS: every tree succeeded"));
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(log, m, std::regex("soil at dumping_site: ([0-9.]+) m3"))) << log;
+  EXPECT_GT(std::stod(m[1]), 0.5);
+  EXPECT_EQ(accepted_changes(read_json(dir + "/execution.json")),
+            accepted_changes(read_json(dir + "/rehearsal.json")));
+}
+
+// The ECUs fall silent mid-scenario (their process ends at 30 s of the scaled clock):
+// the controller loses the link within its bound and the running tree fails with why.
+TEST(ExecuteCli, ALostLinkFailsTheTreeWithTheReason) {
+  const std::string dir = temp_path("execute_lost");
+  ASSERT_EQ(tandem("plan \"Excavate the soil once and transport it to the dumping site using a "
+                   "dump truck.\" -o " +
+                   dir)
+                .exit_code,
+            0);
+  const int ecu_port = free_udp_port(), controller_port = free_udp_port();
+  EcuProcess ecu({"--bus",
+                  "udp://127.0.0.1:" + std::to_string(ecu_port) +
+                      ",127.0.0.1:" + std::to_string(controller_port),
+                  "--speed", "10", "--duration", "30"},
+                 dir + "/ecu.log");
+  const CliRun executed =
+      tandem("execute " + dir + " --hal can --speed 10 --bus udp://127.0.0.1:" +
+             std::to_string(controller_port) + ",127.0.0.1:" + std::to_string(ecu_port));
+  EXPECT_EQ(executed.exit_code, 1) << executed.output;
+  EXPECT_THAT(executed.output, HasSubstr("FAILED"));
+  EXPECT_THAT(executed.output, HasSubstr("no heartbeat from the machine at 0x2"));
+  EXPECT_THAT(executed.output, HasSubstr("was lost"));
+}
+
 TEST(ExecuteCli, BadOptionsAreUsageErrors) {
+  EXPECT_EQ(tandem("execute assets --hal can").exit_code, 2) << "--hal can needs --bus";
+  EXPECT_EQ(tandem("execute assets --hal twin --only excavator").exit_code, 2);
   EXPECT_EQ(tandem("execute assets --speed 0").exit_code, 2);
   EXPECT_EQ(tandem("execute assets --hal bogus").exit_code, 2);
   const CliRun none = tandem("execute " + temp_path("no_such_dir"));

@@ -1,0 +1,26 @@
+#pragma once
+// `tandem execute --hal can`: one tree per machine on the wall clock against machines
+// on CAN (tandem ecu, or real machines' ECUs behind a cannelloni gateway), with the
+// sensing flags that arrive on the bus.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tandem::apps {
+
+struct CanExecution {
+  std::vector<std::string> inputs;  ///< plan directories or tree files
+  std::string site;
+  std::string bus;   ///< udp://LOCAL[,PEER]
+  std::string only;  ///< run this machine's tree alone (empty: every tree)
+  std::string out;   ///< result.json, when set
+  double speed = 1;
+  double time_limit_s = 1800;
+  double link_wait_s = 10;  ///< wall seconds to wait for every machine's heartbeat
+};
+
+/// The exit code: 0 when every tree succeeded, 1 when one failed or a link was lost.
+[[nodiscard]] int execute_over_can(const CanExecution& options);
+
+}  // namespace tandem::apps

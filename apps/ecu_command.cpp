@@ -1,0 +1,159 @@
+// tandem ecu --site SITE --machine ID[,ID...] --bus udp://LOCAL[,PEER] [--speed K]
+// The twin behind the CAN protocol, as real machines' controllers would be: one twin of
+// the site, an ECU per machine named, and sensing publishing its flags at each rule's
+// rate. Runs on the wall clock until interrupted (SIGINT, SIGTERM) or --duration.
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/can_setup.hpp"
+#include "apps/commands.hpp"
+#include "apps/diagnostics_output.hpp"
+#include "apps/files.hpp"
+#include "executor/global_blackboard.hpp"
+#include "hal/can/bus_bridge.hpp"
+#include "hal/can/ecu.hpp"
+#include "hal/can/in_process_bus.hpp"
+#include "hal/can/link.hpp"
+#include "hal/can/messages.hpp"
+#include "hal/steady_clock.hpp"
+#include "rehearsal/sensing_loop.hpp"
+#include "site/site_loader.hpp"
+#include "twin/world.hpp"
+
+namespace tandem::apps {
+namespace {
+
+std::atomic<bool> interrupted{false};
+extern "C" void on_signal(int) { interrupted = true; }
+
+struct EcuCommandOptions {
+  std::string site = "assets/sites/paper_site.json";
+  std::string machines;
+  std::string bus;
+  std::string out;
+  double speed = 1;
+  double duration = 0;
+  std::uint64_t seed = 1;
+};
+
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+int run_ecu(const EcuCommandOptions& o) {
+  site::SiteLoadResult loaded = site::load_site_file(o.site);
+  print_diagnostics(std::cout, loaded.diagnostics);
+  if (!loaded.site) return kFindings;
+  const site::Site& site = *loaded.site;
+  std::vector<std::string> ids = split(o.machines);
+  if (ids.empty()) {
+    for (const site::Machine& m : site.machines) ids.push_back(m.id);
+  }
+  std::string error;
+  const std::unique_ptr<hal::can::UdpTransport> wire = open_bus(o.bus, error);
+  if (!wire) {
+    std::cout << "error: " << error << "\n";
+    return kUsage;
+  }
+  twin::TwinOptions twin_options;
+  twin_options.seed = o.seed;
+  twin::World world(site, twin_options);
+  // The twin and sensing run on the scaled clock; the link's bounds (heartbeats, the
+  // 200 ms to a safe stop) are real seconds whatever the speed.
+  const hal::SteadyClock clock(o.speed), link_clock(1.0);
+  hal::can::InProcessBus bus;
+  hal::can::BusBridge bridge(bus, *wire);
+  std::vector<std::unique_ptr<hal::can::CanTransport>> endpoints;
+  std::vector<std::unique_ptr<hal::can::Ecu>> ecus;
+  for (const std::string& id : ids) {
+    const std::optional<std::uint8_t> address = machine_address(site, id);
+    if (!address) {
+      std::cout << "error: --machine " << id << ": the site has no such machine\n";
+      return kUsage;
+    }
+    endpoints.push_back(bus.attach());
+    hal::can::EcuOptions e;
+    e.address = *address;
+    e.controller_address = kControllerAddress;
+    ecus.push_back(
+        std::make_unique<hal::can::Ecu>(world.machine(id), *endpoints.back(), link_clock, e));
+    std::printf("ECU %s at 0x%02X\n", id.c_str(), *address);
+  }
+  executor::MemoryGlobalBlackboard flags(&site);
+  rehearsal::SensingLoop sensing(site, world, flags, o.seed + 1);
+  sensing.set_confirming(true);
+  endpoints.push_back(bus.attach());
+  hal::can::MessageLink publisher(*endpoints.back(), kSensingAddress);
+  std::map<std::string, std::uint8_t> flag_index;
+  for (std::size_t k = 0; k < site.default_flags.size() && k < 256; ++k)
+    flag_index[site.default_flags[k].name] = static_cast<std::uint8_t>(k);
+  std::printf("sensing at 0x%02X, on %s at %gx\n", kSensingAddress, o.bus.c_str(), o.speed);
+  std::fflush(stdout);
+
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  long published = 0;
+  while (!interrupted && (o.duration <= 0 || clock.now() < o.duration)) {
+    // The twin catches up with the clock (physics cannot skip); sensing follows it.
+    while (world.time() + world.options().step_s <= clock.now() + 1e-9) {
+      world.step();
+      sensing.update();
+      for (const auto& c : sensing.take_confirmed()) {
+        (void)publisher.send(hal::can::encode_sensing_flag(
+                                 {flag_index.at(c.flag), c.value, world.time() - c.scan_time}),
+                             kControllerAddress);
+        ++published;
+      }
+    }
+    bridge.pump();
+    for (const auto& ecu : ecus) ecu->step();
+    bridge.pump();
+    link_clock.sleep_until(link_clock.now() + 0.001);
+  }
+  const twin::SoilAccount soil = world.soil();
+  std::printf("stopped at %.1f s: %ld sensing flags sent\n", world.time(), published);
+  for (const std::string& id : ids) {
+    const hal::MachineState s = world.machine(id).state();
+    std::printf("  %s at (%.2f, %.2f), bed %.3f m3\n", id.c_str(), s.x, s.y, s.bed_soil_m3);
+  }
+  for (const site::Place& p : site.places)
+    std::printf("  soil at %s: %.3f m3\n", p.name.c_str(), world.ground_soil_in(p.name));
+  std::printf("  soil in all: %.6f m3\n", soil.total());
+  return kOk;
+}
+
+}  // namespace
+
+Command add_ecu(CLI::App& app) {
+  auto o = std::make_shared<EcuCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "ecu", "Put the twin's machines behind the CAN protocol, as their ECUs, with sensing");
+  cmd->add_option("--site", o->site, "Site file")->capture_default_str();
+  cmd->add_option("--machine", o->machines,
+                  "The machines to serve, by id, comma-separated (default: every machine)");
+  cmd->add_option("--bus", o->bus, "udp://HOST:PORT[,PEER_HOST:PEER_PORT]")->required();
+  cmd->add_option("--speed", o->speed, "Run the twin K times faster than the wall clock")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--duration", o->duration,
+                  "Stop after this many seconds of the scaled clock (default: until interrupted)");
+  cmd->add_option("--seed", o->seed, "Seed of the twin and sensing")->capture_default_str();
+  return [o, cmd]() {
+    if (!cmd->parsed()) return -1;
+    return run_ecu(*o);
+  };
+}
+
+}  // namespace tandem::apps
