@@ -14,6 +14,7 @@
 #include "apps/diagnostics_output.hpp"
 #include "apps/files.hpp"
 #include "executor/flag_writers.hpp"
+#include "executor/fresh_flags.hpp"
 #include "executor/global_blackboard.hpp"
 #include "executor/multi_tree_runner.hpp"
 #include "executor/services.hpp"
@@ -93,7 +94,7 @@ int execute_over_can(const CanExecution& o) {
     std::cout << "error: " << error << "\n";
     return kUsage;
   }
-  // The trees, each on its machine; with --only, that machine's alone.
+  // The trees, each on its machine.
   std::vector<std::pair<std::string, std::unique_ptr<executor::Tree>>> trees;
   std::map<std::string, executor::TreeFlagWrites> writes;
   for (const rehearsal::TreeSource& t : sources) {
@@ -102,7 +103,6 @@ int execute_over_can(const CanExecution& o) {
       std::cout << t.file << ": error: cannot tell which machine this tree drives\n";
       return kFindings;
     }
-    if (!o.only.empty() && machine != o.only) continue;
     executor::TreeLoadResult tree = executor::load_tree_xml(t.xml, t.file);
     if (!tree.tree) {
       print_diagnostics(std::cout, tree.diagnostics);
@@ -110,10 +110,6 @@ int execute_over_can(const CanExecution& o) {
     }
     writes[machine] = executor::flag_writes(*tree.tree, machine);
     trees.emplace_back(machine, std::move(tree.tree));
-  }
-  if (trees.empty()) {
-    std::cout << "error: --only " << o.only << ": no tree drives that machine\n";
-    return kUsage;
   }
   const hal::SteadyClock clock(o.speed), link_clock(1.0);
   hal::can::InProcessBus bus;
@@ -151,8 +147,17 @@ int execute_over_can(const CanExecution& o) {
     }
   }
 
+  std::vector<std::string> trees_machine;  // the machine of each link, in order
+  for (const auto& t : trees) trees_machine.push_back(t.first);
   const std::unique_ptr<site::Site> permissions = executor::with_tree_writers(site, writes);
-  executor::MemoryGlobalBlackboard flags(permissions.get());
+  executor::MemoryGlobalBlackboard store(permissions.get());
+  // Sensing's flags read as unknown once their last confirmation is older than the
+  // site's bound: flags that sensing stopped sending turn every gate on them false.
+  std::map<std::string, double, std::less<>> max_age;
+  for (const site::DefaultFlag& d : site.default_flags) {
+    if (d.rule) max_age[d.name] = d.rule->stale_after_s;
+  }
+  executor::FreshFlags flags(store, clock, max_age);
   executor::AutoConfirmGate gate;
   executor::MultiTreeRunner runner(clock, 10);
   for (auto& [machine, tree] : trees) {
@@ -172,7 +177,8 @@ int execute_over_can(const CanExecution& o) {
     for (const hal::can::SensingFlag& f : io.take_flags()) {
       if (f.flag >= site.default_flags.size()) continue;
       const std::string& name = site.default_flags[f.flag].name;
-      const std::optional<executor::FlagRecord> current = flags.read(name);
+      flags.confirm(name, now - f.age_s);
+      const std::optional<executor::FlagRecord> current = store.read(name);
       const bool* was = current ? std::get_if<bool>(&current->value) : nullptr;
       if (was != nullptr && *was == f.value) continue;
       (void)flags.write(name, executor::Value{f.value}, "sensing", now);
@@ -184,9 +190,19 @@ int execute_over_can(const CanExecution& o) {
       outcome = failed ? "a tree failed" : "every tree succeeded";
     else if (now > o.time_limit_s)
       outcome = "time limit";
-  }
-  for (const auto& m : machines) {
-    if (!m->link_up()) outcome += "; the link to " + m->model_name() + " was lost";
+    // A machine that fell silent has stopped itself: its tree cannot go on, whether or
+    // not a command of it was running.
+    for (std::size_t k = 0; k < machines.size(); ++k) {
+      if (machines[k]->link_up()) continue;
+      char why[160];
+      std::snprintf(why, sizeof why,
+                    "the link to %s at 0x%02X was lost: no heartbeat for %.2f s (it stops by "
+                    "itself)",
+                    trees_machine[k].c_str(), *machine_address(site, trees_machine[k]),
+                    hal::can::CanMachineOptions{}.link_timeout_s);
+      outcome += (outcome.empty() ? "" : "; ") + std::string(why);
+      failed = true;
+    }
   }
   const bool success = !failed && runner.finished();
   std::cout << (success ? "SUCCESS" : "FAILED") << ": " << outcome << "\n";
@@ -202,7 +218,7 @@ int execute_over_can(const CanExecution& o) {
       if (r == executor::NodeStatus::kFailure) std::cout << "    " << line << "\n";
     }
   }
-  for (const executor::AuditEntry& e : flags.audit()) {
+  for (const executor::AuditEntry& e : store.audit()) {
     changes.push_back({{"time", e.sim_time},
                        {"flag", e.flag},
                        {"value", common::to_string(e.value)},
@@ -210,6 +226,11 @@ int execute_over_can(const CanExecution& o) {
                        {"accepted", e.accepted}});
   }
   std::printf("  %zu ticks, %zu overruns\n", ticks.lateness().size(), ticks.overruns().size());
+  for (const auto& [name, bound] : max_age) {
+    if (flags.stale(name))
+      std::printf("  %s reads as unknown: no confirmation from sensing within %.1f s\n",
+                  name.c_str(), bound);
+  }
   for (const auto& m : machines) {
     const hal::can::LinkStats s = m->link_stats();
     std::printf("  link to %s: %ld frames sent, %ld received\n", m->model_name().c_str(),

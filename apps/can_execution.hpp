@@ -12,9 +12,8 @@ namespace tandem::apps {
 struct CanExecution {
   std::vector<std::string> inputs;  ///< plan directories or tree files
   std::string site;
-  std::string bus;   ///< udp://LOCAL[,PEER]
-  std::string only;  ///< run this machine's tree alone (empty: every tree)
-  std::string out;   ///< result.json, when set
+  std::string bus;  ///< udp://LOCAL[,PEER]
+  std::string out;  ///< result.json, when set
   double speed = 1;
   double time_limit_s = 1800;
   double link_wait_s = 10;  ///< wall seconds to wait for every machine's heartbeat

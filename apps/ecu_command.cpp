@@ -40,6 +40,7 @@ struct EcuCommandOptions {
   std::string out;
   double speed = 1;
   double duration = 0;
+  double sensing_for = 0;
   std::uint64_t seed = 1;
 };
 
@@ -109,6 +110,7 @@ int run_ecu(const EcuCommandOptions& o) {
     // The twin catches up with the clock (physics cannot skip); sensing follows it.
     while (world.time() + world.options().step_s <= clock.now() + 1e-9) {
       world.step();
+      if (o.sensing_for > 0 && world.time() > o.sensing_for) continue;  // sensing has died
       sensing.update();
       for (const auto& c : sensing.take_confirmed()) {
         (void)publisher.send(hal::can::encode_sensing_flag(
@@ -150,6 +152,9 @@ Command add_ecu(CLI::App& app) {
   cmd->add_option("--duration", o->duration,
                   "Stop after this many seconds of the scaled clock (default: until interrupted)");
   cmd->add_option("--seed", o->seed, "Seed of the twin and sensing")->capture_default_str();
+  cmd->add_option("--sensing-for", o->sensing_for,
+                  "Stop sensing after this many seconds, as a sensing process that dies would "
+                  "(the machines go on)");
   return [o, cmd]() {
     if (!cmd->parsed()) return -1;
     return run_ecu(*o);

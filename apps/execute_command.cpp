@@ -1,4 +1,4 @@
-// tandem execute DIR|TREE.xml... --hal twin|can [--bus udp://...] [--only M] [--site SITE]
+// tandem execute DIR|TREE.xml... --hal twin|can [--bus udp://...] [--site SITE]
 //                [--speed K] [-o result.json]
 // Runs one behavior tree per machine on the wall clock: the trees tick at their rate
 // however long a tick takes (a late tick skips what it passed, never bursts), and the
@@ -21,7 +21,6 @@ struct ExecuteOptions {
   std::string out;
   std::string hal = "twin";
   std::string bus;
-  std::string only;
   std::uint64_t seed = 1;
   double time_limit = 1800;
   double speed = 1;
@@ -48,8 +47,6 @@ Command add_execute(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--bus", o->bus, "With --hal can: udp://HOST:PORT[,PEER_HOST:PEER_PORT]");
-  cmd->add_option("--only", o->only,
-                  "With --hal can: run this machine's tree alone (one process per machine)");
   cmd->add_option("-o,--output", o->out, "Write result.json here");
   cmd->add_option("--seed", o->seed, "Seed of the twin and sensing")->capture_default_str();
   cmd->add_option("--time-limit", o->time_limit, "Seconds (of the scaled clock) before giving up")
@@ -65,14 +62,13 @@ Command add_execute(CLI::App& app) {
       c.inputs = o->inputs;
       c.site = o->site;
       c.bus = o->bus;
-      c.only = o->only;
       c.out = o->out;
       c.speed = o->speed;
       c.time_limit_s = o->time_limit;
       return execute_over_can(c);
     }
-    if (!o->bus.empty() || !o->only.empty()) {
-      std::cout << "error: --bus and --only go with --hal can\n";
+    if (!o->bus.empty()) {
+      std::cout << "error: --bus goes with --hal can\n";
       return static_cast<int>(kUsage);
     }
     const WallClockRun wall{o->speed};

@@ -2,7 +2,8 @@ find_package(tinyxml2 REQUIRED)
 find_package(SQLite3 REQUIRED)
 tandem_library(executor
   SOURCES node_status.cpp blackboard.cpp script_parser.cpp script.cpp tree_node.cpp tree.cpp
-          memory_global_blackboard.cpp sqlite_global_blackboard.cpp flag_writers.cpp builtin_nodes.cpp xml_loader.cpp
+          memory_global_blackboard.cpp sqlite_global_blackboard.cpp fresh_flags.cpp flag_writers.cpp
+          builtin_nodes.cpp xml_loader.cpp
           nodes/sequence_node.cpp
           nodes/parallel_node.cpp nodes/if_then_else_node.cpp nodes/simple_decorators.cpp
           nodes/loop_decorators.cpp nodes/timed_decorators.cpp nodes/leaf_nodes.cpp

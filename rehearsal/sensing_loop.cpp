@@ -107,6 +107,13 @@ void SensingLoop::update() {
     std::optional<sensing::FlagReading> reading = evaluator_.evaluate_flag(r.flag, cloud);
     if (!reading) continue;
     log_.push_back({now, *reading});
+    if (!reading->updated && confirming_) {
+      // Sensing evaluated the rule and stands by the value it has (it cannot see what
+      // the rule reads): alive, so the flag stays fresh at its value.
+      const std::optional<executor::FlagRecord> current = flags_.read(r.flag);
+      if (const bool* kept = current ? std::get_if<bool>(&current->value) : nullptr)
+        confirmed_.push_back({r.flag, *kept, now});
+    }
     if (reading->updated) {
       // Kept in order of when each result is due; equal times in the order computed.
       const Pending p{now + r.latency, r.flag, reading->value, now};

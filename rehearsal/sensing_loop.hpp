@@ -61,8 +61,9 @@ class SensingLoop {
   /// that the regions change no reading).
   void set_full_scans(bool full) { full_scans_ = full; }
   /// Each result that came due since the last call, changed or not, with the time of
-  /// the scan behind it: what a sensing process sends its controllers at the rule's
-  /// rate, so that they can tell a fresh flag from a stale one (tandem ecu).
+  /// the scan behind it, and each evaluation that could not see and kept the flag's
+  /// value: what a sensing process sends its controllers at the rule's rate, so that
+  /// they can tell a live sensing from a dead one (tandem ecu).
   struct Confirmation {
     std::string flag;
     bool value = false;

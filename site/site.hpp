@@ -180,6 +180,10 @@ struct SensingRule {
   /// The least and most the delay can be on the site (a sweep draws from it); both
   /// latency_s when the site file states none.
   std::array<double, 2> latency_bounds_s{0, 0};
+  /// How old a confirmation may be before a controller reads the flag as unknown
+  /// (execution only); by default three periods (at least 1 s) after the slowest
+  /// processing.
+  double stale_after_s = 0;
   std::optional<ContainerGeometry> container;  ///< For kContainerVolume: the bed measured.
   /// LiDARs whose scans it reads (`sensor`: a name or a list); empty: every LiDAR.
   std::vector<std::string> sensors;

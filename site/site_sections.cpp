@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include "site/site_sections.hpp"
@@ -205,7 +206,7 @@ void parse_default_flags(common::JsonReader& in, const json& root, Site& site,
         in.check_keys(*r, rp,
                       {"kind", "place", "machine_type", "threshold_m3", "hysteresis_m3",
                        "min_points", "min_height_m", "max_height_m", "rate_hz", "latency_s",
-                       "latency_bounds_s", "container", "sensor"});
+                       "latency_bounds_s", "stale_after_s", "container", "sensor"});
         SensingRule rule;
         auto kind_text = in.string(*r, rp, "kind", true);
         auto place = in.string(*r, rp, "place", true);
@@ -260,6 +261,19 @@ void parse_default_flags(common::JsonReader& in, const json& root, Site& site,
             rule_ok = false;
           } else {
             rule.latency_bounds_s = {(*bounds)[0], (*bounds)[1]};
+          }
+        }
+        // Three missed periods (at least a second: transport and a controller's tick
+        // come between), after the slowest processing: older than that, a controller
+        // reads the flag as unknown (sensing may have died).
+        rule.stale_after_s =
+            std::max(3 / std::max(rule.rate_hz, 1e-9), 1.0) + rule.latency_bounds_s[1];
+        if (auto stale = in.number(*r, rp, "stale_after_s", false)) {
+          if (!(*stale > 0)) {
+            in.error(common::pointer_append(rp, "stale_after_s"), "must be positive");
+            rule_ok = false;
+          } else {
+            rule.stale_after_s = *stale;
           }
         }
         if (const json* sensor = in.member(*r, rp, "sensor", false)) {

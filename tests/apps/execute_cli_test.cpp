@@ -183,7 +183,8 @@ TEST(ExecuteCli, ScenarioSixOverUdpCanThroughEcusInAnotherProcess) {
 }
 
 // The ECUs fall silent mid-scenario (their process ends at 30 s of the scaled clock):
-// the controller loses the link within its bound and the running tree fails with why.
+// the controller loses the link within its bound and the run fails, naming each
+// machine lost and why.
 TEST(ExecuteCli, ALostLinkFailsTheTreeWithTheReason) {
   const std::string dir = temp_path("execute_lost");
   ASSERT_EQ(tandem("plan \"Excavate the soil once and transport it to the dumping site using a "
@@ -202,13 +203,42 @@ TEST(ExecuteCli, ALostLinkFailsTheTreeWithTheReason) {
              std::to_string(controller_port) + ",127.0.0.1:" + std::to_string(ecu_port));
   EXPECT_EQ(executed.exit_code, 1) << executed.output;
   EXPECT_THAT(executed.output, HasSubstr("FAILED"));
-  EXPECT_THAT(executed.output, HasSubstr("no heartbeat from the machine at 0x2"));
-  EXPECT_THAT(executed.output, HasSubstr("was lost"));
+  EXPECT_THAT(executed.output,
+              HasSubstr("the link to excavator at 0x20 was lost: no heartbeat for 0.20 s"));
+  EXPECT_THAT(executed.output, HasSubstr("the link to dump_truck at 0x21 was lost"));
+}
+
+// Sensing dies at 15 s while the excavator waits to dig: its flags go stale 7 s later,
+// read as unknown, and the gate that needs SENSING_ARRIVAL_FLG holds the excavator
+// back instead of trusting a flag nobody confirms any more.
+TEST(ExecuteCli, FlagsOfADeadSensingReadAsUnknown) {
+  const std::string dir = temp_path("execute_stale");
+  ASSERT_EQ(tandem("plan \"Excavate the soil once and transport it to the dumping site using a "
+                   "dump truck.\" -o " +
+                   dir)
+                .exit_code,
+            0);
+  const int ecu_port = free_udp_port(), controller_port = free_udp_port();
+  EcuProcess ecu({"--bus",
+                  "udp://127.0.0.1:" + std::to_string(ecu_port) +
+                      ",127.0.0.1:" + std::to_string(controller_port),
+                  "--speed", "10", "--sensing-for", "15"},
+                 dir + "/ecu.log");
+  const CliRun executed =
+      tandem("execute " + dir + " --hal can --speed 10 --time-limit 60 -o " + dir +
+             "/execution.json --bus udp://127.0.0.1:" + std::to_string(controller_port) +
+             ",127.0.0.1:" + std::to_string(ecu_port));
+  EXPECT_EQ(executed.exit_code, 1) << executed.output;
+  EXPECT_THAT(executed.output, HasSubstr("FAILED: time limit"));
+  EXPECT_THAT(executed.output, HasSubstr("SENSING_ARRIVAL_FLG reads as unknown"));
+  // The load never reached the truck: SENSING_LOADED_FLG never turned true.
+  for (const auto& [flag, value] : accepted_changes(read_json(dir + "/execution.json")))
+    EXPECT_FALSE(flag == "SENSING_LOADED_FLG" && value == "true");
 }
 
 TEST(ExecuteCli, BadOptionsAreUsageErrors) {
   EXPECT_EQ(tandem("execute assets --hal can").exit_code, 2) << "--hal can needs --bus";
-  EXPECT_EQ(tandem("execute assets --hal twin --only excavator").exit_code, 2);
+  EXPECT_EQ(tandem("execute assets --hal twin --bus udp://127.0.0.1:1").exit_code, 2);
   EXPECT_EQ(tandem("execute assets --speed 0").exit_code, 2);
   EXPECT_EQ(tandem("execute assets --hal bogus").exit_code, 2);
   const CliRun none = tandem("execute " + temp_path("no_such_dir"));

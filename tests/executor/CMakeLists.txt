@@ -1,5 +1,5 @@
 tandem_test(executor_test
   SOURCES control_nodes_test.cpp dialect_test.cpp ros2tms_fixture_test.cpp script_test.cpp
           xml_loader_test.cpp global_blackboard_test.cpp decorator_nodes_test.cpp
-          multi_tree_runner_test.cpp flag_writers_test.cpp
+          multi_tree_runner_test.cpp flag_writers_test.cpp fresh_flags_test.cpp
   DEPS tandem_executor)
