@@ -3,6 +3,7 @@
 // the site, an ECU per machine named, and sensing publishing its flags at each rule's
 // rate. Runs on the wall clock until interrupted (SIGINT, SIGTERM) or --duration.
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -106,9 +107,15 @@ int run_ecu(const EcuCommandOptions& o) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   long published = 0;
+  double lag = 0;  // the most the twin fell behind the clock, s
   while (!interrupted && (o.duration <= 0 || clock.now() < o.duration)) {
-    // The twin catches up with the clock (physics cannot skip); sensing follows it.
-    while (world.time() + world.options().step_s <= clock.now() + 1e-9) {
+    // The twin catches up with the clock (physics cannot skip); sensing follows it. A
+    // few milliseconds at a time, so that the ECUs' heartbeats never wait on physics:
+    // a twin too slow for --speed falls behind the clock (reported), never off the bus.
+    const double until = link_clock.now() + 0.005;
+    lag = std::max(lag, clock.now() - world.time());
+    while (world.time() + world.options().step_s <= clock.now() + 1e-9 &&
+           link_clock.now() < until) {
       world.step();
       if (o.sensing_for > 0 && world.time() > o.sensing_for) continue;  // sensing has died
       sensing.update();
@@ -125,7 +132,10 @@ int run_ecu(const EcuCommandOptions& o) {
     link_clock.sleep_until(link_clock.now() + 0.001);
   }
   const twin::SoilAccount soil = world.soil();
-  std::printf("stopped at %.1f s: %ld sensing flags sent\n", world.time(), published);
+  std::printf(
+      "stopped at %.1f s: %ld sensing flags sent; the twin fell behind the clock by "
+      "%.3f s at most\n",
+      world.time(), published, lag);
   for (const std::string& id : ids) {
     const hal::MachineState s = world.machine(id).state();
     std::printf("  %s at (%.2f, %.2f), bed %.3f m3\n", id.c_str(), s.x, s.y, s.bed_soil_m3);
