@@ -147,8 +147,6 @@ int execute_over_can(const CanExecution& o) {
     }
   }
 
-  std::vector<std::string> trees_machine;  // the machine of each link, in order
-  for (const auto& t : trees) trees_machine.push_back(t.first);
   const std::unique_ptr<site::Site> permissions = executor::with_tree_writers(site, writes);
   executor::MemoryGlobalBlackboard store(permissions.get());
   // Sensing's flags read as unknown once their last confirmation is older than the
@@ -198,7 +196,7 @@ int execute_over_can(const CanExecution& o) {
       std::snprintf(why, sizeof why,
                     "the link to %s at 0x%02X was lost: no heartbeat for %.2f s (it stops by "
                     "itself)",
-                    trees_machine[k].c_str(), *machine_address(site, trees_machine[k]),
+                    trees[k].first.c_str(), *machine_address(site, trees[k].first),
                     hal::can::CanMachineOptions{}.link_timeout_s);
       outcome += (outcome.empty() ? "" : "; ") + std::string(why);
       failed = true;

@@ -47,15 +47,20 @@ std::vector<std::pair<std::string, std::string>> accepted_changes(const nlohmann
   return out;
 }
 
+// The paper's scenario 6, planned into `dir`.
+CliRun plan_scenario_six(const std::string& dir) {
+  return tandem(
+      "plan \"Excavate the soil once and transport it to the dumping site using a dump "
+      "truck.\" -o " +
+      dir);
+}
+
 // The paper's scenario 6 on the wall clock gives the rehearsal's outcome: the same
 // flag changes in the same order, the same load delivered; and it reports how well it
 // kept its ticks.
 TEST(ExecuteCli, TheTwinOnTheWallClockDoesWhatTheRehearsalDoes) {
   const std::string dir = temp_path("execute_s6");
-  const CliRun plan = tandem(
-      "plan \"Excavate the soil once and transport it to the dumping site using a dump "
-      "truck.\" -o " +
-      dir);
+  const CliRun plan = plan_scenario_six(dir);
   ASSERT_EQ(plan.exit_code, 0) << plan.output;
   const CliRun rehearsed = tandem("rehearse " + dir + " -o " + dir + "/rehearsal.json");
   ASSERT_EQ(rehearsed.exit_code, 0) << rehearsed.output;
@@ -113,6 +118,17 @@ int free_udp_port() {
   return ntohs(a.sin_port);
 }
 
+// The two ends of one UDP link on the loopback: what `tandem ecu` and `tandem execute`
+// are each given as --bus.
+struct BusPair {
+  int ecu_port = free_udp_port(), controller_port = free_udp_port();
+  std::string ecu = "udp://127.0.0.1:" + std::to_string(ecu_port) +
+                    ",127.0.0.1:" + std::to_string(controller_port);
+  std::string controller = "udp://127.0.0.1:" + std::to_string(controller_port) +
+                           ",127.0.0.1:" + std::to_string(ecu_port);
+  [[nodiscard]] bool ok() const { return ecu_port > 0 && controller_port > 0; }
+};
+
 // `tandem ecu` in a process of its own, its output to `log`.
 class EcuProcess {
  public:
@@ -156,20 +172,12 @@ std::string read_text(const std::string& path) {
 // in the rehearsal's order.
 TEST(ExecuteCli, ScenarioSixOverUdpCanThroughEcusInAnotherProcess) {
   const std::string dir = temp_path("execute_can");
-  ASSERT_EQ(tandem("plan \"Excavate the soil once and transport it to the dumping site using a "
-                   "dump truck.\" -o " +
-                   dir)
-                .exit_code,
-            0);
+  ASSERT_EQ(plan_scenario_six(dir).exit_code, 0);
   ASSERT_EQ(tandem("rehearse " + dir + " -o " + dir + "/rehearsal.json").exit_code, 0);
-  const int ecu_port = free_udp_port(), controller_port = free_udp_port();
-  ASSERT_GT(ecu_port, 0);
-  const std::string ecu_bus = "udp://127.0.0.1:" + std::to_string(ecu_port) +
-                              ",127.0.0.1:" + std::to_string(controller_port),
-                    controller_bus = "udp://127.0.0.1:" + std::to_string(controller_port) +
-                                     ",127.0.0.1:" + std::to_string(ecu_port);
-  EcuProcess ecu({"--bus", ecu_bus, "--speed", "10"}, dir + "/ecu.log");
-  const CliRun executed = tandem("execute " + dir + " --hal can --bus " + controller_bus +
+  const BusPair bus;
+  ASSERT_TRUE(bus.ok());
+  EcuProcess ecu({"--bus", bus.ecu, "--speed", "10"}, dir + "/ecu.log");
+  const CliRun executed = tandem("execute " + dir + " --hal can --bus " + bus.controller +
                                  " --speed 10 -o " + dir + "/execution.json");
   EXPECT_EQ(ecu.stop(), 0);
   const std::string log = read_text(dir + "/ecu.log");
@@ -187,20 +195,12 @@ TEST(ExecuteCli, ScenarioSixOverUdpCanThroughEcusInAnotherProcess) {
 // machine lost and why.
 TEST(ExecuteCli, ALostLinkFailsTheTreeWithTheReason) {
   const std::string dir = temp_path("execute_lost");
-  ASSERT_EQ(tandem("plan \"Excavate the soil once and transport it to the dumping site using a "
-                   "dump truck.\" -o " +
-                   dir)
-                .exit_code,
-            0);
-  const int ecu_port = free_udp_port(), controller_port = free_udp_port();
-  EcuProcess ecu({"--bus",
-                  "udp://127.0.0.1:" + std::to_string(ecu_port) +
-                      ",127.0.0.1:" + std::to_string(controller_port),
-                  "--speed", "10", "--duration", "30"},
-                 dir + "/ecu.log");
+  ASSERT_EQ(plan_scenario_six(dir).exit_code, 0);
+  const BusPair bus;
+  ASSERT_TRUE(bus.ok());
+  EcuProcess ecu({"--bus", bus.ecu, "--speed", "10", "--duration", "30"}, dir + "/ecu.log");
   const CliRun executed =
-      tandem("execute " + dir + " --hal can --speed 10 --bus udp://127.0.0.1:" +
-             std::to_string(controller_port) + ",127.0.0.1:" + std::to_string(ecu_port));
+      tandem("execute " + dir + " --hal can --speed 10 --bus " + bus.controller);
   EXPECT_EQ(executed.exit_code, 1) << executed.output;
   EXPECT_THAT(executed.output, HasSubstr("FAILED"));
   EXPECT_THAT(executed.output,
@@ -208,26 +208,17 @@ TEST(ExecuteCli, ALostLinkFailsTheTreeWithTheReason) {
   EXPECT_THAT(executed.output, HasSubstr("the link to dump_truck at 0x21 was lost"));
 }
 
-// Sensing dies at 15 s while the excavator waits to dig: its flags go stale 7 s later,
+// Sensing dies at 15 s while the excavator waits to dig: its flags go stale 2.3-7.6 s later,
 // read as unknown, and the gate that needs SENSING_ARRIVAL_FLG holds the excavator
 // back instead of trusting a flag nobody confirms any more.
 TEST(ExecuteCli, FlagsOfADeadSensingReadAsUnknown) {
   const std::string dir = temp_path("execute_stale");
-  ASSERT_EQ(tandem("plan \"Excavate the soil once and transport it to the dumping site using a "
-                   "dump truck.\" -o " +
-                   dir)
-                .exit_code,
-            0);
-  const int ecu_port = free_udp_port(), controller_port = free_udp_port();
-  EcuProcess ecu({"--bus",
-                  "udp://127.0.0.1:" + std::to_string(ecu_port) +
-                      ",127.0.0.1:" + std::to_string(controller_port),
-                  "--speed", "10", "--sensing-for", "15"},
-                 dir + "/ecu.log");
-  const CliRun executed =
-      tandem("execute " + dir + " --hal can --speed 10 --time-limit 60 -o " + dir +
-             "/execution.json --bus udp://127.0.0.1:" + std::to_string(controller_port) +
-             ",127.0.0.1:" + std::to_string(ecu_port));
+  ASSERT_EQ(plan_scenario_six(dir).exit_code, 0);
+  const BusPair bus;
+  ASSERT_TRUE(bus.ok());
+  EcuProcess ecu({"--bus", bus.ecu, "--speed", "10", "--sensing-for", "15"}, dir + "/ecu.log");
+  const CliRun executed = tandem("execute " + dir + " --hal can --speed 10 --time-limit 60 -o " +
+                                 dir + "/execution.json --bus " + bus.controller);
   EXPECT_EQ(executed.exit_code, 1) << executed.output;
   EXPECT_THAT(executed.output, HasSubstr("FAILED: time limit"));
   EXPECT_THAT(executed.output, HasSubstr("SENSING_ARRIVAL_FLG reads as unknown"));
