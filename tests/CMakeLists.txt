@@ -24,6 +24,9 @@ if(EXISTS ${CHECK_LAYERS})
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
 
+# No C++ file over 500 lines (docs/layout.md).
+add_test(NAME file_size_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-file-sizes.sh 500)
+
 # The 30-scenario benchmark: every scenario must succeed on the twin in every run of its
 # sweep and every broken plan fail for its reason. Optimised builds only: under the
 # sanitizers it would take most of CI's hour, and the scenarios' code paths are covered

@@ -1,6 +1,7 @@
 #pragma once
-// The clause reader's state and its steps, shared by reader.cpp (tokens, clauses, site
-// names, machines, counts) and reader_words.cpp (the words of each class). Internal to
+// The clause reader's state and its steps, shared by reader.cpp (tokens, clauses,
+// counts), reader_names.cpp (the site's places and machines, noun phrases of machines),
+// reader_words.cpp (the words of each class) and reader_quantifiers.cpp. Internal to
 // the offline planner: read_clauses() in reading.hpp is its interface.
 
 #include <optional>

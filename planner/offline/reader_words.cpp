@@ -1,5 +1,6 @@
 // The clause reader's handling of each word class: verbs and the nouns spelt like
-// them, pronouns, prepositions, conjunctions, quantifiers, ordinals and adverbs.
+// them, pronouns, prepositions, conjunctions and adverbs (quantifiers and ordinals
+// are in reader_quantifiers.cpp).
 
 #include <algorithm>
 #include <cctype>
@@ -384,118 +385,6 @@ void Reader::on_subordinator() {
   subordinate(w == "before"                   ? Link::kBefore
               : (w == "until" || w == "till") ? Link::kUntil
                                               : Link::kAfter);
-}
-
-void Reader::on_quantifier() {
-  const std::string& w = text(i_);
-  if (w == "each" || w == "every" || w == "both" || w == "all" || w == "either") {
-    std::size_t j = i_ + 1;
-    if (text(j) == "of") j = skip_modifiers(j + 1);
-    if (number_word(text(j)) && machine_noun_at(j + 1)) ++j;
-    if (machine_noun_at(skip_modifiers(j))) {
-      quant_.distributive = true;
-      quant_.words += (quant_.words.empty() ? "" : " ") + w;
-      if (quant_.first_word.empty()) quant_.first_word = w;
-      return;
-    }
-    // "each one", "each of them": the machines spoken of, each of them
-    const bool each_one =
-        text(i_ + 1) == "one" || (text(i_ + 1) == "of" && is(i_ + 2, C::kPronoun));
-    if (each_one) {
-      const std::size_t end = text(i_ + 1) == "one" ? i_ + 1 : i_ + 2;
-      while (i_ < end) append_text(++i_);
-    } else if (is(j, C::kBucket) || is(j, C::kSoil) || number_word(text(j)) || is(j, C::kTrip) ||
-               text(j) == "load" || text(j) == "loads") {
-      return;  // "each bucket", "both buckets": read with the noun
-    }
-    // "carriers 1 and 3 each take two buckets": a quantifier after the machines it
-    // counts, before their verb, makes them each do the work; it names no one more.
-    if (!has_predicate() && !cur_.machines.empty() && verb_at(i_ + 1) &&
-        (w == "each" || w == "both" || w == "all")) {
-      for (MachineRef& named : cur_.machines) {
-        if (!named.excluded) named.distributive = true;
-      }
-      floating_quantifier_ = i_;  // the verb after it is a verb, not a noun
-      return;
-    }
-    // "send both", "both go", "load each once": the trucks spoken of, each of them.
-    MachineRef m;
-    m.pronoun = true;
-    m.distributive = true;
-    m.words = w;
-    m.after_verb = has_predicate();
-    const auto trucks = site_.machines_of_type(site::MachineType::kDumpTruck);
-    if (w == "both" && trucks.size() < 2) {
-      unplaced(w, "the site has " + std::to_string(trucks.size()) + " dump truck" +
-                      (trucks.size() == 1 ? "" : "s"));
-    }
-    cur_.machines.push_back(std::move(m));
-    return;
-  }
-  if (w == "another") {
-    Count c;
-    c.n = 1;
-    c.more = true;
-    c.words = w;
-    if (is(i_ + 1, C::kBucket) || text(i_ + 1) == "load") {
-      c.unit = Unit::kBuckets;
-    } else if (is(i_ + 1, C::kTrip)) {
-      c.unit = Unit::kTrips;
-    }
-    if (text(i_ + 1) == "one" || c.unit != Unit::kNone || is(i_ + 1, C::kTime)) {
-      ++i_;
-      append_text(i_);
-    }
-    cur_.counts.push_back(c);
-    return;
-  }
-  if (w == "again") {
-    cur_.counts.push_back({1, Unit::kTimes, false, false, false, true, false, w});
-    return;
-  }
-  if (w == "single" && (is(i_ + 1, C::kTrip) || is(i_ + 1, C::kBucket))) {
-    count_phrase(1);
-    return;
-  }
-  // only, more, else, total, per: restrictive or read with a count
-}
-
-void Reader::on_ordinal() {
-  const std::string& w = text(i_);
-  // "First, ...", "second, load it": the order of the clauses, as written.
-  const bool discourse = empty_clause() && !machine_noun_at(i_ + 1) &&
-                         (punct(i_ + 1) || verb_at(i_ + 1) || is(i_ + 1, C::kLightVerb));
-  if (discourse) return;
-  // "load the first truck with two buckets and the second with two": the noun left out
-  // is a truck's, as in "the second one".
-  const std::size_t j = i_ + 1;
-  const bool noun_follows = machine_noun_at(j) || text(j) == "one" || is(j, C::kPlaceWord) ||
-                            is(j, C::kBucket) || is(j, C::kTrip) || is(j, C::kTime) ||
-                            is(j, C::kAdjective) || is(j, C::kSoil);
-  const bool after_the = i_ > 0 && text(i_ - 1) == "the";
-  if (!noun_follows && !after_the) return;  // "first the truck goes ...": the order written
-  if (!noun_follows && after_the && w != "other" && (has_predicate() || !out_.clauses.empty())) {
-    const auto trucks = site_.machines_of_type(site::MachineType::kDumpTruck);
-    if (const std::optional<int> n = ordinal_word(w)) {
-      const int k = *n - 1;
-      if (k >= static_cast<int>(trucks.size())) {
-        unplaced(w, "the site has " + std::to_string(trucks.size()) + " dump truck" +
-                        (trucks.size() == 1 ? "" : "s"));
-        return;
-      }
-      MachineRef m = machine_ref({trucks[static_cast<std::size_t>(k)]->id},
-                                 site::MachineType::kDumpTruck, "the " + w);
-      add_machine(std::move(m));
-    }
-    return;
-  }
-  if (w == "other") {
-    quant_.other = true;
-  } else {
-    if (const std::optional<int> n = ordinal_word(w)) quant_.ordinal = *n - 1;
-  }
-  quant_.words += (quant_.words.empty() ? "" : " ") + w;
-  if (quant_.first_word.empty()) quant_.first_word = w;
 }
 
 void Reader::on_adverb() {

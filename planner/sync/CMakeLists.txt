@@ -1,1 +1,1 @@
-tandem_library(planner_sync SOURCES coordinator.cpp restate.cpp DEPS tandem_planner_sequence)
+tandem_library(planner_sync SOURCES coordinator.cpp flags.cpp restate.cpp DEPS tandem_planner_sequence)

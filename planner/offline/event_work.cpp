@@ -1,0 +1,263 @@
+// Each kind of work a clause asks for, as events: dig, carry, move, dump, level, the
+// initial pose and staying put, each with the place its prepositions name.
+
+#include <algorithm>
+
+#include "planner/offline/event_builder.hpp"
+
+namespace tandem::planner::offline::detail {
+
+using Kind = Event::Kind;
+using site::MachineType;
+using site::PlaceKind;
+
+void EventBuilder::dig(const Clause& c, const std::vector<std::string>& ids) {
+  Event e;
+  e.kind = Kind::kDig;
+  e.text = c.text;
+  e.source = place(c, {Prep::kAt, Prep::kFrom, Prep::kNone}, {});
+  e.dest = place(c, {Prep::kInto, Prep::kTo}, {});
+  const std::vector<std::string> trucks = only_trucks(ids);
+  if (!trucks.empty() && e.dest.empty()) {
+    e.machines = trucks;
+    e.into_trucks = true;
+  }
+  apply_counts(e, c.counts, Kind::kDig);
+  emit(e);
+}
+
+void EventBuilder::put(const Clause& c, const std::vector<std::string>& ids,
+                       bool machines_written) {
+  // "put the truck at the loading site": a machine put somewhere is moved there.
+  const bool machine_object =
+      std::any_of(c.machines.begin(), c.machines.end(), [](const MachineRef& m) {
+        return !m.pronoun && m.after_verb && !m.destination && !m.instrument;
+      });
+  const bool at_place = std::any_of(c.places.begin(), c.places.end(), [](const PlaceRef& p) {
+    return p.prep == Prep::kAt || p.prep == Prep::kTo;
+  });
+  if ((c.lemma == "put" || c.lemma == "place") && machine_object && at_place && !c.soil &&
+      c.counts.empty()) {
+    move(c, ids, false);
+    return;
+  }
+  Event e;
+  e.kind = Kind::kPut;
+  e.text = c.text;
+  e.source = place(c, {Prep::kFrom}, {});
+  std::vector<std::string> trucks = only_trucks(ids);
+  // "load it onto the truck": the pronoun is the soil; "load it twice": the truck.
+  const bool container_verb = fills_its_object(c.lemma);
+  const bool pronoun_only = std::all_of(c.machines.begin(), c.machines.end(),
+                                        [](const MachineRef& m) { return m.pronoun; });
+  const bool into_pronoun = std::any_of(c.machines.begin(), c.machines.end(),
+                                        [](const MachineRef& m) { return m.destination; });
+  if (!machines_written && pronoun_only && !container_verb && !c.passive && !into_pronoun)
+    trucks.clear();
+  e.dest = place(c, {Prep::kAt, Prep::kTo, Prep::kInto, Prep::kNone}, trucks);
+  const site::Place* dest = site_.find_place(e.dest);
+  if (!trucks.empty() && dest != nullptr && dest->kind == PlaceKind::kLoadingSite) {
+    e.dest.clear();  // "load the truck at the loading site": where the truck stands
+  }
+  if (!trucks.empty() && e.dest.empty()) {
+    e.machines = trucks;
+    e.into_trucks = true;
+  } else if (e.dest.empty() && container_verb && trucks.empty()) {
+    // "load twice", "load the soil": into the truck the instruction is about
+    e.machines = trucks_for({});
+    e.into_trucks = true;
+  }
+  e.distributive = std::any_of(c.machines.begin(), c.machines.end(),
+                               [](const MachineRef& m) { return m.distributive; }) ||
+                   e.machines.size() > 1;
+  apply_counts(e, c.counts, Kind::kPut);
+  if (e.dest.empty() && !e.into_trucks) {
+    fail("'" + c.text + "': put the soil where? name a place of the site or a truck");
+    return;
+  }
+  emit(e);
+}
+
+void EventBuilder::carry(const Clause& c, const std::vector<std::string>& ids, bool distributive) {
+  Event e;
+  e.kind = Kind::kCarry;
+  e.text = c.text;
+  e.trucks_named = !ids.empty();
+  e.machines = trucks_for(ids);
+  e.distributive = distributive;
+  e.source = place(c, {Prep::kFrom}, {});
+  e.dest = place(c, {Prep::kTo, Prep::kNone, Prep::kAt, Prep::kInto}, e.machines);
+  apply_counts(e, c.counts, Kind::kCarry);
+  emit(e);
+}
+
+// move, bring, take, send: a machine, or soil ("move them to the temporary site",
+// "take soil from the temporary site").
+void EventBuilder::convey(const Clause& c, const std::vector<std::string>& ids, bool distributive,
+                          bool written) {
+  const bool soil_object =
+      c.soil || has_unit(c, Unit::kBuckets) || (!written && last_.empty() && !c.machines.empty());
+  if (!soil_object) {
+    move(c, ids.empty() ? last_ : ids, c.back);
+    return;
+  }
+  const std::string from = place(c, {Prep::kFrom}, {});
+  const std::string to = place(c, {Prep::kTo, Prep::kInto, Prep::kAt}, {});
+  if (!from.empty() && to.empty()) {
+    Clause dig_clause = c;
+    dig(dig_clause, {});
+    return;
+  }
+  const site::Place* dest = site_.find_place(to);
+  const bool excavator_reaches = dest != nullptr && !dest->record_for("release", "").empty();
+  const std::vector<std::string> trucks = only_trucks(ids);
+  if (trucks.empty() && excavator_reaches) {
+    Clause put_clause = c;
+    put(put_clause, {}, false);
+    return;
+  }
+  carry(c, trucks, distributive);
+}
+
+void EventBuilder::move(const Clause& c, const std::vector<std::string>& ids, bool back) {
+  const bool own = std::any_of(c.places.begin(), c.places.end(),
+                               [](const PlaceRef& p) { return p.own_kind.has_value(); });
+  if (own && ids.size() > 1) {
+    for (const std::string& m : ids) move(c, {m}, back);  // "each to its parking place"
+    return;
+  }
+  Event e;
+  e.kind = Kind::kMove;
+  e.text = c.text;
+  e.back = back;
+  e.dest = place(c, {Prep::kTo, Prep::kNone, Prep::kAt, Prep::kInto}, ids);
+  std::vector<std::string> machines = ids;
+  const site::Place* dest = site_.find_place(e.dest);
+  // "move to the second excavation point": the excavator stands at excavation points.
+  if (dest != nullptr && dest->kind == PlaceKind::kExcavationPoint) {
+    machines = {excavator_};
+  } else if (machines.empty()) {
+    machines = only_trucks(last_);
+    if (machines.empty() && trucks_.size() == 1) machines = trucks_;
+  }
+  if (machines.empty()) {
+    fail("'" + c.text + "': which machine moves?");
+    return;
+  }
+  if (e.dest.empty() && !back && next_ != nullptr && next_->action == Action::kDump &&
+      next_->places.empty()) {
+    purpose_dump_ = true;  // "send it to dump": to the dumping site, to dump there
+    return;
+  }
+  if (e.dest.empty() && !back && !last_destination_.empty()) {
+    // "send it as well": where the machine before it went
+    e.dest = last_destination_;
+    out_.notes.push_back("'" + c.text + "': to " + e.dest + ", as before");
+  }
+  if (e.dest.empty() && !back) {
+    fail("'" + c.text + "': move where? name a place of the site");
+    return;
+  }
+  e.machines = machines;
+  apply_counts(e, c.counts, Kind::kCarry);  // "drive it there in two trips": a haul's
+  emit(e);
+}
+
+void EventBuilder::dump(const Clause& c, const std::vector<std::string>& ids, bool distributive) {
+  Event e;
+  e.kind = Kind::kDump;
+  e.text = c.text;
+  e.machines = trucks_for(ids);
+  e.distributive = distributive;
+  bool here = false;
+  e.dest = place(c, {Prep::kAt, Prep::kTo, Prep::kInto, Prep::kNone}, e.machines, &here);
+  if (e.dest.empty() && !here && purpose_dump_) {
+    for (const site::Place& p : site_.places) {
+      if (p.kind == PlaceKind::kDumpingSite && e.dest.empty()) e.dest = p.name;
+    }
+  }
+  purpose_dump_ = false;
+  // "dig once and dump it at ...", no truck named, the soil just dug with nowhere to go
+  // yet: "it" is that soil. Where a truck drives, the truck carries it there and dumps
+  // it ("excavate once and dump it at the dumping site"); at a place no truck drives to
+  // but the excavator releases at, the excavator puts it there ("scoop up a bucket and
+  // tip it at the temporary storage"). Not the dump of some load the truck had before.
+  if (ids.empty() && !e.dest.empty() && !out_.events.empty() && c.counts.empty() &&
+      out_.events.back().kind == Kind::kDig && out_.events.back().dest.empty() &&
+      !out_.events.back().into_trucks) {
+    Event& dug = out_.events.back();
+    const site::Place* at = site_.find_place(e.dest);
+    const bool trucks_reach =
+        std::any_of(site_.paths.begin(), site_.paths.end(), [&](const site::Path& p) {
+          const site::Machine* m = site_.find_machine(p.machine);
+          return p.to == e.dest && m != nullptr && m->type == MachineType::kDumpTruck;
+        });
+    const bool released_there =
+        at != nullptr && std::any_of(at->records.begin(), at->records.end(), [](const auto& r) {
+          return r.first == "release" || r.first.rfind("release@", 0) == 0;
+        });
+    if (!trucks_reach && released_there) {
+      dug.dest = e.dest;
+      return;
+    }
+    if (trucks_reach) e.kind = Kind::kCarry;
+  }
+  apply_counts(e, c.counts, Kind::kDump);
+  emit(e);
+}
+
+// Work no count changes (leveling a place, gathering, staying): a count other than
+// "once" says something the plan would not do, so it is refused rather than dropped.
+bool EventBuilder::counts_nothing(const Clause& c, const char* what) {
+  for (const Count& n : c.counts) {
+    if (n.n == 1 && !n.more) continue;
+    fail("'" + c.text + "': '" + n.words + "' for " + what + " says nothing tandem can plan; it " +
+         what + "s once");
+    return false;
+  }
+  return true;
+}
+
+void EventBuilder::level(const Clause& c, const std::vector<std::string>& ids) {
+  if (!counts_nothing(c, "level")) return;
+  Event e;
+  e.kind = Kind::kLevel;
+  e.text = c.text;
+  if (c.bed || !only_trucks(ids).empty()) {
+    e.bed = true;
+    e.machines = trucks_for(only_trucks(ids));
+    if (!e.machines.empty()) e.machines.resize(1);
+  } else {
+    e.dest = place(c, {Prep::kAt, Prep::kNone, Prep::kTo, Prep::kInto}, {});
+  }
+  emit(e);
+}
+
+void EventBuilder::pose() {
+  Event e;
+  e.kind = Kind::kPose;
+  e.machines = {excavator_};
+  out_.events.push_back(e);
+}
+
+void EventBuilder::stay(const Clause& c, const std::vector<std::string>& ids) {
+  const bool own = std::any_of(c.places.begin(), c.places.end(),
+                               [](const PlaceRef& p) { return p.own_kind.has_value(); });
+  if (own && ids.size() > 1) {
+    for (const std::string& m : ids) stay(c, {m});  // "stay in their depots"
+    return;
+  }
+  if (!counts_nothing(c, "stay")) return;
+  Event e;
+  e.kind = Kind::kStay;
+  e.text = c.text;
+  e.machines = ids;
+  e.dest = place(c, {Prep::kAt, Prep::kNone, Prep::kTo}, ids);
+  if (ids.empty()) {
+    fail("'" + c.text + "': which machine stays?");
+    return;
+  }
+  out_.events.push_back(e);
+}
+
+}  // namespace tandem::planner::offline::detail

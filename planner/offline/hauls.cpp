@@ -1,0 +1,183 @@
+// The hauls described, written as steps: loads split into trips within each truck's
+// payload, each truck loaded, carried and dumped in the order the instruction gives.
+
+#include <algorithm>
+#include <cstdio>
+
+#include "planner/offline/interpreter_detail.hpp"
+
+namespace tandem::planner::offline::detail {
+
+void Interpreter::flush() {
+  flush_haul();
+  if (pending_) {
+    const std::string temporary = of_kind(PlaceKind::kTemporarySite);
+    if (!ok()) return;
+    note("'" + pending_->text + "' does not say where the soil goes: released at " + temporary);
+    release_at(temporary, pending_->loads, pending_->source, pending_->text);
+    pending_.reset();
+  }
+}
+
+void Interpreter::flush_haul() {
+  // In the order described: an approach with no load of its truck after it is a move,
+  // written where it came among the hauls.
+  const auto approaches_before = [&](std::size_t haul) {
+    for (const auto& [t, before] : approach_) {
+      if (before != haul || last_haul_for({t}, true) != nullptr) continue;
+      add(Step::kMove, t, of_kind(PlaceKind::kLoadingSite));
+      place_[t] = of_kind(PlaceKind::kLoadingSite);
+    }
+  };
+  for (std::size_t k = 0; k < hauls_.size() && ok(); ++k) {
+    approaches_before(k);
+    expand(hauls_[k]);
+  }
+  approaches_before(hauls_.size());
+  approach_.clear();
+  hauls_.clear();
+  dests_.clear();
+}
+
+const site::Machine* Interpreter::smallest_bed(const std::vector<std::string>& trucks) const {
+  const site::Machine* smallest = nullptr;
+  for (const std::string& t : trucks) {
+    const site::Machine* m = site_.find_machine(t);
+    const std::optional<int> cap = m ? site_.bed_buckets(*m) : std::nullopt;
+    if (cap && (smallest == nullptr || *cap < *site_.bed_buckets(*smallest))) smallest = m;
+  }
+  return smallest;
+}
+
+std::vector<int> Interpreter::trip_sizes(std::optional<int> loads, std::optional<int> trips,
+                                         std::optional<int> per_trip, bool carry,
+                                         const std::string& text, const site::Machine* truck) {
+  for (const std::optional<int>* n : {&loads, &trips, &per_trip}) {
+    if (*n && **n < 1) {
+      fail("'" + text + "' asks for a count of " + std::to_string(**n) +
+           ": a count must be at least one");
+      return {};
+    }
+  }
+  if (loads && trips && per_trip && *loads != *trips * *per_trip) {
+    fail("'" + text + "': " + std::to_string(*loads) + " buckets are not " +
+         std::to_string(*trips) + " trips of " + std::to_string(*per_trip));
+    return {};
+  }
+  if (!loads && trips && per_trip) loads = *trips * *per_trip;
+  if (!loads && trips) loads = *trips;  // a trip carries a bucket unless told more
+  if (!loads) loads = per_trip.value_or(1);
+  if (!trips && per_trip) trips = (*loads + *per_trip - 1) / *per_trip;
+  // The payload's buckets; 0 when not known.
+  const int cap = truck ? site_.bed_buckets(*truck).value_or(0) : 0;
+  if (!trips && carry && cap > 0 && *loads > cap) {
+    // As many trips as the payload needs, said.
+    trips = (*loads + cap - 1) / cap;
+    char why[200];
+    std::snprintf(why, sizeof why,
+                  "%d buckets in %d trips: %s carries at most %d buckets of %.1f m3 at %.1f "
+                  "t/m3 (a payload of %.1f t)",
+                  *loads, *trips, truck->id.c_str(), cap, site_.bucket_m3(),
+                  site_.terrain.soil_density_t_m3.value_or(0), truck->payload_t.value_or(0));
+    note(why);
+  }
+  if (!trips) trips = 1;
+  if (!carry && *trips > 1 && !per_trip) trips = 1;
+  if (*trips > *loads) {
+    fail("'" + text + "': " + std::to_string(*trips) + " trips for " + std::to_string(*loads) +
+         " buckets: a trip carries at least one");
+    return {};
+  }
+  std::vector<int> sizes;
+  for (int k = 0; k < *trips; ++k) {
+    sizes.push_back(per_trip ? std::min(*per_trip, *loads - *per_trip * k)
+                             : *loads / *trips + (k < *loads % *trips ? 1 : 0));
+  }
+  if (cap > 0 && sizes.front() > cap) {
+    fail("'" + text + "': " + truck->id + " cannot take " + std::to_string(sizes.front()) +
+         " buckets at once: " + site_.why_overloaded(*truck, sizes.front()) +
+         (carry ? "; carry them in more trips" : ""));
+    return {};
+  }
+  if (*loads % *trips != 0 && !per_trip) {
+    std::string split;
+    for (int s : sizes) split += (split.empty() ? "" : " + ") + std::to_string(s);
+    note(std::to_string(*loads) + " buckets in " + std::to_string(*trips) + " trips: " + split);
+  }
+  return sizes;
+}
+
+void Interpreter::expand(const Haul& h) {
+  if (h.trucks.empty()) {
+    fail("'" + h.text + "': which dump truck?");
+    return;
+  }
+  for (const std::string& t : h.trucks) {
+    // A load is a put into the truck at the loading site ("never put soil on the
+    // temporary site" does not forbid it).
+    if (forbidden(Kind::kPut, t, of_kind(PlaceKind::kLoadingSite))) {
+      fail("'" + h.text + "': the instruction also says not to load " + t);
+      return;
+    }
+  }
+  const std::size_t k = h.trucks.size();
+  // Trips as (truck, loads), in the order they happen.
+  std::vector<std::pair<std::string, int>> trips;
+  if (h.distributive || h.loads_each) {
+    // Each truck does the stated work: trips taken in turn.
+    const std::vector<int> sizes =
+        trip_sizes(h.loads, h.trips, h.per_trip, h.carry, h.text, smallest_bed(h.trucks));
+    for (std::size_t r = 0; r < sizes.size(); ++r) {
+      for (const std::string& t : h.trucks) trips.push_back({t, sizes[r]});
+    }
+  } else {
+    std::optional<int> total_trips = h.trips;
+    if (h.trips && h.trips_each) total_trips = *h.trips * static_cast<int>(k);
+    if (k > 1 && !total_trips && !h.per_trip && h.carry) {
+      total_trips = static_cast<int>(k);  // each truck one trip
+    }
+    if (k > 1 && !total_trips && !h.carry) total_trips = static_cast<int>(k);
+    const std::vector<int> sizes =
+        trip_sizes(h.loads, total_trips, h.per_trip, h.carry, h.text, smallest_bed(h.trucks));
+    for (std::size_t r = 0; r < sizes.size(); ++r) trips.push_back({h.trucks[r % k], sizes[r]});
+  }
+  if (!ok()) return;
+  for (const auto& [truck, loads] : trips) {
+    add(Step::kLoad, truck, "", loads, h.source);
+    emptied_.erase(truck);
+    place_[truck] = of_kind(PlaceKind::kLoadingSite);
+    if (h.level_bed) add(Step::kLevelBed, truck);
+    if (!h.carry) continue;
+    const std::string dest = dests_.count(truck) ? dests_[truck] : h.dest;
+    if (h.dump || dests_.count(truck)) {
+      add(Step::kTransport, truck, dest);
+      emptied_.insert(truck);
+    } else {
+      add(Step::kMove, truck, dest);
+    }
+    previous_[truck] = place_[truck];
+    place_[truck] = dest;
+  }
+}
+
+void Interpreter::check_forbidden() {
+  if (!ok()) return;
+  for (const TaskStep& s : out_.task.steps) {
+    const bool dig = s.kind == Step::kExcavateTo || s.kind == Step::kLoad;
+    if (dig && forbidden(Kind::kDig, "")) {
+      fail("the instruction says not to excavate, and asks for soil that must be dug");
+      return;
+    }
+    if (s.kind == Step::kLevelBed || s.kind == Step::kLevelPlace) {
+      if (forbidden(Kind::kLevel, s.machine)) {
+        fail("the instruction both asks for and forbids leveling");
+        return;
+      }
+    }
+  }
+}
+
+bool Interpreter::contains(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+}  // namespace tandem::planner::offline::detail

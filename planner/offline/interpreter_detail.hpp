@@ -1,0 +1,147 @@
+#pragma once
+// The interpreter of events into a task, internal to the offline planner: its state
+// (where each machine stands, the hauls described and not yet written, the trucks sent
+// off) and its steps. interpreter.cpp reads each event; hauls.cpp writes the hauls as
+// loads and trips.
+
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "planner/offline/events.hpp"
+#include "planner/offline/interpreter.hpp"
+#include "site/site.hpp"
+
+namespace tandem::planner::offline::detail {
+
+using Kind = Event::Kind;
+using Step = TaskStep::Kind;
+using site::PlaceKind;
+
+// A truck's work being described: loads, and whether and where it carries them. The
+// events of several clauses ("dig twice", "load the truck", "haul it in two trips")
+// describe one haul until other work begins.
+struct Haul {
+  std::vector<std::string> trucks;
+  bool distributive = false;
+  std::optional<int> loads;
+  bool loads_each = false;
+  std::optional<int> trips;
+  bool trips_each = false;
+  std::optional<int> per_trip;
+  std::string source;
+  bool carry = false;
+  std::string dest;
+  bool dump = true;
+  bool level_bed = false;
+  std::string text;
+};
+
+class Interpreter {
+ public:
+  explicit Interpreter(const site::Site& site) : site_(site) {
+    for (const site::Machine& m : site.machines) place_[m.id] = m.initial_place;
+  }
+
+  Interpretation run(const Reading& reading);
+
+ private:
+  [[nodiscard]] bool ok() const { return out_.error.empty(); }
+  void fail(const std::string& message);
+  void note(const std::string& n) { out_.notes.push_back(n); }
+
+  void add(Step kind, std::string machine = "", std::string place = "", int count = 1,
+           std::string source = "");
+
+  std::string of_kind(PlaceKind kind);
+
+  std::string excavator();
+
+  bool forbidden(Kind kind, const std::string& machine, const std::string& place = "",
+                 bool back = false) const;
+
+  // A dig source that is an excavation point is where the excavator stands to dig.
+  std::string dig_source(const std::string& source);
+
+  void move_excavator(const std::string& to);
+
+  // --- events ---
+  void event(const Event& e);
+
+  struct PendingDig {
+    int loads = 1;
+    std::string source;
+    std::string text;
+  };
+
+  void dig(const Event& e);
+
+  void release_at(const std::string& place, int loads, const std::string& source,
+                  const std::string& text);
+
+  void put(const Event& e);
+
+  int pending_loads() const { return pending_ ? pending_->loads : 0; }
+
+  void open_haul(const Event& e, const std::string& source);
+
+  // The last haul of exactly these trucks, or of any of them if `any`.
+  Haul* last_haul_for(const std::vector<std::string>& trucks, bool any = false);
+  // The same, while its trucks are still being loaded (no carry described yet).
+  Haul* open_haul_for(const std::vector<std::string>& trucks, bool any = false);
+
+  void carry(const Event& e);
+
+  // A loaded truck sent to a place that takes soil from trucks (a dumping site) dumps
+  // there, unless the instruction forbids it.
+  bool dumps_at(const std::string& place, const std::vector<std::string>& trucks);
+
+  void move(const Event& e);
+
+  // Whether an event carries a count of loads or trips (more than one trip).
+  static bool counted(const Event& e);
+
+  void dump(const Event& e);
+
+  void level(const Event& e);
+
+  // --- hauls ---
+  void flush();
+
+  void flush_haul();
+
+  // The truck of `trucks` whose payload takes the fewest buckets, or null when none
+  // states one.
+  const site::Machine* smallest_bed(const std::vector<std::string>& trucks) const;
+
+  // Loads per trip for `loads` buckets in `trips` trips of at most `per_trip`, each
+  // within the payload of `truck` (the haul's smallest bed, when known).
+  std::vector<int> trip_sizes(std::optional<int> loads, std::optional<int> trips,
+                              std::optional<int> per_trip, bool carry, const std::string& text,
+                              const site::Machine* truck);
+
+  void expand(const Haul& h);
+
+  void check_forbidden();
+
+  static bool contains(const std::vector<std::string>& v, const std::string& s);
+
+  const site::Site& site_;
+  Interpretation out_;
+  std::vector<Event> forbids_;
+  std::vector<Haul> hauls_;  // described, not yet written as steps
+  std::optional<PendingDig> pending_;
+  // Trucks sent to the loading site, not yet loaded, with the number of hauls described
+  // before them.
+  std::vector<std::pair<std::string, std::size_t>> approach_;
+  std::map<std::string, std::string> dests_;
+  std::map<std::string, std::string> place_;
+  std::map<std::string, std::string> previous_;
+  std::set<std::string> emptied_;  // trucks that dumped and were not loaded since
+};
+
+}  // namespace tandem::planner::offline::detail

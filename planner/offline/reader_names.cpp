@@ -1,0 +1,266 @@
+// The site's names in an instruction: its places and machines by name, synonym or
+// kind (longest first, "the temporary stock area" with a word the lexicon does not
+// know), and noun phrases of machines ("dump trucks 1 and 2", "the other truck").
+
+#include <algorithm>
+
+#include "common/suggest.hpp"
+#include "planner/offline/reader.hpp"
+
+namespace tandem::planner::offline::reader {
+
+std::vector<std::string> split(std::string_view name) {
+  std::vector<std::string> out;
+  for (const Token& t : tokenize(name)) {
+    if (!t.punct) out.push_back(t.text);
+  }
+  return out;
+}
+
+std::vector<SitePhrase> site_phrases(const site::Site& site) {
+  std::vector<SitePhrase> out;
+  for (const site::Place& p : site.places) {
+    out.push_back({split(p.name), SitePhrase::Kind::kPlace, p.name, p.kind});
+    for (const std::string& s : p.synonyms)
+      out.push_back({split(s), SitePhrase::Kind::kPlace, p.name, p.kind});
+  }
+  for (const site::Machine& m : site.machines)
+    out.push_back({split(m.id), SitePhrase::Kind::kMachine, m.id});
+  // Places numbered as a group ("depot_1", "depot_2") make the group's word a word for
+  // one of them ("its depot", "their depots"), read like a kind.
+  for (const site::Place& p : site.places) {
+    std::vector<std::string> words = split(p.name);
+    if (words.size() < 2 || !number_word(words.back())) continue;
+    words.pop_back();
+    out.push_back({words, SitePhrase::Kind::kPlaceKind, "", p.kind});
+    std::vector<std::string> plural = words;
+    plural.back() += "s";
+    out.push_back({plural, SitePhrase::Kind::kPlaceKind, "", p.kind});
+  }
+  for (site::PlaceKind k :
+       {site::PlaceKind::kMound, site::PlaceKind::kLoadingSite, site::PlaceKind::kDumpingSite,
+        site::PlaceKind::kTemporarySite, site::PlaceKind::kExcavationPoint,
+        site::PlaceKind::kLevelingArea, site::PlaceKind::kParking}) {
+    out.push_back({split(site::to_string(k)), SitePhrase::Kind::kPlaceKind, "", k});
+  }
+  // Longest first; among equals, the site's own names before the kind's words.
+  std::stable_sort(out.begin(), out.end(), [](const SitePhrase& a, const SitePhrase& b) {
+    return a.words.size() > b.words.size();
+  });
+  return out;
+}
+
+// "the temporary stock area": a word of one of a place's names that the lexicon does
+// not know, before another of its names, is part of that name. The number of such
+// words before `p`'s words at `at`, or 0.
+std::size_t Reader::blended_prefix(const SitePhrase& p, std::size_t at) const {
+  if (p.kind != SitePhrase::Kind::kPlace) return 0;
+  for (std::size_t lead = 1; lead <= 2; ++lead) {
+    const std::size_t start = at + lead;
+    if (start + p.words.size() > tokens_.size()) return 0;
+    bool match = true;
+    for (std::size_t k = 0; k < p.words.size() && match; ++k)
+      match = !punct(start + k) && text(start + k) == p.words[k];
+    if (!match) continue;
+    for (std::size_t k = at; k < start && match; ++k) {
+      match = !punct(k) && !word(k) &&
+              std::any_of(phrases_.begin(), phrases_.end(), [&](const SitePhrase& q) {
+                return q.kind == SitePhrase::Kind::kPlace && q.id == p.id &&
+                       std::find(q.words.begin(), q.words.end(), text(k)) != q.words.end();
+              });
+    }
+    if (match) return lead;
+  }
+  return 0;
+}
+
+std::size_t Reader::site_phrase() {
+  for (const SitePhrase& p : phrases_) {
+    if (p.words.empty() || i_ + p.words.size() > tokens_.size()) continue;
+    bool match = true;
+    for (std::size_t k = 0; k < p.words.size() && match; ++k)
+      match = !punct(i_ + k) && text(i_ + k) == p.words[k];
+    if (!match) {
+      if (const std::size_t lead = blended_prefix(p, i_); lead > 0) {
+        std::vector<std::string> words;
+        for (std::size_t k = 0; k < lead + p.words.size(); ++k) words.push_back(text(i_ + k));
+        add_place(p.id, words);
+        after_place_ = i_ + words.size();
+        return words.size();
+      }
+      continue;
+    }
+    // "the second excavator": an id that is also a machine noun, with an ordinal or a
+    // count before it, is read as the noun (which checks how many the site has).
+    const bool quantified = quant_.ordinal >= 0 || quant_.other || quant_.count > 0;
+    if (p.kind == SitePhrase::Kind::kMachine && quantified &&
+        is(i_ + p.words.size() - 1, C::kMachine))
+      continue;
+    const std::size_t after = i_ + p.words.size();
+    switch (p.kind) {
+      case SitePhrase::Kind::kPlace:
+        add_place(p.id, p.words);
+        break;
+      case SitePhrase::Kind::kMachine: {
+        MachineRef m = machine_ref({p.id}, site_.find_machine(p.id)->type, join(p.words));
+        add_machine(std::move(m));
+        break;
+      }
+      case SitePhrase::Kind::kPlaceKind:
+        if (const auto n = number_word(text(after)); n && !punct(after)) {
+          std::vector<std::string> names;
+          for (const site::Place& pl : site_.places) {
+            if (pl.kind == p.place_kind) names.push_back(pl.name);
+          }
+          unplaced(text(after), "the site has no " + join(p.words) + " " + text(after) + " (its " +
+                                    join(p.words) + "s: " + common::join(names) + ")");
+          return p.words.size() + 1;
+        }
+        add_place_of_kind(p.place_kind, join(p.words));
+        break;
+    }
+    after_place_ = i_ + p.words.size();
+    return p.words.size();
+  }
+  return 0;
+}
+
+std::string Reader::join(const std::vector<std::string>& words) {
+  std::string out;
+  for (const std::string& w : words) out += (out.empty() ? "" : " ") + w;
+  return out;
+}
+
+void Reader::add_place(const std::string& name, const std::vector<std::string>& words) {
+  cur_.places.push_back({name, prep_, has_predicate(), false, std::nullopt, join(words)});
+  last_place_ = name;
+  prep_ = Prep::kNone;
+  possessive_ = false;
+}
+
+void Reader::add_place_of_kind(site::PlaceKind kind, const std::string& words) {
+  std::vector<std::string> names;
+  for (const site::Place& pl : site_.places) {
+    if (pl.kind == kind) names.push_back(pl.name);
+  }
+  if (names.empty()) {
+    unplaced(words, "the site has no " + words);
+    return;
+  }
+  if (names.size() == 1 && !possessive_) {
+    add_place(names.front(), split(words));
+    return;
+  }
+  cur_.places.push_back({"", prep_, has_predicate(), false, kind, words});
+  prep_ = Prep::kNone;
+  possessive_ = false;
+}
+
+MachineRef Reader::machine_ref(std::vector<std::string> ids, std::optional<site::MachineType> type,
+                               std::string words) {
+  MachineRef m;
+  m.ids = std::move(ids);
+  m.type = type;
+  m.words = std::move(words);
+  m.after_verb = has_predicate();
+  m.instrument = instrument_;
+  m.destination = prep_ == Prep::kInto || prep_ == Prep::kTo;
+  if (negation_ && !has_predicate()) {
+    m.excluded = true;
+    negation_ = false;
+  }
+  return m;
+}
+
+void Reader::add_machine(MachineRef m) {
+  if (!m.excluded && !m.ids.empty()) last_machines_ = m.ids;
+  cur_.machines.push_back(std::move(m));
+  prep_ = Prep::kNone;
+  instrument_ = false;
+  quant_ = {};
+}
+
+void Reader::machine_phrase() {
+  std::string words = quant_.words;
+  if (text(i_) == "dump" || text(i_) == "crawler") {
+    words += (words.empty() ? "" : " ") + text(i_);
+    ++i_;
+    append_text(i_);
+  }
+  const Word& noun = *word(i_);
+  const site::MachineType type = *noun.machine;
+  const bool plural = noun.form == Form::kPlural;
+  words += (words.empty() ? "" : " ") + text(i_);
+  // "truck 2", "trucks 1 and 2", "trucks 1, 2"
+  std::vector<int> numbers;
+  while (true) {
+    std::size_t j = i_ + 1;
+    if (!numbers.empty() && (text(j) == "and" || text(j) == ",")) ++j;
+    const auto n = punct(j) ? std::nullopt : number_word(text(j));
+    // A number followed by a count noun counts something else: "the truck 3 times".
+    if (!n || is(j + 1, C::kTime) || is(j + 1, C::kBucket) || is(j + 1, C::kTrip) ||
+        text(j + 1) == "loads" || text(j + 1) == "more")
+      break;
+    if (!numbers.empty() && j == i_ + 1) break;
+    for (std::size_t k = i_ + 1; k <= j; ++k) append_text(k);
+    words += " " + text(j);
+    numbers.push_back(*n);
+    i_ = j;
+  }
+  const std::vector<const site::Machine*> all = site_.machines_of_type(type);
+  std::vector<std::string> ids;
+  const std::string kind = type == site::MachineType::kDumpTruck ? "dump truck" : "excavator";
+  const std::string have =
+      "the site has " + std::to_string(all.size()) + " " + kind + (all.size() == 1 ? "" : "s");
+  bool pronoun = false;
+  if (all.empty()) {
+    unplaced(text(i_), "the site has no " + kind);
+    quant_ = {};
+    return;
+  }
+  if (!numbers.empty()) {
+    for (int n : numbers) {
+      if (n >= 1 && n <= static_cast<int>(all.size())) {
+        ids.push_back(all[static_cast<std::size_t>(n - 1)]->id);
+      } else {
+        unplaced(std::to_string(n), have);
+      }
+    }
+  } else if (quant_.ordinal >= 0) {
+    if (quant_.ordinal < static_cast<int>(all.size())) {
+      ids.push_back(all[static_cast<std::size_t>(quant_.ordinal)]->id);
+    } else {
+      unplaced(quant_.words, have);
+    }
+  } else if (quant_.other) {
+    ids = other_than(all);
+    if (ids.empty()) unplaced("other", have);
+  } else if (quant_.distributive || quant_.count > 0 || plural) {
+    if (quant_.count > 0 && quant_.count != static_cast<int>(all.size())) {
+      unplaced(quant_.count_word, have);
+    } else if (all.size() < 2 && (quant_.distributive || plural || quant_.count > 1)) {
+      unplaced(quant_.words.empty() ? text(i_) : quant_.first_word, have);
+    }
+    for (const site::Machine* m : all) ids.push_back(m->id);
+  } else if (all.size() == 1) {
+    ids.push_back(all.front()->id);
+  } else {
+    pronoun = true;  // "the truck" where the site has several: the one spoken of
+  }
+  const bool distributive = quant_.distributive;
+  MachineRef m = machine_ref(std::move(ids), type, words);
+  m.distributive = distributive;
+  m.pronoun = pronoun;
+  add_machine(std::move(m));
+}
+
+std::vector<std::string> Reader::other_than(const std::vector<const site::Machine*>& all) const {
+  std::vector<std::string> out;
+  for (const site::Machine* m : all) {
+    if (std::find(last_machines_.begin(), last_machines_.end(), m->id) == last_machines_.end())
+      out.push_back(m->id);
+  }
+  return out.size() == 1 ? out : std::vector<std::string>{};
+}
+
+}  // namespace tandem::planner::offline::reader
