@@ -25,6 +25,7 @@
 #include "common/file_io.hpp"
 #include "rehearsal/bench_table.hpp"
 #include "rehearsal/mutant_campaign.hpp"
+#include "rehearsal/scenario.hpp"
 
 namespace tandem::apps {
 namespace {
@@ -85,22 +86,60 @@ nlohmann::json collect(const Job& job, int status, const rusage& usage, int runs
   return o;
 }
 
-// `--mutants`: every mutant of every scenario's plan verified and rehearsed, one
-// scenario per process; the four cells over all of them.
+// A scenario's mutants in slices of this many, each its own process: the two-truck
+// scenarios have up to 250 mutants, and one process per scenario left one core with the
+// longest of them for half the campaign.
+constexpr int kMutantsPerProcess = 12;
+
+// `--mutants`: every mutant of every scenario's plan verified and rehearsed, in slices
+// of a scenario's mutants per process (the largest scenarios first, so that no long
+// slice starts last); the four cells over all of them.
 int run_mutants(const BenchOptions& o, const std::vector<std::filesystem::path>& files, int jobs) {
   const auto start = std::chrono::steady_clock::now();
-  std::vector<ProcessJob> processes;
-  std::vector<std::filesystem::path> outs;
+  struct Slice {
+    std::filesystem::path file;
+    int first = 0, count = 0, of = 0;  ///< count 0: to the last mutant
+  };
+  std::vector<Slice> slices;
   for (const auto& f : files) {
     if (f.parent_path().filename() == "broken") continue;  // broken on purpose already
-    const std::filesystem::path out = std::filesystem::path(o.out) / "mutants" / f.stem();
+    rehearsal::ScenarioLoadResult loaded = rehearsal::load_scenario_file(f);
+    int n = 0;
+    if (loaded.scenario) {
+      try {
+        n = rehearsal::count_mutants(*loaded.scenario, *loaded.site);
+      } catch (const std::exception&) {
+        n = 0;  // the scenario's own process says why
+      }
+    }
+    if (o.limit > 0) n = std::min(n, o.limit);
+    if (n == 0) {
+      slices.push_back({f, 0, o.limit, 0});
+      continue;
+    }
+    for (int first = 0; first < n; first += kMutantsPerProcess)
+      slices.push_back({f, first, std::min(kMutantsPerProcess, n - first), n});
+  }
+  std::stable_sort(slices.begin(), slices.end(),
+                   [](const Slice& a, const Slice& b) { return a.of > b.of; });
+  std::vector<ProcessJob> processes;
+  std::vector<std::filesystem::path> outs;
+  for (const Slice& sl : slices) {
+    std::filesystem::path out = std::filesystem::path(o.out) / "mutants" / sl.file.stem();
+    if (sl.of > 0) out /= std::to_string(sl.first) + "-" + std::to_string(sl.first + sl.count - 1);
     if (!fresh_directory(out, "mutants.json")) return kUsage;
-    std::vector<std::string> args = {
-        "scenario", f.string(),  "--mutants", "--sweep", std::to_string(o.sweep),
-        "-o",       out.string()};
-    if (o.limit > 0) {
+    std::vector<std::string> args = {"scenario",
+                                     sl.file.string(),
+                                     "--mutants",
+                                     "--sweep",
+                                     std::to_string(o.sweep),
+                                     "-o",
+                                     out.string(),
+                                     "--from",
+                                     std::to_string(sl.first)};
+    if (sl.count > 0) {
       args.push_back("--limit");
-      args.push_back(std::to_string(o.limit));
+      args.push_back(std::to_string(sl.count));
     }
     processes.push_back({args, out / "log.txt"});
     outs.push_back(out);
@@ -115,10 +154,10 @@ int run_mutants(const BenchOptions& o, const std::vector<std::filesystem::path>&
     if (j.is_object() && j.contains("mutants")) {
       for (const nlohmann::json& m : j["mutants"]) all.push_back(rehearsal::mutant_from_json(m));
     } else {
-      lost.push_back(outs[i].filename().string() + ": the process " + describe_status(end.status) +
+      lost.push_back(outs[i].string() + ": the process " + describe_status(end.status) +
                      " without mutants.json; see " + processes[i].log.string());
     }
-    progress(++ended, processes.size(), outs[i].filename().string());
+    progress(++ended, processes.size(), outs[i].lexically_relative(o.out).string());
   });
   const rehearsal::CampaignTable table = rehearsal::tabulate(all);
   const double wall =

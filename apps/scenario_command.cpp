@@ -1,4 +1,4 @@
-// tandem scenario FILE.json [-o DIR] [--sweep N] [--json] [--mutants [--limit K]]
+// tandem scenario FILE.json [-o DIR] [--sweep N] [--json] [--mutants [--from I] [--limit K]]
 // Runs one benchmark scenario: plan, verify, rehearse, judge its criteria on the twin;
 // or, with --mutants, the verifier's differential test on the scenario's plan.
 
@@ -26,6 +26,7 @@ struct ScenarioOptions {
   bool json = false;
   int sweep = 1;
   bool mutants = false;
+  int from = 0;
   int limit = 0;
   Stage1Options stage1;
 };
@@ -34,7 +35,7 @@ struct ScenarioOptions {
 int run_mutant_campaign(const ScenarioOptions& o, const rehearsal::Scenario& scenario,
                         const site::Site& site) {
   const std::vector<rehearsal::MutantOutcome> outcomes =
-      rehearsal::run_mutants(scenario, site, o.sweep, o.limit);
+      rehearsal::run_mutants(scenario, site, o.sweep, {o.from, o.limit});
   const rehearsal::CampaignTable table = rehearsal::tabulate(outcomes);
   std::cout << scenario.id << ": " << outcomes.size() << " plans\n\n" << table.to_markdown();
   if (!o.out.empty()) {
@@ -130,7 +131,12 @@ Command add_scenario(CLI::App& app) {
   cmd->add_flag("--mutants", o->mutants,
                 "Verify and rehearse every mutant of the plan instead (exit 1 on any verified "
                 "mutant that is unsafe on the twin); writes mutants.json under -o");
-  cmd->add_option("--limit", o->limit, "With --mutants: only the first N mutants");
+  cmd->add_option("--from", o->from,
+                  "With --mutants: start at mutant I (0 is the first; the plan itself and its "
+                  "normalized form are rehearsed only from 0)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--limit", o->limit, "With --mutants: only N mutants")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", o->json, "Print the outcome as JSON");
   add_stage1_options(*cmd, o->stage1);
   return [o, cmd]() { return cmd->parsed() ? run(*o) : -1; };

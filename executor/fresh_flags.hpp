@@ -31,6 +31,7 @@ class FreshFlags final : public GlobalBlackboard {
   [[nodiscard]] std::optional<std::string> write(std::string_view flag, const Value& value,
                                                  std::string_view writer, double sim_time) override;
   [[nodiscard]] std::vector<AuditEntry> audit() const override { return inner_.audit(); }
+  [[nodiscard]] std::size_t audit_size() const override { return inner_.audit_size(); }
 
  private:
   GlobalBlackboard& inner_;

@@ -3,6 +3,7 @@
 // write is versioned, stamped with simulated time and writer, checked against the
 // site's write permissions, and kept in an audit log (refused writes too).
 
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -44,6 +45,9 @@ class GlobalBlackboard {
                                                          std::string_view writer,
                                                          double sim_time) = 0;
   [[nodiscard]] virtual std::vector<AuditEntry> audit() const = 0;
+  /// How many writes the audit holds; what a watcher asks every step, so a backend that
+  /// keeps the audit at hand answers it without copying it.
+  [[nodiscard]] virtual std::size_t audit_size() const { return audit().size(); }
 };
 
 /// In-memory backend: deterministic, for rehearsal and tests.
@@ -57,6 +61,7 @@ class MemoryGlobalBlackboard final : public GlobalBlackboard {
   [[nodiscard]] std::optional<std::string> write(std::string_view flag, const Value& value,
                                                  std::string_view writer, double sim_time) override;
   [[nodiscard]] std::vector<AuditEntry> audit() const override { return audit_; }
+  [[nodiscard]] std::size_t audit_size() const override { return audit_.size(); }
 
  private:
   const site::Site* site_;

@@ -1,6 +1,8 @@
 #include "rehearsal/mutant_campaign.hpp"
 
+#include <algorithm>
 #include <map>
+#include <optional>
 
 #include "planner/plan_pipeline.hpp"
 #include "planner/sequence/action_sequence_parser.hpp"
@@ -17,11 +19,22 @@ std::string first_error(const std::vector<common::Diagnostic>& d) {
   return "";
 }
 
+// What rehearsing a set of trees found, kept for a later plan with the same trees.
+struct Rehearsed {
+  std::string description;
+  int runs = 0, run_successes = 0;
+  bool fine = false;
+  std::string unsafe;
+  std::uint64_t failing_seed = 0;
+  bool failing_varied = false;
+};
+using RehearsalMemo = std::map<std::string, Rehearsed>;
+
 // `verify`: the plan's work is what a mutant of it must do (a mutant is the same task
 // synchronized differently; other work is a wrong plan). `work` receives what the
-// verifier found it does.
+// verifier found it does. `runs` 0: verified only.
 MutantOutcome try_mutant(const Scenario& s, const site::Site& site, const planner::Mutant& m,
-                         int runs, const planner::VerifyOptions& verify,
+                         int runs, const planner::VerifyOptions& verify, RehearsalMemo& memo,
                          std::optional<planner::WorkSummary>* work = nullptr) {
   MutantOutcome out;
   out.scenario = s.id;
@@ -42,58 +55,96 @@ MutantOutcome try_mutant(const Scenario& s, const site::Site& site, const planne
       out.counter_example = f.counter_example;
     }
   }
+  if (runs < 1) return out;
   std::vector<TreeSource> trees;
-  for (const planner::CompiledTree& t : r.compiled->trees)
+  std::string key;
+  for (const planner::CompiledTree& t : r.compiled->trees) {
     trees.push_back({t.machine + ".xml", t.xml});
-  out.fine = true;
-  for (int k = 0; k < runs; ++k) {
-    JudgedRun j;
-    try {
-      j = rehearse_judged(s, site, trees, k);
-    } catch (const std::exception& e) {
-      j.run = {s.seed + static_cast<std::uint64_t>(k), k > 0, false, e.what()};
-    }
-    ++out.runs;
-    out.run_successes += j.run.success;
-    if (!j.run.success) {
-      // One failing run decides the cell; the rest of the sweep would only cost time.
-      out.fine = false;
-      out.unsafe = j.run.reason;
-      out.failing_seed = j.run.seed;
-      out.failing_varied = j.run.varied;
-      break;
+    key += t.machine + '\0' + t.xml + '\0';
+  }
+  Rehearsed& seen = memo[key];
+  if (seen.runs > 0) {
+    out.same_trees_as = seen.description;
+  } else {
+    seen.description = m.description;
+    seen.fine = true;
+    for (int k = 0; k < runs; ++k) {
+      JudgedRun j;
+      try {
+        j = rehearse_judged(s, site, trees, k, true);
+      } catch (const std::exception& e) {
+        j.run = {s.seed + static_cast<std::uint64_t>(k), k > 0, false, e.what()};
+      }
+      ++seen.runs;
+      seen.run_successes += j.run.success;
+      if (!j.run.success) {
+        // One failing run decides the cell; the rest of the sweep would only cost time.
+        seen.fine = false;
+        seen.unsafe = j.run.reason;
+        seen.failing_seed = j.run.seed;
+        seen.failing_varied = j.run.varied;
+        break;
+      }
     }
   }
+  out.runs = seen.runs;
+  out.run_successes = seen.run_successes;
+  out.fine = seen.fine;
+  out.unsafe = seen.unsafe;
+  out.failing_seed = seen.failing_seed;
+  out.failing_varied = seen.failing_varied;
+  return out;
+}
+
+struct PlanAndMutants {
+  std::optional<planner::ActionSequence> plan;
+  std::vector<planner::Mutant> mutants;
+};
+
+PlanAndMutants plan_and_mutants(const Scenario& s, const site::Site& site) {
+  PlanAndMutants out;
+  const PlanOutcome plan = plan_scenario(s, site);
+  if (!plan.planned) return out;
+  planner::ParseResult parsed =
+      planner::parse_action_sequence(plan.sequence_text, "action_sequence.txt");
+  if (!parsed.sequence) return out;
+  out.mutants = planner::mutants_of(*parsed.sequence);
+  out.plan = std::move(*parsed.sequence);
   return out;
 }
 
 }  // namespace
 
+int count_mutants(const Scenario& s, const site::Site& site) {
+  return static_cast<int>(plan_and_mutants(s, site).mutants.size());
+}
+
 std::vector<MutantOutcome> run_mutants(const Scenario& s, const site::Site& site, int runs,
-                                       int limit) {
+                                       MutantSlice slice) {
   std::vector<MutantOutcome> out;
-  const PlanOutcome plan = plan_scenario(s, site);
-  if (!plan.planned) return out;
-  const planner::ParseResult parsed =
-      planner::parse_action_sequence(plan.sequence_text, "action_sequence.txt");
-  if (!parsed.sequence) return out;
+  const PlanAndMutants p = plan_and_mutants(s, site);
+  if (!p.plan) return out;
+  RehearsalMemo memo;
+  const bool first = slice.first <= 0;
   planner::VerifyOptions verify;
-  out.push_back(try_mutant(s, site, {"the plan as written", *parsed.sequence}, runs, {},
-                           &verify.expected_work));
-  out.back().role = "plan";
-  const planner::NormalizeResult normalized = planner::normalize_sequence(*parsed.sequence, site);
-  if (normalized.ok && !normalized.removed.empty()) {
+  MutantOutcome plan = try_mutant(s, site, {"the plan as written", *p.plan}, first ? runs : 0, {},
+                                  memo, &verify.expected_work);
+  plan.role = "plan";
+  if (first) out.push_back(std::move(plan));
+  const planner::NormalizeResult normalized = planner::normalize_sequence(*p.plan, site);
+  if (first && normalized.ok && !normalized.removed.empty()) {
     std::string drops;
     for (const std::string& f : normalized.removed) drops += (drops.empty() ? "" : ", ") + f;
     out.push_back(try_mutant(s, site, {"normalized (drops " + drops + ")", normalized.sequence},
-                             runs, verify));
+                             runs, verify, memo));
     out.back().role = "normalized";
   }
-  const std::vector<planner::Mutant> mutants = planner::mutants_of(*parsed.sequence);
-  for (std::size_t i = 0; i < mutants.size(); ++i) {
-    if (limit > 0 && static_cast<int>(i) >= limit) break;
-    out.push_back(try_mutant(s, site, mutants[i], runs, verify));
-  }
+  const std::size_t from = static_cast<std::size_t>(std::max(0, slice.first));
+  const std::size_t to =
+      slice.count > 0 ? std::min(p.mutants.size(), from + static_cast<std::size_t>(slice.count))
+                      : p.mutants.size();
+  for (std::size_t i = from; i < to; ++i)
+    out.push_back(try_mutant(s, site, p.mutants[i], runs, verify, memo));
   return out;
 }
 
@@ -110,7 +161,8 @@ nlohmann::json MutantOutcome::to_json() const {
           {"fine", fine},
           {"unsafe", unsafe},
           {"failing_seed", failing_seed},
-          {"failing_varied", failing_varied}};
+          {"failing_varied", failing_varied},
+          {"same_trees_as", same_trees_as}};
 }
 
 MutantOutcome mutant_from_json(const nlohmann::json& j) {
@@ -128,6 +180,7 @@ MutantOutcome mutant_from_json(const nlohmann::json& j) {
   m.unsafe = j.value("unsafe", "");
   m.failing_seed = j.value("failing_seed", std::uint64_t{0});
   m.failing_varied = j.value("failing_varied", false);
+  m.same_trees_as = j.value("same_trees_as", "");
   return m;
 }
 
@@ -149,7 +202,11 @@ CampaignTable tabulate(const std::vector<MutantOutcome>& outcomes) {
             std::to_string(plan.runs) + (m.verified ? "" : "; it does not verify: " + m.refusal));
       }
     }
-    t.rehearsals += m.runs;
+    if (m.same_trees_as.empty()) {
+      t.rehearsals += m.runs;
+    } else {
+      ++t.shared;
+    }
     if (!m.compiled) {
       ++t.not_compiled;
     } else if (m.verified && m.fine) {
@@ -176,7 +233,8 @@ std::string CampaignTable::to_markdown() const {
         " |\n";
   md += "\n" + std::to_string(mutants) +
         " plans (each scenario's own, its normalized form, its mutants) rehearsed in " +
-        std::to_string(rehearsals) + " runs; " + std::to_string(not_compiled) +
+        std::to_string(rehearsals) + " runs (" + std::to_string(shared) +
+        " had an earlier plan's trees and shared its runs); " + std::to_string(not_compiled) +
         " more refused before any tree was compiled.\n";
   md += "\nNormalized plans rehearsed worse than their input (must be none; " +
         std::to_string(normalize_compared) + " compared):\n\n";
@@ -205,6 +263,7 @@ nlohmann::json CampaignTable::to_json() const {
           {"refused_fine", refused_fine},
           {"not_compiled", not_compiled},
           {"rehearsals", rehearsals},
+          {"shared", shared},
           {"verified_but_unsafe", bad},
           {"refused_but_fine", costly},
           {"normalize_compared", normalize_compared},

@@ -28,22 +28,39 @@ struct MutantOutcome {
   std::string unsafe;                        ///< the first failing run's reason
   std::uint64_t failing_seed = 0;
   bool failing_varied = false;
+  /// The earlier plan of this scenario whose trees are these, byte for byte: its runs
+  /// are this one's (a rehearsal is a function of trees, site and seed), not repeated.
+  std::string same_trees_as;
 
   [[nodiscard]] nlohmann::json to_json() const;
 };
 
-/// The scenario's plan, its normalized form (when normalize drops a flag) and every
-/// mutant of the plan, each verified and rehearsed `runs` times (the nominal run, then
-/// varied ones) until one fails; `limit` > 0 takes only the first `limit` mutants.
+/// Which of a scenario's mutants to run: `count` of them from the `first` (count 0: to
+/// the last), so that a campaign can share one scenario's mutants among processes.
+struct MutantSlice {
+  int first = 0;
+  int count = 0;
+};
+
+/// How many mutants the scenario's plan has; 0 when it does not plan.
+[[nodiscard]] int count_mutants(const Scenario& scenario, const site::Site& site);
+
+/// The scenario's plan, its normalized form (when normalize drops a flag) and the
+/// mutants of the plan in `slice`, each verified and rehearsed `runs` times (the nominal
+/// run, then varied ones) until one fails; a run ends at its first collision or broken
+/// safety rule. The plan and its normalized form are rehearsed in the slice that starts
+/// at the first mutant only (every slice verifies the plan: its work is what a mutant
+/// must do). Plans whose trees equal an earlier one's share its runs.
 [[nodiscard]] std::vector<MutantOutcome> run_mutants(const Scenario& scenario,
                                                      const site::Site& site, int runs,
-                                                     int limit = 0);
+                                                     MutantSlice slice = {});
 
 /// The four cells over every outcome, and every verified-but-unsafe case.
 struct CampaignTable {
   int verified_fine = 0, verified_unsafe = 0, refused_unsafe = 0, refused_fine = 0;
   int not_compiled = 0;  ///< refused before any tree existed: nothing to rehearse
   int rehearsals = 0;
+  int shared = 0;  ///< plans whose trees equal an earlier plan's, which shared its runs
   std::vector<MutantOutcome> verified_but_unsafe, refused_but_fine;
   /// Scenarios whose normalized plan was rehearsed beside the plan, and those where it
   /// met the criteria in fewer runs ("normalize must never make a plan worse").

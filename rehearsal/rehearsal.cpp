@@ -125,7 +125,7 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
   }
 
   double last_change = 0;
-  std::size_t seen_audit = 0, seen_violations = 0;
+  std::size_t seen_audit = 0, seen_violations = 0, seen_events = 0;
   // Ticks the trees due; true when the run has ended.
   const auto tick_trees = [&] {
     const bool finished = runner.step();
@@ -152,11 +152,26 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
           "interlock: " + monitor.violations()[seen_violations].detail + "; stopped " + stopped;
       return true;
     }
+    if (o.end_at_first_unsafe) {
+      // The run is unsafe whatever follows; the mutant campaign needs no more of it.
+      for (; seen_events < world.events().size(); ++seen_events) {
+        const twin::Event& e = world.events()[seen_events];
+        if (!is_unsafe(e)) continue;
+        result.outcome = "ended at the first unsafe event: " + e.kind + " of " + e.part_a +
+                         (e.part_b.empty() ? "" : " and " + e.part_b);
+        return true;
+      }
+      if (!monitor.violations().empty()) {
+        result.outcome =
+            "ended at the first synchronization violation: " + monitor.violations().front().detail;
+        return true;
+      }
+    }
     sensing.update();
     for (auto& r : recorders) r->poll();
     // Progress: a flag changed or a machine runs a command. Trees polling their gates
     // change their nodes' statuses every tick, which is waiting, not progress.
-    const std::size_t audit = flags.audit().size();
+    const std::size_t audit = flags.audit_size();
     bool moving = false;
     for (const auto& r : recorders) moving = moving || r->moving();
     if (audit != seen_audit || moving) last_change = world.time();

@@ -42,6 +42,10 @@ struct RehearsalOptions {
   /// A broken safety rule stops the machines it names at once and ends the run, as on a
   /// real site; otherwise it is recorded and the run goes on (rehearsal).
   bool interlock = false;
+  /// Ends the run at the first collision, machine off the site or broken safety rule
+  /// (the run is unsafe whatever follows): for the mutant campaign, where one unsafe
+  /// run decides a plan's cell. A refused flag write is found after the run, as always.
+  bool end_at_first_unsafe = false;
 };
 
 struct TreeSource {

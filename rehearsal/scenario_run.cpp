@@ -131,9 +131,11 @@ std::string reason_of(const ScenarioOutcome& o) {
 }  // namespace
 
 JudgedRun rehearse_judged(const Scenario& s, const site::Site& site,
-                          const std::vector<TreeSource>& trees, int k) {
+                          const std::vector<TreeSource>& trees, int k, bool until_unsafe) {
   JudgedRun out;
   RehearsalOptions options;
+  options.end_at_first_unsafe =
+      until_unsafe && s.criteria.no_collision && s.criteria.no_sync_violation;
   options.seed = s.seed;
   options.time_limit_s = s.time_limit_s;
   options.initial_bed_soil_m3 = s.initial_bed_soil_m3;

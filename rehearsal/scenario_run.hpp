@@ -90,6 +90,8 @@ struct ScenarioOutcome {
 
 /// Run `k` of the scenario's sweep of `trees`, judged by its criteria: k = 0 is the
 /// nominal run with the scenario's seed, k > 0 varied as seed + k (rehearsal/sweep.hpp).
+/// `until_unsafe`: the run ends at its first collision or broken safety rule when the
+/// scenario's criteria forbid them (the verdict is then "failed", whatever follows).
 /// Throws what rehearse() throws.
 struct JudgedRun {
   SweepRun run;
@@ -98,7 +100,8 @@ struct JudgedRun {
   std::vector<CriterionResult> criteria;
 };
 [[nodiscard]] JudgedRun rehearse_judged(const Scenario& scenario, const site::Site& site,
-                                        const std::vector<TreeSource>& trees, int k);
+                                        const std::vector<TreeSource>& trees, int k,
+                                        bool until_unsafe = false);
 
 /// Runs the scenario on its site (as load_scenario_file read it): its plan once, then
 /// `runs` rehearsals, the first with the scenario's seed and nominal timing, each

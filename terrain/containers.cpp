@@ -42,6 +42,7 @@ double Bed::receive(double x, double y, double radius, double volume) {
     spilled += over;
     if (over <= 1e-12) break;
   }
+  volume_ = surface_.volume();
   return spilled;
 }
 
@@ -70,7 +71,7 @@ double Bucket::take_above(double keep) {
 }
 
 double Bed::pour(double volume) {
-  const double before = surface_.volume();
+  const double before = volume_;
   if (!(volume > 0) || before <= 0) return 0;
   if (volume >= before) return pour_all();
   const double keep = 1 - volume / before;
@@ -78,15 +79,17 @@ double Bed::pour(double volume) {
     for (int i = 0; i < surface_.nx(); ++i) surface_.set_height(i, j, surface_.height(i, j) * keep);
   }
   surface_.relax(repose_);
-  return before - surface_.volume();
+  volume_ = surface_.volume();
+  return before - volume_;
 }
 
 double Bed::pour_all() {
-  const double out = surface_.volume();
+  const double out = volume_;
   for (int j = 0; j < surface_.ny(); ++j) {
     for (int i = 0; i < surface_.nx(); ++i) surface_.set_height(i, j, 0.0);
   }
   surface_.relax(repose_);  // clears the dirty window; nothing to move
+  volume_ = 0;
   return out;
 }
 

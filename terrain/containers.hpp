@@ -43,7 +43,8 @@ class Bed {
   /// returns the volume that left, exactly what the bed lost.
   double pour(double volume);
 
-  [[nodiscard]] double volume() const { return surface_.volume(); }
+  /// The surface's volume as of its last edit: a carrier asks every physics step.
+  [[nodiscard]] double volume() const { return volume_; }
   [[nodiscard]] const Heightfield& surface() const { return surface_; }
   [[nodiscard]] double wall_height() const { return wall_; }
 
@@ -52,6 +53,7 @@ class Bed {
 
   double length_, width_, wall_, repose_;
   Heightfield surface_;
+  double volume_ = 0;  ///< surface_.volume(), recomputed after every edit
 };
 
 }  // namespace tandem::terrain
