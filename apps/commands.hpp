@@ -37,8 +37,7 @@ Command add_run(CLI::App& app);
 Command add_scenario(CLI::App& app);
 Command add_bench(CLI::App& app);
 Command add_corpus(CLI::App& app);
-/// Rehearses the trees of `inputs` (plan directories or XML files); with `vary`, as run
-/// `seed` of a sweep (rehearsal/sweep.hpp). The exit code.
+Command add_render(CLI::App& app);
 /// The trees of `inputs` (plan directories, directories of XML trees, tree files), in
 /// file order; the exit code (kUsage, with the reason printed, when none can be read).
 int collect_trees(const std::vector<std::string>& inputs,
@@ -48,9 +47,12 @@ int collect_trees(const std::vector<std::string>& inputs,
 struct WallClockRun {
   double speed = 1;
 };
+/// Rehearses the trees of `inputs` (plan directories or XML files); with `vary`, as run
+/// `seed` of a sweep (rehearsal/sweep.hpp). With `out` (result.json's path) and
+/// `report`, also writes replay.json, frames/ and report.html beside it. The exit code.
 int rehearse_trees(const std::vector<std::string>& inputs, const std::string& site_file,
                    const std::string& out, std::uint64_t seed, double time_limit, bool vary = false,
-                   const WallClockRun* wall = nullptr);
+                   const WallClockRun* wall = nullptr, bool report = true);
 /// `tandem rehearse ... --sweep N`: N varied runs of the trees, a few processes at a
 /// time; prints the success fraction and each distinct failure with the seed that
 /// replays it, and writes sweep.json under `out_dir`. The exit code.

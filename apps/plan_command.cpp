@@ -187,9 +187,12 @@ Command add_run(CLI::App& app) {
   auto confirm = std::make_shared<bool>(false);
   cmd->add_flag("--confirm", *confirm,
                 "Ask before rehearsing, once the plan and what was understood are printed");
+  auto no_report = std::make_shared<bool>(false);
+  cmd->add_flag("--no-report", *no_report,
+                "Write result.json only (no replay.json, frames/ or report.html)");
   add_stage1_options(*cmd, o->stage1);
   o->out_dir = "out/run";
-  return [o, seed, confirm, cmd]() -> int {
+  return [o, seed, confirm, no_report, cmd]() -> int {
     if (!cmd->parsed()) return -1;
     const int planned = run_plan(*o);
     if (planned != kOk) return planned;
@@ -205,8 +208,8 @@ Command add_run(CLI::App& app) {
     }
     std::cout << "\nrehearsing on the twin...\n";
     return rehearse_trees({o->out_dir}, o->site,
-                          (std::filesystem::path(o->out_dir) / "result.json").string(), *seed,
-                          1800);
+                          (std::filesystem::path(o->out_dir) / "result.json").string(), *seed, 1800,
+                          false, nullptr, !*no_report);
   };
 }
 

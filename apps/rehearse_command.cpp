@@ -11,6 +11,7 @@
 #include "apps/commands.hpp"
 #include "apps/diagnostics_output.hpp"
 #include "apps/files.hpp"
+#include "apps/report_output.hpp"
 #include "common/file_io.hpp"
 #include "hal/steady_clock.hpp"
 #include "hal/tick_scheduler.hpp"
@@ -30,6 +31,7 @@ struct RehearseOptions {
   bool vary = false;
   int sweep = 0;  ///< runs; 0: one plain rehearsal
   int jobs = 2;
+  bool no_report = false;
 };
 
 void print_summary(std::ostream& out, const rehearsal::RehearsalResult& r) {
@@ -159,9 +161,51 @@ int collect_trees(const std::vector<std::string>& inputs,
   return kOk;
 }
 
+namespace {
+
+// What a plan directory among the inputs says of itself (plan.json, action_sequence.txt)
+// for the report, with the trees and the verdict.
+render::ReportInputs report_inputs(const std::vector<std::string>& inputs,
+                                   const std::vector<rehearsal::TreeSource>& trees,
+                                   const rehearsal::RehearsalResult& r) {
+  render::ReportInputs in;
+  in.title = "Rehearsal of " +
+             (inputs.size() == 1 ? inputs.front() : std::to_string(inputs.size()) + " inputs");
+  in.trees = trees;
+  in.verdict = r.success ? "SUCCESS: " + r.outcome : "FAILED: " + r.outcome;
+  for (const std::string& i : inputs) {
+    const std::filesystem::path dir(i);
+    if (!std::filesystem::is_directory(dir)) continue;
+    if (const auto text = common::read_text_file(dir / "action_sequence.txt"))
+      in.action_sequence = *text;
+    const auto plan = common::read_text_file(dir / "plan.json");
+    const nlohmann::json j = plan ? nlohmann::json::parse(*plan, nullptr, false) : nlohmann::json();
+    if (!j.is_object()) continue;
+    in.instruction = j.value("instruction", "");
+    if (j.contains("understood") && j["understood"].is_array()) {
+      for (const nlohmann::json& u : j["understood"])
+        if (u.is_string()) in.understood.push_back(u.get<std::string>());
+    }
+    if (j.contains("verification") && j["verification"].is_object()) {
+      const nlohmann::json& v = j["verification"];
+      in.findings.push_back(std::string(v.value("ok", false) ? "verified" : "not verified") + ": " +
+                            std::to_string(v.value("states", 0)) + " states explored");
+      if (v.contains("findings") && v["findings"].is_array()) {
+        for (const nlohmann::json& f : v["findings"]) {
+          if (f.is_object())
+            in.findings.push_back(f.value("kind", "") + ": " + f.value("message", ""));
+        }
+      }
+    }
+  }
+  return in;
+}
+
+}  // namespace
+
 int rehearse_trees(const std::vector<std::string>& inputs, const std::string& site_file,
                    const std::string& out, std::uint64_t seed, double time_limit, bool vary,
-                   const WallClockRun* wall) {
+                   const WallClockRun* wall, bool report) {
   site::SiteLoadResult loaded = site::load_site_file(site_file);
   print_diagnostics(std::cout, loaded.diagnostics);
   if (!loaded.site) return kFindings;
@@ -196,6 +240,9 @@ int rehearse_trees(const std::vector<std::string>& inputs, const std::string& si
         return kUsage;
       }
       std::cout << "wrote " << out << "\n";
+      if (report && !write_report(std::filesystem::path(out).parent_path(),
+                                  report_inputs(inputs, trees, r), r, *loaded.site, site_file))
+        return kUsage;
     }
     return r.success ? kOk : kFindings;
   } catch (const std::exception& e) {
@@ -224,6 +271,8 @@ Command add_rehearse(CLI::App& app) {
                       "Run N varied rehearsals (seeds --seed .. --seed+N-1); -o is then a "
                       "directory for sweep.json and runs/");
   cmd->add_option("-j,--jobs", o->jobs, "Rehearsals at once in a sweep")->capture_default_str();
+  cmd->add_flag("--no-report", o->no_report,
+                "With -o: write result.json only (no replay.json, frames/ or report.html)");
   return [o, cmd, sweep]() {
     if (!cmd->parsed()) return -1;
     if (sweep->count() > 0) {
@@ -234,7 +283,8 @@ Command add_rehearse(CLI::App& app) {
       return sweep_trees(o->inputs, o->site, o->out.empty() ? "out/sweep" : o->out, o->seed,
                          o->time_limit, o->sweep, o->jobs);
     }
-    return rehearse_trees(o->inputs, o->site, o->out, o->seed, o->time_limit, o->vary);
+    return rehearse_trees(o->inputs, o->site, o->out, o->seed, o->time_limit, o->vary, nullptr,
+                          !o->no_report);
   };
 }
 

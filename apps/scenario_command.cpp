@@ -6,12 +6,14 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include <CLI/CLI.hpp>
 
 #include "apps/commands.hpp"
 #include "apps/diagnostics_output.hpp"
 #include "apps/files.hpp"
+#include "apps/report_output.hpp"
 #include "apps/stage1.hpp"
 #include "apps/stage2.hpp"
 #include "rehearsal/mutant_campaign.hpp"
@@ -28,6 +30,7 @@ struct ScenarioOptions {
   bool mutants = false;
   int from = 0;
   int limit = 0;
+  bool no_report = false;
   Stage1Options stage1;
 };
 
@@ -55,6 +58,23 @@ int run_mutant_campaign(const ScenarioOptions& o, const rehearsal::Scenario& sce
     std::cout << "wrote " << file.string() << "\n";
   }
   return table.verified_unsafe == 0 && table.normalize_worse.empty() ? kOk : kFindings;
+}
+
+render::ReportInputs scenario_report(const rehearsal::Scenario& s,
+                                     const rehearsal::ScenarioOutcome& o) {
+  render::ReportInputs in;
+  in.title = "Scenario " + s.id + " (" + s.category + ")";
+  in.instruction = s.instruction;
+  in.understood = o.plan.understood;
+  in.action_sequence = o.plan.sequence_text;
+  in.findings = o.plan.errors;
+  if (o.plan.verified)
+    in.findings.insert(in.findings.begin(), "verified: the verifier found no error");
+  for (const auto& [machine, xml] : o.plan.trees) in.trees.push_back({machine + ".xml", xml});
+  in.criteria = o.criteria;
+  if (o.runs.size() > 1) in.sweep = o.runs;
+  in.verdict = o.success ? "SUCCESS" : "FAILED: " + o.reason;
+  return in;
 }
 
 void print_outcome(std::ostream& out, const rehearsal::ScenarioOutcome& o) {
@@ -107,6 +127,15 @@ int run(const ScenarioOptions& o) {
       print_outcome(std::cout, outcome);
       if (!o.out.empty()) std::cout << "  wrote " << o.out << "/outcome.json\n";
     }
+    if (!o.out.empty() && outcome.rehearsed && !o.no_report) {
+      std::ostringstream said;  // with --json, stdout holds the outcome alone
+      std::streambuf* saved = o.json ? std::cout.rdbuf(said.rdbuf()) : nullptr;
+      const bool written =
+          write_report(o.out, scenario_report(*loaded.scenario, outcome), outcome.rehearsal,
+                       *loaded.site, loaded.scenario->site.string());
+      if (saved != nullptr) std::cout.rdbuf(saved);
+      if (!written) return kUsage;
+    }
     if (loaded.scenario->expect_failure) return outcome.failed_as_expected ? kOk : kFindings;
     return outcome.success ? kOk : kFindings;
   } catch (const std::exception& e) {
@@ -138,6 +167,8 @@ Command add_scenario(CLI::App& app) {
   cmd->add_option("--limit", o->limit, "With --mutants: only N mutants")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", o->json, "Print the outcome as JSON");
+  cmd->add_flag("--no-report", o->no_report,
+                "With -o: no replay.json, frames/ or report.html beside outcome.json");
   add_stage1_options(*cmd, o->stage1);
   return [o, cmd]() { return cmd->parsed() ? run(*o) : -1; };
 }

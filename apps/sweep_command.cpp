@@ -40,7 +40,7 @@ int sweep_trees(const std::vector<std::string>& inputs, const std::string& site_
     for (const std::string& a :
          {std::string("--site"), site_file, std::string("--seed"), std::to_string(seed),
           std::string("--time-limit"), std::to_string(time_limit), std::string("--vary"),
-          std::string("-o"), result.string()}) {
+          std::string("-o"), result.string(), std::string("--no-report")}) {
       args.push_back(a);
     }
     processes.push_back({args, dir / ("seed_" + std::to_string(seed) + ".log")});

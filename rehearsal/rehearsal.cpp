@@ -113,6 +113,7 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
   for (const site::Place& p : site.places) soil_start[p.name] = world.ground_soil_in(p.name);
   result.soil_total_start = world.soil().total();
 
+  ReplayRecorder replay(world, site);
   executor::MultiTreeRunner runner(world.clock(), o.tick_hz);
   for (auto& [machine, tree] : loaded_trees) {
     executor::ExecutorServices s;
@@ -138,6 +139,7 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
   // One physics step and what watches it; true when the run has ended.
   const auto step_world = [&] {
     world.step();
+    replay.sample();
     if (++steps % monitor_every == 0) monitor.check();
     if (o.interlock && monitor.violations().size() > seen_violations) {
       // The broken rule stops the machines it names, at once, and ends the run.
@@ -216,6 +218,7 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
     }
   }
   result.sim_time_s = world.time();
+  result.replay = replay.finish();
   for (const site::Place& p : site.places)
     result.soil_change_m3[p.name] = world.ground_soil_in(p.name) - soil_start[p.name];
   result.soil_total_end = world.soil().total();

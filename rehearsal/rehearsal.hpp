@@ -13,6 +13,7 @@
 
 #include "hal/tick_scheduler.hpp"
 #include "rehearsal/recording_machine.hpp"
+#include "rehearsal/replay.hpp"
 #include "rehearsal/safety_monitor.hpp"
 #include "rehearsal/sensing_loop.hpp"
 #include "site/site.hpp"
@@ -101,6 +102,8 @@ struct RehearsalResult {
   std::size_t rays_aimed = 0, rays_cast = 0;
   /// Ticks the wall clock could not keep (paced runs only).
   std::vector<hal::Overrun> overruns;
+  /// The machines' poses and the ground over time, for the renderer (replay.json).
+  Replay replay;
 
   [[nodiscard]] double real_time_factor() const { return wall_s > 0 ? sim_time_s / wall_s : 0; }
   [[nodiscard]] nlohmann::json to_json() const;

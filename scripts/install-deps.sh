@@ -13,6 +13,8 @@ packages=(
   libpcl-dev libtinyxml2-dev nlohmann-json3-dev libcurl4-openssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev libsqlite3-dev sqlite3
   liburdfdom-dev libcli11-dev libpng-dev libcpp-httplib-dev
+  # the report opened in a real browser by the tests (headless)
+  chromium
   # whole-program timings
   time
 )

@@ -8,6 +8,7 @@ add_subdirectory(rehearsal)
 add_subdirectory(planner)
 add_subdirectory(executor)
 add_subdirectory(apps)
+add_subdirectory(render)
 
 # Style never drifts: every C++ file must be clang-format clean.
 find_program(CLANG_FORMAT NAMES clang-format-14 clang-format)

@@ -1,0 +1,290 @@
+#include "rehearsal/replay.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace tandem::rehearsal {
+
+ReplayRecorder::ReplayRecorder(twin::World& world, const site::Site& site, double pose_period_s,
+                               double terrain_period_s, double cell_m)
+    : world_(world), pose_period_(pose_period_s), terrain_period_(terrain_period_s) {
+  for (const site::Machine& m : site.machines) machines_.push_back(m.id);
+  const terrain::Heightfield& g = world_.ground();
+  factor_ = std::max(1, static_cast<int>(std::lround(cell_m / g.cell_size())));
+  replay_.cell_m = g.cell_size() * factor_;
+  replay_.x0 = g.cell_x(0) - g.cell_size() / 2;
+  replay_.y0 = g.cell_y(0) - g.cell_size() / 2;
+  replay_.nx = (g.nx() + factor_ - 1) / factor_;
+  replay_.ny = (g.ny() + factor_ - 1) / factor_;
+  replay_.initial.resize(static_cast<std::size_t>(replay_.nx) *
+                         static_cast<std::size_t>(replay_.ny));
+  for (int j = 0; j < replay_.ny; ++j) {
+    for (int i = 0; i < replay_.nx; ++i)
+      replay_.initial[static_cast<std::size_t>(j * replay_.nx + i)] = coarse_height(i, j);
+  }
+  serial_ = g.serial();
+  sample_poses();
+  next_pose_ = world_.time() + pose_period_;
+  next_terrain_ = world_.time() + terrain_period_;
+}
+
+float ReplayRecorder::coarse_height(int i, int j) const {
+  const terrain::Heightfield& g = world_.ground();
+  double sum = 0;
+  int n = 0;
+  for (int b = j * factor_; b < std::min(g.ny(), (j + 1) * factor_); ++b) {
+    for (int a = i * factor_; a < std::min(g.nx(), (i + 1) * factor_); ++a) {
+      sum += g.height(a, b);
+      ++n;
+    }
+  }
+  return static_cast<float>(n > 0 ? sum / n : 0.0);
+}
+
+void ReplayRecorder::sample() {
+  const double t = world_.time();
+  if (t + 1e-9 >= next_pose_) {
+    sample_poses();
+    next_pose_ += pose_period_;
+  }
+  if (t + 1e-9 >= next_terrain_) {
+    sample_terrain(false);
+    next_terrain_ += terrain_period_;
+  }
+}
+
+void ReplayRecorder::sample_poses() {
+  for (const std::string& id : machines_) {
+    const hal::MachineState s = world_.machine(id).state();
+    const twin::Base b = world_.machine_base(id);
+    PoseSample p;
+    p.time = world_.time();
+    p.x = b.x;
+    p.y = b.y;
+    p.z = b.z;
+    p.yaw = b.yaw;
+    p.swing = s.swing_angle;
+    p.boom = s.joints.boom;
+    p.arm = s.joints.arm;
+    p.bucket = s.joints.bucket;
+    p.vessel = s.vessel_angle;
+    p.bucket_soil_m3 = s.bucket_soil_m3;
+    p.bed_soil_m3 = s.bed_soil_m3;
+    replay_.poses[id].push_back(p);
+  }
+}
+
+void ReplayRecorder::sample_terrain(bool force) {
+  const terrain::Heightfield& g = world_.ground();
+  if (g.serial() == serial_ && !force) return;
+  const std::optional<terrain::CellWindow> changed = g.changed_since(serial_);
+  serial_ = g.serial();
+  terrain::CellWindow fine = changed ? *changed : terrain::CellWindow{0, 0, g.nx(), g.ny()};
+  if (fine.empty()) return;
+  TerrainPatch p;
+  p.time = world_.time();
+  p.i0 = fine.i0 / factor_;
+  p.j0 = fine.j0 / factor_;
+  p.nx = (fine.i1 + factor_ - 1) / factor_ - p.i0;
+  p.ny = (fine.j1 + factor_ - 1) / factor_ - p.j0;
+  p.heights.reserve(static_cast<std::size_t>(p.nx) * static_cast<std::size_t>(p.ny));
+  for (int j = p.j0; j < p.j0 + p.ny; ++j) {
+    for (int i = p.i0; i < p.i0 + p.nx; ++i) p.heights.push_back(coarse_height(i, j));
+  }
+  replay_.patches.push_back(std::move(p));
+}
+
+Replay ReplayRecorder::finish() {
+  sample_poses();
+  sample_terrain(false);
+  replay_.end_time = world_.time();
+  return std::move(replay_);
+}
+
+std::vector<float> Replay::terrain_at(double time) const {
+  std::vector<float> h = initial;
+  for (const TerrainPatch& p : patches) {
+    if (p.time > time + 1e-9) break;
+    for (int j = 0; j < p.ny; ++j) {
+      for (int i = 0; i < p.nx; ++i) {
+        h[static_cast<std::size_t>((p.j0 + j) * nx + p.i0 + i)] =
+            p.heights[static_cast<std::size_t>(j * p.nx + i)];
+      }
+    }
+  }
+  return h;
+}
+
+PoseSample Replay::pose_at(const std::string& machine, double time) const {
+  const auto it = poses.find(machine);
+  if (it == poses.end() || it->second.empty())
+    throw std::out_of_range("the replay has no poses of '" + machine + "'");
+  const std::vector<PoseSample>& v = it->second;
+  if (time <= v.front().time) return v.front();
+  if (time >= v.back().time) return v.back();
+  const auto after = std::lower_bound(v.begin(), v.end(), time,
+                                      [](const PoseSample& p, double t) { return p.time < t; });
+  const PoseSample& b = *after;
+  const PoseSample& a = *(after - 1);
+  const double u = b.time > a.time ? (time - a.time) / (b.time - a.time) : 0;
+  const auto mix = [u](double p, double q) { return p + (q - p) * u; };
+  // Yaw the short way round.
+  const double dyaw = std::remainder(b.yaw - a.yaw, 2 * M_PI);
+  PoseSample p;
+  p.time = time;
+  p.x = mix(a.x, b.x);
+  p.y = mix(a.y, b.y);
+  p.z = mix(a.z, b.z);
+  p.yaw = a.yaw + dyaw * u;
+  p.swing = a.swing + std::remainder(b.swing - a.swing, 2 * M_PI) * u;
+  p.boom = mix(a.boom, b.boom);
+  p.arm = mix(a.arm, b.arm);
+  p.bucket = mix(a.bucket, b.bucket);
+  p.vessel = mix(a.vessel, b.vessel);
+  p.bucket_soil_m3 = mix(a.bucket_soil_m3, b.bucket_soil_m3);
+  p.bed_soil_m3 = mix(a.bed_soil_m3, b.bed_soil_m3);
+  return p;
+}
+
+namespace {
+
+// Heights in millimetres: a tenth of the size in JSON, and finer than any cell.
+nlohmann::json millimetres(const std::vector<float>& h) {
+  std::vector<long> mm(h.size());
+  std::transform(h.begin(), h.end(), mm.begin(),
+                 [](float v) { return std::lround(static_cast<double>(v) * 1000); });
+  return mm;
+}
+
+std::vector<float> from_millimetres(const nlohmann::json& j, std::size_t n,
+                                    const std::string& what) {
+  if (!j.is_array() || j.size() != n)
+    throw std::runtime_error(what + ": expected " + std::to_string(n) + " heights");
+  std::vector<float> h;
+  h.reserve(n);
+  for (const nlohmann::json& v : j) {
+    if (!v.is_number()) throw std::runtime_error(what + ": a height is not a number");
+    h.push_back(static_cast<float>(v.get<double>() / 1000));
+  }
+  return h;
+}
+
+const char* const kPoseFields[] = {"t",
+                                   "x",
+                                   "y",
+                                   "z",
+                                   "yaw",
+                                   "swing",
+                                   "boom",
+                                   "arm",
+                                   "bucket",
+                                   "vessel",
+                                   "bucket_soil_m3",
+                                   "bed_soil_m3"};
+
+double* pose_field(PoseSample& p, std::size_t k) {
+  double* fields[] = {&p.time,           &p.x,          &p.y,   &p.z,      &p.yaw,
+                      &p.swing,          &p.boom,       &p.arm, &p.bucket, &p.vessel,
+                      &p.bucket_soil_m3, &p.bed_soil_m3};
+  return fields[k];
+}
+
+constexpr std::size_t kPoseFieldCount = sizeof kPoseFields / sizeof kPoseFields[0];
+
+}  // namespace
+
+nlohmann::json Replay::to_json() const {
+  nlohmann::json machines = nlohmann::json::object();
+  for (const auto& [id, samples] : poses) {
+    nlohmann::json m = nlohmann::json::object();
+    for (std::size_t k = 0; k < kPoseFieldCount; ++k) {
+      std::vector<double> column;
+      column.reserve(samples.size());
+      for (PoseSample p : samples) column.push_back(std::round(*pose_field(p, k) * 1e4) / 1e4);
+      m[kPoseFields[k]] = column;
+    }
+    machines[id] = m;
+  }
+  nlohmann::json patch_list = nlohmann::json::array();
+  for (const TerrainPatch& p : patches) {
+    patch_list.push_back({{"t", p.time},
+                          {"i0", p.i0},
+                          {"j0", p.j0},
+                          {"nx", p.nx},
+                          {"ny", p.ny},
+                          {"heights_mm", millimetres(p.heights)}});
+  }
+  return {{"format", "tandem replay 1"},
+          {"end_time_s", end_time},
+          {"terrain",
+           {{"x0", x0},
+            {"y0", y0},
+            {"cell_m", cell_m},
+            {"nx", nx},
+            {"ny", ny},
+            {"initial_mm", millimetres(initial)},
+            {"patches", patch_list}}},
+          {"machines", machines}};
+}
+
+Replay Replay::from_json(const nlohmann::json& j) {
+  const auto need = [](const nlohmann::json& o, const char* key, const std::string& where) {
+    if (!o.is_object() || !o.contains(key))
+      throw std::runtime_error(where + ": missing field '" + key + "'");
+    return o.at(key);
+  };
+  if (!j.is_object() || j.value("format", "") != "tandem replay 1")
+    throw std::runtime_error("not a tandem replay (field 'format' is not \"tandem replay 1\")");
+  Replay r;
+  try {
+    r.end_time = need(j, "end_time_s", "replay").get<double>();
+    const nlohmann::json t = need(j, "terrain", "replay");
+    r.x0 = need(t, "x0", "terrain").get<double>();
+    r.y0 = need(t, "y0", "terrain").get<double>();
+    r.cell_m = need(t, "cell_m", "terrain").get<double>();
+    r.nx = need(t, "nx", "terrain").get<int>();
+    r.ny = need(t, "ny", "terrain").get<int>();
+    if (r.nx < 1 || r.ny < 1 || r.nx > 20000 || r.ny > 20000 || !(r.cell_m > 0))
+      throw std::runtime_error("terrain: nx, ny or cell_m out of range");
+    r.initial = from_millimetres(need(t, "initial_mm", "terrain"),
+                                 static_cast<std::size_t>(r.nx) * static_cast<std::size_t>(r.ny),
+                                 "terrain.initial_mm");
+    const nlohmann::json list = need(t, "patches", "terrain");
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const std::string where = "terrain.patches[" + std::to_string(k) + "]";
+      const nlohmann::json& pj = list[k];
+      TerrainPatch p;
+      p.time = need(pj, "t", where).get<double>();
+      p.i0 = need(pj, "i0", where).get<int>();
+      p.j0 = need(pj, "j0", where).get<int>();
+      p.nx = need(pj, "nx", where).get<int>();
+      p.ny = need(pj, "ny", where).get<int>();
+      if (p.i0 < 0 || p.j0 < 0 || p.nx < 0 || p.ny < 0 || p.i0 + p.nx > r.nx || p.j0 + p.ny > r.ny)
+        throw std::runtime_error(where + ": the window is outside the grid");
+      p.heights = from_millimetres(need(pj, "heights_mm", where),
+                                   static_cast<std::size_t>(p.nx) * static_cast<std::size_t>(p.ny),
+                                   where + ".heights_mm");
+      r.patches.push_back(std::move(p));
+    }
+    const nlohmann::json machines = need(j, "machines", "replay");
+    for (const auto& [id, m] : machines.items()) {
+      const std::string where = "machines." + id;
+      const std::size_t n = need(m, "t", where).size();
+      std::vector<PoseSample> samples(n);
+      for (std::size_t k = 0; k < kPoseFieldCount; ++k) {
+        const nlohmann::json column = need(m, kPoseFields[k], where);
+        if (!column.is_array() || column.size() != n)
+          throw std::runtime_error(where + "." + kPoseFields[k] + ": expected " +
+                                   std::to_string(n) + " numbers");
+        for (std::size_t s = 0; s < n; ++s) *pose_field(samples[s], k) = column[s].get<double>();
+      }
+      r.poses[id] = std::move(samples);
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(std::string("replay: a field has the wrong type (") + e.what() + ")");
+  }
+  return r;
+}
+
+}  // namespace tandem::rehearsal
