@@ -26,6 +26,7 @@
 #include "rehearsal/bench_table.hpp"
 #include "rehearsal/mutant_campaign.hpp"
 #include "rehearsal/scenario.hpp"
+#include "render/html.hpp"
 
 namespace tandem::apps {
 namespace {
@@ -90,6 +91,39 @@ nlohmann::json collect(const Job& job, int status, const rusage& usage, int runs
 // scenarios have up to 250 mutants, and one process per scenario left one core with the
 // longest of them for half the campaign.
 constexpr int kMutantsPerProcess = 12;
+
+// The benchmark's page: Table II and a link to each scenario's report.
+std::string index_html(const std::string& table_md, std::vector<nlohmann::json> outcomes,
+                       const std::filesystem::path& out) {
+  std::sort(outcomes.begin(), outcomes.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
+    return a.value("dir", "") < b.value("dir", "");
+  });
+  std::string h =
+      "<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'><title>tandem bench</title>"
+      "<style>body{font:14px system-ui,sans-serif;margin:24px auto;max-width:1000px}"
+      "td,th{border:1px solid #ddd;padding:3px 8px;text-align:left}table{border-collapse:collapse}"
+      ".bad{color:#8a1c12}</style></head><body><h1>Benchmark</h1><h2>Table II</h2><pre>" +
+      render::escape(table_md) +
+      "</pre><h2>Scenarios</h2><table><tr><th>scenario</th><th>category</th>"
+      "<th>verdict</th></tr>\n";
+  for (const nlohmann::json& o : outcomes) {
+    const std::string dir = o.value("dir", ""), id = o.value("id", dir);
+    const bool has_report = std::filesystem::exists(out / dir / "report.html");
+    const bool ok = o.value("success", false) || o.value("failed_as_expected", false);
+    h += "<tr><td>" +
+         (has_report ? "<a href='" + render::escape(dir + "/report.html") + "'>" +
+                           render::escape(id) + "</a>"
+                     : render::escape(id)) +
+         "</td><td>" + render::escape(o.value("category", "")) + "</td><td" +
+         (ok ? ">" : " class='bad'>") +
+         render::escape(o.value("success", false) ? "success"
+                        : o.value("failed_as_expected", false)
+                            ? "failed as expected"
+                            : "FAILED: " + o.value("reason", "")) +
+         "</td></tr>\n";
+  }
+  return h + "</table></body></html>\n";
+}
 
 // `--mutants`: every mutant of every scenario's plan verified and rehearsed, in slices
 // of a scenario's mutants per process (the largest scenarios first, so that no long
@@ -222,6 +256,7 @@ int run(const BenchOptions& o) {
   progress(0, queue.size(), "");
   run_processes(processes, jobs, [&](std::size_t i, const ProcessEnd& end) {
     nlohmann::json outcome = collect(queue[i], end.status, end.usage, o.sweep);
+    outcome["dir"] = queue[i].out.lexically_relative(o.out).string();
     const std::string label =
         outcome.value("id", "") + (outcome.value("success", false) ? " ok" : " FAILED");
     outcomes.push_back(std::move(outcome));
@@ -240,8 +275,13 @@ int run(const BenchOptions& o) {
     std::cout << o.out << ": error: cannot write table2.md / table2.json\n";
     return kUsage;
   }
-  std::cout << md << "\nwrote " << (out / "table2.md").string() << " and "
-            << (out / "table2.json").string() << "\n";
+  if (!write_file_atomically(out / "index.html", index_html(md, outcomes, out))) {
+    std::cout << o.out << ": error: cannot write index.html\n";
+    return kUsage;
+  }
+  std::cout << md << "\nwrote " << (out / "table2.md").string() << ", "
+            << (out / "table2.json").string() << " and " << (out / "index.html").string()
+            << " (every scenario's report)\n";
   bool ok = true;
   for (const nlohmann::json& s : table.outcomes) ok = ok && s.value("success", false);
   for (const nlohmann::json& s : table.broken) ok = ok && s.value("failed_as_expected", false);

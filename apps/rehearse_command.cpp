@@ -188,12 +188,20 @@ render::ReportInputs report_inputs(const std::vector<std::string>& inputs,
     }
     if (j.contains("verification") && j["verification"].is_object()) {
       const nlohmann::json& v = j["verification"];
-      in.findings.push_back(std::string(v.value("ok", false) ? "verified" : "not verified") + ": " +
-                            std::to_string(v.value("states", 0)) + " states explored");
+      in.findings.push_back({std::string(v.value("ok", false) ? "verified" : "not verified") +
+                                 ": " + std::to_string(v.value("states", 0)) + " states explored",
+                             {}});
       if (v.contains("findings") && v["findings"].is_array()) {
         for (const nlohmann::json& f : v["findings"]) {
-          if (f.is_object())
-            in.findings.push_back(f.value("kind", "") + ": " + f.value("message", ""));
+          if (!f.is_object()) continue;
+          render::ReportFinding finding{
+              f.value("severity", "") + " [" + f.value("kind", "") + "] " + f.value("message", ""),
+              {}};
+          if (f.contains("counter_example") && f["counter_example"].is_array()) {
+            for (const nlohmann::json& step : f["counter_example"])
+              if (step.is_string()) finding.counter_example.push_back(step.get<std::string>());
+          }
+          in.findings.push_back(std::move(finding));
         }
       }
     }
@@ -235,6 +243,10 @@ int rehearse_trees(const std::vector<std::string>& inputs, const std::string& si
       if (vary) j["variation"] = rehearsal::variation_json(options);
       j["failure_kind"] = rehearsal::failure_kind(r);
       if (wall != nullptr) j["wall_clock"] = ticks_json(*ticks, wall->speed);
+      std::error_code ec;
+      if (const std::filesystem::path parent = std::filesystem::path(out).parent_path();
+          !parent.empty())
+        std::filesystem::create_directories(parent, ec);
       if (!write_file_atomically(out, dump_json(j) + "\n")) {
         std::cout << out << ": error: cannot write the file\n";
         return kUsage;

@@ -16,6 +16,7 @@
 #include "apps/report_output.hpp"
 #include "apps/stage1.hpp"
 #include "apps/stage2.hpp"
+#include "planner/verify/model_checker.hpp"
 #include "rehearsal/mutant_campaign.hpp"
 #include "rehearsal/scenario_run.hpp"
 
@@ -67,9 +68,16 @@ render::ReportInputs scenario_report(const rehearsal::Scenario& s,
   in.instruction = s.instruction;
   in.understood = o.plan.understood;
   in.action_sequence = o.plan.sequence_text;
-  in.findings = o.plan.errors;
-  if (o.plan.verified)
-    in.findings.insert(in.findings.begin(), "verified: the verifier found no error");
+  if (o.plan.verified) in.findings.push_back({"verified: the verifier found no error", {}});
+  for (const planner::Finding& f : o.plan.findings) {
+    in.findings.push_back({std::string(f.error ? "error" : "warning") + " [" +
+                               std::string(planner::to_string(f.kind)) + "] " + f.message,
+                           f.counter_example});
+  }
+  // What stopped the plan before the verifier (the checker, the compiler, a planner).
+  if (o.plan.findings.empty()) {
+    for (const std::string& e : o.plan.errors) in.findings.push_back({e, {}});
+  }
   for (const auto& [machine, xml] : o.plan.trees) in.trees.push_back({machine + ".xml", xml});
   in.criteria = o.criteria;
   if (o.runs.size() > 1) in.sweep = o.runs;

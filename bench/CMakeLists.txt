@@ -23,3 +23,11 @@ target_link_libraries(sensing_bench PRIVATE tandem_rehearsal benchmark::benchmar
 add_executable(can_bench can_bench.cpp)
 tandem_target_options(can_bench)
 target_link_libraries(can_bench PRIVATE tandem_hal_can benchmark::benchmark)
+
+add_executable(render_bench render_bench.cpp)
+tandem_target_options(render_bench)
+target_link_libraries(render_bench PRIVATE tandem_render benchmark::benchmark)
+# The GL calls of the fixed-cost case: OSMesa exports them.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA_BENCH REQUIRED IMPORTED_TARGET osmesa)
+target_link_libraries(render_bench PRIVATE PkgConfig::OSMESA_BENCH)

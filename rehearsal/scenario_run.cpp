@@ -74,6 +74,7 @@ PlanOutcome plan_scenario(const Scenario& s, const site::Site& site, const Stage
   out.redundant_flags = static_cast<int>(r.verified->redundant_flags.size());
   out.verified = r.verified->ok();
   out.work = r.verified->work;
+  out.findings = r.verified->findings;
   for (const planner::Finding& f : r.verified->findings) {
     if (f.error) out.errors.push_back("verifier: " + f.message);
   }

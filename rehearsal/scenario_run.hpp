@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/sequence/action_sequence.hpp"
+#include "planner/verify/model_checker.hpp"
 #include "planner/verify/work_summary.hpp"
 #include "rehearsal/scenario.hpp"
 
@@ -57,6 +58,7 @@ struct PlanOutcome {
   nlohmann::json stage1;                     ///< Stage1Plan::details
   nlohmann::json stage2;                     ///< Stage2Trees::details (null: the compiler)
   std::vector<std::string> understood;       ///< what stage 1 understood, in plain English
+  std::vector<planner::Finding> findings;    ///< the verifier's, with their counter-examples
 };
 
 /// One rehearsal of a scenario's sweep, judged.

@@ -100,7 +100,15 @@ std::string report_html(const ReportInputs& in, const rehearsal::RehearsalResult
   if (!in.understood.empty()) h += "<h2>What the planner understood</h2>" + list(in.understood);
   if (!in.action_sequence.empty())
     h += "<h2>Action Sequence</h2><pre>" + escape(in.action_sequence) + "</pre>\n";
-  if (!in.findings.empty()) h += "<h2>Verifier</h2>" + list(in.findings);
+  if (!in.findings.empty()) {
+    h += "<h2>Verifier</h2><ul>";
+    for (const ReportFinding& f : in.findings) {
+      h += "<li>" + escape(f.text);
+      if (!f.counter_example.empty()) h += "<br>" + counter_example_svg(f.counter_example);
+      h += "</li>";
+    }
+    h += "</ul>\n";
+  }
   if (!in.criteria.empty()) {
     h += "<h2>Criteria</h2><table><tr><th></th><th>criterion</th><th>expected</th><th>measured</"
          "th></tr>";

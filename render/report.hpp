@@ -23,12 +23,18 @@ struct FrameRef {
   std::string caption;
 };
 
+/// A verifier finding, with the interleaving that shows it (empty when none).
+struct ReportFinding {
+  std::string text;
+  std::vector<std::string> counter_example;
+};
+
 struct ReportInputs {
   std::string title;
   std::string instruction;              ///< empty when the trees were given, not planned
   std::vector<std::string> understood;  ///< the planner's restatement
   std::string action_sequence;
-  std::vector<std::string> findings;  ///< the verifier's, one per line
+  std::vector<ReportFinding> findings;  ///< the verifier's
   std::vector<rehearsal::TreeSource> trees;
   std::vector<rehearsal::CriterionResult> criteria;  ///< a scenario's, when judged
   std::vector<rehearsal::SweepRun> sweep;            ///< runs of a sweep, when there was one

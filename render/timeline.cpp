@@ -225,6 +225,20 @@ std::string flags_svg(const rehearsal::RehearsalResult& r) {
   return s;
 }
 
+std::string counter_example_svg(const std::vector<std::string>& steps) {
+  constexpr double kStep = 18;
+  const double height = kStep * static_cast<double>(steps.size()) + 8;
+  std::string s = svg_open(height, "the interleaving that shows the finding");
+  s += "<line x1='12' y1='8' x2='12' y2='" + fixed(height - 8) + "' stroke='#999'/>";
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const double y = 4 + kStep * (static_cast<double>(k) + 0.5);
+    const bool last = k + 1 == steps.size();
+    s += "<circle cx='12' cy='" + fixed(y) + "' r='4' fill='" + (last ? "#d00" : "#4e79a7") +
+         "'/><text x='24' y='" + fixed(y + 4) + "' class='label'>" + escape(steps[k]) + "</text>";
+  }
+  return s + "</svg>";
+}
+
 SoilSeries soil_series(const rehearsal::Replay& replay, const site::Site& site) {
   SoilSeries out;
   if (replay.nx < 1 || replay.ny < 1) return out;

@@ -32,6 +32,8 @@ struct Wait {
 [[nodiscard]] std::string gantt_svg(const rehearsal::RehearsalResult& r,
                                     const std::vector<Wait>& waits);
 [[nodiscard]] std::string flags_svg(const rehearsal::RehearsalResult& r);
+/// A verifier's counter-example, its steps in order down a small timeline.
+[[nodiscard]] std::string counter_example_svg(const std::vector<std::string>& steps);
 
 /// Soil above the datum in each place's zone of `site`, at each time the ground changed.
 struct SoilSeries {

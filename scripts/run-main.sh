@@ -4,9 +4,10 @@
 # Action Sequence (checked, every effect explicit, every interleaving verified) -> one
 # behavior tree per machine -> a closed-loop run on the digital twin (physics, LiDAR
 # sensing, the trees). Everything lands in out/scenario6/: action_sequence.txt,
-# bt/<machine>.xml, plan.json (with the verifier's findings) and result.json (success,
-# soil moved, collisions, every action and flag change, real-time factor). It also
-# rehearses the authors' own ROS2-TMS trees on the same site.
+# bt/<machine>.xml, plan.json (with the verifier's findings), result.json (success,
+# soil moved, collisions, every action and flag change, real-time factor) and
+# report.html (timeline, flags, soil, frames rendered off-screen). It also rehearses
+# the authors' own ROS2-TMS trees on the same site (out/ros2-tms/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
@@ -19,4 +20,4 @@ echo "== run: $instruction"
 "$tandem" run "$instruction" --site "$site" -o out/scenario6
 echo
 echo "== the authors' ROS2-TMS trees, rehearsed unchanged"
-"$tandem" rehearse tests/fixtures/ros2-tms --site "$site" -o out/ros2-tms-result.json
+"$tandem" rehearse tests/fixtures/ros2-tms --site "$site" -o out/ros2-tms/result.json
