@@ -4,6 +4,7 @@
 // in DIR (nothing is simulated again); or, with --video, the whole rehearsal as a video
 // through ffmpeg when it is installed.
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -78,7 +79,7 @@ int run(const RenderOptions& o) {
   site::SiteLoadResult loaded = site::load_site_file(site_file);
   print_diagnostics(std::cout, loaded.diagnostics);
   if (!loaded.site) return kUsage;
-  if (o.at < 0 || o.at > replay.end_time + 1e-9) {
+  if (!std::isfinite(o.at) || o.at < 0 || o.at > replay.end_time + 1e-9) {
     std::printf("error: --at %.2f: the rehearsal runs from 0 to %.2f s\n", o.at, replay.end_time);
     return kUsage;
   }

@@ -121,7 +121,7 @@ PoseSample Replay::pose_at(const std::string& machine, double time) const {
   if (it == poses.end() || it->second.empty())
     throw std::out_of_range("the replay has no poses of '" + machine + "'");
   const std::vector<PoseSample>& v = it->second;
-  if (time <= v.front().time) return v.front();
+  if (!(time > v.front().time)) return v.front();  // before the first sample, or NaN
   if (time >= v.back().time) return v.back();
   const auto after = std::lower_bound(v.begin(), v.end(), time,
                                       [](const PoseSample& p, double t) { return p.time < t; });
@@ -165,7 +165,10 @@ std::vector<float> from_millimetres(const nlohmann::json& j, std::size_t n,
   h.reserve(n);
   for (const nlohmann::json& v : j) {
     if (!v.is_number()) throw std::runtime_error(what + ": a height is not a number");
-    h.push_back(static_cast<float>(v.get<double>() / 1000));
+    const double mm = v.get<double>();
+    if (!std::isfinite(mm) || std::abs(mm) > 1e6)
+      throw std::runtime_error(what + ": a height is out of range (over 1 km)");
+    h.push_back(static_cast<float>(mm / 1000));
   }
   return h;
 }
@@ -239,14 +242,17 @@ Replay Replay::from_json(const nlohmann::json& j) {
   Replay r;
   try {
     r.end_time = need(j, "end_time_s", "replay").get<double>();
+    if (!std::isfinite(r.end_time) || r.end_time < 0)
+      throw std::runtime_error("replay: end_time_s is not a time");
     const nlohmann::json t = need(j, "terrain", "replay");
     r.x0 = need(t, "x0", "terrain").get<double>();
     r.y0 = need(t, "y0", "terrain").get<double>();
     r.cell_m = need(t, "cell_m", "terrain").get<double>();
     r.nx = need(t, "nx", "terrain").get<int>();
     r.ny = need(t, "ny", "terrain").get<int>();
-    if (r.nx < 1 || r.ny < 1 || r.nx > 20000 || r.ny > 20000 || !(r.cell_m > 0))
-      throw std::runtime_error("terrain: nx, ny or cell_m out of range");
+    if (r.nx < 1 || r.ny < 1 || static_cast<long>(r.nx) * r.ny > 25'000'000 || !(r.cell_m > 0) ||
+        !std::isfinite(r.cell_m) || !std::isfinite(r.x0) || !std::isfinite(r.y0))
+      throw std::runtime_error("terrain: nx, ny, cell_m, x0 or y0 out of range");
     r.initial = from_millimetres(need(t, "initial_mm", "terrain"),
                                  static_cast<std::size_t>(r.nx) * static_cast<std::size_t>(r.ny),
                                  "terrain.initial_mm");
@@ -256,6 +262,7 @@ Replay Replay::from_json(const nlohmann::json& j) {
       const nlohmann::json& pj = list[k];
       TerrainPatch p;
       p.time = need(pj, "t", where).get<double>();
+      if (!std::isfinite(p.time)) throw std::runtime_error(where + ": t is not a time");
       p.i0 = need(pj, "i0", where).get<int>();
       p.j0 = need(pj, "j0", where).get<int>();
       p.nx = need(pj, "nx", where).get<int>();
@@ -277,7 +284,17 @@ Replay Replay::from_json(const nlohmann::json& j) {
         if (!column.is_array() || column.size() != n)
           throw std::runtime_error(where + "." + kPoseFields[k] + ": expected " +
                                    std::to_string(n) + " numbers");
-        for (std::size_t s = 0; s < n; ++s) *pose_field(samples[s], k) = column[s].get<double>();
+        for (std::size_t s = 0; s < n; ++s) {
+          const double v = column[s].get<double>();
+          if (!std::isfinite(v))
+            throw std::runtime_error(where + "." + kPoseFields[k] + "[" + std::to_string(s) +
+                                     "]: not a finite number");
+          *pose_field(samples[s], k) = v;
+        }
+      }
+      for (std::size_t s = 1; s < n; ++s) {
+        if (samples[s].time < samples[s - 1].time)
+          throw std::runtime_error(where + ".t[" + std::to_string(s) + "]: times go backwards");
       }
       r.poses[id] = std::move(samples);
     }

@@ -12,3 +12,7 @@ add_dependencies(plan_llm_cli_test tandem)
 tandem_test(execute_cli_test SOURCES execute_cli_test.cpp DEPS tandem_common)
 target_compile_definitions(execute_cli_test PRIVATE TANDEM_BINARY="$<TARGET_FILE:tandem>")
 add_dependencies(execute_cli_test tandem)
+
+tandem_test(render_cli_test SOURCES render_cli_test.cpp DEPS tandem_render)
+target_compile_definitions(render_cli_test PRIVATE TANDEM_BINARY="$<TARGET_FILE:tandem>")
+add_dependencies(render_cli_test tandem)
