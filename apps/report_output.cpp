@@ -18,15 +18,17 @@ constexpr std::size_t kMostFrames = 48;
 struct Moment {
   double time;
   std::string caption, camera;
+  std::vector<std::string> highlight;  ///< machines of a collision or broken rule
 };
 
 std::vector<Moment> moments_of(const rehearsal::RehearsalResult& r) {
   std::vector<Moment> out;
   for (const rehearsal::ActionRecord& a : r.actions) {
     if (a.plan_only) continue;
-    out.push_back({a.start, a.machine + " starts " + a.command, "loading"});
+    out.push_back({a.start, a.machine + " starts " + a.command, "loading", {}});
     if (a.end >= 0)
-      out.push_back({a.end, a.machine + " ends " + a.command + " (" + a.status + ")", "loading"});
+      out.push_back(
+          {a.end, a.machine + " ends " + a.command + " (" + a.status + ")", "loading", {}});
   }
   if (out.size() > kMostFrames) {
     // Evenly spread over the run, keeping the first and the last.
@@ -35,14 +37,18 @@ std::vector<Moment> moments_of(const rehearsal::RehearsalResult& r) {
       kept.push_back(out[k * (out.size() - 1) / (kMostFrames - 1)]);
     out = std::move(kept);
   }
+  // A part is "machine/link": the machine is what comes before the slash.
+  const auto machine_of = [](const std::string& part) { return part.substr(0, part.find('/')); };
   for (const twin::Event& e : r.events) {
-    if (rehearsal::is_unsafe(e))
-      out.push_back({e.time, e.kind + ": " + e.part_a + (e.part_b.empty() ? "" : " / " + e.part_b),
-                     "loading"});
+    if (!rehearsal::is_unsafe(e)) continue;
+    std::vector<std::string> machines = {machine_of(e.part_a)};
+    if (!e.part_b.empty()) machines.push_back(machine_of(e.part_b));
+    out.push_back({e.time, e.kind + ": " + e.part_a + (e.part_b.empty() ? "" : " / " + e.part_b),
+                   "loading", machines});
   }
   for (const rehearsal::Violation& v : r.violations)
-    out.push_back({v.time, v.kind + ": " + v.detail, "loading"});
-  out.push_back({r.sim_time_s, "the end", "overview"});
+    out.push_back({v.time, v.kind + ": " + v.detail, "loading", v.machines});
+  out.push_back({r.sim_time_s, "the end", "overview", {}});
   std::stable_sort(out.begin(), out.end(),
                    [](const Moment& a, const Moment& b) { return a.time < b.time; });
   // Moments within half a second look the same: one frame, every caption.
@@ -50,6 +56,7 @@ std::vector<Moment> moments_of(const rehearsal::RehearsalResult& r) {
   for (Moment& m : out) {
     if (!merged.empty() && m.time - merged.back().time < 0.5 && m.camera == merged.back().camera) {
       merged.back().caption += "; " + m.caption;
+      for (std::string& id : m.highlight) merged.back().highlight.push_back(std::move(id));
     } else {
       merged.push_back(std::move(m));
     }
@@ -82,6 +89,7 @@ bool write_report(const std::filesystem::path& dir, render::ReportInputs inputs,
     int n = 0;
     for (const Moment& m : moments_of(result)) {
       frame.camera = m.camera;
+      frame.highlight = m.highlight;
       if (m.camera == "loading") {
         bool has_loading = false;
         for (const site::Place& p : site.places)

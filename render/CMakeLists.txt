@@ -5,7 +5,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(assimp REQUIRED)
 find_package(PNG REQUIRED)
 tandem_library(render
-  SOURCES image.cpp offscreen.cpp camera.cpp link_poses.cpp meshes.cpp site_renderer.cpp
+  SOURCES image.cpp offscreen.cpp camera.cpp link_poses.cpp meshes.cpp label_font.cpp site_renderer.cpp
           timeline.cpp report.cpp
   DEPS tandem_rehearsal tandem_twin tandem_site)
 target_link_libraries(tandem_render PRIVATE PkgConfig::OSMESA assimp::assimp PNG::PNG)

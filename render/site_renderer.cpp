@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "render/label_font.hpp"
 #include "render/link_poses.hpp"
 #include "render/offscreen.hpp"
 
@@ -60,6 +61,41 @@ void soil_box(double cx, double cy, double cz, double sx, double sy, double sz) 
   glNormal3d(0, -1, 0);
   glVertex3d(x0, y0, z0), glVertex3d(x1, y0, z0), glVertex3d(x1, y0, z1), glVertex3d(x0, y0, z1);
   glEnd();
+}
+
+// `text` centred over the site point (x, y, z), in the font of label_font.hpp at
+// `kScale` times its size, light on a dark shadow so that it reads on any ground.
+template <int kScale>
+void draw_label(const std::string& text, double x, double y, double z) {
+  constexpr int kWidth = 5 * kScale, kHeight = 7 * kScale, kAdvance = 6 * kScale;
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  const float shade[2][3] = {{0.1f, 0.1f, 0.1f}, {1.0f, 1.0f, 0.95f}};
+  for (int pass = 0; pass < 2; ++pass) {
+    glColor3fv(shade[pass]);  // taken by the raster position
+    glRasterPos3d(x, y, z);
+    GLboolean visible = GL_FALSE;
+    glGetBooleanv(GL_CURRENT_RASTER_POSITION_VALID, &visible);
+    if (!visible) return;
+    const float half = static_cast<float>(text.size() * kAdvance) / 2;
+    glBitmap(0, 0, 0, 0, -half + (pass == 0 ? 1.0f : 0.0f), pass == 0 ? -1.0f : 0.0f, nullptr);
+    for (const char c : text) {
+      std::uint8_t bits[kHeight][2] = {};
+      if (const auto* g = glyph(c)) {
+        for (int row = 0; row < 7; ++row) {
+          for (int col = 0; col < 5; ++col) {
+            if (!(((*g)[static_cast<std::size_t>(row)] >> (4 - col)) & 1)) continue;
+            for (int dy = 0; dy < kScale; ++dy) {
+              for (int dx = 0; dx < kScale; ++dx) {
+                const int r = kHeight - 1 - (row * kScale + dy), b = col * kScale + dx;
+                bits[r][b / 8] = static_cast<std::uint8_t>(bits[r][b / 8] | (0x80 >> (b % 8)));
+              }
+            }
+          }
+        }
+      }
+      glBitmap(kWidth, kHeight, 0, 0, kAdvance, 0, &bits[0][0]);
+    }
+  }
 }
 
 void draw_mesh(const TriangleMesh& mesh) {
@@ -205,10 +241,24 @@ void SiteRenderer::draw_zones(const std::vector<float>& h) {
     for (const site::Point2& q : p.zone) glVertex3d(q.x, q.y, ground_at(h, q.x, q.y) + 0.08);
     glEnd();
   }
+  // Names over each zone's near edge (its lowest y), where a machine standing in it
+  // hides them least.
+  for (const site::Place& p : site_.places) {
+    if (p.zone.empty()) continue;
+    double cx = 0, low = p.zone.front().y;
+    for (const site::Point2& q : p.zone) cx += q.x / p.zone.size(), low = std::min(low, q.y);
+    // Twice the font's size on frames large enough for it.
+    if (large_labels_) {
+      draw_label<2>(p.name, cx, low, ground_at(h, cx, low) + 0.3);
+    } else {
+      draw_label<1>(p.name, cx, low, ground_at(h, cx, low) + 0.3);
+    }
+  }
   glEnable(GL_LIGHTING);
 }
 
-void SiteRenderer::draw_machine(const Machine& m, const rehearsal::PoseSample& pose) {
+void SiteRenderer::draw_machine(const Machine& m, const rehearsal::PoseSample& pose,
+                                bool highlighted) {
   const std::map<std::string, double> joints = {{"swing_joint", pose.swing},
                                                 {"boom_joint", pose.boom},
                                                 {"arm_joint", pose.arm},
@@ -222,6 +272,20 @@ void SiteRenderer::draw_machine(const Machine& m, const rehearsal::PoseSample& p
     glPushMatrix();
     glMultMatrixd(f->second.data());
     draw_mesh(mesh);
+    if (highlighted) {
+      // Its edges in red over it, drawn through nothing in front of them.
+      glDisable(GL_LIGHTING);
+      glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+      glLineWidth(2);
+      glDisableClientState(GL_COLOR_ARRAY);
+      glColor3f(0.9f, 0.05f, 0.05f);
+      glEnableClientState(GL_VERTEX_ARRAY);
+      glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
+      glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(mesh.vertices()));
+      glDisableClientState(GL_VERTEX_ARRAY);
+      glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+      glEnable(GL_LIGHTING);
+    }
     // Soil it holds: a heap sized by its volume.
     if (link == "bucket" && pose.bucket_soil_m3 > 1e-3) {
       const double s = std::cbrt(pose.bucket_soil_m3);
@@ -265,6 +329,7 @@ Image SiteRenderer::render(double time, const FrameOptions& o) {
     context_->make_current();
   }
   renderer_ = context_->describe();
+  large_labels_ = o.width >= 960;
   glViewport(0, 0, o.width, o.height);
   glClearColor(0.80f, 0.87f, 0.94f, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -288,7 +353,10 @@ Image SiteRenderer::render(double time, const FrameOptions& o) {
   draw_terrain(heights);
   draw_zones(heights);
   for (const Machine& m : machines_) {
-    if (replay_.poses.count(m.id)) draw_machine(m, replay_.pose_at(m.id, time));
+    if (!replay_.poses.count(m.id)) continue;
+    const bool highlighted =
+        std::find(o.highlight.begin(), o.highlight.end(), m.id) != o.highlight.end();
+    draw_machine(m, replay_.pose_at(m.id, time), highlighted);
   }
   if (o.sensors) draw_sensors();
   return context_->read_image();

@@ -24,6 +24,8 @@ struct FrameOptions {
   int width = 1280, height = 720;
   std::string camera = "overview";
   bool sensors = false;  ///< draw each LiDAR and a ring of its view
+  /// Machines drawn with a red outline: those of a collision or a broken rule.
+  std::vector<std::string> highlight;
 };
 
 class SiteRenderer {
@@ -54,7 +56,7 @@ class SiteRenderer {
   };
   void draw_terrain(const std::vector<float>& heights);
   void draw_zones(const std::vector<float>& heights);
-  void draw_machine(const Machine& m, const rehearsal::PoseSample& pose);
+  void draw_machine(const Machine& m, const rehearsal::PoseSample& pose, bool highlighted);
   void draw_sensors();
   [[nodiscard]] double ground_at(const std::vector<float>& h, double x, double y) const;
 
@@ -65,6 +67,7 @@ class SiteRenderer {
   std::vector<unsigned> terrain_indices_;
   std::unique_ptr<Offscreen> context_;
   std::string renderer_;
+  bool large_labels_ = false;
 };
 
 }  // namespace tandem::render
