@@ -140,6 +140,26 @@ TEST(SiteRenderer, ABucketCurledInTheStateIsCurledInTheImage) {
   EXPECT_EQ(changed_near(apply(frames.at("cab"), {0, 0, 0.8})), 0);
 }
 
+// A machine of a collision or a broken rule is outlined in red; the others are not.
+TEST(SiteRenderer, AHighlightedMachineIsOutlinedInRed) {
+  const PaperSite s = paper_site();
+  SiteRenderer renderer(s.site, s.replay, ".");
+  FrameOptions o;
+  o.width = 320;
+  o.height = 180;
+  o.camera = "loading";
+  const auto red = [](const Image& img) {
+    std::size_t n = 0;
+    for (std::size_t p = 0; p < img.rgb.size(); p += 3)
+      n += img.rgb[p] > 200 && img.rgb[p + 1] < 60 && img.rgb[p + 2] < 60;
+    return n;
+  };
+  const std::size_t plain = red(renderer.render(0, o));
+  o.highlight = {"excavator"};
+  const std::size_t outlined = red(renderer.render(0, o));
+  EXPECT_GT(outlined, plain + 150) << plain << " red pixels before, " << outlined << " after";
+}
+
 TEST(SiteRenderer, AnUnknownCameraIsRefusedWithTheNamesItKnows) {
   const PaperSite s = paper_site();
   SiteRenderer renderer(s.site, s.replay, ".");
