@@ -104,6 +104,8 @@ std::vector<Wait> waits_of(const rehearsal::RehearsalResult& r,
         std::map<std::string, const rehearsal::FlagChange*> last;
         for (const rehearsal::FlagChange& f : r.flags) {
           if (!f.accepted || f.time > a->start + 1e-6) continue;
+          // Its own writes (an effect of the action it starts) do not end its wait.
+          if (f.writer == m) continue;
           if (tree != trees.end() && !reads_flag(tree->second, f.flag)) continue;
           last[f.flag] = &f;
         }

@@ -18,8 +18,8 @@ namespace tandem::render {
 struct Wait {
   std::string machine;
   double start = 0, end = 0;
-  /// The flags its tree reads that changed last before its next action started, as
-  /// "SENSING_LOADED_FLG = true"; empty when no flag it reads changed then.
+  /// The flags its tree reads, written by another, that changed last before its next
+  /// action started, as "SENSING_LOADED_FLG = true"; empty when none changed then.
   std::vector<std::string> released_by;
 };
 

@@ -28,13 +28,16 @@ rehearsal::RehearsalResult made_up() {
              {5, "OTHER_FLG", "true", "excavator", true},
              {29.8, "SENSING_LOADED_FLG", "true", "sensing", true},
              {29.9, "UNREAD_FLG", "true", "excavator", true},
+             // The truck's own effect as its next action starts: not what it waited for.
+             {30, "TRUCK_MOVING_FLG", "true", "dump_truck", true},
              {31, "SENSING_LOADED_FLG", "false", "dump_truck", false}};
   r.violations = {{12.5, "exclusive_place", "dump_truck enters <loading_site>", {"dump_truck"}}};
   return r;
 }
 
 const std::map<std::string, std::string> kTrees = {
-    {"dump_truck", "<Condition flag=\"SENSING_LOADED_FLG\"/><X v='OTHER_FLG'/>"},
+    {"dump_truck",
+     "<Condition flag=\"SENSING_LOADED_FLG\"/><X v='OTHER_FLG'/><Set f='TRUCK_MOVING_FLG'/>"},
     {"excavator", "<SetFlag flag=\"OTHER_FLG\"/>"}};
 
 TEST(Timeline, AWaitIsLabelledByTheFlagItsTreeReadThatEndedIt) {
