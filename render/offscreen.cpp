@@ -4,6 +4,23 @@
 
 #include <stdexcept>
 
+#if defined(__SANITIZE_ADDRESS__)
+#define TANDEM_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TANDEM_ASAN 1
+#endif
+#endif
+
+#ifdef TANDEM_ASAN
+// Mesa keeps a few hundred bytes per context that it never frees (OSMesaMakeCurrent's
+// framebuffer wrappers, llvmpipe's state); LeakSanitizer would fail every program that
+// draws. Only Mesa's own allocations are exempt: a leak of ours still fails.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libOSMesa.so\nleak:libLLVM\nleak:libglapi.so\n";
+}
+#endif
+
 namespace tandem::render {
 
 struct Offscreen::Impl {
