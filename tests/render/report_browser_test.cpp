@@ -54,14 +54,23 @@ TEST(ReportInBrowser, Scenario6sReportRendersWithItsFramesAndNoConsoleError) {
   }
   EXPECT_GE(frames, 4u);
 
+  // Headless, as root or not, with a profile of its own (no HOME needed) and without
+  // /dev/shm (small in containers); console messages and failed loads go to the log.
+  const auto run_browser = [&](const std::string& flags, const fs::path& page,
+                               const fs::path& log_file) {
+    const std::string command = browser +
+                                " --headless=new --no-sandbox --disable-gpu"
+                                " --disable-dev-shm-usage --enable-logging=stderr --v=0"
+                                " --user-data-dir=" +
+                                (dir / "profile").string() + " " + flags + " file://" +
+                                page.string() + " > " + log_file.string() + " 2>&1";
+    return std::system(command.c_str());
+  };
   const fs::path shot = dir / "screenshot.png", log = dir / "chromium.log";
-  const std::string command = browser +
-                              " --headless=new --no-sandbox --disable-gpu --hide-scrollbars"
-                              " --enable-logging=stderr --v=0 --window-size=1100,4000"
-                              " --screenshot=" +
-                              shot.string() + " file://" + (dir / "report.html").string() + " > " +
-                              log.string() + " 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << read(log);
+  const int shot_status =
+      run_browser("--hide-scrollbars --window-size=1100,4000 --screenshot=" + shot.string(),
+                  dir / "report.html", log);
+  ASSERT_EQ(shot_status, 0) << read(log);
   const std::string said = read(log);
   // Chromium logs a page's console errors and failed loads as CONSOLE lines.
   EXPECT_EQ(said.find(":CONSOLE"), std::string::npos) << said;
@@ -79,12 +88,9 @@ TEST(ReportInBrowser, Scenario6sReportRendersWithItsFramesAndNoConsoleError) {
          "  console.log('tandem-images: ' + ok + ' of ' + imgs.length + ' loaded');"
          "};</script></body></html>";
   const fs::path check_log = dir / "check_images.log";
-  const std::string check =
-      browser +
-      " --headless=new --no-sandbox --disable-gpu --allow-file-access-from-files"
-      " --enable-logging=stderr --v=0 --dump-dom file://" +
-      (dir / "check_images.html").string() + " > " + check_log.string() + " 2>&1";
-  ASSERT_EQ(std::system(check.c_str()), 0) << read(check_log);
+  const int check_status = run_browser("--allow-file-access-from-files --dump-dom",
+                                       dir / "check_images.html", check_log);
+  ASSERT_EQ(check_status, 0) << read(check_log);
   const std::string expected =
       "tandem-images: " + std::to_string(frames) + " of " + std::to_string(frames) + " loaded";
   EXPECT_NE(read(check_log).find(expected), std::string::npos) << read(check_log);
