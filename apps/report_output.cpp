@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
-#include <set>
 
 #include "apps/files.hpp"
 #include "render/site_renderer.hpp"
@@ -72,9 +71,11 @@ bool write_report(const std::filesystem::path& dir, render::ReportInputs inputs,
   std::error_code ec;
   std::filesystem::create_directories(dir / "frames", ec);
   // Frames of an earlier rehearsal in the same directory would be mistaken for these.
+  std::vector<std::filesystem::path> stale;
   for (const auto& e : std::filesystem::directory_iterator(dir / "frames", ec)) {
-    if (e.path().extension() == ".png") std::filesystem::remove(e.path(), ec);
+    if (e.path().extension() == ".png") stale.push_back(e.path());
   }
+  for (const std::filesystem::path& f : stale) std::filesystem::remove(f, ec);
   nlohmann::json replay = result.replay.to_json();
   replay["site"] = site_file;
   if (!write_file_atomically(dir / "replay.json", replay.dump() + "\n")) {
@@ -86,16 +87,14 @@ bool write_report(const std::filesystem::path& dir, render::ReportInputs inputs,
     render::FrameOptions frame;
     frame.width = kFrameWidth;
     frame.height = kFrameHeight;
+    // A site without a loading zone is seen whole.
+    const bool has_loading =
+        std::any_of(site.places.begin(), site.places.end(),
+                    [](const site::Place& p) { return p.kind == site::PlaceKind::kLoadingSite; });
     int n = 0;
     for (const Moment& m : moments_of(result)) {
-      frame.camera = m.camera;
+      frame.camera = m.camera == "loading" && !has_loading ? "overview" : m.camera;
       frame.highlight = m.highlight;
-      if (m.camera == "loading") {
-        bool has_loading = false;
-        for (const site::Place& p : site.places)
-          has_loading = has_loading || p.kind == site::PlaceKind::kLoadingSite;
-        if (!has_loading) frame.camera = "overview";
-      }
       char name[64];
       std::snprintf(name, sizeof name, "frames/%03d_%07.2f.png", n++, m.time);
       std::string error;
