@@ -6,6 +6,7 @@
 
 #include <GL/gl.h>
 
+#include "rehearsal/replay_recorder.hpp"
 #include "render/offscreen.hpp"
 #include "render/site_renderer.hpp"
 #include "site/site_loader.hpp"

@@ -4,7 +4,7 @@ set(TANDEM_FUZZERS action_sequence:tandem_planner site_loader:tandem_site
     tree_xml:tandem_executor script:tandem_executor instruction:tandem_planner
     tree_lifter:tandem_planner pcd:tandem_sensing llm_reply:tandem_planner_llm
     instruction_corpus:tandem_rehearsal_corpus_file can_frames:tandem_hal_can
-    replay:tandem_rehearsal)
+    replay:tandem_rehearsal_replay)
 foreach(entry ${TANDEM_FUZZERS})
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 name)

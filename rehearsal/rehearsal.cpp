@@ -12,6 +12,7 @@
 #include "executor/services.hpp"
 #include "executor/xml_loader.hpp"
 #include "hal/tick_scheduler.hpp"
+#include "rehearsal/replay_recorder.hpp"
 #include "rehearsal/sensing_loop.hpp"
 #include "twin/world.hpp"
 

@@ -3,6 +3,7 @@
 // again: every machine's base and joints a few times a second, and the ground on a
 // coarse grid as it started and in patches where it changed since. The renderer poses
 // its meshes and builds its terrain from this alone (replay.json beside result.json).
+// The data and its file only: replay_recorder.hpp samples a running twin into it.
 
 #include <cstdint>
 #include <map>
@@ -10,9 +11,6 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
-
-#include "site/site.hpp"
-#include "twin/world.hpp"
 
 namespace tandem::rehearsal {
 
@@ -50,31 +48,6 @@ struct Replay {
   [[nodiscard]] nlohmann::json to_json() const;
   /// Throws std::runtime_error naming the field that is missing or malformed.
   [[nodiscard]] static Replay from_json(const nlohmann::json& j);
-};
-
-/// Samples a world while it runs: poses every `pose_period_s`, the ground every
-/// `terrain_period_s` where it changed (averaged onto cells of about `cell_m`).
-class ReplayRecorder {
- public:
-  ReplayRecorder(twin::World& world, const site::Site& site, double pose_period_s = 0.2,
-                 double terrain_period_s = 1.0, double cell_m = 0.2);
-  /// Call after each physics step; samples when a period has passed.
-  void sample();
-  /// The recording, with a last sample of everything at the world's time.
-  [[nodiscard]] Replay finish();
-
- private:
-  void sample_poses();
-  void sample_terrain(bool force);
-  [[nodiscard]] float coarse_height(int i, int j) const;
-
-  twin::World& world_;
-  std::vector<std::string> machines_;
-  double pose_period_, terrain_period_;
-  int factor_ = 1;  ///< fine cells per coarse cell along each axis
-  double next_pose_ = 0, next_terrain_ = 0;
-  std::uint64_t serial_ = 0;
-  Replay replay_;
 };
 
 }  // namespace tandem::rehearsal

@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 target=${1:-all}
 seconds=${2:-60}
 targets=(action_sequence site_loader tree_xml script instruction tree_lifter pcd llm_reply
-  instruction_corpus can_frames)
+  instruction_corpus can_frames replay)
 [ "$target" = all ] || targets=("$target")
 
 cmake --preset fuzz >/dev/null

@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "rehearsal/replay_recorder.hpp"
 #include "site/site_loader.hpp"
 
 namespace tandem::rehearsal {
@@ -86,6 +87,8 @@ TEST(Replay, AMalformedFileIsRefusedNamingTheField) {
   EXPECT_THAT(refusal(j), HasSubstr("terrain: missing field 'initial_mm'"));
   j = small().to_json();
   j["format"] = "something else";
+  EXPECT_THAT(refusal(j), HasSubstr("not a tandem replay"));
+  j["format"] = 7;  // found by the fuzzer: a number where the name goes threw a type error
   EXPECT_THAT(refusal(j), HasSubstr("not a tandem replay"));
 }
 

@@ -3,6 +3,7 @@
 // and machine parts that move with their joints.
 
 #include "render/site_renderer.hpp"
+#include "rehearsal/replay_recorder.hpp"
 
 #include <gtest/gtest.h>
 
