@@ -80,7 +80,16 @@ TEST(ExecuteCli, TheTwinOnTheWallClockDoesWhatTheRehearsalDoes) {
       EXPECT_NEAR(e.at("soil").at("loads_per_truck_m3").at(truck)[k].get<double>(),
                   loads[k].get<double>(), 0.05);
   }
-  EXPECT_GT(e.at("wall_clock").at("ticks").get<int>(), 800);
+  // Every tick due was either kept or skipped and reported, never made up in a burst; on
+  // a loaded computer (the sanitizer build, other tests beside it) more are skipped, so
+  // only most of them must be kept.
+  const int kept = e.at("wall_clock").at("ticks").get<int>();
+  int skipped = 0;
+  for (const nlohmann::json& o : e.at("wall_clock").at("overruns"))
+    skipped += o.at("skipped").get<int>();
+  const double due = e.at("sim_time_s").get<double>() * 10 + 1;
+  EXPECT_NEAR(kept + skipped, due, 2.0) << kept << " kept, " << skipped << " skipped";
+  EXPECT_GT(kept, due / 2);
   EXPECT_NEAR(e.at("sim_time_s").get<double>(), r.at("sim_time_s").get<double>(), 5.0);
 }
 
