@@ -98,6 +98,13 @@ void draw_label(const std::string& text, double x, double y, double z) {
   }
 }
 
+// The mean of a zone's corners, on the datum.
+Vec3d zone_centre(const site::Place& p) {
+  Vec3d c;
+  for (const site::Point2& q : p.zone) c.x += q.x / p.zone.size(), c.y += q.y / p.zone.size();
+  return c;
+}
+
 void draw_mesh(const TriangleMesh& mesh) {
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_NORMAL_ARRAY);
@@ -162,10 +169,8 @@ Camera SiteRenderer::camera(const std::string& name, double time) const {
     b.x0 -= margin, b.y0 -= margin, b.x1 += margin, b.y1 += margin;
   }
   for (const site::Place& p : site_.places) {
-    if (p.kind != site::PlaceKind::kLoadingSite || p.zone.empty() || b.loading) continue;
-    Vec3d c;
-    for (const site::Point2& q : p.zone) c.x += q.x / p.zone.size(), c.y += q.y / p.zone.size();
-    b.loading = c;
+    if (p.kind == site::PlaceKind::kLoadingSite && !p.zone.empty() && !b.loading)
+      b.loading = zone_centre(p);
   }
   std::optional<Vec3d> focus;
   double yaw = 0;
@@ -177,12 +182,8 @@ Camera SiteRenderer::camera(const std::string& name, double time) const {
       yaw = p.yaw;
     }
   } else if (name.rfind("place:", 0) == 0) {
-    if (const site::Place* p = site_.find_place(name.substr(6)); p && !p->zone.empty()) {
-      Vec3d c;
-      for (const site::Point2& q : p->zone)
-        c.x += q.x / p->zone.size(), c.y += q.y / p->zone.size();
-      focus = c;
-    }
+    if (const site::Place* p = site_.find_place(name.substr(6)); p && !p->zone.empty())
+      focus = zone_centre(*p);
   }
   const std::optional<Camera> c = preset_camera(name, b, focus, yaw);
   if (!c) {

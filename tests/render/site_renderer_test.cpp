@@ -56,13 +56,19 @@ Difference compare(const Image& a, const Image& b) {
   return d;
 }
 
-TEST(SiteRenderer, TheLoadingZoneAtTheStartLooksAsItsGoldenImage) {
-  const PaperSite s = paper_site();
-  SiteRenderer renderer(s.site, s.replay, ".");
+// The golden image's frame: the loading zone at 320x180.
+FrameOptions small_loading_frame() {
   FrameOptions o;
   o.width = 320;
   o.height = 180;
   o.camera = "loading";
+  return o;
+}
+
+TEST(SiteRenderer, TheLoadingZoneAtTheStartLooksAsItsGoldenImage) {
+  const PaperSite s = paper_site();
+  SiteRenderer renderer(s.site, s.replay, ".");
+  FrameOptions o = small_loading_frame();
   const Image frame = renderer.render(0, o);
   const std::filesystem::path golden = "tests/fixtures/render/paper_site_loading_320x180.png";
   if (std::getenv("TANDEM_UPDATE_GOLDEN") != nullptr) {
@@ -145,10 +151,7 @@ TEST(SiteRenderer, ABucketCurledInTheStateIsCurledInTheImage) {
 TEST(SiteRenderer, AHighlightedMachineIsOutlinedInRed) {
   const PaperSite s = paper_site();
   SiteRenderer renderer(s.site, s.replay, ".");
-  FrameOptions o;
-  o.width = 320;
-  o.height = 180;
-  o.camera = "loading";
+  FrameOptions o = small_loading_frame();
   const auto red = [](const Image& img) {
     std::size_t n = 0;
     for (std::size_t p = 0; p < img.rgb.size(); p += 3)
