@@ -6,31 +6,11 @@
 #include <ctime>
 #include <stdexcept>
 
+#include "executor/stored_value.hpp"
 #include "site/site.hpp"
 
 namespace tandem::executor {
 namespace {
-
-const char* type_name(const Value& v) {
-  switch (v.index()) {
-    case 0:
-      return "bool";
-    case 1:
-      return "int";
-    case 2:
-      return "double";
-    default:
-      return "string";
-  }
-}
-
-Value decode(std::string_view type, const std::string& text) {
-  if (type == "bool") return text == "true";
-  if (type == "string") return text;
-  const Value parsed = common::parse_flag_value(text);
-  if (type == "double") return to_number(parsed).value_or(0.0);
-  return to_integer(parsed).value_or(0);
-}
 
 std::string column_text(sqlite3_stmt* s, int i) {
   const unsigned char* t = sqlite3_column_text(s, i);
@@ -103,7 +83,7 @@ SqliteGlobalBlackboard::SqliteGlobalBlackboard(const std::filesystem::path& path
         {
           StatementReset reset{upsert_};
           sqlite3_bind_text(upsert_, 1, f.name.c_str(), -1, SQLITE_TRANSIENT);
-          sqlite3_bind_text(upsert_, 2, type_name(f.initial), -1, SQLITE_STATIC);
+          sqlite3_bind_text(upsert_, 2, stored_type(f.initial), -1, SQLITE_STATIC);
           const std::string text = common::to_string(f.initial);
           sqlite3_bind_text(upsert_, 3, text.c_str(), -1, SQLITE_TRANSIENT);
           sqlite3_bind_double(upsert_, 4, 0.0);
@@ -160,7 +140,7 @@ std::optional<FlagRecord> SqliteGlobalBlackboard::read(std::string_view flag) {
   if (rc == SQLITE_DONE) return std::nullopt;
   if (rc != SQLITE_ROW) fail("reading " + std::string(flag));
   FlagRecord r;
-  r.value = decode(column_text(select_, 0), column_text(select_, 1));
+  r.value = stored_value(column_text(select_, 0), column_text(select_, 1));
   r.version = sqlite3_column_int64(select_, 2);
   r.sim_time = sqlite3_column_double(select_, 3);
   r.writer = column_text(select_, 4);
@@ -175,7 +155,7 @@ void SqliteGlobalBlackboard::append_audit(std::string_view flag, const Value& va
   const std::string text = common::to_string(value);
   const std::string wall = wall_clock_();
   sqlite3_bind_text(insert_audit_, 1, flag.data(), static_cast<int>(flag.size()), SQLITE_STATIC);
-  sqlite3_bind_text(insert_audit_, 2, type_name(value), -1, SQLITE_STATIC);
+  sqlite3_bind_text(insert_audit_, 2, stored_type(value), -1, SQLITE_STATIC);
   sqlite3_bind_text(insert_audit_, 3, text.c_str(), -1, SQLITE_STATIC);
   sqlite3_bind_int64(insert_audit_, 4, version);
   sqlite3_bind_double(insert_audit_, 5, sim_time);
@@ -199,7 +179,7 @@ std::optional<std::string> SqliteGlobalBlackboard::write(std::string_view flag, 
       const std::string text = common::to_string(value);
       const std::string wall = wall_clock_();
       sqlite3_bind_text(upsert_, 1, flag.data(), static_cast<int>(flag.size()), SQLITE_STATIC);
-      sqlite3_bind_text(upsert_, 2, type_name(value), -1, SQLITE_STATIC);
+      sqlite3_bind_text(upsert_, 2, stored_type(value), -1, SQLITE_STATIC);
       sqlite3_bind_text(upsert_, 3, text.c_str(), -1, SQLITE_STATIC);
       sqlite3_bind_double(upsert_, 4, sim_time);
       sqlite3_bind_text(upsert_, 5, writer.data(), static_cast<int>(writer.size()), SQLITE_STATIC);
@@ -224,7 +204,7 @@ std::vector<AuditEntry> SqliteGlobalBlackboard::audit() const {
   while (sqlite3_step(s) == SQLITE_ROW) {
     AuditEntry e;
     e.flag = column_text(s, 0);
-    e.value = decode(column_text(s, 1), column_text(s, 2));
+    e.value = stored_value(column_text(s, 1), column_text(s, 2));
     e.version = sqlite3_column_int64(s, 3);
     e.sim_time = sqlite3_column_double(s, 4);
     e.writer = column_text(s, 5);

@@ -12,6 +12,8 @@ packages=(
   libbullet-dev libeigen3-dev libosmesa6-dev libassimp-dev liboctomap-dev
   libpcl-dev libtinyxml2-dev nlohmann-json3-dev libcurl4-openssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev libsqlite3-dev sqlite3
+  # the site-wide Global Blackboard (libpq) and the server its tests start
+  libpq-dev postgresql
   liburdfdom-dev libcli11-dev libpng-dev libcpp-httplib-dev
   # the report opened in a real browser by the tests (headless)
   chromium

@@ -3,3 +3,7 @@ tandem_test(executor_test
           xml_loader_test.cpp global_blackboard_test.cpp decorator_nodes_test.cpp
           multi_tree_runner_test.cpp flag_writers_test.cpp fresh_flags_test.cpp
   DEPS tandem_executor)
+# Against a real PostgreSQL server the test starts (tests/support/postgres_server.hpp).
+tandem_test(postgres_blackboard_test
+  SOURCES postgres_global_blackboard_test.cpp
+  DEPS tandem_executor tandem_test_postgres)
