@@ -17,6 +17,7 @@
 #include "executor/fresh_flags.hpp"
 #include "executor/global_blackboard.hpp"
 #include "executor/multi_tree_runner.hpp"
+#include "executor/open_global_blackboard.hpp"
 #include "executor/services.hpp"
 #include "executor/xml_loader.hpp"
 #include "hal/can/bus_bridge.hpp"
@@ -148,7 +149,14 @@ int execute_over_can(const CanExecution& o) {
   }
 
   const std::unique_ptr<site::Site> permissions = executor::with_tree_writers(site, writes);
-  executor::MemoryGlobalBlackboard store(permissions.get());
+  std::unique_ptr<executor::GlobalBlackboard> opened;
+  try {
+    opened = executor::open_global_blackboard(o.blackboard, *permissions);
+  } catch (const std::exception& e) {
+    std::cout << "error: " << e.what() << "\n";
+    return kUsage;
+  }
+  executor::GlobalBlackboard& store = *opened;
   // Sensing's flags read as unknown once their last confirmation is older than the
   // site's bound: flags that sensing stopped sending turn every gate on them false.
   std::map<std::string, double, std::less<>> max_age;

@@ -17,6 +17,7 @@ struct CanExecution {
   double speed = 1;
   double time_limit_s = 1800;
   double link_wait_s = 10;  ///< wall seconds to wait for every machine's heartbeat
+  std::string blackboard;   ///< --blackboard: memory (empty), a SQLite file or postgres://
 };
 
 /// The exit code: 0 when every tree succeeded, 1 when one failed or a link was lost.

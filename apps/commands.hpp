@@ -38,6 +38,7 @@ Command add_scenario(CLI::App& app);
 Command add_bench(CLI::App& app);
 Command add_corpus(CLI::App& app);
 Command add_render(CLI::App& app);
+Command add_blackboard(CLI::App& app);
 /// The trees of `inputs` (plan directories, directories of XML trees, tree files), in
 /// file order; the exit code (kUsage, with the reason printed, when none can be read).
 int collect_trees(const std::vector<std::string>& inputs,
@@ -47,12 +48,20 @@ int collect_trees(const std::vector<std::string>& inputs,
 struct WallClockRun {
   double speed = 1;
 };
-/// Rehearses the trees of `inputs` (plan directories or XML files); with `vary`, as run
-/// `seed` of a sweep (rehearsal/sweep.hpp). With `out` (result.json's path) and
-/// `report`, also writes replay.json, frames/ and report.html beside it. The exit code.
-int rehearse_trees(const std::vector<std::string>& inputs, const std::string& site_file,
-                   const std::string& out, std::uint64_t seed, double time_limit, bool vary = false,
-                   const WallClockRun* wall = nullptr, bool report = true);
+/// One rehearsal of trees (`tandem rehearse`, `tandem execute --hal twin`, `plan --run`).
+struct TreeRehearsal {
+  std::vector<std::string> inputs;  ///< plan directories, directories of XML trees, tree files
+  std::string site_file;
+  std::string out;  ///< result.json's path; empty: print only
+  std::uint64_t seed = 1;
+  double time_limit = 1800;
+  bool vary = false;  ///< as run `seed` of a sweep (rehearsal/sweep.hpp)
+  const WallClockRun* wall = nullptr;
+  bool report = true;      ///< with `out`: replay.json, frames/ and report.html beside it
+  std::string blackboard;  ///< memory (empty), a SQLite file or postgres://...
+};
+/// Rehearses `run`; the exit code.
+int rehearse_trees(const TreeRehearsal& run);
 /// `tandem rehearse ... --sweep N`: N varied runs of the trees, a few processes at a
 /// time; prints the success fraction and each distinct failure with the seed that
 /// replays it, and writes sweep.json under `out_dir`. The exit code.

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/blackboard_options.hpp"
 #include "apps/can_execution.hpp"
 #include "apps/commands.hpp"
 
@@ -24,6 +25,7 @@ struct ExecuteOptions {
   std::uint64_t seed = 1;
   double time_limit = 1800;
   double speed = 1;
+  std::string blackboard;
 };
 
 }  // namespace
@@ -49,6 +51,7 @@ Command add_execute(CLI::App& app) {
   cmd->add_option("--bus", o->bus, "With --hal can: udp://HOST:PORT[,PEER_HOST:PEER_PORT]");
   cmd->add_option("-o,--output", o->out, "Write result.json here");
   cmd->add_option("--seed", o->seed, "Seed of the twin and sensing")->capture_default_str();
+  add_blackboard_option(*cmd, o->blackboard);
   cmd->add_option("--time-limit", o->time_limit, "Seconds (of the scaled clock) before giving up")
       ->capture_default_str();
   return [o, cmd]() {
@@ -65,6 +68,7 @@ Command add_execute(CLI::App& app) {
       c.out = o->out;
       c.speed = o->speed;
       c.time_limit_s = o->time_limit;
+      c.blackboard = o->blackboard;
       return execute_over_can(c);
     }
     if (!o->bus.empty()) {
@@ -72,7 +76,15 @@ Command add_execute(CLI::App& app) {
       return static_cast<int>(kUsage);
     }
     const WallClockRun wall{o->speed};
-    return rehearse_trees(o->inputs, o->site, o->out, o->seed, o->time_limit, false, &wall);
+    TreeRehearsal run;
+    run.inputs = o->inputs;
+    run.site_file = o->site;
+    run.out = o->out;
+    run.seed = o->seed;
+    run.time_limit = o->time_limit;
+    run.wall = &wall;
+    run.blackboard = o->blackboard;
+    return rehearse_trees(run);
   };
 }
 

@@ -17,10 +17,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("tandem ") + TANDEM_VERSION);
   app.require_subcommand(1);
   const std::vector<Command> commands = {
-      add_check_plan(app), add_site_check(app), add_bt(app),        add_compile(app),
-      add_plan(app),       add_verify(app),     add_normalize(app), add_sense(app),
-      add_rehearse(app),   add_run(app),        add_scenario(app),  add_bench(app),
-      add_corpus(app),     add_execute(app),    add_ecu(app),       add_render(app)};
+      add_check_plan(app), add_site_check(app), add_bt(app),     add_compile(app),  add_plan(app),
+      add_verify(app),     add_normalize(app),  add_sense(app),  add_rehearse(app), add_run(app),
+      add_scenario(app),   add_bench(app),      add_corpus(app), add_execute(app),  add_ecu(app),
+      add_render(app),     add_blackboard(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -207,9 +207,13 @@ Command add_run(CLI::App& app) {
       }
     }
     std::cout << "\nrehearsing on the twin...\n";
-    return rehearse_trees({o->out_dir}, o->site,
-                          (std::filesystem::path(o->out_dir) / "result.json").string(), *seed, 1800,
-                          false, nullptr, !*no_report);
+    TreeRehearsal run;
+    run.inputs = {o->out_dir};
+    run.site_file = o->site;
+    run.out = (std::filesystem::path(o->out_dir) / "result.json").string();
+    run.seed = *seed;
+    run.report = !*no_report;
+    return rehearse_trees(run);
   };
 }
 

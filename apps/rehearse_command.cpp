@@ -8,11 +8,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/blackboard_options.hpp"
 #include "apps/commands.hpp"
 #include "apps/diagnostics_output.hpp"
 #include "apps/files.hpp"
 #include "apps/report_output.hpp"
 #include "common/file_io.hpp"
+#include "executor/open_global_blackboard.hpp"
 #include "hal/steady_clock.hpp"
 #include "hal/tick_scheduler.hpp"
 #include "rehearsal/rehearsal.hpp"
@@ -32,6 +34,7 @@ struct RehearseOptions {
   int sweep = 0;  ///< runs; 0: one plain rehearsal
   int jobs = 2;
   bool no_report = false;
+  std::string blackboard;
 };
 
 void print_summary(std::ostream& out, const rehearsal::RehearsalResult& r) {
@@ -211,19 +214,31 @@ render::ReportInputs report_inputs(const std::vector<std::string>& inputs,
 
 }  // namespace
 
-int rehearse_trees(const std::vector<std::string>& inputs, const std::string& site_file,
-                   const std::string& out, std::uint64_t seed, double time_limit, bool vary,
-                   const WallClockRun* wall, bool report) {
+int rehearse_trees(const TreeRehearsal& run) {
+  const std::vector<std::string>& inputs = run.inputs;
+  const std::string& site_file = run.site_file;
+  const std::string& out = run.out;
+  const WallClockRun* wall = run.wall;
   site::SiteLoadResult loaded = site::load_site_file(site_file);
   print_diagnostics(std::cout, loaded.diagnostics);
   if (!loaded.site) return kFindings;
   std::vector<rehearsal::TreeSource> trees;
   if (const int code = collect_trees(inputs, trees); code != kOk) return code;
   rehearsal::RehearsalOptions options;
-  options.seed = seed;
-  options.time_limit_s = time_limit;
-  if (vary) options = rehearsal::vary(*loaded.site, options, seed);
+  options.seed = run.seed;
+  options.time_limit_s = run.time_limit;
+  if (run.vary) options = rehearsal::vary(*loaded.site, options, run.seed);
   try {
+    // The trees' own writes decide the memory and SQLite stores' permissions, as in a
+    // rehearsal without one; a PostgreSQL server holds what `tandem blackboard setup`
+    // installed there.
+    std::unique_ptr<site::Site> permissions;
+    std::unique_ptr<executor::GlobalBlackboard> store;
+    if (!run.blackboard.empty() && run.blackboard != "memory") {
+      permissions = rehearsal::tree_permissions(*loaded.site, trees);
+      store = executor::open_global_blackboard(run.blackboard, *permissions);
+      options.blackboard = store.get();
+    }
     std::optional<hal::SteadyClock> clock;
     std::optional<hal::TickScheduler> ticks;
     if (wall != nullptr) {
@@ -239,8 +254,9 @@ int rehearse_trees(const std::vector<std::string>& inputs, const std::string& si
     if (!out.empty()) {
       nlohmann::json j = r.to_json();
       j["site"] = site_file;
-      j["seed"] = seed;
-      if (vary) j["variation"] = rehearsal::variation_json(options);
+      j["seed"] = run.seed;
+      if (!run.blackboard.empty()) j["blackboard"] = describe_blackboard(run.blackboard);
+      if (run.vary) j["variation"] = rehearsal::variation_json(options);
       j["failure_kind"] = rehearsal::failure_kind(r);
       if (wall != nullptr) j["wall_clock"] = ticks_json(*ticks, wall->speed);
       std::error_code ec;
@@ -252,8 +268,8 @@ int rehearse_trees(const std::vector<std::string>& inputs, const std::string& si
         return kUsage;
       }
       std::cout << "wrote " << out << "\n";
-      if (report && !write_report(std::filesystem::path(out).parent_path(),
-                                  report_inputs(inputs, trees, r), r, *loaded.site, site_file))
+      if (run.report && !write_report(std::filesystem::path(out).parent_path(),
+                                      report_inputs(inputs, trees, r), r, *loaded.site, site_file))
         return kUsage;
     }
     return r.success ? kOk : kFindings;
@@ -283,6 +299,7 @@ Command add_rehearse(CLI::App& app) {
                       "Run N varied rehearsals (seeds --seed .. --seed+N-1); -o is then a "
                       "directory for sweep.json and runs/");
   cmd->add_option("-j,--jobs", o->jobs, "Rehearsals at once in a sweep")->capture_default_str();
+  add_blackboard_option(*cmd, o->blackboard);
   cmd->add_flag("--no-report", o->no_report,
                 "With -o: write result.json only (no replay.json, frames/ or report.html)");
   return [o, cmd, sweep]() {
@@ -295,8 +312,16 @@ Command add_rehearse(CLI::App& app) {
       return sweep_trees(o->inputs, o->site, o->out.empty() ? "out/sweep" : o->out, o->seed,
                          o->time_limit, o->sweep, o->jobs);
     }
-    return rehearse_trees(o->inputs, o->site, o->out, o->seed, o->time_limit, o->vary, nullptr,
-                          !o->no_report);
+    TreeRehearsal run;
+    run.inputs = o->inputs;
+    run.site_file = o->site;
+    run.out = o->out;
+    run.seed = o->seed;
+    run.time_limit = o->time_limit;
+    run.vary = o->vary;
+    run.report = !o->no_report;
+    run.blackboard = o->blackboard;
+    return rehearse_trees(run);
   };
 }
 

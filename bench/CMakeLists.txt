@@ -31,3 +31,8 @@ target_link_libraries(render_bench PRIVATE tandem_render benchmark::benchmark)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA_BENCH REQUIRED IMPORTED_TARGET osmesa)
 target_link_libraries(render_bench PRIVATE PkgConfig::OSMESA_BENCH)
+
+# PostgreSQL against SQLite as the shared Global Blackboard (a real server it starts).
+add_executable(blackboard_bench blackboard_bench.cpp)
+tandem_target_options(blackboard_bench)
+target_link_libraries(blackboard_bench PRIVATE tandem_executor tandem_test_postgres benchmark::benchmark)

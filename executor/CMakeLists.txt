@@ -4,7 +4,8 @@ find_package(PostgreSQL REQUIRED)
 tandem_library(executor
   SOURCES node_status.cpp blackboard.cpp script_parser.cpp script.cpp tree_node.cpp tree.cpp
           memory_global_blackboard.cpp sqlite_global_blackboard.cpp stored_value.cpp
-          postgres_schema.cpp postgres_global_blackboard.cpp fresh_flags.cpp flag_writers.cpp
+          postgres_schema.cpp postgres_global_blackboard.cpp open_global_blackboard.cpp
+          fresh_flags.cpp flag_writers.cpp
           builtin_nodes.cpp xml_loader.cpp
           nodes/sequence_node.cpp
           nodes/parallel_node.cpp nodes/if_then_else_node.cpp nodes/simple_decorators.cpp

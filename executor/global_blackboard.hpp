@@ -36,6 +36,13 @@ struct AuditEntry {
   std::string reason;  ///< why it was refused
 };
 
+/// How a backend's refusal begins when the write never reached the store (a server out
+/// of reach), as opposed to the store refusing it: the writer may try again.
+inline constexpr std::string_view kNotWritten = "not written: ";
+[[nodiscard]] inline bool is_not_written(std::string_view refusal) {
+  return refusal.substr(0, kNotWritten.size()) == kNotWritten;
+}
+
 class GlobalBlackboard {
  public:
   virtual ~GlobalBlackboard() = default;

@@ -246,6 +246,7 @@ bool PostgresGlobalBlackboard::reconnect() {
     return false;
   }
   reconnect_backoff_ = std::chrono::milliseconds(50);
+  unreachable_ = false;
   ++reconnects_;
   std::fprintf(stderr, "blackboard: reconnected to %s (reconnect %d)\n", description_.c_str(),
                reconnects_);
@@ -290,9 +291,12 @@ std::optional<std::string> PostgresGlobalBlackboard::write(std::string_view flag
   const std::vector<std::string> params = {
       request,           std::string(flag),  stored_type(value), common::to_string(value),
       decimal(sim_time), std::string(writer)};
+  // Once a write has waited out a lost server, the next ones try once until the
+  // connection is back: a tick thread should not wait the whole bound at every write.
   const Clock::time_point deadline =
-      Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                         std::chrono::duration<double>(options_.write_retry_s));
+      Clock::now() + (unreachable_ ? Clock::duration::zero()
+                                   : std::chrono::duration_cast<Clock::duration>(
+                                         std::chrono::duration<double>(options_.write_retry_s)));
   std::chrono::milliseconds backoff(10);
   std::string last_error;
   for (;;) {
@@ -302,6 +306,7 @@ std::optional<std::string> PostgresGlobalBlackboard::write(std::string_view flag
                      "$5::double precision, $6)",
                      params);
       if (ok(r)) {
+        unreachable_ = false;
         const std::string refusal = text_at(r.get(), 0, 1);
         if (!PQgetisnull(r.get(), 0, 1)) return refusal;
         FlagRecord f;
@@ -314,7 +319,7 @@ std::optional<std::string> PostgresGlobalBlackboard::write(std::string_view flag
       }
       last_error = error_of(conn_);
       // The server answered with an error: retrying the same call would get the same.
-      if (connected()) return "not written: " + description_ + " refused the call: " + last_error;
+      if (connected()) return description_ + " refused the call: " + last_error;
       cache_valid_ = false;
     } else {
       last_error = error_of(conn_);
@@ -323,10 +328,11 @@ std::optional<std::string> PostgresGlobalBlackboard::write(std::string_view flag
     std::this_thread::sleep_for(backoff);
     backoff = std::min(backoff * 2, std::chrono::milliseconds(500));
   }
+  unreachable_ = true;
   char bound[32];
   std::snprintf(bound, sizeof bound, "%.1f", options_.write_retry_s);
-  return "not written: " + description_ + " could not be reached within " + bound + " s (" +
-         last_error +
+  return std::string(kNotWritten) + description_ + " could not be reached within " + bound +
+         " s (" + last_error +
          "); the write was not confirmed, and retried writes are "
          "never applied twice";
 }

@@ -24,7 +24,7 @@ namespace tandem::executor {
 
 struct PostgresBlackboardOptions {
   /// How long a write keeps retrying a lost connection before it reports that it was
-  /// not written.
+  /// not written. Writes after one that gave up try once, until the connection is back.
   double write_retry_s = 2.0;
   /// The whole table is re-read at least this often, whatever notifications said.
   double resync_s = 1.0;
@@ -42,8 +42,9 @@ class PostgresGlobalBlackboard final : public GlobalBlackboard {
   PostgresGlobalBlackboard& operator=(const PostgresGlobalBlackboard&) = delete;
 
   [[nodiscard]] std::optional<FlagRecord> read(std::string_view flag) override;
-  /// As the database decides: nullopt once committed; its refusal; or "not written:
-  /// ..." when the server could not be reached within `write_retry_s`.
+  /// As the database decides: nullopt once committed; its refusal; or one that
+  /// is_not_written() recognises when the server could not be reached within
+  /// `write_retry_s` (the write may be made again).
   [[nodiscard]] std::optional<std::string> write(std::string_view flag, const Value& value,
                                                  std::string_view writer, double sim_time) override;
   /// The audit log, read from the server. Throws std::runtime_error when it cannot be.
@@ -91,6 +92,7 @@ class PostgresGlobalBlackboard final : public GlobalBlackboard {
   Clock::time_point next_reconnect_{};
   std::chrono::milliseconds reconnect_backoff_{50};
   int reconnects_ = 0;
+  bool unreachable_ = false;  ///< a write gave up since the connection was last good
   mutable std::size_t last_audit_size_ = 0;
 };
 

@@ -46,7 +46,35 @@ std::string count_of(std::size_t n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
+struct LoadedTree {
+  std::string machine;
+  std::unique_ptr<executor::Tree> tree;
+};
+
+LoadedTree load_for_rehearsal(const TreeSource& t, const site::Site& site) {
+  const std::string machine = machine_of_tree(t, site);
+  if (machine.empty())
+    throw std::runtime_error(t.file + ": cannot tell which machine this tree drives");
+  executor::TreeLoadResult loaded = executor::load_tree_xml(t.xml, t.file);
+  if (!loaded.tree) {
+    std::string why;
+    for (const auto& d : loaded.diagnostics) why += "\n  " + d.format();
+    throw std::runtime_error(t.file + ": the tree does not load:" + why);
+  }
+  return {machine, std::move(loaded.tree)};
+}
+
 }  // namespace
+
+std::unique_ptr<site::Site> tree_permissions(const site::Site& site,
+                                             const std::vector<TreeSource>& trees) {
+  std::map<std::string, executor::TreeFlagWrites> writes;
+  for (const TreeSource& t : trees) {
+    const LoadedTree loaded = load_for_rehearsal(t, site);
+    writes[loaded.machine] = executor::flag_writes(*loaded.tree, loaded.machine);
+  }
+  return executor::with_tree_writers(site, writes);
+}
 
 bool is_unsafe(const twin::Event& event) {
   return event.kind == "collision" || event.kind == "self_collision" || event.kind == "left_site";
@@ -80,20 +108,28 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
   std::vector<std::pair<std::string, std::unique_ptr<executor::Tree>>> loaded_trees;
   std::map<std::string, executor::TreeFlagWrites> writes;
   for (const TreeSource& t : trees) {
-    const std::string machine = machine_of_tree(t, site);
-    if (machine.empty())
-      throw std::runtime_error(t.file + ": cannot tell which machine this tree drives");
-    executor::TreeLoadResult loaded = executor::load_tree_xml(t.xml, t.file);
-    if (!loaded.tree) {
-      std::string why;
-      for (const auto& d : loaded.diagnostics) why += "\n  " + d.format();
-      throw std::runtime_error(t.file + ": the tree does not load:" + why);
-    }
-    writes[machine] = executor::flag_writes(*loaded.tree, machine);
-    loaded_trees.emplace_back(machine, std::move(loaded.tree));
+    LoadedTree loaded = load_for_rehearsal(t, site);
+    writes[loaded.machine] = executor::flag_writes(*loaded.tree, loaded.machine);
+    loaded_trees.emplace_back(loaded.machine, std::move(loaded.tree));
   }
   const std::unique_ptr<site::Site> permissions = executor::with_tree_writers(site, writes);
-  executor::MemoryGlobalBlackboard flags(permissions.get());
+  executor::MemoryGlobalBlackboard memory(permissions.get());
+  executor::GlobalBlackboard& flags = o.blackboard != nullptr ? *o.blackboard : memory;
+  // A shared store may hold earlier runs' writes: this run's are those after them. Its
+  // default flags must stand where the site starts them: a SENSING_LOADED_FLG left true
+  // by an earlier run would open gates before sensing has looked.
+  const std::size_t audit_before = o.blackboard != nullptr ? flags.audit_size() : 0;
+  if (o.blackboard != nullptr) {
+    for (const site::DefaultFlag& d : site.default_flags) {
+      const std::optional<executor::FlagRecord> now = flags.read(d.name);
+      if (now && now->value == d.initial) continue;
+      throw std::runtime_error(
+          "the blackboard holds " + d.name + " = " +
+          (now ? common::to_string(now->value) + " (written by " + now->writer + ")" : "nothing") +
+          ", not the site's initial " + common::to_string(d.initial) +
+          ": rehearse against a fresh one (or one whose default flags were set up by the site)");
+    }
+  }
   SensingLoop sensing(site, world, flags, o.seed + 1, o.sensing_timing);
   sensing.set_full_scans(o.full_scans);
   sensing.set_scan_mode(o.scan_mode);
@@ -240,7 +276,9 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
   }
   result.events = world.events();
   result.violations = monitor.violations();
-  for (const executor::AuditEntry& e : flags.audit()) {
+  const std::vector<executor::AuditEntry> audit = flags.audit();
+  for (std::size_t k = std::min(audit_before, audit.size()); k < audit.size(); ++k) {
+    const executor::AuditEntry& e = audit[k];
     result.flags.push_back({e.sim_time, e.flag, common::to_string(e.value), e.writer, e.accepted});
     if (e.accepted && site.is_allowed_reset(e.writer, e.flag, e.value))
       result.resets.push_back(result.flags.back());

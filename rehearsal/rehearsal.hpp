@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +19,10 @@
 #include "rehearsal/sensing_loop.hpp"
 #include "site/site.hpp"
 #include "twin/world_state.hpp"
+
+namespace tandem::executor {
+class GlobalBlackboard;
+}
 
 namespace tandem::rehearsal {
 
@@ -47,6 +52,11 @@ struct RehearsalOptions {
   /// (the run is unsafe whatever follows): for the mutant campaign, where one unsafe
   /// run decides a plan's cell. A refused flag write is found after the run, as always.
   bool end_at_first_unsafe = false;
+  /// The Global Blackboard the trees and sensing share (a SQLite file, a PostgreSQL
+  /// server: executor/open_global_blackboard.hpp); null: one in memory, checked against
+  /// the site's permissions and the trees' own writes. The result's flag changes are the
+  /// audit entries written during the run. Must outlive the call.
+  executor::GlobalBlackboard* blackboard = nullptr;
 };
 
 struct TreeSource {
@@ -113,6 +123,13 @@ struct RehearsalResult {
 /// that fails a rehearsal whatever the trees returned. A spill over a bed's walls is
 /// reported, and judged by the soil it leaves where.
 [[nodiscard]] bool is_unsafe(const twin::Event& event);
+
+/// The site's permissions with each machine writing what its tree writes
+/// (executor::with_tree_writers): what a rehearsal checks writes against, and what
+/// `tandem blackboard setup` installs in a shared store. Throws std::runtime_error
+/// naming a tree that does not load or whose machine cannot be told.
+[[nodiscard]] std::unique_ptr<site::Site> tree_permissions(const site::Site& site,
+                                                           const std::vector<TreeSource>& trees);
 
 /// Which site machine a tree drives: the file's name if it is a machine id, else the
 /// model_name its machine actions name. Empty when neither tells.

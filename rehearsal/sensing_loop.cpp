@@ -123,17 +123,29 @@ void SensingLoop::update() {
           p);
     }
   }
+  std::vector<Pending> unsent;
   while (!pending_.empty() && pending_.front().due <= now + 1e-9) {
     const Pending p = pending_.front();
     pending_.pop_front();
-    if (confirming_) confirmed_.push_back({p.flag, p.value, p.scan_time});
     const std::optional<executor::FlagRecord> current = flags_.read(p.flag);
     const bool* was = current ? std::get_if<bool>(&current->value) : nullptr;
-    if (was != nullptr && *was == p.value) continue;  // unchanged: no write, no version
-    if (auto refused = flags_.write(p.flag, executor::Value{p.value}, "sensing", p.due)) {
-      throw std::runtime_error("sensing may not write " + p.flag + ": " + *refused);
+    if (was != nullptr && *was == p.value) {  // unchanged: no write, no version
+      if (confirming_) confirmed_.push_back({p.flag, p.value, p.scan_time});
+      continue;
     }
+    if (auto refused = flags_.write(p.flag, executor::Value{p.value}, "sensing", p.due)) {
+      // A store out of reach (a server restarting) takes it at the next update; sensing
+      // writing what the site says it may not is a site error.
+      if (!executor::is_not_written(*refused))
+        throw std::runtime_error("sensing may not write " + p.flag + ": " + *refused);
+      unsent.push_back(p);
+      unsent.back().due = now;  // written, when it is, as of this attempt at the earliest
+      continue;
+    }
+    if (confirming_) confirmed_.push_back({p.flag, p.value, p.scan_time});
   }
+  // Still due: ahead of everything later, in their order.
+  pending_.insert(pending_.begin(), unsent.begin(), unsent.end());
 }
 
 }  // namespace tandem::rehearsal

@@ -16,3 +16,8 @@ add_dependencies(execute_cli_test tandem)
 tandem_test(render_cli_test SOURCES render_cli_test.cpp DEPS tandem_render)
 target_compile_definitions(render_cli_test PRIVATE TANDEM_BINARY="$<TARGET_FILE:tandem>")
 add_dependencies(render_cli_test tandem)
+
+# `tandem blackboard setup` and `--blackboard` against a real PostgreSQL server.
+tandem_test(blackboard_cli_test SOURCES blackboard_cli_test.cpp DEPS tandem_common tandem_test_postgres)
+target_compile_definitions(blackboard_cli_test PRIVATE TANDEM_BINARY="$<TARGET_FILE:tandem>")
+add_dependencies(blackboard_cli_test tandem)
