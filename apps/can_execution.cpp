@@ -9,6 +9,7 @@
 #include <mutex>
 #include <thread>
 
+#include "apps/blackboard_options.hpp"
 #include "apps/can_setup.hpp"
 #include "apps/commands.hpp"
 #include "apps/diagnostics_output.hpp"
@@ -112,6 +113,25 @@ int execute_over_can(const CanExecution& o) {
     writes[machine] = executor::flag_writes(*tree.tree, machine);
     trees.emplace_back(machine, std::move(tree.tree));
   }
+  // Every tree says what its machine writes; with --only, this process runs one of
+  // them and the others run elsewhere, sharing the blackboard.
+  const bool shared = !o.blackboard.empty() && o.blackboard != "memory";
+  if (!o.only.empty()) {
+    if (!shared) {
+      std::cout << "error: --only " << o.only
+                << " needs a shared --blackboard (a SQLite file, postgres://...): the other "
+                   "machines' trees run in other processes and write their flags there\n";
+      return kUsage;
+    }
+    std::string known;
+    for (const auto& t : trees) known += (known.empty() ? "" : ", ") + t.first;
+    std::erase_if(trees, [&](const auto& t) { return t.first != o.only; });
+    if (trees.empty()) {
+      std::cout << "error: --only " << o.only << ": no tree drives it (trees for: " << known
+                << ")\n";
+      return kUsage;
+    }
+  }
   const hal::SteadyClock clock(o.speed), link_clock(1.0);
   hal::can::InProcessBus bus;
   hal::can::BusBridge bridge(bus, *wire);
@@ -122,7 +142,7 @@ int execute_over_can(const CanExecution& o) {
   for (const auto& [id, tree] : trees) {
     const site::Machine* m = site.find_machine(id);
     hal::can::CanMachineOptions c;
-    c.controller_address = kControllerAddress;
+    c.controller_address = *controller_address(site, id);
     c.machine_address = *machine_address(site, id);
     endpoints.push_back(bus.attach());
     machines.push_back(
@@ -131,7 +151,9 @@ int execute_over_can(const CanExecution& o) {
     polled.push_back(machines.back().get());
   }
   endpoints.push_back(bus.attach());
-  hal::can::MessageLink sensing_link(*endpoints.back(), kControllerAddress);
+  // Sensing sends its flags to every machine's controller; this process hears them as
+  // its first machine's.
+  hal::can::MessageLink sensing_link(*endpoints.back(), *controller_address(site, trees[0].first));
   BusThread io(bridge, polled, sensing_link, link_clock);
   // Every machine must be heard before a tree starts.
   const auto deadline = std::chrono::steady_clock::now() +
@@ -157,6 +179,11 @@ int execute_over_can(const CanExecution& o) {
     return kUsage;
   }
   executor::GlobalBlackboard& store = *opened;
+  if (shared)
+    std::printf(
+        "flags on %s; sensing's come from there (tandem ecu --blackboard writes them), "
+        "kept fresh by its frames on the bus\n",
+        describe_blackboard(o.blackboard).c_str());
   // Sensing's flags read as unknown once their last confirmation is older than the
   // site's bound: flags that sensing stopped sending turn every gate on them false.
   std::map<std::string, double, std::less<>> max_age;
@@ -184,6 +211,9 @@ int execute_over_can(const CanExecution& o) {
       if (f.flag >= site.default_flags.size()) continue;
       const std::string& name = site.default_flags[f.flag].name;
       flags.confirm(name, now - f.age_s);
+      // A shared store has sensing's own writes (tandem ecu --blackboard): the frames
+      // only keep them fresh.
+      if (shared) continue;
       const std::optional<executor::FlagRecord> current = store.read(name);
       const bool* was = current ? std::get_if<bool>(&current->value) : nullptr;
       if (was != nullptr && *was == f.value) continue;

@@ -18,6 +18,9 @@ struct CanExecution {
   double time_limit_s = 1800;
   double link_wait_s = 10;  ///< wall seconds to wait for every machine's heartbeat
   std::string blackboard;   ///< --blackboard: memory (empty), a SQLite file or postgres://
+  /// --only: this machine's tree alone (the others run in other processes, sharing the
+  /// blackboard; sensing writes its flags there: tandem ecu --blackboard).
+  std::string only;
 };
 
 /// The exit code: 0 when every tree succeeded, 1 when one failed or a link was lost.

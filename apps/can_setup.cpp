@@ -11,6 +11,12 @@ std::optional<std::uint8_t> machine_address(const site::Site& site, const std::s
   return std::nullopt;
 }
 
+std::optional<std::uint8_t> controller_address(const site::Site& site, const std::string& id) {
+  const std::optional<std::uint8_t> machine = machine_address(site, id);
+  if (!machine) return std::nullopt;
+  return static_cast<std::uint8_t>(*machine - 0x10);
+}
+
 std::unique_ptr<hal::can::UdpTransport> open_bus(const std::string& bus, std::string& error) {
   const std::optional<hal::can::UdpBus> parsed = hal::can::parse_udp_bus(bus, error);
   if (!parsed) {

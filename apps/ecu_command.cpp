@@ -1,10 +1,15 @@
-// tandem ecu --site SITE --machine ID[,ID...] --bus udp://LOCAL[,PEER] [--speed K]
+// tandem ecu --site SITE --machine ID[,ID...] --bus udp://LOCAL[,PEER]... [--speed K]
+//            [--blackboard URI]
 // The twin behind the CAN protocol, as real machines' controllers would be: one twin of
 // the site, an ECU per machine named, and sensing publishing its flags at each rule's
-// rate. Runs on the wall clock until interrupted (SIGINT, SIGTERM) or --duration.
+// rate. Every --bus is a gateway onto the same bus (one per controller when each
+// machine's runs on its own computer). With --blackboard, sensing also writes its flags
+// there, as the site's sensing process. Runs on the wall clock until interrupted
+// (SIGINT, SIGTERM) or --duration.
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -13,11 +18,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/blackboard_options.hpp"
 #include "apps/can_setup.hpp"
 #include "apps/commands.hpp"
 #include "apps/diagnostics_output.hpp"
 #include "apps/files.hpp"
 #include "executor/global_blackboard.hpp"
+#include "executor/open_global_blackboard.hpp"
 #include "hal/can/bus_bridge.hpp"
 #include "hal/can/ecu.hpp"
 #include "hal/can/in_process_bus.hpp"
@@ -37,7 +44,8 @@ extern "C" void on_signal(int) { interrupted = true; }
 struct EcuCommandOptions {
   std::string site = "assets/sites/paper_site.json";
   std::string machines;
-  std::string bus;
+  std::vector<std::string> buses;
+  std::string blackboard;
   std::string out;
   double speed = 1;
   double duration = 0;
@@ -54,6 +62,24 @@ std::vector<std::string> split(const std::string& text) {
   return out;
 }
 
+// Says once, when it happens, that a machine stopped because its controller fell
+// silent, with the monotonic time of it (comparable across processes on this computer).
+void report_controller_lost(const hal::can::Ecu& ecu, const std::string& id, const site::Site& site,
+                            char& was_lost) {
+  const bool lost = ecu.mode() == hal::can::EcuMode::kControllerLost;
+  if (lost && !was_lost) {
+    const double monotonic =
+        std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    std::printf(
+        "%s stopped: no heartbeat from its controller at 0x%02X for %.2f s (monotonic "
+        "%.3f s)\n",
+        id.c_str(), *controller_address(site, id), hal::can::EcuOptions{}.controller_timeout_s,
+        monotonic);
+    std::fflush(stdout);
+  }
+  was_lost = lost ? 1 : 0;
+}
+
 int run_ecu(const EcuCommandOptions& o) {
   site::SiteLoadResult loaded = site::load_site_file(o.site);
   print_diagnostics(std::cout, loaded.diagnostics);
@@ -63,11 +89,14 @@ int run_ecu(const EcuCommandOptions& o) {
   if (ids.empty()) {
     for (const site::Machine& m : site.machines) ids.push_back(m.id);
   }
-  std::string error;
-  const std::unique_ptr<hal::can::UdpTransport> wire = open_bus(o.bus, error);
-  if (!wire) {
-    std::cout << "error: " << error << "\n";
-    return kUsage;
+  std::vector<std::unique_ptr<hal::can::UdpTransport>> wires;
+  for (const std::string& b : o.buses) {
+    std::string error;
+    wires.push_back(open_bus(b, error));
+    if (!wires.back()) {
+      std::cout << "error: " << error << "\n";
+      return kUsage;
+    }
   }
   twin::TwinOptions twin_options;
   twin_options.seed = o.seed;
@@ -76,7 +105,8 @@ int run_ecu(const EcuCommandOptions& o) {
   // 200 ms to a safe stop) are real seconds whatever the speed.
   const hal::SteadyClock clock(o.speed), link_clock(1.0);
   hal::can::InProcessBus bus;
-  hal::can::BusBridge bridge(bus, *wire);
+  std::vector<std::unique_ptr<hal::can::BusBridge>> bridges;
+  for (const auto& w : wires) bridges.push_back(std::make_unique<hal::can::BusBridge>(bus, *w));
   std::vector<std::unique_ptr<hal::can::CanTransport>> endpoints;
   std::vector<std::unique_ptr<hal::can::Ecu>> ecus;
   for (const std::string& id : ids) {
@@ -88,25 +118,36 @@ int run_ecu(const EcuCommandOptions& o) {
     endpoints.push_back(bus.attach());
     hal::can::EcuOptions e;
     e.address = *address;
-    e.controller_address = kControllerAddress;
+    e.controller_address = *controller_address(site, id);
     ecus.push_back(
         std::make_unique<hal::can::Ecu>(world.machine(id), *endpoints.back(), link_clock, e));
     std::printf("ECU %s at 0x%02X\n", id.c_str(), *address);
   }
-  executor::MemoryGlobalBlackboard flags(&site);
-  rehearsal::SensingLoop sensing(site, world, flags, o.seed + 1);
+  std::unique_ptr<executor::GlobalBlackboard> flags;
+  try {
+    flags = executor::open_global_blackboard(o.blackboard, site);
+  } catch (const std::exception& e) {
+    std::cout << "error: " << e.what() << "\n";
+    return kUsage;
+  }
+  rehearsal::SensingLoop sensing(site, world, *flags, o.seed + 1);
   sensing.set_confirming(true);
   endpoints.push_back(bus.attach());
   hal::can::MessageLink publisher(*endpoints.back(), kSensingAddress);
   std::map<std::string, std::uint8_t> flag_index;
   for (std::size_t k = 0; k < site.default_flags.size() && k < 256; ++k)
     flag_index[site.default_flags[k].name] = static_cast<std::uint8_t>(k);
-  std::printf("sensing at 0x%02X, on %s at %gx\n", kSensingAddress, o.bus.c_str(), o.speed);
+  std::string on;
+  for (const std::string& b : o.buses) on += (on.empty() ? "" : ", ") + b;
+  std::printf("sensing at 0x%02X, on %s at %gx%s%s\n", kSensingAddress, on.c_str(), o.speed,
+              o.blackboard.empty() ? "" : ", writing its flags to ",
+              o.blackboard.empty() ? "" : describe_blackboard(o.blackboard).c_str());
   std::fflush(stdout);
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   long published = 0;
+  std::vector<char> was_lost(ecus.size(), 0);
   double lag = 0;  // the most the twin fell behind the clock, s
   while (!interrupted && (o.duration <= 0 || clock.now() < o.duration)) {
     // The twin catches up with the clock (physics cannot skip); sensing follows it. A
@@ -120,15 +161,21 @@ int run_ecu(const EcuCommandOptions& o) {
       if (o.sensing_for > 0 && world.time() > o.sensing_for) continue;  // sensing has died
       sensing.update();
       for (const auto& c : sensing.take_confirmed()) {
-        (void)publisher.send(hal::can::encode_sensing_flag(
-                                 {flag_index.at(c.flag), c.value, world.time() - c.scan_time}),
-                             kControllerAddress);
+        // To every controller: each keeps sensing's flags fresh by them.
+        for (const std::string& id : ids) {
+          (void)publisher.send(hal::can::encode_sensing_flag(
+                                   {flag_index.at(c.flag), c.value, world.time() - c.scan_time}),
+                               *controller_address(site, id));
+        }
         ++published;
       }
     }
-    bridge.pump();
-    for (const auto& ecu : ecus) ecu->step();
-    bridge.pump();
+    for (const auto& b : bridges) b->pump();
+    for (std::size_t k = 0; k < ecus.size(); ++k) {
+      ecus[k]->step();
+      report_controller_lost(*ecus[k], ids[k], site, was_lost[k]);
+    }
+    for (const auto& b : bridges) b->pump();
     link_clock.sleep_until(link_clock.now() + 0.001);
   }
   const twin::SoilAccount soil = world.soil();
@@ -155,7 +202,11 @@ Command add_ecu(CLI::App& app) {
   cmd->add_option("--site", o->site, "Site file")->capture_default_str();
   cmd->add_option("--machine", o->machines,
                   "The machines to serve, by id, comma-separated (default: every machine)");
-  cmd->add_option("--bus", o->bus, "udp://HOST:PORT[,PEER_HOST:PEER_PORT]")->required();
+  cmd->add_option("--bus", o->buses,
+                  "udp://HOST:PORT[,PEER_HOST:PEER_PORT]; several: a gateway each onto the same "
+                  "bus (one per controller)")
+      ->required();
+  add_blackboard_option(*cmd, o->blackboard);
   cmd->add_option("--speed", o->speed, "Run the twin K times faster than the wall clock")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

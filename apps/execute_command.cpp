@@ -26,6 +26,7 @@ struct ExecuteOptions {
   double time_limit = 1800;
   double speed = 1;
   std::string blackboard;
+  std::string only;
 };
 
 }  // namespace
@@ -52,6 +53,10 @@ Command add_execute(CLI::App& app) {
   cmd->add_option("-o,--output", o->out, "Write result.json here");
   cmd->add_option("--seed", o->seed, "Seed of the twin and sensing")->capture_default_str();
   add_blackboard_option(*cmd, o->blackboard);
+  cmd->add_option("--only", o->only,
+                  "With --hal can: run this machine's tree alone, as its own computer would; the "
+                  "other trees run in other processes sharing --blackboard, and sensing writes "
+                  "its flags there (tandem ecu --blackboard)");
   cmd->add_option("--time-limit", o->time_limit, "Seconds (of the scaled clock) before giving up")
       ->capture_default_str();
   return [o, cmd]() {
@@ -69,10 +74,11 @@ Command add_execute(CLI::App& app) {
       c.speed = o->speed;
       c.time_limit_s = o->time_limit;
       c.blackboard = o->blackboard;
+      c.only = o->only;
       return execute_over_can(c);
     }
-    if (!o->bus.empty()) {
-      std::cout << "error: --bus goes with --hal can\n";
+    if (!o->bus.empty() || !o->only.empty()) {
+      std::cout << "error: --bus and --only go with --hal can\n";
       return static_cast<int>(kUsage);
     }
     const WallClockRun wall{o->speed};

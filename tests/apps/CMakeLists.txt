@@ -21,3 +21,8 @@ add_dependencies(render_cli_test tandem)
 tandem_test(blackboard_cli_test SOURCES blackboard_cli_test.cpp DEPS tandem_common tandem_test_postgres)
 target_compile_definitions(blackboard_cli_test PRIVATE TANDEM_BINARY="$<TARGET_FILE:tandem>")
 add_dependencies(blackboard_cli_test tandem)
+
+# `tandem execute --only`: a controller process per machine, over UDP-CAN, on PostgreSQL.
+tandem_test(execute_only_cli_test SOURCES execute_only_cli_test.cpp DEPS tandem_common tandem_test_postgres)
+target_compile_definitions(execute_only_cli_test PRIVATE TANDEM_BINARY="$<TARGET_FILE:tandem>")
+add_dependencies(execute_only_cli_test tandem)

@@ -21,39 +21,13 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "cli_run.hpp"
+#include "execute_support.hpp"
 
 namespace {
 
-using tandem::cli_test::CliRun;
-using tandem::cli_test::tandem;
+using namespace tandem::execute_test;
+using tandem::execute_test::tandem;  // the function, not the namespace
 using ::testing::HasSubstr;
-
-std::string temp_path(const std::string& name) {
-  return (std::filesystem::path(testing::TempDir()) / name).string();
-}
-
-nlohmann::json read_json(const std::string& path) {
-  std::ifstream in(path);
-  return nlohmann::json::parse(in);
-}
-
-std::vector<std::pair<std::string, std::string>> accepted_changes(const nlohmann::json& result) {
-  std::vector<std::pair<std::string, std::string>> out;
-  for (const auto& f : result.at("flag_changes")) {
-    if (f.at("accepted").get<bool>())
-      out.emplace_back(f.at("flag").get<std::string>(), f.at("value").get<std::string>());
-  }
-  return out;
-}
-
-// The paper's scenario 6, planned into `dir`.
-CliRun plan_scenario_six(const std::string& dir) {
-  return tandem(
-      "plan \"Excavate the soil once and transport it to the dumping site using a dump "
-      "truck.\" -o " +
-      dir);
-}
 
 // The paper's scenario 6 on the wall clock gives the rehearsal's outcome: the same
 // flag changes in the same order, the same load delivered; and it reports how well it
@@ -113,70 +87,6 @@ TEST(ExecuteCli, TheInterlockStopsTheMachinesARuleNames) {
   EXPECT_THAT(executed.output, HasSubstr("tree excavator: RUNNING"));
 }
 
-// A free UDP port on 127.0.0.1 (bound and released; the test's own ports only).
-int free_udp_port() {
-  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = 0;
-  socklen_t size = sizeof a;
-  if (fd < 0 || bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 ||
-      getsockname(fd, reinterpret_cast<sockaddr*>(&a), &size) != 0)
-    return -1;
-  close(fd);
-  return ntohs(a.sin_port);
-}
-
-// The two ends of one UDP link on the loopback: what `tandem ecu` and `tandem execute`
-// are each given as --bus.
-struct BusPair {
-  int ecu_port = free_udp_port(), controller_port = free_udp_port();
-  std::string ecu = "udp://127.0.0.1:" + std::to_string(ecu_port) +
-                    ",127.0.0.1:" + std::to_string(controller_port);
-  std::string controller = "udp://127.0.0.1:" + std::to_string(controller_port) +
-                           ",127.0.0.1:" + std::to_string(ecu_port);
-  [[nodiscard]] bool ok() const { return ecu_port > 0 && controller_port > 0; }
-};
-
-// `tandem ecu` in a process of its own, its output to `log`.
-class EcuProcess {
- public:
-  EcuProcess(const std::vector<std::string>& args, const std::string& log) {
-    pid_ = fork();
-    if (pid_ == 0) {
-      const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      dup2(fd, 1);
-      dup2(fd, 2);
-      std::vector<char*> argv{const_cast<char*>(TANDEM_BINARY), const_cast<char*>("ecu")};
-      for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-      argv.push_back(nullptr);
-      execv(TANDEM_BINARY, argv.data());
-      _exit(127);
-    }
-  }
-  /// Stops it (SIGTERM) if it still runs; its exit code.
-  int stop() {
-    if (pid_ <= 0) return -1;
-    kill(pid_, SIGTERM);
-    int status = 0;
-    waitpid(pid_, &status, 0);
-    pid_ = -1;
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-  ~EcuProcess() { stop(); }
-
- private:
-  pid_t pid_ = -1;
-};
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Scenario 6 with both machines over UDP-CAN: the twin and sensing behind their ECUs in
 // one process (tandem ecu), the trees in another. The soil arrives, and the flags change
 // in the rehearsal's order.
@@ -186,7 +96,7 @@ TEST(ExecuteCli, ScenarioSixOverUdpCanThroughEcusInAnotherProcess) {
   ASSERT_EQ(tandem("rehearse " + dir + " -o " + dir + "/rehearsal.json").exit_code, 0);
   const BusPair bus;
   ASSERT_TRUE(bus.ok());
-  EcuProcess ecu({"--bus", bus.ecu, "--speed", "10"}, dir + "/ecu.log");
+  TandemProcess ecu("ecu", {"--bus", bus.ecu, "--speed", "10"}, dir + "/ecu.log");
   const CliRun executed = tandem("execute " + dir + " --hal can --bus " + bus.controller +
                                  " --speed 10 -o " + dir + "/execution.json");
   EXPECT_EQ(ecu.stop(), 0);
@@ -208,7 +118,8 @@ TEST(ExecuteCli, ALostLinkFailsTheTreeWithTheReason) {
   ASSERT_EQ(plan_scenario_six(dir).exit_code, 0);
   const BusPair bus;
   ASSERT_TRUE(bus.ok());
-  EcuProcess ecu({"--bus", bus.ecu, "--speed", "10", "--duration", "30"}, dir + "/ecu.log");
+  TandemProcess ecu("ecu", {"--bus", bus.ecu, "--speed", "10", "--duration", "30"},
+                    dir + "/ecu.log");
   const CliRun executed =
       tandem("execute " + dir + " --hal can --speed 10 --bus " + bus.controller);
   EXPECT_EQ(executed.exit_code, 1) << executed.output;
@@ -226,7 +137,8 @@ TEST(ExecuteCli, FlagsOfADeadSensingReadAsUnknown) {
   ASSERT_EQ(plan_scenario_six(dir).exit_code, 0);
   const BusPair bus;
   ASSERT_TRUE(bus.ok());
-  EcuProcess ecu({"--bus", bus.ecu, "--speed", "10", "--sensing-for", "15"}, dir + "/ecu.log");
+  TandemProcess ecu("ecu", {"--bus", bus.ecu, "--speed", "10", "--sensing-for", "15"},
+                    dir + "/ecu.log");
   const CliRun executed = tandem("execute " + dir + " --hal can --speed 10 --time-limit 60 -o " +
                                  dir + "/execution.json --bus " + bus.controller);
   EXPECT_EQ(executed.exit_code, 1) << executed.output;
