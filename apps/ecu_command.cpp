@@ -15,6 +15,7 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <thread>
 
 #include <CLI/CLI.hpp>
 
@@ -30,6 +31,7 @@
 #include "hal/can/in_process_bus.hpp"
 #include "hal/can/link.hpp"
 #include "hal/can/messages.hpp"
+#include "hal/machine_mailbox.hpp"
 #include "hal/steady_clock.hpp"
 #include "rehearsal/sensing_loop.hpp"
 #include "site/site_loader.hpp"
@@ -105,9 +107,23 @@ int run_ecu(const EcuCommandOptions& o) {
   // 200 ms to a safe stop) are real seconds whatever the speed.
   const hal::SteadyClock clock(o.speed), link_clock(1.0);
   hal::can::InProcessBus bus;
+  // A gateway per machine (as many --bus as --machine): the k-th carries what is sent to
+  // the k-th machine's controller, as a bus of that machine's own would. Otherwise every
+  // gateway carries everything.
+  const bool per_machine = wires.size() > 1 && wires.size() == ids.size();
   std::vector<std::unique_ptr<hal::can::BusBridge>> bridges;
-  for (const auto& w : wires) bridges.push_back(std::make_unique<hal::can::BusBridge>(bus, *w));
+  for (std::size_t k = 0; k < wires.size(); ++k) {
+    hal::can::BusBridge::Filter to_its_controller;
+    if (per_machine) {
+      const std::optional<std::uint8_t> controller = controller_address(site, ids[k]);
+      to_its_controller = [controller](const hal::can::CanFrame& f) {
+        return f.extended && controller && hal::can::decode_id(f.id).destination == *controller;
+      };
+    }
+    bridges.push_back(std::make_unique<hal::can::BusBridge>(bus, *wires[k], to_its_controller));
+  }
   std::vector<std::unique_ptr<hal::can::CanTransport>> endpoints;
+  std::vector<std::unique_ptr<hal::MachineMailbox>> mailboxes;
   std::vector<std::unique_ptr<hal::can::Ecu>> ecus;
   for (const std::string& id : ids) {
     const std::optional<std::uint8_t> address = machine_address(site, id);
@@ -119,8 +135,9 @@ int run_ecu(const EcuCommandOptions& o) {
     hal::can::EcuOptions e;
     e.address = *address;
     e.controller_address = *controller_address(site, id);
+    mailboxes.push_back(std::make_unique<hal::MachineMailbox>(world.machine(id)));
     ecus.push_back(
-        std::make_unique<hal::can::Ecu>(world.machine(id), *endpoints.back(), link_clock, e));
+        std::make_unique<hal::can::Ecu>(*mailboxes.back(), *endpoints.back(), link_clock, e));
     std::printf("ECU %s at 0x%02X\n", id.c_str(), *address);
   }
   std::unique_ptr<executor::GlobalBlackboard> flags;
@@ -147,16 +164,33 @@ int run_ecu(const EcuCommandOptions& o) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   long published = 0;
-  std::vector<char> was_lost(ecus.size(), 0);
-  double lag = 0;  // the most the twin fell behind the clock, s
+  double lag = 0;           // the most the twin fell behind the clock, s
+  double longest_step = 0;  // the longest a step of the twin and sensing took, wall s
+  // The ECUs answer on the bus from a thread of their own and reach their machines
+  // through mailboxes, exchanged between the twin's steps: their heartbeats never wait
+  // for physics and sensing (a step with scans can take longer than their period).
+  std::atomic<bool> done{false};
+  std::thread bus_thread([&] {
+    std::vector<char> was_lost(ecus.size(), 0);
+    while (!done) {
+      for (const auto& b : bridges) b->pump();
+      for (std::size_t k = 0; k < ecus.size(); ++k) {
+        ecus[k]->step();
+        report_controller_lost(*ecus[k], ids[k], site, was_lost[k]);
+      }
+      for (const auto& b : bridges) b->pump();
+      link_clock.sleep_until(link_clock.now() + 0.001);
+    }
+  });
   while (!interrupted && (o.duration <= 0 || clock.now() < o.duration)) {
     // The twin catches up with the clock (physics cannot skip); sensing follows it. A
-    // few milliseconds at a time, so that the ECUs' heartbeats never wait on physics:
-    // a twin too slow for --speed falls behind the clock (reported), never off the bus.
-    const double until = link_clock.now() + 0.005;
+    // twin too slow for --speed falls behind the clock (reported), never off the bus.
     lag = std::max(lag, clock.now() - world.time());
+    const double until = link_clock.now() + 0.05;  // then look at the signals again
     while (world.time() + world.options().step_s <= clock.now() + 1e-9 &&
            link_clock.now() < until) {
+      const double started = link_clock.now();
+      for (const auto& m : mailboxes) m->exchange();
       world.step();
       if (o.sensing_for > 0 && world.time() > o.sensing_for) continue;  // sensing has died
       sensing.update();
@@ -169,20 +203,17 @@ int run_ecu(const EcuCommandOptions& o) {
         }
         ++published;
       }
+      longest_step = std::max(longest_step, link_clock.now() - started);
     }
-    for (const auto& b : bridges) b->pump();
-    for (std::size_t k = 0; k < ecus.size(); ++k) {
-      ecus[k]->step();
-      report_controller_lost(*ecus[k], ids[k], site, was_lost[k]);
-    }
-    for (const auto& b : bridges) b->pump();
     link_clock.sleep_until(link_clock.now() + 0.001);
   }
+  done = true;
+  bus_thread.join();
   const twin::SoilAccount soil = world.soil();
   std::printf(
       "stopped at %.1f s: %ld sensing flags sent; the twin fell behind the clock by "
-      "%.3f s at most\n",
-      world.time(), published, lag);
+      "%.3f s at most; its longest step (with sensing) took %.1f ms\n",
+      world.time(), published, lag, 1000 * longest_step);
   for (const std::string& id : ids) {
     const hal::MachineState s = world.machine(id).state();
     std::printf("  %s at (%.2f, %.2f), bed %.3f m3\n", id.c_str(), s.x, s.y, s.bed_soil_m3);
@@ -203,8 +234,8 @@ Command add_ecu(CLI::App& app) {
   cmd->add_option("--machine", o->machines,
                   "The machines to serve, by id, comma-separated (default: every machine)");
   cmd->add_option("--bus", o->buses,
-                  "udp://HOST:PORT[,PEER_HOST:PEER_PORT]; several: a gateway each onto the same "
-                  "bus (one per controller)")
+                  "udp://HOST:PORT[,PEER_HOST:PEER_PORT]; one per --machine: a gateway each, "
+                  "carrying what goes to that machine's controller")
       ->required();
   add_blackboard_option(*cmd, o->blackboard);
   cmd->add_option("--speed", o->speed, "Run the twin K times faster than the wall clock")

@@ -39,13 +39,20 @@ function(tandem_library folder)
   target_link_libraries(tandem_${folder} PUBLIC ${ARG_DEPS})
 endfunction()
 
-# tandem_test(NAME sources... DEPS ...): one GoogleTest executable, tests
-# discovered into CTest, run from the repo root so fixtures resolve by path.
+# tandem_test(NAME sources... DEPS ... [SERIAL]): one GoogleTest executable, tests
+# discovered into CTest, run from the repo root so fixtures resolve by path. SERIAL:
+# its tests run alone (several processes on the wall clock, which a test running
+# beside them would starve).
 function(tandem_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   tandem_target_options(${name})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main GTest::gmock)
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                       DISCOVERY_TIMEOUT 60)
+  if(ARG_SERIAL)
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                         DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
+  else()
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                         DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()

@@ -1,2 +1,3 @@
-tandem_library(hal SOURCES machine.cpp scripted_machine.cpp steady_clock.cpp tick_scheduler.cpp)
+tandem_library(hal SOURCES machine.cpp machine_mailbox.cpp scripted_machine.cpp steady_clock.cpp
+                          tick_scheduler.cpp)
 add_subdirectory(can)

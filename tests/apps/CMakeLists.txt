@@ -23,6 +23,7 @@ target_compile_definitions(blackboard_cli_test PRIVATE TANDEM_BINARY="$<TARGET_F
 add_dependencies(blackboard_cli_test tandem)
 
 # `tandem execute --only`: a controller process per machine, over UDP-CAN, on PostgreSQL.
-tandem_test(execute_only_cli_test SOURCES execute_only_cli_test.cpp DEPS tandem_common tandem_test_postgres)
+tandem_test(execute_only_cli_test SOURCES execute_only_cli_test.cpp DEPS tandem_common tandem_test_postgres
+            SERIAL)
 target_compile_definitions(execute_only_cli_test PRIVATE TANDEM_BINARY="$<TARGET_FILE:tandem>")
 add_dependencies(execute_only_cli_test tandem)

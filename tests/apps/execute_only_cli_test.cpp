@@ -5,7 +5,9 @@
 
 #include <libpq-fe.h>
 
+#include <algorithm>
 #include <chrono>
+#include <map>
 #include <regex>
 #include <thread>
 
@@ -32,74 +34,123 @@ std::string value_of(const std::string& uri, const std::string& sql) {
   return v;
 }
 
-// A site of two machines on a shared database: scenario 6 planned, its permissions set
-// up, the ECUs and sensing running behind a gateway per controller.
-struct TwoProcessSite {
-  explicit TwoProcessSite(const std::string& name)
-      : dir(temp_path(name)), db(server.create_database()) {
-    EXPECT_EQ(plan_scenario_six(dir).exit_code, 0);
-    const CliRun setup = tandem("blackboard setup " + server.uri(db) + " " + dir);
-    EXPECT_EQ(setup.exit_code, 0) << setup.output;
-    ecu = std::make_unique<TandemProcess>(
-        "ecu",
-        std::vector<std::string>{"--bus", excavator_bus.ecu, "--bus", truck_bus.ecu, "--speed",
-                                 "10", "--blackboard", server.uri(db, "sensing")},
-        dir + "/ecu.log");
+// The values each tree's flag went through, in order (a write that leaves the value as
+// it was is not a change). Trees in separate processes on the wall clock write at their
+// own moments, and a reactive gate that flickers restarts its step (its on_start writes
+// again), but what each flag went through is the plan's.
+std::map<std::string, std::vector<std::string>> tree_flag_values(const nlohmann::json& result) {
+  std::map<std::string, std::vector<std::string>> out;
+  for (const auto& f : result.at("flag_changes")) {
+    const std::string writer = f.at("writer").get<std::string>();
+    if (!f.at("accepted").get<bool>() || writer == "sensing" || writer == "site") continue;
+    std::vector<std::string>& values = out[f.at("flag").get<std::string>()];
+    const std::string value = f.at("value").get<std::string>();
+    if (values.empty() || values.back() != value) values.push_back(value);
   }
-  // `tandem execute --only machine` in a process of its own, as the machine's role.
-  std::unique_ptr<TandemProcess> controller(const std::string& machine, const BusPair& bus,
+  return out;
+}
+
+// A plan run one process per machine on a shared database: planned, its permissions
+// set up, the ECUs and sensing running behind a gateway per controller.
+struct ProcessPerMachine {
+  ProcessPerMachine(const std::string& name, const std::string& instruction,
+                    const std::string& site_file, const std::vector<std::string>& machine_ids)
+      : dir(temp_path(name)), site(site_file), db(server.create_database()), machines(machine_ids) {
+    const CliRun plan = tandem("plan \"" + instruction + "\" --site " + site + " -o " + dir);
+    EXPECT_EQ(plan.exit_code, 0) << plan.output;
+    const CliRun setup =
+        tandem("blackboard setup " + server.uri(db) + " --site " + site + " " + dir);
+    EXPECT_EQ(setup.exit_code, 0) << setup.output;
+    std::vector<std::string> args = {"--site", site};
+    for (std::size_t k = 0; k < machines.size(); ++k) {
+      buses.emplace_back();
+      args.insert(args.end(), {"--bus", buses.back().ecu});
+    }
+    args.insert(args.end(), {"--speed", "10", "--blackboard", server.uri(db, "sensing")});
+    ecu = std::make_unique<TandemProcess>("ecu", args, dir + "/ecu.log");
+  }
+  [[nodiscard]] bool ok() const {
+    return std::all_of(buses.begin(), buses.end(), [](const BusPair& b) { return b.ok(); });
+  }
+  // `tandem execute --only` for machine k in a process of its own, as the machine's role.
+  std::unique_ptr<TandemProcess> controller(std::size_t k,
                                             const std::string& time_limit = "1800") const {
+    const std::string& machine = machines[k];
     return std::make_unique<TandemProcess>(
         "execute",
-        std::vector<std::string>{dir, "--hal", "can", "--bus", bus.controller, "--only", machine,
-                                 "--blackboard", server.uri(db, machine), "--speed", "10",
-                                 "--time-limit", time_limit, "-o", dir + "/" + machine + ".json"},
+        std::vector<std::string>{dir, "--site", site, "--hal", "can", "--bus", buses[k].controller,
+                                 "--only", machine, "--blackboard", server.uri(db, machine),
+                                 "--speed", "10", "--time-limit", time_limit, "-o",
+                                 dir + "/" + machine + ".json"},
         dir + "/" + machine + ".log");
   }
 
   PostgresServer server;
-  std::string dir, db;
-  BusPair excavator_bus, truck_bus;
+  std::string dir, site, db;
+  std::vector<std::string> machines;
+  std::vector<BusPair> buses;
   std::unique_ptr<TandemProcess> ecu;
 };
 
-// Scenario 6 as two controllers in two processes: both trees succeed, the soil arrives,
-// and the shared audit log has the rehearsal's flag changes in the rehearsal's order.
-TEST(ExecuteOnly, ScenarioSixWithAControllerProcessPerMachineOnPostgres) {
-  TwoProcessSite site("execute_only_pg");
-  ASSERT_TRUE(site.excavator_bus.ok() && site.truck_bus.ok());
-  ASSERT_EQ(
-      tandem("rehearse " + site.dir + " --no-report -o " + site.dir + "/rehearsal.json").exit_code,
-      0);
-  const auto excavator = site.controller("excavator", site.excavator_bus);
-  const auto truck = site.controller("dump_truck", site.truck_bus);
-  const int excavator_code = excavator->wait(), truck_code = truck->wait();
-  EXPECT_EQ(site.ecu->stop(), 0);
-  const std::string log = read_text(site.dir + "/ecu.log");
-  ASSERT_EQ(excavator_code, 0) << read_text(site.dir + "/excavator.log") << log;
-  ASSERT_EQ(truck_code, 0) << read_text(site.dir + "/dump_truck.log") << log;
-  EXPECT_THAT(read_text(site.dir + "/excavator.log"), HasSubstr("tree excavator: SUCCESS"));
-  EXPECT_THAT(read_text(site.dir + "/dump_truck.log"), HasSubstr("tree dump_truck: SUCCESS"));
+constexpr const char* kScenarioSix =
+    "Excavate the soil once and transport it to the dumping site using a dump truck.";
+
+// Every controller's tree succeeds, the soil arrives, and each tree's flags go through
+// the rehearsal's values in the rehearsal's order.
+void runs_as_rehearsed(ProcessPerMachine& p, double min_delivered_m3) {
+  ASSERT_TRUE(p.ok());
+  ASSERT_EQ(tandem("rehearse " + p.dir + " --site " + p.site + " --no-report -o " + p.dir +
+                   "/rehearsal.json")
+                .exit_code,
+            0);
+  std::vector<std::unique_ptr<TandemProcess>> controllers;
+  for (std::size_t k = 0; k < p.machines.size(); ++k) controllers.push_back(p.controller(k));
+  std::vector<int> codes;
+  for (const auto& c : controllers) codes.push_back(c->wait());
+  EXPECT_EQ(p.ecu->stop(), 0);
+  const std::string log = read_text(p.dir + "/ecu.log");
+  for (std::size_t k = 0; k < p.machines.size(); ++k) {
+    const std::string out = read_text(p.dir + "/" + p.machines[k] + ".log");
+    ASSERT_EQ(codes[k], 0) << out << log;
+    EXPECT_THAT(out, HasSubstr("tree " + p.machines[k] + ": SUCCESS"));
+  }
   std::smatch m;
   ASSERT_TRUE(std::regex_search(log, m, std::regex("soil at dumping_site: ([0-9.]+) m3"))) << log;
-  EXPECT_GT(std::stod(m[1]), 0.5);
-  EXPECT_EQ(accepted_changes(read_json(site.dir + "/dump_truck.json")),
-            accepted_changes(read_json(site.dir + "/rehearsal.json")));
+  EXPECT_GT(std::stod(m[1]), min_delivered_m3);
+  EXPECT_EQ(tree_flag_values(read_json(p.dir + "/" + p.machines.back() + ".json")),
+            tree_flag_values(read_json(p.dir + "/rehearsal.json")));
   // Each wrote as itself: sensing's flags by the sensing role, the trees' by theirs.
-  EXPECT_EQ(value_of(site.server.uri(site.db),
+  EXPECT_EQ(value_of(p.server.uri(p.db),
                      "SELECT count(*) FROM tandem.audit WHERE name LIKE 'SENSING%' AND writer NOT "
                      "IN ('sensing', 'site')"),
             "0");
+}
+
+TEST(ExecuteOnly, ScenarioSixWithAControllerProcessPerMachineOnPostgres) {
+  ProcessPerMachine p("execute_only_6", kScenarioSix, "assets/sites/paper_site.json",
+                      {"excavator", "dump_truck"});
+  runs_as_rehearsed(p, 0.5);
+}
+
+// The paper's scenario 10: two trucks, four trips, three controller processes.
+TEST(ExecuteOnly, ScenarioTenWithThreeControllerProcessesOnPostgres) {
+  ProcessPerMachine p("execute_only_10",
+                      "Use two dump trucks to excavate and transport soil a total of four times. "
+                      "Load soil onto each dump truck twice per trip.",
+                      "assets/sites/two_trucks.json",
+                      {"excavator", "dump_truck_1", "dump_truck_2"});
+  runs_as_rehearsed(p, 4.0);
 }
 
 // The truck's controller is killed while the truck drives in: its ECU stops the truck
 // within the heartbeat bound and says why, and the excavator's controller, left waiting
 // for a truck that will not come, gives up at its time limit without a crash.
 TEST(ExecuteOnly, AKilledControllerStopsItsMachine) {
-  TwoProcessSite site("execute_only_killed");
-  ASSERT_TRUE(site.excavator_bus.ok() && site.truck_bus.ok());
-  const auto excavator = site.controller("excavator", site.excavator_bus, "40");
-  const auto truck = site.controller("dump_truck", site.truck_bus);
+  ProcessPerMachine site("execute_only_killed", kScenarioSix, "assets/sites/paper_site.json",
+                         {"excavator", "dump_truck"});
+  ASSERT_TRUE(site.ok());
+  const auto excavator = site.controller(0, "40");
+  const auto truck = site.controller(1);
   // Once the truck's tree has written a flag, it is under way.
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (value_of(site.server.uri(site.db),
