@@ -125,25 +125,31 @@ PostgresGlobalBlackboard::PostgresGlobalBlackboard(const std::string& uri,
 
 PostgresGlobalBlackboard::~PostgresGlobalBlackboard() { PQfinish(conn_); }
 
-void PostgresGlobalBlackboard::set_up_schema() {
-  const auto fail = [&](const std::string& what) {
-    const std::string why = error_of(conn_);
-    (void)run(conn_, "ROLLBACK");
-    throw std::runtime_error(description_ + ": " + what + ": " + why);
-  };
-  if (!ok(run(conn_, "BEGIN"))) fail("cannot begin a transaction");
-  // One process migrates; the others wait here and find the schema done.
+void PostgresGlobalBlackboard::abort_transaction(const std::string& what) {
+  const std::string why = error_of(conn_);
+  (void)run(conn_, "ROLLBACK");
+  throw std::runtime_error(description_ + ": " + what + ": " + why);
+}
+
+void PostgresGlobalBlackboard::begin_locked() {
+  // One process migrates or installs at a time; the others wait here, then find it done.
+  if (!ok(run(conn_, "BEGIN"))) abort_transaction("cannot begin a transaction");
   if (!ok(run(conn_,
               "SELECT pg_advisory_xact_lock(" + std::to_string(postgres::kMigrationLock) + ")")))
-    fail("cannot take the migration lock");
+    abort_transaction("cannot take the schema's lock");
+}
+
+void PostgresGlobalBlackboard::set_up_schema() {
+  const auto fail = [&](const std::string& what) { abort_transaction(what); };
+  begin_locked();
   Result exists = run(conn_, "SELECT to_regclass('tandem.schema_version') IS NOT NULL");
   if (!ok(exists)) fail("cannot look for the tandem schema");
   int version = 0;
   if (text_at(exists.get(), 0, 0) == "t") {
     Result v = run(conn_, "SELECT max(version) FROM tandem.schema_version");
     if (!ok(v)) fail("cannot read the schema version");
+    // Each migration's transaction ends by recording the version it reached.
     version = std::stoi(text_at(v.get(), 0, 0).empty() ? "0" : text_at(v.get(), 0, 0));
-    if (version == 0) version = 1;  // version 1 writes its number last
   }
   if (version > postgres::kSchemaVersion) {
     (void)run(conn_, "ROLLBACK");
@@ -153,7 +159,6 @@ void PostgresGlobalBlackboard::set_up_schema() {
                              "): upgrade tandem before using it");
   }
   const std::vector<const char*>& steps = postgres::migrations();
-  if (text_at(exists.get(), 0, 0) != "t") version = 0;
   for (int k = version; k < postgres::kSchemaVersion; ++k) {
     if (!ok(run(conn_, steps[static_cast<std::size_t>(k)]))) {
       const bool denied = error_of(conn_).find("permission denied") != std::string::npos;
@@ -386,15 +391,8 @@ bool PostgresGlobalBlackboard::wait_for_change(double timeout_s) {
 }
 
 void PostgresGlobalBlackboard::install_site(const site::Site& site) {
-  const auto fail = [&](const std::string& what) {
-    const std::string why = error_of(conn_);
-    (void)run(conn_, "ROLLBACK");
-    throw std::runtime_error(description_ + ": " + what + ": " + why);
-  };
-  if (!ok(run(conn_, "BEGIN"))) fail("cannot begin a transaction");
-  if (!ok(run(conn_,
-              "SELECT pg_advisory_xact_lock(" + std::to_string(postgres::kMigrationLock) + ")")))
-    fail("cannot take the setup lock");
+  const auto fail = [&](const std::string& what) { abort_transaction(what); };
+  begin_locked();
   std::set<std::string> writers;
   for (const site::Machine& m : site.machines) writers.insert(m.id);
   for (const site::DefaultFlag& d : site.default_flags) writers.insert(d.owner);

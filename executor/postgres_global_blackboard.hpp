@@ -70,6 +70,10 @@ class PostgresGlobalBlackboard final : public GlobalBlackboard {
 
  private:
   using Clock = std::chrono::steady_clock;
+  /// Rolls back and throws `what` with the server's error.
+  [[noreturn]] void abort_transaction(const std::string& what);
+  /// Begins a transaction holding the schema's advisory lock.
+  void begin_locked();
   void set_up_schema();
   void listen_and_resync_or_throw();
   [[nodiscard]] bool listen_and_resync();
