@@ -7,7 +7,7 @@ tandem_library(executor
           postgres_schema.cpp postgres_global_blackboard.cpp open_global_blackboard.cpp
           fresh_flags.cpp flag_writers.cpp
           builtin_nodes.cpp xml_loader.cpp
-          nodes/sequence_node.cpp
+          nodes/sequence_node.cpp nodes/switch_node.cpp nodes/try_catch_node.cpp
           nodes/parallel_node.cpp nodes/if_then_else_node.cpp nodes/simple_decorators.cpp
           nodes/loop_decorators.cpp nodes/timed_decorators.cpp nodes/leaf_nodes.cpp
           ros2tms/flag_nodes.cpp ros2tms/local_blackboard_nodes.cpp ros2tms/wait_for_click_node.cpp

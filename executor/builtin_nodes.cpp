@@ -29,14 +29,22 @@ void add_controls(NodeRegistry& r) {
   };
   control("Sequence", "Ticks children in order; fails at the first failure and restarts.",
           make<OrderedControlNode>(NodeStatus::kFailure));
+  control("AsyncSequence",
+          "Sequence that returns RUNNING after each child that completed within its first "
+          "tick, so that it can be halted between children.",
+          make<OrderedControlNode>(NodeStatus::kFailure, true));
   control("SequenceWithMemory",
           "Ticks children in order; after a failure it resumes at the failed child.",
           make<SequenceWithMemoryNode>());
+  control("SequenceStar", "The old name of SequenceWithMemory.", make<SequenceWithMemoryNode>());
   control("ReactiveSequence",
           "Re-ticks every child from the first on each tick; halts the others when one runs.",
           make<ReactiveControlNode>(NodeStatus::kFailure));
   control("Fallback", "Ticks children in order until one succeeds.",
           make<OrderedControlNode>(NodeStatus::kSuccess));
+  control("AsyncFallback",
+          "Fallback that returns RUNNING after each child that failed within its first tick.",
+          make<OrderedControlNode>(NodeStatus::kSuccess, true));
   control("ReactiveFallback", "Fallback that re-ticks from the first child on each tick.",
           make<ReactiveControlNode>(NodeStatus::kSuccess));
   control("Parallel",
@@ -54,6 +62,24 @@ void add_controls(NodeRegistry& r) {
           make<IfThenElseNode>(), {}, 2, 3);
   control("WhileDoElse", "Reactive IfThenElse: re-checks the condition every tick.",
           make<WhileDoElseNode>(), {}, 2, 3);
+  control("TryCatch",
+          "The children but the last as a Sequence; if one fails, the last child runs and "
+          "the node fails.",
+          make<TryCatchNode>(),
+          {in("catch_on_halt", "bool", "Run the catch block when halted during the try block",
+              "false")},
+          2);
+  for (int cases = 2; cases <= 6; ++cases) {
+    std::vector<PortInfo> ports = {
+        optional_in("variable", "std::string", "Value compared with each case")};
+    for (int k = 1; k <= cases; ++k)
+      ports.push_back(optional_in("case_" + std::to_string(k), "std::string",
+                                  "Ticks child " + std::to_string(k) + " when it equals variable"));
+    control("Switch" + std::to_string(cases),
+            "Ticks the child of the case equal to variable, else the last (default) child.",
+            make<SwitchNode>(static_cast<std::size_t>(cases)), std::move(ports), cases + 1,
+            cases + 1);
+  }
 }
 
 void add_decorators(NodeRegistry& r) {

@@ -35,10 +35,15 @@ class ResumableControl : public ControlNode {
 /// order; the first child that returns stop_on ends the node with it and restarts it
 /// from the first child next time; when every child returned the other outcome, the
 /// node returns that.
+///
+/// AsyncSequence and AsyncFallback (`async`): after a child that started and completed
+/// within one tick, with more children to go, the node returns RUNNING and goes on at
+/// the next tick, so that it can be halted between children (BehaviorTree.CPP's
+/// wake-up rule: one synchronous child per tick when ticked once at a time).
 class OrderedControlNode final : public ControlNode {
  public:
-  OrderedControlNode(NodeConfig config, NodeStatus stop_on)
-      : ControlNode(std::move(config)), stop_on_(stop_on) {}
+  OrderedControlNode(NodeConfig config, NodeStatus stop_on, bool async = false)
+      : ControlNode(std::move(config)), stop_on_(stop_on), async_(async) {}
 
  protected:
   NodeStatus tick() override;
@@ -46,6 +51,7 @@ class OrderedControlNode final : public ControlNode {
 
  private:
   NodeStatus stop_on_;
+  bool async_;
   std::size_t current_ = 0;
   std::size_t skipped_ = 0;
 };
@@ -124,6 +130,41 @@ class WhileDoElseNode final : public ResumableControl {
 
  protected:
   NodeStatus tick() override;
+};
+
+/// Switch2 .. Switch6: ticks the child whose case_N equals `variable` (as text, else
+/// as integers, else as numbers within float precision, enums by their value), else the
+/// last child (the default); a child that stops being chosen is halted.
+class SwitchNode final : public ControlNode {
+ public:
+  SwitchNode(NodeConfig config, std::size_t cases)
+      : ControlNode(std::move(config)), cases_(cases) {}
+
+ protected:
+  NodeStatus tick() override;
+  void halt() override;
+
+ private:
+  [[nodiscard]] std::size_t chosen() const;
+  std::size_t cases_;
+  int running_ = -1;
+};
+
+/// TryCatch: the children but the last run as a Sequence (the try block); if one fails,
+/// the last child (the catch block) runs to completion and the node fails. With
+/// catch_on_halt, halting the try block runs the catch block once.
+class TryCatchNode final : public ControlNode {
+ public:
+  using ControlNode::ControlNode;
+
+ protected:
+  NodeStatus tick() override;
+  void halt() override;
+
+ private:
+  std::size_t current_ = 0;
+  std::size_t skipped_ = 0;
+  bool in_catch_ = false;
 };
 
 }  // namespace tandem::executor

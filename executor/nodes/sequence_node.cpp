@@ -14,6 +14,7 @@ NodeStatus OrderedControlNode::tick() {
   if (!is_active(status())) skipped_ = 0;
   set_status(NodeStatus::kRunning);
   while (current_ < child_count()) {
+    const NodeStatus before = child(current_).status();
     const NodeStatus s = child(current_).execute_tick();
     if (suspended() || s == NodeStatus::kRunning) return NodeStatus::kRunning;
     if (s == stop_on_) {
@@ -24,6 +25,8 @@ NodeStatus OrderedControlNode::tick() {
     if (s == NodeStatus::kIdle) fail("a child returned IDLE");
     if (s == NodeStatus::kSkipped) ++skipped_;
     ++current_;
+    if (async_ && s == go_on && before == NodeStatus::kIdle && current_ < child_count())
+      return NodeStatus::kRunning;
   }
   const bool all_skipped = skipped_ == child_count();
   reset_children();
