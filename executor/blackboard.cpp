@@ -11,21 +11,22 @@ Blackboard::Blackboard(Blackboard* parent) : parent_(parent) {
   id_ = next_id.fetch_add(1, std::memory_order_relaxed);
 }
 
-const Value* Blackboard::find(std::string_view key) const {
-  return const_cast<Blackboard*>(this)->find_mutable(key);
-}
-
-Value* Blackboard::find_mutable(std::string_view key) {
+Blackboard::Entry* Blackboard::find_entry(std::string_view key) {
   if (key.empty()) return nullptr;
-  if (key.front() == '@') return root().find_mutable(key.substr(1));
+  if (key.front() == '@') return root().find_entry(key.substr(1));
   if (auto it = entries_.find(key); it != entries_.end()) return &it->second;
   if (parent_ != nullptr) {
     if (auto remap = remapping_.find(key); remap != remapping_.end()) {
-      return parent_->find_mutable(remap->second);
+      return parent_->find_entry(remap->second);
     }
-    if (autoremap_ && key.front() != '_') return parent_->find_mutable(key);
+    if (autoremap_ && key.front() != '_') return parent_->find_entry(key);
   }
   return nullptr;
+}
+
+const Value* Blackboard::find(std::string_view key) const {
+  const Entry* e = const_cast<Blackboard*>(this)->find_entry(key);
+  return e != nullptr && e->present() ? &e->value() : nullptr;
 }
 
 std::optional<Value> Blackboard::get(std::string_view key) const {
@@ -36,10 +37,20 @@ std::optional<Value> Blackboard::get(std::string_view key) const {
 
 bool Blackboard::contains(std::string_view key) const { return find(key) != nullptr; }
 
+std::optional<std::uint64_t> Blackboard::sequence(std::string_view key) const {
+  const Entry* e = const_cast<Blackboard*>(this)->find_entry(key);
+  if (e == nullptr || !e->present()) return std::nullopt;
+  return e->sequence();
+}
+
+void Blackboard::unset(std::string_view key) {
+  if (Entry* e = find_entry(key)) e->unset();
+}
+
 void Blackboard::set(std::string_view key, Value value) {
   if (key.empty()) return;
-  if (Value* existing = find_mutable(key)) {
-    *existing = std::move(value);
+  if (Entry* existing = find_entry(key)) {
+    existing->assign(std::move(value));
     return;
   }
   if (key.front() == '@') {
@@ -58,7 +69,7 @@ void Blackboard::set(std::string_view key, Value value) {
       return;
     }
   }
-  entries_.emplace(std::string(key), std::move(value));
+  entries_.emplace(std::string(key), Entry(std::move(value)));
 }
 
 void Blackboard::add_remapping(std::string internal, std::string external) {
@@ -70,7 +81,9 @@ const Blackboard& Blackboard::root() const { return parent_ == nullptr ? *this :
 
 std::vector<std::string> Blackboard::local_keys() const {
   std::vector<std::string> out;
-  for (const auto& [k, v] : entries_) out.push_back(k);
+  for (const auto& [k, e] : entries_) {
+    if (e.present()) out.push_back(k);
+  }
   return out;
 }
 

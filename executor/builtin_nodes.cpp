@@ -18,6 +18,7 @@ using manifest::in;
 using manifest::inout;
 using manifest::make;
 using manifest::optional_in;
+using manifest::out;
 
 constexpr int kAny = -1;
 
@@ -113,6 +114,32 @@ void add_decorators(NodeRegistry& r) {
             make<PreconditionNode>(),
             {in("if", "std::string", "Script condition"),
              in("else", "NodeStatus", "Status returned when the condition is false", "FAILURE")});
+  decorator("SkipUnlessUpdated",
+            "Ticks the child when entry was set since the node last looked; else SKIPPED.",
+            make<EntryUpdatedDecorator>(NodeStatus::kSkipped),
+            {in("entry", "AnyTypeAllowed", "Entry to check")});
+  decorator("WaitValueUpdate",
+            "Ticks the child when entry was set since the node last looked; else RUNNING.",
+            make<EntryUpdatedDecorator>(NodeStatus::kRunning),
+            {in("entry", "AnyTypeAllowed", "Entry to check")});
+  const std::pair<const char*, LoopNode::Element> loops[] = {
+      {"Int", LoopNode::Element::kInt},
+      {"Bool", LoopNode::Element::kBool},
+      {"Double", LoopNode::Element::kDouble},
+      {"String", LoopNode::Element::kString}};
+  for (const auto& [suffix, element] : loops) {
+    const std::string type = element == LoopNode::Element::kInt      ? "int"
+                             : element == LoopNode::Element::kBool   ? "bool"
+                             : element == LoopNode::Element::kDouble ? "double"
+                                                                     : "std::string";
+    decorator(std::string("Loop") + suffix,
+              "Ticks the child once per element of queue (\"1;2;3\"), each in value, until "
+              "the queue is empty (if_empty) or the child fails.",
+              make<LoopNode>(element),
+              {inout("queue", "SharedQueue<" + type + ">", "Elements separated by ';'"),
+               in("if_empty", "NodeStatus", "Status when the queue is empty", "SUCCESS"),
+               out("value", type, "The element being looped over")});
+  }
   r.add({"SubTree",
          NodeKind::kSubTree,
          {optional_in("_autoremap", "bool", "Look up keys not remapped in the parent")},
@@ -141,6 +168,11 @@ void add_leaves(NodeRegistry& r) {
        make<SetBlackboardNode>(),
        {in("value", "AnyTypeAllowed", "Value to write"),
         inout("output_key", "AnyTypeAllowed", "Entry to write")});
+  leaf("UnsetBlackboard", NodeKind::kAction, "Removes the entry key; SUCCESS.",
+       make<UnsetBlackboardNode>(), {in("key", "std::string", "Key of the entry to remove")});
+  leaf("WasEntryUpdated", NodeKind::kAction,
+       "SUCCESS when entry was set since the node last looked, else FAILURE.",
+       make<WasEntryUpdatedNode>(), {in("entry", "AnyTypeAllowed", "Entry to check")});
   leaf("Sleep", NodeKind::kAction, "RUNNING for msec, then SUCCESS.", make<SleepNode>(),
        {in("msec", "unsigned", "Duration in milliseconds")});
   leaf("TestAction", NodeKind::kAction,

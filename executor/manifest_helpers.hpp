@@ -26,6 +26,12 @@ inline PortInfo inout(std::string name, std::string type, std::string descriptio
           std::nullopt,    std::move(description), true};
 }
 
+/// An output port that may be left unconnected.
+inline PortInfo out(std::string name, std::string type, std::string description) {
+  return {std::move(name), PortDirection::kOutput, std::move(type),
+          std::nullopt,    std::move(description), false};
+}
+
 /// An input port that may be left out and has no default.
 inline PortInfo optional_in(std::string name, std::string type, std::string description) {
   return {std::move(name), PortDirection::kInput,  std::move(type),

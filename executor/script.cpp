@@ -33,39 +33,39 @@ class Evaluator {
         if (!enums_.empty()) {
           if (auto e = enums_.find(n.name); e != enums_.end()) return Value{e->second};
         }
-        if (const Value* v = entry(n)) return *v;
+        if (const Blackboard::Entry* e = entry(n)) return e->value();
         throw ScriptError(n.column, "unknown blackboard key or enum '" + n.name + "'");
       }
       case ScriptOp::kAssignNew: {
         Value v = eval(n.a);
-        if (Value* target = entry(n)) {
-          *target = v;
+        if (Blackboard::Entry* target = entry(n)) {
+          target->assign(v);
         } else {
           bb_.set(n.name, v);
         }
         return v;
       }
       case ScriptOp::kAssign: {
-        Value* target = entry(n);
+        Blackboard::Entry* target = entry(n);
         if (target == nullptr) {
           throw ScriptError(n.column, "'" + n.name + "' does not exist; use ':=' to create it");
         }
         Value v = eval(n.a);
-        *target = v;
+        target->assign(v);
         return v;
       }
       case ScriptOp::kAddAssign:
       case ScriptOp::kSubAssign:
       case ScriptOp::kMulAssign:
       case ScriptOp::kDivAssign: {
-        Value* current = entry(n);
+        Blackboard::Entry* current = entry(n);
         if (current == nullptr) throw ScriptError(n.column, "'" + n.name + "' does not exist");
         static constexpr ScriptOp kBinary[] = {ScriptOp::kAdd, ScriptOp::kSub, ScriptOp::kMul,
                                                ScriptOp::kDiv};
         const ScriptOp op =
             kBinary[static_cast<int>(n.op) - static_cast<int>(ScriptOp::kAddAssign)];
-        Value v = arithmetic(op, *current, eval(n.a), n.column);
-        *current = v;
+        Value v = arithmetic(op, current->value(), eval(n.a), n.column);
+        current->assign(v);
         return v;
       }
       case ScriptOp::kTernary:
@@ -112,15 +112,17 @@ class Evaluator {
   }
 
  private:
-  // The blackboard entry a name resolves to, cached in the node (see Blackboard::id).
-  Value* entry(const Node& n) {
-    if (n.cached_board == bb_.id()) return n.cached_entry;
-    Value* v = bb_.find_mutable(n.name);
-    if (v != nullptr) {
+  // The blackboard entry a name resolves to, cached in the node (see Blackboard::id);
+  // nullptr while it is unset.
+  Blackboard::Entry* entry(const Node& n) {
+    Blackboard::Entry* e = n.cached_board == bb_.id() ? n.cached_entry : nullptr;
+    if (e == nullptr) {
+      e = bb_.find_entry(n.name);
+      if (e == nullptr) return nullptr;
       n.cached_board = bb_.id();
-      n.cached_entry = v;
+      n.cached_entry = e;
     }
-    return v;
+    return e->present() ? e : nullptr;
   }
 
   static bool truth(const Value& v, int column) {

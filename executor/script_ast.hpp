@@ -46,7 +46,7 @@ struct Script::Node {
   int column = 0;
   // kName and assignments: the entry last found, on the blackboard with this id.
   mutable std::uint64_t cached_board = 0;
-  mutable Value* cached_entry = nullptr;
+  mutable Blackboard::Entry* cached_entry = nullptr;
 };
 
 /// Parses `source` into `nodes` and the indices of its statements.

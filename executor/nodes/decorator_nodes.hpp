@@ -2,6 +2,7 @@
 // Decorator nodes with BehaviorTree.CPP 4.x semantics (3.8 for ROS2-TMS trees where
 // the two differ: RetryUntilSuccessful and Repeat loop inside the tick in 3.8).
 
+#include <deque>
 #include <optional>
 
 #include "executor/tree_node.hpp"
@@ -117,6 +118,45 @@ class SubTreeNode final : public DecoratorNode {
 
  protected:
   NodeStatus tick() override;
+};
+
+/// SkipUnlessUpdated (`if_not_updated` SKIPPED) and WaitValueUpdate (RUNNING): ticks the
+/// child when the entry was set since the node last looked, and keeps ticking a child
+/// that runs; otherwise returns `if_not_updated` without ticking it.
+class EntryUpdatedDecorator final : public DecoratorNode {
+ public:
+  EntryUpdatedDecorator(NodeConfig config, NodeStatus if_not_updated);
+
+ protected:
+  NodeStatus tick() override;
+  void halt() override;
+
+ private:
+  std::string key_;
+  std::uint64_t seen_ = 0;
+  bool child_running_ = false;
+  NodeStatus if_not_updated_;
+};
+
+/// LoopInt, LoopBool, LoopDouble, LoopString: pops the next element of `queue` (a
+/// literal "1;2;3", or a blackboard entry holding such text, read when the node starts)
+/// into `value` and ticks the child with it, until the queue is empty (then
+/// `if_empty`) or the child fails.
+class LoopNode final : public DecoratorNode {
+ public:
+  enum class Element { kInt, kBool, kDouble, kString };
+  LoopNode(NodeConfig config, Element element)
+      : DecoratorNode(std::move(config)), element_(element) {}
+
+ protected:
+  NodeStatus tick() override;
+  void halt() override;
+
+ private:
+  [[nodiscard]] Value element_of(std::string_view text) const;
+  Element element_;
+  std::deque<Value> queue_;
+  bool child_running_ = false;
 };
 
 /// NodeStatus from "SUCCESS", "FAILURE", "RUNNING", "SKIPPED", "IDLE"; nullopt otherwise.

@@ -69,4 +69,31 @@ class TestActionNode final : public TreeNode {
   std::int64_t ticks_ = 0;
 };
 
+/// UnsetBlackboard(key): the entry reads as absent until it is set again; SUCCESS.
+class UnsetBlackboardNode final : public TreeNode {
+ public:
+  using TreeNode::TreeNode;
+
+ protected:
+  NodeStatus tick() override;
+};
+
+/// WasEntryUpdated(entry): SUCCESS when the entry was set since this node last looked
+/// (or, the first time, ever), FAILURE when not or when it is absent.
+class WasEntryUpdatedNode final : public TreeNode {
+ public:
+  explicit WasEntryUpdatedNode(NodeConfig config);
+
+ protected:
+  NodeStatus tick() override;
+
+ private:
+  std::string key_;
+  std::uint64_t seen_ = 0;
+};
+
+/// The blackboard key a port names: `{key}` or the bare text, as BehaviorTree.CPP's
+/// entry-updated nodes read their `entry` port.
+[[nodiscard]] std::string entry_key_of(const NodeConfig& config, const std::string& port);
+
 }  // namespace tandem::executor
