@@ -95,7 +95,7 @@ class ParallelNode final : public ResumableControl {
   [[nodiscard]] std::size_t threshold(std::int64_t value) const;
   void clear();
   std::set<std::size_t> completed_;
-  std::size_t successes_ = 0, failures_ = 0, skipped_ = 0;
+  std::size_t successes_ = 0, failures_ = 0;
 };
 
 /// ParallelAll(max_failures): ticks every child to completion.

@@ -99,16 +99,20 @@ class RunOnceNode final : public DecoratorNode {
   std::optional<NodeStatus> result_;
 };
 
-/// Precondition(if, else): ticks the child while the script holds, else returns `else`.
+/// Precondition(if, else): when the script holds, ticks the child until it completes
+/// (the script is not checked again meanwhile, as in BehaviorTree.CPP 4.10); else
+/// returns `else`.
 class PreconditionNode final : public DecoratorNode {
  public:
   explicit PreconditionNode(NodeConfig config);
 
  protected:
   NodeStatus tick() override;
+  void halt() override;
 
  private:
   Script condition_;
+  bool child_running_ = false;
 };
 
 /// The root of an included BehaviorTree, on its own (remapped) blackboard.

@@ -45,18 +45,22 @@ NodeStatus SleepNode::tick() {
 }
 
 NodeStatus TestActionNode::tick() {
-  const std::int64_t running = input_integer("running_ticks");
-  if (ticks_ < running) {
+  if (status() == NodeStatus::kIdle) {
+    running_ticks_ = input_integer("running_ticks");
+    const std::string result = input_string("result");
+    const auto s = parse_node_status(result);
+    if (!s || *s == NodeStatus::kIdle || *s == NodeStatus::kRunning) {
+      fail("port 'result' must be SUCCESS, FAILURE or SKIPPED, found '" + result + "'");
+    }
+    result_ = *s;
+    ticks_ = 0;
+  }
+  if (ticks_ < running_ticks_) {
     ++ticks_;
     return NodeStatus::kRunning;
   }
   ticks_ = 0;
-  const std::string result = input_string("result");
-  const auto s = parse_node_status(result);
-  if (!s || *s == NodeStatus::kIdle || *s == NodeStatus::kRunning) {
-    fail("port 'result' must be SUCCESS, FAILURE or SKIPPED, found '" + result + "'");
-  }
-  return *s;
+  return result_;
 }
 
 }  // namespace tandem::executor

@@ -56,7 +56,8 @@ class SleepNode final : public TreeNode {
   std::optional<double> until_;
 };
 
-/// TestAction(running_ticks, result): RUNNING for running_ticks ticks, then result.
+/// TestAction(running_ticks, result): RUNNING for running_ticks ticks, then result. Its
+/// ports are read when it starts, as a StatefulActionNode reads them in onStart.
 class TestActionNode final : public TreeNode {
  public:
   using TreeNode::TreeNode;
@@ -67,6 +68,8 @@ class TestActionNode final : public TreeNode {
 
  private:
   std::int64_t ticks_ = 0;
+  std::int64_t running_ticks_ = 0;
+  NodeStatus result_ = NodeStatus::kSuccess;
 };
 
 /// UnsetBlackboard(key): the entry reads as absent until it is set again; SUCCESS.

@@ -28,9 +28,9 @@ NodeStatus ParallelNode::tick() {
   const std::size_t need_failure = threshold(failure_value);
   if (child_count() < need_success) fail("fewer children than success_count: can never succeed");
   if (child_count() < need_failure) fail("fewer children than failure_count: can never fail");
-  if (!is_active(status())) skipped_ = 0;
   set_status(NodeStatus::kRunning);
-
+  // Skipped children are counted in this tick only, as BehaviorTree.CPP 4.10 does.
+  std::size_t skipped = 0;
   for (std::size_t i = resume_index(); i < child_count(); ++i) {
     if (completed_.count(i) == 0) {
       const NodeStatus s = child(i).execute_tick();
@@ -40,7 +40,7 @@ NodeStatus ParallelNode::tick() {
       }
       switch (s) {
         case NodeStatus::kSkipped:
-          ++skipped_;
+          ++skipped;
           break;
         case NodeStatus::kSuccess:
           completed_.insert(i);
@@ -56,8 +56,7 @@ NodeStatus ParallelNode::tick() {
           fail("a child returned IDLE");
       }
     }
-    if (successes_ >= need_success ||
-        (success_value < 0 && successes_ + skipped_ >= need_success)) {
+    if (successes_ >= need_success || (success_value < 0 && successes_ + skipped >= need_success)) {
       clear();
       reset_children();
       return NodeStatus::kSuccess;
@@ -68,7 +67,7 @@ NodeStatus ParallelNode::tick() {
       return NodeStatus::kFailure;
     }
   }
-  return skipped_ == child_count() ? NodeStatus::kSkipped : NodeStatus::kRunning;
+  return skipped == child_count() ? NodeStatus::kSkipped : NodeStatus::kRunning;
 }
 
 void ParallelNode::halt() {

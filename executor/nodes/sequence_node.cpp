@@ -42,11 +42,14 @@ void OrderedControlNode::halt() {
 }
 
 // Unlike Sequence, a failure does not restart the sequence: the next tick retries the
-// child that failed.
+// child that failed. As in BehaviorTree.CPP 4.10, a child that started and succeeded
+// within one tick, with more to go, hands back the flow (RUNNING): one synchronous
+// child per tick.
 NodeStatus SequenceWithMemoryNode::tick() {
   if (!is_active(status())) skipped_ = 0;
   set_status(NodeStatus::kRunning);
   while (current_ < child_count()) {
+    const NodeStatus before = child(current_).status();
     const NodeStatus s = child(current_).execute_tick();
     if (suspended() || s == NodeStatus::kRunning) return NodeStatus::kRunning;
     if (s == NodeStatus::kFailure) {
@@ -56,10 +59,13 @@ NodeStatus SequenceWithMemoryNode::tick() {
     if (s == NodeStatus::kIdle) fail("a child returned IDLE");
     if (s == NodeStatus::kSkipped) ++skipped_;
     ++current_;
+    if (s == NodeStatus::kSuccess && before == NodeStatus::kIdle && current_ < child_count())
+      return NodeStatus::kRunning;
   }
   const bool all_skipped = skipped_ == child_count();
   reset_children();
   current_ = 0;
+  skipped_ = 0;
   return all_skipped ? NodeStatus::kSkipped : NodeStatus::kSuccess;
 }
 

@@ -63,22 +63,35 @@ PreconditionNode::PreconditionNode(NodeConfig config) : DecoratorNode(std::move(
   condition_ = Script::parse(input_string("if"));
 }
 
+// As BehaviorTree.CPP 4.10's: its status follows the child's (no RUNNING of its own
+// first). Unlike 4.10, a halt makes the next start check the script again (4.10 keeps
+// its "children running" mark through a halt and would skip the check).
 NodeStatus PreconditionNode::tick() {
   const std::string otherwise = input_string("else");
   const auto else_status = parse_node_status(otherwise);
   if (!else_status) fail("port 'else' must be a status name, found '" + otherwise + "'");
-  bool holds = false;
-  try {
-    holds = condition_.evaluate_bool(blackboard(), context().enums);
-  } catch (const ScriptError& e) {
-    fail(std::string("script in 'if': ") + e.what());
+  if (!child_running_) {
+    bool holds = false;
+    try {
+      holds = condition_.evaluate_bool(blackboard(), context().enums);
+    } catch (const ScriptError& e) {
+      fail(std::string("script in 'if': ") + e.what());
+    }
+    if (!holds) return *else_status;
+    child_running_ = true;
   }
-  if (!holds) return *else_status;
-  set_status(NodeStatus::kRunning);
   const NodeStatus s = child().execute_tick();
   if (suspended()) return NodeStatus::kRunning;
-  if (is_completed(s)) reset_child();
+  if (is_completed(s)) {
+    reset_child();
+    child_running_ = false;
+  }
   return s;
+}
+
+void PreconditionNode::halt() {
+  child_running_ = false;
+  DecoratorNode::halt();
 }
 
 NodeStatus SubTreeNode::tick() {

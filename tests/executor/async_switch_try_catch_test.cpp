@@ -55,6 +55,7 @@ TEST(SequenceStar, IsSequenceWithMemory) {
          "</SequenceStar>"));
   r.tree().blackboard().set("n", std::int64_t{0});
   r.tree().blackboard().set("ok", false);
+  EXPECT_EQ(r.tick(), NodeStatus::kRunning) << "the wake-up rule, as SequenceWithMemory";
   EXPECT_EQ(r.tick(), NodeStatus::kFailure);
   r.tree().blackboard().set("ok", true);
   EXPECT_EQ(r.tick(), NodeStatus::kSuccess);

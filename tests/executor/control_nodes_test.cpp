@@ -34,10 +34,13 @@ TEST(SequenceWithMemory, ResumesAtTheFailedChild) {
          "<ScriptCondition code=\"ok\"/></SequenceWithMemory>"));
   r.tree().blackboard().set("n", std::int64_t{0});
   r.tree().blackboard().set("ok", false);
+  // 4.10's wake-up rule: the Script started and succeeded within the tick, so the node
+  // hands back the flow before the next child.
+  EXPECT_EQ(r.tick(), NodeStatus::kRunning);
   EXPECT_EQ(r.tick(), NodeStatus::kFailure);
   r.tree().blackboard().set("ok", true);
   EXPECT_EQ(r.tick(), NodeStatus::kSuccess);
-  // The Script ran once: the second tick began at the ScriptCondition.
+  // The Script ran once: the third tick began at the ScriptCondition.
   EXPECT_EQ(r.tree().blackboard().get("n"), Value{std::int64_t{1}});
 }
 
