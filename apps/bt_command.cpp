@@ -1,8 +1,10 @@
 // tandem bt run FILE.xml ...   tick one tree headless and print its trace
 // tandem bt nodes --json|--groot   the node catalog
 
+#include <fstream>
 #include <iostream>
 #include <istream>
+#include <iterator>
 #include <memory>
 
 #include <CLI/CLI.hpp>
@@ -65,6 +67,18 @@ int run_bt(const BtRunOptions& o) {
     return kFindings;
   }
   executor::Tree& tree = *loaded.tree;
+  // Which semantics the tree runs with, and why (stderr: the trace on stdout is data).
+  if (load.dialect) {
+    std::cerr << "dialect: " << o.dialect << " (--dialect)\n";
+  } else {
+    std::ifstream in(o.file, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const executor::DialectChoice choice = executor::choose_dialect(text);
+    std::cerr << "dialect: "
+              << (choice.dialect == executor::Dialect::kRos2Tms ? "ros2-tms (BehaviorTree.CPP 3.8)"
+                                                                : "btcpp4 (BehaviorTree.CPP 4.x)")
+              << ", from " << choice.reason << "\n";
+  }
 
   hal::ManualClock clock;
   // The tree's writer may write what the tree writes (the operator: what the site lets it).

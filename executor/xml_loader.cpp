@@ -260,9 +260,14 @@ class TreeBuilder {
       tree_->blackboards_.push_back(std::make_unique<Blackboard>(&parent));
       bb = tree_->blackboards_.back().get();
       bb->enable_autoremap(autoremap);
+      // In 4.x a `{key}` value remaps the port to the parent's key and any other is a
+      // literal; in 3.x every value is the parent's key (3.8's SubTree remaps each
+      // attribute; only its SubTreePlus took literals).
+      const bool v3 = tree_->context_->dialect == Dialect::kRos2Tms;
       for (const auto& [port, value] : ports) {
-        if (value.size() >= 2 && value.front() == '{' && value.back() == '}') {
-          const std::string key = value.substr(1, value.size() - 2);
+        const bool braced = value.size() >= 2 && value.front() == '{' && value.back() == '}';
+        if (braced || v3) {
+          const std::string key = braced ? value.substr(1, value.size() - 2) : value;
           bb->add_remapping(port, key == "=" ? port : key);
         } else {
           bb->set(port, common::parse_flag_value(value));
@@ -353,29 +358,41 @@ class TreeBuilder {
   int next_uid_ = 1;
 };
 
-Dialect detect_dialect(std::string_view xml) {
+DialectChoice choose_dialect(std::string_view xml) {
   tinyxml2::XMLDocument doc;
   if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS || doc.RootElement() == nullptr) {
-    return Dialect::kBtcpp4;
+    return {Dialect::kBtcpp4, "not a readable document"};
   }
   const XMLElement* root = doc.RootElement();
   if (const char* format = root->Attribute("BTCPP_format")) {
-    return std::string_view(format) == "4" ? Dialect::kBtcpp4 : Dialect::kRos2Tms;
+    return {std::string_view(format) == "4" ? Dialect::kBtcpp4 : Dialect::kRos2Tms,
+            std::string("BTCPP_format=\"") + format + "\""};
   }
-  // No format: v3 files mark their nodes <Action ID=...> or carry a TreeNodesModel.
-  std::vector<const XMLElement*> todo = {root};
+  static const std::set<std::string_view> kOnlyIn3 = {
+      "SubTreePlus", "BlackboardCheckInt", "BlackboardCheckDouble", "BlackboardCheckString"};
+  // In document order, so that the reason names the first such element.
+  std::vector<const XMLElement*> todo;
+  for (const XMLElement* t = root->LastChildElement("BehaviorTree"); t;
+       t = t->PreviousSiblingElement("BehaviorTree"))
+    todo.push_back(t);
   while (!todo.empty()) {
     const XMLElement* e = todo.back();
     todo.pop_back();
     const std::string_view tag = e->Name();
-    if (tag == "TreeNodesModel" || (generic_tag(tag) && e->Attribute("ID")))
-      return Dialect::kRos2Tms;
-    for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    if (generic_tag(tag) && e->Attribute("ID"))
+      return {Dialect::kRos2Tms,
+              "<" + std::string(tag) + " ID=...> at line " + std::to_string(e->GetLineNum())};
+    if (kOnlyIn3.count(tag))
+      return {Dialect::kRos2Tms, std::string(tag) + " (BehaviorTree.CPP 3.x) at line " +
+                                     std::to_string(e->GetLineNum())};
+    for (const XMLElement* c = e->LastChildElement(); c; c = c->PreviousSiblingElement()) {
       todo.push_back(c);
     }
   }
-  return Dialect::kBtcpp4;
+  return {Dialect::kBtcpp4, "no BTCPP_format and nothing of 3.x"};
 }
+
+Dialect detect_dialect(std::string_view xml) { return choose_dialect(xml).dialect; }
 
 TreeLoadResult load_tree_xml(std::string_view xml, const std::string& file,
                              const LoadOptions& options) {

@@ -41,8 +41,18 @@ struct TreeLoadResult {
 [[nodiscard]] TreeLoadResult load_tree_file(const std::filesystem::path& path,
                                             const LoadOptions& options = {});
 
-/// The dialect a document is written in: BTCPP_format 4 is btcpp4; 3, or no format
-/// with v3-style `<Action ID=...>` elements or a TreeNodesModel, is ros2-tms.
+/// The dialect a document is written in, and what said so.
+struct DialectChoice {
+  Dialect dialect = Dialect::kBtcpp4;
+  std::string reason;  ///< "BTCPP_format=\"3\"", "<Action ID=...> at line 4", ...
+};
+
+/// BTCPP_format decides when present (4: btcpp4, else ros2-tms); otherwise a document
+/// whose trees use v3-style `<Action ID=...>`, `<Condition ID=...>`, `<Decorator ID=...>`
+/// or `<Control ID=...>` elements, or a node only BehaviorTree.CPP 3.x has (SubTreePlus,
+/// BlackboardCheckInt/Double/String), is ros2-tms, and anything else btcpp4. A
+/// TreeNodesModel decides nothing: Groot2 writes one in 4.x files too.
+[[nodiscard]] DialectChoice choose_dialect(std::string_view xml);
 [[nodiscard]] Dialect detect_dialect(std::string_view xml);
 
 }  // namespace tandem::executor

@@ -116,5 +116,37 @@ TEST(Dialects, DetectedFromTheDocument) {
             Dialect::kBtcpp4);
 }
 
+TEST(Dialects, TheChoiceSaysWhyAndATreeNodesModelDecidesNothing) {
+  const DialectChoice tagged = choose_dialect(
+      "<root>\n<BehaviorTree ID=\"A\">\n<Action ID=\"AlwaysSuccess\"/></BehaviorTree></root>");
+  EXPECT_EQ(tagged.dialect, Dialect::kRos2Tms);
+  EXPECT_EQ(tagged.reason, "<Action ID=...> at line 3");
+  EXPECT_EQ(choose_dialect(v3("<AlwaysSuccess/>")).reason, "BTCPP_format=\"3\"");
+  // Groot2 writes a model of the nodes, in v3 style, into 4.x files too.
+  const DialectChoice modelled = choose_dialect(
+      "<root><BehaviorTree ID=\"A\"><AlwaysSuccess/></BehaviorTree><TreeNodesModel>"
+      "<Action ID=\"Mine\"/></TreeNodesModel></root>");
+  EXPECT_EQ(modelled.dialect, Dialect::kBtcpp4);
+  const DialectChoice plus =
+      choose_dialect("<root><BehaviorTree ID=\"A\"><SubTreePlus ID=\"B\"/></BehaviorTree></root>");
+  EXPECT_EQ(plus.dialect, Dialect::kRos2Tms);
+  EXPECT_EQ(plus.reason, "SubTreePlus (BehaviorTree.CPP 3.x) at line 1");
+}
+
+// <SubTree ID="Inner" x="outer"/>: in 3.x the value is the parent's key, so what the
+// subtree writes to x lands in `outer`; in 4.x it is a literal, and `outer` is untouched.
+TEST(Dialects, ASubTreeAttributeIsAKeyIn3xAndALiteralIn4x) {
+  const std::string trees =
+      "<BehaviorTree ID=\"Main\"><Sequence><SetBlackboard value=\"7\" output_key=\"outer\"/>"
+      "<SubTree ID=\"Inner\" x=\"outer\"/></Sequence></BehaviorTree>"
+      "<BehaviorTree ID=\"Inner\"><SetBlackboard value=\"9\" output_key=\"x\"/></BehaviorTree>";
+  TreeRunner r3("<root BTCPP_format=\"3\" main_tree_to_execute=\"Main\">" + trees + "</root>");
+  EXPECT_EQ(r3.tick(), NodeStatus::kSuccess);
+  EXPECT_EQ(common::to_string(*r3.tree().blackboard().get("outer")), "9");
+  TreeRunner r4("<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">" + trees + "</root>");
+  EXPECT_EQ(r4.tick(), NodeStatus::kSuccess);
+  EXPECT_EQ(common::to_string(*r4.tree().blackboard().get("outer")), "7");
+}
+
 }  // namespace
 }  // namespace tandem::executor::testing

@@ -67,8 +67,8 @@ inline std::string v4(const std::string& body) {
 }
 /// Wraps nodes in a ROS2-TMS (BehaviorTree.CPP 3.8) document.
 inline std::string v3(const std::string& body) {
-  return "<root main_tree_to_execute=\"Main\"><BehaviorTree ID=\"Main\">" + body +
-         "</BehaviorTree><TreeNodesModel/></root>";
+  return "<root BTCPP_format=\"3\" main_tree_to_execute=\"Main\"><BehaviorTree ID=\"Main\">" +
+         body + "</BehaviorTree><TreeNodesModel/></root>";
 }
 
 }  // namespace tandem::executor::testing
