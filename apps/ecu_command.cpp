@@ -182,33 +182,45 @@ int run_ecu(const EcuCommandOptions& o) {
       link_clock.sleep_until(link_clock.now() + 0.001);
     }
   });
-  while (!interrupted && (o.duration <= 0 || clock.now() < o.duration)) {
-    // The twin catches up with the clock (physics cannot skip); sensing follows it. A
-    // twin too slow for --speed falls behind the clock (reported), never off the bus.
-    lag = std::max(lag, clock.now() - world.time());
-    const double until = link_clock.now() + 0.05;  // then look at the signals again
-    while (world.time() + world.options().step_s <= clock.now() + 1e-9 &&
-           link_clock.now() < until) {
-      const double started = link_clock.now();
-      for (const auto& m : mailboxes) m->exchange();
-      world.step();
-      if (o.sensing_for > 0 && world.time() > o.sensing_for) continue;  // sensing has died
-      sensing.update();
-      for (const auto& c : sensing.take_confirmed()) {
-        // To every controller: each keeps sensing's flags fresh by them.
-        for (const std::string& id : ids) {
-          (void)publisher.send(hal::can::encode_sensing_flag(
-                                   {flag_index.at(c.flag), c.value, world.time() - c.scan_time}),
-                               *controller_address(site, id));
+  // An error in the twin or sensing (a store that refuses sensing's writes) ends the
+  // run with its message, after the bus thread has stopped: the controllers then hear
+  // no more heartbeats, and their machines stop.
+  std::string failure;
+  try {
+    while (!interrupted && (o.duration <= 0 || clock.now() < o.duration)) {
+      // The twin catches up with the clock (physics cannot skip); sensing follows it. A
+      // twin too slow for --speed falls behind the clock (reported), never off the bus.
+      lag = std::max(lag, clock.now() - world.time());
+      const double until = link_clock.now() + 0.05;  // then look at the signals again
+      while (world.time() + world.options().step_s <= clock.now() + 1e-9 &&
+             link_clock.now() < until) {
+        const double started = link_clock.now();
+        for (const auto& m : mailboxes) m->exchange();
+        world.step();
+        if (o.sensing_for > 0 && world.time() > o.sensing_for) continue;  // sensing has died
+        sensing.update();
+        for (const auto& c : sensing.take_confirmed()) {
+          // To every controller: each keeps sensing's flags fresh by them.
+          for (const std::string& id : ids) {
+            (void)publisher.send(hal::can::encode_sensing_flag(
+                                     {flag_index.at(c.flag), c.value, world.time() - c.scan_time}),
+                                 *controller_address(site, id));
+          }
+          ++published;
         }
-        ++published;
+        longest_step = std::max(longest_step, link_clock.now() - started);
       }
-      longest_step = std::max(longest_step, link_clock.now() - started);
+      link_clock.sleep_until(link_clock.now() + 0.001);
     }
-    link_clock.sleep_until(link_clock.now() + 0.001);
+  } catch (const std::exception& e) {
+    failure = e.what();
   }
   done = true;
   bus_thread.join();
+  if (!failure.empty()) {
+    std::printf("error: %s\n", failure.c_str());
+    return kFindings;
+  }
   const twin::SoilAccount soil = world.soil();
   std::printf(
       "stopped at %.1f s: %ld sensing flags sent; the twin fell behind the clock by "

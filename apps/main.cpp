@@ -28,9 +28,17 @@ int main(int argc, char** argv) {
     // --help and --version are successes; every other parse error is a usage error.
     return code == 0 ? kOk : kUsage;
   }
-  for (const Command& command : commands) {
-    const int code = command();
-    if (code >= 0) return code;
+  // A command that did not catch what went wrong still ends with its message, never
+  // with a crash.
+  try {
+    for (const Command& command : commands) {
+      const int code = command();
+      if (code >= 0) return code;
+    }
+  } catch (const std::exception& e) {
+    std::cout << std::flush;
+    std::cerr << "error: " << e.what() << "\n";
+    return kFindings;
   }
   return kUsage;
 }

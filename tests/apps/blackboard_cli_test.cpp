@@ -81,6 +81,25 @@ TEST(BlackboardCli, APlanRehearsedWithItsFlagsOnPostgres) {
   EXPECT_THAT(again.output, HasSubstr("rehearse against a fresh one"));
 }
 
+// Sensing run as a machine's role: the database refuses its first write, and `tandem ecu`
+// ends with the reason (exit 1), not a crash.
+TEST(BlackboardCli, AnEcuWhoseSensingTheDatabaseRefusesSaysWhy) {
+  testing::PostgresServer server;
+  const std::string db = server.create_database();
+  const std::string plan = planned("bb_cli_ecu");
+  ASSERT_EQ(tandem("blackboard setup " + server.uri(db) + " " + plan).exit_code, 0);
+  // A truck said to be at the loading site, which sensing will correct at once.
+  ASSERT_EQ(value_of(server.uri(db),
+                     "UPDATE tandem.flags SET value = 'true' WHERE name = "
+                     "'SENSING_ARRIVAL_FLG' RETURNING name"),
+            "SENSING_ARRIVAL_FLG");
+  const auto ecu = tandem("ecu --bus udp://127.0.0.1:0 --speed 10 --duration 20 --blackboard " +
+                          server.uri(db, "dump_truck"));
+  EXPECT_EQ(ecu.exit_code, 1) << ecu.output;
+  EXPECT_THAT(ecu.output, HasSubstr("error: sensing may not write SENSING_ARRIVAL_FLG"));
+  EXPECT_THAT(ecu.output, HasSubstr("may not write as 'sensing'"));
+}
+
 TEST(BlackboardCli, ASqliteFileAndBadSpecs) {
   const std::string plan = planned("bb_cli_sqlite");
   const std::string file = plan + "/flags.sqlite";
