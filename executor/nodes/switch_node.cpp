@@ -44,10 +44,8 @@ std::size_t SwitchNode::chosen() const {
 
 // Unlike the other controls, BehaviorTree.CPP's Switch does not set RUNNING before it
 // ticks the chosen child: its status changes after the child's.
+// (The loader holds it to cases + 1 children: the manifest's minimum and maximum.)
 NodeStatus SwitchNode::tick() {
-  if (child_count() != cases_ + 1)
-    fail("needs " + std::to_string(cases_ + 1) + " children (" + std::to_string(cases_) +
-         " cases and the default), has " + std::to_string(child_count()));
   const std::size_t match = chosen();
   if (running_ >= 0 && static_cast<std::size_t>(running_) != match)
     halt_child(static_cast<std::size_t>(running_));

@@ -2,8 +2,8 @@
 
 namespace tandem::executor {
 
+// (The loader holds it to at least 2 children: the manifest's minimum.)
 NodeStatus TryCatchNode::tick() {
-  if (child_count() < 2) fail("needs at least 2 children (the try block and the catch block)");
   if (!is_active(status())) {
     skipped_ = 0;
     in_catch_ = false;
@@ -46,7 +46,7 @@ void TryCatchNode::halt() {
   // is halted if it would run longer than this tick).
   const std::optional<Value> on_halt = input("catch_on_halt");
   const bool catch_on_halt = on_halt && to_bool(*on_halt).value_or(false);
-  if (catch_on_halt && !in_catch_ && is_active(status()) && child_count() >= 2) {
+  if (catch_on_halt && !in_catch_ && is_active(status())) {
     for (std::size_t i = 0; i + 1 < child_count(); ++i) halt_child(i);
     if (child(child_count() - 1).execute_tick() == NodeStatus::kRunning)
       halt_child(child_count() - 1);

@@ -4,12 +4,14 @@
 // Global Blackboard, and each controller connected as its machine's database role.
 
 #include <libpq-fe.h>
+#include <poll.h>
+#include <sys/inotify.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <map>
 #include <regex>
-#include <thread>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -32,6 +34,56 @@ std::string value_of(const std::string& uri, const std::string& sql) {
   PQclear(r);
   PQfinish(c);
   return v;
+}
+
+// Waits (on the server's notifications, up to `timeout_s`) until `writer` has written a
+// flag; whether it did.
+bool notified_of_a_write_by(const std::string& uri, const std::string& writer, double timeout_s) {
+  PGconn* c = PQconnectdb(uri.c_str());
+  PQclear(PQexec(c, "LISTEN tandem_flags"));
+  const std::string already = "SELECT count(*) FROM tandem.audit WHERE writer = '" + writer + "'";
+  PGresult* r = PQexec(c, already.c_str());
+  bool seen = PQresultStatus(r) == PGRES_TUPLES_OK && std::string(PQgetvalue(r, 0, 0)) != "0";
+  PQclear(r);
+  const auto until = std::chrono::steady_clock::now() +
+                     std::chrono::milliseconds(static_cast<long>(timeout_s * 1000));
+  while (!seen && std::chrono::steady_clock::now() < until) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        until - std::chrono::steady_clock::now());
+    pollfd p{PQsocket(c), POLLIN, 0};
+    if (::poll(&p, 1, static_cast<int>(std::max<long>(left.count(), 1))) <= 0) break;
+    PQconsumeInput(c);
+    while (PGnotify* n = PQnotifies(c)) {
+      const nlohmann::json j = nlohmann::json::parse(n->extra, nullptr, false);
+      seen = seen || (j.is_object() && j.value("writer", "") == writer);
+      PQfreemem(n);
+    }
+  }
+  PQfinish(c);
+  return seen;
+}
+
+// The text of `path` once a line matching `line` is in it, waiting on the file's
+// changes (inotify) up to `timeout_s`; what it holds then, matched or not.
+std::string wait_for_line(const std::string& path, const std::regex& line, double timeout_s) {
+  const int fd = inotify_init1(IN_NONBLOCK);
+  inotify_add_watch(fd, path.c_str(), IN_MODIFY);
+  const auto until = std::chrono::steady_clock::now() +
+                     std::chrono::milliseconds(static_cast<long>(timeout_s * 1000));
+  std::string text = read_text(path);
+  while (!std::regex_search(text, line) && std::chrono::steady_clock::now() < until) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        until - std::chrono::steady_clock::now());
+    pollfd p{fd, POLLIN, 0};
+    if (::poll(&p, 1, static_cast<int>(std::max<long>(left.count(), 1))) > 0) {
+      char events[4096];
+      while (::read(fd, events, sizeof events) > 0) {
+      }
+    }
+    text = read_text(path);
+  }
+  ::close(fd);
+  return text;
 }
 
 // The values each tree's flag went through, in order (a write that leaves the value as
@@ -151,13 +203,10 @@ TEST(ExecuteOnly, AKilledControllerStopsItsMachine) {
   ASSERT_TRUE(site.ok());
   const auto excavator = site.controller(0, "40");
   const auto truck = site.controller(1);
-  // Once the truck's tree has written a flag, it is under way.
-  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (value_of(site.server.uri(site.db),
-                  "SELECT count(*) FROM tandem.audit WHERE writer = 'dump_truck'") == "0") {
-    ASSERT_LT(std::chrono::steady_clock::now(), give_up) << read_text(site.dir + "/dump_truck.log");
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
+  // Once the truck's tree has written a flag, it is under way: told by the server's
+  // notification of that write.
+  ASSERT_TRUE(notified_of_a_write_by(site.server.uri(site.db), "dump_truck", 60))
+      << read_text(site.dir + "/dump_truck.log");
   const double killed =
       std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
   EXPECT_EQ(truck->stop(SIGKILL), -1);
@@ -165,11 +214,8 @@ TEST(ExecuteOnly, AKilledControllerStopsItsMachine) {
   const std::regex stopped(
       "dump_truck stopped: no heartbeat from its controller at 0x11 for 0.20 s \\(monotonic "
       "([0-9.]+) s\\)");
-  std::string log;
-  while (!std::regex_search(log = read_text(site.dir + "/ecu.log"), m, stopped)) {
-    ASSERT_LT(std::chrono::steady_clock::now(), give_up) << log;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
+  const std::string log = wait_for_line(site.dir + "/ecu.log", stopped, 60);
+  ASSERT_TRUE(std::regex_search(log, m, stopped)) << log;
   const double gap = std::stod(m[1]) - killed;
   std::cout << "the truck stopped " << gap << " s after its controller was killed\n";
   EXPECT_GT(gap, 0.15);
