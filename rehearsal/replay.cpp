@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace tandem::rehearsal {
@@ -141,6 +142,14 @@ Replay Replay::from_json(const nlohmann::json& j) {
       throw std::runtime_error(where + ": missing field '" + key + "'");
     return o.at(key);
   };
+  // An integer that fits an int: casting a number such as 3.7e40 would be undefined.
+  const auto integer = [&](const nlohmann::json& o, const char* key, const std::string& where) {
+    const nlohmann::json v = need(o, key, where);
+    if (!v.is_number_integer() || v.get<long long>() < std::numeric_limits<int>::min() ||
+        v.get<long long>() > std::numeric_limits<int>::max())
+      throw std::runtime_error(where + "." + key + ": expected an integer, found " + v.dump());
+    return static_cast<int>(v.get<long long>());
+  };
   const auto format = j.is_object() ? j.find("format") : j.end();
   if (format == j.end() || !format->is_string() || *format != "tandem replay 1")
     throw std::runtime_error("not a tandem replay (field 'format' is not \"tandem replay 1\")");
@@ -153,8 +162,8 @@ Replay Replay::from_json(const nlohmann::json& j) {
     r.x0 = need(t, "x0", "terrain").get<double>();
     r.y0 = need(t, "y0", "terrain").get<double>();
     r.cell_m = need(t, "cell_m", "terrain").get<double>();
-    r.nx = need(t, "nx", "terrain").get<int>();
-    r.ny = need(t, "ny", "terrain").get<int>();
+    r.nx = integer(t, "nx", "terrain");
+    r.ny = integer(t, "ny", "terrain");
     if (r.nx < 1 || r.ny < 1 || static_cast<long>(r.nx) * r.ny > 25'000'000 || !(r.cell_m > 0) ||
         !std::isfinite(r.cell_m) || !std::isfinite(r.x0) || !std::isfinite(r.y0))
       throw std::runtime_error("terrain: nx, ny, cell_m, x0 or y0 out of range");
@@ -168,10 +177,10 @@ Replay Replay::from_json(const nlohmann::json& j) {
       TerrainPatch p;
       p.time = need(pj, "t", where).get<double>();
       if (!std::isfinite(p.time)) throw std::runtime_error(where + ": t is not a time");
-      p.i0 = need(pj, "i0", where).get<int>();
-      p.j0 = need(pj, "j0", where).get<int>();
-      p.nx = need(pj, "nx", where).get<int>();
-      p.ny = need(pj, "ny", where).get<int>();
+      p.i0 = integer(pj, "i0", where);
+      p.j0 = integer(pj, "j0", where);
+      p.nx = integer(pj, "nx", where);
+      p.ny = integer(pj, "ny", where);
       if (p.i0 < 0 || p.j0 < 0 || p.nx < 0 || p.ny < 0 || p.i0 + p.nx > r.nx || p.j0 + p.ny > r.ny)
         throw std::runtime_error(where + ": the window is outside the grid");
       p.heights = from_millimetres(need(pj, "heights_mm", where),
