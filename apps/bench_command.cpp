@@ -89,8 +89,10 @@ nlohmann::json collect(const Job& job, int status, const rusage& usage, int runs
 
 // A scenario's mutants in slices of this many, each its own process: the two-truck
 // scenarios have up to 250 mutants, and one process per scenario left one core with the
-// longest of them for half the campaign.
-constexpr int kMutantsPerProcess = 12;
+// longest of them for half the campaign. Each slice runs its plan twice per sweep index
+// (recorded, then repeated for the mutants to branch from: rehearsal/branched_runs.hpp),
+// which argues for large slices.
+constexpr int kMutantsPerProcess = 40;
 
 // The benchmark's page: Table II and a link to each scenario's report.
 std::string index_html(const std::string& table_md, std::vector<nlohmann::json> outcomes,

@@ -69,6 +69,13 @@ class MemoryGlobalBlackboard final : public GlobalBlackboard {
                                                  std::string_view writer, double sim_time) override;
   [[nodiscard]] std::vector<AuditEntry> audit() const override { return audit_; }
   [[nodiscard]] std::size_t audit_size() const override { return audit_.size(); }
+  /// Checks later writes against `site`'s permissions instead (a run that goes on with
+  /// other trees, which may write what their own trees write).
+  void set_permissions(const site::Site* site) { site_ = site; }
+  /// Every flag as it stands, by name.
+  [[nodiscard]] const std::map<std::string, FlagRecord, std::less<>>& records() const {
+    return flags_;
+  }
 
  private:
   const site::Site* site_;

@@ -47,6 +47,45 @@ bool MultiTreeRunner::step() {
   return finished();
 }
 
+bool MultiTreeRunner::due() const {
+  for (const auto& slot : slots_) {
+    if (slot->result == NodeStatus::kIdle && clock_.now() + 1e-9 >= slot->next_tick) return true;
+  }
+  return false;
+}
+
+void MultiTreeRunner::take_trees(MultiTreeRunner& other) {
+  bool same = other.slots_.size() == slots_.size() && other.period_s_ == period_s_;
+  for (std::size_t i = 0; same && i < slots_.size(); ++i) {
+    const Slot &mine = *slots_[i], &theirs = *other.slots_[i];
+    same = mine.machine == theirs.machine && mine.result == theirs.result &&
+           mine.next_tick == theirs.next_tick;
+  }
+  if (!same)
+    throw std::logic_error("trees taken from another runner must stand where this one's do");
+  for (std::size_t i = 0; i < slots_.size(); ++i) {
+    Slot& slot = *slots_[i];
+    Slot& from = *other.slots_[i];
+    slot.tree = std::move(from.tree);
+    slot.services = std::move(from.services);
+    slot.recorder = std::make_unique<TraceRecorder>(slot.machine, slot.tree->context(), &trace_);
+    TreeContext& context = slot.tree->context();
+    context.clock = &clock_;
+    context.observer = slot.recorder.get();
+    context.services = &slot.services;
+  }
+  // The old trees' events name their nodes: they go with them, and the new trees'
+  // events name their trees by this runner's machine names, not the other's.
+  trace_ = std::move(other.trace_);
+  for (TraceEvent& e : trace_) {
+    for (const auto& slot : slots_) {
+      if (e.tree == slot->machine) e.tree = slot->machine;
+    }
+  }
+  other.slots_.clear();
+  other.trace_.clear();
+}
+
 bool MultiTreeRunner::finished() const {
   for (const auto& slot : slots_) {
     if (slot->result == NodeStatus::kIdle) return false;

@@ -34,6 +34,15 @@ class MultiTreeRunner {
   /// tree has ended. A RuntimeError from a tree propagates.
   bool step();
 
+  /// Whether step() would tick a tree at the clock's time.
+  [[nodiscard]] bool due() const;
+
+  /// Takes `other`'s trees, their services and its trace in place of this runner's own:
+  /// a run that goes on with other trees from where they stand (rehearsal/
+  /// shared_prefix.hpp). `other` must run the same machines in the same order, at the
+  /// same point of the same schedule (std::logic_error otherwise); it is left empty.
+  void take_trees(MultiTreeRunner& other);
+
   [[nodiscard]] bool finished() const;
   [[nodiscard]] std::size_t size() const { return slots_.size(); }
   [[nodiscard]] const std::string& machine(std::size_t i) const { return slots_[i]->machine; }

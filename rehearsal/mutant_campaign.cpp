@@ -1,6 +1,7 @@
 #include "rehearsal/mutant_campaign.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <optional>
 
@@ -8,6 +9,7 @@
 #include "planner/sequence/action_sequence_parser.hpp"
 #include "planner/verify/mutants.hpp"
 #include "planner/verify/normalize.hpp"
+#include "rehearsal/branched_runs.hpp"
 
 namespace tandem::rehearsal {
 namespace {
@@ -27,16 +29,26 @@ struct Rehearsed {
   std::string unsafe;
   std::uint64_t failing_seed = 0;
   bool failing_varied = false;
+  std::size_t steps = 0, steps_from_plan = 0;
 };
 using RehearsalMemo = std::map<std::string, Rehearsed>;
 
+// A plan or mutant verified, with the trees compiled for it (none when it did not
+// compile): what its runs need.
+struct Candidate {
+  MutantOutcome outcome;
+  std::vector<TreeSource> trees;
+  std::string key;  ///< the trees, byte for byte: equal keys share their runs
+};
+
 // `verify`: the plan's work is what a mutant of it must do (a mutant is the same task
 // synchronized differently; other work is a wrong plan). `work` receives what the
-// verifier found it does. `runs` 0: verified only.
-MutantOutcome try_mutant(const Scenario& s, const site::Site& site, const planner::Mutant& m,
-                         int runs, const planner::VerifyOptions& verify, RehearsalMemo& memo,
-                         std::optional<planner::WorkSummary>* work = nullptr) {
-  MutantOutcome out;
+// verifier found it does.
+Candidate assess(const Scenario& s, const site::Site& site, const planner::Mutant& m,
+                 const planner::VerifyOptions& verify,
+                 std::optional<planner::WorkSummary>* work = nullptr) {
+  Candidate c;
+  MutantOutcome& out = c.outcome;
   out.scenario = s.id;
   out.description = m.description;
   const planner::PipelineResult r =
@@ -44,7 +56,7 @@ MutantOutcome try_mutant(const Scenario& s, const site::Site& site, const planne
   if (work != nullptr && r.verified) *work = r.verified->work;
   out.refusal = first_error(r.check.diagnostics);
   if (out.refusal.empty() && r.compiled) out.refusal = first_error(r.compiled->diagnostics);
-  if (!r.compiled_ok()) return out;
+  if (!r.compiled_ok()) return c;
   out.compiled = true;
   out.refusal = first_error(r.model_diagnostics);
   out.verified = out.refusal.empty() && r.verified && r.verified->ok();
@@ -55,45 +67,105 @@ MutantOutcome try_mutant(const Scenario& s, const site::Site& site, const planne
       out.counter_example = f.counter_example;
     }
   }
-  if (runs < 1) return out;
-  std::vector<TreeSource> trees;
-  std::string key;
   for (const planner::CompiledTree& t : r.compiled->trees) {
-    trees.push_back({t.machine + ".xml", t.xml});
-    key += t.machine + '\0' + t.xml + '\0';
+    c.trees.push_back({t.machine + ".xml", t.xml});
+    c.key += t.machine + '\0' + t.xml + '\0';
   }
-  Rehearsed& seen = memo[key];
-  if (seen.runs > 0) {
-    out.same_trees_as = seen.description;
-  } else {
-    seen.description = m.description;
-    seen.fine = true;
-    for (int k = 0; k < runs; ++k) {
-      JudgedRun j;
+  return c;
+}
+
+void add_run(Rehearsed& r, const SweepRun& run, std::size_t steps = 0, std::size_t from_plan = 0) {
+  ++r.runs;
+  r.steps += steps;
+  r.steps_from_plan += from_plan;
+  r.run_successes += run.success;
+  if (run.success) return;
+  // One failing run decides the cell; the rest of the sweep would only cost time.
+  r.fine = false;
+  r.unsafe = run.reason;
+  r.failing_seed = run.seed;
+  r.failing_varied = run.varied;
+}
+
+// Up to `runs` runs of every distinct set of trees among `candidates`, each set's sweep
+// stopping at its first failing run. Each round is one run of the plan's trees that the
+// others branch from (branched_runs.hpp); without plan trees, each runs alone.
+RehearsalMemo rehearse_candidates(const Scenario& s, const site::Site& site,
+                                  const std::vector<TreeSource>& plan_trees,
+                                  const std::vector<Candidate>& candidates, int runs) {
+  RehearsalMemo memo;
+  std::vector<const Candidate*> distinct;
+  for (const Candidate& c : candidates) {
+    if (c.trees.empty()) continue;
+    Rehearsed& r = memo[c.key];
+    if (!r.description.empty()) continue;
+    r.description = c.outcome.description;
+    r.fine = true;
+    distinct.push_back(&c);
+  }
+  const std::string plan_key = [&] {
+    for (const Candidate& c : candidates) {
+      if (c.outcome.role == "plan") return c.key;
+    }
+    return std::string();
+  }();
+  for (int k = 0; k < runs; ++k) {
+    std::vector<const Candidate*> due;
+    for (const Candidate* c : distinct) {
+      if (memo[c->key].fine) due.push_back(c);
+    }
+    if (due.empty()) break;
+    std::vector<std::vector<TreeSource>> variants;
+    for (const Candidate* c : due) {
+      if (c->key != plan_key) variants.push_back(c->trees);
+    }
+    std::optional<BranchedRuns> branched;
+    if (!plan_trees.empty()) {
       try {
-        j = rehearse_judged(s, site, trees, k, true);
-      } catch (const std::exception& e) {
-        j.run = {s.seed + static_cast<std::uint64_t>(k), k > 0, false, e.what()};
+        branched = rehearse_branched(s, site, plan_trees, variants, k, true);
+      } catch (const std::exception&) {
+        // The plan's own run failed to start: nothing to branch from.
       }
-      ++seen.runs;
-      seen.run_successes += j.run.success;
-      if (!j.run.success) {
-        // One failing run decides the cell; the rest of the sweep would only cost time.
-        seen.fine = false;
-        seen.unsafe = j.run.reason;
-        seen.failing_seed = j.run.seed;
-        seen.failing_varied = j.run.varied;
-        break;
+    }
+    std::size_t v = 0;
+    for (const Candidate* c : due) {
+      Rehearsed& r = memo[c->key];
+      if (c->key == plan_key && branched) {
+        add_run(r, branched->plan.run, branched->plan.result.tick_steps);
+      } else if (branched) {
+        add_run(r, branched->variants[v], branched->steps[v], branched->shared_steps[v]);
+        ++v;
+      } else {
+        if (c->key != plan_key) ++v;
+        SweepRun run;
+        std::size_t steps = 0;
+        try {
+          const JudgedRun judged = rehearse_judged(s, site, c->trees, k, true);
+          run = judged.run;
+          steps = judged.result.tick_steps;
+        } catch (const std::exception& e) {
+          run = {s.seed + static_cast<std::uint64_t>(k), k > 0, false, e.what()};
+        }
+        add_run(r, run, steps);
       }
     }
   }
+  return memo;
+}
+
+void take_runs(MutantOutcome& out, const Candidate& c, const RehearsalMemo& memo) {
+  const auto it = memo.find(c.key);
+  if (c.trees.empty() || it == memo.end()) return;
+  const Rehearsed& seen = it->second;
+  if (seen.description != c.outcome.description) out.same_trees_as = seen.description;
   out.runs = seen.runs;
   out.run_successes = seen.run_successes;
   out.fine = seen.fine;
   out.unsafe = seen.unsafe;
   out.failing_seed = seen.failing_seed;
   out.failing_varied = seen.failing_varied;
-  return out;
+  out.steps = seen.steps;
+  out.steps_from_plan = seen.steps_from_plan;
 }
 
 struct PlanAndMutants {
@@ -124,27 +196,32 @@ std::vector<MutantOutcome> run_mutants(const Scenario& s, const site::Site& site
   std::vector<MutantOutcome> out;
   const PlanAndMutants p = plan_and_mutants(s, site);
   if (!p.plan) return out;
-  RehearsalMemo memo;
   const bool first = slice.first <= 0;
   planner::VerifyOptions verify;
-  MutantOutcome plan = try_mutant(s, site, {"the plan as written", *p.plan}, first ? runs : 0, {},
-                                  memo, &verify.expected_work);
-  plan.role = "plan";
-  if (first) out.push_back(std::move(plan));
+  std::vector<Candidate> candidates;
+  Candidate plan = assess(s, site, {"the plan as written", *p.plan}, {}, &verify.expected_work);
+  plan.outcome.role = "plan";
+  const std::vector<TreeSource> plan_trees = plan.trees;
+  if (first) candidates.push_back(std::move(plan));
   const planner::NormalizeResult normalized = planner::normalize_sequence(*p.plan, site);
   if (first && normalized.ok && !normalized.removed.empty()) {
     std::string drops;
     for (const std::string& f : normalized.removed) drops += (drops.empty() ? "" : ", ") + f;
-    out.push_back(try_mutant(s, site, {"normalized (drops " + drops + ")", normalized.sequence},
-                             runs, verify, memo));
-    out.back().role = "normalized";
+    candidates.push_back(
+        assess(s, site, {"normalized (drops " + drops + ")", normalized.sequence}, verify));
+    candidates.back().outcome.role = "normalized";
   }
   const std::size_t from = static_cast<std::size_t>(std::max(0, slice.first));
   const std::size_t to =
       slice.count > 0 ? std::min(p.mutants.size(), from + static_cast<std::size_t>(slice.count))
                       : p.mutants.size();
   for (std::size_t i = from; i < to; ++i)
-    out.push_back(try_mutant(s, site, p.mutants[i], runs, verify, memo));
+    candidates.push_back(assess(s, site, p.mutants[i], verify));
+  const RehearsalMemo memo = rehearse_candidates(s, site, plan_trees, candidates, runs);
+  for (Candidate& c : candidates) {
+    take_runs(c.outcome, c, memo);
+    out.push_back(std::move(c.outcome));
+  }
   return out;
 }
 
@@ -162,7 +239,9 @@ nlohmann::json MutantOutcome::to_json() const {
           {"unsafe", unsafe},
           {"failing_seed", failing_seed},
           {"failing_varied", failing_varied},
-          {"same_trees_as", same_trees_as}};
+          {"same_trees_as", same_trees_as},
+          {"steps", steps},
+          {"steps_from_plan", steps_from_plan}};
 }
 
 MutantOutcome mutant_from_json(const nlohmann::json& j) {
@@ -181,6 +260,8 @@ MutantOutcome mutant_from_json(const nlohmann::json& j) {
   m.failing_seed = j.value("failing_seed", std::uint64_t{0});
   m.failing_varied = j.value("failing_varied", false);
   m.same_trees_as = j.value("same_trees_as", "");
+  m.steps = j.value("steps", std::size_t{0});
+  m.steps_from_plan = j.value("steps_from_plan", std::size_t{0});
   return m;
 }
 
@@ -204,6 +285,8 @@ CampaignTable tabulate(const std::vector<MutantOutcome>& outcomes) {
     }
     if (m.same_trees_as.empty()) {
       t.rehearsals += m.runs;
+      t.steps += m.steps;
+      t.steps_from_plan += m.steps_from_plan;
     } else {
       ++t.shared;
     }
@@ -236,6 +319,13 @@ std::string CampaignTable::to_markdown() const {
         std::to_string(rehearsals) + " runs (" + std::to_string(shared) +
         " had an earlier plan's trees and shared its runs); " + std::to_string(not_compiled) +
         " more refused before any tree was compiled.\n";
+  if (steps > 0) {
+    md += "\nOf the runs' " + std::to_string(steps) + " steps that ticked trees, " +
+          std::to_string(steps_from_plan) + " (" +
+          std::to_string(static_cast<int>(std::lround(100.0 * steps_from_plan / steps))) +
+          "%) were taken from the plan's run with the same options, up to where a mutant's "
+          "trees first did otherwise, instead of run again.\n";
+  }
   md += "\nNormalized plans rehearsed worse than their input (must be none; " +
         std::to_string(normalize_compared) + " compared):\n\n";
   if (normalize_worse.empty()) md += "- none\n";
@@ -264,6 +354,8 @@ nlohmann::json CampaignTable::to_json() const {
           {"not_compiled", not_compiled},
           {"rehearsals", rehearsals},
           {"shared", shared},
+          {"steps", steps},
+          {"steps_from_plan", steps_from_plan},
           {"verified_but_unsafe", bad},
           {"refused_but_fine", costly},
           {"normalize_compared", normalize_compared},

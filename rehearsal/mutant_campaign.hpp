@@ -31,6 +31,9 @@ struct MutantOutcome {
   /// The earlier plan of this scenario whose trees are these, byte for byte: its runs
   /// are this one's (a rehearsal is a function of trees, site and seed), not repeated.
   std::string same_trees_as;
+  /// Its runs' steps that ticked trees, and of them those taken from the plan's run of
+  /// the same sweep index instead of run again (branched_runs.hpp).
+  std::size_t steps = 0, steps_from_plan = 0;
 
   [[nodiscard]] nlohmann::json to_json() const;
 };
@@ -61,6 +64,7 @@ struct CampaignTable {
   int not_compiled = 0;  ///< refused before any tree existed: nothing to rehearse
   int rehearsals = 0;
   int shared = 0;  ///< plans whose trees equal an earlier plan's, which shared its runs
+  std::size_t steps = 0, steps_from_plan = 0;  ///< over every run
   std::vector<MutantOutcome> verified_but_unsafe, refused_but_fine;
   /// Scenarios whose normalized plan was rehearsed beside the plan, and those where it
   /// met the criteria in fewer runs ("normalize must never make a plan worse").

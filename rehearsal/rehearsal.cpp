@@ -12,8 +12,11 @@
 #include "executor/services.hpp"
 #include "executor/xml_loader.hpp"
 #include "hal/tick_scheduler.hpp"
+#include "rehearsal/loaded_trees.hpp"
 #include "rehearsal/replay_recorder.hpp"
 #include "rehearsal/sensing_loop.hpp"
+#include "rehearsal/shared_prefix.hpp"
+#include "rehearsal/tree_tape.hpp"
 #include "twin/world.hpp"
 
 namespace tandem::rehearsal {
@@ -46,34 +49,11 @@ std::string count_of(std::size_t n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
-struct LoadedTree {
-  std::string machine;
-  std::unique_ptr<executor::Tree> tree;
-};
-
-LoadedTree load_for_rehearsal(const TreeSource& t, const site::Site& site) {
-  const std::string machine = machine_of_tree(t, site);
-  if (machine.empty())
-    throw std::runtime_error(t.file + ": cannot tell which machine this tree drives");
-  executor::TreeLoadResult loaded = executor::load_tree_xml(t.xml, t.file);
-  if (!loaded.tree) {
-    std::string why;
-    for (const auto& d : loaded.diagnostics) why += "\n  " + d.format();
-    throw std::runtime_error(t.file + ": the tree does not load:" + why);
-  }
-  return {machine, std::move(loaded.tree)};
-}
-
 }  // namespace
 
 std::unique_ptr<site::Site> tree_permissions(const site::Site& site,
                                              const std::vector<TreeSource>& trees) {
-  std::map<std::string, executor::TreeFlagWrites> writes;
-  for (const TreeSource& t : trees) {
-    const LoadedTree loaded = load_for_rehearsal(t, site);
-    writes[loaded.machine] = executor::flag_writes(*loaded.tree, loaded.machine);
-  }
-  return executor::with_tree_writers(site, writes);
+  return load_trees(site, trees).permissions;
 }
 
 bool is_unsafe(const twin::Event& event) {
@@ -105,14 +85,8 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
       throw std::runtime_error(truck + ": " + std::to_string(m3) + " m3 do not fit in its bed");
   }
   // The trees first: each machine may write what its own tree writes.
-  std::vector<std::pair<std::string, std::unique_ptr<executor::Tree>>> loaded_trees;
-  std::map<std::string, executor::TreeFlagWrites> writes;
-  for (const TreeSource& t : trees) {
-    LoadedTree loaded = load_for_rehearsal(t, site);
-    writes[loaded.machine] = executor::flag_writes(*loaded.tree, loaded.machine);
-    loaded_trees.emplace_back(loaded.machine, std::move(loaded.tree));
-  }
-  const std::unique_ptr<site::Site> permissions = executor::with_tree_writers(site, writes);
+  LoadedTrees loaded = load_trees(site, trees);
+  const std::unique_ptr<site::Site>& permissions = loaded.permissions;
   executor::MemoryGlobalBlackboard memory(permissions.get());
   executor::GlobalBlackboard& flags = o.blackboard != nullptr ? *o.blackboard : memory;
   // A shared store may hold earlier runs' writes: this run's are those after them. Its
@@ -151,22 +125,69 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
   result.soil_total_start = world.soil().total();
 
   ReplayRecorder replay(world, site);
-  executor::MultiTreeRunner runner(world.clock(), o.tick_hz);
-  for (auto& [machine, tree] : loaded_trees) {
-    executor::ExecutorServices s;
-    s.flags = &flags;
-    s.site = &site;
-    s.gate = &gate;
-    s.machines = by_model;
-    const auto phase = o.tick_phase_s.find(machine);
-    runner.add(machine, std::move(tree), s, phase == o.tick_phase_s.end() ? 0.0 : phase->second);
+  if ((o.branch_tape != nullptr || o.record_tape != nullptr) && o.blackboard != nullptr)
+    throw std::invalid_argument(
+        "a run recorded for others to branch from keeps its flags in memory");
+  if (o.branch_tape != nullptr && o.record_tape != nullptr)
+    throw std::invalid_argument("a run that branches records nothing");
+  // What the trees reach the run through: the services themselves, or proxies that
+  // record or check each call (a run that will be, or is, shared: shared_prefix.hpp).
+  std::unique_ptr<TapedServices> taped;
+  if (o.record_tape != nullptr) {
+    *o.record_tape = {};
+    o.record_tape->start = world.time();
+    taped = TapedServices::recording(*o.record_tape, memory, by_model, gate);
+  } else if (o.branch_tape != nullptr) {
+    taped = std::make_unique<TapedServices>(TapedServices::Mode::kCheck, *o.branch_tape, flags,
+                                            by_model, gate);
   }
+  executor::MultiTreeRunner runner(world.clock(), o.tick_hz);
+  for (LoadedTree& t : loaded.trees) {
+    executor::ExecutorServices s;
+    if (taped) {
+      s = taped->services(site);
+    } else {
+      s.flags = &flags;
+      s.site = &site;
+      s.gate = &gate;
+      s.machines = by_model;
+    }
+    if (o.record_tape != nullptr) o.record_tape->machines.push_back(t.machine);
+    const auto phase = o.tick_phase_s.find(t.machine);
+    runner.add(t.machine, std::move(t.tree), s,
+               phase == o.tick_phase_s.end() ? 0.0 : phase->second);
+  }
+  std::unique_ptr<Branch> branch;
+  std::size_t ticking_steps = 0;
+  // Before a step that ticks trees: a run that branches may go on with other trees.
+  const auto before_ticks = [&] {
+    if (o.branch && !branch) {
+      if (const std::vector<TreeSource>* other = o.branch(ticking_steps)) {
+        branch =
+            replay_until(*o.branch_tape, ticking_steps, site, *other, o, flags, by_model, gate);
+        branch->services->go_live();
+        memory.set_permissions(branch->permissions.get());
+        runner.take_trees(*branch->runner);
+      }
+    }
+    if (taped && !branch) taped->begin_step(world.time());
+  };
+  const auto after_ticks = [&] {
+    ++ticking_steps;
+    if (!taped || branch) return;
+    std::vector<executor::NodeStatus> results;
+    for (std::size_t i = 0; i < runner.size(); ++i) results.push_back(runner.result(i));
+    taped->end_step(results);
+  };
 
   double last_change = 0;
   std::size_t seen_audit = 0, seen_violations = 0, seen_events = 0;
   // Ticks the trees due; true when the run has ended.
   const auto tick_trees = [&] {
+    const bool ticks = runner.due();
+    if (ticks) before_ticks();
     const bool finished = runner.step();
+    if (ticks) after_ticks();
     bool failed = false;
     for (std::size_t i = 0; i < runner.size(); ++i)
       failed = failed || runner.result(i) == executor::NodeStatus::kFailure;
@@ -308,6 +329,7 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
     result.outcome = "every tree succeeded, but with " + what + " on the twin";
   }
   result.trace_events = runner.trace().size();
+  result.tick_steps = ticking_steps;
   result.scans = sensing.scans();
   result.rays_aimed = sensing.rays_aimed();
   result.rays_cast = sensing.rays_cast();

@@ -3,7 +3,9 @@
 // writing SENSING_* flags) and one behavior tree per machine, all on the twin's
 // simulated clock. Same trees, site and seed give the same trace.
 
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -25,6 +27,9 @@ class GlobalBlackboard;
 }
 
 namespace tandem::rehearsal {
+
+struct TreeSource;
+struct TreeTape;
 
 struct RehearsalOptions {
   double tick_hz = 10;         ///< tree tick rate
@@ -57,6 +62,15 @@ struct RehearsalOptions {
   /// the site's permissions and the trees' own writes. The result's flag changes are the
   /// audit entries written during the run. Must outlive the call.
   executor::GlobalBlackboard* blackboard = nullptr;
+  /// Records into this what the trees exchange with the run (rehearsal/tree_tape.hpp).
+  TreeTape* record_tape = nullptr;
+  /// A repeat of the run this tape recorded, with the same trees and options; its calls
+  /// are checked against the tape as they run (std::logic_error: not repeatable). Before
+  /// each step that ticks trees (counted from 0), `branch(step)` may name other trees:
+  /// the run then goes on with those, replayed on the tape up to that step, in place of
+  /// its own (rehearsal/shared_prefix.hpp). With the in-memory blackboard only.
+  const TreeTape* branch_tape = nullptr;
+  std::function<const std::vector<TreeSource>*(std::size_t step)> branch;
 };
 
 struct TreeSource {
@@ -106,6 +120,7 @@ struct RehearsalResult {
   std::vector<FlagChange> resets;
   std::vector<SensingReading> readings;
   std::size_t trace_events = 0;
+  std::size_t tick_steps = 0;  ///< steps of the run that ticked a tree
   std::size_t scans = 0;
   /// Rays of those scans over what the rules read, and of them those cast (the rest
   /// were reused: nothing had changed along their path).

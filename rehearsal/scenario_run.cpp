@@ -131,20 +131,24 @@ std::string reason_of(const ScenarioOutcome& o) {
 
 }  // namespace
 
-JudgedRun rehearse_judged(const Scenario& s, const site::Site& site,
-                          const std::vector<TreeSource>& trees, int k, bool until_unsafe) {
-  JudgedRun out;
+RehearsalOptions sweep_run_options(const Scenario& s, const site::Site& site, int k,
+                                   bool until_unsafe) {
   RehearsalOptions options;
   options.end_at_first_unsafe =
       until_unsafe && s.criteria.no_collision && s.criteria.no_sync_violation;
   options.seed = s.seed;
   options.time_limit_s = s.time_limit_s;
   options.initial_bed_soil_m3 = s.initial_bed_soil_m3;
+  return k > 0 ? vary(site, options, s.seed + static_cast<std::uint64_t>(k)) : options;
+}
+
+JudgedRun judge_run(const Scenario& s, int k, const RehearsalOptions& options,
+                    RehearsalResult result) {
+  JudgedRun out;
+  out.options = options;
   out.run.varied = k > 0;
-  out.options =
-      out.run.varied ? vary(site, options, s.seed + static_cast<std::uint64_t>(k)) : options;
-  out.run.seed = out.options.seed;
-  out.result = rehearse(site, trees, out.options);
+  out.run.seed = options.seed;
+  out.result = std::move(result);
   out.criteria = judge(s, out.result);
   out.run.success = true;
   for (const CriterionResult& c : out.criteria) {
@@ -154,6 +158,12 @@ JudgedRun rehearse_judged(const Scenario& s, const site::Site& site,
                       ", measured " + c.measured;
   }
   return out;
+}
+
+JudgedRun rehearse_judged(const Scenario& s, const site::Site& site,
+                          const std::vector<TreeSource>& trees, int k, bool until_unsafe) {
+  const RehearsalOptions options = sweep_run_options(s, site, k, until_unsafe);
+  return judge_run(s, k, options, rehearse(site, trees, options));
 }
 
 ScenarioOutcome run_scenario(const Scenario& s, const site::Site& site,

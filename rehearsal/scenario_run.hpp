@@ -104,6 +104,12 @@ struct JudgedRun {
 [[nodiscard]] JudgedRun rehearse_judged(const Scenario& scenario, const site::Site& site,
                                         const std::vector<TreeSource>& trees, int k,
                                         bool until_unsafe = false);
+/// The options of run `k` of the scenario's sweep (rehearse_judged's).
+[[nodiscard]] RehearsalOptions sweep_run_options(const Scenario& scenario, const site::Site& site,
+                                                 int k, bool until_unsafe);
+/// Run `k` of the sweep, rehearsed with `options` (sweep_run_options), judged.
+[[nodiscard]] JudgedRun judge_run(const Scenario& scenario, int k, const RehearsalOptions& options,
+                                  RehearsalResult result);
 
 /// Runs the scenario on its site (as load_scenario_file read it): its plan once, then
 /// `runs` rehearsals, the first with the scenario's seed and nominal timing, each

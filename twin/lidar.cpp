@@ -122,26 +122,38 @@ std::vector<std::uint8_t> rays_toward(const site::LidarSpec& s, const Frame& f,
   const double column_step = around ? span / s.columns : span / std::max(1, s.columns - 1);
   const double channel_step =
       s.channels > 1 ? (s.vfov_max_deg - s.vfov_min_deg) / (s.channels - 1) : 0;
+  const long n = static_cast<long>(columns);
+  // Marks columns [k0, k1] of channel `ch` (indices may run past either end: around,
+  // they wrap; otherwise they are clipped), as at most two contiguous runs.
+  const auto mark_run = [&](std::size_t ch, long k0, long k1) {
+    std::uint8_t* row = mark.data() + ch * columns;
+    if (!around) {
+      k0 = std::max(k0, 0L);
+      k1 = std::min(k1, n - 1);
+      if (k0 <= k1) std::fill(row + k0, row + k1 + 1, std::uint8_t{1});
+      return;
+    }
+    if (k1 - k0 + 1 >= n) {
+      std::fill(row, row + n, std::uint8_t{1});
+      return;
+    }
+    const long c0 = ((k0 % n) + n) % n, c1 = ((k1 % n) + n) % n;
+    if (c0 <= c1) {
+      std::fill(row + c0, row + c1 + 1, std::uint8_t{1});
+    } else {
+      std::fill(row + c0, row + n, std::uint8_t{1});
+      std::fill(row, row + c1 + 1, std::uint8_t{1});
+    }
+  };
   const auto mark_columns = [&](std::size_t ch, double lo, double hi) {
     // Azimuths in degrees; columns sit at column_step * k (around) or from -span / 2.
+    // Around, the columns wrap, so one turn covers what the shifted turns would.
     const double first = around ? 0.0 : -span / 2;
-    for (const double shift : {-360.0, 0.0, 360.0}) {
+    static constexpr double kShifts[] = {0.0, -360.0, 360.0};
+    for (std::size_t k = 0; k < (around ? 1u : 3u); ++k) {
+      const double shift = kShifts[k];
       const double a = (lo + shift - first) / column_step, b = (hi + shift - first) / column_step;
-      long k0 = static_cast<long>(std::floor(a)) - 1, k1 = static_cast<long>(std::ceil(b)) + 1;
-      if (!around) {
-        k0 = std::max(k0, 0L);
-        k1 = std::min(k1, static_cast<long>(columns) - 1);
-      } else if (k1 - k0 + 1 >= static_cast<long>(columns)) {
-        k0 = 0;
-        k1 = static_cast<long>(columns) - 1;
-      }
-      for (long k = k0; k <= k1; ++k) {
-        const long c = around ? ((k % static_cast<long>(columns)) + static_cast<long>(columns)) %
-                                    static_cast<long>(columns)
-                              : k;
-        mark[ch * columns + static_cast<std::size_t>(c)] = 1;
-      }
-      if (around && k1 - k0 + 1 >= static_cast<long>(columns)) return;
+      mark_run(ch, static_cast<long>(std::floor(a)) - 1, static_cast<long>(std::ceil(b)) + 1);
     }
   };
   for (const Sphere& b : balls) {
