@@ -101,6 +101,9 @@ class EventBuilder {
 
   void move(const Clause& c, const std::vector<std::string>& ids, bool back);
 
+  /// Whether a truck's path ends at `place`, and whether the excavator releases there.
+  [[nodiscard]] bool trucks_drive_to(const std::string& place) const;
+  [[nodiscard]] bool excavator_releases_at(const std::string& place) const;
   void dump(const Clause& c, const std::vector<std::string>& ids, bool distributive);
 
   // Work no count changes (leveling a place, gathering, staying): a count other than

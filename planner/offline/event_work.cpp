@@ -70,6 +70,14 @@ void EventBuilder::put(const Clause& c, const std::vector<std::string>& ids,
   e.distributive = std::any_of(c.machines.begin(), c.machines.end(),
                                [](const MachineRef& m) { return m.distributive; }) ||
                    e.machines.size() > 1;
+  // "put it at the temporary site and release it there": the soil just put, put where
+  // it already is, is no second bucket.
+  const bool it_again = c.counts.empty() && pronoun_only && c.machines.size() == 1 &&
+                        c.machines[0].words == "it" && !out_.events.empty() &&
+                        out_.events.size() > sentence_begin_ &&
+                        out_.events.back().kind == Kind::kPut && !e.dest.empty() &&
+                        out_.events.back().dest == e.dest && !out_.events.back().into_trucks;
+  if (it_again) return;
   apply_counts(e, c.counts, Kind::kPut);
   if (e.dest.empty() && !e.into_trucks) {
     fail("'" + c.text + "': put the soil where? name a place of the site or a truck");
@@ -79,6 +87,18 @@ void EventBuilder::put(const Clause& c, const std::vector<std::string>& ids,
 }
 
 void EventBuilder::carry(const Clause& c, const std::vector<std::string>& ids, bool distributive) {
+  // "dig a bucket, carry it over to the temporary site": no truck named, the soil just
+  // dug with nowhere to go yet, to a place no truck drives to and the excavator
+  // releases at: the excavator takes it there.
+  if (ids.empty() && c.counts.empty() && !out_.events.empty() &&
+      out_.events.back().kind == Kind::kDig && out_.events.back().dest.empty() &&
+      !out_.events.back().into_trucks) {
+    const std::string to = place(c, {Prep::kTo, Prep::kNone, Prep::kAt, Prep::kInto}, {});
+    if (!to.empty() && !trucks_drive_to(to) && excavator_releases_at(to)) {
+      put(c, {}, false);
+      return;
+    }
+  }
   Event e;
   e.kind = Kind::kCarry;
   e.text = c.text;
@@ -163,6 +183,20 @@ void EventBuilder::move(const Clause& c, const std::vector<std::string>& ids, bo
   emit(e);
 }
 
+bool EventBuilder::trucks_drive_to(const std::string& place) const {
+  return std::any_of(site_.paths.begin(), site_.paths.end(), [&](const site::Path& p) {
+    const site::Machine* m = site_.find_machine(p.machine);
+    return p.to == place && m != nullptr && m->type == MachineType::kDumpTruck;
+  });
+}
+
+bool EventBuilder::excavator_releases_at(const std::string& place) const {
+  const site::Place* at = site_.find_place(place);
+  return at != nullptr && std::any_of(at->records.begin(), at->records.end(), [](const auto& r) {
+           return r.first == "release" || r.first.rfind("release@", 0) == 0;
+         });
+}
+
 void EventBuilder::dump(const Clause& c, const std::vector<std::string>& ids, bool distributive) {
   Event e;
   e.kind = Kind::kDump;
@@ -186,17 +220,8 @@ void EventBuilder::dump(const Clause& c, const std::vector<std::string>& ids, bo
       out_.events.back().kind == Kind::kDig && out_.events.back().dest.empty() &&
       !out_.events.back().into_trucks) {
     Event& dug = out_.events.back();
-    const site::Place* at = site_.find_place(e.dest);
-    const bool trucks_reach =
-        std::any_of(site_.paths.begin(), site_.paths.end(), [&](const site::Path& p) {
-          const site::Machine* m = site_.find_machine(p.machine);
-          return p.to == e.dest && m != nullptr && m->type == MachineType::kDumpTruck;
-        });
-    const bool released_there =
-        at != nullptr && std::any_of(at->records.begin(), at->records.end(), [](const auto& r) {
-          return r.first == "release" || r.first.rfind("release@", 0) == 0;
-        });
-    if (!trucks_reach && released_there) {
+    const bool trucks_reach = trucks_drive_to(e.dest);
+    if (!trucks_reach && excavator_releases_at(e.dest)) {
       dug.dest = e.dest;
       return;
     }

@@ -340,10 +340,18 @@ void EventBuilder::clause(const Clause& c, const Clause* before) {
     case Action::kStay:
       stay(c, ids.empty() ? last_ : ids);
       return;
-    case Action::kLeave:
+    case Action::kLeave: {
       // "leave the soil at the yard", "dug and left in the yard": the soil; "leave it
-      // at the loading site", "leave dump truck 2 where it is": the machine.
-      if (c.soil || c.machines.empty()) {
+      // at the loading site", "leave dump truck 2 where it is": the machine; but "dig a
+      // bucket and leave it at the yard": what was just dug.
+      const bool just_dug = c.machines.size() == 1 && c.machines[0].pronoun &&
+                            c.machines[0].words == "it" && !out_.events.empty() &&
+                            out_.events.back().kind == Kind::kDig &&
+                            out_.events.back().dest.empty() &&
+                            !place(c, {Prep::kAt, Prep::kInto, Prep::kNone}, {}).empty();
+      if (just_dug) {
+        put(c, {}, false);
+      } else if (c.soil || c.machines.empty()) {
         put(c, ids, false);
       } else if (place(c, {Prep::kTo}, ids) != "") {
         move(c, ids.empty() ? last_ : ids, false);  // "leaves for the dumping site"
@@ -351,6 +359,7 @@ void EventBuilder::clause(const Clause& c, const Clause* before) {
         stay(c, ids.empty() ? last_ : ids);
       }
       return;
+    }
     case Action::kUse:
       instruments_ = only_trucks(ids);
       if (!ids.empty()) remember(ids);

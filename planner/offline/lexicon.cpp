@@ -50,7 +50,8 @@ const std::map<std::string, Entry, std::less<>>& table() {
     nouns(A::kCarry, {"transportation", "haulage", "delivery"});
     words(C::kLightVerb, {"perform", "do", "make", "execute", "conduct"});
     words(C::kCausative, {"have", "let"});
-    words(C::kAttitude, {"need", "want", "like", "wish", "require"});
+    words(C::kAttitude, {"need", "want", "like", "wish", "require", "know", "think", "hope",
+                         "believe", "suppose", "guess"});
     words(C::kKeep, {"keep", "continue", "start", "begin"});
     words(C::kModal,
           {"should", "could", "would", "can", "must", "will", "shall", "may", "might", "ought"});
@@ -99,11 +100,11 @@ const std::map<std::string, Entry, std::less<>>& table() {
                            "only", "single", "altogether", "per", "either", "else"});
     words(C::kOrdinal, {"first", "second", "third", "fourth", "fifth", "other"});
     words(C::kAdverb,
-          {"there",        "here",         "back",     "away",     "out",       "off",
-           "up",           "down",         "over",     "anywhere", "elsewhere", "just",
-           "also",         "too",          "ahead",    "now",      "around",    "where",
-           "instead",      "together",     "directly", "straight", "currently", "alternately",
-           "successively", "consecutively"});
+          {"there",        "here",          "back",     "away",     "out",       "off",
+           "up",           "down",          "over",     "anywhere", "elsewhere", "just",
+           "also",         "too",           "ahead",    "now",      "around",    "where",
+           "instead",      "together",      "directly", "straight", "currently", "alternately",
+           "successively", "consecutively", "alone"});
     words(C::kAdjective, {"full", "current", "same", "whole", "entire", "initial", "home", "parked",
                           "done", "ready"});
     t["load"] = {C::kVerb, A::kPut, std::nullopt};  // also a noun: see the reader

@@ -35,32 +35,33 @@ enum class Action {
 };
 
 enum class WordClass {
-  kVerb,          ///< an action verb (`action` says which)
-  kLightVerb,     ///< perform, do, make, execute: the work is in its object
-  kCausative,     ///< have, let: "have the excavator dig" (the agent follows)
-  kAttitude,      ///< need, want, like, wish: the speaker's wish; the work is in what follows
-  kKeep,          ///< keep, continue: "keep loading" (the work is the gerund)
-  kModal,         ///< should, could, would, can, must, will, shall, may, might
-  kAuxiliary,     ///< be, have (aux), get (passive)
-  kPoliteness,    ///< please, kindly, thanks, okay, right, great, sure
-  kSpeaker,       ///< I, we, you, us, me, my, your, our
-  kDiscourse,     ///< job, task, plan, goal, today: framing nouns of a heading
-  kActionNoun,    ///< excavation, loading, hauling (`action` says which)
-  kGenericWork,   ///< action, sequence, thing, cycle, operation, work: "the whole thing"
-  kMachine,       ///< truck, carrier, excavator (`machine` says which type)
-  kSoil,          ///< soil, dirt, earth, material, spoil
-  kBed,           ///< bed, vessel: the body of a dump truck
-  kPose,          ///< pose, posture: "the initial pose"
-  kBucket,        ///< bucket, bucketful, scoop, load: a count of bucket loads
-  kTrip,          ///< trip, truckload, run, round, journey: a count of trips
-  kTime,          ///< time: "three times"
-  kPlaceWord,     ///< site, area, zone, place, spot, location, position
-  kDeterminer,    ///< the, a, an, this, that, these, those, some, any
-  kPossessive,    ///< its, their
-  kPronoun,       ///< it, them, they, one ("the first one")
-  kPreposition,   ///< at, to, into, onto, from, with, by, of, for, in, on, near, between
-  kConjunction,   ///< and, but, or, as well
-  kSequencer,     ///< then, afterwards, next, finally, later
+  kVerb,         ///< an action verb (`action` says which)
+  kLightVerb,    ///< perform, do, make, execute: the work is in its object
+  kCausative,    ///< have, let: "have the excavator dig" (the agent follows)
+  kAttitude,     ///< need, want, like, know, think: the speaker's wish or view; the work is in what
+                 ///< follows
+  kKeep,         ///< keep, continue: "keep loading" (the work is the gerund)
+  kModal,        ///< should, could, would, can, must, will, shall, may, might
+  kAuxiliary,    ///< be, have (aux), get (passive)
+  kPoliteness,   ///< please, kindly, thanks, okay, right, great, sure
+  kSpeaker,      ///< I, we, you, us, me, my, your, our
+  kDiscourse,    ///< job, task, plan, goal, today: framing nouns of a heading
+  kActionNoun,   ///< excavation, loading, hauling (`action` says which)
+  kGenericWork,  ///< action, sequence, thing, cycle, operation, work: "the whole thing"
+  kMachine,      ///< truck, carrier, excavator (`machine` says which type)
+  kSoil,         ///< soil, dirt, earth, material, spoil
+  kBed,          ///< bed, vessel: the body of a dump truck
+  kPose,         ///< pose, posture: "the initial pose"
+  kBucket,       ///< bucket, bucketful, scoop, load: a count of bucket loads
+  kTrip,         ///< trip, truckload, run, round, journey: a count of trips
+  kTime,         ///< time: "three times"
+  kPlaceWord,    ///< site, area, zone, place, spot, location, position
+  kDeterminer,   ///< the, a, an, this, that, these, those, some, any
+  kPossessive,   ///< its, their
+  kPronoun,      ///< it, them, they, one ("the first one")
+  kPreposition,  ///< at, to, into, onto, from, with, by, of, for, in, on, near, between
+  kConjunction,  ///< and, but, or, as well
+  kSequencer,    ///< then, afterwards, next, finally, later
   kSubordinator,  ///< before, after, once, when, until, while, as soon as, if
   kNegation,      ///< not, never, no, without
   kQuantifier,    ///< each, every, both, all, total, another, more, again, only, single

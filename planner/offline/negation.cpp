@@ -25,6 +25,8 @@ void EventBuilder::negated(const Clause& c, Action action, const std::vector<std
       break;
     case Action::kDump:
       e.forbidden = Kind::kDump;
+      // "must not dump at the temporary site": there only; "don't dump it": anywhere.
+      e.dest = place(c, {Prep::kAt, Prep::kTo, Prep::kInto, Prep::kNone}, ids);
       break;
     case Action::kLevel:
       e.forbidden = Kind::kLevel;

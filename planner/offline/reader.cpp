@@ -59,10 +59,11 @@ void Reader::close() {
   const bool ordering_only = cur_.earlier_than >= 0 && !has_predicate() && cur_.machines.empty() &&
                              cur_.places.empty() && cur_.counts.empty();
   const int earlier_than = ordering_only ? cur_.earlier_than : -1;
-  if (!empty_clause() && !ordering_only) {
+  if (!empty_clause() && !ordering_only && !bound_only_) {
     if (negation_ && !cur_.action) cur_.negated = true;
     out_.clauses.push_back(std::move(cur_));
   }
+  bound_only_ = false;
   cur_ = Clause{};
   cur_.earlier_than = earlier_than;
   negation_ = false;
@@ -231,6 +232,21 @@ bool Reader::multiword() {
   }
   if (w == "next" && text(i_ + 1) == "to") return relation(2);
   if (w == "in" && text(i_ + 1) == "front" && text(i_ + 2) == "of") return relation(3);
+  // "don't dig more than that", "no more than needed": the work asked for keeps it.
+  if (w == "more" && text(i_ + 1) == "than" && (negation_ || cur_.negated) &&
+      (text(i_ + 2) == "that" || text(i_ + 2) == "this" || text(i_ + 2) == "needed" ||
+       text(i_ + 2) == "necessary" || text(i_ + 2) == "required" || text(i_ + 2) == "asked")) {
+    bound_only_ = true;
+    return take(3);
+  }
+  // "a couple of buckets": two of them
+  if (w == "a" && text(i_ + 1) == "couple" && text(i_ + 2) == "of") {
+    take(3);  // now at "of"
+    count_phrase(2);
+    Count& c = cur_.counts.back();
+    c.words = "a couple " + c.words;
+    return true;
+  }
   if (w == "a" && text(i_ + 1) == "total" && text(i_ + 2) == "of") {
     total_next_ = true;
     return take(3);
@@ -257,6 +273,11 @@ bool Reader::multiword() {
   }
   // "every two buckets", "after every second bucket", "every bucket": a trip each time
   // that many are loaded.
+  // "putting every bucket into the truck": all of them, the object of the put.
+  if (w == "every" && is(i_ + 1, C::kBucket) && cur_.action == Action::kPut) {
+    cur_.soil = true;
+    return take(2);
+  }
   if (w == "every") {
     std::optional<int> n =
         is(i_ + 1, C::kBucket) ? std::optional<int>(1) : number_word(text(i_ + 1));

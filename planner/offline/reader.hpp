@@ -126,6 +126,8 @@ class Reader {
   [[nodiscard]] bool counted_after_machine(std::size_t j) const;
   /// Only a count of trips from `j` to the clause's end ("two runs", "a single trip").
   [[nodiscard]] bool only_trip_count_from(std::size_t j) const;
+  /// "one bucket per trip" to the end of the clause: what each trip carries.
+  [[nodiscard]] bool only_load_per_trip_from(std::size_t j) const;
   [[nodiscard]] std::size_t blended_prefix(const SitePhrase& p, std::size_t at) const;
 
   void on_subordinator();
@@ -159,6 +161,9 @@ class Reader {
   bool passive_aux_ = false;
   bool instrument_ = false;
   bool possessive_ = false;
+  /// "don't dig more than that": a bound the work asked for keeps anyway; the clause
+  /// asks for nothing.
+  bool bound_only_ = false;
   bool total_next_ = false;
   bool sentence_ended_ = true;
   bool comma_ = false;

@@ -80,6 +80,18 @@ std::size_t Reader::site_phrase() {
     bool match = true;
     for (std::size_t k = 0; k < p.words.size() && match; ++k)
       match = !punct(i_ + k) && text(i_ + k) == p.words[k];
+    // "pile the soil at the temporary site": a place's one-word name where a verb
+    // stands (nothing done yet, its object next) is the verb.
+    const auto verb_here = [&] {
+      const Word* w = word(i_);
+      const std::size_t j = i_ + 1;
+      return p.words.size() == 1 && w != nullptr && w->word_class == C::kVerb && !has_predicate() &&
+             !(i_ > 0 && (is(i_ - 1, C::kDeterminer) || is(i_ - 1, C::kPossessive) ||
+                          is(i_ - 1, C::kPreposition))) &&
+             (is(j, C::kDeterminer) || is(j, C::kPossessive) || is(j, C::kPronoun) ||
+              is(j, C::kSoil) || is(j, C::kBucket) || number_word(text(j)).has_value());
+    };
+    if (match && verb_here()) continue;
     if (!match) {
       if (const std::size_t lead = blended_prefix(p, i_); lead > 0) {
         std::vector<std::string> words;
@@ -196,12 +208,16 @@ void Reader::machine_phrase() {
   while (true) {
     std::size_t j = i_ + 1;
     if (!numbers.empty() && (text(j) == "and" || text(j) == ",")) ++j;
+    // "truck number 2", "trucks no. 1 and 2": the noun of the numeral
+    const bool number_noun = text(j) == "number" || text(j) == "numbers" || text(j) == "no" ||
+                             text(j) == "nos" || text(j) == "#";
+    if (number_noun && number_word(text(j + 1))) ++j;
     const auto n = punct(j) ? std::nullopt : number_word(text(j));
     // A number followed by a count noun counts something else: "the truck 3 times".
     if (!n || is(j + 1, C::kTime) || is(j + 1, C::kBucket) || is(j + 1, C::kTrip) ||
         text(j + 1) == "loads" || text(j + 1) == "more")
       break;
-    if (!numbers.empty() && j == i_ + 1) break;
+    if (!numbers.empty() && j == i_ + 1 + (number_noun ? 1 : 0)) break;
     for (std::size_t k = i_ + 1; k <= j; ++k) append_text(k);
     words += " " + text(j);
     numbers.push_back(*n);

@@ -1,6 +1,8 @@
 // Quantifiers and ordinals: "each truck", "both", "each of them", "another bucket",
 // "the second truck", "the other one", and ordinals that only order the clauses.
 
+#include <algorithm>
+
 #include "planner/offline/reader.hpp"
 
 namespace tandem::planner::offline::reader {
@@ -81,6 +83,20 @@ void Reader::on_quantifier() {
 
 void Reader::on_ordinal() {
   const std::string& w = text(i_);
+  // "the others stay in their depots": the trucks other than those spoken of last.
+  if (w == "others" && i_ > 0 && text(i_ - 1) == "the") {
+    std::vector<std::string> ids;
+    for (const site::Machine* m : site_.machines_of_type(site::MachineType::kDumpTruck)) {
+      if (std::find(last_machines_.begin(), last_machines_.end(), m->id) == last_machines_.end())
+        ids.push_back(m->id);
+    }
+    if (last_machines_.empty() || ids.empty()) {
+      unplaced(w, "the others than which? name the machines");
+      return;
+    }
+    add_machine(machine_ref(std::move(ids), site::MachineType::kDumpTruck, "the others"));
+    return;
+  }
   // "First, ...", "second, load it": the order of the clauses, as written.
   const bool discourse = empty_clause() && !machine_noun_at(i_ + 1) &&
                          (punct(i_ + 1) || verb_at(i_ + 1) || is(i_ + 1, C::kLightVerb));

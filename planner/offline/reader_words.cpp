@@ -197,6 +197,18 @@ void Reader::set_action(const Word& w, Form form) {
 }
 
 void Reader::on_verb(const Word& w) {
+  // "send the loaded truck": a past participle before a machine's noun describes it.
+  if (w.form == Form::kPast && i_ > 0 &&
+      (is(i_ - 1, C::kDeterminer) || is(i_ - 1, C::kPossessive)) && machine_noun_at(i_ + 1))
+    return;
+  // "make two trips to the dumping site, carrying one bucket per trip": a participle
+  // that only says what each trip carries is part of the clause before it.
+  if (w.form == Form::kGerund && cur_.comma_start && empty_clause() && !out_.clauses.empty() &&
+      only_load_per_trip_from(i_ + 1)) {
+    cur_ = std::move(out_.clauses.back());
+    out_.clauses.pop_back();
+    return;
+  }
   // Nouns spelt like verbs: "the load", "two loads", "its place", "the dumping".
   if (noun_use(i_) && (w.form != Form::kPast || text(i_ - 1) != "the")) {
     const NounSense sense = noun_sense(w.lemma);
@@ -329,6 +341,24 @@ void Reader::on_preposition() {
 
 void Reader::on_conjunction() {
   if (!has_predicate()) return;  // "truck 1 and truck 2", "dump trucks 1 and 2"
+  // "it must not dump at the temporary site but at the dumping site": the negated work,
+  // then the same work where the rest says instead.
+  if (text(i_) == "but" && cur_.negated && cur_.action && is(i_ + 1, C::kPreposition)) {
+    Clause instead;
+    instead.action = cur_.action;
+    instead.lemma = cur_.lemma;
+    instead.form = cur_.form;
+    instead.machines = cur_.machines;
+    instead.soil = cur_.soil;
+    next_clause(false);
+    mark_clause_start();
+    const int sentence = cur_.sentence, group = cur_.group;
+    cur_ = std::move(instead);
+    cur_.sentence = sentence;
+    cur_.group = group;
+    cur_.text = "but";
+    return;
+  }
   std::size_t j = skip_modifiers(i_ + 1);
   while (j < tokens_.size() && (text(j) == "then" || is(j, C::kPoliteness))) ++j;
   const bool prev_action_noun =
@@ -355,6 +385,19 @@ bool Reader::only_trip_count_from(std::size_t j) const {
   if (!counted) return false;
   ++j;
   if (text(j) == "single") ++j;
+  return is(j, C::kTrip) && (j + 1 >= tokens_.size() || punct(j + 1));
+}
+
+bool Reader::only_load_per_trip_from(std::size_t j) const {
+  const bool counted = text(j) == "a" || number_word(text(j)).has_value();
+  if (!counted) return false;
+  ++j;
+  if (text(j) == "single") ++j;
+  if (!(is(j, C::kBucket) || text(j) == "load" || text(j) == "loads")) return false;
+  ++j;
+  if (!(text(j) == "per" || text(j) == "each" || text(j) == "every" || text(j) == "a"))
+    return false;
+  ++j;
   return is(j, C::kTrip) && (j + 1 >= tokens_.size() || punct(j + 1));
 }
 
