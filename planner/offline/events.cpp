@@ -386,6 +386,24 @@ void EventBuilder::verbless(const Clause& c, const std::vector<std::string>& ids
     put(c, ids, true);  // "two buckets into the truck"
     return;
   }
+  // "two trips to the dumping site, one bucket each", "three buckets to the dumping
+  // site": soil counted to a place trucks drive to and the excavator does not release
+  // at is carried there, by the trucks spoken of (or given to use).
+  const bool counted = buckets || has_unit(c, Unit::kTrips);
+  const bool named_place = std::any_of(c.places.begin(), c.places.end(), [](const PlaceRef& p) {
+    return !p.name.empty() && !p.own_kind && (p.prep == Prep::kTo || p.prep == Prep::kNone);
+  });
+  const std::string to =
+      counted && named_place && !c.back ? place(c, {Prep::kTo, Prep::kNone}, {}) : "";
+  if (!to.empty() && trucks_drive_to(to) && !excavator_releases_at(to)) {
+    const std::vector<std::string> trucks = only_trucks(!ids.empty()            ? ids
+                                                        : !instruments_.empty() ? instruments_
+                                                                                : last_);
+    carry(c, trucks, std::any_of(c.machines.begin(), c.machines.end(), [](const MachineRef& m) {
+            return m.distributive;
+          }));
+    return;
+  }
   if (buckets && !c.places.empty() && c.machines.empty()) {
     put(c, ids, false);  // "what I want is two buckets on the temporary site"
     return;
@@ -407,7 +425,11 @@ void EventBuilder::verbless(const Clause& c, const std::vector<std::string>& ids
     again.light_verb = false;
     for (MachineRef& m : again.machines) m.after_verb = true;
     clause(again, nullptr);
+    return;
   }
+  // Counts with no work they count are not dropped in silence.
+  if (!c.counts.empty())
+    fail("'" + c.text + "': a count with no work to count; say what is to be done that many times");
 }
 
 }  // namespace detail

@@ -41,6 +41,8 @@ struct Event {
   bool trips_each = false;     ///< "three trips each": per truck
   bool anaphoric = false;      ///< "both buckets": the loads dug before
   std::optional<Kind> forbidden;
+  /// kForbid of a dig with a bound: at most this many buckets ("not more than once")
+  std::optional<int> at_most;
   /// A forbid "anywhere else": the places it does not forbid (the ones the instruction
   /// names for the work); empty: `dest` (or everywhere) is forbidden.
   std::vector<std::string> except;

@@ -162,6 +162,17 @@ void Interpreter::expand(const Haul& h) {
 
 void Interpreter::check_forbidden() {
   if (!ok()) return;
+  int dug = 0;
+  for (const TaskStep& s : out_.task.steps) {
+    if (s.kind == Step::kExcavateTo || s.kind == Step::kLoad) dug += s.count;
+  }
+  for (const Event& f : forbids_) {
+    if (f.at_most && dug > *f.at_most) {
+      fail("'" + f.text + "': the rest of the instruction digs " + std::to_string(dug) +
+           " buckets, more than " + std::to_string(*f.at_most));
+      return;
+    }
+  }
   for (const TaskStep& s : out_.task.steps) {
     const bool dig = s.kind == Step::kExcavateTo || s.kind == Step::kLoad;
     if (dig && forbidden(Kind::kDig, "")) {

@@ -60,6 +60,7 @@ std::string Interpreter::excavator() {
 bool Interpreter::forbidden(Kind kind, const std::string& machine, const std::string& place,
                             bool back) const {
   return std::any_of(forbids_.begin(), forbids_.end(), [&](const Event& f) {
+    if (f.at_most) return false;  // a bound, checked on the whole task
     if (f.back && !back) return false;
     const bool who = f.machines.empty() || machine.empty() ||
                      std::find(f.machines.begin(), f.machines.end(), machine) != f.machines.end();

@@ -39,7 +39,7 @@ const std::map<std::string, Entry, std::less<>>& table() {
     verbs(A::kGather, {"gather", "collect"});
     verbs(A::kReturn, {"return"});
     verbs(A::kRepeat, {"repeat", "redo"});
-    verbs(A::kStay, {"stay", "remain", "wait"});
+    verbs(A::kStay, {"stay", "remain", "wait", "stand"});
     verbs(A::kLeave, {"leave"});
     verbs(A::kUse, {"use", "employ", "utilize", "utilise", "alternate", "rotate", "touch"});
     verbs(A::kReceive, {"get", "receive"});

@@ -13,6 +13,18 @@ void EventBuilder::negated(const Clause& c, Action action, const std::vector<std
   e.kind = Kind::kForbid;
   e.machines = ids;
   e.text = c.text;
+  if (c.at_most) {
+    // "do not dig more than once": a bound the work is held to, on buckets dug.
+    if (action != Action::kDig && action != Action::kPut) {
+      fail("'" + c.text + "': tandem holds only the buckets dug to a bound; say how many " +
+           "times instead");
+      return;
+    }
+    e.forbidden = Kind::kDig;
+    e.at_most = c.at_most;
+    out_.events.push_back(std::move(e));
+    return;
+  }
   switch (action) {
     case Action::kDig:
       e.forbidden = c.machines.empty() ? Kind::kDig : Kind::kPut;

@@ -239,6 +239,19 @@ bool Reader::multiword() {
     bound_only_ = true;
     return take(3);
   }
+  // "do not dig more than once", "no more than two buckets": a bound on the work.
+  if (w == "more" && text(i_ + 1) == "than" && (negation_ || cur_.negated)) {
+    const std::string& n = text(i_ + 2);
+    std::optional<int> bound = number_word(n);
+    if (n == "once" || n == "twice" || n == "thrice")
+      bound = n == "once" ? 1 : n == "twice" ? 2 : 3;
+    if (bound) {
+      std::size_t k = 3;
+      if (is(i_ + k, C::kTime) || is(i_ + k, C::kBucket)) ++k;
+      cur_.at_most = *bound;
+      return take(k);
+    }
+  }
   // "a couple of buckets": two of them
   if (w == "a" && text(i_ + 1) == "couple" && text(i_ + 2) == "of") {
     take(3);  // now at "of"
@@ -413,6 +426,9 @@ void Reader::count_phrase(int n, bool times) {
   } else if (text(j) == "at" && text(j + 1) == "a" && text(j + 2) == "time") {
     c.per_trip = true;
     eat(j + 3);
+  } else if (text(j) == "each" && is(j + 1, C::kTime) && c.unit == Unit::kBuckets) {
+    c.per_trip = true;  // "two buckets each time": what each of those times carries
+    eat(j + 2);
   } else if (text(j) == "each" && !machine_noun_at(j + 1) && !is(j + 1, C::kTrip) &&
              text(j + 1) != "of") {
     c.each = true;
@@ -422,7 +438,26 @@ void Reader::count_phrase(int n, bool times) {
     c.total = true;
     eat(j + 2);
   }
+  // "..., each with one bucket of soil": a load each of them carries.
+  const bool each_with = cur_.text.rfind("each with", 0) == 0;
+  if (each_with && c.unit == Unit::kBuckets) {
+    c.per_trip = true;
+    if (text(j) == "of" && is(j + 1, C::kSoil)) eat(j + 2);
+  }
   i_ = j - 1;
+  // "send the truck there twice, two buckets each time": said after a comma with no
+  // verb of its own, it belongs to the clause whose times it divides.
+  const bool loads_only = c.per_trip && c.unit == Unit::kBuckets && !has_predicate() &&
+                          cur_.comma_start && cur_.machines.empty() && cur_.places.empty() &&
+                          cur_.counts.empty() && (j >= tokens_.size() || punct(j));
+  if (loads_only && !out_.clauses.empty() &&
+      (out_.clauses.back().action || out_.clauses.back().light_verb) &&
+      !out_.clauses.back().counts.empty()) {
+    const std::string words = cur_.text;
+    cur_ = std::move(out_.clauses.back());
+    out_.clauses.pop_back();
+    cur_.text += ", " + words;
+  }
   cur_.counts.push_back(std::move(c));
 }
 

@@ -28,6 +28,9 @@ void Reader::on_quantifier() {
     } else if (is(j, C::kBucket) || is(j, C::kSoil) || number_word(text(j)) || is(j, C::kTrip) ||
                text(j) == "load" || text(j) == "loads") {
       return;  // "each bucket", "both buckets": read with the noun
+    } else if (w == "each" && text(j) == "with" &&
+               (number_word(text(j + 1)) || text(j + 1) == "a")) {
+      return;  // "three trips, each with one bucket": read with the count
     }
     // "carriers 1 and 3 each take two buckets": a quantifier after the machines it
     // counts, before their verb, makes them each do the work; it names no one more.

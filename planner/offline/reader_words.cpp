@@ -197,6 +197,11 @@ void Reader::set_action(const Word& w, Form form) {
 }
 
 void Reader::on_verb(const Word& w) {
+  // "into the truck waiting at the loading zone": a participle of staying right after
+  // the machine it describes says where that machine is, not more work.
+  if (*w.action == Action::kStay && w.form == Form::kGerund && has_predicate() && i_ > 0 &&
+      (is(i_ - 1, C::kMachine) || (i_ > 1 && machine_noun_at(i_ - 2))))
+    return;
   // "send the loaded truck": a past participle before a machine's noun describes it.
   if (w.form == Form::kPast && i_ > 0 &&
       (is(i_ - 1, C::kDeterminer) || is(i_ - 1, C::kPossessive)) && machine_noun_at(i_ + 1))

@@ -85,6 +85,8 @@ struct Clause {
   /// "until it is full": a condition with no count, which tandem cannot plan to
   bool condition = false;
   bool trip_word = false;  ///< "make trips", a trip noun without a count
+  /// "do not dig more than once": at most this many (a bound, not a count of work)
+  std::optional<int> at_most;
   std::vector<MachineRef> machines;
   std::vector<PlaceRef> places;
   std::vector<Count> counts;

@@ -122,5 +122,39 @@ TEST(HeldOutReadings, TheSameBucketTakenAndReleasedIsOneBucket) {
               HasSubstr("excavator: 1 bucket from mound to temporary_site; 1 bucket"));
 }
 
+TEST(HeldOutReadings, ABoundOnTheBucketsDugIsHeldToTheWork) {
+  EXPECT_THAT(understood(kPaper, "Do not dig more than twice: two buckets to the temporary site."),
+              HasSubstr("excavator: 2 buckets from mound to temporary_site"));
+  EXPECT_THAT(understood(kPaper,
+                         "Put three buckets at the temporary site, but do not dig more "
+                         "than twice."),
+              HasSubstr("REFUSED: 'but do not dig more than twice': the rest of the instruction "
+                        "digs 3 buckets, more than 2"));
+}
+
+TEST(HeldOutReadings, WhatEachTripCarriesSaidAfterAComma) {
+  EXPECT_THAT(understood(kPaper,
+                         "Send the truck to the dumping site three times, one bucket "
+                         "each time."),
+              HasSubstr("dump_truck: 3 trips; trip 1: 1 bucket"));
+  EXPECT_THAT(understood(kPaper, "Make two runs to the dumping site, each with three buckets."),
+              HasSubstr("dump_truck: 2 trips; trip 1: 3 buckets"));
+  // A count left with no work to count is refused, never dropped.
+  EXPECT_THAT(understood(kPaper, "Put one bucket at the temporary site. Two buckets in each."),
+              HasSubstr("REFUSED"));
+}
+
+TEST(HeldOutReadings, CountedSoilToWhereOnlyTrucksGoIsCarried) {
+  EXPECT_THAT(understood(kTwo, "Use dump truck 2: three buckets to the dumping site."),
+              HasSubstr("dump_truck_2: 1 trip; trip 1: 3 buckets"));
+}
+
+TEST(HeldOutReadings, AStayingParticipleDescribesTheMachineBeforeIt) {
+  EXPECT_THAT(understood(kPaper,
+                         "Put two buckets into the truck standing at the loading site "
+                         "and send it to the dumping site."),
+              HasSubstr("dump_truck: 1 trip; trip 1: 2 buckets"));
+}
+
 }  // namespace
 }  // namespace tandem::planner
