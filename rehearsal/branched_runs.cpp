@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <filesystem>
 #include <numeric>
 #include <string>
+#include <system_error>
 
 #include <nlohmann/json.hpp>
 
@@ -66,6 +68,17 @@ std::string read_all(int fd) {
   ::_exit(0);
 }
 
+// fork(2) copies only the calling thread: a process with others (a lock one of them
+// holds stays held in the child) does not branch.
+bool single_threaded() {
+  std::error_code error;
+  std::size_t threads = 0;
+  for (auto it = std::filesystem::directory_iterator("/proc/self/task", error);
+       !error && it != std::filesystem::directory_iterator(); it.increment(error))
+    ++threads;
+  return !error && threads == 1;
+}
+
 }  // namespace
 
 BranchedRuns rehearse_branched(const Scenario& s, const site::Site& site,
@@ -82,7 +95,7 @@ BranchedRuns rehearse_branched(const Scenario& s, const site::Site& site,
   // The plan's run, recorded. An error there (its trees do not load) leaves nothing to
   // share: it reaches the caller as rehearse_judged's would.
   out.plan = judge_run(s, k, options, rehearse(site, plan, options));
-  if (tape.steps.empty()) {
+  if (tape.steps.empty() || !single_threaded()) {
     for (std::size_t i = 0; i < variants.size(); ++i)
       out.variants[i] = rehearse_alone(s, site, variants[i], k, until_unsafe, out.steps[i]);
     out.rerun = static_cast<int>(variants.size());
