@@ -1,5 +1,6 @@
 #include "apps/can_execution.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -227,7 +228,23 @@ int execute_over_can(const CanExecution& o) {
     else if (now > o.time_limit_s)
       outcome = "time limit";
     // A machine that fell silent has stopped itself: its tree cannot go on, whether or
-    // not a command of it was running.
+    // not a command of it was running. Machines that fell silent together (one ECU for
+    // several) time out up to a heartbeat apart: each link still up is given one link
+    // timeout more, so that the report names every machine lost, not only the first.
+    const auto any_down = [&] {
+      return std::any_of(machines.begin(), machines.end(),
+                         [](const auto& m) { return !m->link_up(); });
+    };
+    if (any_down()) {
+      const auto until =
+          std::chrono::steady_clock::now() +
+          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+              std::chrono::duration<double>(hal::can::CanMachineOptions{}.link_timeout_s * 3));
+      while (
+          std::chrono::steady_clock::now() < until &&
+          std::any_of(machines.begin(), machines.end(), [](const auto& m) { return m->link_up(); }))
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
     for (std::size_t k = 0; k < machines.size(); ++k) {
       if (machines[k]->link_up()) continue;
       char why[160];
