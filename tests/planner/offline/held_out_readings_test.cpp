@@ -9,19 +9,13 @@
 
 #include "planner/offline/offline_planner.hpp"
 #include "site/site_loader.hpp"
+#include "tests/planner/site_files.hpp"
 
 namespace tandem::planner {
 namespace {
 
 using ::testing::HasSubstr;
 using ::testing::Not;
-
-const site::Site& site_named(const std::string& file) {
-  static std::map<std::string, site::Site> cache;
-  auto it = cache.find(file);
-  if (it == cache.end()) it = cache.emplace(file, *site::load_site_file(file).site).first;
-  return it->second;
-}
 
 constexpr const char* kPaper = "assets/sites/paper_site.json";
 constexpr const char* kTwo = "assets/sites/two_trucks.json";

@@ -7,18 +7,12 @@
 #include "planner/sequence/action_sequence_printer.hpp"
 #include "planner/sequence/plan_checker.hpp"
 #include "site/site_loader.hpp"
+#include "tests/planner/site_files.hpp"
 
 namespace tandem::planner {
 namespace {
 
 using ::testing::HasSubstr;
-
-const site::Site& site_named(const std::string& file) {
-  static std::map<std::string, site::Site> cache;
-  auto it = cache.find(file);
-  if (it == cache.end()) it = cache.emplace(file, *site::load_site_file(file).site).first;
-  return it->second;
-}
 
 struct Scenario {
   const char* name;
