@@ -11,6 +11,49 @@ using site::MachineType;
 
 bool predicate(const Clause& c) { return c.action || c.light_verb; }
 
+bool counts_buckets(const Clause& c) {
+  return std::any_of(c.counts.begin(), c.counts.end(),
+                     [](const Count& n) { return n.unit == Unit::kBuckets; });
+}
+
+// "once it has one bucket", "when the truck holds two buckets": the truck's load so far,
+// a state of the loading before it (given that count if it has none) and no more work.
+// With no loading before it, the state is the loading; a loading that puts another
+// number in contradicts it. False when `state` is not such a clause.
+bool read_load_state(Clause& state, std::vector<Clause>& out) {
+  if (predicate(state) || state.link != Link::kAfter || !counts_buckets(state)) return false;
+  int stated = 0;
+  for (const Count& n : state.counts) stated += n.unit == Unit::kBuckets ? n.n : 0;
+  for (auto it = out.rbegin(); it != out.rend(); ++it) {
+    if (it->action == Action::kDig) continue;
+    if (it->action != Action::kPut && it->action != Action::kReceive) break;
+    if (it->counts.empty()) {
+      it->counts = state.counts;
+      for (Count& n : it->counts) n.total = true;
+      return true;
+    }
+    const bool simple = std::all_of(it->counts.begin(), it->counts.end(), [](const Count& n) {
+      return (n.unit == Unit::kBuckets || n.unit == Unit::kTimes) && !n.per_trip && !n.each &&
+             !n.more;
+    });
+    int put = 0;
+    for (const Count& n : it->counts) put += n.n;
+    if (!simple || put != stated) {
+      state.subordinate = false;
+      state.contradicts = true;
+      out.push_back(state);
+    }
+    return true;
+  }
+  state.subordinate = false;
+  state.link = Link::kSequence;
+  state.action = Action::kPut;
+  state.lemma = "load";
+  state.passive = true;
+  out.push_back(state);
+  return true;
+}
+
 // The type of machine a clause's pronoun must be, or nullopt when either may be.
 std::optional<MachineType> fitting_type(const Clause& c, const site::Site& site) {
   if (c.initial_pose) return MachineType::kExcavator;
@@ -121,6 +164,20 @@ std::vector<Clause> in_work_order(std::vector<Clause> clauses) {
           if (!clauses[n].subordinate) main = &clauses[n];
         }
       }
+      const bool holds_buckets =
+          !predicate(c) && std::any_of(c.counts.begin(), c.counts.end(),
+                                       [](const Count& n) { return n.unit == Unit::kBuckets; });
+      if (main != nullptr && !c.leading && main->action == Action::kStay && holds_buckets) {
+        // "the truck waits until it holds two buckets": it is loaded with them.
+        c.subordinate = false;
+        c.link = Link::kSequence;
+        c.action = Action::kPut;
+        c.lemma = "load";
+        c.passive = true;
+        if (c.machines.empty()) c.machines = main->machines;
+        *main = c;
+        continue;
+      }
       if (main != nullptr && !c.leading && main->action == Action::kStay && predicate(c)) {
         // "the truck should wait until it has been loaded once": the waiting is the order
         // the plan keeps anyway; the work waited for is the work.
@@ -135,6 +192,7 @@ std::vector<Clause> in_work_order(std::vector<Clause> clauses) {
       }
       continue;
     }
+    if (read_load_state(c, out)) continue;
     c.subordinate = false;
     if (c.link == Link::kAfter) {
       if (c.leading) {

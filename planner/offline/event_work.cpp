@@ -56,6 +56,24 @@ void EventBuilder::put(const Clause& c, const std::vector<std::string>& ids,
     trucks.clear();
   e.dest = place(c, {Prep::kAt, Prep::kTo, Prep::kInto, Prep::kNone}, trucks);
   const site::Place* dest = site_.find_place(e.dest);
+  if (!trucks.empty() && dest != nullptr && dest->kind != PlaceKind::kLoadingSite &&
+      trucks_drive_to(e.dest) && !excavator_releases_at(e.dest)) {
+    // "load four buckets into the truck in two trips to the dumping site": the place is
+    // where the truck takes them, the trips its trips.
+    Clause load = c;
+    Clause haul = c;
+    load.places.clear();
+    haul.places.clear();
+    for (const PlaceRef& p : c.places) (p.name == e.dest ? haul : load).places.push_back(p);
+    load.counts.clear();
+    haul.counts.clear();
+    for (const Count& n : c.counts) (n.unit == Unit::kTrips ? haul : load).counts.push_back(n);
+    put(load, ids, machines_written);
+    carry(haul, trucks, std::any_of(c.machines.begin(), c.machines.end(), [](const MachineRef& m) {
+            return m.distributive;
+          }));
+    return;
+  }
   if (!trucks.empty() && dest != nullptr && dest->kind == PlaceKind::kLoadingSite) {
     e.dest.clear();  // "load the truck at the loading site": where the truck stands
   }
@@ -142,8 +160,18 @@ void EventBuilder::convey(const Clause& c, const std::vector<std::string>& ids, 
 void EventBuilder::move(const Clause& c, const std::vector<std::string>& ids, bool back) {
   const bool own = std::any_of(c.places.begin(), c.places.end(),
                                [](const PlaceRef& p) { return p.own_kind.has_value(); });
-  if (own && ids.size() > 1) {
+  // "then park it": with no place named, to its parking place.
+  const bool park = c.lemma == "park" && !back &&
+                    place(c, {Prep::kTo, Prep::kNone, Prep::kAt, Prep::kInto}, ids).empty();
+  if ((own || park) && ids.size() > 1) {
     for (const std::string& m : ids) move(c, {m}, back);  // "each to its parking place"
+    return;
+  }
+  if (park) {
+    Clause parked = c;
+    parked.places.push_back({"", Prep::kTo, true, false, PlaceKind::kParking, c.text});
+    parked.lemma = "drive";
+    move(parked, ids.empty() ? only_trucks(last_) : ids, false);
     return;
   }
   Event e;

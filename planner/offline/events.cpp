@@ -36,6 +36,15 @@ EventList EventBuilder::build(std::vector<Clause> clauses) {
     }
     // Counts with nothing else ("one bucket at a time", "with two buckets each")
     // belong to the clause before; "three times" alone repeats what came before.
+    if (only_counts(c) && c.negated) {
+      // "load the truck once, not twice": a count said not to be is no work; alone it
+      // says nothing of how many.
+      const bool counted_before =
+          !out_.events.empty() &&
+          (out_.events.back().loads || out_.events.back().trips || out_.events.back().per_trip);
+      if (!counted_before) fail("'" + c.text + "': say how many times instead");
+      continue;
+    }
     if (only_counts(c)) {
       if (repeat_by_counts(c)) continue;
       if (!out_.events.empty() && k > 0) {
@@ -165,6 +174,15 @@ std::string EventBuilder::own_place(PlaceKind kind, const std::vector<std::strin
     const site::Place* start = m ? site_.find_place(m->initial_place) : nullptr;
     if (start != nullptr && start->kind == kind) return start->name;
   }
+  std::vector<std::string> of_kind;
+  for (const site::Place& p : site_.places) {
+    if (p.kind == kind) of_kind.push_back(p.name);
+  }
+  if (of_kind.size() == 1) return of_kind.front();
+  if (of_kind.empty()) {
+    fail("'" + words + "': the site has no such place");
+    return "";
+  }
   fail("'" + words + "': the site has several, and the instruction does not say whose");
   return "";
 }
@@ -247,6 +265,11 @@ void EventBuilder::clause(const Clause& c, const Clause* before) {
     fail("'until " + c.text +
          "': a plan counts buckets and trips; it cannot wait for a "
          "condition sensing does not report: say how many buckets");
+    return;
+  }
+  if (c.contradicts) {
+    fail("'" + c.text + "': the loading before it puts another number of buckets in; say " +
+         "how many buckets in all");
     return;
   }
   bool distributive = false;
@@ -363,6 +386,9 @@ void EventBuilder::clause(const Clause& c, const Clause* before) {
     case Action::kUse:
       instruments_ = only_trucks(ids);
       if (!ids.empty()) remember(ids);
+      // "use the two trucks for two trips each", "alternate the trucks for four trips to
+      // the dumping site": the trucks used haul.
+      if (!instruments_.empty() && has_unit(c, Unit::kTrips)) carry(c, instruments_, distributive);
       return;
     case Action::kFinish:
       return;
@@ -377,6 +403,20 @@ void EventBuilder::verbless(const Clause& c, const std::vector<std::string>& ids
                             const Clause* before) {
   if (c.initial_pose) {
     pose();
+    return;
+  }
+  if (c.negated && c.named_actions.size() == 1) {
+    negated(c, c.named_actions.front(), ids);  // "skip the levelling", "no loading"
+    return;
+  }
+  if (c.negated && c.named_actions.empty()) {
+    // "dump them at the dumping site, not at the temporary site": the verb before, not
+    // done there.
+    if (before == nullptr || !before->action) {
+      fail("'" + c.text + "': not what? say which work is not to be done");
+      return;
+    }
+    negated(c, *before->action, ids.empty() ? last_ : ids);
     return;
   }
   const bool buckets = has_unit(c, Unit::kBuckets);
@@ -410,6 +450,19 @@ void EventBuilder::verbless(const Clause& c, const std::vector<std::string>& ids
   }
   if (c.anaphor && !ids.empty() && !out_.events.empty()) {
     repeat_clause(c, ids, true);  // "then the same with dump truck 1"
+    return;
+  }
+  std::string haul_to;  // a place named, not one of a machine's own ("its depot")
+  for (const PlaceRef& p : c.places) {
+    if (p.prep == Prep::kTo && !p.name.empty() && haul_to.empty()) haul_to = p.name;
+  }
+  if (!haul_to.empty() && !c.back && c.machines.empty() && c.counts.empty() &&
+      out_.events.size() > sentence_begin_ && out_.events.back().kind == Kind::kCarry &&
+      out_.events.back().dest.empty()) {
+    // "use the trucks for two trips each, one bucket per trip, to the dumping site":
+    // where the haul goes.
+    out_.events.back().dest = haul_to;
+    last_destination_ = haul_to;
     return;
   }
   if (!c.places.empty() || c.back) {

@@ -175,10 +175,8 @@ void Interpreter::put(const Event& e) {
       return;
     }
     if (!h->carry && !e.anaphoric) {
-      if (e.loads)
-        h->loads = h->loads.value_or(pending_loads()) + *e.loads;
-      else if (!h->loads)
-        h->loads = 1;
+      // A load not counted is one bucket more: "load the truck, load it again" is two.
+      h->loads = h->loads.value_or(std::max(1, pending_loads())) + e.loads.value_or(1);
       return;
     }
     if (!h->carry && e.anaphoric) return;

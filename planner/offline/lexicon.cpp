@@ -51,22 +51,27 @@ const std::map<std::string, Entry, std::less<>>& table() {
     words(C::kLightVerb, {"perform", "do", "make", "execute", "conduct"});
     words(C::kCausative, {"have", "let"});
     words(C::kAttitude, {"need", "want", "like", "wish", "require", "know", "think", "hope",
-                         "believe", "suppose", "guess"});
+                         "believe", "suppose", "guess", "appreciate", "prefer"});
     words(C::kKeep, {"keep", "continue", "start", "begin"});
     words(C::kModal,
           {"should", "could", "would", "can", "must", "will", "shall", "may", "might", "ought"});
-    words(C::kAuxiliary, {"be", "am", "is", "are", "was", "were", "been", "being", "has", "had"});
+    // "hold" and "contain" as states: "until it holds two buckets".
+    words(C::kAuxiliary, {"be", "am", "is", "are", "was", "were", "been", "being", "has", "had",
+                          "hold", "contain"});
     // "would you mind", "if it's not too much trouble", "quick one:".
-    words(C::kPoliteness,
-          {"please",  "kindly", "thanks", "thank", "okay",     "ok",     "right", "great", "hi",
-           "hello",   "hey",    "simple", "easy",  "possible", "what",   "sure",  "fine",  "well",
-           "alright", "good",   "nice",   "mind",  "trouble",  "bother", "quick"});
+    words(
+        C::kPoliteness,
+        {"please", "kindly", "thanks",  "thank",  "okay",        "ok",          "right",   "great",
+         "hi",     "hello",  "hey",     "simple", "easy",        "possible",    "what",    "sure",
+         "fine",   "well",   "alright", "good",   "nice",        "mind",        "trouble", "bother",
+         "quick",  "chance", "moment",  "minute", "opportunity", "appreciated", "grateful"});
     words(C::kSpeaker, {"i", "we", "you", "us", "me", "my", "your", "our"});
     // Framing and the time it is said for: "the goal for this morning", "today's job".
     words(C::kDiscourse,
           {"job",      "task",    "plan",       "goal",     "aim",       "today",   "instruction",
            "order",    "mission", "assignment", "morning",  "afternoon", "evening", "tonight",
            "tomorrow", "shift",   "meeting",    "briefing", "discussed", "agreed",  "mentioned"});
+    words(C::kDistribute, {"split", "divide", "spread", "distribute"});
     words(C::kGenericWork,
           {"action", "sequence", "thing", "cycle", "operation", "work", "step", "routine",
            "process", "procedure", "pass", "pair", "team", "fleet", "combination"});
@@ -104,7 +109,7 @@ const std::map<std::string, Entry, std::less<>>& table() {
            "up",           "down",          "over",     "anywhere", "elsewhere", "just",
            "also",         "too",           "ahead",    "now",      "around",    "where",
            "instead",      "together",      "directly", "straight", "currently", "alternately",
-           "successively", "consecutively", "alone"});
+           "successively", "consecutively", "alone",    "evenly",   "equally"});
     words(C::kAdjective, {"full", "current", "same", "whole", "entire", "initial", "home", "parked",
                           "done", "ready"});
     t["load"] = {C::kVerb, A::kPut, std::nullopt};  // also a noun: see the reader
@@ -211,7 +216,7 @@ std::optional<Word> look_up(std::string_view word) {
     const bool noun =
         out->word_class != WordClass::kVerb && out->word_class != WordClass::kLightVerb &&
         out->word_class != WordClass::kCausative && out->word_class != WordClass::kKeep &&
-        out->word_class != WordClass::kAttitude;
+        out->word_class != WordClass::kAttitude && out->word_class != WordClass::kDistribute;
     if (out->form == Form::kThird && noun) out->form = Form::kPlural;
     // Only verbs and action nouns inflect as -ing/-ed ("loading", "loaded").
     if ((out->form == Form::kGerund || out->form == Form::kPast) && noun &&

@@ -47,6 +47,7 @@ enum class WordClass {
   kSpeaker,      ///< I, we, you, us, me, my, your, our
   kDiscourse,    ///< job, task, plan, goal, today: framing nouns of a heading
   kActionNoun,   ///< excavation, loading, hauling (`action` says which)
+  kDistribute,   ///< split, divide, spread: soil shared out over trips ("split over two trips")
   kGenericWork,  ///< action, sequence, thing, cycle, operation, work: "the whole thing"
   kMachine,      ///< truck, carrier, excavator (`machine` says which type)
   kSoil,         ///< soil, dirt, earth, material, spoil

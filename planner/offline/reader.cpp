@@ -59,7 +59,10 @@ void Reader::close() {
   const bool ordering_only = cur_.earlier_than >= 0 && !has_predicate() && cur_.machines.empty() &&
                              cur_.places.empty() && cur_.counts.empty();
   const int earlier_than = ordering_only ? cur_.earlier_than : -1;
-  if (!empty_clause() && !ordering_only && !bound_only_) {
+  const bool idiom_only = cur_.framing && cur_.places.empty() && cur_.counts.empty() &&
+                          std::all_of(cur_.machines.begin(), cur_.machines.end(),
+                                      [](const MachineRef& m) { return m.pronoun; });
+  if (!empty_clause() && !ordering_only && !bound_only_ && !idiom_only) {
     if (negation_ && !cur_.action) cur_.negated = true;
     out_.clauses.push_back(std::move(cur_));
   }
@@ -195,6 +198,11 @@ bool Reader::multiword() {
     return true;
   };
   if (w == "after" && text(i_ + 1) == "that") return sequencer(2);
+  // "last, bring it back", "at last": the last step, as "finally" (elsewhere "last" is
+  // no word the reader knows: "the last truck" is refused by name).
+  if (w == "at" && text(i_ + 1) == "last" && (punct(i_ + 2) || verb_at(i_ + 2)))
+    return sequencer(2);
+  if (w == "last" && empty_clause() && (punct(i_ + 1) || verb_at(i_ + 1))) return sequencer(1);
   if (w == "before" &&
       (text(i_ + 1) == "that" || text(i_ + 1) == "this" || text(i_ + 1) == "then")) {
     sequencer(2);
@@ -333,8 +341,8 @@ bool Reader::relation(std::size_t n) {
   return true;
 }
 
-bool Reader::sequencer(std::size_t n) {
-  for (std::size_t k = 0; k < n; ++k) append_text(i_ + k);
+bool Reader::sequencer(std::size_t n, bool appended) {
+  for (std::size_t k = appended ? 1 : 0; k < n; ++k) append_text(i_ + k);
   i_ += n - 1;
   // "the truck then unloads": a subject with no verb yet stays with its clause.
   if (has_predicate() || cur_.subordinate) {

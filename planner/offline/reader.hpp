@@ -72,7 +72,8 @@ class Reader {
 
   bool relation(std::size_t n);
 
-  bool sequencer(std::size_t n);
+  /// `appended`: the word's text is in the clause already.
+  bool sequencer(std::size_t n, bool appended = false);
 
   void subordinate(Link link);
 
@@ -114,6 +115,7 @@ class Reader {
   void set_action(const Word& w, Form form);
 
   void on_verb(const Word& w);
+  void on_distribute(const Word& w);
 
   void on_pronoun();
 

@@ -1,6 +1,6 @@
 // The clause reader's handling of each word class: verbs and the nouns spelt like
-// them, pronouns, prepositions, conjunctions and adverbs (quantifiers and ordinals
-// are in reader_quantifiers.cpp).
+// them, pronouns, prepositions and adverbs (quantifiers and ordinals are in
+// reader_quantifiers.cpp, conjunctions and subordinators in reader_connectives.cpp).
 
 #include <algorithm>
 #include <cctype>
@@ -14,6 +14,12 @@ void Reader::unknown_word() {
   const std::string& word = text(i_);
   if (word.size() > 1 && word[0] == '-' && std::all_of(word.begin() + 1, word.end(), ::isdigit)) {
     unplaced(word, "a count cannot be negative");
+    return;
+  }
+  const bool digits_and_point =
+      std::all_of(word.begin(), word.end(), [](char c) { return ::isdigit(c) || c == '.'; });
+  if (digits_and_point && word.find('.') != std::string::npos) {
+    unplaced(word, "a count is whole: a bucket or a trip is not split into parts");
     return;
   }
   std::vector<std::string> candidates = lexicon_lemmas();
@@ -35,13 +41,20 @@ bool Reader::noun_use(std::size_t i) const {
   if (i == 0) return false;
   const std::size_t p = i - 1;
   if (p == floating_quantifier_) return false;
-  const bool counted = number_word(text(p)).has_value() && !word(i)->lemma.empty() &&
-                       (word(i)->form == Form::kThird || word(i)->form == Form::kPlural) &&
-                       !(p > 0 && machine_noun_at(p - 1));
-  // "its parking place": a verb's spelling right after a place's name names that place
+  // "two scoops", "one scoop": a verb's spelling counted is its noun
+  const std::optional<int> n = number_word(text(p));
+  const Form form = word(i)->form;
+  const bool counted =
+      n.has_value() && !word(i)->lemma.empty() &&
+      (form == Form::kThird || form == Form::kPlural || (*n == 1 && form == Form::kBase)) &&
+      !(p > 0 && machine_noun_at(p - 1));
+  // "its parking place": a verb's spelling right after a place's name names that place;
+  // "only" is an adverb before a verb ("only use truck 1"), a quantifier before a noun
   const bool after_place = i == after_place_ && word(i)->lemma == "place";
-  return is(p, C::kDeterminer) || is(p, C::kPossessive) || counted || is(p, C::kAdjective) ||
-         after_place || is(p, C::kQuantifier) || is(p, C::kActionNoun) ||
+  // "once that is done load the truck": "done" and "ready" only follow a verb
+  const bool attributive = is(p, C::kAdjective) && text(p) != "done" && text(p) != "ready";
+  return is(p, C::kDeterminer) || is(p, C::kPossessive) || counted || attributive || after_place ||
+         (is(p, C::kQuantifier) && text(p) != "only") || is(p, C::kActionNoun) ||
          (text(p) == "and" && !cur_.named_actions.empty());
 }
 
@@ -75,16 +88,29 @@ void Reader::on_word(const Word& w) {
         negation_ = false;
       }
       return;
+    case C::kPoliteness:
+      // "when you get a chance", "if you have a moment": the verb is an idiom's.
+      if (i_ > 0 && (text(i_ - 1) == "a" || text(i_ - 1) == "an")) cur_.framing = true;
+      return;
     case C::kCausative:
     case C::kAttitude:
     case C::kKeep:
     case C::kModal:
-    case C::kPoliteness:
     case C::kSpeaker:
     case C::kDiscourse:
       return;
     case C::kAuxiliary:
+      if ((w.lemma == "hold" || w.lemma == "contain") && empty_clause()) {
+        // "hold the truck there": a command tandem has no verb for.
+        unplaced(text(i_),
+                 "read only as a state ('until it holds two buckets'); say what the "
+                 "machine is to do");
+        return;
+      }
       passive_aux_ = true;
+      return;
+    case C::kDistribute:
+      on_distribute(w);
       return;
     case C::kGenericWork:
       return;  // "the whole thing", "the same sequence": read with the verb
@@ -154,7 +180,7 @@ void Reader::on_word(const Word& w) {
       on_conjunction();
       return;
     case C::kSequencer:
-      sequencer(1);
+      sequencer(1, /*appended=*/true);
       return;
     case C::kSubordinator:
       on_subordinator();
@@ -344,47 +370,6 @@ void Reader::on_preposition() {
   }
 }
 
-void Reader::on_conjunction() {
-  if (!has_predicate()) return;  // "truck 1 and truck 2", "dump trucks 1 and 2"
-  // "it must not dump at the temporary site but at the dumping site": the negated work,
-  // then the same work where the rest says instead.
-  if (text(i_) == "but" && cur_.negated && cur_.action && is(i_ + 1, C::kPreposition)) {
-    Clause instead;
-    instead.action = cur_.action;
-    instead.lemma = cur_.lemma;
-    instead.form = cur_.form;
-    instead.machines = cur_.machines;
-    instead.soil = cur_.soil;
-    next_clause(false);
-    mark_clause_start();
-    const int sentence = cur_.sentence, group = cur_.group;
-    cur_ = std::move(instead);
-    cur_.sentence = sentence;
-    cur_.group = group;
-    cur_.text = "but";
-    return;
-  }
-  std::size_t j = skip_modifiers(i_ + 1);
-  while (j < tokens_.size() && (text(j) == "then" || is(j, C::kPoliteness))) ++j;
-  const bool prev_action_noun =
-      !cur_.named_actions.empty() && i_ > 0 && (is(i_ - 1, C::kActionNoun) || is(i_ - 1, C::kVerb));
-  // "the excavator and dump truck pair", "truck 1 and truck 2": machines joined.
-  const bool after_machine = i_ > 0 && !cur_.machines.empty() &&
-                             (machine_noun_at(i_ - 1) || number_word(text(i_ - 1)).has_value());
-  if (after_machine && machine_noun_at(j) && !counted_after_machine(j)) return;
-  if (prev_action_noun &&
-      (is(j, C::kActionNoun) || (is(j, C::kVerb) && word(j)->form == Form::kGerund))) {
-    return;  // "the loading and hauling sequence"
-  }
-  const bool predicate =
-      verb_at(j) || is(j, C::kNegation) || is(j, C::kModal) || is(j, C::kCausative) ||
-      is(j, C::kSubordinator) || is(j, C::kAdverb) || is(j, C::kSequencer) || is(j, C::kKeep) ||
-      is(j, C::kPronoun) || machine_noun_at(j) || text(j) == "once" || text(j) == "twice" ||
-      text(j) == "again" || text(j) == "another" || punct(j) || j >= tokens_.size() ||
-      is(j, C::kOrdinal) || is(j, C::kQuantifier) || is(j, C::kSpeaker);
-  if (predicate) next_clause(true);
-}
-
 bool Reader::only_trip_count_from(std::size_t j) const {
   const bool counted = text(j) == "a" || number_word(text(j)).has_value();
   if (!counted) return false;
@@ -412,27 +397,6 @@ bool Reader::counted_after_machine(std::size_t j) const {
   if (number_word(text(k)) && !is(k + 1, C::kTime) && !is(k + 1, C::kBucket)) ++k;
   return verb_at(k) || number_word(text(k)).has_value() || text(k) == "once" ||
          text(k) == "twice" || text(k) == "thrice" || is(k, C::kModal) || is(k, C::kQuantifier);
-}
-
-void Reader::on_subordinator() {
-  const std::string& w = text(i_);
-  if (w == "as" || w == "soon") return;
-  if (w == "if") {
-    if (has_predicate()) {
-      unplaced("if", "a plan does not branch on a condition; say what to do in every case");
-    } else {
-      cur_ = Clause{};  // "it would be great if ...": the wish frames what follows
-      negation_ = false;
-    }
-    return;
-  }
-  if (w == "while") {
-    sequencer(1);
-    return;
-  }
-  subordinate(w == "before"                   ? Link::kBefore
-              : (w == "until" || w == "till") ? Link::kUntil
-                                              : Link::kAfter);
 }
 
 void Reader::on_adverb() {

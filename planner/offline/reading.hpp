@@ -84,7 +84,12 @@ struct Clause {
   bool bed = false;  ///< the bed, its vessel
   /// "until it is full": a condition with no count, which tandem cannot plan to
   bool condition = false;
+  /// "load two buckets; once it has three": a state the loading before it does not reach
+  bool contradicts = false;
   bool trip_word = false;  ///< "make trips", a trip noun without a count
+  /// "when you get a chance": a politeness idiom; with no machine, place or count it is
+  /// no work
+  bool framing = false;
   /// "do not dig more than once": at most this many (a bound, not a count of work)
   std::optional<int> at_most;
   std::vector<MachineRef> machines;

@@ -56,8 +56,14 @@ std::vector<Token> tokenize(std::string_view instruction) {
                        static_cast<unsigned char>(instruction[i + 2]) == 0x99;
     const bool minus = c == '-' && word.empty() && i + 1 < instruction.size() &&
                        std::isdigit(static_cast<unsigned char>(instruction[i + 1]));
+    // "2.5 buckets": one number, refused by name, not a sentence ending after 2.
+    const bool decimal_point =
+        c == '.' && !word.empty() && std::isdigit(static_cast<unsigned char>(word.back())) &&
+        i + 1 < instruction.size() && std::isdigit(static_cast<unsigned char>(instruction[i + 1]));
     if (minus) {
       word += '-';  // "-2 buckets": a negative count, refused by name, not read as 2
+    } else if (decimal_point) {
+      word += '.';
     } else if (c < 0x80 && std::isalnum(c)) {
       word += static_cast<char>(std::tolower(c));
     } else if ((c == '\'' || curly) && !word.empty()) {
