@@ -11,15 +11,17 @@ using site::MachineType;
 
 bool predicate(const Clause& c) { return c.action || c.light_verb; }
 
+// Buckets held, not a clock: "after every second bucket" counts trips.
 bool counts_buckets(const Clause& c) {
   return std::any_of(c.counts.begin(), c.counts.end(),
-                     [](const Count& n) { return n.unit == Unit::kBuckets; });
+                     [](const Count& n) { return n.unit == Unit::kBuckets && !n.per_trip; });
 }
 
 // "once it has one bucket", "when the truck holds two buckets": the truck's load so far,
 // a state of the loading before it (given that count if it has none) and no more work.
-// With no loading before it, the state is the loading; a loading that puts another
-// number in contradicts it. False when `state` is not such a clause.
+// With no loading before it, the state is the loading, ordered as the clause is; a
+// loading that puts another number in contradicts it. True when the state was read
+// into `out`.
 bool read_load_state(Clause& state, std::vector<Clause>& out) {
   if (predicate(state) || state.link != Link::kAfter || !counts_buckets(state)) return false;
   int stated = 0;
@@ -45,13 +47,11 @@ bool read_load_state(Clause& state, std::vector<Clause>& out) {
     }
     return true;
   }
-  state.subordinate = false;
-  state.link = Link::kSequence;
+  // Placed as any "once X" clause: before its main clause, or first when it leads.
   state.action = Action::kPut;
   state.lemma = "load";
   state.passive = true;
-  out.push_back(state);
-  return true;
+  return false;
 }
 
 // The type of machine a clause's pronoun must be, or nullopt when either may be.
@@ -164,9 +164,7 @@ std::vector<Clause> in_work_order(std::vector<Clause> clauses) {
           if (!clauses[n].subordinate) main = &clauses[n];
         }
       }
-      const bool holds_buckets =
-          !predicate(c) && std::any_of(c.counts.begin(), c.counts.end(),
-                                       [](const Count& n) { return n.unit == Unit::kBuckets; });
+      const bool holds_buckets = !predicate(c) && counts_buckets(c);
       if (main != nullptr && !c.leading && main->action == Action::kStay && holds_buckets) {
         // "the truck waits until it holds two buckets": it is loaded with them.
         c.subordinate = false;

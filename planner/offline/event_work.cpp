@@ -97,6 +97,17 @@ void EventBuilder::put(const Clause& c, const std::vector<std::string>& ids,
                         out_.events.back().dest == e.dest && !out_.events.back().into_trucks;
   if (it_again) return;
   apply_counts(e, c.counts, Kind::kPut);
+  if (e.dest.empty() && !e.into_trucks && c.anaphor) {
+    // "then put another the same way": where the put before went
+    for (auto it = out_.events.rbegin(); it != out_.events.rend(); ++it) {
+      if (it->kind != Kind::kPut && it->kind != Kind::kDig) continue;
+      if (it->dest.empty() && !it->into_trucks) continue;
+      e.dest = it->dest;
+      e.into_trucks = it->into_trucks;
+      e.machines = it->machines;
+      break;
+    }
+  }
   if (e.dest.empty() && !e.into_trucks) {
     fail("'" + c.text + "': put the soil where? name a place of the site or a truck");
     return;

@@ -73,10 +73,26 @@ EventList EventBuilder::build(std::vector<Clause> clauses) {
                               !c.machines.empty() &&
                               std::none_of(c.machines.begin(), c.machines.end(),
                                            [](const MachineRef& m) { return m.excluded; });
-    if (subject_only && k + 1 < clauses.size() && !(k > 0 && clauses[k - 1].action) &&
-        predicate(clauses[k + 1])) {
+    // "Only carrier 2 works today: one bucket to the fill zone": of verbless work too.
+    const bool next_is_work = k + 1 < clauses.size() &&
+                              (predicate(clauses[k + 1]) ||
+                               (!clauses[k + 1].counts.empty() && clauses[k + 1].machines.empty()));
+    if (subject_only && !(k > 0 && clauses[k - 1].action) && next_is_work) {
       Clause& next = clauses[k + 1];
       next.machines.insert(next.machines.begin(), c.machines.begin(), c.machines.end());
+      continue;
+    }
+    // "From the mound, load two buckets ...", "At the loading site, ...": a place set
+    // before the clause it belongs to.
+    const bool place_only = !predicate(c) && !c.back && c.machines.empty() && c.counts.empty() &&
+                            !c.places.empty() && !c.negated &&
+                            std::all_of(c.places.begin(), c.places.end(), [](const PlaceRef& p) {
+                              return p.prep == Prep::kFrom || p.prep == Prep::kAt;
+                            });
+    if (place_only && k + 1 < clauses.size() && predicate(clauses[k + 1]) &&
+        clauses[k + 1].sentence == c.sentence && clauses[k + 1].comma_start) {
+      Clause& next = clauses[k + 1];
+      next.places.insert(next.places.begin(), c.places.begin(), c.places.end());
       continue;
     }
     next_ = k + 1 < clauses.size() ? &clauses[k + 1] : nullptr;
@@ -333,6 +349,10 @@ void EventBuilder::clause(const Clause& c, const Clause* before) {
       return;
     case Action::kDrive:
     case Action::kArrive:
+      if (!written && c.machines.empty() && (c.soil || has_unit(c, Unit::kBuckets))) {
+        convey(c, {}, false, false);  // "one bucket goes to the temporary site"
+        return;
+      }
       move(c, ids.empty() ? last_ : ids, c.back);
       return;
     case Action::kReturn:
@@ -397,92 +417,6 @@ void EventBuilder::clause(const Clause& c, const Clause* before) {
 
 bool EventBuilder::has_unit(const Clause& c, Unit u) {
   return std::any_of(c.counts.begin(), c.counts.end(), [&](const Count& n) { return n.unit == u; });
-}
-
-void EventBuilder::verbless(const Clause& c, const std::vector<std::string>& ids,
-                            const Clause* before) {
-  if (c.initial_pose) {
-    pose();
-    return;
-  }
-  if (c.negated && c.named_actions.size() == 1) {
-    negated(c, c.named_actions.front(), ids);  // "skip the levelling", "no loading"
-    return;
-  }
-  if (c.negated && c.named_actions.empty()) {
-    // "dump them at the dumping site, not at the temporary site": the verb before, not
-    // done there.
-    if (before == nullptr || !before->action) {
-      fail("'" + c.text + "': not what? say which work is not to be done");
-      return;
-    }
-    negated(c, *before->action, ids.empty() ? last_ : ids);
-    return;
-  }
-  const bool buckets = has_unit(c, Unit::kBuckets);
-  const bool into = std::any_of(c.machines.begin(), c.machines.end(),
-                                [](const MachineRef& m) { return m.destination; });
-  if (buckets && into) {
-    put(c, ids, true);  // "two buckets into the truck"
-    return;
-  }
-  // "two trips to the dumping site, one bucket each", "three buckets to the dumping
-  // site": soil counted to a place trucks drive to and the excavator does not release
-  // at is carried there, by the trucks spoken of (or given to use).
-  const bool counted = buckets || has_unit(c, Unit::kTrips);
-  const bool named_place = std::any_of(c.places.begin(), c.places.end(), [](const PlaceRef& p) {
-    return !p.name.empty() && !p.own_kind && (p.prep == Prep::kTo || p.prep == Prep::kNone);
-  });
-  const std::string to =
-      counted && named_place && !c.back ? place(c, {Prep::kTo, Prep::kNone}, {}) : "";
-  if (!to.empty() && trucks_drive_to(to) && !excavator_releases_at(to)) {
-    const std::vector<std::string> trucks = only_trucks(!ids.empty()            ? ids
-                                                        : !instruments_.empty() ? instruments_
-                                                                                : last_);
-    carry(c, trucks, std::any_of(c.machines.begin(), c.machines.end(), [](const MachineRef& m) {
-            return m.distributive;
-          }));
-    return;
-  }
-  if (buckets && !c.places.empty() && c.machines.empty()) {
-    put(c, ids, false);  // "what I want is two buckets on the temporary site"
-    return;
-  }
-  if (c.anaphor && !ids.empty() && !out_.events.empty()) {
-    repeat_clause(c, ids, true);  // "then the same with dump truck 1"
-    return;
-  }
-  std::string haul_to;  // a place named, not one of a machine's own ("its depot")
-  for (const PlaceRef& p : c.places) {
-    if (p.prep == Prep::kTo && !p.name.empty() && haul_to.empty()) haul_to = p.name;
-  }
-  if (!haul_to.empty() && !c.back && c.machines.empty() && c.counts.empty() &&
-      out_.events.size() > sentence_begin_ && out_.events.back().kind == Kind::kCarry &&
-      out_.events.back().dest.empty()) {
-    // "use the trucks for two trips each, one bucket per trip, to the dumping site":
-    // where the haul goes.
-    out_.events.back().dest = haul_to;
-    last_destination_ = haul_to;
-    return;
-  }
-  if (!c.places.empty() || c.back) {
-    // "then off to the dumping site", "and back to excavation point 1"
-    move(c, ids.empty() ? last_ : ids, c.back);
-    return;
-  }
-  // "then truck 2", "and dump truck 2 once": the verb before, for these machines.
-  if (before != nullptr && before->action && !ids.empty()) {
-    Clause again = c;
-    again.action = before->action;
-    again.lemma = before->lemma;
-    again.light_verb = false;
-    for (MachineRef& m : again.machines) m.after_verb = true;
-    clause(again, nullptr);
-    return;
-  }
-  // Counts with no work they count are not dropped in silence.
-  if (!c.counts.empty())
-    fail("'" + c.text + "': a count with no work to count; say what is to be done that many times");
 }
 
 }  // namespace detail

@@ -314,6 +314,17 @@ void Interpreter::move(const Event& e) {
       approach_.push_back({m, hauls_.size()});  // to be loaded there, if a load follows
       continue;
     }
+    if (e.loads && p != nullptr && p->accepts_soil && p->kind != PlaceKind::kParking) {
+      // "dump truck 2 goes to the dumping site with a bucket": it hauls that many there.
+      Event c = e;
+      c.kind = Kind::kCarry;
+      c.machines = {m};
+      c.dest = to;
+      c.trucks_named = true;
+      carried.push_back(m);
+      carry(c);
+      continue;
+    }
     if (counted(e)) {
       fail("'" + e.text + "': " + m + " carries nothing there, so the count says nothing " +
            "tandem can plan");

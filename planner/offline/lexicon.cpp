@@ -219,8 +219,9 @@ std::optional<Word> look_up(std::string_view word) {
         out->word_class != WordClass::kAttitude && out->word_class != WordClass::kDistribute;
     if (out->form == Form::kThird && noun) out->form = Form::kPlural;
     // Only verbs and action nouns inflect as -ing/-ed ("loading", "loaded").
+    // "carrier 3 is working today": work words inflect as well, and carry no work.
     if ((out->form == Form::kGerund || out->form == Form::kPast) && noun &&
-        out->word_class != WordClass::kActionNoun) {
+        out->word_class != WordClass::kActionNoun && out->word_class != WordClass::kGenericWork) {
       continue;
     }
     return out;

@@ -190,147 +190,6 @@ void Reader::drop_framing_heading() {
   sentence_ended_ = true;
 }
 
-bool Reader::multiword() {
-  const std::string& w = text(i_);
-  const auto take = [&](std::size_t n) {
-    for (std::size_t k = 0; k < n; ++k) append_text(i_ + k);
-    i_ += n - 1;
-    return true;
-  };
-  if (w == "after" && text(i_ + 1) == "that") return sequencer(2);
-  // "last, bring it back", "at last": the last step, as "finally" (elsewhere "last" is
-  // no word the reader knows: "the last truck" is refused by name).
-  if (w == "at" && text(i_ + 1) == "last" && (punct(i_ + 2) || verb_at(i_ + 2)))
-    return sequencer(2);
-  if (w == "last" && empty_clause() && (punct(i_ + 1) || verb_at(i_ + 1))) return sequencer(1);
-  if (w == "before" &&
-      (text(i_ + 1) == "that" || text(i_ + 1) == "this" || text(i_ + 1) == "then")) {
-    sequencer(2);
-    cur_.earlier_than = cur_.sentence_start ? cur_.sentence - 1 : cur_.sentence;
-    return true;
-  }
-  if (w == "as" && text(i_ + 1) == "soon" && text(i_ + 2) == "as") {
-    i_ += 2;
-    subordinate(Link::kAfter);
-    return true;
-  }
-  if (w == "as" && text(i_ + 1) == "well") return take(2);
-  if (w == "one" && text(i_ + 1) == "after" && text(i_ + 2) == "the" &&
-      (text(i_ + 3) == "other" || text(i_ + 3) == "another")) {
-    return take(4);  // the order is the order written
-  }
-  if (w == "one" && text(i_ + 1) == "by" && text(i_ + 2) == "one") return take(3);
-  if (w == "in" && (text(i_ + 1) == "turn" || text(i_ + 1) == "turns")) return take(2);
-  // "taking turns", "take turns": the trucks share the trips, as they do anyway
-  if ((w == "take" || w == "taking" || w == "takes") && text(i_ + 1) == "turns") return take(2);
-  if (w == "go" && text(i_ + 1) == "ahead") return take(2);
-  // "if it's not too much trouble", "if it's no bother": politeness, not a condition.
-  if (w == "if" && text(i_ + 1) == "it" && text(i_ + 2) == "is") {
-    std::size_t k = i_ + 3;
-    if (text(k) == "not" || text(k) == "no") ++k;
-    if (text(k) == "too" && text(k + 1) == "much") k += 2;
-    if (text(k) == "trouble" || text(k) == "bother" || text(k) == "problem")
-      return take(k + 1 - i_);
-  }
-  if (w == "make" && text(i_ + 1) == "sure") return take(2);
-  if (w == "carry" && text(i_ + 1) == "out") {
-    take(2);
-    cur_.light_verb = true;
-    return true;
-  }
-  if (w == "next" && text(i_ + 1) == "to") return relation(2);
-  if (w == "in" && text(i_ + 1) == "front" && text(i_ + 2) == "of") return relation(3);
-  // "don't dig more than that", "no more than needed": the work asked for keeps it.
-  if (w == "more" && text(i_ + 1) == "than" && (negation_ || cur_.negated) &&
-      (text(i_ + 2) == "that" || text(i_ + 2) == "this" || text(i_ + 2) == "needed" ||
-       text(i_ + 2) == "necessary" || text(i_ + 2) == "required" || text(i_ + 2) == "asked")) {
-    bound_only_ = true;
-    return take(3);
-  }
-  // "do not dig more than once", "no more than two buckets": a bound on the work.
-  if (w == "more" && text(i_ + 1) == "than" && (negation_ || cur_.negated)) {
-    const std::string& n = text(i_ + 2);
-    std::optional<int> bound = number_word(n);
-    if (n == "once" || n == "twice" || n == "thrice")
-      bound = n == "once" ? 1 : n == "twice" ? 2 : 3;
-    if (bound) {
-      std::size_t k = 3;
-      if (is(i_ + k, C::kTime) || is(i_ + k, C::kBucket)) ++k;
-      cur_.at_most = *bound;
-      return take(k);
-    }
-  }
-  // "a couple of buckets": two of them
-  if (w == "a" && text(i_ + 1) == "couple" && text(i_ + 2) == "of") {
-    take(3);  // now at "of"
-    count_phrase(2);
-    Count& c = cur_.counts.back();
-    c.words = "a couple " + c.words;
-    return true;
-  }
-  if (w == "a" && text(i_ + 1) == "total" && text(i_ + 2) == "of") {
-    total_next_ = true;
-    return take(3);
-  }
-  if ((w == "in" && (text(i_ + 1) == "total" || text(i_ + 1) == "all")) || w == "altogether") {
-    if (!cur_.counts.empty()) cur_.counts.back().total = true;
-    return take(w == "in" ? 2 : 1);
-  }
-  if (w == "at" && text(i_ + 1) == "a" && text(i_ + 2) == "time") {
-    if (!cur_.counts.empty()) cur_.counts.back().per_trip = true;
-    return take(3);
-  }
-  if ((w == "per" || w == "each" || w == "every") &&
-      (is(i_ + 1, C::kTrip) || text(i_ + 1) == "load" || text(i_ + 1) == "visit")) {
-    if (!cur_.counts.empty()) cur_.counts.back().per_trip = true;
-    return take(2);
-  }
-  if (w == "each" && text(i_ + 1) == "time") return take(2);
-  // "at any other place", "in another spot": elsewhere than the places named
-  if ((w == "other" || w == "another") && (text(i_ + 1) == "place" || text(i_ + 1) == "places" ||
-                                           text(i_ + 1) == "spot" || text(i_ + 1) == "location")) {
-    cur_.elsewhere = true;
-    return take(2);
-  }
-  // "every two buckets", "after every second bucket", "every bucket": a trip each time
-  // that many are loaded.
-  // "putting every bucket into the truck": all of them, the object of the put.
-  if (w == "every" && is(i_ + 1, C::kBucket) && cur_.action == Action::kPut) {
-    cur_.soil = true;
-    return take(2);
-  }
-  if (w == "every") {
-    std::optional<int> n =
-        is(i_ + 1, C::kBucket) ? std::optional<int>(1) : number_word(text(i_ + 1));
-    if (!n) n = ordinal_word(text(i_ + 1));  // "every second": every two
-    const std::size_t unit = is(i_ + 1, C::kBucket) ? i_ + 1 : i_ + 2;
-    if (n && *n > 0 && (is(unit, C::kBucket) || text(unit) == "load" || text(unit) == "loads")) {
-      Count c;
-      c.n = *n;
-      c.unit = Unit::kBuckets;
-      c.per_trip = true;
-      for (std::size_t k = i_; k <= unit; ++k) c.words += (k == i_ ? "" : " ") + text(k);
-      cur_.counts.push_back(std::move(c));
-      return take(unit + 1 - i_);
-    }
-  }
-  if (w == "where" && (text(i_ + 1) == "it" || text(i_ + 1) == "they") &&
-      (text(i_ + 2) == "is" || text(i_ + 2) == "are" || text(i_ + 2) == "stands")) {
-    cur_.places.push_back({"", Prep::kAt, has_predicate(), true, std::nullopt, "where it is"});
-    return take(3);
-  }
-  if ((w == "initial" || w == "home" || w == "starting" || w == "original") &&
-      (is(i_ + 1, C::kPose) || text(i_ + 1) == "position" || text(i_ + 1) == "state")) {
-    cur_.initial_pose = true;
-    return take(2);
-  }
-  if (w == "current" && is(i_ + 1, C::kPlaceWord)) {
-    cur_.places.push_back({"", prep_, has_predicate(), true, std::nullopt, "current location"});
-    return take(2);
-  }
-  return false;
-}
-
 bool Reader::relation(std::size_t n) {
   std::string words;
   for (std::size_t k = 0; k < n; ++k) words += (k ? " " : "") + text(i_ + k);
@@ -425,6 +284,9 @@ void Reader::count_phrase(int n, bool times) {
     c.more = true;
     eat(j + 1);
   }
+  // "two buckets on board each time": where the buckets are says nothing more
+  if (c.unit == Unit::kBuckets && text(j) == "on" && text(j + 1) == "board") eat(j + 2);
+  if (c.unit == Unit::kBuckets && text(j) == "aboard") eat(j + 1);
   if (text(j) == "per" && (is(j + 1, C::kTrip) || text(j + 1) == "load")) {
     c.per_trip = true;
     eat(j + 2);
@@ -437,8 +299,8 @@ void Reader::count_phrase(int n, bool times) {
   } else if (text(j) == "each" && is(j + 1, C::kTime) && c.unit == Unit::kBuckets) {
     c.per_trip = true;  // "two buckets each time": what each of those times carries
     eat(j + 2);
-  } else if (text(j) == "each" && !machine_noun_at(j + 1) && !is(j + 1, C::kTrip) &&
-             text(j + 1) != "of") {
+  } else if (text(j) == "apiece" || (text(j) == "each" && !machine_noun_at(j + 1) &&
+                                     !is(j + 1, C::kTrip) && text(j + 1) != "of")) {
     c.each = true;
     eat(j + 1);
   }

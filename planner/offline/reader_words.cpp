@@ -92,9 +92,18 @@ void Reader::on_word(const Word& w) {
       // "when you get a chance", "if you have a moment": the verb is an idiom's.
       if (i_ > 0 && (text(i_ - 1) == "a" || text(i_ - 1) == "an")) cur_.framing = true;
       return;
+    case C::kKeep:
+      if (w.lemma == "keep" &&
+          (machine_noun_at(skip_modifiers(i_ + 1)) || is(i_ + 1, C::kPronoun))) {
+        // "keep the truck where it is", "keep it at the loading site": it stays
+        Word stay = w;
+        stay.word_class = C::kVerb;
+        stay.action = Action::kStay;
+        on_verb(stay);
+      }
+      return;
     case C::kCausative:
     case C::kAttitude:
-    case C::kKeep:
     case C::kModal:
     case C::kSpeaker:
     case C::kDiscourse:
@@ -240,6 +249,14 @@ void Reader::on_verb(const Word& w) {
     out_.clauses.pop_back();
     return;
   }
+  // "drive the truck to the dumping site empty", "send it back empty": how a machine
+  // travels, not a dump; "... and empty it" is the verb.
+  const bool travels = cur_.action == Action::kDrive || cur_.action == Action::kConvey ||
+                       cur_.action == Action::kReturn;
+  if (w.lemma == "empty" && w.form == Form::kBase && travels && i_ > 0 && !punct(i_ - 1) &&
+      !is(i_ - 1, C::kConjunction) && !is(i_ - 1, C::kSequencer) && !is(i_ - 1, C::kModal) &&
+      text(i_ - 1) != "to")
+    return;
   // Nouns spelt like verbs: "the load", "two loads", "its place", "the dumping".
   if (noun_use(i_) && (w.form != Form::kPast || text(i_ - 1) != "the")) {
     const NounSense sense = noun_sense(w.lemma);

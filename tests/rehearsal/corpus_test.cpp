@@ -122,10 +122,13 @@ TEST(Corpus, TheOfflinePlannersStandingDoesNotGetWorse) {
   EXPECT_GE(count(second, CorpusVerdict::kRight), 48) << second.to_markdown();
   EXPECT_EQ(count(second, CorpusVerdict::kSilentMisread), 0) << second.to_markdown();
   // The held-out parts, once scored, hold their standing too (README.md).
-  for (const auto& [dir, right] : {std::pair{"tests/planner/corpus/held_out", 76},
-                                   std::pair{"tests/planner/corpus/three_carriers/held_out", 23},
-                                   std::pair{"tests/planner/corpus/held_out_2", 39},
-                                   std::pair{"tests/planner/corpus/held_out_3", 40}}) {
+  for (const auto& [dir, right] : {std::pair{"tests/planner/corpus/held_out", 79},
+                                   std::pair{"tests/planner/corpus/three_carriers/held_out", 24},
+                                   std::pair{"tests/planner/corpus/held_out_2", 40},
+                                   std::pair{"tests/planner/corpus/held_out_3", 44},
+                                   std::pair{"tests/planner/corpus/held_out_4", 45},
+                                   std::pair{"tests/planner/corpus/held_out_5", 45},
+                                   std::pair{"tests/planner/corpus/held_out_6", 45}}) {
     const CorpusTable t = judge_directory(dir);
     EXPECT_GE(count(t, CorpusVerdict::kRight), right) << dir << "\n" << t.to_markdown();
     EXPECT_EQ(count(t, CorpusVerdict::kSilentMisread), 0) << dir << "\n" << t.to_markdown();

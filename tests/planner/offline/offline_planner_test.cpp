@@ -232,8 +232,9 @@ TEST(OfflinePlanner, ReadingsOfTheThirdHeldOutPart) {
       {kPaper, "Take one bucket from the soil pile to the temporary stock area.",
        "excavator: 1 bucket from mound to temporary_site"},
       {kPaper, "Put a bucket at the temporary dumping site.", "'temporary'", true},
-      // A heading that counts buckets is work, not framing to drop.
-      {kPaper, "Two buckets: drive the truck to the dumping site.", "the count says nothing", true},
+      // A heading that counts buckets is work, not framing to drop: what the truck takes.
+      {kPaper, "Two buckets: drive the truck to the dumping site.",
+       "dump_truck: 1 trip; trip 1: 2 buckets from mound, dumped at dumping_site"},
       // Politeness around the work.
       {kPaper,
        "If it's not too much trouble, please dig twice and leave the soil at the "

@@ -1,0 +1,141 @@
+// Readings found by the sixth held-out part (session 24), each as a general rule and
+// tested on sentences of its own: the held-out entries themselves stay in the corpus.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "planner/offline/offline_planner.hpp"
+#include "site/site_loader.hpp"
+#include "tests/planner/site_files.hpp"
+
+namespace tandem::planner {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+constexpr const char* kPaper = "assets/sites/paper_site.json";
+constexpr const char* kTwo = "assets/sites/two_trucks.json";
+constexpr const char* kThree = "assets/sites/three_carriers.json";
+
+std::string understood(const char* site, const char* instruction) {
+  const OfflinePlan plan = plan_offline(instruction, site_named(site));
+  if (!plan.sequence)
+    return "REFUSED: " + (plan.diagnostics.empty() ? std::string() : plan.diagnostics[0].message);
+  std::string said;
+  for (const std::string& line : plan.restatement) said += line + "\n";
+  return said;
+}
+
+TEST(SixthPartReadings, APairOfBucketsIsTwo) {
+  EXPECT_THAT(understood(kPaper,
+                         "Put a pair of buckets into the truck and send it to the "
+                         "dumping site."),
+              HasSubstr("dump_truck: 1 trip; trip 1: 2 buckets"));
+}
+
+TEST(SixthPartReadings, WhereTheBucketsRideAndApieceSayNothingMore) {
+  EXPECT_THAT(understood(kPaper,
+                         "Make three trips to the dumping site with one bucket aboard "
+                         "each time."),
+              HasSubstr("dump_truck: 3 trips; trip 1: 1 bucket"));
+  const std::string both =
+      understood(kTwo, "Send both trucks to the dumping site with two buckets apiece.");
+  EXPECT_THAT(both, HasSubstr("dump_truck_1: 1 trip; trip 1: 2 buckets"));
+  EXPECT_THAT(both, HasSubstr("dump_truck_2: 1 trip; trip 1: 2 buckets"));
+}
+
+TEST(SixthPartReadings, OrderAndNeverPhrases) {
+  EXPECT_THAT(understood(kPaper,
+                         "Load the truck once and send it to the dumping site, twice in "
+                         "a row."),
+              HasSubstr("dump_truck: 2 trips"));
+  const std::string never = understood(kPaper,
+                                       "Load the truck twice and at no time dump at the temporary "
+                                       "site; dump at the dumping site.");
+  EXPECT_THAT(never, HasSubstr("trip 1: 2 buckets from mound, dumped at dumping_site"));
+  EXPECT_THAT(never, Not(HasSubstr("temporary_site")));
+  // "followed by" orders the next machine's work as "then" does.
+  const std::string followed = understood(kTwo,
+                                          "Dump truck 1 takes two buckets to the dumping site, "
+                                          "followed by dump truck 2 with one bucket.");
+  EXPECT_THAT(followed, HasSubstr("dump_truck_1: 1 trip; trip 1: 2 buckets"));
+  EXPECT_THAT(followed, HasSubstr("dump_truck_2: 1 trip; trip 1: 1 bucket"));
+}
+
+TEST(SixthPartReadings, TheSameWayIsWhereTheWorkBeforeWent) {
+  EXPECT_THAT(understood(kPaper,
+                         "Put one bucket at the temporary site, then put another the "
+                         "same way."),
+              HasSubstr("excavator: 1 bucket from mound to temporary_site; 1 bucket from mound "
+                        "to temporary_site"));
+}
+
+TEST(SixthPartReadings, MotionWithBucketsIsAHaulAndSoilThatGoesIsConveyed) {
+  EXPECT_THAT(understood(kPaper, "Drive the truck to the dumping site with two buckets."),
+              HasSubstr("dump_truck: 1 trip; trip 1: 2 buckets"));
+  EXPECT_THAT(understood(kPaper, "Drive the truck to the dumping site twice."),
+              HasSubstr("REFUSED"));
+  EXPECT_THAT(understood(kPaper, "Two buckets go to the temporary site."),
+              HasSubstr("excavator: 2 buckets from mound to temporary_site"));
+  EXPECT_THAT(understood(kPaper, "One bucket goes to the dumping site."),
+              HasSubstr("dump_truck: 1 trip; trip 1: 1 bucket"));
+}
+
+TEST(SixthPartReadings, AStateAfterItsMainClauseStillComesFirst) {
+  EXPECT_THAT(understood(kPaper,
+                         "Send the truck to the dumping site once it holds three "
+                         "buckets."),
+              HasSubstr("trip 1: 3 buckets from mound, dumped at dumping_site"));
+  // Subject and modal inverted after it: "... should it drive".
+  EXPECT_THAT(understood(kPaper,
+                         "Only once the truck holds two buckets should it drive to the "
+                         "dumping site."),
+              HasSubstr("trip 1: 2 buckets from mound, dumped at dumping_site"));
+  // "after every second bucket" is a clock of trips, not a state.
+  EXPECT_THAT(understood(kPaper,
+                         "Load the truck four times and empty it at the dumping site "
+                         "after every second bucket."),
+              HasSubstr("dump_truck: 2 trips"));
+}
+
+TEST(SixthPartReadings, TravellingEmptyIsNoDump) {
+  EXPECT_THAT(understood(kPaper, "Drive the truck to the dumping site empty."),
+              HasSubstr("dump_truck: drives to dumping_site; ends at dumping_site"));
+  EXPECT_THAT(understood(kPaper,
+                         "Load the truck once, drive it to the dumping site and empty "
+                         "it."),
+              HasSubstr("trip 1: 1 bucket from mound, dumped at dumping_site"));
+}
+
+TEST(SixthPartReadings, KeepingAMachineIsItStaying) {
+  const std::string said = understood(kPaper,
+                                      "Load the truck twice and keep it at the loading "
+                                      "site.");
+  EXPECT_THAT(said, HasSubstr("trip 1: 2 buckets from mound; ends at loading_site"));
+  EXPECT_THAT(said, Not(HasSubstr("dumped")));
+}
+
+TEST(SixthPartReadings, APlaceSetBeforeItsClause) {
+  EXPECT_THAT(understood(kPaper,
+                         "At excavation point 2, dig one bucket and put it at the "
+                         "temporary site."),
+              HasSubstr("1 bucket from excavation_point_2 to temporary_site"));
+  EXPECT_THAT(understood(kPaper,
+                         "From the soil pile, put two buckets into the truck and send it "
+                         "to the dumping site."),
+              HasSubstr("trip 1: 2 buckets from mound"));
+}
+
+TEST(SixthPartReadings, AHeadingThatNamesAMachineIsTheSubjectOfVerblessWork) {
+  EXPECT_THAT(understood(kThree,
+                         "Only carrier 3 is working today: two buckets to the fill "
+                         "zone."),
+              HasSubstr("carrier_3: 1 trip; trip 1: 2 buckets from spoil_heap, dumped at "
+                        "fill_zone"));
+}
+
+}  // namespace
+}  // namespace tandem::planner
