@@ -65,6 +65,7 @@ class EventBuilder {
   // Whether the clause repeats work ("repeat this", "do it again", "again", "three
   // times" alone); if so, the events are copied.
   bool repeat_by_counts(const Clause& c);
+  bool more_of_the_same(const Clause& c);
 
   // How many more times: "N more", "again", "once more" add N; "N times" in all ("repeat
   // once" after the work is once more).

@@ -223,6 +223,16 @@ void EventBuilder::apply_counts(Event& e, const std::vector<Count>& counts, Kind
       e.loads = n.n;
       continue;
     }
+    // "haul two more buckets there", "back for two more", "two more trips": this work's
+    // own count; "again", "once more" repeat, read where the work is repeated.
+    if (n.more && n.unit == Unit::kTrips) {
+      e.trips = n.n;
+      continue;
+    }
+    if (n.more && (n.unit == Unit::kBuckets || (n.unit == Unit::kNone && n.n != 1))) {
+      e.loads = n.n;
+      continue;
+    }
     if (n.more) continue;
     if (n.per_trip) {
       e.per_trip = n.n;

@@ -157,6 +157,11 @@ void Interpreter::put(const Event& e) {
     flush_haul();
     pending_.reset();
     int loads = e.loads.value_or(dug ? dug->loads : 1);
+    if (dug && e.loads && !e.anaphoric && *e.loads < dug->loads) {
+      fail("'" + e.text + "': " + std::to_string(dug->loads) + " buckets are dug before it and " +
+           "it puts " + std::to_string(*e.loads) + "; say where the others go");
+      return;
+    }
     if (dug && e.loads && !e.anaphoric && *e.loads != dug->loads) {
       // "dig once and put two buckets at ...": the put says how many
       note("'" + e.text + "': " + std::to_string(*e.loads) + " buckets, as this clause says");
@@ -185,6 +190,12 @@ void Interpreter::put(const Event& e) {
 }
 
 void Interpreter::open_haul(const Event& e, const std::string& source) {
+  if (pending_ && e.loads && !e.anaphoric && *e.loads < pending_->loads) {
+    // "dig three times but put one bucket into the truck": the rest has nowhere to go
+    fail("'" + e.text + "': " + std::to_string(pending_->loads) + " buckets are dug before it " +
+         "and it loads " + std::to_string(*e.loads) + "; say where the others go");
+    return;
+  }
   Haul h;
   h.trucks = e.machines;
   h.distributive = e.distributive;
@@ -344,6 +355,14 @@ bool Interpreter::counted(const Event& e) {
 void Interpreter::dump(const Event& e) {
   for (const std::string& t : e.machines) {
     if (Haul* h = last_haul_for({t}, true); h != nullptr) {
+      // "put three buckets in the truck and dump two of them": a bed tips all it holds.
+      const bool one_load =
+          !h->per_trip && !(h->trips && *h->trips > 1) && !e.per_trip && !(e.trips && *e.trips > 1);
+      if (one_load && e.loads && *e.loads != h->loads.value_or(1)) {
+        fail("'" + e.text + "': " + t + " dumps all it carries (" +
+             std::to_string(h->loads.value_or(1)) + " buckets), not " + std::to_string(*e.loads));
+        return;
+      }
       if (!h->carry) {
         Event c;
         c.kind = Kind::kCarry;

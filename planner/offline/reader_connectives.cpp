@@ -7,6 +7,11 @@
 namespace tandem::planner::offline::reader {
 
 void Reader::on_conjunction() {
+  if (text(i_) == "or") {
+    // "two or three buckets", "truck 1 or truck 2": a choice tandem does not make.
+    unplaced("or", "a choice between alternatives; say which one");
+    return;
+  }
   if (!has_predicate()) {
     // "one scoop onto the truck and have it dumped": counted work with no verb is a
     // clause of its own when a verb follows; "truck 1 and truck 2" are machines joined.

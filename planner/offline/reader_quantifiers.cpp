@@ -9,7 +9,14 @@ namespace tandem::planner::offline::reader {
 
 void Reader::on_quantifier() {
   const std::string& w = text(i_);
-  if (w == "each" || w == "every" || w == "both" || w == "all" || w == "either") {
+  // "either truck", "either of them": one of them, a choice; "not there either": also.
+  if (w == "either") {
+    const bool choice = machine_noun_at(skip_modifiers(i_ + 1)) || text(i_ + 1) == "of" ||
+                        is(i_ + 1, C::kBucket) || is(i_ + 1, C::kPlaceWord);
+    if (choice) unplaced(w, "one of them, a choice tandem does not make; say which one");
+    return;
+  }
+  if (w == "each" || w == "every" || w == "both" || w == "all") {
     std::size_t j = i_ + 1;
     if (text(j) == "of") j = skip_modifiers(j + 1);
     if (number_word(text(j)) && machine_noun_at(j + 1)) ++j;

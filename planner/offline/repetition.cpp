@@ -20,6 +20,7 @@ bool EventBuilder::repeat_by_counts(const Clause& c) {
     return n.unit == Unit::kTimes && !n.per_trip;
   });
   if (!more && !(times && (c.comma_start || c.sentence_start))) return false;
+  if (more && more_of_the_same(c)) return true;
   if (more) {
     const auto [begin, end] = repeated_unit();
     repeat(c, begin, end, additional(c, true), {});
@@ -30,6 +31,45 @@ bool EventBuilder::repeat_by_counts(const Clause& c) {
     repeat(c, begin, out_.events.size(), c.counts.front().n - 1, {});
   }
   return true;
+}
+
+// "load two buckets, then two more", "two more trips", "put one there, then two more":
+// more of what the last counted work counts (buckets or trips), carried or placed as it
+// was, not the whole work again that many times ("two more times" is that).
+bool EventBuilder::more_of_the_same(const Clause& c) {
+  const auto n = std::find_if(c.counts.begin(), c.counts.end(), [](const Count& k) {
+    return k.more && (k.unit == Unit::kTrips || k.unit == Unit::kBuckets || k.unit == Unit::kNone);
+  });
+  if (n == c.counts.end() || c.counts.size() != 1) return false;
+  for (auto it = out_.events.rbegin(); it != out_.events.rend(); ++it) {
+    const bool counted_work =
+        it->kind == Kind::kPut || it->kind == Kind::kDig || it->kind == Kind::kCarry;
+    // A load sent on since ("load it and send it there. Then one more."): the whole
+    // work again, as "again" would.
+    if (it->kind == Kind::kMove || it->kind == Kind::kDump) return false;
+    if (!counted_work) continue;
+    if (n->unit == Unit::kTrips && it->kind != Kind::kCarry) return false;
+    Event e = *it;
+    e.text = c.text;
+    e.anaphoric = false;
+    if (n->unit == Unit::kTrips) {
+      e.trips = n->n;
+      e.loads.reset();  // each trip carries what a trip carried
+      if (!e.per_trip && it->loads && it->trips && *it->trips > 0 && *it->loads % *it->trips == 0)
+        e.per_trip = *it->loads / *it->trips;
+    } else {
+      // A haul of one bucket a trip goes on a bucket a trip; a bigger one takes them all.
+      const bool one_a_trip = it->kind == Kind::kCarry &&
+                              (it->per_trip == 1 || (it->loads.value_or(1) == 1 && !it->trips));
+      e.loads = n->n;
+      e.trips.reset();
+      e.per_trip.reset();
+      if (one_a_trip) e.per_trip = 1;
+    }
+    out_.events.push_back(std::move(e));
+    return true;
+  }
+  return false;
 }
 
 // How many more times: "N more", "again", "once more" add N; "N times" in all ("repeat

@@ -137,5 +137,61 @@ TEST(SixthPartReadings, AHeadingThatNamesAMachineIsTheSubjectOfVerblessWork) {
                         "fill_zone"));
 }
 
+// Silent misreads found while testing the rules above, on sentences written to probe them.
+TEST(SixthPartReadings, AChoiceIsRefusedNotMadeForEveryAlternative) {
+  EXPECT_THAT(understood(kPaper, "Load the truck with two or three buckets."),
+              HasSubstr("REFUSED: could not place the word 'or'"));
+  EXPECT_THAT(understood(kTwo, "Send either truck to the dumping site with a bucket."),
+              HasSubstr("'either'"));
+  EXPECT_THAT(understood(kTwo, "Send truck 1 or truck 2 to the dumping site with a bucket."),
+              HasSubstr("'or'"));
+}
+
+TEST(SixthPartReadings, WorkThatCannotHappenAsCountedIsRefused) {
+  // A bed tips everything it holds.
+  EXPECT_THAT(understood(kPaper,
+                         "Put three buckets in the truck and dump two buckets at the "
+                         "dumping site."),
+              HasSubstr("REFUSED: 'dump two buckets at the dumping site': dump_truck dumps all it "
+                        "carries (3 buckets), not 2"));
+  EXPECT_THAT(understood(kPaper,
+                         "Put three buckets in the truck and dump all three at the "
+                         "dumping site."),
+              HasSubstr("trip 1: 3 buckets"));
+  // Dug buckets go somewhere.
+  EXPECT_THAT(understood(kPaper, "Dig three times but put only one bucket into the truck."),
+              HasSubstr("say where the others go"));
+  EXPECT_THAT(understood(kPaper, "Dig three times and put two buckets at the temporary site."),
+              HasSubstr("say where the others go"));
+}
+
+TEST(SixthPartReadings, MoreOfTheSameIsThatManyMoreOfWhatWasCounted) {
+  EXPECT_THAT(understood(kPaper,
+                         "Load two buckets into the truck, then two more, and send it "
+                         "to the dumping site."),
+              HasSubstr("dump_truck: 1 trip; trip 1: 4 buckets"));
+  EXPECT_THAT(understood(kPaper, "Put one bucket at the temporary site, then two more."),
+              HasSubstr("1 bucket from mound to temporary_site; 2 buckets from mound to "
+                        "temporary_site"));
+  EXPECT_THAT(understood(kPaper,
+                         "Make two trips to the dumping site with a bucket each, then "
+                         "two more trips."),
+              HasSubstr("dump_truck: 4 trips"));
+  EXPECT_THAT(understood(kPaper,
+                         "Haul two buckets to the dumping site, then haul two more "
+                         "buckets there."),
+              HasSubstr("trip 2: 2 buckets"));
+  // After the load was sent on, "one more" is the work again.
+  EXPECT_THAT(understood(kPaper,
+                         "Load the truck with a bucket and send it to the dumping site. "
+                         "Then one more."),
+              HasSubstr("trip 2: 1 bucket from mound, dumped at dumping_site"));
+  // A count of more with nowhere to take it is refused, not dropped.
+  EXPECT_THAT(understood(kPaper,
+                         "Send the truck to the dumping site with two buckets, then send "
+                         "it back for two more."),
+              HasSubstr("REFUSED"));
+}
+
 }  // namespace
 }  // namespace tandem::planner
