@@ -238,6 +238,11 @@ void EventBuilder::apply_counts(Event& e, const std::vector<Count>& counts, Kind
       e.per_trip = n.n;
       continue;
     }
+    // "load the trucks with three buckets in total": shared among them, not each
+    if (n.total && n.unit != Unit::kTrips && e.machines.size() > 1) {
+      e.distributive = false;
+      e.loads_each = false;
+    }
     switch (n.unit) {
       case Unit::kTrips:
         e.trips = n.n;

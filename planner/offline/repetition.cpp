@@ -186,11 +186,12 @@ void EventBuilder::repeat_clause(const Clause& c, const std::vector<std::string>
   const std::size_t end = out_.events.size();
   if (end > 1 && out_.events[end - 1].kind == Kind::kMove && group_begin_ == end - 1) {
     const auto [begin, stop] = std::pair<std::size_t, std::size_t>{0, end - 1};
-    repeat(c, begin, stop, additional(c, true), substitute);
+    repeat(c, begin, stop, additional(c, substitute.empty()), substitute);
     return;
   }
+  // "dump truck 2 does the same twice": twice for that truck, not once more.
   const auto [begin, stop] = repeated_unit();
-  repeat(c, begin, stop, additional(c, true), substitute);
+  repeat(c, begin, stop, additional(c, substitute.empty()), substitute);
 }
 
 }  // namespace tandem::planner::offline::detail

@@ -193,5 +193,20 @@ TEST(SixthPartReadings, MoreOfTheSameIsThatManyMoreOfWhatWasCounted) {
               HasSubstr("REFUSED"));
 }
 
+TEST(SixthPartReadings, ATotalForSeveralTrucksIsSharedAmongThem) {
+  const std::string said = understood(
+      kTwo, "Load the trucks with three buckets in total and send them to the dumping site.");
+  EXPECT_THAT(said, HasSubstr("dump_truck_1: 1 trip; trip 1: 2 buckets"));
+  EXPECT_THAT(said, HasSubstr("dump_truck_2: 1 trip; trip 1: 1 bucket"));
+  EXPECT_THAT(said, HasSubstr("note: 3 buckets in 2 trips: 2 + 1"));
+}
+
+TEST(SixthPartReadings, TheSameForAnotherTruckCountedIsThatManyForIt) {
+  EXPECT_THAT(understood(kTwo,
+                         "Dump truck 1 hauls one bucket to the dumping site; dump truck 2 "
+                         "does the same twice."),
+              HasSubstr("dump_truck_2: 2 trips"));
+}
+
 }  // namespace
 }  // namespace tandem::planner
