@@ -242,6 +242,15 @@ void Reader::machine_phrase() {
         unplaced(std::to_string(n), have);
       }
     }
+  } else if (quant_.ordinal == 0 && quant_.count > 0) {
+    // "the first two carriers": the first that many
+    if (quant_.count > static_cast<int>(all.size())) {
+      unplaced(quant_.count_word, have);
+    } else {
+      for (int k = 0; k < quant_.count; ++k) ids.push_back(all[static_cast<std::size_t>(k)]->id);
+    }
+  } else if (quant_.ordinal > 0 && quant_.count > 0) {
+    unplaced(quant_.words, "say which " + kind + "s by number");  // "the second two trucks"
   } else if (quant_.ordinal >= 0) {
     if (quant_.ordinal < static_cast<int>(all.size())) {
       ids.push_back(all[static_cast<std::size_t>(quant_.ordinal)]->id);

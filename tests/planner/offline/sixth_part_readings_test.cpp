@@ -208,5 +208,15 @@ TEST(SixthPartReadings, TheSameForAnotherTruckCountedIsThatManyForIt) {
               HasSubstr("dump_truck_2: 2 trips"));
 }
 
+TEST(SixthPartReadings, TheFirstNMachinesAreThatMany) {
+  const std::string said =
+      understood(kThree, "Have the first two carriers haul one bucket each to the fill zone.");
+  EXPECT_THAT(said, HasSubstr("carrier_1: 1 trip"));
+  EXPECT_THAT(said, HasSubstr("carrier_2: 1 trip"));
+  EXPECT_THAT(said, Not(HasSubstr("carrier_3")));
+  EXPECT_THAT(understood(kThree, "Send the first four carriers to the fill zone."),
+              HasSubstr("'four'"));
+}
+
 }  // namespace
 }  // namespace tandem::planner
