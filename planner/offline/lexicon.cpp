@@ -109,7 +109,7 @@ const std::map<std::string, Entry, std::less<>>& table() {
            "up",           "down",          "over",     "anywhere", "elsewhere", "just",
            "also",         "too",           "ahead",    "now",      "around",    "where",
            "instead",      "together",      "directly", "straight", "currently", "alternately",
-           "successively", "consecutively", "alone",    "evenly",   "equally"});
+           "successively", "consecutively", "alone",    "evenly",   "equally",   "yet"});
     words(C::kAdjective, {"full", "current", "same", "whole", "entire", "initial", "home", "parked",
                           "done", "ready"});
     t["load"] = {C::kVerb, A::kPut, std::nullopt};  // also a noun: see the reader
