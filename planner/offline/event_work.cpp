@@ -144,8 +144,15 @@ void EventBuilder::carry(const Clause& c, const std::vector<std::string>& ids, b
 // "take soil from the temporary site").
 void EventBuilder::convey(const Clause& c, const std::vector<std::string>& ids, bool distributive,
                           bool written) {
-  const bool soil_object =
-      c.soil || has_unit(c, Unit::kBuckets) || (!written && last_.empty() && !c.machines.empty());
+  // "the truck takes them there": a pronoun object after a machine subject is the soil
+  const bool subject = std::any_of(c.machines.begin(), c.machines.end(),
+                                   [](const MachineRef& m) { return !m.after_verb && !m.pronoun; });
+  const bool pronoun_object =
+      std::any_of(c.machines.begin(), c.machines.end(),
+                  [](const MachineRef& m) { return m.after_verb && m.pronoun && !m.destination; });
+  const bool soil_object = c.soil || has_unit(c, Unit::kBuckets) ||
+                           (!written && last_.empty() && !c.machines.empty()) ||
+                           (subject && pronoun_object);
   if (!soil_object) {
     move(c, ids.empty() ? last_ : ids, c.back);
     return;
@@ -166,6 +173,10 @@ void EventBuilder::convey(const Clause& c, const std::vector<std::string>& ids, 
     return;
   }
   carry(c, trucks, distributive);
+  // "the truck can take them in two runs": the soil spoken of, not more of it
+  if (subject && pronoun_object && !has_unit(c, Unit::kBuckets) && !out_.events.empty() &&
+      out_.events.back().kind == Kind::kCarry)
+    out_.events.back().anaphoric = true;
 }
 
 void EventBuilder::move(const Clause& c, const std::vector<std::string>& ids, bool back) {

@@ -246,6 +246,20 @@ void Interpreter::carry(const Event& e) {
       return;
     }
   }
+  if (h == nullptr && e.anaphoric && !e.loads) {
+    // "... the truck can take them in two runs": how the haul said before goes
+    if (Haul* done = last_haul_for(e.machines); done != nullptr && done->carry) {
+      if (e.trips) {
+        done->trips = e.trips;
+        done->trips_each = e.trips_each;
+      }
+      if (e.per_trip) done->per_trip = e.per_trip;
+      if (!e.dest.empty() && e.dest != done->dest) {
+        fail("'" + e.text + "': the soil it takes was sent to " + done->dest + " before");
+      }
+      return;
+    }
+  }
   if (h == nullptr) {
     open_haul(e, e.source.empty() ? "" : dig_source(e.source));
     h = &hauls_.back();

@@ -51,7 +51,7 @@ const std::map<std::string, Entry, std::less<>>& table() {
     words(C::kLightVerb, {"perform", "do", "make", "execute", "conduct"});
     words(C::kCausative, {"have", "let"});
     words(C::kAttitude, {"need", "want", "like", "wish", "require", "know", "think", "hope",
-                         "believe", "suppose", "guess", "appreciate", "prefer"});
+                         "believe", "suppose", "guess", "appreciate", "prefer", "help"});
     words(C::kKeep, {"keep", "continue", "start", "begin"});
     words(C::kModal,
           {"should", "could", "would", "can", "must", "will", "shall", "may", "might", "ought"});
@@ -59,22 +59,23 @@ const std::map<std::string, Entry, std::less<>>& table() {
     words(C::kAuxiliary, {"be", "am", "is", "are", "was", "were", "been", "being", "has", "had",
                           "hold", "contain"});
     // "would you mind", "if it's not too much trouble", "quick one:".
-    words(
-        C::kPoliteness,
-        {"please", "kindly", "thanks",  "thank",  "okay",        "ok",          "right",   "great",
-         "hi",     "hello",  "hey",     "simple", "easy",        "possible",    "what",    "sure",
-         "fine",   "well",   "alright", "good",   "nice",        "mind",        "trouble", "bother",
-         "quick",  "chance", "moment",  "minute", "opportunity", "appreciated", "grateful"});
+    words(C::kPoliteness,
+          {"please",      "kindly",      "thanks",   "thank", "okay",    "ok",     "right",
+           "great",       "hi",          "hello",    "hey",   "simple",  "easy",   "possible",
+           "what",        "sure",        "fine",     "well",  "alright", "good",   "nice",
+           "mind",        "trouble",     "bother",   "quick", "chance",  "moment", "minute",
+           "opportunity", "appreciated", "grateful", "lot"});
     words(C::kSpeaker, {"i", "we", "you", "us", "me", "my", "your", "our"});
     // Framing and the time it is said for: "the goal for this morning", "today's job".
     words(C::kDiscourse,
           {"job",      "task",    "plan",       "goal",     "aim",       "today",   "instruction",
            "order",    "mission", "assignment", "morning",  "afternoon", "evening", "tonight",
-           "tomorrow", "shift",   "meeting",    "briefing", "discussed", "agreed",  "mentioned"});
+           "tomorrow", "shift",   "meeting",    "briefing", "discussed", "agreed",  "mentioned",
+           "request",  "note",    "reminder",   "update"});
     words(C::kDistribute, {"split", "divide", "spread", "distribute"});
     words(C::kGenericWork,
           {"action", "sequence", "thing", "cycle", "operation", "work", "step", "routine",
-           "process", "procedure", "pass", "pair", "team", "fleet", "combination"});
+           "process", "procedure", "pass", "pair", "team", "fleet", "combination", "crew"});
     for (const char* w : {"truck", "dumptruck", "carrier", "hauler", "lorry"})
       t[w] = {C::kMachine, std::nullopt, site::MachineType::kDumpTruck};
     for (const char* w : {"excavator", "digger"})

@@ -59,7 +59,8 @@ void EventBuilder::negated(const Clause& c, Action action, const std::vector<std
     }
     default:
       e.forbidden = Kind::kMove;
-      e.back = c.back;  // "don't bring the truck back": only the way back
+      // "don't bring the truck back", "don't return the truck": only the way back
+      e.back = c.back || action == Action::kReturn;
       e.dest = place(c, {Prep::kTo, Prep::kNone, Prep::kAt}, ids);
       if (e.machines.empty()) e.machines = only_trucks(last_);
       break;

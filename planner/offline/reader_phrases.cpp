@@ -14,6 +14,17 @@ bool Reader::multiword() {
     return true;
   };
   if (w == "after" && text(i_ + 1) == "that") return sequencer(2);
+  // "one bucket ends up at the temporary site": where it arrives
+  if ((w == "end" || w == "ends" || w == "ended") && text(i_ + 1) == "up") {
+    take(2);
+    on_verb(Word{C::kVerb, Action::kArrive, std::nullopt, "arrive",
+                 w == "ended" ? Word::Form::kPast : Word::Form::kBase});
+    return true;
+  }
+  // "and after it, truck 2 ...", "after them,": after the work just said
+  if (w == "after" && (text(i_ + 1) == "it" || text(i_ + 1) == "them" || text(i_ + 1) == "this") &&
+      punct(i_ + 2))
+    return sequencer(2);
   // "last, bring it back", "at last": the last step, as "finally" (elsewhere "last" is
   // no word the reader knows: "the last truck" is refused by name).
   if (w == "at" && text(i_ + 1) == "last" && (punct(i_ + 2) || verb_at(i_ + 2)))

@@ -257,6 +257,8 @@ void Reader::on_verb(const Word& w) {
       !is(i_ - 1, C::kConjunction) && !is(i_ - 1, C::kSequencer) && !is(i_ - 1, C::kModal) &&
       text(i_ - 1) != "to")
     return;
+  // "the truck stays put": an idiom of staying, not a put
+  if (w.lemma == "put" && cur_.action == Action::kStay && i_ > 0 && verb_at(i_ - 1)) return;
   // Nouns spelt like verbs: "the load", "two loads", "its place", "the dumping".
   if (noun_use(i_) && (w.form != Form::kPast || text(i_ - 1) != "the")) {
     const NounSense sense = noun_sense(w.lemma);

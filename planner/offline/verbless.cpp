@@ -42,10 +42,12 @@ void EventBuilder::verbless(const Clause& c, const std::vector<std::string>& ids
   // at is carried there, by the trucks spoken of (or given to use).
   const bool counted = buckets || has_unit(c, Unit::kTrips);
   const bool named_place = std::any_of(c.places.begin(), c.places.end(), [](const PlaceRef& p) {
-    return !p.name.empty() && !p.own_kind && (p.prep == Prep::kTo || p.prep == Prep::kNone);
+    return !p.name.empty() && !p.own_kind &&
+           (p.prep == Prep::kTo || p.prep == Prep::kNone || p.prep == Prep::kAt);
   });
+  // "5 buckets at the dumping site": there, where only trucks take soil
   const std::string to =
-      counted && named_place && !c.back ? place(c, {Prep::kTo, Prep::kNone}, {}) : "";
+      counted && named_place && !c.back ? place(c, {Prep::kTo, Prep::kNone, Prep::kAt}, {}) : "";
   if (!to.empty() && trucks_drive_to(to) && !excavator_releases_at(to)) {
     const std::vector<std::string> trucks = only_trucks(!ids.empty()            ? ids
                                                         : !instruments_.empty() ? instruments_
