@@ -64,14 +64,20 @@ const std::map<std::string, Entry, std::less<>>& table() {
            "great",       "hi",          "hello",    "hey",   "simple",  "easy",   "possible",
            "what",        "sure",        "fine",     "well",  "alright", "good",   "nice",
            "mind",        "trouble",     "bother",   "quick", "chance",  "moment", "minute",
-           "opportunity", "appreciated", "grateful", "lot"});
+           "opportunity", "appreciated", "grateful", "lot",   "cheers",  "folks",  "everyone",
+           "guys",        "pls",         "plz",      "thx"});
+    // How the work is done, not what it is: "carefully load the truck".
+    words(C::kManner, {"carefully", "slowly", "safely", "gently", "quickly", "promptly", "smoothly",
+                       "properly", "efficiently", "maybe", "perhaps", "probably", "basically",
+                       "actually", "simply", "really", "asap"});
     words(C::kSpeaker, {"i", "we", "you", "us", "me", "my", "your", "our"});
     // Framing and the time it is said for: "the goal for this morning", "today's job".
     words(C::kDiscourse,
-          {"job",      "task",    "plan",       "goal",     "aim",       "today",   "instruction",
-           "order",    "mission", "assignment", "morning",  "afternoon", "evening", "tonight",
-           "tomorrow", "shift",   "meeting",    "briefing", "discussed", "agreed",  "mentioned",
-           "request",  "note",    "reminder",   "update"});
+          {"job",      "task",    "plan",       "goal",     "aim",       "today",    "instruction",
+           "order",    "mission", "assignment", "morning",  "afternoon", "evening",  "tonight",
+           "tomorrow", "shift",   "meeting",    "briefing", "discussed", "agreed",   "mentioned",
+           "request",  "note",    "reminder",   "update",   "objective", "priority", "agenda",
+           "schedule", "item",    "list"});
     words(C::kDistribute, {"split", "divide", "spread", "distribute"});
     words(C::kGenericWork,
           {"action", "sequence", "thing", "cycle", "operation", "work", "step", "routine",

@@ -44,6 +44,7 @@ enum class WordClass {
   kModal,        ///< should, could, would, can, must, will, shall, may, might
   kAuxiliary,    ///< be, have (aux), get (passive)
   kPoliteness,   ///< please, kindly, thanks, okay, right, great, sure
+  kManner,       ///< carefully, slowly, safely, perhaps: how, not what
   kSpeaker,      ///< I, we, you, us, me, my, your, our
   kDiscourse,    ///< job, task, plan, goal, today: framing nouns of a heading
   kActionNoun,   ///< excavation, loading, hauling (`action` says which)

@@ -102,6 +102,7 @@ void Reader::on_word(const Word& w) {
         on_verb(stay);
       }
       return;
+    case C::kManner:
     case C::kCausative:
     case C::kAttitude:
     case C::kModal:

@@ -46,6 +46,17 @@ TEST(SeventhPartReadings, MoreFramingWordsCarryNoWork) {
               HasSubstr("excavator: 1 bucket from mound to temporary_site"));
 }
 
+TEST(SeventhPartReadings, MannerAndHedgesCarryNoWork) {
+  EXPECT_THAT(understood(kPaper,
+                         "Carefully load the truck twice and slowly drive it to the "
+                         "dumping site."),
+              HasSubstr("dump_truck: 1 trip; trip 1: 2 buckets"));
+  EXPECT_THAT(understood(kPaper,
+                         "Cheers folks, please dig one bucket for the temporary site "
+                         "asap."),
+              HasSubstr("excavator: 1 bucket from mound to temporary_site"));
+}
+
 TEST(SeventhPartReadings, SoilThatEndsUpSomewhereIsTakenThere) {
   EXPECT_THAT(understood(kPaper, "Make sure two buckets end up at the dumping site."),
               HasSubstr("dump_truck: 1 trip; trip 1: 2 buckets"));
