@@ -222,8 +222,10 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
         return true;
       }
       if (!monitor.violations().empty()) {
-        result.outcome =
-            "ended at the first synchronization violation: " + monitor.violations().front().detail;
+        const Violation& v = monitor.violations().front();
+        result.outcome = std::string("ended at the first ") +
+                         (v.kind == "overload" ? "overload: " : "synchronization violation: ") +
+                         v.detail;
         return true;
       }
     }
@@ -321,11 +323,16 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
     if (unsafe_events > 0)
       what = count_of(unsafe_events, "collision or machine off the site",
                       "collisions or machines off the site");
-    if (!result.violations.empty()) {
-      what += (what.empty() ? "" : " and ") + count_of(result.violations.size(),
+    const std::size_t overloads = static_cast<std::size_t>(
+        std::count_if(result.violations.begin(), result.violations.end(),
+                      [](const Violation& v) { return v.kind == "overload"; }));
+    if (result.violations.size() > overloads) {
+      what += (what.empty() ? "" : " and ") + count_of(result.violations.size() - overloads,
                                                        "synchronization violation",
                                                        "synchronization violations");
     }
+    if (overloads > 0)
+      what += (what.empty() ? "" : " and ") + count_of(overloads, "overload", "overloads");
     result.outcome = "every tree succeeded, but with " + what + " on the twin";
   }
   result.trace_events = runner.trace().size();

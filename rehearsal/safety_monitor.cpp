@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "site/safety_check.hpp"
@@ -13,6 +14,9 @@ namespace {
 constexpr double kPoseTolerance = 0.05;  // rad: joints this close count as the pose
 constexpr double kMoved = 0.02;          // m between checks: the tracks are driving
 constexpr double kStopRadius = 1.0;      // m from a path's end: stopped where a move ends
+// A bed weighed by its loose volume is no scale: a rated payload is exceeded when the
+// soil's weight passes it by more than this fraction.
+constexpr double kPayloadTolerance = 0.01;
 
 double angle_gap(double a, double b) {
   const double d = std::remainder(a - b, 2 * std::numbers::pi);
@@ -47,6 +51,24 @@ std::map<std::string, site::Point2> SafetyMonitor::bases() const {
   for (const site::Machine& m : site_.machines) {
     const twin::Base b = world_.machine_base(m.id);
     out[m.id] = {b.x, b.y};
+  }
+  return out;
+}
+
+std::vector<Violation> SafetyMonitor::overloads() const {
+  std::vector<Violation> out;
+  const std::optional<double> density = site_.terrain.soil_density_t_m3;
+  if (!density) return out;
+  for (const site::Machine& m : site_.machines) {
+    if (m.type != site::MachineType::kDumpTruck || !m.payload_t) continue;
+    const double m3 = world_.machine(m.id).state().bed_soil_m3;
+    const double t = m3 * *density;
+    if (t <= *m.payload_t * (1 + kPayloadTolerance)) continue;
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "%s holds %.1f t (%.2f m3 at %.2f t/m3), over its payload of %.1f t",
+                  m.id.c_str(), t, m3, *density, *m.payload_t);
+    out.push_back({world_.time(), "overload", buf, {m.id}});
   }
   return out;
 }
@@ -97,6 +119,11 @@ void SafetyMonitor::check() {
     if (!ongoing_.count(f.key))
       violations_.push_back({world_.time(), f.rule, std::move(f.message), f.machines});
     now.insert(f.key);
+  }
+  for (Violation& v : overloads()) {
+    const std::string key = "overload/" + v.machines.front();
+    if (!ongoing_.count(key)) violations_.push_back(std::move(v));
+    now.insert(key);
   }
   ongoing_ = std::move(now);
   last_base_ = std::move(base);

@@ -1,8 +1,8 @@
 #pragma once
 // The site's safety rules checked on the twin's measured state while a plan runs: the
 // same rules (site/safety_check.hpp) the verifier proves about the plan, observed on
-// the machines themselves. A flag protocol the trees do not keep shows here even when
-// every tree succeeds.
+// the machines themselves, and each truck's load weighed against its payload. A flag
+// protocol the trees do not keep shows here even when every tree succeeds.
 
 #include <map>
 #include <set>
@@ -20,7 +20,7 @@ namespace tandem::rehearsal {
 
 struct Violation {
   double time = 0;
-  std::string kind;  ///< a site::SafetyFinding rule: "exclusive_place", ...
+  std::string kind;  ///< a site::SafetyFinding rule ("exclusive_place", ...) or "overload"
   std::string detail;
   std::vector<std::string> machines;  ///< the machines involved
 };
@@ -36,6 +36,8 @@ class SafetyMonitor {
 
  private:
   [[nodiscard]] bool in_initial_pose(const site::Machine& excavator) const;
+  /// Trucks whose bed holds more than their payload_t at the site's soil density.
+  [[nodiscard]] std::vector<Violation> overloads() const;
   [[nodiscard]] std::map<std::string, site::Point2> bases() const;
   /// Whether `m` stands within reach of where some move of its ends in `place` (or of
   /// its initial pose there): a truck stopped anywhere else in a zone stopped short.

@@ -23,7 +23,7 @@ void read_range(common::JsonReader& in, const json& o, const std::string& p,
 void read_criteria(common::JsonReader& in, const json& o, const std::string& p, Criteria& c) {
   in.check_keys(o, p,
                 {"soil", "loads", "beds", "final_places", "no_collision", "no_sync_violation",
-                 "trees_succeed"});
+                 "no_overload", "trees_succeed"});
   // Each object of the array `key`, with its pointer.
   const auto each = [&](const char* key, std::initializer_list<const char*> keys, auto read) {
     const json* items = in.array(o, p, key, false);
@@ -70,6 +70,7 @@ void read_criteria(common::JsonReader& in, const json& o, const std::string& p, 
   }
   c.no_collision = in.boolean(o, p, "no_collision", false).value_or(true);
   c.no_sync_violation = in.boolean(o, p, "no_sync_violation", false).value_or(true);
+  c.no_overload = in.boolean(o, p, "no_overload", false).value_or(true);
   c.trees_succeed = in.boolean(o, p, "trees_succeed", false).value_or(true);
 }
 

@@ -42,6 +42,7 @@ struct Criteria {
   std::map<std::string, std::string> final_places;  ///< machine -> place its base ends in
   bool no_collision = true;
   bool no_sync_violation = true;
+  bool no_overload = true;    ///< no truck's bed weighs more than its payload
   bool trees_succeed = true;  ///< every tree ends in SUCCESS
 };
 

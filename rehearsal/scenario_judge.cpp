@@ -83,16 +83,22 @@ std::vector<CriterionResult> judge(const Scenario& scenario, const RehearsalResu
     out.push_back(
         {"no collision", "0", n == 0 ? "0" : std::to_string(n) + ", first " + first, n == 0});
   }
-  if (c.no_sync_violation) {
+  // Overloads are the monitor's too, judged apart: a bed over its payload is no flag.
+  const auto judge_violations = [&](const char* name, bool overloads) {
+    std::size_t n = 0;
     std::string first;
-    if (!r.violations.empty()) {
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%.2f s ", r.violations.front().time);
-      first = ", first " + std::string(buf) + r.violations.front().detail;
+    for (const Violation& v : r.violations) {
+      if ((v.kind == "overload") != overloads) continue;
+      if (n++ == 0) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.2f s ", v.time);
+        first = ", first " + std::string(buf) + v.detail;
+      }
     }
-    out.push_back({"no sync violation", "0", std::to_string(r.violations.size()) + first,
-                   r.violations.empty()});
-  }
+    out.push_back({name, "0", std::to_string(n) + first, n == 0});
+  };
+  if (c.no_sync_violation) judge_violations("no sync violation", false);
+  if (c.no_overload) judge_violations("no overload", true);
   return out;
 }
 

@@ -241,8 +241,13 @@ struct TerrainSpec {
   Point2 max{40, 25};
   double cell_size_m = 0.1;
   double repose_rad = 0.61;  ///< Angle of repose of the loose soil (35 degrees).
-  /// Bulk density of the loose soil (`soil_density_t_m3`), for a truck's payload.
+  /// Bulk density of the loose soil (`soil_density_t_m3`), for a truck's payload: as
+  /// stated, or the bank density over one plus the swell.
   std::optional<double> soil_density_t_m3;
+  /// Density of the soil in the bank, undisturbed (`bank_density_t_m3`), and how much
+  /// it swells when dug (`swell`, 0.25: a bank m3 fills 1.25 m3 loose).
+  std::optional<double> bank_density_t_m3;
+  std::optional<double> swell;
   std::vector<Pile> piles;
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "site/site_sections.hpp"
 
@@ -76,9 +77,9 @@ void parse_terrain(common::JsonReader& in, const json& root, Site& site, SitePoi
   if (terrain == nullptr) return;
   const std::string here = "/terrain";
   if (!in.expect_object(*terrain, here)) return;
-  in.check_keys(
-      *terrain, here,
-      {"min", "max", "cell_size_m", "repose_rad", "soil_density_t_m3", "piles", "description"});
+  in.check_keys(*terrain, here,
+                {"min", "max", "cell_size_m", "repose_rad", "soil_density_t_m3",
+                 "bank_density_t_m3", "swell", "piles", "description"});
   TerrainSpec& spec = site.terrain;
   if (auto v = in.numbers(*terrain, here, "min", 2, false)) spec.min = {(*v)[0], (*v)[1]};
   if (auto v = in.numbers(*terrain, here, "max", 2, false)) spec.max = {(*v)[0], (*v)[1]};
@@ -91,6 +92,35 @@ void parse_terrain(common::JsonReader& in, const json& root, Site& site, SitePoi
     in.error(common::pointer_append(here, "soil_density_t_m3"),
              "expected a bulk density of 0.5 to 3 t/m3");
     ok = false;
+  }
+  spec.bank_density_t_m3 = in.number(*terrain, here, "bank_density_t_m3", false);
+  spec.swell = in.number(*terrain, here, "swell", false);
+  if (spec.bank_density_t_m3 &&
+      !(*spec.bank_density_t_m3 >= 0.5 && *spec.bank_density_t_m3 <= 3.5)) {
+    in.error(common::pointer_append(here, "bank_density_t_m3"),
+             "expected a bank density of 0.5 to 3.5 t/m3");
+    ok = false;
+  } else if (spec.swell && !(*spec.swell >= 0 && *spec.swell <= 1)) {
+    in.error(common::pointer_append(here, "swell"),
+             "expected a swell of 0 to 1 (0.25: a bank m3 fills 1.25 m3 loose)");
+    ok = false;
+  } else if (spec.bank_density_t_m3.has_value() != spec.swell.has_value()) {
+    in.error(common::pointer_append(here, spec.swell ? "swell" : "bank_density_t_m3"),
+             "bank_density_t_m3 and swell are stated together: the loose density is the one "
+             "over one plus the other");
+    ok = false;
+  } else if (spec.bank_density_t_m3) {
+    const double loose = *spec.bank_density_t_m3 / (1 + *spec.swell);
+    if (spec.soil_density_t_m3 && std::abs(*spec.soil_density_t_m3 - loose) > 0.02 * loose) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "%.3f t/m3 does not agree with bank_density_t_m3 / (1 + swell) = %.3f t/m3",
+                    *spec.soil_density_t_m3, loose);
+      in.error(common::pointer_append(here, "soil_density_t_m3"), buf);
+      ok = false;
+    } else if (!spec.soil_density_t_m3) {
+      spec.soil_density_t_m3 = loose;
+    }
   }
   if (!(spec.max.x > spec.min.x) || !(spec.max.y > spec.min.y)) {
     in.error(common::pointer_append(here, "max"), "must lie above and right of min");

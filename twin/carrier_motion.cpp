@@ -54,18 +54,23 @@ std::variant<CarrierMotion, std::string> plan_carrier(const CarrierSpec& spec,
 }
 
 bool step_carrier(const CarrierSpec& spec, CarrierState& st, SoilContext& soil, double dt,
-                  double slip, double repose, std::mt19937_64& rng) {
+                  double slip, double repose, double load_fraction, std::mt19937_64& rng) {
+  TrackLimits tracks = spec.tracks;
+  if (spec.loaded_max_speed > 0) {
+    tracks.max_speed +=
+        (spec.loaded_max_speed - spec.tracks.max_speed) * std::clamp(load_fraction, 0.0, 1.0);
+  }
   bool done = false;
   if (auto* g = std::get_if<TrackGoal>(&st.motion)) {
-    done = step_tracks(st.tracks, *g, spec.tracks, dt, slip, rng);
+    done = step_tracks(st.tracks, *g, tracks, dt, slip, rng);
   } else if (auto* sw = std::get_if<SwingMotion>(&st.motion)) {
     done = step_axis(st.swing, spec.swing, sw->target, dt);
-    brake_tracks(st.tracks, spec.tracks, dt);
+    brake_tracks(st.tracks, tracks, dt);
   } else if (auto* v = std::get_if<VesselMotion>(&st.motion)) {
     done = step_axis(st.vessel, spec.vessel, v->target, dt);
-    brake_tracks(st.tracks, spec.tracks, dt);
+    brake_tracks(st.tracks, tracks, dt);
   } else {
-    done = brake_tracks(st.tracks, spec.tracks, dt);
+    done = brake_tracks(st.tracks, tracks, dt);
     for (AxisState* axis : {&st.swing, &st.vessel}) axis->velocity = 0;
     done = done && std::holds_alternative<BrakeMotion>(st.motion);
   }

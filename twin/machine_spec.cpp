@@ -204,6 +204,15 @@ CarrierSpec load_carrier(const std::filesystem::path& urdf) {
   s.vessel = axis_limits(urdf, m, *in.tandem, "vessel_joint");
   s.tracks = track_limits(urdf, *in.tandem);
   s.payload_kg = positive_attribute(urdf, *in.tandem, "payload_kg");
+  if (const tinyxml2::XMLElement* t = in.tandem->FirstChildElement("tracks");
+      t != nullptr && t->Attribute("loaded_max_speed") != nullptr) {
+    s.loaded_max_speed = positive_attribute(urdf, *t, "loaded_max_speed");
+    if (s.loaded_max_speed > s.tracks.max_speed) {
+      fail(urdf, "line " + std::to_string(t->GetLineNum()) +
+                     ": <tracks> loaded_max_speed is above max_speed: a load does not speed "
+                     "a carrier up");
+    }
+  }
   s.bed_length_m = positive_attribute(urdf, *in.tandem, "bed_length_m");
   s.bed_width_m = positive_attribute(urdf, *in.tandem, "bed_width_m");
   s.bed_wall_m = positive_attribute(urdf, *in.tandem, "bed_wall_m");

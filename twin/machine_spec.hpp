@@ -83,6 +83,9 @@ struct CarrierSpec {
   double bed_floor_height_m = 0;    ///< above the ground with the vessel down
   double bed_centre_forward_m = 0;  ///< bed centre ahead of the swing axis (negative: behind)
   double payload_kg = 0;
+  /// Top track speed with the payload aboard (<tracks loaded_max_speed>), m/s; 0: the
+  /// same as empty. Between the two it goes with the load's share of the payload.
+  double loaded_max_speed = 0;
 };
 
 /// Loads a ZX200-class excavator: joints swing_joint, boom_joint, arm_joint,

@@ -199,6 +199,7 @@ World::World(const site::Site& site, TwinOptions options)
       const double k = speed_scale(m.id);
       for (AxisLimits* a : {&spec.swing, &spec.vessel}) a->max_velocity *= k;
       spec.tracks.max_speed *= k;
+      spec.loaded_max_speed *= k;
       spec.tracks.max_yaw_rate *= k;
       CarrierState s{{},
                      {},
@@ -339,8 +340,11 @@ void World::step() {
   }
   for (std::size_t k = 0; k < state_.carriers.size(); ++k) {
     CarrierState& s = state_.carriers[k];
+    // The bed weighed at the loose soil's density (none stated: the empty speed).
+    const double load = site_.terrain.soil_density_t_m3.value_or(0) * 1000 * s.bed.volume() /
+                        carrier_specs_[k].payload_kg;
     const bool done = step_carrier(carrier_specs_[k], s, *soil_, dt, options_.track_slip,
-                                   site_.terrain.repose_rad, state_.rng);
+                                   site_.terrain.repose_rad, load, state_.rng);
     if (done && !std::holds_alternative<std::monostate>(s.motion)) {
       finish(s.command, hal::CommandState::kSucceeded, "");
       s.motion = std::monostate{};

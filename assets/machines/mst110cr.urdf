@@ -82,6 +82,9 @@
           bed_wall_m="0.85">
     <actuator joint="swing_joint" max_acceleration="0.4"/>
     <actuator joint="vessel_joint" max_acceleration="0.3"/>
-    <tracks max_speed="2.2" max_acceleration="0.5" max_yaw_rate="0.5" max_yaw_acceleration="0.4"/>
+    <!-- Loaded (11 t aboard) the tracks' top speed drops, as on the MST-110CR's
+         two-speed travel: empty 2.2 m/s, full 1.8 m/s. -->
+    <tracks max_speed="2.2" loaded_max_speed="1.8" max_acceleration="0.5" max_yaw_rate="0.5"
+            max_yaw_acceleration="0.4"/>
   </tandem>
 </robot>

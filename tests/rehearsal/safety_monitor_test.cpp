@@ -3,6 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <gmock/gmock.h>
+
+#include <cstdio>
+
+#include "planner/compile/bt_compiler.hpp"
+#include "planner/offline/offline_planner.hpp"
+#include "planner/sequence/plan_checker.hpp"
+#include "rehearsal/rehearsal.hpp"
 #include "rehearsal/safety_monitor.hpp"
 #include "site/site_loader.hpp"
 #include "twin/record_commands.hpp"
@@ -55,6 +63,60 @@ TEST(SafetyMonitor, TheSameDriveWithTheExcavatorInItsInitialPoseIsNone) {
   run(w, monitor, w.machine("dump_truck"),
       twin::path_command(record<site::Waypoints>("mst110cr_2", "LOAD_PATH")));
   EXPECT_TRUE(monitor.violations().empty()) << monitor.violations().front().detail;
+}
+
+// The paper site with its truck rated for `payload_t`: a smaller truck than the plan
+// was made for.
+site::Site with_payload(double payload_t) {
+  site::Site s = paper_site();
+  for (site::Machine& m : s.machines) {
+    if (m.id == "dump_truck") m.payload_t = payload_t;
+  }
+  return s;
+}
+
+TEST(SafetyMonitor, ABedHeavierThanItsPayloadIsAnOverloadReportedOnce) {
+  const site::Site site = with_payload(6.0);
+  twin::World w(site, {});
+  SafetyMonitor monitor(site, w);
+  monitor.check();
+  EXPECT_TRUE(monitor.violations().empty());
+  const double m3 = 4.0;  // 7.2 t at 1.8 t/m3, less what the heap sheds over the walls
+  EXPECT_LT(w.load_bed("dump_truck", m3), 0.05);
+  const double held = w.machine("dump_truck").state().bed_soil_m3;
+  monitor.check();
+  monitor.check();
+  ASSERT_EQ(monitor.violations().size(), 1u);
+  EXPECT_EQ(monitor.violations()[0].kind, "overload");
+  char expected[160];
+  std::snprintf(expected, sizeof expected,
+                "dump_truck holds %.1f t (%.2f m3 at 1.80 t/m3), over its payload of 6.0 t",
+                held * 1.8, held);
+  EXPECT_EQ(monitor.violations()[0].detail, expected);
+  // The same load on the truck it was made for is none.
+  twin::World rated(paper_site(), {});
+  SafetyMonitor at_rating(paper_site(), rated);
+  EXPECT_LT(rated.load_bed("dump_truck", m3), 0.05);
+  at_rating.check();
+  EXPECT_TRUE(at_rating.violations().empty());
+}
+
+TEST(SafetyMonitor, ARehearsalThatOverloadsATruckFails) {
+  // Planned for the 11 t truck, rehearsed with a 4 t one: four buckets weigh 5.8 t.
+  const planner::OfflinePlan plan = planner::plan_offline(
+      "Load the truck with four buckets and send it to the dumping site.", paper_site());
+  ASSERT_TRUE(plan.sequence);
+  const planner::CompileResult trees = planner::compile_trees(
+      planner::check_plan(*plan.sequence, paper_site()).explicit_sequence, paper_site());
+  std::vector<TreeSource> sources;
+  for (const planner::CompiledTree& t : trees.trees) sources.push_back({t.machine + ".xml", t.xml});
+  const RehearsalResult r = rehearse(with_payload(4.0), sources);
+  EXPECT_FALSE(r.success);
+  EXPECT_THAT(r.outcome, ::testing::HasSubstr("every tree succeeded, but with 1 overload"));
+  ASSERT_FALSE(r.violations.empty());
+  EXPECT_EQ(r.violations.front().kind, "overload");
+  EXPECT_THAT(r.violations.front().detail, ::testing::HasSubstr("over its payload of 4.0 t"));
+  EXPECT_TRUE(rehearse(paper_site(), sources).success);
 }
 
 }  // namespace

@@ -91,8 +91,9 @@ TEST(Scenario, CriteriaAreJudgedOnWhatTheTwinMeasured) {
   r.events.push_back({12.5, "collision", "dump_truck/cab", "excavator/bucket", ""});
   r.violations.push_back(
       {3.0, "exclusive_place", "a and b are in dumping_site at once", {"a", "b"}});
+  r.violations.push_back({40.0, "overload", "dump_truck holds 12.6 t", {"dump_truck"}});
   const std::vector<CriterionResult> c = judge(s, r);
-  ASSERT_EQ(c.size(), 7u);
+  ASSERT_EQ(c.size(), 8u);
   EXPECT_TRUE(c[0].passed) << c[0].name;  // trees
   EXPECT_FALSE(c[1].passed);
   EXPECT_EQ(c[1].measured, "+0.310 m3");
@@ -107,6 +108,10 @@ TEST(Scenario, CriteriaAreJudgedOnWhatTheTwinMeasured) {
   EXPECT_THAT(c[5].measured, HasSubstr("12.50 s dump_truck/cab / excavator/bucket"));
   EXPECT_FALSE(c[6].passed);
   EXPECT_THAT(c[6].measured, HasSubstr("at once"));
+  EXPECT_EQ(c[6].measured.substr(0, 1), "1") << "the overload is not a sync violation";
+  EXPECT_EQ(c[7].name, "no overload");
+  EXPECT_FALSE(c[7].passed);
+  EXPECT_THAT(c[7].measured, HasSubstr("40.00 s dump_truck holds 12.6 t"));
   r.soil_change_m3["dumping_site"] = 1.2;
   r.loads_m3["dump_truck"] = {0.8, 0.7};
   r.final_machines["dump_truck"] = {0, 0, 0, "parking", 0.0};

@@ -339,6 +339,29 @@ TEST(SiteLoader, APayloadCountsABedsBuckets) {
   EXPECT_THAT(at_pointer(bad, "/terrain/soil_density_t_m3")->message, HasSubstr("0.5 to 3"));
 }
 
+TEST(SiteLoader, TheLooseDensityIsTheBankDensityOverOnePlusTheSwell) {
+  json j = paper_site_json();
+  EXPECT_EQ(parse_json(j).site->terrain.bank_density_t_m3, 2.25);
+  EXPECT_EQ(parse_json(j).site->terrain.swell, 0.25);
+  j["terrain"].erase("soil_density_t_m3");
+  j["terrain"]["bank_density_t_m3"] = 2.0;
+  j["terrain"]["swell"] = 0.25;
+  ASSERT_TRUE(parse_json(j).site);
+  EXPECT_DOUBLE_EQ(*parse_json(j).site->terrain.soil_density_t_m3, 1.6);
+  j["terrain"]["soil_density_t_m3"] = 1.8;  // stated as well, and not their quotient
+  SiteLoadResult bad = parse_json(j);
+  EXPECT_FALSE(bad.site);
+  EXPECT_THAT(at_pointer(bad, "/terrain/soil_density_t_m3")->message,
+              HasSubstr("1.800 t/m3 does not agree with bank_density_t_m3 / (1 + swell) = 1.600"));
+  j["terrain"].erase("soil_density_t_m3");
+  j["terrain"].erase("swell");
+  bad = parse_json(j);
+  EXPECT_FALSE(bad.site);
+  EXPECT_THAT(at_pointer(bad, "/terrain/bank_density_t_m3")->message, HasSubstr("stated together"));
+  j["terrain"]["swell"] = 1.5;
+  EXPECT_THAT(at_pointer(parse_json(j), "/terrain/swell")->message, HasSubstr("0 to 1"));
+}
+
 TEST(SiteLoader, ResetsOfDefaultFlagsAreThePolicyTheSiteStates) {
   json j = paper_site_json();
   EXPECT_FALSE(parse_json(j).site->machines_reset_default_flags);
