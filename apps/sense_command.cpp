@@ -5,8 +5,10 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include <CLI/CLI.hpp>
+
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
@@ -78,9 +80,27 @@ std::vector<std::string> mismatches(const nlohmann::json& expect,
   return out;
 }
 
+// An error, as text or (under --json) as the JSON document a script reads: stdout stays
+// one parseable document whatever went wrong.
+int report_error(const SenseOptions& o, const std::string& message, int code) {
+  if (o.json) {
+    std::cout << dump_json({{"cloud", o.cloud}, {"ok", false}, {"error", message}}) << "\n";
+  } else {
+    std::cout << message << "\n";
+  }
+  return code;
+}
+
 int run_sense(const SenseOptions& o) {
   site::SiteLoadResult loaded = site::load_site_file(o.site);
-  print_diagnostics(std::cout, loaded.diagnostics);
+  if (o.json && !loaded.site) {
+    std::ostringstream all;
+    print_diagnostics(all, loaded.diagnostics);
+    std::string text = all.str();
+    while (!text.empty() && text.back() == '\n') text.pop_back();
+    return report_error(o, text, kFindings);
+  }
+  if (!o.json) print_diagnostics(std::cout, loaded.diagnostics);
   if (!loaded.site) return kFindings;
   try {
     const sensing::Cloud cloud = sensing::read_pcd(o.cloud);
@@ -90,15 +110,11 @@ int run_sense(const SenseOptions& o) {
     nlohmann::json expect;
     if (!o.expect.empty()) {
       const auto text = common::read_text_file(o.expect);
-      if (!text) {
-        std::cout << o.expect << ": error: cannot read the file\n";
-        return kUsage;
-      }
+      if (!text) return report_error(o, o.expect + ": error: cannot read the file", kUsage);
       try {
         expect = nlohmann::json::parse(*text);
       } catch (const nlohmann::json::exception& e) {
-        std::cout << o.expect << ": error: invalid JSON: " << e.what() << "\n";
-        return kUsage;
+        return report_error(o, o.expect + ": error: invalid JSON: " + e.what(), kUsage);
       }
       if (expect.contains("previous") && expect["previous"].is_object()) {
         for (const auto& [flag, value] : expect["previous"].items()) {
@@ -108,10 +124,8 @@ int run_sense(const SenseOptions& o) {
     }
     for (const std::string& p : o.previous) {
       const auto eq = p.find('=');
-      if (eq == std::string::npos) {
-        std::cout << "error: --previous takes FLAG=true|false, got '" << p << "'\n";
-        return kUsage;
-      }
+      if (eq == std::string::npos)
+        return report_error(o, "error: --previous takes FLAG=true|false, got '" + p + "'", kUsage);
       evaluator.set_last(p.substr(0, eq), p.substr(eq + 1) == "true");
     }
     const std::vector<sensing::FlagReading> readings =
@@ -145,8 +159,7 @@ int run_sense(const SenseOptions& o) {
     }
     return wrong.empty() ? kOk : kFindings;
   } catch (const sensing::SensingError& e) {
-    std::cout << "error: " << e.what() << "\n";
-    return kFindings;
+    return report_error(o, std::string("error: ") + e.what(), kFindings);
   }
 }
 

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -81,6 +83,28 @@ TEST(TandemCli, JsonOutputIsMachineReadable) {
   EXPECT_EQ(j["diagnostics"][0]["line"], 1);
   EXPECT_EQ(j["diagnostics"][0]["column"], 21);
   EXPECT_EQ(j["diagnostics"][0]["severity"], "error");
+}
+
+TEST(TandemCli, SenseJsonReportsEveryErrorAsJson) {
+  // stdout and stderr together: one JSON document, whatever went wrong.
+  const std::string no_data =
+      write_temp("no_data.pcd",
+                 "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\n"
+                 "HEIGHT 1\nPOINTS 1\n");
+  const std::string garbage = write_temp("garbage.pcd", "garbage\n");
+  for (const std::string& args : std::vector<std::string>{
+           "sense " + no_data + " --json", "sense " + garbage + " --json",
+           "sense " + no_data + " --json --site no/such/site.json",
+           std::string(
+               "sense tests/fixtures/sensing/full_bed.pcd --json --expect no/such/x.json")}) {
+    const CliRun r = tandem(args);
+    EXPECT_NE(r.exit_code, 0) << args;
+    ASSERT_TRUE(nlohmann::json::accept(r.output)) << args << "\n" << r.output;
+    const auto j = nlohmann::json::parse(r.output);
+    EXPECT_EQ(j["ok"], false) << args;
+    EXPECT_FALSE(j["error"].get<std::string>().empty()) << args;
+  }
+  EXPECT_THAT(tandem("sense " + no_data + " --json").output, HasSubstr("no DATA line"));
 }
 
 TEST(TandemCli, JsonSurvivesMalformedUtf8InTheInput) {
