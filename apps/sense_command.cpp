@@ -1,5 +1,5 @@
 // tandem sense CLOUD.pcd --site SITE [--expect EXPECT.json] [--previous FLAG=BOOL]...
-//              [--reference EMPTY.pcd] [--octomap OUT.bt] [--json]
+//              [--reference EMPTY.pcd] [--octomap OUT.bt] [--sensor NAME] [--json]
 // tandem sense make-fixture NAME -o DIR [--site SITE] [--seed N]   (fixture_maker.cpp)
 
 #include <cmath>
@@ -30,6 +30,7 @@ struct SenseOptions {
   std::string reference;
   std::string octomap;
   bool json = false;
+  std::string sensor;  ///< the one sensor every point came from (a file per sensor)
 };
 
 // Compares readings with an expectation file; every mismatch is one line.
@@ -128,8 +129,16 @@ int run_sense(const SenseOptions& o) {
         return report_error(o, "error: --previous takes FLAG=true|false, got '" + p + "'", kUsage);
       evaluator.set_last(p.substr(0, eq), p.substr(eq + 1) == "true");
     }
+    if (!o.sensor.empty()) {
+      bool known = false;
+      for (const site::LidarSpec& l : loaded.site->sensors) known = known || l.name == o.sensor;
+      if (!known) {
+        return report_error(o, "error: --sensor " + o.sensor + ": the site has no such sensor",
+                            kUsage);
+      }
+    }
     const std::vector<sensing::FlagReading> readings =
-        evaluator.evaluate(cloud, "", reference ? &*reference : nullptr);
+        evaluator.evaluate(cloud, o.sensor, reference ? &*reference : nullptr);
     const std::vector<std::string> wrong =
         o.expect.empty() ? std::vector<std::string>{} : mismatches(expect, readings, o.expect);
     if (!o.octomap.empty()) {
@@ -178,6 +187,9 @@ Command add_sense(CLI::App& app) {
   cmd->add_option("--octomap", o->octomap,
                   "Write the cloud's occupancy map here (.bt, opens in octovis)");
   cmd->add_flag("--json", o->json, "Print the readings as JSON");
+  cmd->add_option("--sensor", o->sensor,
+                  "The sensor every point came from (a file per sensor): only the rules reading "
+                  "it are evaluated; a cloud with a `sensor` field says so per point");
   Command make = add_make_fixture(*cmd);
   return [o, cmd, make]() {
     if (!cmd->parsed()) return -1;

@@ -18,7 +18,13 @@ sensing::Cloud scan_all(twin::World& world, const std::vector<site::LidarSpec>& 
                         std::mt19937_64& rng) {
   sensing::Cloud cloud;
   const twin::RayCaster caster(world.scene_view());
-  for (const site::LidarSpec& l : lidars) add_scan(cloud, twin::scan(world, caster, l, rng));
+  for (const site::LidarSpec& l : lidars) {
+    add_scan(cloud, twin::scan(world, caster, l, rng));
+    // Each point says which sensor saw it, so each rule reads its own sensors' points.
+    cloud.point_sensor.resize(cloud.points.size(),
+                              static_cast<std::uint8_t>(cloud.sensor_names.size()));
+    cloud.sensor_names.push_back(l.name);
+  }
   return cloud;
 }
 

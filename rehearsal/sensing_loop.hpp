@@ -26,7 +26,7 @@ namespace tandem::rehearsal {
 void add_scan(sensing::Cloud& cloud, const twin::Scan& scan);
 
 /// One scan of the world as it stands by each of `lidars`, joined into one cloud (the
-/// first sensor's position its viewpoint).
+/// first sensor's position its viewpoint), each point tagged with its sensor's name.
 [[nodiscard]] sensing::Cloud scan_all(twin::World& world,
                                       const std::vector<site::LidarSpec>& lidars,
                                       std::mt19937_64& rng);

@@ -71,8 +71,37 @@ Box2 reading_bounds(const site::SensingRule& rule, const site::Place& place) {
   return zone_bounds(place.zone, margin);
 }
 
-FlagReading FlagEvaluator::evaluate_rule(const site::DefaultFlag& flag, const Cloud& cloud,
+std::optional<Cloud> FlagEvaluator::own_points(const site::SensingRule& rule,
+                                               const Cloud& cloud) const {
+  if (cloud.point_sensor.empty() || rule.sensors.empty()) return std::nullopt;
+  const auto name = [&](std::uint8_t k) -> std::string {
+    if (!cloud.sensor_names.empty())
+      return k < cloud.sensor_names.size() ? cloud.sensor_names[k] : "";
+    return k < site_.sensors.size() ? site_.sensors[k].name : "";
+  };
+  std::vector<bool> reads(256, false);
+  for (std::size_t k = 0; k < 256; ++k) reads[k] = rule.reads(name(static_cast<std::uint8_t>(k)));
+  Cloud own;
+  own.sensor = cloud.sensor;
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    if (reads[cloud.point_sensor[i]]) own.points.push_back(cloud.points[i]);
+  }
+  return own;
+}
+
+FlagReading FlagEvaluator::evaluate_rule(const site::DefaultFlag& flag, const Cloud& all,
                                          const Cloud* reference) {
+  // A rule reads its own sensors' points when the cloud says which sensor saw each.
+  const std::optional<Cloud> own = own_points(*flag.rule, all);
+  const Cloud& cloud = own ? *own : all;
+  if (own && own->points.empty()) {
+    FlagReading r;
+    r.flag = flag.name;
+    std::string names;
+    for (const std::string& n : flag.rule->sensors) names += (names.empty() ? "" : ", ") + n;
+    r.detail = "no points from its sensors (" + names + ") in this cloud";
+    return r;
+  }
   const site::SensingRule& rule = *flag.rule;
   FlagReading r;
   r.flag = flag.name;

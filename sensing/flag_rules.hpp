@@ -52,6 +52,10 @@ class FlagEvaluator {
  private:
   FlagReading evaluate_rule(const site::DefaultFlag& flag, const Cloud& cloud,
                             const Cloud* reference);
+  /// The points of `cloud` from the sensors `rule` reads, when the cloud says which
+  /// sensor saw each point and the rule names its sensors; nullopt otherwise.
+  [[nodiscard]] std::optional<Cloud> own_points(const site::SensingRule& rule,
+                                                const Cloud& cloud) const;
 
   const site::Site& site_;
   std::map<std::string, bool> last_;

@@ -1,10 +1,14 @@
 #include "sensing/pcd_io.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/io/pcd_io.h>
@@ -26,7 +30,10 @@ struct Header {
   std::string data;
   std::size_t data_offset = 0;
   std::vector<double> viewpoint;
+  std::vector<std::string> sensor_names;  // a "# sensors: a b" comment
 };
+
+constexpr const char* kSensorsComment = "# sensors:";
 
 // A header token as an error message may show it: at most 24 characters, bytes that
 // are not printable as '?'.
@@ -55,6 +62,11 @@ Header read_header(const std::filesystem::path& path, const std::string& bytes) 
     pos = end + 1;
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.rfind(kSensorsComment, 0) == 0) {
+      std::istringstream names(line.substr(std::string(kSensorsComment).size()));
+      for (std::string n; names >> n;) h.sensor_names.push_back(n);
+      continue;
+    }
     if (line.empty() || line[0] == '#') continue;
     std::istringstream in(line);
     std::string key;
@@ -265,6 +277,42 @@ class Coordinate {
   int size_ = 4;
 };
 
+// PCL's writer for a blob pads a binary file to a whole page with zeros after its data:
+// those bytes are cut, so that the file is what its header says and a cut file is
+// found truncated. "# sensors: a b" goes after the header's first line (a comment there
+// is still the header; the data, binary or not, follows DATA unmoved).
+void finish_file(const std::filesystem::path& path, const std::filesystem::path& tmp,
+                 const std::vector<std::string>& names) {
+  std::ifstream in(tmp, std::ios::binary);
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  std::string bytes = buffer.str();
+  in.close();
+  const Header h = read_header(tmp, bytes);
+  std::size_t end = bytes.size();
+  if (h.data == "binary") {
+    end = h.data_offset + h.point_bytes * h.points;
+  } else if (h.data == "binary_compressed" && bytes.size() >= h.data_offset + 8) {
+    std::uint32_t compressed = 0;
+    std::memcpy(&compressed, bytes.data() + h.data_offset, 4);
+    end = h.data_offset + 8 + compressed;
+  }
+  bytes.resize(std::min(end, bytes.size()));
+  if (!names.empty()) {
+    std::string comment = kSensorsComment;
+    for (const std::string& n : names) {
+      if (n.empty() || n.find_first_of(" \t\r\n") != std::string::npos)
+        fail(path, "sensor name '" + shown(n) + "' is empty or has a space");
+      comment += " " + n;
+    }
+    const std::size_t first = bytes.find('\n');
+    bytes.insert(first == std::string::npos ? 0 : first + 1, comment + "\n");
+  }
+  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+  out << bytes;
+  if (!out) fail(path, "cannot write the file");
+}
+
 }  // namespace
 
 Cloud read_pcd(const std::filesystem::path& path) {
@@ -297,14 +345,28 @@ Cloud read_pcd(const std::filesystem::path& path) {
   if (code < 0) fail(path, "PCL could not read its points (code " + std::to_string(code) + ")");
   if (blob.data.size() != h.point_bytes * h.points) fail(path, "PCL read a different size");
   const Coordinate x(h, "x"), y(h, "y"), z(h, "z");
+  const bool tagged = std::find(h.fields.begin(), h.fields.end(), "sensor") != h.fields.end();
+  const Coordinate sensor(h, tagged ? "sensor" : "x");
   Cloud out;
   out.points.reserve(h.points);
+  out.sensor_names = h.sensor_names;
   for (std::size_t k = 0; k < h.points; ++k) {
     const std::uint8_t* at = blob.data.data() + k * h.point_bytes;
     const double px = x.at(at), py = y.at(at), pz = z.at(at);
-    if (std::isfinite(px) && std::isfinite(py) && std::isfinite(pz))
-      out.points.push_back(
-          {static_cast<float>(px), static_cast<float>(py), static_cast<float>(pz)});
+    if (!(std::isfinite(px) && std::isfinite(py) && std::isfinite(pz))) continue;
+    out.points.push_back({static_cast<float>(px), static_cast<float>(py), static_cast<float>(pz)});
+    if (!tagged) continue;
+    // "sensor": which sensor saw the point, an index into the names (or the site's).
+    const double index = sensor.at(at);
+    const bool named = h.sensor_names.empty() || index < static_cast<double>(h.sensor_names.size());
+    if (!(index >= 0 && index < 256 && index == std::floor(index)) || !named) {
+      fail(path, "point " + std::to_string(k) + ": sensor " + std::to_string(index) +
+                     " is not the index of a sensor" +
+                     (h.sensor_names.empty()
+                          ? std::string(" (0 to 255)")
+                          : " of the " + std::to_string(h.sensor_names.size()) + " named"));
+    }
+    out.point_sensor.push_back(static_cast<std::uint8_t>(index));
   }
   if (h.viewpoint.size() >= 3 &&
       (h.viewpoint[0] != 0 || h.viewpoint[1] != 0 || h.viewpoint[2] != 0)) {
@@ -314,27 +376,61 @@ Cloud read_pcd(const std::filesystem::path& path) {
 }
 
 void write_pcd(const std::filesystem::path& path, const Cloud& cloud, PcdFormat format) {
-  pcl::PointCloud<pcl::PointXYZ> pc;
-  pc.reserve(cloud.points.size());
-  for (const Point& p : cloud.points) pc.push_back({p.x, p.y, p.z});
+  const bool tagged = !cloud.point_sensor.empty();
+  if (tagged && cloud.point_sensor.size() != cloud.points.size())
+    fail(path, "the cloud names a sensor for some of its points only");
+  // x, y, z as 32-bit floats and, when the points' sensors are known, "sensor" (U1).
+  pcl::PCLPointCloud2 blob;
+  const std::size_t bytes = tagged ? 13 : 12;
+  for (const char* name : {"x", "y", "z"}) {
+    pcl::PCLPointField f;
+    f.name = name;
+    f.offset = static_cast<std::uint32_t>(4 * blob.fields.size());
+    f.datatype = pcl::PCLPointField::FLOAT32;
+    f.count = 1;
+    blob.fields.push_back(f);
+  }
+  if (tagged) {
+    pcl::PCLPointField f;
+    f.name = "sensor";
+    f.offset = 12;
+    f.datatype = pcl::PCLPointField::UINT8;
+    f.count = 1;
+    blob.fields.push_back(f);
+  }
+  blob.width = static_cast<std::uint32_t>(cloud.points.size());
+  blob.height = 1;
+  blob.point_step = static_cast<std::uint32_t>(bytes);
+  blob.row_step = static_cast<std::uint32_t>(bytes * cloud.points.size());
+  blob.is_dense = true;
+  blob.data.resize(bytes * cloud.points.size());
+  for (std::size_t k = 0; k < cloud.points.size(); ++k) {
+    std::uint8_t* at = blob.data.data() + k * bytes;
+    std::memcpy(at, &cloud.points[k].x, 4);
+    std::memcpy(at + 4, &cloud.points[k].y, 4);
+    std::memcpy(at + 8, &cloud.points[k].z, 4);
+    if (tagged) at[12] = cloud.point_sensor[k];
+  }
+  Eigen::Vector4f origin = Eigen::Vector4f::Zero();
   if (cloud.sensor) {
-    pc.sensor_origin_ =
+    origin =
         Eigen::Vector4f(static_cast<float>(cloud.sensor->x), static_cast<float>(cloud.sensor->y),
                         static_cast<float>(cloud.sensor->z), 0.f);
   }
+  const Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
   const std::filesystem::path tmp = path.string() + ".tmp";
   pcl::PCDWriter writer;
   int code = -1;
   try {
     switch (format) {
       case PcdFormat::kAscii:
-        code = writer.writeASCII(tmp.string(), pc);
+        code = writer.writeASCII(tmp.string(), blob, origin, orientation);
         break;
       case PcdFormat::kBinary:
-        code = writer.writeBinary(tmp.string(), pc);
+        code = writer.writeBinary(tmp.string(), blob, origin, orientation);
         break;
       case PcdFormat::kBinaryCompressed:
-        code = writer.writeBinaryCompressed(tmp.string(), pc);
+        code = writer.writeBinaryCompressed(tmp.string(), blob, origin, orientation);
         break;
     }
   } catch (const std::exception& e) {
@@ -345,6 +441,7 @@ void write_pcd(const std::filesystem::path& path, const Cloud& cloud, PcdFormat 
     std::filesystem::remove(tmp, ec);
     fail(path, "cannot write the file");
   }
+  finish_file(path, tmp, cloud.sensor_names);
   std::filesystem::rename(tmp, path, ec);
   if (ec) fail(path, "cannot write the file: " + ec.message());
 }

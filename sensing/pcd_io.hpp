@@ -11,11 +11,13 @@ namespace tandem::sensing {
 
 enum class PcdFormat { kAscii, kBinary, kBinaryCompressed };
 
-/// Reads x, y, z (other fields are ignored) and VIEWPOINT as the sensor position.
-/// Throws SensingError naming the file.
+/// Reads x, y, z, a `sensor` field (which sensor saw each point; its names from a
+/// "# sensors: a b" header comment, else the site's sensors in order) and VIEWPOINT as
+/// the sensor position; other fields are ignored. Throws SensingError naming the file.
 [[nodiscard]] Cloud read_pcd(const std::filesystem::path& path);
 
-/// Writes atomically (a temporary file renamed into place). Throws SensingError.
+/// Writes x, y, z (and `sensor` with the names comment when the cloud has them)
+/// atomically (a temporary file renamed into place). Throws SensingError.
 void write_pcd(const std::filesystem::path& path, const Cloud& cloud, PcdFormat format);
 
 }  // namespace tandem::sensing

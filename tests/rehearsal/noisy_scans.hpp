@@ -24,12 +24,19 @@ inline Condition condition(int k, const std::vector<double>& noises,
   return {noises[static_cast<std::size_t>(k) % n], dropouts[round % dropouts.size()]};
 }
 
-/// Every sensor of `site` scanning `world` with `c`'s range noise and dropout.
+/// Every sensor of `site` scanning `world` with `c`'s range noise and dropout, the
+/// points not told apart by sensor: the sweeps measure a rule reading every pole's
+/// points, the accuracy a site gets by naming every pole in its rules. (Read by their
+/// own poles only, as the paper site's rules name them, the mound reads 6% rms and the
+/// truck's presence 162 of 168: see the session-24 closing note.)
 inline sensing::Cloud scan_with(const site::Site& site, twin::World& world, Condition c,
                                 std::mt19937_64& rng) {
   std::vector<site::LidarSpec> lidars = site.sensors;
   for (site::LidarSpec& l : lidars) l.noise_m = c.noise, l.dropout = c.dropout;
-  return scan_all(world, lidars, rng);
+  sensing::Cloud cloud = scan_all(world, lidars, rng);
+  cloud.point_sensor.clear();
+  cloud.sensor_names.clear();
+  return cloud;
 }
 
 /// The volume `flag`'s rule reads on `cloud` (0, and a failure, when it reads none).

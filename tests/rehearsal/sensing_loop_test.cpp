@@ -1,10 +1,17 @@
 // Sensing closed on the twin: the Global Blackboard's SENSING_* flags follow what the
 // LiDAR sees, at each rule's rate and latency.
 
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "executor/global_blackboard.hpp"
 #include "rehearsal/sensing_loop.hpp"
+#include "sensing/flag_rules.hpp"
+#include "sensing/pcd_io.hpp"
 #include "site/site_loader.hpp"
 #include "twin/record_commands.hpp"
 
@@ -90,6 +97,41 @@ TEST(SensingLoop, LoadedTurnsTrueWithinOnePeriodOfTheLoadLandingAndFalseAfterDum
   }
   EXPECT_FALSE(flag(bb, "SENSING_LOADED_FLG")) << "back in view, empty";
   EXPECT_GT(loop.scans(), 10u);
+}
+
+// A cloud that says which sensor saw each point: each rule reads its own sensors'
+// points, and a cloud from the loading poles alone says nothing of the mound.
+TEST(SensingLoop, EachRuleReadsOnlyItsOwnSensorsPoints) {
+  const site::Site site = *site::load_site_file("assets/sites/paper_site.json").site;
+  twin::World world(site, {});
+  std::vector<site::LidarSpec> loading_poles;
+  for (const site::LidarSpec& l : site.sensors) {
+    if (l.name != "mound_lidar") loading_poles.push_back(l);
+  }
+  std::mt19937_64 rng(3);
+  const sensing::Cloud tagged = scan_all(world, loading_poles, rng);
+  ASSERT_EQ(tagged.point_sensor.size(), tagged.points.size());
+  ASSERT_EQ(tagged.sensor_names, (std::vector<std::string>{"loading_lidar", "loading_lidar_west"}));
+  const auto mound = [&](const sensing::Cloud& cloud) {
+    sensing::FlagEvaluator evaluator(site);
+    return *evaluator.evaluate_flag("SENSING_CHECK_MOUND_FLG", cloud);
+  };
+  const sensing::FlagReading own = mound(tagged);
+  EXPECT_FALSE(own.updated);
+  EXPECT_EQ(own.detail, "no points from its sensors (mound_lidar) in this cloud");
+  // Untagged, the same points are read as the mound pole's: what the tags prevent.
+  sensing::Cloud untagged = tagged;
+  untagged.point_sensor.clear();
+  untagged.sensor_names.clear();
+  EXPECT_TRUE(mound(untagged).updated) << mound(untagged).detail;
+  // Through a PCD file and back, the tags and names hold.
+  const std::filesystem::path pcd =
+      std::filesystem::path(::testing::TempDir()) / "loading_poles.pcd";
+  sensing::write_pcd(pcd, tagged, sensing::PcdFormat::kBinaryCompressed);
+  const sensing::Cloud back = sensing::read_pcd(pcd);
+  EXPECT_EQ(back.point_sensor, tagged.point_sensor);
+  EXPECT_EQ(back.sensor_names, tagged.sensor_names);
+  EXPECT_FALSE(mound(back).updated);
 }
 
 }  // namespace

@@ -143,6 +143,37 @@ std::string error_of(const fs::path& p) {
   return "";
 }
 
+TEST(Pcd, ASensorFieldSaysWhichSensorSawEachPoint) {
+  const fs::path dir = fs::path(::testing::TempDir());
+  const std::string header =
+      "VERSION 0.7\nFIELDS x y z sensor\nSIZE 4 4 4 1\nTYPE F F F U\nCOUNT 1 1 1 1\n"
+      "WIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n";
+  std::ofstream(dir / "named.pcd") << "# sensors: pole_a pole_b\n"
+                                   << header << "1 2 3 1\n4 5 6 0\n";
+  const Cloud named = read_pcd(dir / "named.pcd");
+  EXPECT_EQ(named.point_sensor, (std::vector<std::uint8_t>{1, 0}));
+  EXPECT_EQ(named.sensor_names, (std::vector<std::string>{"pole_a", "pole_b"}));
+  std::ofstream(dir / "unnamed.pcd") << header << "1 2 3 7\n4 5 6 0\n";
+  EXPECT_EQ(read_pcd(dir / "unnamed.pcd").point_sensor, (std::vector<std::uint8_t>{7, 0}));
+  std::ofstream(dir / "past.pcd") << "# sensors: pole_a\n" << header << "1 2 3 0\n4 5 6 1\n";
+  EXPECT_THAT(error_of(dir / "past.pcd"),
+              HasSubstr("past.pcd: point 1: sensor 1.000000 is not the index of a sensor of the 1 "
+                        "named"));
+  std::ofstream(dir / "half.pcd") << "VERSION 0.7\nFIELDS x y z sensor\nSIZE 4 4 4 4\n"
+                                     "TYPE F F F F\nCOUNT 1 1 1 1\nWIDTH 2\nHEIGHT 1\nPOINTS 2\n"
+                                     "DATA ascii\n1 2 3 0.5\n4 5 6 0\n";
+  EXPECT_THAT(error_of(dir / "half.pcd"), HasSubstr("point 0: sensor 0.500000"));
+  // Written and read back in every format.
+  for (PcdFormat f : {PcdFormat::kAscii, PcdFormat::kBinary, PcdFormat::kBinaryCompressed}) {
+    write_pcd(dir / "tagged.pcd", named, f);
+    const Cloud back = read_pcd(dir / "tagged.pcd");
+    EXPECT_EQ(back.point_sensor, named.point_sensor);
+    EXPECT_EQ(back.sensor_names, named.sensor_names);
+    ASSERT_EQ(back.points.size(), 2u);
+    EXPECT_FLOAT_EQ(back.points[1].z, 6.0f);
+  }
+}
+
 TEST(Pcd, TruncatedAndCorruptFilesAreClearErrors) {
   const fs::path good = fs::path(::testing::TempDir()) / "whole.pcd";
   write_pcd(good, small_cloud(), PcdFormat::kBinary);
