@@ -7,20 +7,11 @@
 namespace tandem::twin {
 namespace {
 
-// Bucket line angles: fully open pointing down past this, fully holding above this.
-constexpr double kOpenAngle = -1.5;
-constexpr double kHoldAngle = -0.2;
-constexpr double kDragEndAngle = 0.15;  // curled at the end of the drag
-constexpr double kLiftedAngle = 0.5;    // curled to carry
-constexpr double kClearance = 0.6;      // tip above the highest ground it passes over
-constexpr double kLiftHeight = 1.4;     // tip above the ground after the dig
-constexpr double kMinRadius = 3.5;      // closest the tip comes to the swing axis when digging
-constexpr double kDigSpeed = 0.6;       // m/s of the tip through soil
-constexpr double kMoveSpeed = 1.2;      // m/s of the tip in the air
-constexpr double kTrackingLag = 0.08;   // rad: the path waits for joints lagging more
-constexpr double kFull = 0.98;          // share of the capacity that ends the drag
-constexpr int kSamples = 12;            // IK checks per tip segment
-constexpr double kSwingInPlace = 0.1;   // rad: smaller swings move all joints at once
+// The dig motion's own parameters are the machine's (ExcavatorSpec::dig); these are
+// the controller's.
+constexpr double kTrackingLag = 0.08;  // rad: the path waits for joints lagging more
+constexpr int kSamples = 12;           // IK checks per tip segment
+constexpr double kSwingInPlace = 0.1;  // rad: smaller swings move all joints at once
 
 Vec3 site_point(const Base& b, const Cylindrical& c) {
   return {b.x + c.r * std::cos(c.phi), b.y + c.r * std::sin(c.phi), b.z + c.z};
@@ -66,26 +57,27 @@ Planned plan_dig(const ExcavatorSpec& spec, const ExcavatorState& st, const hal:
   const Cylindrical tip_now = cylindrical(base, to_site(base, q.swing, bucket_tip(spec, q)));
   Cylindrical start = cylindrical(base, {e.x, e.y, e.z});
   start.phi = nearest_equivalent(start.phi, tip_now.phi);
-  if (start.r < kMinRadius) {
+  if (start.r < spec.dig.min_radius_m) {
     char buf[120];
     std::snprintf(buf, sizeof buf,
                   "dig start (%.2f, %.2f) is %.2f m from the swing axis, closer than %.1f m", e.x,
-                  e.y, start.r, kMinRadius);
+                  e.y, start.r, spec.dig.min_radius_m);
     return std::string(buf);
   }
   if (IkSolution at = solve_tip(spec, base, {e.x, e.y, e.z}, e.theta_w); !at.joints) {
     return "dig start: " + at.why;
   }
   Cylindrical end = start;
-  end.r = std::max(kMinRadius, start.r - (e.stroke_m > 0 ? e.stroke_m : spec.dig_stroke_m));
+  end.r =
+      std::max(spec.dig.min_radius_m, start.r - (e.stroke_m > 0 ? e.stroke_m : spec.dig_stroke_m));
   // Clear everything between the bucket now and above the start, then go down.
   Cylindrical over = start;
-  over.z = std::max(
-      {tip_now.z, highest_ground(soil, base, tip_now, start) + kClearance, start.z + kClearance});
+  over.z = std::max({tip_now.z, highest_ground(soil, base, tip_now, start) + spec.dig.clearance_m,
+                     start.z + spec.dig.clearance_m});
   Cylindrical raised = tip_now;
   raised.z = over.z;
   Cylindrical lifted = end;
-  lifted.z = std::max(end.z, highest_ground(soil, base, end, end)) + kLiftHeight;
+  lifted.z = std::max(end.z, highest_ground(soil, base, end, end)) + spec.dig.lift_height_m;
   const double theta_now = bucket_angle(q);
   // Curl as far toward the target angle as the bucket joint allows at that point.
   auto feasible_curl = [&](const Cylindrical& at, double wanted, double floor) {
@@ -95,13 +87,13 @@ Planned plan_dig(const ExcavatorSpec& spec, const ExcavatorState& st, const hal:
     return floor;
   };
   const double drag_end =
-      e.theta_end_w ? *e.theta_end_w : feasible_curl(end, kDragEndAngle, e.theta_w);
-  const double carried = feasible_curl(lifted, kLiftedAngle, drag_end);
+      e.theta_end_w ? *e.theta_end_w : feasible_curl(end, spec.dig.drag_end_angle, e.theta_w);
+  const double carried = feasible_curl(lifted, spec.dig.lifted_angle, drag_end);
   DigMotion m;
   if (raised.z > tip_now.z + 1e-3) {
     // Raise holding the bucket's angle; where the joint cannot (an open bucket high
     // over a truck), turn it to the dig angle on the way up instead.
-    TipSegment raise{tip_now, raised, theta_now, theta_now, kMoveSpeed, false};
+    TipSegment raise{tip_now, raised, theta_now, theta_now, spec.dig.move_speed, false};
     for (int k = 0; k <= kSamples; ++k) {
       if (!ik_at(spec, base, raise, k / double(kSamples), q.swing).joints) {
         raise.theta_to = e.theta_w;
@@ -111,11 +103,11 @@ Planned plan_dig(const ExcavatorSpec& spec, const ExcavatorState& st, const hal:
     m.segments.push_back(raise);
   }
   m.segments.push_back({raised, over, m.segments.empty() ? theta_now : m.segments.back().theta_to,
-                        e.theta_w, kMoveSpeed, false});
-  m.segments.push_back({over, start, e.theta_w, e.theta_w, kDigSpeed, false});
-  m.segments.push_back({start, end, e.theta_w, drag_end, kDigSpeed, true});
-  m.segments.push_back({end, lifted, drag_end, drag_end, kMoveSpeed, false});
-  m.segments.push_back({lifted, lifted, drag_end, carried, kMoveSpeed, false});
+                        e.theta_w, spec.dig.move_speed, false});
+  m.segments.push_back({over, start, e.theta_w, e.theta_w, spec.dig.dig_speed, false});
+  m.segments.push_back({start, end, e.theta_w, drag_end, spec.dig.dig_speed, true});
+  m.segments.push_back({end, lifted, drag_end, drag_end, spec.dig.move_speed, false});
+  m.segments.push_back({lifted, lifted, drag_end, carried, spec.dig.move_speed, false});
   static const char* kNames[] = {"raise", "reach", "penetrate", "drag", "lift", "curl"};
   const std::size_t first_name = m.segments.size() == 6 ? 0 : 1;
   for (std::size_t i = 0; i < m.segments.size(); ++i) {
@@ -132,7 +124,7 @@ double soil_on_stroke(const ExcavatorSpec& spec, const Base& base, const hal::Ex
                       const SoilContext& soil) {
   const Cylindrical start = cylindrical(base, {e.x, e.y, e.z});
   const double stroke = e.stroke_m > 0 ? e.stroke_m : spec.dig_stroke_m;
-  const double length = std::min(stroke, start.r - kMinRadius);
+  const double length = std::min(stroke, start.r - spec.dig.min_radius_m);
   if (!(length > 0)) return 0;
   constexpr int kSteps = 16;
   double sum = 0;
@@ -175,7 +167,7 @@ std::vector<hal::Excavate> dig_candidates(const ExcavatorSpec& spec, const Excav
         if (std::hypot(dr, lateral) > e.search_m + 1e-9) continue;
         Cylindrical c = nominal;
         c.r += dr;
-        if (c.r <= kMinRadius) continue;
+        if (c.r <= spec.dig.min_radius_m) continue;
         c.phi += lateral / c.r;
         const Vec3 p = site_point(base, c);
         hal::Excavate at = e;
@@ -232,7 +224,7 @@ bool step_dig(const ExcavatorSpec& spec, ExcavatorState& st, DigMotion& m, doubl
   const Base base = base_of(st);
   const TipSegment& g = m.segments[m.index];
   const bool last = m.index + 1 == m.segments.size();
-  const bool full = st.soil.volume() >= kFull * st.soil.capacity();
+  const bool full = st.soil.volume() >= spec.dig.full_share * st.soil.capacity();
   if (g.ends_when_full && full && m.s < 1) {
     // Curl out where the bucket filled: the lift starts from here.
     const double theta = g.theta_from + (g.theta_to - g.theta_from) * m.s;
@@ -279,14 +271,15 @@ void move_soil(const ExcavatorSpec& spec, ExcavatorState& st, SoilContext& soil,
     const double pushed = cut - st.soil.fill(cut);
     if (pushed > 0) soil.drop(tip, pushed);
   }
-  const double keep = st.soil.capacity() * bucket_retention(bucket_angle(q));
+  const double keep = st.soil.capacity() * bucket_retention(spec, bucket_angle(q));
   if (st.soil.volume() > keep) soil.drop(mouth, st.soil.take_above(keep));
 }
 
 }  // namespace
 
-double bucket_retention(double theta) {
-  return std::clamp((theta - kOpenAngle) / (kHoldAngle - kOpenAngle), 0.0, 1.0);
+double bucket_retention(const ExcavatorSpec& spec, double theta) {
+  return std::clamp((theta - spec.dig.open_angle) / (spec.dig.hold_angle - spec.dig.open_angle),
+                    0.0, 1.0);
 }
 
 hal::JointTargets joints_of(const ExcavatorState& s) {

@@ -42,6 +42,6 @@ bool step_excavator(const ExcavatorSpec& spec, ExcavatorState& state, SoilContex
 [[nodiscard]] hal::JointTargets joints_of(const ExcavatorState& state);
 [[nodiscard]] Base base_of(const ExcavatorState& state);
 /// Share of the heaped capacity a bucket holds at line angle `theta` (1 curled, 0 open).
-[[nodiscard]] double bucket_retention(double theta);
+[[nodiscard]] double bucket_retention(const ExcavatorSpec& spec, double theta);
 
 }  // namespace tandem::twin

@@ -131,6 +131,37 @@ TrackLimits track_limits(const std::filesystem::path& file, const tinyxml2::XMLE
           positive_attribute(file, *t, "max_yaw_acceleration")};
 }
 
+double number_attribute(const std::filesystem::path& file, const tinyxml2::XMLElement& e,
+                        const char* name) {
+  double v = 0;
+  if (e.QueryDoubleAttribute(name, &v) != tinyxml2::XML_SUCCESS || !std::isfinite(v)) {
+    fail(file,
+         "line " + std::to_string(e.GetLineNum()) + ": <" + e.Name() + "> needs a number " + name);
+  }
+  return v;
+}
+
+DigParams dig_params(const std::filesystem::path& file, const tinyxml2::XMLElement& tandem) {
+  const tinyxml2::XMLElement* d = tandem.FirstChildElement("dig");
+  if (d == nullptr) fail(file, "no <tandem><dig> element with the dig motion's parameters");
+  DigParams p;
+  p.open_angle = number_attribute(file, *d, "open_angle");
+  p.hold_angle = number_attribute(file, *d, "hold_angle");
+  p.drag_end_angle = number_attribute(file, *d, "drag_end_angle");
+  p.lifted_angle = number_attribute(file, *d, "lifted_angle");
+  p.clearance_m = positive_attribute(file, *d, "clearance_m");
+  p.lift_height_m = positive_attribute(file, *d, "lift_height_m");
+  p.min_radius_m = positive_attribute(file, *d, "min_radius_m");
+  p.dig_speed = positive_attribute(file, *d, "dig_speed");
+  p.move_speed = positive_attribute(file, *d, "move_speed");
+  p.full_share = positive_attribute(file, *d, "full_share");
+  const std::string at = "line " + std::to_string(d->GetLineNum()) + ": <dig> ";
+  if (!(p.hold_angle > p.open_angle))
+    fail(file, at + "hold_angle must be above open_angle (the bucket curls to hold)");
+  if (p.full_share > 1) fail(file, at + "full_share is a share of the capacity, at most 1");
+  return p;
+}
+
 // The planar kinematics assume each link's next joint lies on its x axis, unturned.
 double along_x(const std::filesystem::path& file, const urdf::Joint& j) {
   const auto& o = j.parent_to_joint_origin_transform;
@@ -184,6 +215,7 @@ ExcavatorSpec load_excavator(const std::filesystem::path& urdf) {
   s.bucket_joint = axis_limits(urdf, m, *in.tandem, "bucket_joint");
   s.tracks = track_limits(urdf, *in.tandem);
   s.bucket_capacity_m3 = positive_attribute(urdf, *in.tandem, "bucket_capacity_m3");
+  s.dig = dig_params(urdf, *in.tandem);
   s.bucket_width_m = positive_attribute(urdf, *in.tandem, "bucket_width_m");
   s.dig_stroke_m = positive_attribute(urdf, *in.tandem, "dig_stroke_m");
   return s;

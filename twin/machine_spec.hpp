@@ -60,6 +60,21 @@ struct TrackLimits {
   double max_yaw_acceleration = 0;
 };
 
+/// How the twin's controller digs with this machine (<tandem><dig>): the bucket line
+/// angles (rad, bucket frame: 0 level, negative open), the tip's clearances and speeds.
+struct DigParams {
+  double open_angle = 0;      ///< the bucket as open as it holds nothing
+  double hold_angle = 0;      ///< curled enough to hold its whole heap
+  double drag_end_angle = 0;  ///< curled at the end of the drag
+  double lifted_angle = 0;    ///< curled to carry
+  double clearance_m = 0;     ///< tip above the highest ground it passes over
+  double lift_height_m = 0;   ///< tip above the ground after the dig
+  double min_radius_m = 0;    ///< closest the tip comes to the swing axis when digging
+  double dig_speed = 0;       ///< m/s of the tip through soil
+  double move_speed = 0;      ///< m/s of the tip in the air
+  double full_share = 0;      ///< share of the capacity that ends the drag
+};
+
 struct ExcavatorSpec {
   std::filesystem::path file;
   Chain chain;
@@ -72,6 +87,7 @@ struct ExcavatorSpec {
   double bucket_capacity_m3 = 0;  ///< heaped
   double bucket_width_m = 0;
   double dig_stroke_m = 0;  ///< length of the drag stroke of excavate
+  DigParams dig;
 };
 
 struct CarrierSpec {

@@ -97,6 +97,12 @@
 
   <!-- What URDF has no element for. Accelerations in rad/s^2 and m/s^2. -->
   <tandem type="excavator" bucket_capacity_m3="0.8" bucket_width_m="1.0" dig_stroke_m="2.0">
+    <!-- The twin's dig motion for the ZX200 class: bucket line angles (rad; 0 level,
+         negative open), the tip's clearances (m) and speeds (m/s), and the share of the
+         heaped capacity that ends the drag. -->
+    <dig open_angle="-1.5" hold_angle="-0.2" drag_end_angle="0.15" lifted_angle="0.5"
+         clearance_m="0.6" lift_height_m="1.4" min_radius_m="3.5" dig_speed="0.6"
+         move_speed="1.2" full_share="0.98"/>
     <actuator joint="swing_joint" max_acceleration="0.6"/>
     <actuator joint="boom_joint" max_acceleration="0.7"/>
     <actuator joint="arm_joint" max_acceleration="1.0"/>

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "twin/excavator_motion.hpp"
 #include "twin/machine_spec.hpp"
 #include "twin_harness.hpp"
 
@@ -112,6 +113,33 @@ TEST(MachineModels, MistakesInTheUrdfNameFileAndPlace) {
   const std::string b = model_error(write("accel.urdf", accel));
   EXPECT_NE(b.find("arm_joint"), std::string::npos) << b;
   EXPECT_NE(b.find("max_acceleration"), std::string::npos) << b;
+
+  // The dig motion's parameters are the machine's: stated, and sensible.
+  std::string no_dig = good;
+  const std::size_t dig = no_dig.find("<dig ");
+  no_dig.erase(dig, no_dig.find("/>", dig) + 2 - dig);
+  const std::string c = model_error(write("no_dig.urdf", no_dig));
+  EXPECT_NE(c.find("no_dig.urdf: no <tandem><dig> element"), std::string::npos) << c;
+  std::string open = good;
+  open.replace(open.find("hold_angle=\"-0.2\""), 17, "hold_angle=\"-1.6\"");
+  const std::string d = model_error(write("open.urdf", open));
+  EXPECT_NE(d.find("hold_angle must be above open_angle"), std::string::npos) << d;
+}
+
+// The dig motion's parameters are read from the machine's file (the ZX200 class's are
+// today's values), and the bucket's retention follows its file's angles.
+TEST(MachineModels, TheDigMotionIsTheMachineFilesOwn) {
+  std::ifstream in("assets/machines/zx200.urdf");
+  std::string urdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  urdf.replace(urdf.find("full_share=\"0.98\""), 17, "full_share=\"0.50\"");
+  const ExcavatorSpec half = load_excavator(write("half_full.urdf", urdf));
+  const ExcavatorSpec zx200 = load_excavator("assets/machines/zx200.urdf");
+  EXPECT_EQ(zx200.dig.full_share, 0.98);
+  EXPECT_EQ(half.dig.full_share, 0.50);
+  EXPECT_EQ(zx200.dig.min_radius_m, 3.5);
+  EXPECT_DOUBLE_EQ(bucket_retention(zx200, -0.2), 1.0);
+  EXPECT_DOUBLE_EQ(bucket_retention(zx200, -1.5), 0.0);
+  EXPECT_DOUBLE_EQ(bucket_retention(zx200, -0.85), 0.5);
 }
 
 }  // namespace
