@@ -83,6 +83,13 @@ double Bed::pour(double volume) {
   return before - volume_;
 }
 
+double Bed::cut(double ax, double ay, double az, double bx, double by, double bz,
+                double half_width) {
+  const double cut = surface_.cut(ax, ay, std::max(az, 0.0), bx, by, std::max(bz, 0.0), half_width);
+  volume_ = surface_.volume();
+  return cut;
+}
+
 double Bed::pour_all() {
   const double out = volume_;
   for (int j = 0; j < surface_.ny(); ++j) {

@@ -43,6 +43,12 @@ class Bed {
   /// returns the volume that left, exactly what the bed lost.
   double pour(double volume);
 
+  /// A bucket edge from a to b (bed frame, z above the floor; the floor stops it):
+  /// every cell it passes above is cut down to it. Returns the volume cut.
+  double cut(double ax, double ay, double az, double bx, double by, double bz, double half_width);
+  /// Height of the soil above the floor at (x, y) in the bed frame (0 off the bed).
+  [[nodiscard]] double height_at(double x, double y) const { return surface_.height_at(x, y, 0); }
+
   /// The surface's volume as of its last edit: a carrier asks every physics step.
   [[nodiscard]] double volume() const { return volume_; }
   [[nodiscard]] const Heightfield& surface() const { return surface_; }

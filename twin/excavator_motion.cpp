@@ -265,8 +265,8 @@ void move_soil(const ExcavatorSpec& spec, ExcavatorState& st, SoilContext& soil,
   const Vec3 tip = to_site(base, q.swing, bucket_tip(spec, q));
   const Vec3 pin = to_site(base, q.swing, arm_pin(spec, q));
   const Vec3 mouth{0.5 * (pin.x + tip.x), 0.5 * (pin.y + tip.y), 0.5 * (pin.z + tip.z)};
-  if (tip.z < soil.ground_height(tip.x, tip.y) ||
-      tip_before.z < soil.ground_height(tip_before.x, tip_before.y)) {
+  if (tip.z < soil.soil_height(tip.x, tip.y) ||
+      tip_before.z < soil.soil_height(tip_before.x, tip_before.y)) {
     const double cut = soil.cut(tip_before, tip, spec.bucket_width_m / 2);
     const double pushed = cut - st.soil.fill(cut);
     if (pushed > 0) soil.drop(tip, pushed);

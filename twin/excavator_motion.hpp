@@ -17,9 +17,12 @@ namespace tandem::twin {
 class SoilContext {
  public:
   virtual ~SoilContext() = default;
-  /// Height of the ground under (x, y) (beds are not ground: a bucket never digs in one).
+  /// Height of the ground under (x, y) (beds are not ground).
   [[nodiscard]] virtual double ground_height(double x, double y) const = 0;
-  /// Cuts the ground along a bucket edge moving from a to b; returns the volume cut.
+  /// Height of the soil under (x, y): the ground, or the soil in a bed over it.
+  [[nodiscard]] virtual double soil_height(double x, double y) const { return ground_height(x, y); }
+  /// Cuts the soil along a bucket edge moving from a to b (the ground, or a bed's soil
+  /// where the edge passes over a bed: leveling it); returns the volume cut.
   virtual double cut(const Vec3& a, const Vec3& b, double half_width) = 0;
   /// Soil falling from `at`: into a bed below it, else onto the ground.
   virtual void drop(const Vec3& at, double volume) = 0;

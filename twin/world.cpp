@@ -9,12 +9,11 @@
 #include "twin/carrier_motion.hpp"
 #include "twin/collision_scene.hpp"
 #include "twin/excavator_motion.hpp"
+#include "twin/world_soil.hpp"
 
 namespace tandem::twin {
 namespace {
 
-constexpr double kDropRadius = 0.4;       // soil falling from a bucket lands over this radius
-constexpr double kFootprintMargin = 2.5;  // half a machine: waypoints keep this off the edge
 constexpr double kGroundMin = -10, kGroundHeadroom = 15;
 
 terrain::Heightfield make_ground(const site::Site& site) {
@@ -49,78 +48,6 @@ hal::JointTargets initial_joints(const site::Site& site, const site::Machine& m)
 }
 
 }  // namespace
-
-// The ground and the beds as the machines see them.
-class World::Soil final : public SoilContext {
- public:
-  Soil(World& w) : w_(w) {}
-
-  double ground_height(double x, double y) const override {
-    return w_.state_.ground.height_at(x, y, 0.0);
-  }
-
-  double cut(const Vec3& a, const Vec3& b, double half_width) override {
-    const double v = w_.state_.ground.cut(a.x, a.y, a.z, b.x, b.y, b.z, half_width);
-    if (v > 0) w_.scene_->ground_changed();
-    return v;
-  }
-
-  void drop(const Vec3& at, double volume) override {
-    if (!(volume > 0)) return;
-    for (std::size_t k = 0; k < w_.state_.carriers.size(); ++k) {
-      const CarrierSpec& spec = w_.carrier_specs_[k];
-      CarrierState& c = w_.state_.carriers[k];
-      const BedPose b = bed_pose(spec, c);
-      const double dx = at.x - b.x, dy = at.y - b.y;
-      const double lx = dx * std::cos(b.heading) + dy * std::sin(b.heading);
-      const double ly = -dx * std::sin(b.heading) + dy * std::cos(b.heading);
-      if (std::abs(lx) > spec.bed_length_m / 2 || std::abs(ly) > spec.bed_width_m / 2 ||
-          at.z < spec.bed_floor_height_m) {
-        continue;
-      }
-      const double spilled = c.bed.receive(lx, ly, kDropRadius, volume);
-      if (spilled > 0) {
-        // Over the side wall nearest to where it landed.
-        const double side = (ly >= 0 ? 1 : -1) * (spec.bed_width_m / 2 + 0.4);
-        ground({b.x + lx * std::cos(b.heading) - side * std::sin(b.heading),
-                b.y + lx * std::sin(b.heading) + side * std::cos(b.heading)},
-               spilled);
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "%.3f m3 over the bed walls", spilled);
-        w_.state_.events.push_back(
-            {w_.state_.time, "spill", w_.carrier_ids_[k] + "/vessel", "", buf});
-      }
-      return;
-    }
-    ground({at.x, at.y}, volume);
-  }
-
-  std::string off_site(double x, double y) const override {
-    const site::TerrainSpec& t = w_.site_.terrain;
-    if (x >= t.min.x + kFootprintMargin && x <= t.max.x - kFootprintMargin &&
-        y >= t.min.y + kFootprintMargin && y <= t.max.y - kFootprintMargin) {
-      return "";
-    }
-    char buf[160];
-    std::snprintf(buf, sizeof buf,
-                  "(%.2f, %.2f) lies off the site (terrain %.1f..%.1f x %.1f..%.1f, less %.1f m)",
-                  x, y, t.min.x, t.max.x, t.min.y, t.max.y, kFootprintMargin);
-    return buf;
-  }
-
- private:
-  // Clamped onto the grid: soil is never lost off its edge.
-  void ground(site::Point2 p, double volume) {
-    const terrain::Heightfield& g = w_.state_.ground;
-    const double half = g.cell_size() / 2;
-    p.x = std::clamp(p.x, g.cell_x(0) - half + 1e-9, g.cell_x(g.nx() - 1) + half - 1e-9);
-    p.y = std::clamp(p.y, g.cell_y(0) - half + 1e-9, g.cell_y(g.ny() - 1) + half - 1e-9);
-    w_.state_.ground.deposit(p.x, p.y, kDropRadius, volume);
-    w_.scene_->ground_changed();
-  }
-
-  World& w_;
-};
 
 class World::Adapter final : public hal::Machine {
  public:

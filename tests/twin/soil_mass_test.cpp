@@ -71,6 +71,35 @@ TEST(SoilMass, ACarrierDrivesAtTheSpeedItsLoadAllows) {
   EXPECT_LT(half.seconds, full.seconds);
 }
 
+double highest(const terrain::Heightfield& h) {
+  double top = 0;
+  for (int j = 0; j < h.ny(); ++j) {
+    for (int i = 0; i < h.nx(); ++i) top = std::max(top, h.height(i, j));
+  }
+  return top;
+}
+
+// Leveling over a bed moves the bed's soil: the edge strikes the heap down to its
+// stroke's height, and what it cuts stays in the bed or the bucket, none lost.
+TEST(SoilMass, LevelingOverABedStrikesItsHeap) {
+  TwinRun run;
+  World& w = run.world();
+  run.expect_ok(run.run("zx200", run.pose("initial_pose")));
+  run.expect_ok(run.run("mst110cr_2", run.path("mst110cr_2", "LOAD_PATH")));
+  run.expect_ok(run.run("mst110cr_2", run.swing("mst110cr_2", "SWING_ANGLE_LOADING")));
+  EXPECT_LT(w.load_bed("dump_truck", 5.5), 0.3);
+  const double total = w.soil().total();
+  const terrain::Bed& bed = w.state().carriers.at(0).bed;
+  const double before = highest(bed.surface()), in_bed = bed.volume();
+  // The stroke's edge runs 0.3 m over the rim: 0.85 m wall + 0.3 m above the floor.
+  ASSERT_GT(before, 1.2) << "the heap must stand above the stroke for the test to mean anything";
+  run.expect_ok(run.run("zx200", run.excavate("target_level_bed_pose")));
+  const double after = highest(w.state().carriers.at(0).bed.surface());
+  EXPECT_LT(after, before - 0.05) << "the heap's top was not struck";
+  EXPECT_LT(w.state().carriers.at(0).bed.volume(), in_bed) << "no soil moved";
+  EXPECT_NEAR(w.soil().total(), total, 1e-9 * total);
+}
+
 TEST(SoilMass, ALoadedSpeedAboveTheEmptyOneIsAModelError) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "tandem_soil_mass";
   std::filesystem::create_directories(dir);
