@@ -9,26 +9,17 @@
 
 #include "planner/offline/offline_planner.hpp"
 #include "site/site_loader.hpp"
-#include "tests/planner/site_files.hpp"
+#include "tests/planner/offline/understood.hpp"
 
 namespace tandem::planner {
 namespace {
 
+using readings::kPaper;
+using readings::kThree;
+using readings::kTwo;
+using readings::understood;
 using ::testing::HasSubstr;
 using ::testing::Not;
-
-constexpr const char* kPaper = "assets/sites/paper_site.json";
-constexpr const char* kTwo = "assets/sites/two_trucks.json";
-constexpr const char* kThree = "assets/sites/three_carriers.json";
-
-std::string understood(const char* site, const char* instruction) {
-  const OfflinePlan plan = plan_offline(instruction, site_named(site));
-  if (!plan.sequence)
-    return "REFUSED: " + (plan.diagnostics.empty() ? std::string() : plan.diagnostics[0].message);
-  std::string said;
-  for (const std::string& line : plan.restatement) said += line + "\n";
-  return said;
-}
 
 TEST(HeldOutReadings, NotHereButThereIsTheWorkThere) {
   EXPECT_THAT(understood(kPaper,
