@@ -152,6 +152,8 @@ int run_sense(const SenseOptions& o) {
       for (const auto& r : readings) {
         nlohmann::json f = {{"value", r.value}, {"updated", r.updated}, {"detail", r.detail}};
         if (r.m3) f["m3"] = *r.m3;
+        if (r.seen_share) f["seen_share"] = *r.seen_share;
+        f["confidence"] = r.confidence;
         j["flags"][r.flag] = f;
       }
       j["mismatches"] = wrong;

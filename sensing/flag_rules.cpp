@@ -1,5 +1,6 @@
 #include "sensing/flag_rules.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <cstdio>
@@ -115,6 +116,11 @@ FlagReading FlagEvaluator::evaluate_rule(const site::DefaultFlag& flag, const Cl
       r.updated = true;
       r.value = p.present;
       r.points = p.cluster ? p.cluster->points : 0;
+      // A machine seen with many points, or no machine where the zone was seen whole.
+      r.confidence =
+          p.present
+              ? std::min(1.0, static_cast<double>(r.points) / (2.0 * std::max(1, rule.min_points)))
+              : 1.0;
       r.detail = p.present ? format("a machine of %.0f points, top at %.2f m", double(r.points),
                                     p.cluster->top)
                            : "no machine in " + rule.place;
@@ -135,11 +141,15 @@ FlagReading FlagEvaluator::evaluate_rule(const site::DefaultFlag& flag, const Cl
       const BedPose pose = estimate_bed(cloud, *p.cluster, *rule.container);
       const Volume v = bed_volume(cloud, pose, *rule.container);
       r.m3 = v.m3;
-      if (v.occluded) {
-        r.detail = format(
-                       "the bed is hidden (%.0f%% of it seen, or something over it): the last "
-                       "value stands",
-                       v.seen * 100) +
+      r.seen_share = v.seen;
+      r.confidence = std::clamp(v.seen, 0.0, 1.0);
+      if (v.occluded || v.seen < rule.min_seen_share) {
+        r.detail = (v.occluded ? format("the bed is hidden (%.0f%% of it seen, or something over "
+                                        "it): the last value stands",
+                                        v.seen * 100)
+                               : format("the bed is too little seen (%.0f%%, under the rule's "
+                                        "%.0f%%): the last value stands",
+                                        v.seen * 100, rule.min_seen_share * 100)) +
                    format(" [bed at (%.2f, %.2f)", pose.x, pose.y) +
                    format(" heading %.2f rad]", pose.heading);
         return r;
@@ -154,8 +164,15 @@ FlagReading FlagEvaluator::evaluate_rule(const site::DefaultFlag& flag, const Cl
     case site::SensingRuleKind::kPileVolume: {
       const Volume v = pile_volume(cloud, *place, reference);
       r.m3 = v.m3;
-      if (v.occluded) {
-        r.detail = format("the pile is hidden (%.0f%% seen): the last value stands", v.seen * 100);
+      r.seen_share = v.seen;
+      r.confidence = std::clamp(v.seen, 0.0, 1.0);
+      if (v.occluded || v.seen < rule.min_seen_share) {
+        r.detail = v.occluded ? format("the pile is hidden (%.0f%% seen): the last value stands",
+                                       v.seen * 100)
+                              : format(
+                                    "the pile is too little seen (%.0f%%, under the rule's "
+                                    "%.0f%%): the last value stands",
+                                    v.seen * 100, rule.min_seen_share * 100);
         return r;
       }
       r.updated = true;

@@ -21,7 +21,13 @@ struct FlagReading {
   bool updated = false;      ///< false: not seen well enough, the last value kept
   std::optional<double> m3;  ///< measured volume, for the volume rules
   std::size_t points = 0;    ///< points of the machine found, for object_in_zone
-  std::string detail;        ///< what was seen, or why nothing could be
+  /// For the volume rules: the share of the bed or pile the cloud saw.
+  std::optional<double> seen_share;
+  /// 0..1, how far the reading can be trusted: for volumes the share seen, for presence
+  /// the machine's points over twice the rule's least (capped at 1; 1 for none seen);
+  /// 0 when nothing could be read.
+  double confidence = 0;
+  std::string detail;  ///< what was seen, or why nothing could be
 };
 
 /// The box of the ground plane outside which no point changes what `rule` reads (at any

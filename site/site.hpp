@@ -172,6 +172,9 @@ struct SensingRule {
   std::optional<MachineType> machine_type;  ///< For kObjectInZone and kContainerVolume.
   double threshold_m3 = 0;                  ///< Volume threshold for the volume rules.
   double hysteresis_m3 = 0;                 ///< Flag turns false only below threshold - hysteresis.
+  /// For the volume rules: the least share of the bed or pile a reading must have seen
+  /// to update the flag (`min_seen_share`, 0.5 to 1; under it the flag keeps its value).
+  double min_seen_share = 0.5;
   int min_points = 0;       ///< For kObjectInZone: cluster size to count as present.
   double min_height_m = 0;  ///< For kObjectInZone: cluster top height band.
   double max_height_m = 0;

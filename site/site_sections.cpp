@@ -203,10 +203,11 @@ void parse_default_flags(common::JsonReader& in, const json& root, Site& site,
       const std::string rp = common::pointer_append(here, "rule");
       rule_ok = in.expect_object(*r, rp);
       if (rule_ok) {
-        in.check_keys(*r, rp,
-                      {"kind", "place", "machine_type", "threshold_m3", "hysteresis_m3",
-                       "min_points", "min_height_m", "max_height_m", "rate_hz", "latency_s",
-                       "latency_bounds_s", "stale_after_s", "container", "sensor"});
+        in.check_keys(
+            *r, rp,
+            {"kind", "place", "machine_type", "threshold_m3", "hysteresis_m3", "min_points",
+             "min_height_m", "max_height_m", "rate_hz", "latency_s", "latency_bounds_s",
+             "stale_after_s", "container", "sensor", "min_seen_share"});
         SensingRule rule;
         auto kind_text = in.string(*r, rp, "kind", true);
         auto place = in.string(*r, rp, "place", true);
@@ -232,6 +233,13 @@ void parse_default_flags(common::JsonReader& in, const json& root, Site& site,
         const bool volume = rule.kind != SensingRuleKind::kObjectInZone;
         rule.threshold_m3 = in.number(*r, rp, "threshold_m3", volume).value_or(0);
         rule.hysteresis_m3 = in.number(*r, rp, "hysteresis_m3", false).value_or(0);
+        rule.min_seen_share = in.number(*r, rp, "min_seen_share", false).value_or(0.5);
+        if (!(rule.min_seen_share >= 0.5 && rule.min_seen_share <= 1)) {
+          in.error(common::pointer_append(rp, "min_seen_share"),
+                   "expected 0.5 to 1: the share of the bed or pile a reading must have seen "
+                   "(under half seen is hidden whatever the rule says)");
+          rule_ok = false;
+        }
         const double min_points = in.number(*r, rp, "min_points", !volume).value_or(0);
         if (min_points < 0 || min_points > 1e9 || min_points != std::floor(min_points)) {
           in.error(common::pointer_append(rp, "min_points"),

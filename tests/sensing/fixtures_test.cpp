@@ -121,6 +121,27 @@ Cloud small_cloud() {
   return c;
 }
 
+// Each reading says how much it saw; a rule that asks for more keeps the flag, and says
+// why, where the default bound of half would update it.
+TEST(FixtureVolumes, AReadingSeenLessThanItsRuleAsksKeepsTheFlag) {
+  const Cloud cloud = read_pcd("tests/fixtures/sensing/full_bed.pcd");
+  FlagEvaluator lenient(paper_site());
+  const FlagReading r = *lenient.evaluate_flag("SENSING_LOADED_FLG", cloud);
+  ASSERT_TRUE(r.seen_share);
+  EXPECT_NEAR(*r.seen_share, 0.95, 0.01);
+  EXPECT_DOUBLE_EQ(r.confidence, *r.seen_share);
+  EXPECT_TRUE(r.updated);
+  site::Site strict = paper_site();
+  for (site::DefaultFlag& f : strict.default_flags) {
+    if (f.name == "SENSING_LOADED_FLG") f.rule->min_seen_share = 0.97;
+  }
+  FlagEvaluator demanding(strict);
+  const FlagReading kept = *demanding.evaluate_flag("SENSING_LOADED_FLG", cloud);
+  EXPECT_FALSE(kept.updated);
+  EXPECT_FALSE(kept.value) << "the last value (false) stands";
+  EXPECT_THAT(kept.detail, HasSubstr("the bed is too little seen (95%, under the rule's 97%)"));
+}
+
 TEST(Pcd, EveryEncodingReadsBackWithItsViewpoint) {
   for (PcdFormat f : {PcdFormat::kAscii, PcdFormat::kBinary, PcdFormat::kBinaryCompressed}) {
     const fs::path p =

@@ -362,6 +362,24 @@ TEST(SiteLoader, TheLooseDensityIsTheBankDensityOverOnePlusTheSwell) {
   EXPECT_THAT(at_pointer(parse_json(j), "/terrain/swell")->message, HasSubstr("0 to 1"));
 }
 
+TEST(SiteLoader, ARuleStatesTheShareOfItsViewAReadingMustHaveSeen) {
+  json j = paper_site_json();
+  for (json& f : j["default_flags"]) {
+    if (f["name"] == "SENSING_LOADED_FLG") f["rule"]["min_seen_share"] = 0.8;
+  }
+  const SiteLoadResult ok = parse_json(j);
+  ASSERT_TRUE(ok.site);
+  EXPECT_EQ(ok.site->find_default_flag("SENSING_LOADED_FLG")->rule->min_seen_share, 0.8);
+  EXPECT_EQ(ok.site->find_default_flag("SENSING_CHECK_MOUND_FLG")->rule->min_seen_share, 0.5);
+  for (json& f : j["default_flags"]) {
+    if (f["name"] == "SENSING_LOADED_FLG") f["rule"]["min_seen_share"] = 0.3;
+  }
+  const SiteLoadResult bad = parse_json(j);
+  EXPECT_FALSE(bad.site);
+  EXPECT_THAT(at_pointer(bad, "/default_flags/1/rule/min_seen_share")->message,
+              HasSubstr("expected 0.5 to 1"));
+}
+
 TEST(SiteLoader, ResetsOfDefaultFlagsAreThePolicyTheSiteStates) {
   json j = paper_site_json();
   EXPECT_FALSE(parse_json(j).site->machines_reset_default_flags);
