@@ -27,6 +27,22 @@ std::string format(const char* fmt, double a, double b = 0) {
   return buf;
 }
 
+// What a volume reading saw, and why it may not update its flag ("" when it may): the
+// view hidden (`hidden`, a format of the share seen), or less seen than the rule asks.
+std::string record_view(FlagReading& r, const Volume& v, const site::SensingRule& rule,
+                        const char* what, const char* hidden) {
+  r.m3 = v.m3;
+  r.seen_share = v.seen;
+  r.confidence = std::clamp(v.seen, 0.0, 1.0);
+  if (v.occluded) return format(hidden, v.seen * 100);
+  if (v.seen < rule.min_seen_share) {
+    return std::string("the ") + what +
+           format(" is too little seen (%.0f%%, under the rule's %.0f%%): the last value stands",
+                  v.seen * 100, rule.min_seen_share * 100);
+  }
+  return "";
+}
+
 }  // namespace
 
 FlagEvaluator::FlagEvaluator(const site::Site& site) : site_(site) {
@@ -140,17 +156,11 @@ FlagReading FlagEvaluator::evaluate_rule(const site::DefaultFlag& flag, const Cl
       }
       const BedPose pose = estimate_bed(cloud, *p.cluster, *rule.container);
       const Volume v = bed_volume(cloud, pose, *rule.container);
-      r.m3 = v.m3;
-      r.seen_share = v.seen;
-      r.confidence = std::clamp(v.seen, 0.0, 1.0);
-      if (v.occluded || v.seen < rule.min_seen_share) {
-        r.detail = (v.occluded ? format("the bed is hidden (%.0f%% of it seen, or something over "
-                                        "it): the last value stands",
-                                        v.seen * 100)
-                               : format("the bed is too little seen (%.0f%%, under the rule's "
-                                        "%.0f%%): the last value stands",
-                                        v.seen * 100, rule.min_seen_share * 100)) +
-                   format(" [bed at (%.2f, %.2f)", pose.x, pose.y) +
+      const std::string why = record_view(
+          r, v, rule, "bed",
+          "the bed is hidden (%.0f%% of it seen, or something over it): the last value stands");
+      if (!why.empty()) {
+        r.detail = why + format(" [bed at (%.2f, %.2f)", pose.x, pose.y) +
                    format(" heading %.2f rad]", pose.heading);
         return r;
       }
@@ -163,18 +173,9 @@ FlagReading FlagEvaluator::evaluate_rule(const site::DefaultFlag& flag, const Cl
     }
     case site::SensingRuleKind::kPileVolume: {
       const Volume v = pile_volume(cloud, *place, reference);
-      r.m3 = v.m3;
-      r.seen_share = v.seen;
-      r.confidence = std::clamp(v.seen, 0.0, 1.0);
-      if (v.occluded || v.seen < rule.min_seen_share) {
-        r.detail = v.occluded ? format("the pile is hidden (%.0f%% seen): the last value stands",
-                                       v.seen * 100)
-                              : format(
-                                    "the pile is too little seen (%.0f%%, under the rule's "
-                                    "%.0f%%): the last value stands",
-                                    v.seen * 100, rule.min_seen_share * 100);
-        return r;
-      }
+      r.detail = record_view(r, v, rule, "pile",
+                             "the pile is hidden (%.0f%% seen): the last value stands");
+      if (!r.detail.empty()) return r;
       r.updated = true;
       r.value = with_hysteresis(last, v.m3, rule);
       r.detail = format("%.3f m3 in the pile, %.0f%% seen", v.m3, v.seen * 100);

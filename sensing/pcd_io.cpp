@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -345,8 +346,9 @@ Cloud read_pcd(const std::filesystem::path& path) {
   if (code < 0) fail(path, "PCL could not read its points (code " + std::to_string(code) + ")");
   if (blob.data.size() != h.point_bytes * h.points) fail(path, "PCL read a different size");
   const Coordinate x(h, "x"), y(h, "y"), z(h, "z");
-  const bool tagged = std::find(h.fields.begin(), h.fields.end(), "sensor") != h.fields.end();
-  const Coordinate sensor(h, tagged ? "sensor" : "x");
+  std::optional<Coordinate> sensor;
+  if (std::find(h.fields.begin(), h.fields.end(), "sensor") != h.fields.end())
+    sensor.emplace(h, "sensor");
   Cloud out;
   out.points.reserve(h.points);
   out.sensor_names = h.sensor_names;
@@ -355,9 +357,9 @@ Cloud read_pcd(const std::filesystem::path& path) {
     const double px = x.at(at), py = y.at(at), pz = z.at(at);
     if (!(std::isfinite(px) && std::isfinite(py) && std::isfinite(pz))) continue;
     out.points.push_back({static_cast<float>(px), static_cast<float>(py), static_cast<float>(pz)});
-    if (!tagged) continue;
+    if (!sensor) continue;
     // "sensor": which sensor saw the point, an index into the names (or the site's).
-    const double index = sensor.at(at);
+    const double index = sensor->at(at);
     const bool named = h.sensor_names.empty() || index < static_cast<double>(h.sensor_names.size());
     if (!(index >= 0 && index < 256 && index == std::floor(index)) || !named) {
       fail(path, "point " + std::to_string(k) + ": sensor " + std::to_string(index) +

@@ -86,14 +86,21 @@ const urdf::Joint& joint(const std::filesystem::path& file, const urdf::ModelInt
   return *j;
 }
 
-double positive_attribute(const std::filesystem::path& file, const tinyxml2::XMLElement& e,
-                          const char* name) {
+// An attribute that must be a finite number (`positive`: and above zero).
+double attribute(const std::filesystem::path& file, const tinyxml2::XMLElement& e, const char* name,
+                 bool positive) {
   double v = 0;
-  if (e.QueryDoubleAttribute(name, &v) != tinyxml2::XML_SUCCESS || !(v > 0)) {
-    fail(file, "line " + std::to_string(e.GetLineNum()) + ": <" + e.Name() + "> needs a positive " +
-                   name);
+  if (e.QueryDoubleAttribute(name, &v) != tinyxml2::XML_SUCCESS || !std::isfinite(v) ||
+      (positive && !(v > 0))) {
+    fail(file, "line " + std::to_string(e.GetLineNum()) + ": <" + e.Name() + "> needs a " +
+                   (positive ? "positive " : "number ") + name);
   }
   return v;
+}
+
+double positive_attribute(const std::filesystem::path& file, const tinyxml2::XMLElement& e,
+                          const char* name) {
+  return attribute(file, e, name, true);
 }
 
 AxisLimits axis_limits(const std::filesystem::path& file, const urdf::ModelInterface& m,
@@ -131,24 +138,14 @@ TrackLimits track_limits(const std::filesystem::path& file, const tinyxml2::XMLE
           positive_attribute(file, *t, "max_yaw_acceleration")};
 }
 
-double number_attribute(const std::filesystem::path& file, const tinyxml2::XMLElement& e,
-                        const char* name) {
-  double v = 0;
-  if (e.QueryDoubleAttribute(name, &v) != tinyxml2::XML_SUCCESS || !std::isfinite(v)) {
-    fail(file,
-         "line " + std::to_string(e.GetLineNum()) + ": <" + e.Name() + "> needs a number " + name);
-  }
-  return v;
-}
-
 DigParams dig_params(const std::filesystem::path& file, const tinyxml2::XMLElement& tandem) {
   const tinyxml2::XMLElement* d = tandem.FirstChildElement("dig");
   if (d == nullptr) fail(file, "no <tandem><dig> element with the dig motion's parameters");
   DigParams p;
-  p.open_angle = number_attribute(file, *d, "open_angle");
-  p.hold_angle = number_attribute(file, *d, "hold_angle");
-  p.drag_end_angle = number_attribute(file, *d, "drag_end_angle");
-  p.lifted_angle = number_attribute(file, *d, "lifted_angle");
+  p.open_angle = attribute(file, *d, "open_angle", false);
+  p.hold_angle = attribute(file, *d, "hold_angle", false);
+  p.drag_end_angle = attribute(file, *d, "drag_end_angle", false);
+  p.lifted_angle = attribute(file, *d, "lifted_angle", false);
   p.clearance_m = positive_attribute(file, *d, "clearance_m");
   p.lift_height_m = positive_attribute(file, *d, "lift_height_m");
   p.min_radius_m = positive_attribute(file, *d, "min_radius_m");

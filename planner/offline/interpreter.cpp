@@ -157,11 +157,7 @@ void Interpreter::put(const Event& e) {
     flush_haul();
     pending_.reset();
     int loads = e.loads.value_or(dug ? dug->loads : 1);
-    if (dug && e.loads && !e.anaphoric && *e.loads < dug->loads) {
-      fail("'" + e.text + "': " + std::to_string(dug->loads) + " buckets are dug before it and " +
-           "it puts " + std::to_string(*e.loads) + "; say where the others go");
-      return;
-    }
+    if (dug && puts_fewer_than_dug(e, *dug)) return;
     if (dug && e.loads && !e.anaphoric && *e.loads != dug->loads) {
       // "dig once and put two buckets at ...": the put says how many
       note("'" + e.text + "': " + std::to_string(*e.loads) + " buckets, as this clause says");
@@ -189,13 +185,16 @@ void Interpreter::put(const Event& e) {
   open_haul(e, e.source.empty() ? "" : dig_source(e.source));
 }
 
+// "dig three times but put one bucket into the truck": the rest has nowhere to go.
+bool Interpreter::puts_fewer_than_dug(const Event& e, const PendingDig& dug) {
+  if (!e.loads || e.anaphoric || *e.loads >= dug.loads) return false;
+  fail("'" + e.text + "': " + std::to_string(dug.loads) + " buckets are dug before it and it " +
+       "puts " + std::to_string(*e.loads) + "; say where the others go");
+  return true;
+}
+
 void Interpreter::open_haul(const Event& e, const std::string& source) {
-  if (pending_ && e.loads && !e.anaphoric && *e.loads < pending_->loads) {
-    // "dig three times but put one bucket into the truck": the rest has nowhere to go
-    fail("'" + e.text + "': " + std::to_string(pending_->loads) + " buckets are dug before it " +
-         "and it loads " + std::to_string(*e.loads) + "; say where the others go");
-    return;
-  }
+  if (pending_ && puts_fewer_than_dug(e, *pending_)) return;
   Haul h;
   h.trucks = e.machines;
   h.distributive = e.distributive;

@@ -88,6 +88,8 @@ class Interpreter {
   int pending_loads() const { return pending_ ? pending_->loads : 0; }
 
   void open_haul(const Event& e, const std::string& source);
+  /// Refuses a put of fewer buckets than were dug before it (true when it did).
+  bool puts_fewer_than_dug(const Event& e, const PendingDig& dug);
 
   // The last haul of exactly these trucks, or of any of them if `any`.
   Haul* last_haul_for(const std::vector<std::string>& trucks, bool any = false);

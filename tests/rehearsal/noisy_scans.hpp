@@ -27,8 +27,8 @@ inline Condition condition(int k, const std::vector<double>& noises,
 /// Every sensor of `site` scanning `world` with `c`'s range noise and dropout, the
 /// points not told apart by sensor: the sweeps measure a rule reading every pole's
 /// points, the accuracy a site gets by naming every pole in its rules. (Read by their
-/// own poles only, as the paper site's rules name them, the mound reads 6% rms and the
-/// truck's presence 162 of 168: see the session-24 closing note.)
+/// own poles only, as the paper site's rules name them, the mound sweep reads 6.1% rms
+/// and the truck's presence 162 of 168 right.)
 inline sensing::Cloud scan_with(const site::Site& site, twin::World& world, Condition c,
                                 std::mt19937_64& rng) {
   std::vector<site::LidarSpec> lidars = site.sensors;
