@@ -173,10 +173,19 @@ void Interpreter::check_forbidden() {
       return;
     }
   }
+  // Where the excavator stands decides where it digs when a step names no source.
+  const site::Machine* digger = site_.find_machine(excavator());
+  std::string stand = digger != nullptr ? digger->initial_place : "";
   for (const TaskStep& s : out_.task.steps) {
+    if (s.kind == Step::kMove && digger != nullptr && s.machine == digger->id) stand = s.place;
     const bool dig = s.kind == Step::kExcavateTo || s.kind == Step::kLoad;
-    if (dig && forbidden(Kind::kDig, "")) {
-      fail("the instruction says not to excavate, and asks for soil that must be dug");
+    const std::string at = dig ? dig_place(site_, stand, s.source) : "";
+    if (dig && forbidden(Kind::kDig, "", at)) {
+      const bool there = std::any_of(forbids_.begin(), forbids_.end(), [&](const Event& f) {
+        return f.forbidden == Kind::kDig && !f.dest.empty() && f.dest == at;
+      });
+      fail(there ? "the instruction says not to excavate at " + at + ", and asks for soil dug there"
+                 : "the instruction says not to excavate, and asks for soil that must be dug");
       return;
     }
     if (s.kind == Step::kLevelBed || s.kind == Step::kLevelPlace) {

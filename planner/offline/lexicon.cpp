@@ -78,6 +78,7 @@ const std::map<std::string, Entry, std::less<>>& table() {
            "tomorrow", "shift",   "meeting",    "briefing", "discussed", "agreed",   "mentioned",
            "request",  "note",    "reminder",   "update",   "objective", "priority", "agenda",
            "schedule", "item",    "list"});
+    words(C::kSize, {"small", "little", "short", "tiny", "big", "large", "minor", "major"});
     words(C::kDistribute, {"split", "divide", "spread", "distribute"});
     words(C::kGenericWork,
           {"action", "sequence", "thing", "cycle", "operation", "work", "step", "routine",
@@ -99,6 +100,7 @@ const std::map<std::string, Entry, std::less<>>& table() {
     words(C::kPossessive, {"its", "their"});
     words(C::kPronoun,
           {"it", "them", "they", "one", "everything", "anything", "nothing", "none", "that"});
+    words(C::kRelative, {"which", "who"});
     words(C::kPreposition, {"at",     "to",      "into", "onto", "from",    "with",   "by",
                             "of",     "for",     "in",   "on",   "near",    "beside", "between",
                             "toward", "towards", "next", "via",  "through", "inside"});

@@ -47,6 +47,7 @@ enum class WordClass {
   kManner,       ///< carefully, slowly, safely, perhaps: how, not what
   kSpeaker,      ///< I, we, you, us, me, my, your, our
   kDiscourse,    ///< job, task, plan, goal, today: framing nouns of a heading
+  kSize,         ///< small, big, short: read only of a framing noun ("a small job")
   kActionNoun,   ///< excavation, loading, hauling (`action` says which)
   kDistribute,   ///< split, divide, spread: soil shared out over trips ("split over two trips")
   kGenericWork,  ///< action, sequence, thing, cycle, operation, work: "the whole thing"
@@ -61,6 +62,7 @@ enum class WordClass {
   kDeterminer,   ///< the, a, an, this, that, these, those, some, any
   kPossessive,   ///< its, their
   kPronoun,      ///< it, them, they, one ("the first one")
+  kRelative,     ///< which, who: "the truck, which then dumps" (the machine just named)
   kPreposition,  ///< at, to, into, onto, from, with, by, of, for, in, on, near, between
   kConjunction,  ///< and, but, or, as well
   kSequencer,    ///< then, afterwards, next, finally, later

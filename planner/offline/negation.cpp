@@ -28,6 +28,8 @@ void EventBuilder::negated(const Clause& c, Action action, const std::vector<std
   switch (action) {
     case Action::kDig:
       e.forbidden = c.machines.empty() ? Kind::kDig : Kind::kPut;
+      // "don't dig at excavation point 2", "do not dig the mound": there only.
+      if (e.forbidden == Kind::kDig) e.dest = place(c, {Prep::kAt, Prep::kFrom, Prep::kNone}, ids);
       break;
     case Action::kPut:
     case Action::kReceive:

@@ -144,6 +144,7 @@ class Reader {
     bool distributive = false;
     int count = 0;
     int ordinal = -1;
+    std::vector<int> coordinated;  ///< "the first and the second carrier": those before the last
     bool other = false;
     std::string words;
     std::string first_word;

@@ -223,6 +223,11 @@ void Reader::machine_phrase() {
     numbers.push_back(*n);
     i_ = j;
   }
+  const bool from_ordinals = numbers.empty() && !quant_.coordinated.empty();
+  if (from_ordinals) {
+    for (int k : quant_.coordinated) numbers.push_back(k + 1);
+    numbers.push_back(quant_.ordinal + 1);
+  }
   const std::vector<const site::Machine*> all = site_.machines_of_type(type);
   std::vector<std::string> ids;
   const std::string kind = type == site::MachineType::kDumpTruck ? "dump truck" : "excavator";
@@ -239,7 +244,7 @@ void Reader::machine_phrase() {
       if (n >= 1 && n <= static_cast<int>(all.size())) {
         ids.push_back(all[static_cast<std::size_t>(n - 1)]->id);
       } else {
-        unplaced(std::to_string(n), have);
+        unplaced(from_ordinals ? quant_.words : std::to_string(n), have);
       }
     }
   } else if (quant_.ordinal == 0 && quant_.count > 0) {

@@ -137,7 +137,14 @@ void Reader::on_ordinal() {
   if (w == "other") {
     quant_.other = true;
   } else {
-    if (const std::optional<int> n = ordinal_word(w)) quant_.ordinal = *n - 1;
+    if (const std::optional<int> n = ordinal_word(w)) {
+      // "the first and (the) second carrier": both ordinals name machines of the noun.
+      const bool coordinated =
+          quant_.ordinal >= 0 && i_ > 0 &&
+          (text(i_ - 1) == "and" || (i_ > 1 && text(i_ - 1) == "the" && text(i_ - 2) == "and"));
+      if (coordinated) quant_.coordinated.push_back(quant_.ordinal);
+      quant_.ordinal = *n - 1;
+    }
   }
   quant_.words += (quant_.words.empty() ? "" : " ") + w;
   if (quant_.first_word.empty()) quant_.first_word = w;

@@ -183,6 +183,27 @@ void Reader::on_word(const Word& w) {
     case C::kPronoun:
       on_pronoun();
       return;
+    case C::kSize:
+      // "just a small job:": the size of the request; "a small load" is no count.
+      if (!is(i_ + 1, C::kDiscourse))
+        unplaced(text(i_), "a size tandem does not measure; say how many buckets");
+      return;
+    case C::kRelative: {
+      // "into the truck, which then dumps": the machine just named does what follows; a
+      // relative clause of the soil or a place is not read.
+      std::size_t p = i_;
+      if (p > 0 && text(p - 1) == ",") --p;
+      const bool machine = p > 0 && (machine_noun_at(p - 1) || is(p - 1, C::kMachine) ||
+                                     (p > 1 && number_word(text(p - 1)) && machine_noun_at(p - 2)));
+      if (!machine) {
+        unplaced(text(i_),
+                 "a relative clause is read only of the machine just named; say what "
+                 "is done in a clause of its own");
+        return;
+      }
+      on_pronoun();
+      return;
+    }
     case C::kPreposition:
       on_preposition();
       return;
@@ -273,12 +294,24 @@ void Reader::on_verb(const Word& w) {
       return;
     }
   }
-  // "get the excavator to dig": the machine does the verb that follows.
+  // "get the excavator to dig": the machine does the verb that follows; "get the truck
+  // loaded": the participle after the machine is the work, done to it.
   if (*w.action == Action::kReceive) {
     for (std::size_t k = i_ + 1; k < std::min(tokens_.size(), i_ + 7) && !punct(k); ++k) {
       if (text(k) == "to" && verb_at(k + 1)) return;
+      const bool machine_before = k > i_ + 1 && (machine_noun_at(k - 1) || is(k - 1, C::kMachine) ||
+                                                 is(k - 1, C::kPronoun));
+      if (machine_before && is(k, C::kVerb) && word(k)->form == Form::kPast) return;
+      // "get the truck to the dumping site", "get it back": the machine is brought there.
+      const bool brought = text(k) == "to" || text(k) == "back" || text(k) == "over";
+      if (w.lemma == "get" && machine_before && brought) {
+        Word bring = w;
+        bring.action = Action::kDrive;
+        on_verb(bring);
+        return;
+      }
       if (!(is(k, C::kDeterminer) || machine_noun_at(k) || is(k, C::kMachine) ||
-            number_word(text(k)) || is(k, C::kOrdinal)))
+            number_word(text(k)) || is(k, C::kOrdinal) || (k == i_ + 1 && is(k, C::kPronoun))))
         break;
     }
   }
