@@ -67,6 +67,10 @@ class EventBuilder {
   bool repeat_by_counts(const Clause& c);
   bool more_of_the_same(const Clause& c);
 
+  // "load the truck twice and dump it each time": the events from the counted loading
+  // to the clause's own (from `first` on), once for each time it was counted.
+  void each_time(const Clause& c, std::size_t first);
+
   // How many more times: "N more", "again", "once more" add N; "N times" in all ("repeat
   // once" after the work is once more).
   static int additional(const Clause& c, bool has_work_before);

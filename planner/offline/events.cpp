@@ -96,7 +96,9 @@ EventList EventBuilder::build(std::vector<Clause> clauses) {
       continue;
     }
     next_ = k + 1 < clauses.size() ? &clauses[k + 1] : nullptr;
+    const std::size_t first = out_.events.size();
     clause(c, k > 0 ? &clauses[k - 1] : nullptr);
+    if (c.each_time && out_.error.empty()) each_time(c, first);
   }
   return std::move(out_);
 }
@@ -257,7 +259,15 @@ void EventBuilder::apply_counts(Event& e, const std::vector<Count>& counts, Kind
           e.per_trip = n.n;
           e.loads.reset();
         } else {
-          e.loads = n.n;
+          // "dig 2 buckets and 1 bucket": two counts for one piece of work, neither
+          // of which may be dropped in silence.
+          if (e.loads && *e.loads != n.n && !n.anaphoric && !e.anaphoric && !n.total && !e.times) {
+            fail("'" + e.text + "': " + std::to_string(*e.loads) + " and " + std::to_string(n.n) +
+                 " buckets for one piece of work; say how many in all");
+            return;
+          }
+          // "three times, two buckets": that many each time
+          e.loads = e.times ? n.n * *e.times : n.n;
           e.loads_each = n.each;
           e.anaphoric = n.anaphoric;
         }
@@ -274,8 +284,12 @@ void EventBuilder::apply_counts(Event& e, const std::vector<Count>& counts, Kind
             e.trips = n.n;
             repeated = n.unit == Unit::kTimes;
           }
+        } else if (n.unit == Unit::kTimes && e.loads && !e.times && !e.anaphoric) {
+          e.times = n.n;  // "put two buckets there twice": two each time, four in all
+          e.loads = *e.loads * n.n;
         } else {
           e.loads = n.n;
+          if (n.unit == Unit::kTimes) e.times = n.n;
           e.loads_each = n.each;
           e.anaphoric = n.anaphoric;
         }

@@ -36,6 +36,8 @@ struct Event {
   std::optional<int> loads;           ///< bucket loads
   std::optional<int> trips;
   std::optional<int> per_trip;
+  /// kPut, kDig counted in times: "two buckets three times" is loads 6, times 3
+  std::optional<int> times;
   bool loads_each = false;     ///< "one bucket each": per truck (or per trip, see trips_each)
   bool per_trip_each = false;  ///< "trips of one bucket each": the count is per trip
   bool trips_each = false;     ///< "three trips each": per truck

@@ -96,6 +96,8 @@ void Reader::mark_clause_start() {
   cur_.sentence = sentence_;
   cur_.group = group_;
   if (comma_) cur_.comma_start = true;
+  if (each_time_next_) cur_.each_time = true;
+  each_time_next_ = false;
   sentence_ended_ = false;
   comma_ = false;
 }

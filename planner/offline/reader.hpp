@@ -134,6 +134,10 @@ class Reader {
 
   void on_subordinator();
 
+  /// "dump it each time", "after each load", "each time it is loaded,": marks the clause
+  /// it belongs to as done once per time of the counted loading before it.
+  bool each_time_phrase();
+
   void on_quantifier();
 
   void on_ordinal();
@@ -168,6 +172,7 @@ class Reader {
   /// asks for nothing.
   bool bound_only_ = false;
   bool total_next_ = false;
+  bool each_time_next_ = false;  ///< "each time it is loaded, dump it": for the next clause
   bool sentence_ended_ = true;
   bool comma_ = false;
   bool group_cut_ = false;  // a sequencer or subordinator starts a new group

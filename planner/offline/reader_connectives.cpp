@@ -59,7 +59,14 @@ void Reader::on_conjunction() {
       is(j, C::kPronoun) || machine_noun_at(j) || text(j) == "once" || text(j) == "twice" ||
       text(j) == "again" || text(j) == "another" || punct(j) || j >= tokens_.size() ||
       is(j, C::kOrdinal) || is(j, C::kQuantifier) || is(j, C::kSpeaker);
-  if (predicate) next_clause(true);
+  // "deliver two buckets to the dumping site and 2 to the temporary site": a second count
+  // after work that has its own is the same verb's other work (read as verbless).
+  const std::size_t k = i_ + 1, unit = i_ + 2;
+  const bool counted = (number_word(text(k)) || text(k) == "a" || text(k) == "an") &&
+                       !cur_.counts.empty() &&
+                       (is(unit, C::kBucket) || text(unit) == "load" || text(unit) == "loads" ||
+                        is(unit, C::kPreposition));
+  if (predicate || counted) next_clause(true);
 }
 
 void Reader::on_distribute(const Word& w) {

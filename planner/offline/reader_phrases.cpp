@@ -14,6 +14,7 @@ bool Reader::multiword() {
     return true;
   };
   if (w == "after" && text(i_ + 1) == "that") return sequencer(2);
+  if (each_time_phrase()) return true;
   // "one bucket ends up at the temporary site": where it arrives
   if ((w == "end" || w == "ends" || w == "ended") && text(i_ + 1) == "up") {
     take(2);
@@ -96,6 +97,10 @@ bool Reader::multiword() {
     c.words = "a " + noun + " " + c.words;
     return true;
   }
+  // "a load of two buckets": the count is the buckets; the load is what they make.
+  if (w == "a" && (text(i_ + 1) == "load" || is(i_ + 1, C::kTrip)) && text(i_ + 2) == "of" &&
+      number_word(text(i_ + 3)) && is(i_ + 4, C::kBucket))
+    return take(3);
   // "three times in a row", "back to back": the order written, as the times are anyway
   if (w == "in" && text(i_ + 1) == "a" && text(i_ + 2) == "row") return take(3);
   if (w == "back" && text(i_ + 1) == "to" && text(i_ + 2) == "back") return take(3);
@@ -178,6 +183,58 @@ bool Reader::multiword() {
     return take(2);
   }
   return false;
+}
+
+bool Reader::each_time_phrase() {
+  const std::string& w = text(i_);
+  const auto each = [](const std::string& s) { return s == "each" || s == "every"; };
+  std::size_t n = 0;
+  if (each(w) && is(i_ + 1, C::kTime)) {
+    n = 2;  // "each time", "every time"
+  } else if (w == "after" && each(text(i_ + 1)) &&
+             (is(i_ + 2, C::kBucket) || is(i_ + 2, C::kTime) || text(i_ + 2) == "load" ||
+              text(i_ + 2) == "loading" || text(i_ + 2) == "one")) {
+    n = 3;  // "after each load", "after every bucket"
+  } else {
+    return false;
+  }
+  const bool empty = empty_clause();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!empty) append_text(i_ + k);
+  }
+  i_ += n - 1;
+  // "each time it is loaded," "every time the truck gets a bucket": a clause of its
+  // own, of the loading it counts; it names no more work.
+  const std::size_t first = i_ + 1;
+  const bool subject =
+      is(first, C::kPronoun) || is(first, C::kDeterminer) || machine_noun_at(first);
+  std::size_t end = first;
+  bool verb = false;
+  while (end < tokens_.size() && !punct(end)) {
+    verb = verb || verb_at(end) || is(end, C::kAuxiliary);
+    ++end;
+  }
+  if (subject && verb) {
+    for (std::size_t k = first; k < end; ++k) {
+      const Word* v = word(k);
+      const bool loading = v == nullptr || v->word_class != C::kVerb ||
+                           *v->action == Action::kPut || *v->action == Action::kDig ||
+                           *v->action == Action::kReceive;
+      if (!loading) {
+        unplaced(text(k),
+                 "'each time' is read only of the loading before it ('each time it "
+                 "is loaded'); say what is done after each load");
+        return true;
+      }
+    }
+    i_ = end - 1;
+  }
+  if (has_predicate()) {
+    cur_.each_time = true;
+  } else {
+    each_time_next_ = true;
+  }
+  return true;
 }
 
 }  // namespace tandem::planner::offline::reader

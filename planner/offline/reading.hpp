@@ -100,6 +100,9 @@ struct Clause {
   bool leading = false;         ///< a subordinate clause written before its main clause
   bool sentence_start = false;  ///< first clause of a sentence
   bool comma_start = false;     ///< follows a comma inside a sentence
+  /// "dump it each time", "after each load": once for each time of the counted
+  /// loading before it
+  bool each_time = false;
   /// "X; before that, Y" / "X. Before that, Y.": Y and the rest of its sentence happen
   /// before X, what was said of the sentence this one names (the sentence so far, or
   /// the one before when Y starts a sentence); -1 for none.

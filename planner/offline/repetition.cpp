@@ -72,6 +72,32 @@ bool EventBuilder::more_of_the_same(const Clause& c) {
   return false;
 }
 
+void EventBuilder::each_time(const Clause& c, std::size_t first) {
+  std::size_t at = first;
+  while (at > 0) {
+    const Event& e = out_.events[at - 1];
+    if ((e.kind == Kind::kPut || e.kind == Kind::kDig) && e.loads) break;
+    --at;
+  }
+  if (at == 0) {
+    fail("'" + c.text + "': each time of what? say how many times the truck is loaded");
+    return;
+  }
+  Event& counted = out_.events[at - 1];
+  // Each time it was counted ("three times"), else each bucket ("after each bucket").
+  const int times = counted.times.value_or(*counted.loads);
+  if (counted.distributive || counted.loads_each || counted.trips || counted.per_trip ||
+      *counted.loads % times != 0) {
+    fail("'" + c.text + "': each time of '" + counted.text +
+         "'? say how many buckets each trip takes");
+    return;
+  }
+  if (times < 2) return;
+  counted.loads = *counted.loads / times;
+  counted.times.reset();
+  repeat(c, at - 1, out_.events.size(), times - 1, {});
+}
+
 // How many more times: "N more", "again", "once more" add N; "N times" in all ("repeat
 // once" after the work is once more).
 int EventBuilder::additional(const Clause& c, bool has_work_before) {

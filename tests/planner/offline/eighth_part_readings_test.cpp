@@ -81,5 +81,58 @@ TEST(EighthPartReadings, NotDiggingSomewhereForbidsOnlyThere) {
               StartsWith("REFUSED: the instruction says not to excavate,"));
 }
 
+// Found by probing the rules above with sentences of other shapes (silent misreads before).
+TEST(EighthPartReadings, TimesOfCountedLoadingMultiply) {
+  EXPECT_THAT(understood(kPaper, "Load two buckets into the truck three times."),
+              HasSubstr("trip 1: 6 buckets from mound"));
+  EXPECT_THAT(understood(kPaper, "Drop three buckets at the temporary site twice."),
+              HasSubstr("excavator: 6 buckets from mound to temporary_site"));
+  EXPECT_THAT(understood(kPaper, "Load the truck with one bucket, three times."),
+              HasSubstr("trip 1: 3 buckets from mound; ends at loading_site"));
+}
+
+TEST(EighthPartReadings, ASecondCountAfterAndIsMoreWorkOfTheVerb) {
+  const std::string said = understood(kPaper,
+                                      "Drop 1 bucket at the temporary site and 3 buckets "
+                                      "into the truck.");
+  EXPECT_THAT(said, HasSubstr("excavator: 1 bucket from mound to temporary_site"));
+  EXPECT_THAT(said, HasSubstr("dump_truck: 1 trip; trip 1: 3 buckets"));
+  EXPECT_THAT(understood(kPaper,
+                         "Put three buckets into the truck and a bucket at the temporary "
+                         "site."),
+              HasSubstr("excavator: 1 bucket from mound to temporary_site"));
+}
+
+TEST(EighthPartReadings, TwoCountsForOneWorkAreRefused) {
+  EXPECT_THAT(understood(kPaper, "Excavate 3 buckets and 2 buckets."),
+              StartsWith("REFUSED: 'excavate 3 buckets and': 3 and 2 buckets"));
+  // "a load of two buckets" is one count, the buckets.
+  EXPECT_THAT(understood(kPaper, "Carry a load of three buckets to the dumping site."),
+              HasSubstr("trip 1: 3 buckets from mound, dumped at dumping_site"));
+}
+
+TEST(EighthPartReadings, EachTimeRepeatsFromTheCountedLoading) {
+  EXPECT_THAT(understood(kPaper,
+                         "Load the truck three times and empty it at the dumping site "
+                         "each time."),
+              HasSubstr("3 trips; trip 1: 1 bucket from mound, dumped at dumping_site"));
+  EXPECT_THAT(understood(kPaper,
+                         "Put two buckets into the truck twice; after each load, haul "
+                         "it to the dumping site."),
+              HasSubstr("2 trips; trip 1: 2 buckets from mound, dumped at dumping_site; trip "
+                        "2: 2 buckets"));
+  EXPECT_THAT(understood(kPaper,
+                         "Load the truck twice. Every time it gets loaded, take it to "
+                         "the dumping site."),
+              HasSubstr("2 trips"));
+  // Each time of a clause that is not the loading is not guessed.
+  EXPECT_THAT(understood(kPaper,
+                         "Load the truck twice; each time it drives off, level the "
+                         "leveling area."),
+              StartsWith("REFUSED: could not place the word 'drives'"));
+  EXPECT_THAT(understood(kPaper, "Each time, dump the truck at the dumping site."),
+              StartsWith("REFUSED: 'dump the truck at the dumping site': each time of what?"));
+}
+
 }  // namespace
 }  // namespace tandem::planner
