@@ -98,8 +98,11 @@ void resolve_references(std::vector<Clause>& clauses, const site::Site& site) {
   std::vector<std::vector<std::string>> mentioned;  // machines named, most recent last
   for (Clause& c : clauses) {
     const std::optional<MachineType> fits = fitting_type(c, site);
+    const std::size_t first = mentioned.size();
+    std::vector<std::string> excepted;
     for (MachineRef& m : c.machines) {
-      if (m.excluded) continue;
+      if (m.excepted) excepted.insert(excepted.end(), m.ids.begin(), m.ids.end());
+      if (m.excluded || m.excepted) continue;
       if (!m.pronoun || !m.ids.empty()) {
         if (!m.ids.empty()) mentioned.push_back(m.ids);
         continue;
@@ -122,6 +125,13 @@ void resolve_references(std::vector<Clause>& clauses, const site::Site& site) {
         if (m.ids.size() > 1) break;
       }
     }
+    // "all trucks except truck 1 ... send them": those named, less the ones left out.
+    for (std::size_t k = first; k < mentioned.size(); ++k) {
+      std::erase_if(mentioned[k], [&](const std::string& id) {
+        return std::find(excepted.begin(), excepted.end(), id) != excepted.end();
+      });
+    }
+    std::erase_if(mentioned, [](const std::vector<std::string>& ids) { return ids.empty(); });
   }
 }
 

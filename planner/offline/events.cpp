@@ -110,8 +110,10 @@ void EventBuilder::fail(const std::string& message) {
 // The machines a clause names (pronouns resolved to those spoken of last).
 std::vector<std::string> EventBuilder::named(const Clause& c, bool* distributive, bool* written) {
   std::vector<std::string> ids;
+  std::vector<std::string> excepted;
   for (const MachineRef& m : c.machines) {
-    if (m.excluded) continue;
+    if (m.excepted) excepted.insert(excepted.end(), m.ids.begin(), m.ids.end());
+    if (m.excluded || m.excepted) continue;
     std::vector<std::string> these = m.ids;
     if (m.pronoun && these.empty()) {
       if (m.type) {
@@ -132,6 +134,9 @@ std::vector<std::string> EventBuilder::named(const Clause& c, bool* distributive
       if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
     }
   }
+  std::erase_if(ids, [&](const std::string& id) {
+    return std::find(excepted.begin(), excepted.end(), id) != excepted.end();
+  });
   return ids;
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "common/suggest.hpp"
 #include "planner/offline/interpreter_detail.hpp"
 
 namespace tandem::planner::offline::detail {
@@ -195,6 +196,30 @@ void Interpreter::check_forbidden() {
       }
     }
   }
+}
+
+Haul* Interpreter::own_haul(Haul* h, const std::string& truck, const std::string& text) {
+  if (h->trucks.size() <= 1) return h;
+  if (!h->distributive) {
+    fail("'" + text + "': the load before is shared by " + common::join(h->trucks) +
+         "; say how many buckets each of them takes");
+    return nullptr;
+  }
+  // One haul per truck, in the order they were loaded.
+  const std::size_t at = static_cast<std::size_t>(h - hauls_.data());
+  const Haul shared = *h;
+  std::vector<Haul> each;
+  std::size_t own = at;
+  for (const std::string& t : shared.trucks) {
+    if (t == truck) own = at + each.size();
+    Haul one = shared;
+    one.trucks = {t};
+    one.distributive = false;
+    each.push_back(std::move(one));
+  }
+  const auto where = hauls_.erase(hauls_.begin() + static_cast<std::ptrdiff_t>(at));
+  hauls_.insert(where, each.begin(), each.end());
+  return &hauls_[own];
 }
 
 bool Interpreter::contains(const std::vector<std::string>& v, const std::string& s) {

@@ -318,6 +318,10 @@ void Interpreter::move(const Event& e) {
     }
     if (Haul* h = open_haul_for({m}, true); h != nullptr) {
       if (p != nullptr && p->kind == PlaceKind::kLoadingSite) continue;  // on its way to load
+      const bool all_go =
+          std::all_of(h->trucks.begin(), h->trucks.end(),
+                      [&](const std::string& t) { return contains(e.machines, t); });
+      if (!all_go && (h = own_haul(h, m, e.text)) == nullptr) return;
       if (p != nullptr && p->accepts_soil && p->kind != PlaceKind::kParking) {
         Event c;
         c.kind = Kind::kCarry;

@@ -95,6 +95,10 @@ class Interpreter {
   Haul* last_haul_for(const std::vector<std::string>& trucks, bool any = false);
   // The same, while its trucks are still being loaded (no carry described yet).
   Haul* open_haul_for(const std::vector<std::string>& trucks, bool any = false);
+  /// The open haul of `truck` alone: a haul of several trucks, each loaded alike, is
+  /// split into one per truck when only some of them go on ("load both trucks, then
+  /// send truck 1 to the dumping site"); nullptr (and a failure) when the load is shared.
+  Haul* own_haul(Haul* h, const std::string& truck, const std::string& text);
 
   void carry(const Event& e);
 

@@ -104,7 +104,7 @@ const std::map<std::string, Entry, std::less<>>& table() {
     words(C::kPreposition, {"at",     "to",      "into", "onto", "from",    "with",   "by",
                             "of",     "for",     "in",   "on",   "near",    "beside", "between",
                             "toward", "towards", "next", "via",  "through", "inside"});
-    words(C::kConjunction, {"and", "but", "or", "so"});
+    words(C::kConjunction, {"and", "but", "or", "so", "except"});
     words(C::kSequencer, {"then", "afterwards", "afterward", "finally", "later", "lastly",
                           "subsequently", "meanwhile"});
     words(C::kSubordinator,

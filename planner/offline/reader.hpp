@@ -167,6 +167,7 @@ class Reader {
   bool negation_ = false;
   bool passive_aux_ = false;
   bool instrument_ = false;
+  bool except_ = false;  ///< "all trucks except": the machine named next is taken out
   bool possessive_ = false;
   /// "don't dig more than that": a bound the work asked for keeps anyway; the clause
   /// asks for nothing.

@@ -7,6 +7,31 @@
 namespace tandem::planner::offline::reader {
 
 void Reader::on_conjunction() {
+  // "all but truck 2", "every carrier except the first": those named before, less these.
+  if (text(i_) == "but" || text(i_) == "except") {
+    std::size_t j = i_ + 1;
+    if (text(j) == "for") ++j;
+    const bool plural_before = !cur_.machines.empty() && (cur_.machines.back().distributive ||
+                                                          cur_.machines.back().ids.size() > 1);
+    const std::size_t noun = skip_modifiers(j);
+    const bool machine_next = machine_noun_at(noun) || is(noun, C::kMachine) ||
+                              (is(noun, C::kOrdinal) && text(noun + 1) == "one");
+    if (plural_before && is(noun, C::kOrdinal) && !machine_next) {
+      unplaced(text(noun), "say which machine is left out by its name ('except truck 1')");
+      return;
+    }
+    if (plural_before && machine_next) {
+      except_ = true;
+      while (i_ + 1 < j) append_text(++i_);
+      return;
+    }
+    if (text(i_) == "except") {
+      unplaced("except",
+               "read only of machines ('all trucks except truck 2'); say what is to "
+               "be done");
+      return;
+    }
+  }
   if (text(i_) == "or") {
     // "two or three buckets", "truck 1 or truck 2": a choice tandem does not make.
     unplaced("or", "a choice between alternatives; say which one");

@@ -181,6 +181,8 @@ MachineRef Reader::machine_ref(std::vector<std::string> ids, std::optional<site:
     m.excluded = true;
     negation_ = false;
   }
+  m.excepted = except_;
+  except_ = false;
   return m;
 }
 

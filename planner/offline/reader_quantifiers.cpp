@@ -56,6 +56,11 @@ void Reader::on_quantifier() {
     m.words = w;
     m.after_verb = has_predicate();
     const auto trucks = site_.machines_of_type(site::MachineType::kDumpTruck);
+    if (w == "all" && (text(i_ + 1) == "but" || text(i_ + 1) == "except")) {
+      for (const site::Machine* t : trucks) m.ids.push_back(t->id);  // "all but truck 2"
+      m.pronoun = false;
+      m.type = site::MachineType::kDumpTruck;
+    }
     if (w == "both" && trucks.size() < 2) {
       unplaced(w, "the site has " + std::to_string(trucks.size()) + " dump truck" +
                       (trucks.size() == 1 ? "" : "s"));

@@ -381,6 +381,8 @@ void Reader::on_pronoun() {
     negation_ = false;
   }
   cur_.anaphor = cur_.anaphor || (w == "it" && cur_.light_verb);
+  m.excepted = except_;  // "every truck but the first one"
+  except_ = false;
   cur_.machines.push_back(std::move(m));
   prep_ = Prep::kNone;
   quant_ = {};

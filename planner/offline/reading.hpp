@@ -21,6 +21,7 @@ struct MachineRef {
   bool distributive = false;     ///< each, both, all: a count applies to every one
   bool pronoun = false;          ///< it, them, one: refers to machines named before
   bool excluded = false;         ///< "not dump truck 1", "truck 1 is not used"
+  bool excepted = false;         ///< "all trucks but truck 2": taken out of the others named
   bool after_verb = false;       ///< object (or instrument) rather than subject
   bool instrument = false;       ///< with, by, using: the machine that does the work
   bool destination = false;      ///< into, onto: "into the truck"

@@ -15,6 +15,7 @@ using readings::kPaper;
 using readings::kThree;
 using readings::kTwo;
 using readings::understood;
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::Not;
 using ::testing::StartsWith;
@@ -132,6 +133,37 @@ TEST(EighthPartReadings, EachTimeRepeatsFromTheCountedLoading) {
               StartsWith("REFUSED: could not place the word 'drives'"));
   EXPECT_THAT(understood(kPaper, "Each time, dump the truck at the dumping site."),
               StartsWith("REFUSED: 'dump the truck at the dumping site': each time of what?"));
+}
+
+TEST(EighthPartReadings, SendingSomeOfTheTrucksLoadedAlikeSendsOnlyThem) {
+  const std::string said = understood(kTwo,
+                                      "Load both trucks with one bucket each, then send truck "
+                                      "1 to the dumping site.");
+  EXPECT_THAT(said, HasSubstr("dump_truck_1: 1 trip; trip 1: 1 bucket from mound, dumped at "
+                              "dumping_site"));
+  EXPECT_THAT(said, HasSubstr("dump_truck_2: 1 trip; trip 1: 1 bucket from mound; ends at "
+                              "loading_site"));
+  // A load shared between them cannot be split by a guess.
+  EXPECT_THAT(understood(kTwo,
+                         "Load both trucks with three buckets in total and send truck 2 to the "
+                         "dumping site."),
+              HasSubstr("REFUSED: 'send truck 2 to the dumping site': the load before is shared"));
+}
+
+TEST(EighthPartReadings, MachinesLeftOutAreTakenOutOfTheOthers) {
+  EXPECT_THAT(understood(kTwo, "All but dump truck 1 haul two buckets to the dumping site."),
+              AllOf(HasSubstr("dump_truck_2: 1 trip; trip 1: 2 buckets"),
+                    Not(HasSubstr("dump_truck_1: 1 trip"))));
+  const std::string said = understood(kThree,
+                                      "Load every carrier except carrier 3 with one bucket and "
+                                      "send them to the fill zone.");
+  EXPECT_THAT(said, HasSubstr("carrier_1: 1 trip"));
+  EXPECT_THAT(said, HasSubstr("carrier_2: 1 trip"));
+  EXPECT_THAT(said, Not(HasSubstr("carrier_3: 1 trip")));
+  EXPECT_THAT(understood(kThree, "Every carrier but the second hauls a bucket to the fill zone."),
+              StartsWith("REFUSED: could not place the word 'second'"));
+  EXPECT_THAT(understood(kPaper, "Load three buckets except one into the truck."),
+              StartsWith("REFUSED: could not place the word 'except'"));
 }
 
 }  // namespace
