@@ -123,6 +123,10 @@ class EventBuilder {
 
   void repeat_clause(const Clause& c, const std::vector<std::string>& ids, bool written);
 
+  /// The buckets the events in [begin, end) dig or place (else carry): what one
+  /// repetition of them delivers.
+  [[nodiscard]] int buckets_of(std::size_t begin, std::size_t end) const;
+
   const site::Site& site_;
   std::vector<std::string> trucks_;
   std::string excavator_;

@@ -97,6 +97,15 @@ void EventBuilder::put(const Clause& c, const std::vector<std::string>& ids,
                         out_.events.back().dest == e.dest && !out_.events.back().into_trucks;
   if (it_again) return;
   apply_counts(e, c.counts, Kind::kPut);
+  // "put two buckets there, then load them into the truck": a pronoun other than the
+  // truck it goes into is the soil spoken of.
+  const auto is = [&](auto pred) {
+    return std::any_of(c.machines.begin(), c.machines.end(), pred);
+  };
+  const bool soil_pronoun =
+      is([](const MachineRef& m) { return m.pronoun && !m.destination && m.ids.empty(); }) &&
+      is([](const MachineRef& m) { return !m.pronoun && m.destination; });
+  e.soil_again = c.soil_again || (soil_pronoun && e.into_trucks);
   if (e.dest.empty() && !e.into_trucks && c.anaphor) {
     // "then put another the same way": where the put before went
     for (auto it = out_.events.rbegin(); it != out_.events.rend(); ++it) {

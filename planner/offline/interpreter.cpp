@@ -149,6 +149,25 @@ void Interpreter::release_at(const std::string& place, int loads, const std::str
     return;
   }
   add(Step::kExcavateTo, "", place, loads, source);
+  last_release_ = place;
+  last_release_loads_ = loads;
+}
+
+std::string Interpreter::anaphoric_source(const Event& e) {
+  if ((!e.anaphoric && !e.soil_again) || pending_ || !e.source.empty() || last_release_.empty())
+    return "";
+  const site::Place* p = site_.find_place(last_release_);
+  if (p == nullptr || !p->records.count("excavate")) {
+    fail("'" + e.text + "': the soil spoken of was put at " + last_release_ +
+         ", where the excavator has no record to dig it back");
+    return "";
+  }
+  if (e.loads && *e.loads > last_release_loads_) {
+    fail("'" + e.text + "': " + std::to_string(*e.loads) + " buckets, and " +
+         std::to_string(last_release_loads_) + " were put at " + last_release_);
+    return "";
+  }
+  return last_release_;
 }
 
 void Interpreter::put(const Event& e) {
@@ -163,7 +182,9 @@ void Interpreter::put(const Event& e) {
       note("'" + e.text + "': " + std::to_string(*e.loads) + " buckets, as this clause says");
       loads = *e.loads;
     }
-    const std::string source = !e.source.empty() ? dig_source(e.source) : dug ? dug->source : "";
+    std::string source = !e.source.empty() ? dig_source(e.source) : dug ? dug->source : "";
+    if (const std::string back = anaphoric_source(e); !back.empty()) source = back;
+    if (!ok()) return;
     release_at(e.dest, loads, source, e.text);
     return;
   }
@@ -181,6 +202,14 @@ void Interpreter::put(const Event& e) {
       return;
     }
     if (!h->carry && e.anaphoric) return;
+  }
+  const std::string back = anaphoric_source(e);
+  if (!ok()) return;
+  if (!back.empty()) {
+    Event again = e;  // all of it, unless counted
+    if (!again.loads) again.loads = last_release_loads_;
+    open_haul(again, back);
+    return;
   }
   open_haul(e, e.source.empty() ? "" : dig_source(e.source));
 }
@@ -299,6 +328,8 @@ void Interpreter::move(const Event& e) {
     if (contains(carried, m)) continue;
     std::string to = e.dest;
     if (to.empty() && e.back) {
+      // "haul it there and come back": back from where the trips described end
+      if (open_haul_for({m}, true) == nullptr && last_haul_for({m}, true) != nullptr) flush();
       to = previous_.count(m) ? previous_[m] : site_.find_machine(m)->initial_place;
     }
     const site::Machine* machine = site_.find_machine(m);
@@ -339,6 +370,13 @@ void Interpreter::move(const Event& e) {
       }
     }
     if (p != nullptr && p->kind == PlaceKind::kLoadingSite) {
+      if (counted(e)) {
+        // "send it back for two more": what becomes of them is not said.
+        fail("'" + e.text + "': " + m + (e.back ? " goes back to " : " goes to ") + to +
+             "; say what is done with the " +
+             "buckets counted there (load them, and haul them where)");
+        return;
+      }
       approach_.push_back({m, hauls_.size()});  // to be loaded there, if a load follows
       continue;
     }

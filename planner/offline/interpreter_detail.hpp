@@ -99,6 +99,9 @@ class Interpreter {
   /// split into one per truck when only some of them go on ("load both trucks, then
   /// send truck 1 to the dumping site"); nullptr (and a failure) when the load is shared.
   Haul* own_haul(Haul* h, const std::string& truck, const std::string& text);
+  /// The place soil spoken of again ("that bucket", "the two buckets") lies, when it was
+  /// put on the ground and nothing was dug since; empty otherwise.
+  std::string anaphoric_source(const Event& e);
 
   void carry(const Event& e);
 
@@ -141,6 +144,10 @@ class Interpreter {
   std::vector<Event> forbids_;
   std::vector<Haul> hauls_;  // described, not yet written as steps
   std::optional<PendingDig> pending_;
+  /// Where soil was last released on the ground, and how much: "put it at the temporary
+  /// site, then load that bucket into the truck" digs it back from there.
+  std::string last_release_;
+  int last_release_loads_ = 0;
   // Trucks sent to the loading site, not yet loaded, with the number of hauls described
   // before them.
   std::vector<std::pair<std::string, std::size_t>> approach_;

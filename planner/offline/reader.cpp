@@ -43,6 +43,12 @@ std::size_t Reader::skip_modifiers(std::size_t i) const {
   return i;
 }
 
+bool Reader::demonstrative_before() const {
+  if (i_ == 0) return false;
+  const std::string& d = text(i_ - 1);
+  return d == "that" || d == "this" || d == "those" || d == "these";
+}
+
 bool Reader::machine_noun_at(std::size_t i) const {
   if (is(i, C::kMachine)) return true;
   return (text(i) == "dump" || text(i) == "crawler") && is(i + 1, C::kMachine);
@@ -246,7 +252,7 @@ void Reader::count_phrase(int n, bool times) {
   total_next_ = false;
   const std::string& before = i_ > 0 ? text(i_ - 1) : "";
   c.anaphoric = before == "both" || before == "the" || before == "those" || before == "these" ||
-                before == "all";
+                before == "all" || before == "that" || before == "this";
   if (times) c.unit = Unit::kTimes;
   std::size_t j = i_ + 1;
   const auto eat = [&](std::size_t k) {

@@ -134,6 +134,9 @@ class Reader {
 
   void on_subordinator();
 
+  /// "that bucket", "those buckets", "this soil": the noun at i_ after a demonstrative.
+  [[nodiscard]] bool demonstrative_before() const;
+
   /// "dump it each time", "after each load", "each time it is loaded,": marks the clause
   /// it belongs to as done once per time of the counted loading before it.
   bool each_time_phrase();

@@ -128,6 +128,7 @@ void Reader::on_word(const Word& w) {
       return;  // handled as a phrase
     case C::kSoil:
       cur_.soil = true;
+      cur_.soil_again = cur_.soil_again || demonstrative_before();
       prep_ = Prep::kNone;
       return;
     case C::kBed:
@@ -138,6 +139,7 @@ void Reader::on_word(const Word& w) {
       return;
     case C::kBucket:
       cur_.soil = true;  // "the bucket", "every bucket", "that bucket"
+      cur_.soil_again = cur_.soil_again || demonstrative_before();
       return;
     case C::kTrip:
       cur_.trip_word = true;

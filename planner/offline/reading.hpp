@@ -76,6 +76,7 @@ struct Clause {
   bool light_verb = false;  ///< perform, do, make (with no action of its own)
   bool soil = false;        ///< soil, the load, everything, it (as soil)
   bool anaphor = false;     ///< it, this, that, the same (as the object of do/repeat)
+  bool soil_again = false;  ///< "that bucket", "those buckets", "this soil": soil spoken of
   bool nothing = false;     ///< anything, anywhere, nothing
   /// "anywhere else", "elsewhere", "any other place": a negation of the work at places
   /// other than those named, not of the work

@@ -217,7 +217,38 @@ void EventBuilder::repeat_clause(const Clause& c, const std::vector<std::string>
   }
   // "dump truck 2 does the same twice": twice for that truck, not once more.
   const auto [begin, stop] = repeated_unit();
+  const auto until = std::find_if(c.counts.begin(), c.counts.end(), [](const Count& n) {
+    return n.total && n.unit == Unit::kBuckets;
+  });
+  if (until != c.counts.end() && substitute.empty()) {
+    // "repeat until three buckets are delivered": as many times in all as makes that.
+    const int each = buckets_of(begin, stop);
+    if (each <= 0 || until->n % each != 0 || until->n < each) {
+      fail("'" + c.text + "': " + std::to_string(until->n) + " buckets are not a whole number " +
+           "of times the work before (" + std::to_string(each) + " each time); say how many " +
+           "times");
+      return;
+    }
+    repeat(c, begin, stop, until->n / each - 1, {});
+    return;
+  }
   repeat(c, begin, stop, additional(c, substitute.empty()), substitute);
+}
+
+int EventBuilder::buckets_of(std::size_t begin, std::size_t end) const {
+  int dug = 0, carried = 0;
+  for (std::size_t k = begin; k < end; ++k) {
+    const Event& e = out_.events[k];
+    const int machines =
+        e.distributive ? static_cast<int>(std::max<std::size_t>(1, e.machines.size())) : 1;
+    if (e.kind == Kind::kDig || e.kind == Kind::kPut) {
+      if (e.anaphoric) continue;  // "put them there": the soil dug before
+      dug += e.loads.value_or(1) * machines;
+    } else if (e.kind == Kind::kCarry) {
+      carried += (e.per_trip && e.trips ? *e.per_trip * *e.trips : e.loads.value_or(1)) * machines;
+    }
+  }
+  return dug > 0 ? dug : carried;
 }
 
 }  // namespace tandem::planner::offline::detail

@@ -166,5 +166,46 @@ TEST(EighthPartReadings, MachinesLeftOutAreTakenOutOfTheOthers) {
               StartsWith("REFUSED: could not place the word 'except'"));
 }
 
+TEST(EighthPartReadings, RepeatUntilACountIsThatManyInAll) {
+  EXPECT_THAT(understood(kPaper,
+                         "Load two buckets into the truck and dump them at the dumping site; "
+                         "repeat until eight buckets are delivered."),
+              HasSubstr("4 trips"));
+  EXPECT_THAT(understood(kPaper,
+                         "Put two buckets at the temporary site and repeat until three buckets "
+                         "are there."),
+              StartsWith("REFUSED: 'repeat until"));
+}
+
+TEST(EighthPartReadings, BackAfterAHaulIsWhereTheTripsStarted) {
+  EXPECT_THAT(understood(kPaper,
+                         "Take one bucket to the dumping site with the truck, then bring it "
+                         "back."),
+              HasSubstr("dumped at dumping_site; drives to loading_site; ends at loading_site"));
+  // A count for a drive to the loading site says nothing of where the buckets go.
+  EXPECT_THAT(understood(kPaper, "Drive the truck to the loading site with three buckets."),
+              StartsWith("REFUSED: 'drive the truck to the loading site with three buckets': "
+                         "dump_truck goes to loading_site"));
+}
+
+TEST(EighthPartReadings, SoilSpokenOfAgainIsDugBackFromWhereItWasPut) {
+  EXPECT_THAT(understood(kPaper,
+                         "Drop two buckets at the temporary site; later load them into the "
+                         "truck."),
+              HasSubstr("trip 1: 2 buckets from temporary_site"));
+  EXPECT_THAT(understood(kPaper,
+                         "Put three buckets at the temporary site, then load the truck with "
+                         "those buckets."),
+              HasSubstr("trip 1: 3 buckets from temporary_site"));
+  EXPECT_THAT(understood(kPaper,
+                         "Put one bucket at the temporary site, then load those two buckets "
+                         "into the truck."),
+              StartsWith("REFUSED: 'then load those two buckets into the truck': 2 buckets, and "
+                         "1 were put at temporary_site"));
+  // Soil dug and not yet put anywhere is what "them" is.
+  EXPECT_THAT(understood(kPaper, "Dig two buckets and load them into the truck."),
+              HasSubstr("trip 1: 2 buckets from mound"));
+}
+
 }  // namespace
 }  // namespace tandem::planner
