@@ -322,6 +322,12 @@ void EventBuilder::clause(const Clause& c, const Clause* before) {
          "how many buckets in all");
     return;
   }
+  if (c.at_most && !c.negated && c.counts.empty() && c.action) {
+    // "put no more than two buckets in the truck": a bound, not how many
+    fail("'" + c.text + "': no more than " + std::to_string(*c.at_most) +
+         " is a bound; say how many buckets");
+    return;
+  }
   bool distributive = false;
   bool written = false;
   std::vector<std::string> ids = named(c, &distributive, &written);

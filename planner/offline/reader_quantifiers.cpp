@@ -73,6 +73,13 @@ void Reader::on_quantifier() {
     c.n = 1;
     c.more = true;
     c.words = w;
+    // "another two", "another 3 buckets": that many more
+    if (const auto n = number_word(text(i_ + 1)); n && !punct(i_ + 1)) {
+      c.n = *n;
+      ++i_;
+      append_text(i_);
+      c.words += " " + text(i_);
+    }
     if (is(i_ + 1, C::kBucket) || text(i_ + 1) == "load") {
       c.unit = Unit::kBuckets;
     } else if (is(i_ + 1, C::kTrip)) {

@@ -73,6 +73,11 @@ bool EventBuilder::more_of_the_same(const Clause& c) {
 }
 
 void EventBuilder::each_time(const Clause& c, std::size_t first) {
+  // "excavate four times, loading the truck every time": the loading is what was
+  // counted; there is nothing after it to repeat.
+  if (std::all_of(out_.events.begin() + static_cast<std::ptrdiff_t>(first), out_.events.end(),
+                  [](const Event& e) { return e.kind == Kind::kPut || e.kind == Kind::kDig; }))
+    return;
   std::size_t at = first;
   while (at > 0) {
     const Event& e = out_.events[at - 1];

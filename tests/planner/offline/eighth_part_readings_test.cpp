@@ -207,5 +207,26 @@ TEST(EighthPartReadings, SoilSpokenOfAgainIsDugBackFromWhereItWasPut) {
               HasSubstr("trip 1: 2 buckets from mound"));
 }
 
+TEST(EighthPartReadings, AnotherNIsThatManyMore) {
+  EXPECT_THAT(understood(kPaper, "Put one bucket into the truck, then another 2."),
+              HasSubstr("trip 1: 3 buckets from mound"));
+}
+
+TEST(EighthPartReadings, ABoundIsNoCountOfWork) {
+  EXPECT_THAT(understood(kPaper, "Load no more than three buckets into the truck."),
+              StartsWith("REFUSED: 'load no more than three buckets into the truck': no more "
+                         "than 3 is a bound"));
+  // A bound on other work, said apart, still holds it.
+  EXPECT_THAT(understood(kPaper, "Load one bucket into the truck and do not dig more than once."),
+              HasSubstr("trip 1: 1 bucket from mound"));
+}
+
+TEST(EighthPartReadings, LoadingEachTimeADigIsCountedIsThatLoading) {
+  EXPECT_THAT(understood(kPaper,
+                         "Dig three times, putting the soil into the truck every time, then take "
+                         "it all to the dumping site."),
+              HasSubstr("1 trip; trip 1: 3 buckets from mound, dumped at dumping_site"));
+}
+
 }  // namespace
 }  // namespace tandem::planner
