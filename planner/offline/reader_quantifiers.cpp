@@ -130,6 +130,14 @@ void Reader::on_ordinal() {
                             is(j, C::kBucket) || is(j, C::kTrip) || is(j, C::kTime) ||
                             is(j, C::kAdjective) || is(j, C::kSoil);
   const bool after_the = i_ > 0 && text(i_ - 1) == "the";
+  // "both take one bucket, truck 2 first": the machine just named goes first
+  const bool after_machine =
+      i_ > 0 && !cur_.machines.empty() &&
+      (machine_noun_at(i_ - 1) || is(i_ - 1, C::kMachine) || number_word(text(i_ - 1)));
+  if (w == "first" && after_machine && (punct(j) || j >= tokens_.size())) {
+    cur_.goes_first = true;
+    return;
+  }
   if (!noun_follows && !after_the) return;  // "first the truck goes ...": the order written
   if (!noun_follows && after_the && w != "other" && (has_predicate() || !out_.clauses.empty())) {
     const auto trucks = site_.machines_of_type(site::MachineType::kDumpTruck);

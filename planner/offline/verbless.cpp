@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "common/suggest.hpp"
 #include "planner/offline/event_builder.hpp"
 
 namespace tandem::planner::offline::detail {
@@ -83,12 +84,39 @@ void EventBuilder::verbless(const Clause& c, const std::vector<std::string>& ids
     move(c, ids.empty() ? last_ : ids, c.back);
     return;
   }
+  // "both trucks take one bucket each, truck 2 first": an order among the machines of
+  // the work before, not more work.
+  if (c.goes_first && !ids.empty() && c.counts.empty() && !out_.events.empty()) {
+    Event& last = out_.events.back();
+    const bool among = std::all_of(ids.begin(), ids.end(), [&](const std::string& id) {
+      return std::find(last.machines.begin(), last.machines.end(), id) != last.machines.end();
+    });
+    if (!among) {
+      fail("'" + c.text + "': first of which? " + common::join(ids) +
+           " does not do the work before");
+      return;
+    }
+    std::stable_partition(last.machines.begin(), last.machines.end(), [&](const std::string& id) {
+      return std::find(ids.begin(), ids.end(), id) != ids.end();
+    });
+    return;
+  }
+  // "carrier 2 does the same, then carrier 3": the same again, for these machines.
+  const bool same_before = before != nullptr && before->anaphor &&
+                           (before->light_verb || before->action == Action::kRepeat);
+  if (same_before && !ids.empty() && !out_.events.empty()) {
+    repeat_clause(c, ids, true);
+    return;
+  }
   // "then truck 2", "and dump truck 2 once": the verb before, for these machines.
   if (before != nullptr && before->action && !ids.empty()) {
     Clause again = c;
     again.action = before->action;
     again.lemma = before->lemma;
     again.light_verb = false;
+    // "carrier 1 takes two buckets there. Carrier 2 too.": the same work, counted alike
+    if (again.counts.empty()) again.counts = before->counts;
+    again.soil = again.soil || before->soil;
     for (MachineRef& m : again.machines) m.after_verb = true;
     clause(again, nullptr);
     return;
@@ -96,6 +124,11 @@ void EventBuilder::verbless(const Clause& c, const std::vector<std::string>& ids
   // Counts with no work they count are not dropped in silence.
   if (!c.counts.empty())
     fail("'" + c.text + "': a count with no work to count; say what is to be done that many times");
+  // Nor are machines named with nothing to do.
+  if (c.counts.empty() && !ids.empty() &&
+      std::none_of(c.machines.begin(), c.machines.end(),
+                   [](const MachineRef& m) { return m.pronoun || m.excluded; }))
+    fail("'" + c.text + "': what is " + common::join(ids) + " to do? say it");
 }
 
 }  // namespace tandem::planner::offline::detail

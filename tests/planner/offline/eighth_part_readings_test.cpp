@@ -228,5 +228,30 @@ TEST(EighthPartReadings, LoadingEachTimeADigIsCountedIsThatLoading) {
               HasSubstr("1 trip; trip 1: 3 buckets from mound, dumped at dumping_site"));
 }
 
+TEST(EighthPartReadings, AMachineNamedAfterTheWorkDoesItLikewise) {
+  const std::string said = understood(kThree,
+                                      "Carrier 3 hauls one bucket to the fill zone, then carrier "
+                                      "1 does the same, then carrier 2.");
+  EXPECT_THAT(said, HasSubstr("carrier_1: 1 trip; trip 1: 1 bucket"));
+  EXPECT_THAT(said, HasSubstr("carrier_2: 1 trip; trip 1: 1 bucket"));
+  EXPECT_THAT(said, HasSubstr("carrier_3: 1 trip; trip 1: 1 bucket"));
+  // "too": the same work, counted alike, not a drive there.
+  EXPECT_THAT(understood(kTwo, "Truck 1 takes two buckets to the dumping site. Truck 2 as well."),
+              HasSubstr("dump_truck_2: 1 trip; trip 1: 2 buckets from mound, dumped"));
+  EXPECT_THAT(understood(kThree, "Carrier 2."),
+              StartsWith("REFUSED: 'carrier 2': what is carrier_2 to do?"));
+}
+
+TEST(EighthPartReadings, AMachineFirstOrdersTheWorkBefore) {
+  const std::string said = understood(kThree,
+                                      "Carriers 1 and 3 take a bucket each to the fill zone, "
+                                      "carrier 3 first.");
+  EXPECT_LT(said.find("carrier_3: 1 trip"), said.find("carrier_1: 1 trip")) << said;
+  EXPECT_THAT(understood(kThree,
+                         "Carriers 1 and 3 take a bucket each to the fill zone, carrier 2 "
+                         "first."),
+              StartsWith("REFUSED: 'carrier 2 first': first of which?"));
+}
+
 }  // namespace
 }  // namespace tandem::planner
