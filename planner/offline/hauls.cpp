@@ -222,6 +222,23 @@ Haul* Interpreter::own_haul(Haul* h, const std::string& truck, const std::string
   return &hauls_[own];
 }
 
+std::string Interpreter::anaphoric_source(const Event& e) {
+  if ((!e.anaphoric && !e.soil_again) || pending_ || !e.source.empty() || last_release_.empty())
+    return "";
+  const site::Place* p = site_.find_place(last_release_);
+  if (p == nullptr || !p->records.count("excavate")) {
+    fail("'" + e.text + "': the soil spoken of was put at " + last_release_ +
+         ", where the excavator has no record to dig it back");
+    return "";
+  }
+  if (e.loads && *e.loads > last_release_loads_) {
+    fail("'" + e.text + "': " + std::to_string(*e.loads) + " buckets, and " +
+         std::to_string(last_release_loads_) + " were put at " + last_release_);
+    return "";
+  }
+  return last_release_;
+}
+
 bool Interpreter::contains(const std::vector<std::string>& v, const std::string& s) {
   return std::find(v.begin(), v.end(), s) != v.end();
 }

@@ -153,23 +153,6 @@ void Interpreter::release_at(const std::string& place, int loads, const std::str
   last_release_loads_ = loads;
 }
 
-std::string Interpreter::anaphoric_source(const Event& e) {
-  if ((!e.anaphoric && !e.soil_again) || pending_ || !e.source.empty() || last_release_.empty())
-    return "";
-  const site::Place* p = site_.find_place(last_release_);
-  if (p == nullptr || !p->records.count("excavate")) {
-    fail("'" + e.text + "': the soil spoken of was put at " + last_release_ +
-         ", where the excavator has no record to dig it back");
-    return "";
-  }
-  if (e.loads && *e.loads > last_release_loads_) {
-    fail("'" + e.text + "': " + std::to_string(*e.loads) + " buckets, and " +
-         std::to_string(last_release_loads_) + " were put at " + last_release_);
-    return "";
-  }
-  return last_release_;
-}
-
 void Interpreter::put(const Event& e) {
   if (!e.into_trucks) {
     const std::optional<PendingDig> dug = pending_;
