@@ -205,8 +205,8 @@ bool Interpreter::puts_fewer_than_dug(const Event& e, const PendingDig& dug) {
   return true;
 }
 
-void Interpreter::open_haul(const Event& e, const std::string& source) {
-  if (pending_ && puts_fewer_than_dug(e, *pending_)) return;
+Haul* Interpreter::open_haul(const Event& e, const std::string& source) {
+  if (pending_ && puts_fewer_than_dug(e, *pending_)) return nullptr;
   Haul h;
   h.trucks = e.machines;
   h.distributive = e.distributive;
@@ -220,6 +220,7 @@ void Interpreter::open_haul(const Event& e, const std::string& source) {
   h.per_trip = e.per_trip;
   h.text = e.text;
   hauls_.push_back(std::move(h));
+  return &hauls_.back();
 }
 
 Haul* Interpreter::last_haul_for(const std::vector<std::string>& trucks, bool any) {
@@ -272,8 +273,8 @@ void Interpreter::carry(const Event& e) {
     }
   }
   if (h == nullptr) {
-    open_haul(e, e.source.empty() ? "" : dig_source(e.source));
-    h = &hauls_.back();
+    h = open_haul(e, e.source.empty() ? "" : dig_source(e.source));
+    if (h == nullptr || !ok()) return;
     if (!e.loads && !e.trips && !e.per_trip && !h->loads && pending_loads() > 0)
       h->loads = pending_loads();
   } else {

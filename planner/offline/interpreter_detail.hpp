@@ -87,7 +87,8 @@ class Interpreter {
 
   int pending_loads() const { return pending_ ? pending_->loads : 0; }
 
-  void open_haul(const Event& e, const std::string& source);
+  /// A new haul from the event (nullptr, and a failure, when it cannot be one).
+  Haul* open_haul(const Event& e, const std::string& source);
   /// Refuses a put of fewer buckets than were dug before it (true when it did).
   bool puts_fewer_than_dug(const Event& e, const PendingDig& dug);
 
