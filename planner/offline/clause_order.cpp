@@ -145,6 +145,14 @@ std::vector<Clause> in_work_order(std::vector<Clause> clauses) {
     // The work a subordinate clause names is already in a main one: it only orders.
     for (Clause& m : mains) {
       if (!m.subordinate && same_work(sub, m)) {
+        // "drop one there twice more after dropping the first one": the work the more
+        // follows, counted on its own, where the main clause puts it.
+        const bool more =
+            std::any_of(m.counts.begin(), m.counts.end(), [](const Count& n) { return n.more; });
+        if (more && !sub.counts.empty()) {
+          if (sub.places.empty()) sub.places = m.places;
+          return false;
+        }
         if (m.counts.empty()) m.counts = sub.counts;
         return true;
       }
@@ -204,6 +212,12 @@ std::vector<Clause> in_work_order(std::vector<Clause> clauses) {
     c.subordinate = false;
     if (c.link == Link::kAfter) {
       if (c.leading) {
+        // "after dropping the first one, drop two more there": where the main clause puts it
+        for (std::size_t n = k + 1; n < clauses.size() && c.places.empty(); ++n) {
+          if (clauses[n].subordinate) continue;
+          if (same_work(c, clauses[n]) && !c.counts.empty()) c.places = clauses[n].places;
+          break;
+        }
         out.push_back(c);  // "after X, Y": X first, as written
       } else {
         // "Y once X": X first.

@@ -95,6 +95,21 @@ EventList EventBuilder::build(std::vector<Clause> clauses) {
       next.places.insert(next.places.begin(), c.places.begin(), c.places.end());
       continue;
     }
+    // "we move one bucket, from the mound to the temporary site": places set after the
+    // clause they belong to, which names none.
+    if (predicate(c) && c.places.empty() && k + 1 < clauses.size()) {
+      const Clause& n = clauses[k + 1];
+      const bool trailing = !predicate(n) && !n.back && n.machines.empty() && n.counts.empty() &&
+                            !n.places.empty() && !n.negated && n.comma_start &&
+                            n.sentence == c.sentence &&
+                            std::any_of(n.places.begin(), n.places.end(),
+                                        [](const PlaceRef& p) { return p.prep == Prep::kFrom; });
+      if (trailing) {
+        c.places = n.places;
+        c.text += ", " + n.text;
+        clauses.erase(clauses.begin() + static_cast<std::ptrdiff_t>(k + 1));
+      }
+    }
     next_ = k + 1 < clauses.size() ? &clauses[k + 1] : nullptr;
     const std::size_t first = out_.events.size();
     clause(c, k > 0 ? &clauses[k - 1] : nullptr);
@@ -258,6 +273,12 @@ void EventBuilder::apply_counts(Event& e, const std::vector<Count>& counts, Kind
       case Unit::kBuckets:
         if (n.each && e.trips) {
           e.per_trip = n.n;  // "two trips with two buckets each"
+        } else if (n.each && (kind == Kind::kPut || kind == Kind::kDig) && !e.into_trucks &&
+                   e.machines.empty() && !e.dest.empty()) {
+          // "put one bucket at the temporary site. Two buckets each.": each of what?
+          fail("'" + e.text + "': '" + n.words + "' for soil put at " + e.dest +
+               ": each of what? say how many buckets in all");
+          return;
         } else if (n.each && e.loads && !e.trips) {
           // "three loads, one bucket each": each load a trip of one bucket
           e.trips = e.loads;

@@ -393,7 +393,12 @@ bool Interpreter::counted(const Event& e) {
 
 void Interpreter::dump(const Event& e) {
   for (const std::string& t : e.machines) {
-    if (Haul* h = last_haul_for({t}, true); h != nullptr) {
+    Haul* h = last_haul_for({t}, true);
+    // "dump one bucket there with the truck, then do it again": a haul dumped already,
+    // and this dump counts its own buckets: another haul.
+    if (h != nullptr && h->carry && h->dump_said && e.loads && !e.anaphoric) h = nullptr;
+    if (h != nullptr) {
+      h->dump_said = true;
       // "put three buckets in the truck and dump two of them": a bed tips all it holds.
       const bool one_load =
           !h->per_trip && !(h->trips && *h->trips > 1) && !e.per_trip && !(e.trips && *e.trips > 1);
@@ -434,6 +439,18 @@ void Interpreter::dump(const Event& e) {
         fail("'" + e.text + "': the trips are counted twice, differently");
         return;
       }
+      continue;
+    }
+    if (e.loads && !e.trips && !e.per_trip && !emptied_.count(t)) {
+      // "dump one bucket at the dumping site with the truck", nothing loaded before: a
+      // haul of that many there.
+      Event haul = e;
+      haul.kind = Kind::kCarry;
+      haul.machines = {t};
+      haul.trucks_named = true;
+      carry(haul);
+      if (!ok()) return;
+      hauls_.back().dump_said = true;
       continue;
     }
     if (counted(e)) {

@@ -37,6 +37,7 @@ struct Haul {
   bool carry = false;
   std::string dest;
   bool dump = true;
+  bool dump_said = false;  ///< a dump clause of its own asked for this haul's dump
   bool level_bed = false;
   std::string text;
 };

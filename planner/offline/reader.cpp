@@ -139,6 +139,17 @@ void Reader::step() {
     return;
   }
   if (text(i_) == "one" && (quant_.ordinal >= 0 || quant_.other)) {
+    // "after dropping the first one": of a verb that puts soil somewhere, the bucket
+    if (has_predicate() && cur_.action == Action::kPut && !fills_its_object(cur_.lemma) &&
+        cur_.machines.empty()) {
+      Count c;
+      c.words = quant_.words + " one";
+      c.unit = Unit::kBuckets;
+      cur_.counts.push_back(c);
+      cur_.soil = true;
+      quant_ = {};
+      return;
+    }
     on_pronoun();  // "the first one", "the other one"
     return;
   }
@@ -295,6 +306,12 @@ void Reader::count_phrase(int n, bool times) {
   // "two buckets on board each time": where the buckets are says nothing more
   if (c.unit == Unit::kBuckets && text(j) == "on" && text(j + 1) == "board") eat(j + 2);
   if (c.unit == Unit::kBuckets && text(j) == "aboard") eat(j + 1);
+  // "three runs with one bucket in each": what each of them carries
+  if (c.unit == Unit::kBuckets && (text(j) == "in" || text(j) == "on") && text(j + 1) == "each" &&
+      (punct(j + 2) || j + 2 >= tokens_.size())) {
+    c.each = true;
+    eat(j + 2);
+  }
   if (text(j) == "per" && (is(j + 1, C::kTrip) || text(j + 1) == "load")) {
     c.per_trip = true;
     eat(j + 2);

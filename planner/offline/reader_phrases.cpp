@@ -97,6 +97,19 @@ bool Reader::multiword() {
     c.words = "a " + noun + " " + c.words;
     return true;
   }
+  // "for the record,": framing
+  if (w == "for" && text(i_ + 1) == "the" && text(i_ + 2) == "record") return take(3);
+  // "send them all there in one go": one trip
+  if (w == "in" && (text(i_ + 1) == "one" || text(i_ + 1) == "a") &&
+      (text(i_ + 2) == "go" || (text(i_ + 2) == "single" && text(i_ + 3) == "go"))) {
+    const std::size_t n = text(i_ + 2) == "go" ? 3 : 4;
+    take(n);
+    Count c;
+    c.unit = Unit::kTrips;
+    c.words = n == 3 ? "in one go" : "in a single go";
+    cur_.counts.push_back(c);
+    return true;
+  }
   // "a load of two buckets": the count is the buckets; the load is what they make.
   if (w == "a" && (text(i_ + 1) == "load" || is(i_ + 1, C::kTrip)) && text(i_ + 2) == "of" &&
       number_word(text(i_ + 3)) && is(i_ + 4, C::kBucket))

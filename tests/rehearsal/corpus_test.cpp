@@ -125,12 +125,13 @@ TEST(Corpus, TheOfflinePlannersStandingDoesNotGetWorse) {
   for (const auto& [dir, right] : {std::pair{"tests/planner/corpus/held_out", 79},
                                    std::pair{"tests/planner/corpus/three_carriers/held_out", 24},
                                    std::pair{"tests/planner/corpus/held_out_2", 40},
-                                   std::pair{"tests/planner/corpus/held_out_3", 44},
+                                   std::pair{"tests/planner/corpus/held_out_3", 45},
                                    std::pair{"tests/planner/corpus/held_out_4", 45},
                                    std::pair{"tests/planner/corpus/held_out_5", 45},
                                    std::pair{"tests/planner/corpus/held_out_6", 45},
                                    std::pair{"tests/planner/corpus/held_out_7", 44},
-                                   std::pair{"tests/planner/corpus/held_out_8", 45}}) {
+                                   std::pair{"tests/planner/corpus/held_out_8", 45},
+                                   std::pair{"tests/planner/corpus/held_out_9", 45}}) {
     const CorpusTable t = judge_directory(dir);
     EXPECT_GE(count(t, CorpusVerdict::kRight), right) << dir << "\n" << t.to_markdown();
     EXPECT_EQ(count(t, CorpusVerdict::kSilentMisread), 0) << dir << "\n" << t.to_markdown();

@@ -1,2 +1,2 @@
-tandem_test(planner_offline_test SOURCES offline_planner_test.cpp reader_test.cpp held_out_readings_test.cpp fifth_part_readings_test.cpp sixth_part_readings_test.cpp seventh_part_readings_test.cpp eighth_part_readings_test.cpp
+tandem_test(planner_offline_test SOURCES offline_planner_test.cpp reader_test.cpp held_out_readings_test.cpp fifth_part_readings_test.cpp sixth_part_readings_test.cpp seventh_part_readings_test.cpp eighth_part_readings_test.cpp ninth_part_readings_test.cpp
   DEPS tandem_planner_offline tandem_planner_compile)
