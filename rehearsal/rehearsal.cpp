@@ -276,6 +276,10 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
     for (const auto& [m, r] : result.tree_results) {
       if (r == "FAILURE") result.outcome = "the tree of " + m + " failed";
     }
+    // Tracks the ground stopped are why: "... failed: dump_truck blocked by a 60% slope".
+    for (const twin::Event& e : world.events()) {
+      if (e.kind == "blocked") result.outcome += ": " + e.part_a + " " + e.detail;
+    }
   }
   result.sim_time_s = world.time();
   result.replay = replay.finish();

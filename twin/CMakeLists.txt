@@ -3,7 +3,7 @@ find_package(Bullet REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
 tandem_library(twin
-  SOURCES machine_spec.cpp axis.cpp excavator_kinematics.cpp track_drive.cpp
+  SOURCES machine_spec.cpp axis.cpp excavator_kinematics.cpp track_drive.cpp ground_contact.cpp
           excavator_motion.cpp carrier_motion.cpp collision_scene.cpp world.cpp state_hash.cpp
           record_commands.cpp ray_caster.cpp ray_noise.cpp lidar.cpp
   DEPS tandem_site tandem_terrain tandem_hal)

@@ -1,5 +1,7 @@
 #include "twin/carrier_motion.hpp"
 
+#include "twin/ground_contact.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -54,7 +56,8 @@ std::variant<CarrierMotion, std::string> plan_carrier(const CarrierSpec& spec,
 }
 
 bool step_carrier(const CarrierSpec& spec, CarrierState& st, SoilContext& soil, double dt,
-                  double slip, double repose, double load_fraction, std::mt19937_64& rng) {
+                  double slip, double repose, double load_fraction, std::mt19937_64& rng,
+                  std::string& failure) {
   TrackLimits tracks = spec.tracks;
   if (spec.loaded_max_speed > 0) {
     tracks.max_speed +=
@@ -62,15 +65,15 @@ bool step_carrier(const CarrierSpec& spec, CarrierState& st, SoilContext& soil, 
   }
   bool done = false;
   if (auto* g = std::get_if<TrackGoal>(&st.motion)) {
-    done = step_tracks(st.tracks, *g, tracks, dt, slip, rng);
+    done = drive_on_ground(st.tracks, *g, tracks, soil, dt, slip, rng, failure);
   } else if (auto* sw = std::get_if<SwingMotion>(&st.motion)) {
     done = step_axis(st.swing, spec.swing, sw->target, dt);
-    brake_tracks(st.tracks, tracks, dt);
+    brake_on_ground(st.tracks, tracks, soil, dt);
   } else if (auto* v = std::get_if<VesselMotion>(&st.motion)) {
     done = step_axis(st.vessel, spec.vessel, v->target, dt);
-    brake_tracks(st.tracks, tracks, dt);
+    brake_on_ground(st.tracks, tracks, soil, dt);
   } else {
-    done = brake_tracks(st.tracks, tracks, dt);
+    done = brake_on_ground(st.tracks, tracks, soil, dt);
     for (AxisState* axis : {&st.swing, &st.vessel}) axis->velocity = 0;
     done = done && std::holds_alternative<BrakeMotion>(st.motion);
   }

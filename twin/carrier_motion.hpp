@@ -17,9 +17,11 @@ namespace tandem::twin {
 
 /// Steps the motion by `dt` and pours what the vessel's tilt no longer holds; the
 /// tracks' top speed goes from empty to loaded with `load_fraction` (the bed's weight
-/// over the payload, 0..1). Returns true when the motion is complete.
+/// over the payload, 0..1). Returns true when the motion is complete; `failure` says why
+/// the motion cannot go on (tracks blocked by the ground ahead).
 bool step_carrier(const CarrierSpec& spec, CarrierState& state, SoilContext& soil, double dt,
-                  double slip, double repose_rad, double load_fraction, std::mt19937_64& rng);
+                  double slip, double repose_rad, double load_fraction, std::mt19937_64& rng,
+                  std::string& failure);
 
 /// Where the bed's centre is and which way it faces (the upper structure's heading).
 struct BedPose {

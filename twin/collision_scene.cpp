@@ -145,10 +145,11 @@ void CollisionScene::set_pose(int machine, const Base& base,
                               const std::vector<JointValue>& joints) {
   MachineEntry& m = impl_->machines[static_cast<std::size_t>(machine)];
   std::map<std::string, btTransform>& link_pose = m.link_pose;
-  btQuaternion yaw;
-  yaw.setEulerZYX(btScalar(base.yaw), 0, 0);
+  // Yaw, then the ground's tilt: pitch raises the front (about -y), roll the left side.
+  btQuaternion tilt;
+  tilt.setEulerZYX(btScalar(base.yaw), btScalar(-base.pitch), btScalar(base.roll));
   link_pose[m.chain.root] =
-      btTransform(yaw, btVector3(btScalar(base.x), btScalar(base.y), btScalar(base.z)));
+      btTransform(tilt, btVector3(btScalar(base.x), btScalar(base.y), btScalar(base.z)));
   for (const JointFrame& j : m.chain.joints) {
     double q = 0;
     for (const JointValue& v : joints) {

@@ -21,19 +21,45 @@ Planar bucket_tip(const ExcavatorSpec& s, const hal::JointTargets& q) {
   return {pin.r + s.bucket * std::cos(b), pin.z + s.bucket * std::sin(b)};
 }
 
+void base_axes(const Base& b, Vec3 axes[3]) {
+  // R = Rz(yaw) Ry(-pitch) Rx(roll): columns are the forward, left and up axes.
+  const double cy = std::cos(b.yaw), sy = std::sin(b.yaw);
+  const double cp = std::cos(b.pitch), sp = std::sin(b.pitch);
+  const double cr = std::cos(b.roll), sr = std::sin(b.roll);
+  axes[0] = {cy * cp, sy * cp, sp};
+  axes[1] = {-sy * cr - cy * sp * sr, cy * cr - sy * sp * sr, cp * sr};
+  axes[2] = {sy * sr - cy * sp * cr, -cy * sr - sy * sp * cr, cp * cr};
+}
+
+Vec3 base_to_site(const Base& b, const Vec3& l) {
+  Vec3 a[3];
+  base_axes(b, a);
+  return {b.x + a[0].x * l.x + a[1].x * l.y + a[2].x * l.z,
+          b.y + a[0].y * l.x + a[1].y * l.y + a[2].y * l.z,
+          b.z + a[0].z * l.x + a[1].z * l.y + a[2].z * l.z};
+}
+
+Vec3 site_to_base(const Base& b, const Vec3& p) {
+  Vec3 a[3];
+  base_axes(b, a);
+  const Vec3 d{p.x - b.x, p.y - b.y, p.z - b.z};
+  const auto dot = [&](const Vec3& u) { return u.x * d.x + u.y * d.y + u.z * d.z; };
+  return {dot(a[0]), dot(a[1]), dot(a[2])};
+}
+
 Vec3 to_site(const Base& base, double swing, Planar p) {
-  const double heading = base.yaw + swing;
-  return {base.x + p.r * std::cos(heading), base.y + p.r * std::sin(heading), base.z + p.z};
+  return base_to_site(base, {p.r * std::cos(swing), p.r * std::sin(swing), p.z});
 }
 
 IkSolution solve_tip(const ExcavatorSpec& s, const Base& base, Vec3 tip, double theta_w) {
-  const double dx = tip.x - base.x, dy = tip.y - base.y;
-  const double reach = std::hypot(dx, dy);
+  // In the base frame: the arm plane turns about the base's up axis.
+  const Vec3 local = site_to_base(base, tip);
+  const double reach = std::hypot(local.x, local.y);
   hal::JointTargets q;
-  q.swing = reach > 1e-9 ? std::remainder(std::atan2(dy, dx) - base.yaw, 2 * M_PI) : 0.0;
+  q.swing = reach > 1e-9 ? std::remainder(std::atan2(local.y, local.x), 2 * M_PI) : 0.0;
   // The arm pin relative to the boom foot, in the arm plane.
   const double pr = reach - s.foot_forward - s.bucket * std::cos(theta_w);
-  const double pz = tip.z - base.z - s.foot_height - s.bucket * std::sin(theta_w);
+  const double pz = local.z - s.foot_height - s.bucket * std::sin(theta_w);
   const double d2 = pr * pr + pz * pz;
   const double c = (d2 - s.boom * s.boom - s.arm * s.arm) / (2 * s.boom * s.arm);
   char buf[160];

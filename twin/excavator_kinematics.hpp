@@ -21,10 +21,19 @@ struct Planar {
   double r = 0, z = 0;
 };
 
-/// Where the tracks stand: centre on the ground and heading.
+/// Where the tracks stand: centre on the ground, heading, and the tilt of the ground
+/// they rest on (pitch raises the front, roll the left side; radians).
 struct Base {
   double x = 0, y = 0, z = 0, yaw = 0;
+  double pitch = 0, roll = 0;
 };
+
+/// The base's axes in the site frame: forward, left, up (yaw, then pitch, then roll).
+void base_axes(const Base& base, Vec3 axes[3]);
+/// A point of the base frame (x forward, y left, z up from the track centre) in the site
+/// frame, and back.
+[[nodiscard]] Vec3 base_to_site(const Base& base, const Vec3& local);
+[[nodiscard]] Vec3 site_to_base(const Base& base, const Vec3& site);
 
 [[nodiscard]] Planar arm_pin(const ExcavatorSpec& spec, const hal::JointTargets& q);
 [[nodiscard]] Planar bucket_tip(const ExcavatorSpec& spec, const hal::JointTargets& q);

@@ -1,5 +1,7 @@
 #include "twin/excavator_motion.hpp"
 
+#include "twin/ground_contact.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -286,7 +288,9 @@ hal::JointTargets joints_of(const ExcavatorState& s) {
   return {s.swing.position, s.boom.position, s.arm.position, s.bucket.position};
 }
 
-Base base_of(const ExcavatorState& s) { return {s.tracks.x, s.tracks.y, 0.0, s.tracks.yaw}; }
+Base base_of(const ExcavatorState& s) {
+  return {s.tracks.x, s.tracks.y, s.tracks.z, s.tracks.yaw, s.tracks.pitch, s.tracks.roll};
+}
 
 Planned plan_excavator(const ExcavatorSpec& spec, const ExcavatorState& st,
                        const hal::CommandBody& body, const SoilContext& soil) {
@@ -333,9 +337,9 @@ bool step_excavator(const ExcavatorSpec& spec, ExcavatorState& st, SoilContext& 
   } else if (auto* d = std::get_if<DigMotion>(&st.motion)) {
     done = step_dig(spec, st, *d, dt, failure);
   } else if (auto* g = std::get_if<TrackGoal>(&st.motion)) {
-    done = step_tracks(st.tracks, *g, spec.tracks, dt, slip, rng);
+    done = drive_on_ground(st.tracks, *g, spec.tracks, soil, dt, slip, rng, failure);
   } else if (std::holds_alternative<BrakeMotion>(st.motion)) {
-    done = brake_tracks(st.tracks, spec.tracks, dt);
+    done = brake_on_ground(st.tracks, spec.tracks, soil, dt);
     // Joints stop where they are, under their acceleration limits.
     for (auto [axis, limits] : {std::pair{&st.swing, &spec.swing},
                                 {&st.boom, &spec.boom_joint},
@@ -348,7 +352,7 @@ bool step_excavator(const ExcavatorSpec& spec, ExcavatorState& st, SoilContext& 
       done = done && axis->velocity == 0;
     }
   } else {
-    done = brake_tracks(st.tracks, spec.tracks, dt);
+    done = brake_on_ground(st.tracks, spec.tracks, soil, dt);
   }
   move_soil(spec, st, soil, tip_before);
   return done && failure.empty();

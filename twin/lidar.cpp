@@ -23,21 +23,25 @@ Vec3 ray_direction(const site::LidarSpec& s, int channel, int column) {
 }
 
 Frame sensor_frame(const World& world, const site::LidarSpec& s) {
-  double x = s.x, y = s.y, z = s.z, yaw = s.yaw_deg * kDeg;
-  if (!s.mount.empty()) {
-    const Base b = world.machine_base(s.mount);
-    x = b.x + s.x * std::cos(b.yaw) - s.y * std::sin(b.yaw);
-    y = b.y + s.x * std::sin(b.yaw) + s.y * std::cos(b.yaw);
-    z = b.z + s.z;
-    yaw += b.yaw;
-  }
-  const double p = s.pitch_deg * kDeg;
+  const double yaw = s.yaw_deg * kDeg, p = s.pitch_deg * kDeg;
   Frame f;
-  f.origin = {x, y, z};
+  f.origin = {s.x, s.y, s.z};
   // Yaw about z, then pitch about the sensor's y (positive tilts the x axis up).
   f.axis[0] = {std::cos(yaw) * std::cos(p), std::sin(yaw) * std::cos(p), std::sin(p)};
   f.axis[1] = {-std::sin(yaw), std::cos(yaw), 0};
   f.axis[2] = {-std::cos(yaw) * std::sin(p), -std::sin(yaw) * std::sin(p), std::cos(p)};
+  if (s.mount.empty()) return f;
+  // On a machine: the pose above is in its base frame, which stands as the base rests on
+  // the ground (heading and tilt).
+  const Base b = world.machine_base(s.mount);
+  Vec3 base[3];
+  base_axes(b, base);
+  f.origin = base_to_site(b, f.origin);
+  for (Vec3& a : f.axis) {
+    a = {base[0].x * a.x + base[1].x * a.y + base[2].x * a.z,
+         base[0].y * a.x + base[1].y * a.y + base[2].y * a.z,
+         base[0].z * a.x + base[1].z * a.y + base[2].z * a.z};
+  }
   return f;
 }
 

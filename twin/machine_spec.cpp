@@ -135,7 +135,11 @@ TrackLimits track_limits(const std::filesystem::path& file, const tinyxml2::XMLE
   return {positive_attribute(file, *t, "max_speed"),
           positive_attribute(file, *t, "max_acceleration"),
           positive_attribute(file, *t, "max_yaw_rate"),
-          positive_attribute(file, *t, "max_yaw_acceleration")};
+          positive_attribute(file, *t, "max_yaw_acceleration"),
+          positive_attribute(file, *t, "length_m"),
+          positive_attribute(file, *t, "width_m"),
+          positive_attribute(file, *t, "max_grade"),
+          positive_attribute(file, *t, "max_step_m")};
 }
 
 DigParams dig_params(const std::filesystem::path& file, const tinyxml2::XMLElement& tandem) {

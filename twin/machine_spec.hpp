@@ -58,6 +58,11 @@ struct TrackLimits {
   double max_acceleration = 0;  ///< m/s^2
   double max_yaw_rate = 0;      ///< rad/s
   double max_yaw_acceleration = 0;
+  /// The tracks' footprint on the ground, centred on the base (m).
+  double length_m = 0, width_m = 0;
+  /// The steepest ground the tracks climb or descend (rise over run), and the highest
+  /// step (m) they take.
+  double max_grade = 0, max_step_m = 0;
 };
 
 /// How the twin's controller digs with this machine (<tandem><dig>): the bucket line

@@ -28,7 +28,7 @@ class Fnv {
     f(a.velocity);
   }
   void tracks(const TrackState& t) {
-    for (double v : {t.x, t.y, t.yaw, t.speed, t.yaw_rate}) f(v);
+    for (double v : {t.x, t.y, t.yaw, t.speed, t.yaw_rate, t.z, t.pitch, t.roll}) f(v);
   }
   void field(const terrain::Heightfield& g) {
     u(static_cast<std::uint64_t>(g.nx()));

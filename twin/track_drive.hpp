@@ -16,6 +16,9 @@ struct TrackState {
   double x = 0, y = 0, yaw = 0;
   double speed = 0;     ///< m/s along the heading
   double yaw_rate = 0;  ///< rad/s
+  /// The base as it rests on the ground under the tracks (twin/ground_contact.hpp):
+  /// height of the track centre, pitch (front up) and roll (left side up), radians.
+  double z = 0, pitch = 0, roll = 0;
 };
 
 struct TrackGoal {

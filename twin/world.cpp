@@ -9,6 +9,7 @@
 #include "twin/carrier_motion.hpp"
 #include "twin/collision_scene.hpp"
 #include "twin/excavator_motion.hpp"
+#include "twin/ground_contact.hpp"
 #include "twin/world_soil.hpp"
 
 namespace tandem::twin {
@@ -146,6 +147,11 @@ World::World(const site::Site& site, TwinOptions options)
     e.adapter = std::make_unique<Adapter>(*this, machines_.size(), m.model_name);
     machines_.push_back(std::move(e));
   }
+  // The bases rest on the ground they start on.
+  for (std::size_t k = 0; k < state_.excavators.size(); ++k)
+    settle(state_.excavators[k].tracks, *soil_, excavator_specs_[k].tracks);
+  for (std::size_t k = 0; k < state_.carriers.size(); ++k)
+    settle(state_.carriers[k].tracks, *soil_, carrier_specs_[k].tracks);
   sync_scene();
   state_.contacts.clear();
   for (auto& pair : scene_->contacts()) state_.contacts.insert(pair);
@@ -258,6 +264,7 @@ void World::step() {
     const bool done = step_excavator(excavator_specs_[k], s, *soil_, dt, options_.track_slip,
                                      state_.rng, failure);
     if (!failure.empty()) {
+      blocked(excavator_id(k), failure);
       finish(s.command, hal::CommandState::kFailed, failure);
       s.motion = BrakeMotion{};
     } else if (done && !std::holds_alternative<std::monostate>(s.motion)) {
@@ -270,9 +277,14 @@ void World::step() {
     // The bed weighed at the loose soil's density (none stated: the empty speed).
     const double load = site_.terrain.soil_density_t_m3.value_or(0) * 1000 * s.bed.volume() /
                         carrier_specs_[k].payload_kg;
+    std::string failure;
     const bool done = step_carrier(carrier_specs_[k], s, *soil_, dt, options_.track_slip,
-                                   site_.terrain.repose_rad, load, state_.rng);
-    if (done && !std::holds_alternative<std::monostate>(s.motion)) {
+                                   site_.terrain.repose_rad, load, state_.rng, failure);
+    if (!failure.empty()) {
+      blocked(carrier_ids_[k], failure);
+      finish(s.command, hal::CommandState::kFailed, failure);
+      s.motion = BrakeMotion{};
+    } else if (done && !std::holds_alternative<std::monostate>(s.motion)) {
       finish(s.command, hal::CommandState::kSucceeded, "");
       s.motion = std::monostate{};
     }
@@ -299,6 +311,19 @@ void World::step() {
   }
 }
 
+void World::blocked(const std::string& machine, const std::string& why) {
+  // Only the ground stops tracks; other failures are the command's own.
+  if (why.rfind("blocked by", 0) == 0)
+    state_.events.push_back({state_.time, "blocked", machine, "", why});
+}
+
+std::string World::excavator_id(std::size_t index) const {
+  for (const Entry& e : machines_) {
+    if (e.type == site::MachineType::kExcavator && e.index == index) return e.id;
+  }
+  return "";
+}
+
 void World::run_until(double t) {
   while (state_.time < t - 1e-12) step();
 }
@@ -314,8 +339,10 @@ void World::sync_scene() {
                         {"bucket_joint", s.bucket.position}});
     } else {
       const CarrierState& s = state_.carriers[e.index];
-      scene_->set_pose(e.scene, {s.tracks.x, s.tracks.y, 0, s.tracks.yaw},
-                       {{"swing_joint", s.swing.position}, {"vessel_joint", s.vessel.position}});
+      scene_->set_pose(
+          e.scene,
+          {s.tracks.x, s.tracks.y, s.tracks.z, s.tracks.yaw, s.tracks.pitch, s.tracks.roll},
+          {{"swing_joint", s.swing.position}, {"vessel_joint", s.vessel.position}});
     }
   }
 }
@@ -401,7 +428,7 @@ Base World::machine_base(std::string_view id_or_model) const {
     const TrackState& t = e.type == site::MachineType::kExcavator
                               ? state_.excavators[e.index].tracks
                               : state_.carriers[e.index].tracks;
-    return {t.x, t.y, 0, t.yaw};
+    return {t.x, t.y, t.z, t.yaw, t.pitch, t.roll};
   }
   throw std::out_of_range("the twin has no machine '" + std::string(id_or_model) + "'");
 }

@@ -111,6 +111,9 @@ class World {
   [[nodiscard]] hal::CommandStatus status(hal::CommandId id) const;
   void cancel(std::size_t machine, hal::CommandId id);
   void finish(std::optional<hal::CommandId>& active, hal::CommandState state, std::string reason);
+  /// An event for tracks the ground stopped ("blocked by a 0.6 m step at ...").
+  void blocked(const std::string& machine, const std::string& why);
+  [[nodiscard]] std::string excavator_id(std::size_t index) const;
   [[nodiscard]] hal::MachineState machine_state(std::size_t machine) const;
   void check_contacts();
   void sync_scene();

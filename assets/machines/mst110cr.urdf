@@ -84,7 +84,11 @@
     <actuator joint="vessel_joint" max_acceleration="0.3"/>
     <!-- Loaded (11 t aboard) the tracks' top speed drops, as on the MST-110CR's
          two-speed travel: empty 2.2 m/s, full 1.8 m/s. -->
+    <!-- The tracks' footprint (the tracks box above), and the ground they take: the
+         steepest slope (rise over run; MST-110CR 30 degrees, ZX200 35 degrees, as their
+         data sheets' gradeability) and the highest step. -->
     <tracks max_speed="2.2" loaded_max_speed="1.8" max_acceleration="0.5" max_yaw_rate="0.5"
-            max_yaw_acceleration="0.4"/>
+            max_yaw_acceleration="0.4"
+            length_m="4.1" width_m="2.5" max_grade="0.58" max_step_m="0.3"/>
   </tandem>
 </robot>

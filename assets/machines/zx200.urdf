@@ -107,6 +107,10 @@
     <actuator joint="boom_joint" max_acceleration="0.7"/>
     <actuator joint="arm_joint" max_acceleration="1.0"/>
     <actuator joint="bucket_joint" max_acceleration="1.8"/>
-    <tracks max_speed="0.9" max_acceleration="0.4" max_yaw_rate="0.35" max_yaw_acceleration="0.3"/>
+    <!-- The tracks' footprint (the tracks box above), and the ground they take: the
+         steepest slope (rise over run; MST-110CR 30 degrees, ZX200 35 degrees, as their
+         data sheets' gradeability) and the highest step. -->
+    <tracks max_speed="0.9" max_acceleration="0.4" max_yaw_rate="0.35" max_yaw_acceleration="0.3"
+            length_m="4.45" width_m="2.8" max_grade="0.7" max_step_m="0.4"/>
   </tandem>
 </robot>

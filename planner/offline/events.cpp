@@ -95,21 +95,7 @@ EventList EventBuilder::build(std::vector<Clause> clauses) {
       next.places.insert(next.places.begin(), c.places.begin(), c.places.end());
       continue;
     }
-    // "we move one bucket, from the mound to the temporary site": places set after the
-    // clause they belong to, which names none.
-    if (predicate(c) && c.places.empty() && k + 1 < clauses.size()) {
-      const Clause& n = clauses[k + 1];
-      const bool trailing = !predicate(n) && !n.back && n.machines.empty() && n.counts.empty() &&
-                            !n.places.empty() && !n.negated && n.comma_start &&
-                            n.sentence == c.sentence &&
-                            std::any_of(n.places.begin(), n.places.end(),
-                                        [](const PlaceRef& p) { return p.prep == Prep::kFrom; });
-      if (trailing) {
-        c.places = n.places;
-        c.text += ", " + n.text;
-        clauses.erase(clauses.begin() + static_cast<std::ptrdiff_t>(k + 1));
-      }
-    }
+    attach_trailing(clauses, k);
     next_ = k + 1 < clauses.size() ? &clauses[k + 1] : nullptr;
     const std::size_t first = out_.events.size();
     clause(c, k > 0 ? &clauses[k - 1] : nullptr);

@@ -239,6 +239,20 @@ std::string Interpreter::anaphoric_source(const Event& e) {
   return last_release_;
 }
 
+void Interpreter::level(const Event& e) {
+  if (e.bed) {
+    if (Haul* h = e.machines.empty() ? nullptr : open_haul_for({e.machines[0]}, true)) {
+      h->level_bed = true;
+      return;
+    }
+    flush();
+    add(Step::kLevelBed, e.machines.empty() ? "" : e.machines.front());
+    return;
+  }
+  flush();
+  add(Step::kLevelPlace, "", e.dest.empty() ? of_kind(PlaceKind::kLevelingArea) : e.dest);
+}
+
 bool Interpreter::contains(const std::vector<std::string>& v, const std::string& s) {
   return std::find(v.begin(), v.end(), s) != v.end();
 }

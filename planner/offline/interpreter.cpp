@@ -479,20 +479,6 @@ void Interpreter::dump(const Event& e) {
   }
 }
 
-void Interpreter::level(const Event& e) {
-  if (e.bed) {
-    if (Haul* h = e.machines.empty() ? nullptr : open_haul_for({e.machines[0]}, true)) {
-      h->level_bed = true;
-      return;
-    }
-    flush();
-    add(Step::kLevelBed, e.machines.empty() ? "" : e.machines.front());
-    return;
-  }
-  flush();
-  add(Step::kLevelPlace, "", e.dest.empty() ? of_kind(PlaceKind::kLevelingArea) : e.dest);
-}
-
 }  // namespace detail
 
 Interpretation interpret(const Reading& reading, const site::Site& site) {

@@ -11,6 +11,47 @@ namespace tandem::planner::offline::detail {
 
 using Kind = Event::Kind;
 
+// What a clause says after a comma about the clause before it, taken into that clause:
+// "carry two loads there, one per trip, with dump truck 2" (the machine doing the work),
+// "we move one bucket, from the mound to the temporary site" (its places).
+void EventBuilder::attach_trailing(std::vector<Clause>& clauses, std::size_t k) {
+  Clause& c = clauses[k];
+  // "carry two loads there, one per trip, with dump truck 2": the machine that does the
+  // work, said after it.
+  for (std::size_t n = k + 1; predicate(c) && n < clauses.size(); ++n) {
+    const Clause& t = clauses[n];
+    if (t.sentence != c.sentence || predicate(t) || !t.places.empty() || t.negated) break;
+    const bool with = t.text.rfind("with ", 0) == 0 || t.text.rfind("using ", 0) == 0 ||
+                      t.text.rfind("by ", 0) == 0;
+    const bool instruments = with && !t.anaphor && !t.machines.empty() && t.counts.empty() &&
+                             std::all_of(t.machines.begin(), t.machines.end(),
+                                         [](const MachineRef& m) { return m.instrument; });
+    if (!instruments) {
+      if (only_counts(t)) continue;  // "one per trip" between them
+      break;
+    }
+    c.machines.insert(c.machines.end(), t.machines.begin(), t.machines.end());
+    c.text += ", " + t.text;
+    clauses.erase(clauses.begin() + static_cast<std::ptrdiff_t>(n));
+    break;
+  }
+  // "we move one bucket, from the mound to the temporary site": places set after the
+  // clause they belong to, which names none.
+  if (predicate(c) && c.places.empty() && k + 1 < clauses.size()) {
+    const Clause& n = clauses[k + 1];
+    const bool trailing = !predicate(n) && !n.back && n.machines.empty() && n.counts.empty() &&
+                          !n.places.empty() && !n.negated && n.comma_start &&
+                          n.sentence == c.sentence &&
+                          std::any_of(n.places.begin(), n.places.end(),
+                                      [](const PlaceRef& p) { return p.prep == Prep::kFrom; });
+    if (trailing) {
+      c.places = n.places;
+      c.text += ", " + n.text;
+      clauses.erase(clauses.begin() + static_cast<std::ptrdiff_t>(k + 1));
+    }
+  }
+}
+
 void EventBuilder::verbless(const Clause& c, const std::vector<std::string>& ids,
                             const Clause* before) {
   if (c.initial_pose) {
