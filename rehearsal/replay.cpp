@@ -42,6 +42,8 @@ PoseSample Replay::pose_at(const std::string& machine, double time) const {
   p.y = mix(a.y, b.y);
   p.z = mix(a.z, b.z);
   p.yaw = a.yaw + dyaw * u;
+  p.pitch = mix(a.pitch, b.pitch);
+  p.roll = mix(a.roll, b.roll);
   p.swing = a.swing + std::remainder(b.swing - a.swing, 2 * M_PI) * u;
   p.boom = mix(a.boom, b.boom);
   p.arm = mix(a.arm, b.arm);
@@ -89,12 +91,16 @@ const char* const kPoseFields[] = {"t",
                                    "bucket",
                                    "vessel",
                                    "bucket_soil_m3",
-                                   "bed_soil_m3"};
+                                   "bed_soil_m3",
+                                   "pitch",
+                                   "roll"};
+// Fields after these may be missing (replays written before the base tilted): 0.
+constexpr std::size_t kRequiredPoseFields = 12;
 
 double* pose_field(PoseSample& p, std::size_t k) {
-  double* fields[] = {&p.time,           &p.x,          &p.y,   &p.z,      &p.yaw,
-                      &p.swing,          &p.boom,       &p.arm, &p.bucket, &p.vessel,
-                      &p.bucket_soil_m3, &p.bed_soil_m3};
+  double* fields[] = {&p.time,           &p.x,           &p.y,     &p.z,      &p.yaw,
+                      &p.swing,          &p.boom,        &p.arm,   &p.bucket, &p.vessel,
+                      &p.bucket_soil_m3, &p.bed_soil_m3, &p.pitch, &p.roll};
   return fields[k];
 }
 
@@ -194,6 +200,7 @@ Replay Replay::from_json(const nlohmann::json& j) {
       const std::size_t n = need(m, "t", where).size();
       std::vector<PoseSample> samples(n);
       for (std::size_t k = 0; k < kPoseFieldCount; ++k) {
+        if (k >= kRequiredPoseFields && !m.contains(kPoseFields[k])) continue;
         const nlohmann::json column = need(m, kPoseFields[k], where);
         if (!column.is_array() || column.size() != n)
           throw std::runtime_error(where + "." + kPoseFields[k] + ": expected " +

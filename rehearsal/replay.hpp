@@ -18,6 +18,7 @@ namespace tandem::rehearsal {
 struct PoseSample {
   double time = 0;
   double x = 0, y = 0, z = 0, yaw = 0;
+  double pitch = 0, roll = 0;  ///< rad; the base's tilt on the ground (front up, left side up)
   double swing = 0, boom = 0, arm = 0, bucket = 0;  ///< rad; an excavator's joints
   double vessel = 0;                                ///< rad; a carrier's bed tilt
   double bucket_soil_m3 = 0, bed_soil_m3 = 0;

@@ -63,6 +63,8 @@ void ReplayRecorder::sample_poses() {
     p.y = b.y;
     p.z = b.z;
     p.yaw = b.yaw;
+    p.pitch = b.pitch;
+    p.roll = b.roll;
     p.swing = s.swing_angle;
     p.boom = s.joints.boom;
     p.arm = s.joints.arm;

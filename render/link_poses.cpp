@@ -58,9 +58,12 @@ Vec3d apply(const Mat4& m, Vec3d p) {
 }
 
 std::map<std::string, Mat4> link_poses(const twin::Chain& chain, double x, double y, double z,
-                                       double yaw, const std::map<std::string, double>& joints) {
+                                       double yaw, const std::map<std::string, double>& joints,
+                                       double pitch, double roll) {
   std::map<std::string, Mat4> out;
-  out[chain.root] = multiply(translation(x, y, z), rotation(0, 0, 1, yaw));
+  out[chain.root] = multiply(
+      translation(x, y, z), multiply(rotation(0, 0, 1, yaw),
+                                     multiply(rotation(0, 1, 0, -pitch), rotation(1, 0, 0, roll))));
   for (const twin::JointFrame& j : chain.joints) {
     const auto parent = out.find(j.parent);
     if (parent == out.end()) continue;  // not reached from the root

@@ -12,10 +12,12 @@
 namespace tandem::render {
 
 /// Each link's frame in the site frame (column-major), the root at (x, y, z) turned by
-/// `yaw` about z. Joints missing from `joints` are at 0.
+/// `yaw` about z, then tilted by the ground: `pitch` raises the front, `roll` the left
+/// side. Joints missing from `joints` are at 0.
 [[nodiscard]] std::map<std::string, Mat4> link_poses(const twin::Chain& chain, double x, double y,
                                                      double z, double yaw,
-                                                     const std::map<std::string, double>& joints);
+                                                     const std::map<std::string, double>& joints,
+                                                     double pitch = 0, double roll = 0);
 
 /// The point `p` of a frame, in the frame's parent.
 [[nodiscard]] Vec3d apply(const Mat4& m, Vec3d p);

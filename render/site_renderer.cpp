@@ -266,7 +266,7 @@ void SiteRenderer::draw_machine(const Machine& m, const rehearsal::PoseSample& p
                                                 {"bucket_joint", pose.bucket},
                                                 {"vessel_joint", pose.vessel}};
   const std::map<std::string, Mat4> frames =
-      link_poses(m.chain, pose.x, pose.y, pose.z, pose.yaw, joints);
+      link_poses(m.chain, pose.x, pose.y, pose.z, pose.yaw, joints, pose.pitch, pose.roll);
   for (const auto& [link, mesh] : m.meshes.links) {
     const auto f = frames.find(link);
     if (f == frames.end()) continue;

@@ -20,12 +20,15 @@ TEST(LinkPoses, TheBucketTipIsWhereTheTwinsKinematicsPutIt) {
   std::uniform_real_distribution<double> angle(-1.2, 1.2);
   for (int k = 0; k < 50; ++k) {
     hal::JointTargets q{angle(rng) * 2, angle(rng) * 0.5, angle(rng), angle(rng)};
-    const twin::Base base{angle(rng) * 10, angle(rng) * 10, 0, angle(rng) * 2};
+    // On tilted ground as well: the base resting on a slope.
+    const twin::Base base{angle(rng) * 10, angle(rng) * 10,  angle(rng),
+                          angle(rng) * 2,  angle(rng) * 0.2, angle(rng) * 0.2};
     const auto frames = link_poses(spec.chain, base.x, base.y, base.z, base.yaw,
                                    {{"swing_joint", q.swing},
                                     {"boom_joint", q.boom},
                                     {"arm_joint", q.arm},
-                                    {"bucket_joint", q.bucket}});
+                                    {"bucket_joint", q.bucket}},
+                                   base.pitch, base.roll);
     ASSERT_TRUE(frames.count("bucket_tip"));
     const Vec3d tip = apply(frames.at("bucket_tip"), {0, 0, 0});
     const twin::Vec3 expected = twin::to_site(base, q.swing, twin::bucket_tip(spec, q));

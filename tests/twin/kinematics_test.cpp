@@ -39,22 +39,45 @@ TEST(MachineSpec, ReadsTheCarrierBedFromItsUrdf) {
 
 TEST(Kinematics, InverseOfForwardIsTheIdentity) {
   const ExcavatorSpec& s = zx200();
-  const Base base{3, -2, 0, 0.7};
-  for (double boom : {-0.3, 0.2, 0.7, 1.0}) {
-    for (double arm : {0.8, 1.5, 2.3}) {
-      for (double bucket : {-1.2, 0.0, 1.0}) {
-        const hal::JointTargets q{0.4, boom, arm, bucket};
-        if (limit_violation(s, q)) continue;
-        const Vec3 tip = to_site(base, q.swing, bucket_tip(s, q));
-        const IkSolution ik = solve_tip(s, base, tip, bucket_angle(q));
-        ASSERT_TRUE(ik.joints) << ik.why;
-        EXPECT_NEAR(ik.joints->swing, q.swing, 1e-9);
-        EXPECT_NEAR(ik.joints->boom, q.boom, 1e-9);
-        EXPECT_NEAR(ik.joints->arm, q.arm, 1e-9);
-        EXPECT_NEAR(ik.joints->bucket, q.bucket, 1e-9);
+  // Level, and resting on a slope (front up 6 degrees, left side down 4).
+  for (const Base base : {Base{3, -2, 0, 0.7}, Base{3, -2, 0.4, 0.7, 0.1, -0.07}}) {
+    for (double boom : {-0.3, 0.2, 0.7, 1.0}) {
+      for (double arm : {0.8, 1.5, 2.3}) {
+        for (double bucket : {-1.2, 0.0, 1.0}) {
+          const hal::JointTargets q{0.4, boom, arm, bucket};
+          if (limit_violation(s, q)) continue;
+          const Vec3 tip = to_site(base, q.swing, bucket_tip(s, q));
+          const IkSolution ik = solve_tip(s, base, tip, bucket_angle(q));
+          ASSERT_TRUE(ik.joints) << ik.why;
+          EXPECT_NEAR(ik.joints->swing, q.swing, 1e-9);
+          EXPECT_NEAR(ik.joints->boom, q.boom, 1e-9);
+          EXPECT_NEAR(ik.joints->arm, q.arm, 1e-9);
+          EXPECT_NEAR(ik.joints->bucket, q.bucket, 1e-9);
+        }
       }
     }
   }
+}
+
+TEST(Kinematics, ATiltedBaseTurnsItsFrameByItsPitchAndRoll) {
+  // Front up by p: the forward axis rises by sin p; left side up by r: the left axis by
+  // cos p sin r. The frames are orthonormal, and to the base and back is the identity.
+  const Base b{1, 2, 0.3, 0.5, 0.1, -0.05};
+  Vec3 a[3];
+  base_axes(b, a);
+  EXPECT_NEAR(a[0].z, std::sin(0.1), 1e-12);
+  EXPECT_NEAR(a[1].z, std::cos(0.1) * std::sin(-0.05), 1e-12);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const double dot = a[i].x * a[j].x + a[i].y * a[j].y + a[i].z * a[j].z;
+      EXPECT_NEAR(dot, i == j ? 1 : 0, 1e-12);
+    }
+  }
+  const Vec3 p{4, -1, 2};
+  const Vec3 back = site_to_base(b, base_to_site(b, p));
+  EXPECT_NEAR(back.x, p.x, 1e-12);
+  EXPECT_NEAR(back.y, p.y, 1e-12);
+  EXPECT_NEAR(back.z, p.z, 1e-12);
 }
 
 TEST(Kinematics, ReachIsBoomPlusArmPlusBucketStretchedOut) {
