@@ -143,6 +143,9 @@ class EventBuilder {
   std::size_t after_repeat_ = 0;  // the event count right after that repetition
   const Clause* next_ = nullptr;  // the clause after the one being read
   bool purpose_dump_ = false;     // "send it to dump": the dump that follows is there
+  // "first truck 1, then truck 2": the machines named in order, for the event before
+  std::vector<std::string> order_named_;
+  std::size_t order_event_ = 0;
   std::string last_destination_;  // where the last machine was sent
   EventList out_;
 };

@@ -103,6 +103,11 @@ std::vector<int> Interpreter::trip_sizes(std::optional<int> loads, std::optional
   if (*loads % *trips != 0 && !per_trip) {
     std::string split;
     for (int s : sizes) split += (split.empty() ? "" : " + ") + std::to_string(s);
+    if (!even_trips_.empty()) {
+      fail("'" + even_trips_ + "': " + std::to_string(*loads) + " buckets do not split evenly " +
+           "into " + std::to_string(*trips) + " trips (" + split + ")");
+      return {};
+    }
     note(std::to_string(*loads) + " buckets in " + std::to_string(*trips) + " trips: " + split);
   }
   return sizes;

@@ -9,6 +9,7 @@ namespace tandem::planner::offline {
 namespace detail {
 
 Interpretation Interpreter::run(const Reading& reading) {
+  even_trips_ = reading.even_trips;
   EventList list = to_events(reading, site_);
   out_.notes = std::move(list.notes);
   if (!list.error.empty()) {

@@ -149,6 +149,7 @@ class Interpreter {
   /// Where soil was last released on the ground, and how much: "put it at the temporary
   /// site, then load that bucket into the truck" digs it back from there.
   std::string last_release_;
+  std::string even_trips_;  ///< "equal", "evenly": trips must carry alike
   int last_release_loads_ = 0;
   // Trucks sent to the loading site, not yet loaded, with the number of hauls described
   // before them.

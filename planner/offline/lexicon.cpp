@@ -31,7 +31,7 @@ const std::map<std::string, Entry, std::less<>>& table() {
     verbs(A::kPut, {"load", "put", "drop", "deposit", "release", "place", "pile", "stockpile",
                     "give", "fill", "heap", "stack"});
     verbs(A::kCarry, {"transport", "haul", "carry", "deliver", "ferry", "shift"});
-    verbs(A::kConvey, {"move", "bring", "take", "send", "relocate"});
+    verbs(A::kConvey, {"move", "bring", "take", "send", "relocate", "transfer"});
     verbs(A::kDrive,
           {"drive", "go", "travel", "head", "park", "come", "proceed", "reposition", "steer"});
     verbs(A::kDump, {"dump", "unload", "tip", "empty", "discharge", "pour"});
@@ -118,7 +118,8 @@ const std::map<std::string, Entry, std::less<>>& table() {
            "up",           "down",          "over",     "anywhere", "elsewhere", "just",
            "also",         "too",           "ahead",    "now",      "around",    "where",
            "instead",      "together",      "directly", "straight", "currently", "alternately",
-           "successively", "consecutively", "alone",    "evenly",   "equally",   "yet"});
+           "successively", "consecutively", "alone",    "evenly",   "equally",   "yet",
+           "equal"});
     words(C::kAdjective, {"full", "current", "same", "whole", "entire", "initial", "home", "parked",
                           "done", "ready"});
     t["load"] = {C::kVerb, A::kPut, std::nullopt};  // also a noun: see the reader

@@ -3,6 +3,7 @@
 // else"), never work of its own.
 
 #include "planner/offline/event_builder.hpp"
+#include "planner/sync/task.hpp"
 
 namespace tandem::planner::offline::detail {
 
@@ -65,6 +66,23 @@ void EventBuilder::negated(const Clause& c, Action action, const std::vector<std
       e.back = c.back || action == Action::kReturn;
       e.dest = place(c, {Prep::kTo, Prep::kNone, Prep::kAt}, ids);
       if (e.machines.empty()) e.machines = only_trucks(last_);
+      if (c.lemma == "park" && e.dest.empty()) {
+        // "do not park the truck": not to its parking; it may go anywhere else.
+        for (const std::string& m : e.machines) {
+          const site::Machine* machine = site_.find_machine(m);
+          const site::Place* home =
+              machine != nullptr ? site_.find_place(machine->initial_place) : nullptr;
+          Event one = e;
+          one.machines = {m};
+          one.dest =
+              home != nullptr && home->kind == site::PlaceKind::kParking
+                  ? home->name
+                  : planner::first_place_of_kind(site_, site::PlaceKind::kParking).value_or("");
+          if (one.dest.empty()) continue;  // a site with no parking: nothing to forbid
+          out_.events.push_back(std::move(one));
+        }
+        return;
+      }
       break;
   }
   if (c.elsewhere) {

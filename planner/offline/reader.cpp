@@ -138,7 +138,9 @@ void Reader::step() {
     subordinate(Link::kAfter);
     return;
   }
-  if (text(i_) == "one" && (quant_.ordinal >= 0 || quant_.other)) {
+  const bool counts_next = is(i_ + 1, C::kBucket) || is(i_ + 1, C::kTrip) ||
+                           text(i_ + 1) == "load" || is(i_ + 1, C::kTime);
+  if (text(i_) == "one" && (quant_.ordinal >= 0 || quant_.other) && !counts_next) {
     // "after dropping the first one": of a verb that puts soil somewhere, the bucket
     if (has_predicate() && cur_.action == Action::kPut && !fills_its_object(cur_.lemma) &&
         cur_.machines.empty()) {
@@ -274,6 +276,11 @@ void Reader::count_phrase(int n, bool times) {
   };
   if (text(j) == "more") {
     c.more = true;
+    eat(j + 1);
+  }
+  // "three equal trips": trips that carry alike
+  if ((text(j) == "equal" || text(j) == "even") && (is(j + 1, C::kTrip) || is(j + 1, C::kBucket))) {
+    out_.even_trips = text(j);
     eat(j + 1);
   }
   if (!times) {

@@ -97,8 +97,10 @@ bool Reader::multiword() {
     c.words = "a " + noun + " " + c.words;
     return true;
   }
-  // "for the record,": framing
+  // "for the record,", "thanks in advance": framing
   if (w == "for" && text(i_ + 1) == "the" && text(i_ + 2) == "record") return take(3);
+  if (w == "in" && text(i_ + 1) == "advance" && i_ > 0 && is(i_ - 1, C::kPoliteness))
+    return take(2);
   // "send them all there in one go": one trip
   if (w == "in" && (text(i_ + 1) == "one" || text(i_ + 1) == "a") &&
       (text(i_ + 2) == "go" || (text(i_ + 2) == "single" && text(i_ + 3) == "go"))) {

@@ -458,6 +458,7 @@ bool Reader::counted_after_machine(std::size_t j) const {
 
 void Reader::on_adverb() {
   const std::string& w = text(i_);
+  if (w == "evenly" || w == "equally" || w == "equal") out_.even_trips = w;
   if (w == "there") {
     if (!last_place_.empty()) {
       cur_.places.push_back(

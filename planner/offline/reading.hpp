@@ -126,6 +126,8 @@ struct Unplaced {
 struct Reading {
   std::vector<Clause> clauses;
   std::vector<Unplaced> unplaced;
+  /// "in three equal trips", "split evenly": the word, when trips must carry alike.
+  std::string even_trips;
 };
 
 [[nodiscard]] Reading read_clauses(std::string_view instruction, const site::Site& site);

@@ -108,13 +108,17 @@ void EventBuilder::each_time(const Clause& c, std::size_t first) {
 int EventBuilder::additional(const Clause& c, bool has_work_before) {
   int more = 0;
   std::optional<int> in_all;
+  bool again = false;
   for (const Count& n : c.counts) {
     if (n.more) {
       more += n.n;
+      again = again || n.words == "again";
     } else if (n.unit == Unit::kTimes || n.unit == Unit::kNone) {
       in_all = n.n;
     }
   }
+  // "do the same again twice": twice more
+  if (again && more == 1 && in_all) return *in_all;
   if (more > 0) return more;
   if (!in_all) return 1;
   if (!has_work_before) return *in_all;

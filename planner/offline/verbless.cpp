@@ -75,8 +75,8 @@ void EventBuilder::verbless(const Clause& c, const std::vector<std::string>& ids
   const bool buckets = has_unit(c, Unit::kBuckets);
   const bool into = std::any_of(c.machines.begin(), c.machines.end(),
                                 [](const MachineRef& m) { return m.destination; });
-  if (buckets && into) {
-    put(c, ids, true);  // "two buckets into the truck"
+  if ((buckets || has_unit(c, Unit::kNone)) && into && !c.counts.empty()) {
+    put(c, ids, true);  // "two buckets into the truck", "then one into the truck"
     return;
   }
   // "two trips to the dumping site, one bucket each", "three buckets to the dumping
@@ -125,22 +125,38 @@ void EventBuilder::verbless(const Clause& c, const std::vector<std::string>& ids
     move(c, ids.empty() ? last_ : ids, c.back);
     return;
   }
-  // "both trucks take one bucket each, truck 2 first": an order among the machines of
-  // the work before, not more work.
-  if (c.goes_first && !ids.empty() && c.counts.empty() && !out_.events.empty()) {
+  // "both trucks take one bucket each, truck 2 first", "..., first truck 1, then truck
+  // 2": an order among the machines of the work before, not more work.
+  if (!ids.empty() && c.counts.empty() && c.places.empty() && !out_.events.empty() &&
+      (c.goes_first || (c.comma_start && before != nullptr && before->sentence == c.sentence))) {
     Event& last = out_.events.back();
-    const bool among = std::all_of(ids.begin(), ids.end(), [&](const std::string& id) {
-      return std::find(last.machines.begin(), last.machines.end(), id) != last.machines.end();
-    });
-    if (!among) {
+    const bool among =
+        last.machines.size() > 1 && std::all_of(ids.begin(), ids.end(), [&](const std::string& id) {
+          return std::find(last.machines.begin(), last.machines.end(), id) != last.machines.end();
+        });
+    if (!among && c.goes_first) {
       fail("'" + c.text + "': first of which? " + common::join(ids) +
            " does not do the work before");
       return;
     }
-    std::stable_partition(last.machines.begin(), last.machines.end(), [&](const std::string& id) {
-      return std::find(ids.begin(), ids.end(), id) != ids.end();
-    });
-    return;
+    if (among) {
+      if (order_event_ != out_.events.size()) order_named_.clear();
+      order_event_ = out_.events.size();
+      order_named_.insert(order_named_.end(), ids.begin(), ids.end());
+      std::stable_partition(last.machines.begin(), last.machines.end(), [&](const std::string& id) {
+        return std::find(order_named_.begin(), order_named_.end(), id) != order_named_.end();
+      });
+      // Among those named, the order they were named in.
+      std::stable_sort(last.machines.begin(), last.machines.end(),
+                       [&](const std::string& a, const std::string& b) {
+                         const auto rank = [&](const std::string& id) {
+                           return std::find(order_named_.begin(), order_named_.end(), id) -
+                                  order_named_.begin();
+                         };
+                         return rank(a) < rank(b);
+                       });
+      return;
+    }
   }
   // "carrier 2 does the same, then carrier 3": the same again, for these machines.
   const bool same_before = before != nullptr && before->anaphor &&
