@@ -14,6 +14,7 @@ constexpr int kAlong = 9, kAcross = 5;
 // (kSlopeCells), so that a low ridge of spilled soil is ridden over and a heap is not.
 constexpr double kCell = 0.1, kStepGradient = 1.5;
 constexpr int kAhead = 10, kSlopeCells = 10;
+constexpr double kPads = 0.8;
 
 }  // namespace
 
@@ -50,7 +51,8 @@ std::string obstacle_ahead(const SoilContext& ground, const TrackLimits& l, doub
   double worst_step = 0, worst_slope = 0;
   Vec3 step_at, slope_at;
   for (int b = 0; b < kAcross; ++b) {
-    const double v = l.width_m * (b / double(kAcross - 1) - 0.5);
+    // Across the tracks' pads, not their outer rims: soil grazing a side is pushed aside.
+    const double v = kPads * l.width_m * (b / double(kAcross - 1) - 0.5);
     // The ground along this line of the tracks, from the leading edge on.
     const double ex = x + c * l.length_m / 2 - s * v, ey = y + s * l.length_m / 2 + c * v;
     double h[kAhead + 1];
@@ -94,6 +96,7 @@ std::string obstacle_ahead(const SoilContext& ground, const TrackLimits& l, doub
 }
 
 void settle(TrackState& s, const SoilContext& ground, const TrackLimits& l) {
+  if (!l.on_ground) return;
   const BaseRest r = rest_on_ground(ground, l, s.x, s.y, s.yaw);
   s.z = r.z;
   s.pitch = r.pitch;
@@ -112,7 +115,7 @@ bool drive_on_ground(TrackState& s, TrackGoal& goal, const TrackLimits& l,
                      std::string& blocked) {
   const TrackState before = s;
   const bool done = step_tracks(s, goal, l, dt, slip, rng);
-  if (s.x != before.x || s.y != before.y) {
+  if (l.on_ground && (s.x != before.x || s.y != before.y)) {
     const std::string why = obstacle_ahead(ground, l, s.x, s.y, s.yaw, s.speed >= 0 ? 1 : -1);
     if (!why.empty()) {
       s = before;

@@ -63,6 +63,9 @@ struct TrackLimits {
   /// The steepest ground the tracks climb or descend (rise over run), and the highest
   /// step (m) they take.
   double max_grade = 0, max_step_m = 0;
+  /// Whether the base rests on the ground and the limits above stop the tracks (the
+  /// twin's TwinOptions::ground_contact); off, the base stays on the z = 0 datum.
+  bool on_ground = false;
 };
 
 /// How the twin's controller digs with this machine (<tandem><dig>): the bucket line

@@ -108,6 +108,7 @@ World::World(const site::Site& site, TwinOptions options)
         a->max_velocity *= k;
       spec.tracks.max_speed *= k;
       spec.tracks.max_yaw_rate *= k;
+      spec.tracks.on_ground = options_.ground_contact;
       ExcavatorState s{{}, {}, {}, {}, {}, terrain::Bucket(spec.bucket_capacity_m3), {}, {}, false};
       s.tracks = {m.initial_pose.x, m.initial_pose.y, m.initial_pose.theta, 0, 0};
       const hal::JointTargets q = initial_joints(site, m);
@@ -129,6 +130,7 @@ World::World(const site::Site& site, TwinOptions options)
       spec.tracks.max_speed *= k;
       spec.loaded_max_speed *= k;
       spec.tracks.max_yaw_rate *= k;
+      spec.tracks.on_ground = options_.ground_contact;
       CarrierState s{{},
                      {},
                      {},

@@ -39,8 +39,12 @@ class Ground final : public SoilContext {
   terrain::Heightfield field_;
 };
 
-// The MST-110CR's tracks, from its machine file.
-TrackLimits carrier_tracks() { return load_carrier("assets/machines/mst110cr.urdf").tracks; }
+// The MST-110CR's tracks, from its machine file, on the ground.
+TrackLimits carrier_tracks() {
+  TrackLimits l = load_carrier("assets/machines/mst110cr.urdf").tracks;
+  l.on_ground = true;
+  return l;
+}
 
 // Drives from (x0, 0) east to (x1, 0); calls `each` after every step. Returns the
 // reason the tracks stopped, or empty when they arrived.
@@ -131,7 +135,9 @@ TEST(GroundContact, ASlopeOverTheLimitBlocksDownAsWellAsUp) {
 }
 
 TEST(GroundContact, AHeapATruckDumpedBlocksTheTruckThatDrivesIntoIt) {
-  harness::TwinRun run;
+  TwinOptions on_ground;
+  on_ground.ground_contact = true;
+  harness::TwinRun run("assets/sites/paper_site.json", on_ground);
   World& w = run.world();
   run.full_cycle();  // loads one bucket, hauls it, tips it at the dumping site
   const TrackState& at = w.state().carriers.at(0).tracks;
