@@ -212,6 +212,10 @@ std::vector<Clause> in_work_order(std::vector<Clause> clauses) {
     c.subordinate = false;
     if (c.link == Link::kAfter) {
       if (c.leading) {
+        // "load the truck with two buckets, and when it is loaded, drive it there": the
+        // work just said, uncounted, only orders what follows.
+        if (c.counts.empty() && !out.empty() && !out.back().subordinate && same_work(c, out.back()))
+          continue;
         // "after dropping the first one, drop two more there": where the main clause puts it
         for (std::size_t n = k + 1; n < clauses.size() && c.places.empty(); ++n) {
           if (clauses[n].subordinate) continue;

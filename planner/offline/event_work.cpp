@@ -28,7 +28,8 @@ void EventBuilder::dig(const Clause& c, const std::vector<std::string>& ids) {
 
 void EventBuilder::put(const Clause& c, const std::vector<std::string>& ids,
                        bool machines_written) {
-  // "put the truck at the loading site": a machine put somewhere is moved there.
+  // "put the truck at the loading site", "set it at the dumping site": a machine put
+  // somewhere (by a verb that does not fill what it names) is moved there.
   const bool machine_object =
       std::any_of(c.machines.begin(), c.machines.end(), [](const MachineRef& m) {
         return !m.pronoun && m.after_verb && !m.destination && !m.instrument;
@@ -36,8 +37,7 @@ void EventBuilder::put(const Clause& c, const std::vector<std::string>& ids,
   const bool at_place = std::any_of(c.places.begin(), c.places.end(), [](const PlaceRef& p) {
     return p.prep == Prep::kAt || p.prep == Prep::kTo;
   });
-  if ((c.lemma == "put" || c.lemma == "place") && machine_object && at_place && !c.soil &&
-      c.counts.empty()) {
+  if (!fills_its_object(c.lemma) && machine_object && at_place && !c.soil && c.counts.empty()) {
     move(c, ids, false);
     return;
   }

@@ -29,7 +29,7 @@ const std::map<std::string, Entry, std::less<>>& table() {
     };
     verbs(A::kDig, {"excavate", "dig", "scoop"});
     verbs(A::kPut, {"load", "put", "drop", "deposit", "release", "place", "pile", "stockpile",
-                    "give", "fill", "heap", "stack"});
+                    "give", "fill", "heap", "stack", "set"});
     verbs(A::kCarry, {"transport", "haul", "carry", "deliver", "ferry", "shift"});
     verbs(A::kConvey, {"move", "bring", "take", "send", "relocate", "transfer"});
     verbs(A::kDrive,
@@ -77,7 +77,7 @@ const std::map<std::string, Entry, std::less<>>& table() {
            "order",    "mission", "assignment", "morning",  "afternoon", "evening",  "tonight",
            "tomorrow", "shift",   "meeting",    "briefing", "discussed", "agreed",   "mentioned",
            "request",  "note",    "reminder",   "update",   "objective", "priority", "agenda",
-           "schedule", "item",    "list"});
+           "schedule", "item",    "list",       "operator", "driver",    "staff"});
     words(C::kSize, {"small", "little", "short", "tiny", "big", "large", "minor", "major"});
     words(C::kDistribute, {"split", "divide", "spread", "distribute"});
     words(C::kGenericWork,

@@ -73,5 +73,28 @@ TEST(TenthPartReadings, TheSameAgainNTimesIsNMore) {
               HasSubstr("4 trips"));
 }
 
+// Found by the eleventh part (scored 41/45 at first).
+TEST(EleventhPartReadings, WhenItIsLoadedAfterTheLoadingOnlyOrders) {
+  EXPECT_THAT(understood(kPaper,
+                         "Put three buckets into the truck; once it is loaded, haul it to "
+                         "the dumping site."),
+              HasSubstr("1 trip; trip 1: 3 buckets from mound, dumped at dumping_site"));
+  EXPECT_THAT(understood(kPaper, "Load the truck twice. When it has been loaded, load it again."),
+              HasSubstr("trip 1: 3 buckets"));
+}
+
+TEST(EleventhPartReadings, AMachinePutSomewhereIsMovedThere) {
+  // Was a load and a dump: the truck is what is put, not soil.
+  EXPECT_THAT(understood(kPaper, "Drop the truck off at the dumping site."),
+              StartsWith("REFUSED: "));
+  EXPECT_THAT(understood(kPaper, "Dig one bucket and set it down at the temporary site."),
+              HasSubstr("excavator: 1 bucket from mound to temporary_site"));
+}
+
+TEST(EleventhPartReadings, OperatorsAndDriversFrameAHeading) {
+  EXPECT_THAT(understood(kPaper, "To the drivers and staff: one bucket at the temporary site."),
+              HasSubstr("excavator: 1 bucket from mound to temporary_site"));
+}
+
 }  // namespace
 }  // namespace tandem::planner
