@@ -143,18 +143,13 @@ void EventBuilder::verbless(const Clause& c, const std::vector<std::string>& ids
       if (order_event_ != out_.events.size()) order_named_.clear();
       order_event_ = out_.events.size();
       order_named_.insert(order_named_.end(), ids.begin(), ids.end());
-      std::stable_partition(last.machines.begin(), last.machines.end(), [&](const std::string& id) {
-        return std::find(order_named_.begin(), order_named_.end(), id) != order_named_.end();
-      });
-      // Among those named, the order they were named in.
-      std::stable_sort(last.machines.begin(), last.machines.end(),
-                       [&](const std::string& a, const std::string& b) {
-                         const auto rank = [&](const std::string& id) {
-                           return std::find(order_named_.begin(), order_named_.end(), id) -
-                                  order_named_.begin();
-                         };
-                         return rank(a) < rank(b);
-                       });
+      // The machines named first, in the order named; the rest after them, as they were.
+      const auto rank = [&](const std::string& id) {
+        return std::find(order_named_.begin(), order_named_.end(), id) - order_named_.begin();
+      };
+      std::stable_sort(
+          last.machines.begin(), last.machines.end(),
+          [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
       return;
     }
   }
