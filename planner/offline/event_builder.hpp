@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -125,6 +126,11 @@ class EventBuilder {
 
   void repeat_clause(const Clause& c, const std::vector<std::string>& ids, bool written);
 
+  // "two trips: the first with three buckets, the second with one": the counted haul
+  // split into single trips, each given its count; finish_trips checks every trip was.
+  void trip_of(const Clause& c);
+  void finish_trips();
+
   /// The buckets the events in [begin, end) dig or place (else carry): what one
   /// repetition of them delivers.
   [[nodiscard]] int buckets_of(std::size_t begin, std::size_t end) const;
@@ -147,6 +153,10 @@ class EventBuilder {
   std::vector<std::string> order_named_;
   std::size_t order_event_ = 0;
   std::string last_destination_;  // where the last machine was sent
+  // trips told one by one: (event, told) per trip, the total the haul counted, its text
+  std::vector<std::pair<std::size_t, bool>> split_;
+  std::optional<int> split_total_;
+  std::string split_text_;
   EventList out_;
 };
 

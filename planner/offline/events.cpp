@@ -24,6 +24,12 @@ EventList EventBuilder::build(std::vector<Clause> clauses) {
   clauses = in_work_order(std::move(clauses));
   for (std::size_t k = 0; k < clauses.size() && out_.error.empty(); ++k) {
     Clause& c = clauses[k];
+    if (c.trip_ordinal) {
+      trip_of(c);
+      continue;
+    }
+    finish_trips();
+    if (!out_.error.empty()) break;
     if (c.sentence != sentence_) {
       sentence_ = c.sentence;
       instruments_.clear();
@@ -101,6 +107,7 @@ EventList EventBuilder::build(std::vector<Clause> clauses) {
     clause(c, k > 0 ? &clauses[k - 1] : nullptr);
     if (c.each_time && out_.error.empty()) each_time(c, first);
   }
+  finish_trips();
   return std::move(out_);
 }
 
@@ -435,12 +442,19 @@ void EventBuilder::clause(const Clause& c, const Clause* before) {
       // at the loading site", "leave dump truck 2 where it is": the machine; but "dig a
       // bucket and leave it at the yard": what was just dug.
       const bool just_dug = c.machines.size() == 1 && c.machines[0].pronoun &&
-                            c.machines[0].words == "it" && !out_.events.empty() &&
+                            (c.machines[0].words == "it" || c.machines[0].words == "them") &&
+                            !out_.events.empty() &&
                             out_.events.back().kind == Kind::kDig &&
                             out_.events.back().dest.empty() &&
                             !place(c, {Prep::kAt, Prep::kInto, Prep::kNone}, {}).empty();
+      // "the truck loaded with two buckets and left at the loading site": with no
+      // object of its own, what is left is the truck just loaded, not more soil.
+      const bool just_loaded = c.machines.empty() && !c.soil && c.counts.empty() &&
+                               !out_.events.empty() && out_.events.back().into_trucks;
       if (just_dug) {
         put(c, {}, false);
+      } else if (just_loaded) {
+        stay(c, std::vector<std::string>(out_.events.back().machines));
       } else if (c.soil || c.machines.empty()) {
         put(c, ids, false);
       } else if (place(c, {Prep::kTo}, ids) != "") {

@@ -144,6 +144,9 @@ class Reader {
   void on_quantifier();
 
   void on_ordinal();
+  // "two trips: the first with three buckets": whether an ordinal with no noun after it
+  // means a trip (trips were counted last, at least k + 1), rather than a truck.
+  [[nodiscard]] bool ordinal_is_a_trip(int k) const;
 
   void on_adverb();
 

@@ -120,7 +120,9 @@ void Reader::on_ordinal() {
     return;
   }
   // "First, ...", "second, load it": the order of the clauses, as written.
-  const bool discourse = empty_clause() && !machine_noun_at(i_ + 1) &&
+  const bool after_the = i_ > 0 && text(i_ - 1) == "the";
+  // ("the first goes to the dumping site": a truck)
+  const bool discourse = empty_clause() && !after_the && !machine_noun_at(i_ + 1) &&
                          (punct(i_ + 1) || verb_at(i_ + 1) || is(i_ + 1, C::kLightVerb));
   if (discourse) return;
   // "load the first truck with two buckets and the second with two": the noun left out
@@ -129,7 +131,13 @@ void Reader::on_ordinal() {
   const bool noun_follows = machine_noun_at(j) || text(j) == "one" || is(j, C::kPlaceWord) ||
                             is(j, C::kBucket) || is(j, C::kTrip) || is(j, C::kTime) ||
                             is(j, C::kAdjective) || is(j, C::kSoil);
-  const bool after_the = i_ > 0 && text(i_ - 1) == "the";
+  // "three trips; the first trip takes two buckets": that trip
+  if (const std::optional<int> n = ordinal_word(w);
+      n && after_the && is(j, C::kTrip) && ordinal_is_a_trip(*n - 1)) {
+    cur_.trip_ordinal = *n - 1;
+    append_text(++i_);
+    return;
+  }
   // "both take one bucket, truck 2 first": the machine just named goes first
   const bool after_machine =
       i_ > 0 && !cur_.machines.empty() &&
@@ -143,6 +151,10 @@ void Reader::on_ordinal() {
     const auto trucks = site_.machines_of_type(site::MachineType::kDumpTruck);
     if (const std::optional<int> n = ordinal_word(w)) {
       const int k = *n - 1;
+      if (ordinal_is_a_trip(k)) {
+        cur_.trip_ordinal = k;
+        return;
+      }
       if (k >= static_cast<int>(trucks.size())) {
         unplaced(w, "the site has " + std::to_string(trucks.size()) + " dump truck" +
                         (trucks.size() == 1 ? "" : "s"));
@@ -168,6 +180,27 @@ void Reader::on_ordinal() {
   }
   quant_.words += (quant_.words.empty() ? "" : " ") + w;
   if (quant_.first_word.empty()) quant_.first_word = w;
+}
+
+bool Reader::ordinal_is_a_trip(int k) const {
+  // The nearest clause that counts trips or names several machines decides; one that
+  // does both ("both trucks make two trips: the first ...") is read as machines.
+  const auto decides = [k](const Clause& c, bool* trip) {
+    const bool machines = std::any_of(c.machines.begin(), c.machines.end(), [](const MachineRef& m) {
+      return m.distributive || m.ids.size() > 1;
+    });
+    const bool trips = std::any_of(c.counts.begin(), c.counts.end(), [k](const Count& n) {
+      return n.unit == Unit::kTrips && n.n > k && n.n > 1;
+    });
+    *trip = trips && !machines;
+    return trips || machines;
+  };
+  bool trip = false;
+  if (decides(cur_, &trip)) return trip;
+  for (auto c = out_.clauses.rbegin(); c != out_.clauses.rend(); ++c) {
+    if (decides(*c, &trip)) return trip;
+  }
+  return false;
 }
 
 }  // namespace tandem::planner::offline::reader

@@ -93,6 +93,9 @@ struct Clause {
   /// "when you get a chance": a politeness idiom; with no machine, place or count it is
   /// no work
   bool framing = false;
+  /// "two trips: the first with three buckets, the second with one": trip k (from 0)
+  /// of the trips counted last
+  std::optional<int> trip_ordinal;
   /// "do not dig more than once": at most this many (a bound, not a count of work)
   std::optional<int> at_most;
   std::vector<MachineRef> machines;

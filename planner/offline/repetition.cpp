@@ -147,6 +147,33 @@ void EventBuilder::repeat(const Clause& c, std::size_t begin, std::size_t end, i
          " trucks; do the same for which?");
     return;
   }
+  // "then do it once more with one bucket": each repetition digs that many, if the work
+  // repeated counts its buckets one way only.
+  std::optional<int> buckets;
+  std::string bucket_words;
+  for (const Count& n : c.counts) {
+    if (n.unit == Unit::kBuckets && !n.more && !n.total && !n.anaphoric) {
+      buckets = n.n;
+      bucket_words = n.words;
+    }
+  }
+  const auto counted = [](const Event& e) {
+    return (e.kind == Kind::kDig || e.kind == Kind::kPut || e.kind == Kind::kCarry) &&
+           !e.anaphoric && !e.soil_again;
+  };
+  if (buckets) {
+    std::optional<int> each;
+    for (const Event& e : unit) {
+      if (!counted(e)) continue;
+      const int n = e.loads.value_or(1);
+      if ((each && *each != n) || e.trips || e.per_trip || e.distributive) {
+        fail("'" + c.text + "': which count of the work before does '" + bucket_words +
+             "' replace? say the work in full");
+        return;
+      }
+      each = n;
+    }
+  }
   // "do the same for carrier 2 and carrier 3": the work of one truck, once for each;
   // for as many trucks as did it: each takes the place of one.
   std::vector<std::vector<std::string>> rounds;
@@ -158,6 +185,10 @@ void EventBuilder::repeat(const Clause& c, std::size_t begin, std::size_t end, i
   for (const std::vector<std::string>& with : rounds) {
     for (int n = 0; n < times; ++n) {
       for (Event e : unit) {
+        if (buckets && counted(e)) {
+          e.loads = *buckets;
+          e.times.reset();
+        }
         for (std::string& id : e.machines) {
           const auto at = std::find(from.begin(), from.end(), id);
           if (at != from.end() && !with.empty())
