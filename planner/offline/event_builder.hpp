@@ -88,6 +88,10 @@ class EventBuilder {
 
   static bool has_unit(const Clause& c, Unit u);
 
+  /// "all of them going into the truck", "they go into the truck": the soil just dug
+  /// (not a machine) goes into a truck.
+  [[nodiscard]] bool soil_into_truck(const Clause& c) const;
+
   void verbless(const Clause& c, const std::vector<std::string>& ids, const Clause* before);
 
   void attach_trailing(std::vector<Clause>& clauses, std::size_t k);

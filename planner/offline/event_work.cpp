@@ -144,6 +144,11 @@ void EventBuilder::carry(const Clause& c, const std::vector<std::string>& ids, b
   e.machines = trucks_for(ids);
   e.distributive = distributive;
   e.source = place(c, {Prep::kFrom}, {});
+  // "from the loading zone to the dump site with three buckets": where the trucks are
+  // loaded is where the trip starts, not where the soil is dug.
+  if (const site::Place* from = site_.find_place(e.source);
+      from != nullptr && from->kind == PlaceKind::kLoadingSite)
+    e.source.clear();
   e.dest = place(c, {Prep::kTo, Prep::kNone, Prep::kAt, Prep::kInto}, e.machines);
   apply_counts(e, c.counts, Kind::kCarry);
   emit(e);
@@ -159,7 +164,11 @@ void EventBuilder::convey(const Clause& c, const std::vector<std::string>& ids, 
   const bool pronoun_object =
       std::any_of(c.machines.begin(), c.machines.end(),
                   [](const MachineRef& m) { return m.after_verb && m.pronoun && !m.destination; });
-  const bool soil_object = c.soil || has_unit(c, Unit::kBuckets) ||
+  // "truck 2 takes three buckets and truck 1 takes two": the noun the count leaves out
+  // is the one the work before it counted.
+  const bool elliptic_buckets = subject && has_unit(c, Unit::kNone) && !out_.events.empty() &&
+                                out_.events.back().loads && out_.events.back().kind != Kind::kMove;
+  const bool soil_object = c.soil || has_unit(c, Unit::kBuckets) || elliptic_buckets ||
                            (!written && last_.empty() && !c.machines.empty()) ||
                            (subject && pronoun_object);
   if (!soil_object) {

@@ -233,7 +233,27 @@ void EventBuilder::emit(Event e) {
 void EventBuilder::apply_counts(Event& e, const std::vector<Count>& counts, Kind kind) {
   bool repeated = false;  // a carry counted in times: "send two buckets there twice"
   for (const Count& n : counts) {
-    // "put another one in it", "dig again into the truck": one more load
+    // "at most two buckets per trip": a limit on each trip of a haul whose buckets are
+    // counted; anything else bounded says nothing of how many.
+    const bool counted = e.loads || std::any_of(counts.begin(), counts.end(), [](const Count& k) {
+                           return !k.bound && k.unit == Unit::kBuckets && !k.per_trip;
+                         });
+    if (n.bound && !(n.per_trip && n.unit != Unit::kTrips && counted)) {
+      fail("'" + e.text + "': '" + n.words + "' is a limit; say how many buckets" +
+           (n.per_trip ? " in all" : ""));
+      return;
+    }
+    // "put another one in it", "dig again into the truck": one more load; "one bucket
+    // and two more": as many more as counted before it in the clause
+    const bool counted_before =
+        &n != &counts.front() && e.loads &&
+        std::any_of(counts.begin(), counts.begin() + (&n - counts.data()),
+                    [](const Count& k) { return !k.more && k.unit == Unit::kBuckets; });
+    if (n.more && (kind == Kind::kPut || kind == Kind::kDig || kind == Kind::kCarry) &&
+        n.unit != Unit::kTrips && n.unit != Unit::kTimes && counted_before) {
+      e.loads = *e.loads + n.n;
+      continue;
+    }
     if (n.more && (kind == Kind::kPut || kind == Kind::kDig) && n.unit != Unit::kTrips) {
       e.loads = n.n;
       continue;
@@ -407,6 +427,10 @@ void EventBuilder::clause(const Clause& c, const Clause* before) {
         convey(c, {}, false, false);  // "one bucket goes to the temporary site"
         return;
       }
+      if (soil_into_truck(c)) {
+        put(c, ids, false);  // "dig three buckets, all of them going into the truck"
+        return;
+      }
       move(c, ids.empty() ? last_ : ids, c.back);
       return;
     case Action::kReturn:
@@ -443,8 +467,7 @@ void EventBuilder::clause(const Clause& c, const Clause* before) {
       // bucket and leave it at the yard": what was just dug.
       const bool just_dug = c.machines.size() == 1 && c.machines[0].pronoun &&
                             (c.machines[0].words == "it" || c.machines[0].words == "them") &&
-                            !out_.events.empty() &&
-                            out_.events.back().kind == Kind::kDig &&
+                            !out_.events.empty() && out_.events.back().kind == Kind::kDig &&
                             out_.events.back().dest.empty() &&
                             !place(c, {Prep::kAt, Prep::kInto, Prep::kNone}, {}).empty();
       // "the truck loaded with two buckets and left at the loading site": with no
@@ -474,6 +497,20 @@ void EventBuilder::clause(const Clause& c, const Clause* before) {
     case Action::kFinish:
       return;
   }
+}
+
+bool EventBuilder::soil_into_truck(const Clause& c) const {
+  const auto into_truck = [](const MachineRef& m) {
+    return m.destination && !m.pronoun && m.type == site::MachineType::kDumpTruck;
+  };
+  const bool soil_subject =
+      c.soil || std::any_of(c.machines.begin(), c.machines.end(), [](const MachineRef& m) {
+        return m.pronoun && !m.destination && m.words != "it";  // they, all of them
+      });
+  return soil_subject && !out_.events.empty() && out_.events.back().kind == Kind::kDig &&
+         std::any_of(c.machines.begin(), c.machines.end(), into_truck) &&
+         std::all_of(c.machines.begin(), c.machines.end(),
+                     [&](const MachineRef& m) { return into_truck(m) || m.pronoun; });
 }
 
 bool EventBuilder::has_unit(const Clause& c, Unit u) {

@@ -11,6 +11,13 @@ namespace tandem::planner::offline::detail {
 
 void Interpreter::flush() {
   flush_haul();
+  if (pending_ && pending_->dug > 0) {
+    // "dig three times but put one bucket into the truck": the rest has nowhere to go.
+    fail("'" + pending_->put_text + "': " + std::to_string(pending_->dug) +
+         " buckets are dug before it and it puts " +
+         std::to_string(pending_->dug - pending_->loads) + "; say where the others go");
+    pending_.reset();
+  }
   if (pending_) {
     const std::string temporary = of_kind(PlaceKind::kTemporarySite);
     if (!ok()) return;
@@ -201,6 +208,34 @@ void Interpreter::check_forbidden() {
       }
     }
   }
+}
+
+std::optional<Interpreter::PendingDig> Interpreter::rest_after(const Event& e,
+                                                               const PendingDig& dug) {
+  if (!e.loads || e.anaphoric || *e.loads >= dug.loads) return std::nullopt;
+  PendingDig rest = dug;
+  rest.loads = dug.loads - *e.loads;
+  if (rest.dug == 0) rest.dug = dug.loads;
+  rest.put_text = e.text;
+  return rest;
+}
+
+Haul* Interpreter::open_haul(const Event& e, const std::string& source) {
+  const std::optional<PendingDig> rest = pending_ ? rest_after(e, *pending_) : std::nullopt;
+  Haul h;
+  h.trucks = e.machines;
+  h.distributive = e.distributive;
+  h.loads = e.loads;
+  if (pending_ && (!e.loads || e.anaphoric)) h.loads = pending_->loads;
+  h.source = !source.empty() ? source : pending_ ? pending_->source : "";
+  pending_ = rest;
+  h.loads_each = e.loads_each;
+  h.trips = e.trips;
+  h.trips_each = e.trips_each;
+  h.per_trip = e.per_trip;
+  h.text = e.text;
+  hauls_.push_back(std::move(h));
+  return &hauls_.back();
 }
 
 Haul* Interpreter::own_haul(Haul* h, const std::string& truck, const std::string& text) {

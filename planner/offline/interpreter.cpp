@@ -128,14 +128,15 @@ void Interpreter::dig(const Event& e) {
     h->loads = h->loads.value_or(0) + e.loads.value_or(1);
     return;
   }
-  if (!e.into_trucks) flush();
+  // Soil dug before this and not all put anywhere yet is not this dig's soil.
+  if (!e.into_trucks || (pending_ && pending_->dug > 0)) flush();
   const std::string source = dig_source(e.source);
   if (!e.dest.empty()) {
     release_at(e.dest, e.loads.value_or(1), source, e.text);
   } else if (e.into_trucks) {
     open_haul(e, source);
   } else {
-    pending_ = PendingDig{e.loads.value_or(1), source, e.text};
+    pending_ = PendingDig{e.loads.value_or(1), source, e.text, 0, ""};
   }
 }
 
@@ -160,8 +161,8 @@ void Interpreter::put(const Event& e) {
     flush_haul();
     pending_.reset();
     int loads = e.loads.value_or(dug ? dug->loads : 1);
-    if (dug && puts_fewer_than_dug(e, *dug)) return;
-    if (dug && e.loads && !e.anaphoric && *e.loads != dug->loads) {
+    const std::optional<PendingDig> rest = dug ? rest_after(e, *dug) : std::nullopt;
+    if (!rest && dug && e.loads && !e.anaphoric && *e.loads != dug->loads) {
       // "dig once and put two buckets at ...": the put says how many
       note("'" + e.text + "': " + std::to_string(*e.loads) + " buckets, as this clause says");
       loads = *e.loads;
@@ -170,6 +171,7 @@ void Interpreter::put(const Event& e) {
     if (const std::string back = anaphoric_source(e); !back.empty()) source = back;
     if (!ok()) return;
     release_at(e.dest, loads, source, e.text);
+    pending_ = rest;
     return;
   }
   // Into trucks. More for the truck being loaded ("put another one in it"), the count
@@ -196,32 +198,6 @@ void Interpreter::put(const Event& e) {
     return;
   }
   open_haul(e, e.source.empty() ? "" : dig_source(e.source));
-}
-
-// "dig three times but put one bucket into the truck": the rest has nowhere to go.
-bool Interpreter::puts_fewer_than_dug(const Event& e, const PendingDig& dug) {
-  if (!e.loads || e.anaphoric || *e.loads >= dug.loads) return false;
-  fail("'" + e.text + "': " + std::to_string(dug.loads) + " buckets are dug before it and it " +
-       "puts " + std::to_string(*e.loads) + "; say where the others go");
-  return true;
-}
-
-Haul* Interpreter::open_haul(const Event& e, const std::string& source) {
-  if (pending_ && puts_fewer_than_dug(e, *pending_)) return nullptr;
-  Haul h;
-  h.trucks = e.machines;
-  h.distributive = e.distributive;
-  h.loads = e.loads;
-  if (pending_ && (!e.loads || e.anaphoric)) h.loads = pending_->loads;
-  h.source = !source.empty() ? source : pending_ ? pending_->source : "";
-  pending_.reset();
-  h.loads_each = e.loads_each;
-  h.trips = e.trips;
-  h.trips_each = e.trips_each;
-  h.per_trip = e.per_trip;
-  h.text = e.text;
-  hauls_.push_back(std::move(h));
-  return &hauls_.back();
 }
 
 Haul* Interpreter::last_haul_for(const std::vector<std::string>& trucks, bool any) {
@@ -289,6 +265,7 @@ void Interpreter::carry(const Event& e) {
   }
   h->carry = true;
   h->dest = e.dest.empty() ? of_kind(PlaceKind::kDumpingSite) : e.dest;
+  if (e.dest.empty() && ok()) note("'" + e.text + "' does not say where: to " + h->dest);
   h->dump = dumps_at(h->dest, h->trucks);
   for (const std::string& t : h->trucks) {
     if (forbidden(Kind::kMove, t, h->dest)) {
@@ -398,6 +375,11 @@ void Interpreter::dump(const Event& e) {
     // "dump one bucket there with the truck, then do it again": a haul dumped already,
     // and this dump counts its own buckets: another haul.
     if (h != nullptr && h->carry && h->dump_said && e.loads && !e.anaphoric) h = nullptr;
+    // "load each truck; truck 1 dumps at the dumping site": truck 1's own haul
+    const bool all_dump =
+        h != nullptr && std::all_of(h->trucks.begin(), h->trucks.end(),
+                                    [&](const std::string& k) { return contains(e.machines, k); });
+    if (h != nullptr && !h->carry && !all_dump && (h = own_haul(h, t, e.text)) == nullptr) return;
     if (h != nullptr) {
       h->dump_said = true;
       // "put three buckets in the truck and dump two of them": a bed tips all it holds.

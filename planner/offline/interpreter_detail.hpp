@@ -77,6 +77,8 @@ class Interpreter {
     int loads = 1;
     std::string source;
     std::string text;
+    int dug = 0;           ///< when puts took shares of it: how many were dug
+    std::string put_text;  ///< the last put that took a share
   };
 
   void dig(const Event& e);
@@ -91,7 +93,10 @@ class Interpreter {
   /// A new haul from the event (nullptr, and a failure, when it cannot be one).
   Haul* open_haul(const Event& e, const std::string& source);
   /// Refuses a put of fewer buckets than were dug before it (true when it did).
-  bool puts_fewer_than_dug(const Event& e, const PendingDig& dug);
+  // "dig two buckets, one onto the temporary area and one into the truck": a put of
+  // fewer than were dug takes that many; the rest stays dug for the puts after it (and
+  // is refused if nothing puts it anywhere: see flush).
+  [[nodiscard]] static std::optional<PendingDig> rest_after(const Event& e, const PendingDig& dug);
 
   // The last haul of exactly these trucks, or of any of them if `any`.
   Haul* last_haul_for(const std::vector<std::string>& trucks, bool any = false);

@@ -263,6 +263,8 @@ void Reader::count_phrase(int n, bool times) {
   c.words = text(i_);
   c.total = total_next_;
   total_next_ = false;
+  c.bound = bound_next_;
+  bound_next_ = false;
   const std::string& before = i_ > 0 ? text(i_ - 1) : "";
   c.anaphoric = before == "both" || before == "the" || before == "those" || before == "these" ||
                 before == "all" || before == "that" || before == "this";
@@ -360,6 +362,7 @@ void Reader::count_phrase(int n, bool times) {
     out_.clauses.pop_back();
     cur_.text += ", " + words;
   }
+  if (c.bound) c.words = bound_words_ + " " + c.words;
   cur_.counts.push_back(std::move(c));
 }
 

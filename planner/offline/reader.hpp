@@ -179,6 +179,8 @@ class Reader {
   /// asks for nothing.
   bool bound_only_ = false;
   bool total_next_ = false;
+  bool bound_next_ = false;      // "at most two buckets per trip": the count that follows
+  std::string bound_words_;      // "at most", "up to", "no more than"
   bool each_time_next_ = false;  ///< "each time it is loaded, dump it": for the next clause
   bool sentence_ended_ = true;
   bool comma_ = false;

@@ -45,7 +45,10 @@ void Reader::on_conjunction() {
         !cur_.counts.empty() && (!cur_.places.empty() || !cur_.machines.empty());
     const bool verb_follows =
         is(j, C::kCausative) || is(j, C::kModal) || (verb_at(j) && word(j)->form != Form::kGerund);
-    if (counted_work && verb_follows) next_clause(true);
+    // "one onto the temporary area and one into the truck": counted work, and more
+    // counted work after it
+    const bool counted_follows = number_word(text(j)).has_value() || text(j) == "another";
+    if (counted_work && (verb_follows || counted_follows)) next_clause(true);
     return;
   }
   // "it must not dump at the temporary site but at the dumping site": the negated work,

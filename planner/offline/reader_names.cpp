@@ -220,6 +220,11 @@ void Reader::machine_phrase() {
         text(j + 1) == "loads" || text(j + 1) == "more")
       break;
     if (!numbers.empty() && j == i_ + 1 + (number_noun ? 1 : 0)) break;
+    // "three buckets into truck 1 and two into truck 2": a count of the work that follows
+    const bool into_machine =
+        is(j + 1, C::kPreposition) && (machine_noun_at(j + 2) || machine_noun_at(j + 3) ||
+                                       is(j + 2, C::kMachine) || is(j + 3, C::kMachine));
+    if (!numbers.empty() && !cur_.counts.empty() && into_machine) break;
     for (std::size_t k = i_ + 1; k <= j; ++k) append_text(k);
     words += " " + text(j);
     numbers.push_back(*n);

@@ -61,6 +61,9 @@ bool Reader::multiword() {
       return take(k + 1 - i_);
   }
   if (w == "make" && text(i_ + 1) == "sure") return take(2);
+  // "arrange for one bucket to be placed there", "see to it that the truck is loaded"
+  if (w == "arrange" && text(i_ + 1) == "for") return take(2);
+  if (w == "see" && text(i_ + 1) == "to" && text(i_ + 2) == "it") return take(3);
   if (w == "carry" && text(i_ + 1) == "out") {
     take(2);
     cur_.light_verb = true;
@@ -74,6 +77,17 @@ bool Reader::multiword() {
        text(i_ + 2) == "necessary" || text(i_ + 2) == "required" || text(i_ + 2) == "asked")) {
     bound_only_ = true;
     return take(3);
+  }
+  // "at most two buckets per trip", "up to three at a time", "no more than two a
+  // trip": a limit on each trip, the trips taken as few as it allows.
+  const bool at_most = (w == "at" && text(i_ + 1) == "most") || (w == "up" && text(i_ + 1) == "to");
+  const bool no_more = w == "more" && text(i_ + 1) == "than" && negation_ && !cur_.negated &&
+                       i_ > 0 && text(i_ - 1) == "no";
+  if ((at_most || no_more) && number_word(text(i_ + 2))) {
+    if (no_more) negation_ = false;
+    bound_next_ = true;
+    bound_words_ = no_more ? "no more than" : w + " " + text(i_ + 1);
+    return take(2);
   }
   // "do not dig more than once", "no more than two buckets": a bound on the work.
   if (w == "more" && text(i_ + 1) == "than" && (negation_ || cur_.negated)) {

@@ -93,7 +93,7 @@ void Reader::on_quantifier() {
     return;
   }
   if (w == "again") {
-    cur_.counts.push_back({1, Unit::kTimes, false, false, false, true, false, w});
+    cur_.counts.push_back({1, Unit::kTimes, false, false, false, true, false, false, w});
     return;
   }
   if (w == "single" && (is(i_ + 1, C::kTrip) || is(i_ + 1, C::kBucket))) {
@@ -186,9 +186,9 @@ bool Reader::ordinal_is_a_trip(int k) const {
   // The nearest clause that counts trips or names several machines decides; one that
   // does both ("both trucks make two trips: the first ...") is read as machines.
   const auto decides = [k](const Clause& c, bool* trip) {
-    const bool machines = std::any_of(c.machines.begin(), c.machines.end(), [](const MachineRef& m) {
-      return m.distributive || m.ids.size() > 1;
-    });
+    const bool machines =
+        std::any_of(c.machines.begin(), c.machines.end(),
+                    [](const MachineRef& m) { return m.distributive || m.ids.size() > 1; });
     const bool trips = std::any_of(c.counts.begin(), c.counts.end(), [k](const Count& n) {
       return n.unit == Unit::kTrips && n.n > k && n.n > 1;
     });

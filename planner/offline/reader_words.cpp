@@ -281,6 +281,11 @@ void Reader::on_verb(const Word& w) {
       !is(i_ - 1, C::kConjunction) && !is(i_ - 1, C::kSequencer) && !is(i_ - 1, C::kModal) &&
       text(i_ - 1) != "to")
     return;
+  // "truck 2 stays loaded", "leave it loaded at the loading site": the state it is
+  // left in, not more work.
+  if (w.form == Form::kPast && (cur_.action == Action::kStay || cur_.action == Action::kLeave) &&
+      i_ > 0 && (verb_at(i_ - 1) || machine_noun_at(i_ - 1) || is(i_ - 1, C::kPronoun)))
+    return;
   // "the truck stays put": an idiom of staying, not a put
   if (w.lemma == "put" && cur_.action == Action::kStay && i_ > 0 && verb_at(i_ - 1)) return;
   // Nouns spelt like verbs: "the load", "two loads", "its place", "the dumping".

@@ -54,6 +54,7 @@ struct Count {
   bool total = false;      ///< a total of, in total, in all
   bool more = false;       ///< more, again, another: beyond what was done
   bool anaphoric = false;  ///< "both buckets", "the two loads": what was dug already
+  bool bound = false;      ///< "at most", "up to", "no more than": a limit, not how many
   std::string words;
 };
 

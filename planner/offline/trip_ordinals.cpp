@@ -33,7 +33,8 @@ void EventBuilder::trip_of(const Clause& c) {
       fail("'" + c.text + "': '" + it->text + "' already says what each trip takes");
       return;
     }
-    const auto at = static_cast<std::ptrdiff_t>(out_.events.size()) - 1 - (it - out_.events.rbegin());
+    const auto at =
+        static_cast<std::ptrdiff_t>(out_.events.size()) - 1 - (it - out_.events.rbegin());
     Event trip = *it;
     const int trips = *trip.trips;
     split_total_ = trip.loads;

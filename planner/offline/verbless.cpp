@@ -35,6 +35,29 @@ void EventBuilder::attach_trailing(std::vector<Clause>& clauses, std::size_t k) 
     clauses.erase(clauses.begin() + static_cast<std::ptrdiff_t>(n));
     break;
   }
+  // "truck 2 takes three buckets and truck 1 takes two, both to the dumping site": the
+  // place, said once after the clauses it belongs to, for each of them.
+  std::size_t end = k;
+  while (end < clauses.size() && predicate(clauses[end]) && clauses[end].places.empty() &&
+         clauses[end].sentence == c.sentence)
+    ++end;
+  if (end > k + 1 && end < clauses.size()) {
+    const Clause& t = clauses[end];
+    const bool shared_place =
+        !predicate(t) && !t.back && !t.negated && t.counts.empty() && t.sentence == c.sentence &&
+        t.comma_start && !t.places.empty() && !t.machines.empty() &&
+        std::all_of(t.machines.begin(), t.machines.end(),
+                    [](const MachineRef& m) { return m.pronoun && m.distributive; }) &&
+        std::all_of(t.places.begin(), t.places.end(),
+                    [](const PlaceRef& p) { return p.prep == Prep::kTo; });
+    if (shared_place) {
+      for (std::size_t n = k; n < end; ++n) {
+        clauses[n].places = t.places;
+        clauses[n].text += " (" + t.text + ")";
+      }
+      clauses.erase(clauses.begin() + static_cast<std::ptrdiff_t>(end));
+    }
+  }
   // "we move one bucket, from the mound to the temporary site": places set after the
   // clause they belong to, which names none.
   if (predicate(c) && c.places.empty() && k + 1 < clauses.size()) {
@@ -70,6 +93,20 @@ void EventBuilder::verbless(const Clause& c, const std::vector<std::string>& ids
       return;
     }
     negated(c, *before->action, ids.empty() ? last_ : ids);
+    return;
+  }
+  // "haul two buckets and one more to the dumping site": the noun the count leaves out
+  // is the buckets the work before it counted.
+  const bool elliptic =
+      has_unit(c, Unit::kNone) && !out_.events.empty() && out_.events.back().loads &&
+      (out_.events.back().kind == Kind::kDig || out_.events.back().kind == Kind::kPut ||
+       out_.events.back().kind == Kind::kCarry);
+  if (elliptic) {
+    Clause counted = c;
+    for (Count& n : counted.counts) {
+      if (n.unit == Unit::kNone) n.unit = Unit::kBuckets;
+    }
+    verbless(counted, ids, before);
     return;
   }
   const bool buckets = has_unit(c, Unit::kBuckets);
@@ -121,7 +158,13 @@ void EventBuilder::verbless(const Clause& c, const std::vector<std::string>& ids
     return;
   }
   if (!c.places.empty() || c.back) {
-    // "then off to the dumping site", "and back to excavation point 1"
+    // "then off to the dumping site", "and back to excavation point 1"; a count there
+    // counts nothing a move does.
+    if (!c.counts.empty()) {
+      fail("'" + c.text + "': '" + c.counts.front().words +
+           "' of what? say what is counted (buckets, trips)");
+      return;
+    }
     move(c, ids.empty() ? last_ : ids, c.back);
     return;
   }

@@ -214,8 +214,8 @@ TEST(EighthPartReadings, AnotherNIsThatManyMore) {
 
 TEST(EighthPartReadings, ABoundIsNoCountOfWork) {
   EXPECT_THAT(understood(kPaper, "Load no more than three buckets into the truck."),
-              StartsWith("REFUSED: 'load no more than three buckets into the truck': no more "
-                         "than 3 is a bound"));
+              StartsWith("REFUSED: 'load no more than three buckets into the truck': 'no more "
+                         "than three buckets' is a limit"));
   // A bound on other work, said apart, still holds it.
   EXPECT_THAT(understood(kPaper, "Load one bucket into the truck and do not dig more than once."),
               HasSubstr("trip 1: 1 bucket from mound"));
