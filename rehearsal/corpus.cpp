@@ -103,7 +103,10 @@ Scenario scenario_of(const CorpusEntry& entry, double bucket_m3) {
     }
     for (const auto& [truck, n] : dumps) {
       const int loads = w.loaded ? count_in(*w.loaded, truck) : n;
-      c.loads.push_back({truck, n, n > 0 ? loads * bucket_m3 / (2.0 * n) : 0});
+      // Each dump at least half a bucket: a trip carries one at least, and trips need not
+      // carry alike ("the first with three buckets, the second with one"); what they carry
+      // in all is judged at the places it is delivered to.
+      c.loads.push_back({truck, n, n > 0 ? std::min(loads, n) * bucket_m3 / (2.0 * n) : 0});
     }
   }
   if (w.beds) {

@@ -4,6 +4,7 @@
 // off) and its steps. interpreter.cpp reads each event; hauls.cpp writes the hauls as
 // loads and trips.
 
+#include <algorithm>
 #include <cstddef>
 #include <map>
 #include <optional>
@@ -53,7 +54,10 @@ class Interpreter {
  private:
   [[nodiscard]] bool ok() const { return out_.error.empty(); }
   void fail(const std::string& message);
-  void note(const std::string& n) { out_.notes.push_back(n); }
+  void note(const std::string& n) {  // once: a repeated clause says the same of each time
+    if (std::find(out_.notes.begin(), out_.notes.end(), n) == out_.notes.end())
+      out_.notes.push_back(n);
+  }
 
   void add(Step kind, std::string machine = "", std::string place = "", int count = 1,
            std::string source = "");

@@ -2,6 +2,8 @@
 // "don't use the temporary site", "never put soil there", "do not dump them anywhere
 // else"), never work of its own.
 
+#include <algorithm>
+
 #include "planner/offline/event_builder.hpp"
 #include "planner/sync/task.hpp"
 
@@ -38,7 +40,19 @@ void EventBuilder::negated(const Clause& c, Action action, const std::vector<std
       e.machines = only_trucks(ids);  // "don't put anything in the truck": that truck
       e.dest = place(c, {Prep::kAt, Prep::kTo, Prep::kInto, Prep::kNone}, ids);
       break;
-    case Action::kDump:
+    case Action::kDump: {
+      // "don't dump the second one", "do not dump one of them": a bed tips all it holds,
+      // so some of its buckets cannot be kept back.
+      const bool part =
+          !c.counts.empty() || std::any_of(c.machines.begin(), c.machines.end(),
+                                           [](const MachineRef& m) { return m.words == "one"; });
+      if (part) {
+        fail("'" + c.text +
+             "': a truck tips all its bed holds; say how many buckets it carries "
+             "instead");
+        return;
+      }
+    }
       e.forbidden = Kind::kDump;
       // "must not dump at the temporary site": there only; "don't dump it": anywhere.
       e.dest = place(c, {Prep::kAt, Prep::kTo, Prep::kInto, Prep::kNone}, ids);

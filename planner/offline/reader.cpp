@@ -202,6 +202,7 @@ void Reader::drop_framing_heading() {
                                 });
   if (work) {
     close();
+    comma_ = true;  // "excavate, load, haul, dump: three times": what follows is said of it
     return;
   }
   out_.clauses.erase(out_.clauses.begin() + static_cast<std::ptrdiff_t>(sentence_begin_),
@@ -306,6 +307,15 @@ void Reader::count_phrase(int n, bool times) {
     } else if (is(j, C::kActionNoun) || (is(j, C::kVerb) && word(j)->form == Form::kPlural) ||
                is(j, C::kGenericWork)) {
       c.unit = Unit::kTimes;  // "three excavation actions", "two excavations"
+    }
+  }
+  // "then again with three", "truck 2 with two": what a machine goes with is buckets;
+  // "in trips of two": each trip's buckets
+  if (!times && (c.unit == Unit::kNone || c.unit == Unit::kBuckets)) {
+    if (c.unit == Unit::kNone && before == "with") c.unit = Unit::kBuckets;
+    if (before == "of" && i_ >= 2 && is(i_ - 2, C::kTrip)) {
+      c.unit = Unit::kBuckets;
+      c.per_trip = true;
     }
   }
   if (text(j) == "more" || text(j) == "again") {

@@ -47,7 +47,8 @@ void Reader::on_conjunction() {
         is(j, C::kCausative) || is(j, C::kModal) || (verb_at(j) && word(j)->form != Form::kGerund);
     // "one onto the temporary area and one into the truck": counted work, and more
     // counted work after it
-    const bool counted_follows = number_word(text(j)).has_value() || text(j) == "another";
+    const std::size_t n = is(j, C::kSequencer) ? j + 1 : j;  // "and then two more"
+    const bool counted_follows = number_word(text(n)).has_value() || text(n) == "another";
     if (counted_work && (verb_follows || counted_follows)) next_clause(true);
     return;
   }

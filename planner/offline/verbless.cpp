@@ -211,6 +211,8 @@ void EventBuilder::verbless(const Clause& c, const std::vector<std::string>& ids
     again.light_verb = false;
     // "carrier 1 takes two buckets there. Carrier 2 too.": the same work, counted alike
     if (again.counts.empty()) again.counts = before->counts;
+    // "send truck 1 to the dumping site with two buckets and truck 2 with one": there too
+    if (again.places.empty() && !again.back) again.places = before->places;
     again.soil = again.soil || before->soil;
     for (MachineRef& m : again.machines) m.after_verb = true;
     clause(again, nullptr);

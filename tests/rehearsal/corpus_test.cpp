@@ -90,7 +90,7 @@ TEST(Corpus, TwinCriteriaFollowFromTheExpectedWork) {
   EXPECT_DOUBLE_EQ(*s.criteria.soil[1].max_m3, 2.8);   // (3 + 1/2) c
   ASSERT_EQ(s.criteria.loads.size(), 1u);
   EXPECT_EQ(s.criteria.loads[0].count, 2);
-  EXPECT_DOUBLE_EQ(s.criteria.loads[0].min_each_m3, 0.6);  // half of 1.5 buckets a trip
+  EXPECT_DOUBLE_EQ(s.criteria.loads[0].min_each_m3, 0.4);  // half the one bucket a trip takes
 }
 
 // The offline planner on the corpus (both sites), judged by the verifier's count: its

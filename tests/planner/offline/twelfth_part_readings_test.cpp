@@ -162,5 +162,35 @@ TEST(TwelfthPartReadings, FramingAndTripOrigins) {
               Not(HasSubstr("does not say where")));
 }
 
+// Found by probing the rules above with sentences of their own.
+TEST(TwelfthPartReadings, ProbedSilentMisreads) {
+  // "again with three" was read as three more times (four trips of two).
+  EXPECT_THAT(
+      understood(kPaper,
+                 "Send the truck to the dumping site with two buckets, then again "
+                 "with three."),
+      HasSubstr("2 trips; trip 1: 2 buckets from mound, dumped at dumping_site; trip 2: 3"));
+  // "in trips of two" was one trip of two.
+  EXPECT_THAT(understood(kPaper, "Deliver six buckets to the dumping site in trips of three."),
+              HasSubstr("2 trips; trip 1: 3 buckets"));
+  // "...: three times" after the work was one time.
+  EXPECT_THAT(understood(kPaper, "Excavate, load, haul, dump: twice."), HasSubstr("2 trips"));
+  // "and then two more into the truck" with no verb of its own went to the temporary site.
+  EXPECT_THAT(understood(kPaper,
+                         "One bucket to the temporary site and then two more into the "
+                         "truck, which goes to the dumping site."),
+              HasSubstr("dump_truck: 1 trip; trip 1: 2 buckets from mound, dumped at"));
+  // "but don't dump the second one" carried both buckets and dumped none.
+  EXPECT_THAT(understood(kPaper,
+                         "Haul three buckets to the dumping site but don't dump two of "
+                         "them."),
+              HasSubstr("a truck tips all its bed holds"));
+  // "and truck 2 with one": sent where truck 1 was sent.
+  EXPECT_THAT(understood(kTwo,
+                         "Send truck 2 to the dumping site with two buckets and truck 1 with "
+                         "one."),
+              Not(HasSubstr("does not say where")));
+}
+
 }  // namespace
 }  // namespace tandem::planner
