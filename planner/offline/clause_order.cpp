@@ -173,7 +173,24 @@ std::vector<Clause> in_work_order(std::vector<Clause> clauses) {
       out.push_back(c);
       continue;
     }
-    if (!predicate(c) && c.counts.empty()) continue;  // "when that is done", "once it is full"
+    if (!predicate(c) && c.counts.empty()) {
+      // "when that is done", "once it is full": an order the plan keeps; but "after the
+      // second bucket" with no work before it names a moment nothing makes.
+      const auto loads = [](const Clause& w) {
+        return w.action == Action::kDig || w.action == Action::kPut ||
+               w.action == Action::kReceive || w.action == Action::kCarry ||
+               w.action == Action::kConvey || w.action == Action::kRepeat;
+      };
+      // (a trailing "after ..." follows its main clause, which is not before it)
+      const auto end = c.leading || out.empty() ? out.end() : out.end() - 1;
+      const bool work_before = std::any_of(out.begin(), end, loads);
+      if (c.ordinal_bucket > 0 && !work_before) {
+        c.subordinate = false;
+        c.unmade = true;
+        out.push_back(c);
+      }
+      continue;
+    }
     if (c.link == Link::kUntil) {
       // "keep loading until it has two buckets": the count is the main clause's.
       Clause* main = c.leading ? nullptr : (out.empty() ? nullptr : &out.back());

@@ -138,6 +138,8 @@ class EventBuilder {
   /// The buckets the events in [begin, end) dig or place (else carry): what one
   /// repetition of them delivers.
   [[nodiscard]] int buckets_of(std::size_t begin, std::size_t end) const;
+  /// The trips the events in [begin, end) make; 0 when they do not tell.
+  [[nodiscard]] int trips_of(std::size_t begin, std::size_t end) const;
 
   const site::Site& site_;
   std::vector<std::string> trucks_;

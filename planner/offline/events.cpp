@@ -351,6 +351,10 @@ void EventBuilder::clause(const Clause& c, const Clause* before) {
          "condition sensing does not report: say how many buckets");
     return;
   }
+  if (c.unmade) {
+    fail("'" + c.text + "': no work before it loads that bucket; say the loading first");
+    return;
+  }
   if (c.contradicts) {
     fail("'" + c.text + "': the loading before it puts another number of buckets in; say " +
          "how many buckets in all");

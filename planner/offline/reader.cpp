@@ -57,7 +57,7 @@ bool Reader::machine_noun_at(std::size_t i) const {
 bool Reader::empty_clause() const {
   return !cur_.action && !cur_.light_verb && cur_.machines.empty() && cur_.places.empty() &&
          cur_.counts.empty() && cur_.named_actions.empty() && !cur_.initial_pose && !cur_.back &&
-         !cur_.bed && !cur_.negated && !negation_;
+         !cur_.bed && !cur_.negated && !negation_ && cur_.ordinal_bucket == 0;
 }
 
 void Reader::close() {

@@ -94,6 +94,10 @@ struct Clause {
   /// "when you get a chance": a politeness idiom; with no machine, place or count it is
   /// no work
   bool framing = false;
+  /// "after the second bucket": which bucket (from 1) the clause names, 0 for none
+  int ordinal_bucket = 0;
+  /// "after the second bucket" with no work before it: a moment no work makes
+  bool unmade = false;
   /// "two trips: the first with three buckets, the second with one": trip k (from 0)
   /// of the trips counted last
   std::optional<int> trip_ordinal;

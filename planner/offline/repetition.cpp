@@ -258,21 +258,43 @@ void EventBuilder::repeat_clause(const Clause& c, const std::vector<std::string>
   // "dump truck 2 does the same twice": twice for that truck, not once more.
   const auto [begin, stop] = repeated_unit();
   const auto until = std::find_if(c.counts.begin(), c.counts.end(), [](const Count& n) {
-    return n.total && n.unit == Unit::kBuckets;
+    return n.total && (n.unit == Unit::kBuckets || n.unit == Unit::kTrips);
   });
   if (until != c.counts.end() && substitute.empty()) {
-    // "repeat until three buckets are delivered": as many times in all as makes that.
-    const int each = buckets_of(begin, stop);
+    // "repeat until three buckets are delivered", "... until it has made three trips": as
+    // many times in all as makes that.
+    const bool trips = until->unit == Unit::kTrips;
+    const int each = trips ? trips_of(begin, stop) : buckets_of(begin, stop);
+    if (trips && each <= 0) {
+      fail("'" + c.text + "': the work before counts no trips one can tell; say how many times");
+      return;
+    }
     if (each <= 0 || until->n % each != 0 || until->n < each) {
-      fail("'" + c.text + "': " + std::to_string(until->n) + " buckets are not a whole number " +
-           "of times the work before (" + std::to_string(each) + " each time); say how many " +
-           "times");
+      fail("'" + c.text + "': " + std::to_string(until->n) + (trips ? " trips" : " buckets") +
+           " are not a whole number " + "of times the work before (" + std::to_string(each) +
+           " each time); say how many " + "times");
       return;
     }
     repeat(c, begin, stop, until->n / each - 1, {});
     return;
   }
   repeat(c, begin, stop, additional(c, substitute.empty()), substitute);
+}
+
+int EventBuilder::trips_of(std::size_t begin, std::size_t end) const {
+  int trips = 0;
+  for (std::size_t k = begin; k < end; ++k) {
+    const Event& e = out_.events[k];
+    const int machines =
+        e.distributive ? static_cast<int>(std::max<std::size_t>(1, e.machines.size())) : 1;
+    if (e.kind == Kind::kCarry) {
+      if (e.per_trip && !e.trips) return 0;  // as many as the loads make: not told here
+      trips += e.trips.value_or(1) * machines;
+    } else if (e.kind == Kind::kDump && (k == begin || out_.events[k - 1].kind != Kind::kCarry)) {
+      trips += e.trips.value_or(1) * machines;  // a dump with no carry before it: its trip
+    }
+  }
+  return trips;
 }
 
 int EventBuilder::buckets_of(std::size_t begin, std::size_t end) const {

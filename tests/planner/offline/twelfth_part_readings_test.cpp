@@ -192,5 +192,22 @@ TEST(TwelfthPartReadings, ProbedSilentMisreads) {
               Not(HasSubstr("does not say where")));
 }
 
+TEST(TwelfthPartReadings, RepeatedUntilTripsAndMomentsNoWorkMakes) {
+  // "repeat until the truck has made three trips" was one more time.
+  EXPECT_THAT(understood(kPaper,
+                         "Haul two buckets to the dumping site; repeat until the truck "
+                         "has made three trips."),
+              HasSubstr("3 trips"));
+  EXPECT_THAT(understood(kPaper, "Put a bucket at the temporary site; repeat until two trips."),
+              HasSubstr("counts no trips one can tell"));
+  // "after the second bucket" with no loading before it sent the truck away empty.
+  EXPECT_THAT(understood(kPaper, "After the third bucket, drive the truck to the dumping site."),
+              HasSubstr("no work before it loads that bucket"));
+  EXPECT_THAT(understood(kPaper,
+                         "Load the truck three times and, after the third bucket, drive "
+                         "it to the dumping site."),
+              HasSubstr("trip 1: 3 buckets from mound, dumped at dumping_site"));
+}
+
 }  // namespace
 }  // namespace tandem::planner
