@@ -55,6 +55,9 @@ class EventBuilder {
   std::string own_place(PlaceKind kind, const std::vector<std::string>& machines,
                         const std::string& words);
 
+  // "where it started": the place the one machine spoken of started at.
+  std::string start_place(const std::vector<std::string>& machines, const std::string& words);
+
   void remember(const std::vector<std::string>& ids);
 
   void emit(Event e);

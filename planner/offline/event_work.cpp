@@ -106,8 +106,10 @@ void EventBuilder::put(const Clause& c, const std::vector<std::string>& ids,
       is([](const MachineRef& m) { return m.pronoun && !m.destination && m.ids.empty(); }) &&
       is([](const MachineRef& m) { return !m.pronoun && m.destination; });
   e.soil_again = c.soil_again || (soil_pronoun && e.into_trucks);
-  if (e.dest.empty() && !e.into_trucks && c.anaphor) {
-    // "then put another the same way": where the put before went
+  const bool another = std::any_of(c.counts.begin(), c.counts.end(),
+                                   [](const Count& n) { return n.more && n.unit != Unit::kTrips; });
+  if (e.dest.empty() && !e.into_trucks && (c.anaphor || another)) {
+    // "then put another the same way", "then put in another": where the put before went
     for (auto it = out_.events.rbegin(); it != out_.events.rend(); ++it) {
       if (it->kind != Kind::kPut && it->kind != Kind::kDig) continue;
       if (it->dest.empty() && !it->into_trucks) continue;
@@ -177,6 +179,15 @@ void EventBuilder::convey(const Clause& c, const std::vector<std::string>& ids, 
   }
   const std::string from = place(c, {Prep::kFrom}, {});
   const std::string to = place(c, {Prep::kTo, Prep::kInto, Prep::kAt}, {});
+  // "move two buckets from the mound into the truck": a load of that truck
+  const bool into_truck =
+      to.empty() && std::any_of(c.machines.begin(), c.machines.end(), [](const MachineRef& m) {
+        return m.destination && !m.pronoun && m.type == site::MachineType::kDumpTruck;
+      });
+  if (into_truck) {
+    put(c, ids, true);
+    return;
+  }
   if (!from.empty() && to.empty()) {
     Clause dig_clause = c;
     dig(dig_clause, {});
@@ -199,7 +210,7 @@ void EventBuilder::convey(const Clause& c, const std::vector<std::string>& ids, 
 
 void EventBuilder::move(const Clause& c, const std::vector<std::string>& ids, bool back) {
   const bool own = std::any_of(c.places.begin(), c.places.end(),
-                               [](const PlaceRef& p) { return p.own_kind.has_value(); });
+                               [](const PlaceRef& p) { return p.own_kind.has_value() || p.start; });
   // "then park it": with no place named, to its parking place.
   const bool park = c.lemma == "park" && !back &&
                     place(c, {Prep::kTo, Prep::kNone, Prep::kAt, Prep::kInto}, ids).empty();
@@ -209,7 +220,7 @@ void EventBuilder::move(const Clause& c, const std::vector<std::string>& ids, bo
   }
   if (park) {
     Clause parked = c;
-    parked.places.push_back({"", Prep::kTo, true, false, PlaceKind::kParking, c.text});
+    parked.places.push_back({"", Prep::kTo, true, false, PlaceKind::kParking, c.text, false});
     parked.lemma = "drive";
     move(parked, ids.empty() ? only_trucks(last_) : ids, false);
     return;
@@ -295,6 +306,13 @@ void EventBuilder::dump(const Clause& c, const std::vector<std::string>& ids, bo
     }
     if (trucks_reach) e.kind = Kind::kCarry;
   }
+  // "unload three buckets at the temporary storage", no truck named: where no truck
+  // drives and the excavator releases, the excavator puts them there.
+  if (ids.empty() && !e.dest.empty() && has_unit(c, Unit::kBuckets) && !trucks_drive_to(e.dest) &&
+      excavator_releases_at(e.dest)) {
+    put(c, {}, false);
+    return;
+  }
   apply_counts(e, c.counts, Kind::kDump);
   emit(e);
 }
@@ -335,7 +353,7 @@ void EventBuilder::pose() {
 
 void EventBuilder::stay(const Clause& c, const std::vector<std::string>& ids) {
   const bool own = std::any_of(c.places.begin(), c.places.end(),
-                               [](const PlaceRef& p) { return p.own_kind.has_value(); });
+                               [](const PlaceRef& p) { return p.own_kind.has_value() || p.start; });
   if (own && ids.size() > 1) {
     for (const std::string& m : ids) stay(c, {m});  // "stay in their depots"
     return;

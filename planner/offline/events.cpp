@@ -194,6 +194,7 @@ std::string EventBuilder::place(const Clause& c, std::initializer_list<Prep> pre
     }
     if (!p.name.empty()) return p.name;
     if (p.own_kind) return own_place(*p.own_kind, machines, p.words);
+    if (p.start) return start_place(machines, p.words);
   }
   return "";
 }
@@ -218,6 +219,17 @@ std::string EventBuilder::own_place(PlaceKind kind, const std::vector<std::strin
   return "";
 }
 
+std::string EventBuilder::start_place(const std::vector<std::string>& machines,
+                                      const std::string& words) {
+  const std::vector<std::string> of = machines.empty() ? last_ : machines;
+  const site::Machine* m = of.size() == 1 ? site_.find_machine(of.front()) : nullptr;
+  if (m == nullptr) {
+    fail("'" + words + "': where which machine started? name it");
+    return "";
+  }
+  return m->initial_place;
+}
+
 void EventBuilder::remember(const std::vector<std::string>& ids) {
   if (!ids.empty()) last_ = ids;
 }
@@ -227,120 +239,6 @@ void EventBuilder::emit(Event e) {
   const bool goes = e.kind == Kind::kMove || e.kind == Kind::kCarry || e.kind == Kind::kDump;
   if (goes && !e.dest.empty()) last_destination_ = e.dest;
   out_.events.push_back(std::move(e));
-}
-
-// --- counts ---
-void EventBuilder::apply_counts(Event& e, const std::vector<Count>& counts, Kind kind) {
-  bool repeated = false;  // a carry counted in times: "send two buckets there twice"
-  for (const Count& n : counts) {
-    // "at most two buckets per trip": a limit on each trip of a haul whose buckets are
-    // counted; anything else bounded says nothing of how many.
-    const bool counted = e.loads || std::any_of(counts.begin(), counts.end(), [](const Count& k) {
-                           return !k.bound && k.unit == Unit::kBuckets && !k.per_trip;
-                         });
-    if (n.bound && !(n.per_trip && n.unit != Unit::kTrips && counted)) {
-      fail("'" + e.text + "': '" + n.words + "' is a limit; say how many buckets" +
-           (n.per_trip ? " in all" : ""));
-      return;
-    }
-    // "put another one in it", "dig again into the truck": one more load; "one bucket
-    // and two more": as many more as counted before it in the clause
-    const bool counted_before =
-        &n != &counts.front() && e.loads &&
-        std::any_of(counts.begin(), counts.begin() + (&n - counts.data()),
-                    [](const Count& k) { return !k.more && k.unit == Unit::kBuckets; });
-    if (n.more && (kind == Kind::kPut || kind == Kind::kDig || kind == Kind::kCarry) &&
-        n.unit != Unit::kTrips && n.unit != Unit::kTimes && counted_before) {
-      e.loads = *e.loads + n.n;
-      continue;
-    }
-    if (n.more && (kind == Kind::kPut || kind == Kind::kDig) && n.unit != Unit::kTrips) {
-      e.loads = n.n;
-      continue;
-    }
-    // "haul two more buckets there", "back for two more", "two more trips": this work's
-    // own count; "again", "once more" repeat, read where the work is repeated.
-    if (n.more && n.unit == Unit::kTrips) {
-      e.trips = n.n;
-      continue;
-    }
-    if (n.more && (n.unit == Unit::kBuckets || (n.unit == Unit::kNone && n.n != 1))) {
-      e.loads = n.n;
-      continue;
-    }
-    if (n.more) continue;
-    if (n.per_trip) {
-      e.per_trip = n.n;
-      continue;
-    }
-    // "load the trucks with three buckets in total": shared among them, not each
-    if (n.total && n.unit != Unit::kTrips && e.machines.size() > 1) {
-      e.distributive = false;
-      e.loads_each = false;
-    }
-    switch (n.unit) {
-      case Unit::kTrips:
-        e.trips = n.n;
-        e.trips_each = n.each;
-        break;
-      case Unit::kBuckets:
-        if (n.each && e.trips) {
-          e.per_trip = n.n;  // "two trips with two buckets each"
-        } else if (n.each && (kind == Kind::kPut || kind == Kind::kDig) && !e.into_trucks &&
-                   e.machines.empty() && !e.dest.empty()) {
-          // "put one bucket at the temporary site. Two buckets each.": each of what?
-          fail("'" + e.text + "': '" + n.words + "' for soil put at " + e.dest +
-               ": each of what? say how many buckets in all");
-          return;
-        } else if (n.each && e.loads && !e.trips) {
-          // "three loads, one bucket each": each load a trip of one bucket
-          e.trips = e.loads;
-          e.per_trip = n.n;
-          e.loads.reset();
-        } else {
-          // "dig 2 buckets and 1 bucket": two counts for one piece of work, neither
-          // of which may be dropped in silence.
-          if (e.loads && *e.loads != n.n && !n.anaphoric && !e.anaphoric && !n.total && !e.times) {
-            fail("'" + e.text + "': " + std::to_string(*e.loads) + " and " + std::to_string(n.n) +
-                 " buckets for one piece of work; say how many in all");
-            return;
-          }
-          // "three times, two buckets": that many each time
-          e.loads = e.times ? n.n * *e.times : n.n;
-          e.loads_each = n.each;
-          e.anaphoric = n.anaphoric;
-        }
-        break;
-      case Unit::kTimes:
-      case Unit::kNone:
-        if (kind == Kind::kDump && n.unit == Unit::kTimes) {
-          e.trips = n.n;  // "empty it at the dumping site twice": two dumps, two trips
-        } else if (kind == Kind::kCarry) {
-          if (n.unit == Unit::kNone && !e.trips) {
-            e.loads = n.n;  // "carry one", "bring two": buckets
-            e.loads_each = n.each;
-          } else {
-            e.trips = n.n;
-            repeated = n.unit == Unit::kTimes;
-          }
-        } else if (n.unit == Unit::kTimes && e.loads && !e.times && !e.anaphoric) {
-          e.times = n.n;  // "put two buckets there twice": two each time, four in all
-          e.loads = *e.loads * n.n;
-        } else {
-          e.loads = n.n;
-          if (n.unit == Unit::kTimes) e.times = n.n;
-          e.loads_each = n.each;
-          e.anaphoric = n.anaphoric;
-        }
-        break;
-    }
-  }
-  // "send two buckets to the dumping site twice" does it twice: two buckets each time,
-  // not two in all ("in two trips" splits a total; "twice" repeats).
-  if (repeated && e.loads && !e.per_trip && !e.loads_each && !e.anaphoric) {
-    e.per_trip = *e.loads;
-    e.loads.reset();
-  }
 }
 
 // --- clauses ---
@@ -407,6 +305,14 @@ void EventBuilder::clause(const Clause& c, const Clause* before) {
   }
   if (c.negated) {
     negated(c, *action, ids);
+    return;
+  }
+  // "nothing goes to the temporary site", "nothing is dumped there": no soil put there
+  const bool nothing_moves = *action == Action::kDrive || *action == Action::kArrive ||
+                             *action == Action::kPut || *action == Action::kConvey ||
+                             *action == Action::kCarry || *action == Action::kDump;
+  if (c.nothing && ids.empty() && c.counts.empty() && nothing_moves && !c.places.empty()) {
+    negated(c, *action == Action::kDump ? Action::kDump : Action::kPut, ids);
     return;
   }
   switch (*action) {

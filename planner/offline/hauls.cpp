@@ -180,6 +180,13 @@ void Interpreter::check_forbidden() {
     if (s.kind == Step::kExcavateTo || s.kind == Step::kLoad) dug += s.count;
   }
   for (const Event& f : forbids_) {
+    for (const std::string& m : f.machines) {
+      if (f.forbidden == Kind::kStay && place_[m] == f.dest) {
+        fail("'" + f.text + "': the rest of the instruction leaves " + m + " at " + f.dest +
+             "; say where it goes after");
+        return;
+      }
+    }
     if (f.at_most && dug > *f.at_most) {
       fail("'" + f.text + "': the rest of the instruction digs " + std::to_string(dug) +
            " buckets, more than " + std::to_string(*f.at_most));

@@ -74,6 +74,32 @@ void EventBuilder::negated(const Clause& c, Action action, const std::vector<std
       forbid_all(e);
       return;
     }
+    case Action::kStay:
+    case Action::kLeave:
+      if (action == Action::kLeave && (c.soil || c.machines.empty())) {
+        // "don't leave any soil at the temporary site": no soil put there
+        e.forbidden = Kind::kPut;
+        e.machines.clear();
+        e.dest = place(c, {Prep::kAt, Prep::kTo, Prep::kInto, Prep::kNone}, {});
+        break;
+      }
+      // "it must not leave the loading site": it stays there.
+      if (action == Action::kLeave &&
+          std::any_of(c.places.begin(), c.places.end(),
+                      [](const PlaceRef& p) { return p.prep == Prep::kNone; })) {
+        stay(c, e.machines.empty() ? only_trucks(last_) : e.machines);
+        return;
+      }
+      // "do not leave it at the dumping site", "the truck must not stay at the loading
+      // site": it may go there, but not end there.
+      e.forbidden = Kind::kStay;
+      if (e.machines.empty()) e.machines = only_trucks(last_);
+      e.dest = place(c, {Prep::kAt, Prep::kTo, Prep::kNone}, e.machines);
+      if (e.dest.empty() || e.machines.empty()) {
+        fail("'" + c.text + "': not stay where? name the place and the machine");
+        return;
+      }
+      break;
     default:
       e.forbidden = Kind::kMove;
       // "don't bring the truck back", "don't return the truck": only the way back

@@ -304,6 +304,12 @@ void Reader::count_phrase(int n, bool times) {
     } else if (is(j, C::kTrip)) {
       c.unit = Unit::kTrips;
       eat(j + 1);
+    } else if (text(j) == "thing" || text(j) == "things") {
+      // "just one thing: ...", "two things today": a heading, no count of work
+      eat(j + 1);
+      i_ = j - 1;
+      cur_.framing = true;
+      return;
     } else if (is(j, C::kActionNoun) || (is(j, C::kVerb) && word(j)->form == Form::kPlural) ||
                is(j, C::kGenericWork)) {
       c.unit = Unit::kTimes;  // "three excavation actions", "two excavations"
@@ -331,7 +337,12 @@ void Reader::count_phrase(int n, bool times) {
     c.each = true;
     eat(j + 2);
   }
-  if (text(j) == "per" && (is(j + 1, C::kTrip) || text(j + 1) == "load")) {
+  if (text(j) == "per" && machine_noun_at(j + 1)) {
+    // "two per truck": each machine's share
+    c.per_machine = true;
+    if (c.unit == Unit::kNone) c.unit = Unit::kBuckets;
+    eat(j + 2);
+  } else if (text(j) == "per" && (is(j + 1, C::kTrip) || text(j + 1) == "load")) {
     c.per_trip = true;
     eat(j + 2);
   } else if (text(j) == "a" && is(j + 1, C::kTrip)) {

@@ -144,7 +144,7 @@ std::string Reader::join(const std::vector<std::string>& words) {
 }
 
 void Reader::add_place(const std::string& name, const std::vector<std::string>& words) {
-  cur_.places.push_back({name, prep_, has_predicate(), false, std::nullopt, join(words)});
+  cur_.places.push_back({name, prep_, has_predicate(), false, std::nullopt, join(words), false});
   last_place_ = name;
   prep_ = Prep::kNone;
   possessive_ = false;
@@ -163,7 +163,7 @@ void Reader::add_place_of_kind(site::PlaceKind kind, const std::string& words) {
     add_place(names.front(), split(words));
     return;
   }
-  cur_.places.push_back({"", prep_, has_predicate(), false, kind, words});
+  cur_.places.push_back({"", prep_, has_predicate(), false, kind, words, false});
   prep_ = Prep::kNone;
   possessive_ = false;
 }

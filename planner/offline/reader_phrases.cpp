@@ -2,6 +2,8 @@
 // as", "followed by"), fixed counts ("a couple of", "a total of", "at a time"), bounds
 // ("no more than once"), politeness ("if it's no trouble") and relations ("next to").
 
+#include <algorithm>
+
 #include "planner/offline/reader.hpp"
 
 namespace tandem::planner::offline::reader {
@@ -14,6 +16,23 @@ bool Reader::multiword() {
     return true;
   };
   if (w == "after" && text(i_ + 1) == "that") return sequencer(2);
+  if (w == "heads" && text(i_ + 1) == "up") return take(2);  // framing: "heads up: ..."
+  // "that's all", "that is it", "that's everything": the end of the instruction
+  if (w == "that" && text(i_ + 1) == "is" &&
+      (text(i_ + 2) == "all" || text(i_ + 2) == "it" || text(i_ + 2) == "everything") &&
+      (punct(i_ + 3) || i_ + 3 >= tokens_.size()))
+    return take(3);
+  // "take a bucket out of the soil pile": from it
+  if (w == "out" && text(i_ + 1) == "of") {
+    take(2);
+    prep_ = Prep::kFrom;
+    return true;
+  }
+  // "zero point five buckets": a part of a bucket
+  if (w == "point" && i_ > 0 && number_word(text(i_ - 1)) && number_word(text(i_ + 1))) {
+    unplaced(w, "a part of a bucket; tandem counts whole buckets");
+    return take(1);
+  }
   if (each_time_phrase()) return true;
   // "one bucket ends up at the temporary site": where it arrives
   if ((w == "end" || w == "ends" || w == "ended") && text(i_ + 1) == "up") {
@@ -199,16 +218,45 @@ bool Reader::multiword() {
   }
   if (w == "where" && (text(i_ + 1) == "it" || text(i_ + 1) == "they") &&
       (text(i_ + 2) == "is" || text(i_ + 2) == "are" || text(i_ + 2) == "stands")) {
-    cur_.places.push_back({"", Prep::kAt, has_predicate(), true, std::nullopt, "where it is"});
+    cur_.places.push_back(
+        {"", Prep::kAt, has_predicate(), true, std::nullopt, "where it is", false});
     return take(3);
   }
-  if ((w == "initial" || w == "home" || w == "starting" || w == "original") &&
+  // "return the truck to where it started", "to its starting point": the place the
+  // machine spoken of started at.
+  const bool they = text(i_ + 1) == "it" || text(i_ + 1) == "they";
+  if (w == "where" && they &&
+      (text(i_ + 2) == "started" || text(i_ + 2) == "began" ||
+       (text(i_ + 2) == "came" && text(i_ + 3) == "from"))) {
+    cur_.places.push_back(
+        {"", prep_, has_predicate(), false, std::nullopt, "where it started", true});
+    return take(text(i_ + 2) == "came" ? 4 : 3);
+  }
+  const bool start_word = w == "initial" || w == "home" || w == "starting" || w == "original";
+  const auto truck = [](const MachineRef& m) { return m.type == site::MachineType::kDumpTruck; };
+  // "truck 2 ... and returns to its starting position": whose, by the machines named last
+  const bool its =
+      i_ > 0 && is(i_ - 1, C::kPossessive) && cur_.machines.empty() && !last_machines_.empty() &&
+      std::all_of(last_machines_.begin(), last_machines_.end(), [&](const std::string& id) {
+        const site::Machine* m = site_.find_machine(id);
+        return m != nullptr && m->type == site::MachineType::kDumpTruck;
+      });
+  const bool of_truck = std::any_of(cur_.machines.begin(), cur_.machines.end(), truck) || its;
+  if (start_word && of_truck &&
+      (text(i_ + 1) == "position" || text(i_ + 1) == "point" || text(i_ + 1) == "place" ||
+       text(i_ + 1) == "spot" || text(i_ + 1) == "location")) {
+    cur_.places.push_back(
+        {"", prep_, has_predicate(), false, std::nullopt, w + " " + text(i_ + 1), true});
+    return take(2);
+  }
+  if (start_word &&
       (is(i_ + 1, C::kPose) || text(i_ + 1) == "position" || text(i_ + 1) == "state")) {
     cur_.initial_pose = true;
     return take(2);
   }
   if (w == "current" && is(i_ + 1, C::kPlaceWord)) {
-    cur_.places.push_back({"", prep_, has_predicate(), true, std::nullopt, "current location"});
+    cur_.places.push_back(
+        {"", prep_, has_predicate(), true, std::nullopt, "current location", false});
     return take(2);
   }
   return false;

@@ -235,7 +235,8 @@ void Reader::on_word(const Word& w) {
     case C::kAdjective:
       if (text(i_) == "same") cur_.anaphor = true;
       if (text(i_) == "parked") {
-        cur_.places.push_back({"", Prep::kAt, has_predicate(), true, std::nullopt, "parked"});
+        cur_.places.push_back(
+            {"", Prep::kAt, has_predicate(), true, std::nullopt, "parked", false});
       }
       return;
     case C::kNumber:
@@ -471,7 +472,7 @@ void Reader::on_adverb() {
           {last_place_, Prep::kAt, has_predicate(), false, std::nullopt, "there"});
     }
   } else if (w == "here") {
-    cur_.places.push_back({"", Prep::kAt, has_predicate(), true, std::nullopt, "here"});
+    cur_.places.push_back({"", Prep::kAt, has_predicate(), true, std::nullopt, "here", false});
   } else if (w == "back") {
     cur_.back = true;
   } else if (w == "anywhere") {

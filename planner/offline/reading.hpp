@@ -41,6 +41,7 @@ struct PlaceRef {
   /// the machine spoken of started.
   std::optional<site::PlaceKind> own_kind;
   std::string words;
+  bool start = false;  ///< "where it started": the place the machine spoken of started at
 };
 
 enum class Unit { kNone, kTimes, kBuckets, kTrips };
@@ -49,12 +50,13 @@ enum class Unit { kNone, kTimes, kBuckets, kTrips };
 struct Count {
   int n = 1;
   Unit unit = Unit::kNone;
-  bool per_trip = false;   ///< per trip, at a time
-  bool each = false;       ///< "N ... each": per truck or per trip
-  bool total = false;      ///< a total of, in total, in all
-  bool more = false;       ///< more, again, another: beyond what was done
-  bool anaphoric = false;  ///< "both buckets", "the two loads": what was dug already
-  bool bound = false;      ///< "at most", "up to", "no more than": a limit, not how many
+  bool per_trip = false;     ///< per trip, at a time
+  bool each = false;         ///< "N ... each": per truck or per trip
+  bool total = false;        ///< a total of, in total, in all
+  bool more = false;         ///< more, again, another: beyond what was done
+  bool anaphoric = false;    ///< "both buckets", "the two loads": what was dug already
+  bool bound = false;        ///< "at most", "up to", "no more than": a limit, not how many
+  bool per_machine = false;  ///< "two per truck": each machine's share
   std::string words;
 };
 

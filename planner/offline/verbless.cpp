@@ -35,6 +35,30 @@ void EventBuilder::attach_trailing(std::vector<Clause>& clauses, std::size_t k) 
     clauses.erase(clauses.begin() + static_cast<std::ptrdiff_t>(n));
     break;
   }
+  // "move soil from the stockpile to the dump site: two buckets by truck": the count
+  // (and the machine) of uncounted work, said after it.
+  const bool moves_soil = c.action == Action::kDig || c.action == Action::kPut ||
+                          c.action == Action::kCarry || c.action == Action::kConvey ||
+                          c.action == Action::kReceive || c.action == Action::kDump;
+  if (moves_soil && k + 1 < clauses.size() &&
+      std::none_of(c.counts.begin(), c.counts.end(), [](const Count& n) {
+        return n.unit == Unit::kBuckets || n.unit == Unit::kNone;
+      })) {
+    const Clause& t = clauses[k + 1];
+    const bool counts_it =
+        !predicate(t) && !t.back && !t.negated && t.places.empty() && t.comma_start &&
+        !t.trip_ordinal && t.sentence == c.sentence && !t.counts.empty() &&
+        std::all_of(t.counts.begin(), t.counts.end(),
+                    [](const Count& n) { return n.unit == Unit::kBuckets && !n.more; }) &&
+        std::all_of(t.machines.begin(), t.machines.end(),
+                    [](const MachineRef& m) { return m.instrument || m.destination; });
+    if (counts_it) {
+      c.counts.insert(c.counts.end(), t.counts.begin(), t.counts.end());
+      c.machines.insert(c.machines.end(), t.machines.begin(), t.machines.end());
+      c.text += ": " + t.text;
+      clauses.erase(clauses.begin() + static_cast<std::ptrdiff_t>(k + 1));
+    }
+  }
   // "truck 2 takes three buckets and truck 1 takes two, both to the dumping site": the
   // place, said once after the clauses it belongs to, for each of them.
   std::size_t end = k;
