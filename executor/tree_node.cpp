@@ -31,6 +31,7 @@ NodeStatus TreeNode::execute_tick() {
   if (is_completed(next)) run_postconditions(next);
   // SKIPPED is reported to the parent while the node itself stays IDLE.
   if (next != NodeStatus::kSkipped) set_status(next);
+  after_tick();
   return next;
 }
 
@@ -167,6 +168,14 @@ void ControlNode::halt_child(std::size_t index) {
   TreeNode* c = children_[index];
   if (c->status() == NodeStatus::kRunning) c->halt_node();
   c->reset_status();
+}
+
+void DecoratorNode::after_tick() {
+  // A child that ended is reset after the decorator's own change, as BehaviorTree.CPP
+  // does for every decorator (most reset it in their tick already).
+  if (child_ != nullptr &&
+      (child_->status() == NodeStatus::kSuccess || child_->status() == NodeStatus::kFailure))
+    child_->reset_status();
 }
 
 void DecoratorNode::reset_child() {

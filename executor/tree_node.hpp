@@ -119,6 +119,9 @@ class TreeNode {
   virtual NodeStatus tick() = 0;
   /// Stops whatever the node has under way; called only while RUNNING.
   virtual void halt() {}
+  /// After the node's own status is set in a tick (BehaviorTree.CPP's
+  /// DecoratorNode::executeTick resets a completed child here).
+  virtual void after_tick() {}
   void set_status(NodeStatus status);
   [[nodiscard]] TreeContext& context() const { return *config_.context; }
   [[nodiscard]] Blackboard& blackboard() const { return *config_.blackboard; }
@@ -164,6 +167,7 @@ class DecoratorNode : public TreeNode {
 
  protected:
   void halt() override { reset_child(); }
+  void after_tick() override;
   void reset_child();
   [[nodiscard]] TreeNode& child() const { return *child_; }
 

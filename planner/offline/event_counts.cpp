@@ -96,6 +96,13 @@ void EventBuilder::apply_counts(Event& e, const std::vector<Count>& counts, Kind
         } else {
           // "dig 2 buckets and 1 bucket": two counts for one piece of work, neither
           // of which may be dropped in silence.
+          // "haul one bucket there. Three buckets in total.": more trips, or one bigger?
+          if (e.loads && *e.loads != n.n && n.total && e.machines.size() <= 1 && !e.times &&
+              !e.anaphoric) {
+            fail("'" + e.text + "': " + std::to_string(*e.loads) + " buckets, and " +
+                 std::to_string(n.n) + " in total; say how many trips");
+            return;
+          }
           if (e.loads && *e.loads != n.n && !n.anaphoric && !e.anaphoric && !n.total && !e.times) {
             fail("'" + e.text + "': " + std::to_string(*e.loads) + " and " + std::to_string(n.n) +
                  " buckets for one piece of work; say how many in all");

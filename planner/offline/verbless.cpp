@@ -134,6 +134,32 @@ void EventBuilder::verbless(const Clause& c, const std::vector<std::string>& ids
     return;
   }
   const bool buckets = has_unit(c, Unit::kBuckets);
+  // "the excavator digs; the truck carries; two buckets in total to the dumping site": a
+  // total counts the uncounted work of its sentence, not more of it.
+  const bool total = std::any_of(c.counts.begin(), c.counts.end(), [](const Count& n) {
+    return n.total && n.unit == Unit::kBuckets;
+  });
+  const std::size_t said_before = c.sentence_start ? previous_sentence_begin_ : sentence_begin_;
+  if (total && c.machines.empty() && out_.events.size() > said_before) {
+    Event& last = out_.events.back();
+    const bool uncounted = (last.kind == Kind::kCarry || last.kind == Kind::kPut ||
+                            last.kind == Kind::kDig) &&
+                           !last.loads && !last.trips && !last.per_trip;
+    if (uncounted) {
+      const std::string to = place(c, {Prep::kTo, Prep::kNone, Prep::kAt}, last.machines);
+      if (!to.empty() && !last.dest.empty() && to != last.dest) {
+        fail("'" + c.text + "': to " + to + ", but '" + last.text + "' goes to " + last.dest);
+        return;
+      }
+      if (!to.empty()) last.dest = to;
+      apply_counts(last, c.counts, last.kind);
+      for (auto it = out_.events.rbegin() + 1; it != out_.events.rend(); ++it) {
+        if (it->kind != Kind::kDig || it->loads) break;
+        it->loads = last.loads;  // "the excavator digs" that many
+      }
+      return;
+    }
+  }
   const bool into = std::any_of(c.machines.begin(), c.machines.end(),
                                 [](const MachineRef& m) { return m.destination; });
   if ((buckets || has_unit(c, Unit::kNone)) && into && !c.counts.empty()) {

@@ -68,9 +68,10 @@ TEST(WaitValueUpdate, RunsUntilTheEntryIsUpdatedThenKeepsARunningChild) {
   EXPECT_EQ(r.take(), "2:RUNNING 1:RUNNING") << "its status follows its child's";
   EXPECT_EQ(r.tick(), NodeStatus::kSuccess) << "a running child is ticked on, updated or not";
   EXPECT_EQ(r.tick(), NodeStatus::kRunning) << "waiting for the next update";
-  // Without ticking the child, which (as in BehaviorTree.CPP, whose decorator does not
-  // reset it) keeps its SUCCESS.
-  EXPECT_EQ(r.take(), "2:SUCCESS 1:SUCCESS 1:IDLE 1:RUNNING");
+  // Its own tick does not reset the child, but BehaviorTree.CPP's
+  // DecoratorNode::executeTick does, after the decorator's change (recorded from it:
+  // tests/executor/conformance/wait_value_update.trace).
+  EXPECT_EQ(r.take(), "2:SUCCESS 1:SUCCESS 2:IDLE 1:IDLE 1:RUNNING");
 }
 
 TEST(LoopInt, TicksTheChildOncePerElementThenReturnsIfEmpty) {

@@ -1,0 +1,12 @@
+<!-- conformance: ticks=3 -->
+<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <SubTree ID="A"/>
+  </BehaviorTree>
+  <BehaviorTree ID="A">
+    <Sequence><AlwaysSuccess/><SubTree ID="B"/></Sequence>
+  </BehaviorTree>
+  <BehaviorTree ID="B">
+    <Inverter><TestAction running_ticks="1" result="FAILURE"/></Inverter>
+  </BehaviorTree>
+</root>

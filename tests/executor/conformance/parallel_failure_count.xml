@@ -1,0 +1,6 @@
+<!-- conformance: ticks=4 -->
+<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <Parallel success_count="-1" failure_count="1"><TestAction running_ticks="2" result="SUCCESS"/><TestAction running_ticks="1" result="FAILURE"/></Parallel>
+  </BehaviorTree>
+</root>
