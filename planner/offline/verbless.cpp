@@ -142,9 +142,9 @@ void EventBuilder::verbless(const Clause& c, const std::vector<std::string>& ids
   const std::size_t said_before = c.sentence_start ? previous_sentence_begin_ : sentence_begin_;
   if (total && c.machines.empty() && out_.events.size() > said_before) {
     Event& last = out_.events.back();
-    const bool uncounted = (last.kind == Kind::kCarry || last.kind == Kind::kPut ||
-                            last.kind == Kind::kDig) &&
-                           !last.loads && !last.trips && !last.per_trip;
+    const bool uncounted =
+        (last.kind == Kind::kCarry || last.kind == Kind::kPut || last.kind == Kind::kDig) &&
+        !last.loads && !last.trips && !last.per_trip;
     if (uncounted) {
       const std::string to = place(c, {Prep::kTo, Prep::kNone, Prep::kAt}, last.machines);
       if (!to.empty() && !last.dest.empty() && to != last.dest) {

@@ -17,7 +17,8 @@ using namespace BT;
 
 class TestAction : public StatefulActionNode {
  public:
-  TestAction(const std::string& name, const NodeConfig& config) : StatefulActionNode(name, config) {}
+  TestAction(const std::string& name, const NodeConfig& config)
+      : StatefulActionNode(name, config) {}
   static PortsList providedPorts() {
     return {InputPort<int>("running_ticks", 0, "ticks RUNNING before the result"),
             InputPort<std::string>("result", "SUCCESS", "SUCCESS or FAILURE")};
@@ -30,9 +31,13 @@ class TestAction : public StatefulActionNode {
   }
   NodeStatus onRunning() override { return step(); }
   void onHalted() override {}
+
  private:
   NodeStatus step() {
-    if (ticks_ < running_) { ++ticks_; return NodeStatus::RUNNING; }
+    if (ticks_ < running_) {
+      ++ticks_;
+      return NodeStatus::RUNNING;
+    }
     return result_;
   }
   int running_ = 0, ticks_ = 0;
@@ -42,7 +47,8 @@ class TestAction : public StatefulActionNode {
 struct Rec : public StatusChangeLogger {
   explicit Rec(TreeNode* root) : StatusChangeLogger(root) {}
   void callback(Duration, const TreeNode& node, NodeStatus prev, NodeStatus status) override {
-    std::printf("%d %u %s -> %s\n", tick, node.UID(), toStr(prev, false).c_str(), toStr(status, false).c_str());
+    std::printf("%d %u %s -> %s\n", tick, node.UID(), toStr(prev, false).c_str(),
+                toStr(status, false).c_str());
   }
   void flush() override {}
   int tick = 0;
@@ -50,7 +56,8 @@ struct Rec : public StatusChangeLogger {
 
 int main(int argc, char** argv) {
   std::ifstream in(argv[1]);
-  std::stringstream ss; ss << in.rdbuf();
+  std::stringstream ss;
+  ss << in.rdbuf();
   const std::string xml = ss.str();
   std::smatch m;
   int ticks = 1;
@@ -62,7 +69,8 @@ int main(int argc, char** argv) {
       if (tok.rfind("ticks=", 0) == 0) ticks = std::stoi(tok.substr(6));
       if (tok.rfind("set@", 0) == 0) {
         auto colon = tok.find(':'), eq = tok.find('=');
-        sets.emplace_back(std::stoi(tok.substr(4, colon - 4)), tok.substr(colon + 1, eq - colon - 1), tok.substr(eq + 1));
+        sets.emplace_back(std::stoi(tok.substr(4, colon - 4)),
+                          tok.substr(colon + 1, eq - colon - 1), tok.substr(eq + 1));
       }
     }
   }
@@ -75,9 +83,12 @@ int main(int argc, char** argv) {
       for (auto& [at, key, value] : sets) {
         if (at != k) continue;
         auto bb = tree.rootBlackboard();
-        if (value == "true" || value == "false") bb->set<bool>(key, value == "true");
-        else if (std::regex_match(value, std::regex("-?[0-9]+"))) bb->set<int>(key, std::stoi(value));
-        else bb->set<std::string>(key, value);
+        if (value == "true" || value == "false")
+          bb->set<bool>(key, value == "true");
+        else if (std::regex_match(value, std::regex("-?[0-9]+")))
+          bb->set<int>(key, std::stoi(value));
+        else
+          bb->set<std::string>(key, value);
       }
       rec.tick = k;
       const NodeStatus s = tree.tickExactlyOnce();
