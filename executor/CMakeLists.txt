@@ -8,7 +8,7 @@ tandem_library(executor
           fresh_flags.cpp flag_writers.cpp
           builtin_nodes.cpp xml_loader.cpp
           nodes/sequence_node.cpp nodes/switch_node.cpp nodes/try_catch_node.cpp
-          nodes/entry_nodes.cpp nodes/queue_loop_node.cpp
+          nodes/entry_nodes.cpp nodes/queue_loop_node.cpp nodes/blackboard_check_node.cpp
           nodes/parallel_node.cpp nodes/if_then_else_node.cpp nodes/simple_decorators.cpp
           nodes/loop_decorators.cpp nodes/timed_decorators.cpp nodes/leaf_nodes.cpp
           ros2tms/flag_nodes.cpp ros2tms/local_blackboard_nodes.cpp ros2tms/wait_for_click_node.cpp

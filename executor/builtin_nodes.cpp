@@ -122,6 +122,21 @@ void add_decorators(NodeRegistry& r) {
             "Ticks the child when entry was set since the node last looked; else RUNNING.",
             make<EntryUpdatedDecorator>(NodeStatus::kRunning),
             {in("entry", "AnyTypeAllowed", "Entry to check")});
+  // BehaviorTree.CPP 3.8's checks (ROS2-TMS trees); 4.x replaced them by Precondition.
+  const std::pair<const char*, BlackboardCheckNode::Type> checks[] = {
+      {"Int", BlackboardCheckNode::Type::kInt},
+      {"Double", BlackboardCheckNode::Type::kDouble},
+      {"String", BlackboardCheckNode::Type::kString},
+      {"Bool", BlackboardCheckNode::Type::kBool}};
+  for (const auto& [suffix, type] : checks) {
+    decorator(std::string("BlackboardCheck") + suffix,
+              "BehaviorTree.CPP 3.8: ticks the child while value_A equals value_B, else "
+              "returns return_on_mismatch.",
+              make<BlackboardCheckNode>(type),
+              {in("value_A", "AnyTypeAllowed", "First value"),
+               in("value_B", "AnyTypeAllowed", "Second value"),
+               in("return_on_mismatch", "NodeStatus", "Status when they differ", "FAILURE")});
+  }
   const std::pair<const char*, LoopNode::Element> loops[] = {
       {"Int", LoopNode::Element::kInt},
       {"Bool", LoopNode::Element::kBool},
@@ -142,7 +157,7 @@ void add_decorators(NodeRegistry& r) {
   }
   r.add({"SubTree",
          NodeKind::kSubTree,
-         {optional_in("_autoremap", "bool", "Look up keys not remapped in the parent")},
+         {in("_autoremap", "bool", "Look up keys not remapped in the parent", "false")},
          "Includes another BehaviorTree; other attributes remap its ports ({key}) or set "
          "them (literals).",
          0,

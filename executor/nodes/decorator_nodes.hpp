@@ -163,6 +163,23 @@ class LoopNode final : public DecoratorNode {
   bool child_running_ = false;
 };
 
+/// BehaviorTree.CPP 3.8's BlackboardCheckInt, -Double, -String, -Bool: ticks the child
+/// while value_A equals value_B (read as that type; doubles within a float's epsilon),
+/// else halts a running child and returns return_on_mismatch (FAILURE by default).
+class BlackboardCheckNode final : public DecoratorNode {
+ public:
+  enum class Type { kInt, kDouble, kString, kBool };
+  BlackboardCheckNode(NodeConfig config, Type type)
+      : DecoratorNode(std::move(config)), type_(type) {}
+
+ protected:
+  NodeStatus tick() override;
+
+ private:
+  [[nodiscard]] bool values_match() const;
+  Type type_;
+};
+
 /// NodeStatus from "SUCCESS", "FAILURE", "RUNNING", "SKIPPED", "IDLE"; nullopt otherwise.
 [[nodiscard]] std::optional<NodeStatus> parse_node_status(std::string_view text);
 

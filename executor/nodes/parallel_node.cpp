@@ -28,7 +28,8 @@ NodeStatus ParallelNode::tick() {
   const std::size_t need_failure = threshold(failure_value);
   if (child_count() < need_success) fail("fewer children than success_count: can never succeed");
   if (child_count() < need_failure) fail("fewer children than failure_count: can never fail");
-  set_status(NodeStatus::kRunning);
+  // 3.8's Parallel takes RUNNING from what it returns, after its children's changes.
+  if (context().dialect != Dialect::kRos2Tms) set_status(NodeStatus::kRunning);
   // Skipped children are counted in this tick only, as BehaviorTree.CPP 4.10 does.
   std::size_t skipped = 0;
   for (std::size_t i = resume_index(); i < child_count(); ++i) {

@@ -44,8 +44,9 @@ void OrderedControlNode::halt() {
 // Unlike Sequence, a failure does not restart the sequence: the next tick retries the
 // child that failed. As in BehaviorTree.CPP 4.10, a child that started and succeeded
 // within one tick, with more to go, hands back the flow (RUNNING): one synchronous
-// child per tick.
+// child per tick. BehaviorTree.CPP 3.8's SequenceStar goes on within the tick.
 NodeStatus SequenceWithMemoryNode::tick() {
+  const bool wake_up = context().dialect != Dialect::kRos2Tms;
   if (!is_active(status())) skipped_ = 0;
   set_status(NodeStatus::kRunning);
   while (current_ < child_count()) {
@@ -59,7 +60,8 @@ NodeStatus SequenceWithMemoryNode::tick() {
     if (s == NodeStatus::kIdle) fail("a child returned IDLE");
     if (s == NodeStatus::kSkipped) ++skipped_;
     ++current_;
-    if (s == NodeStatus::kSuccess && before == NodeStatus::kIdle && current_ < child_count())
+    if (wake_up && s == NodeStatus::kSuccess && before == NodeStatus::kIdle &&
+        current_ < child_count())
       return NodeStatus::kRunning;
   }
   const bool all_skipped = skipped_ == child_count();
@@ -70,8 +72,8 @@ NodeStatus SequenceWithMemoryNode::tick() {
 }
 
 // Every tick starts again from the first child, so conditions are re-checked while a
-// later child runs. When a child is RUNNING, 4.x halts every other child; 3.8 only
-// those after it.
+// later child runs. When a child is RUNNING, every other child is halted (4.x, and 3.8
+// from 3.8.7 on: tests/executor/conformance/v3_reactive_*).
 NodeStatus ReactiveControlNode::tick() {
   const NodeStatus go_on = other_outcome(stop_on_);
   bool all_skipped = true;
@@ -84,8 +86,7 @@ NodeStatus ReactiveControlNode::tick() {
     }
     all_skipped = all_skipped && s == NodeStatus::kSkipped;
     if (s == NodeStatus::kRunning) {
-      const bool v38 = context().dialect == Dialect::kRos2Tms;
-      for (std::size_t k = v38 ? i + 1 : 0; k < child_count(); ++k) {
+      for (std::size_t k = 0; k < child_count(); ++k) {
         if (k != i) halt_child(k);
       }
       return s;

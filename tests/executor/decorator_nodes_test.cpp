@@ -100,8 +100,10 @@ TEST(Precondition, TicksTheChildOnlyWhileTheScriptHolds) {
   EXPECT_EQ(r.tick(), NodeStatus::kSkipped);
   r.tree().blackboard().set("armed", true);
   EXPECT_EQ(r.tick(), NodeStatus::kSuccess);
-  TreeRunner bad(v4("<Precondition if=\"true\" else=\"MAYBE\"><AlwaysSuccess/></Precondition>"));
-  EXPECT_THROW(bad.tick(), RuntimeError);
+  // A status that is none is refused when the tree loads (xml_loader_test: port types).
+  const TreeLoadResult bad = load_tree_xml(
+      v4("<Precondition if=\"true\" else=\"MAYBE\"><AlwaysSuccess/></Precondition>"), "t.xml");
+  EXPECT_FALSE(bad.tree);
 }
 
 TEST(SetBlackboard, WritesTypedValuesAndCopiesEntries) {

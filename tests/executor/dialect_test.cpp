@@ -40,7 +40,8 @@ TEST(Dialects, RetryForeverIsABlockingWaitIn38) {
   r.tree().blackboard().set("ready", true);
   EXPECT_EQ(r.tick(), NodeStatus::kRunning);
   EXPECT_FALSE(r.tree().waiting());
-  EXPECT_EQ(r.take(), "3:SUCCESS 3:IDLE 2:SUCCESS 4:RUNNING");
+  // ... and, once the action runs, the gate is reset (3.8.7 halts every other child).
+  EXPECT_EQ(r.take(), "3:SUCCESS 3:IDLE 2:SUCCESS 4:RUNNING 2:IDLE");
 }
 
 // The gate turns false while its own action runs.
@@ -91,19 +92,19 @@ TEST(Dialects, RepeatYieldsBetweenSynchronousCyclesIn4x) {
   EXPECT_EQ(r3.tick(), NodeStatus::kSuccess);
 }
 
-TEST(Dialects, ReactiveSequenceIn38HaltsOnlyLaterChildren) {
+// 3.8.0 to 3.8.5 halted only the children after the running one, 3.8.6 only those
+// before it; 3.8.7 (ROS 2 Humble's from mid-2024) and 4.x every other child, as
+// recorded in tests/executor/conformance/v3_reactive_*.trace.
+TEST(Dialects, ReactiveSequenceHaltsEveryOtherChildIn387And4x) {
   const char* body =
       "<ReactiveSequence><TestAction running_ticks=\"1\"/><TestAction running_ticks=\"5\"/>"
       "</ReactiveSequence>";
-  TreeRunner r(v3(body));
-  EXPECT_EQ(r.tick(), NodeStatus::kRunning);  // child 1 running
-  EXPECT_EQ(r.tick(), NodeStatus::kRunning);  // child 1 done, child 2 running
-  // 3.8 keeps child 1's SUCCESS; 4.x would reset it to IDLE.
-  EXPECT_EQ(r.tree().nodes()[1]->status(), NodeStatus::kSuccess);
-  TreeRunner r4(v4(body));
-  r4.tick();
-  r4.tick();
-  EXPECT_EQ(r4.tree().nodes()[1]->status(), NodeStatus::kIdle);
+  for (const std::string& xml : {v3(body), v4(body)}) {
+    TreeRunner r(xml);
+    EXPECT_EQ(r.tick(), NodeStatus::kRunning);  // child 1 running
+    EXPECT_EQ(r.tick(), NodeStatus::kRunning);  // child 1 done, child 2 running
+    EXPECT_EQ(r.tree().nodes()[1]->status(), NodeStatus::kIdle) << xml;
+  }
 }
 
 TEST(Dialects, DetectedFromTheDocument) {

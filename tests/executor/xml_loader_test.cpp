@@ -62,6 +62,28 @@ TEST(XmlLoader, LocatedErrors) {
               HasSubstr("conditional_expression 'A == ': expression ends too early"));
 }
 
+// Literal port values of the wrong type are refused when the tree loads, not at the
+// first tick (a {key} is read when ticked).
+TEST(XmlLoader, PortTypesAreCheckedWhenTheTreeLoads) {
+  EXPECT_THAT(load_error(v4("<Repeat num_cycles=\"abc\"><AlwaysSuccess/></Repeat>")),
+              HasSubstr("a type mismatch at Main/Repeat, port num_cycles: expected int, got "
+                        "\"abc\""));
+  EXPECT_THAT(load_error(v4("<Sequence>\n<Delay delay_msec=\"-5\"><AlwaysSuccess/></Delay>"
+                            "</Sequence>")),
+              HasSubstr(":2: error: a type mismatch at Main/Sequence/Delay, port delay_msec: "
+                        "expected unsigned"));
+  EXPECT_THAT(load_error(v4("<RunOnce then_skip=\"yes\"><AlwaysSuccess/></RunOnce>")),
+              HasSubstr("port then_skip: expected bool, got \"yes\""));
+  EXPECT_THAT(load_error(v4("<Precondition if=\"a\" else=\"MAYBE\"><AlwaysSuccess/>"
+                            "</Precondition>")),
+              HasSubstr("port else: expected NodeStatus"));
+  for (const char* fine : {"<Repeat num_cycles=\"{n}\"><AlwaysSuccess/></Repeat>",
+                           "<Repeat num_cycles=\"-1\"><AlwaysSuccess/></Repeat>",
+                           "<RunOnce then_skip=\"False\"><AlwaysSuccess/></RunOnce>"}) {
+    EXPECT_TRUE(load_tree_xml(v4(fine), "ok.xml").tree) << fine;
+  }
+}
+
 TEST(XmlLoader, NestedSubTreeRemappingAndAutoremap) {
   TreeRunner r(
       "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">"
