@@ -1,6 +1,7 @@
 // tandem bt run FILE.xml ...   tick one tree headless and print its trace
 // tandem bt nodes --json|--groot   the node catalog
 
+#include <chrono>
 #include <fstream>
 #include <iostream>
 #include <istream>
@@ -11,6 +12,7 @@
 
 #include "apps/commands.hpp"
 #include "apps/diagnostics_output.hpp"
+#include "executor/btlog.hpp"
 #include "executor/flag_writers.hpp"
 #include "executor/global_blackboard.hpp"
 #include "executor/services.hpp"
@@ -31,6 +33,7 @@ struct BtRunOptions {
   std::string site = "assets/sites/paper_site.json";
   std::string writer = "operator";
   std::string dialect;
+  std::string btlog;  // BehaviorTree.CPP's FileLogger2 file, for Groot2
   bool interactive = false;
   bool json = false;
 };
@@ -150,6 +153,17 @@ int run_bt(const BtRunOptions& o) {
     return kFindings;
   }
   std::cout << "RESULT " << executor::to_string(status) << "\n";
+  if (!o.btlog.empty()) {
+    const auto epoch_us = std::chrono::duration_cast<std::chrono::microseconds>(
+                              std::chrono::system_clock::now().time_since_epoch())
+                              .count();
+    if (auto error = executor::write_btlog(tree, trace.events(), o.btlog, epoch_us)) {
+      std::cerr << *error << "\n";
+      return kUsage;
+    }
+    std::cerr << "wrote " << o.btlog << " (" << trace.events().size()
+              << " status changes, for Groot2)\n";
+  }
   return status == executor::NodeStatus::kSuccess ? kOk : kFindings;
 }
 
@@ -178,6 +192,8 @@ Command add_bt(CLI::App& app) {
       ->capture_default_str();
   r->add_option("--writer", run->writer, "Who the tree writes flags as")->capture_default_str();
   r->add_flag("--json", run->json, "Trace as JSON lines (the RESULT line stays text)");
+  r->add_option("--btlog", run->btlog,
+                "Also write the run as BehaviorTree.CPP's FileLogger2 log (*.btlog) for Groot2");
   r->add_flag("--interactive", run->interactive,
               "Ask on the terminal at every WaitForClick (default: confirm by itself)");
   r->add_option("--dialect", run->dialect, "Override the detected dialect")

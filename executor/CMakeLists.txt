@@ -13,5 +13,5 @@ tandem_library(executor
           nodes/loop_decorators.cpp nodes/timed_decorators.cpp nodes/leaf_nodes.cpp
           ros2tms/flag_nodes.cpp ros2tms/local_blackboard_nodes.cpp ros2tms/wait_for_click_node.cpp
           ros2tms/conditional_expression.cpp ros2tms/conditional_expression_node.cpp ros2tms/ros2tms_catalog.cpp
-          nodes/machine_action_node.cpp trace.cpp multi_tree_runner.cpp terminal_gate.cpp
+          nodes/machine_action_node.cpp trace.cpp btlog.cpp multi_tree_runner.cpp terminal_gate.cpp
   DEPS tandem_common tandem_site tandem_hal tinyxml2::tinyxml2 SQLite::SQLite3 PostgreSQL::PostgreSQL)
