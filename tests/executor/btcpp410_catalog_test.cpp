@@ -15,22 +15,6 @@
 namespace tandem::executor {
 namespace {
 
-std::string kind_name(NodeKind k) {
-  switch (k) {
-    case NodeKind::kAction:
-      return "Action";
-    case NodeKind::kCondition:
-      return "Condition";
-    case NodeKind::kControl:
-      return "Control";
-    case NodeKind::kDecorator:
-      return "Decorator";
-    case NodeKind::kSubTree:
-      return "SubTree";
-  }
-  return "?";
-}
-
 std::string direction_name(PortDirection d) {
   switch (d) {
     case PortDirection::kInput:
@@ -58,7 +42,7 @@ TEST(Btcpp410Catalog, EveryBuiltinNodeWithItsPortsAndDefaults) {
       ADD_FAILURE() << id << " is not in the catalog";
       continue;
     }
-    EXPECT_EQ(kind_name(m->kind), kind) << id;
+    EXPECT_EQ(to_string(m->kind), kind) << id;
     std::set<std::string> theirs, ours;
     while (words >> port) theirs.insert(port);
     for (const PortInfo& p : m->ports) {
