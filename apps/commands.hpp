@@ -59,6 +59,7 @@ struct TreeRehearsal {
   const WallClockRun* wall = nullptr;
   bool report = true;      ///< with `out`: replay.json, frames/ and report.html beside it
   std::string blackboard;  ///< memory (empty), a SQLite file or postgres://...
+  bool btlog = false;      ///< with `out`: btlog/<machine>.btlog beside it, for Groot2
 };
 /// Rehearses `run`; the exit code.
 int rehearse_trees(const TreeRehearsal& run);

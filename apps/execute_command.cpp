@@ -27,6 +27,7 @@ struct ExecuteOptions {
   double speed = 1;
   std::string blackboard;
   std::string only;
+  bool btlog = false;
 };
 
 }  // namespace
@@ -53,6 +54,8 @@ Command add_execute(CLI::App& app) {
   cmd->add_option("-o,--output", o->out, "Write result.json here");
   cmd->add_option("--seed", o->seed, "Seed of the twin and sensing")->capture_default_str();
   add_blackboard_option(*cmd, o->blackboard);
+  cmd->add_flag("--btlog", o->btlog,
+                "On the twin, with -o: also btlog/<machine>.btlog beside result.json for Groot2");
   cmd->add_option("--only", o->only,
                   "With --hal can: run this machine's tree alone, as its own computer would; the "
                   "other trees run in other processes sharing --blackboard, and sensing writes "
@@ -77,6 +80,11 @@ Command add_execute(CLI::App& app) {
       c.only = o->only;
       return execute_over_can(c);
     }
+    if (o->btlog) {
+      std::cout << "error: --btlog goes with --hal twin (over CAN the trees run in the ECUs' "
+                   "schedule and no FileLogger2 log is written)\n";
+      return static_cast<int>(kUsage);
+    }
     if (!o->bus.empty() || !o->only.empty()) {
       std::cout << "error: --bus and --only go with --hal can\n";
       return static_cast<int>(kUsage);
@@ -90,6 +98,7 @@ Command add_execute(CLI::App& app) {
     run.time_limit = o->time_limit;
     run.wall = &wall;
     run.blackboard = o->blackboard;
+    run.btlog = o->btlog;
     return rehearse_trees(run);
   };
 }

@@ -34,6 +34,7 @@ struct RehearseOptions {
   int sweep = 0;  ///< runs; 0: one plain rehearsal
   int jobs = 2;
   bool no_report = false;
+  bool btlog = false;
   std::string blackboard;
 };
 
@@ -228,6 +229,13 @@ int rehearse_trees(const TreeRehearsal& run) {
   options.seed = run.seed;
   options.time_limit_s = run.time_limit;
   if (run.vary) options = rehearsal::vary(*loaded.site, options, run.seed);
+  if (run.btlog) {
+    if (out.empty()) {
+      std::cout << "error: --btlog writes beside result.json: give -o too\n";
+      return kUsage;
+    }
+    options.btlog_dir = (std::filesystem::path(out).parent_path() / "btlog").string();
+  }
   try {
     // The trees' own writes decide the memory and SQLite stores' permissions, as in a
     // rehearsal without one; a PostgreSQL server holds what `tandem blackboard setup`
@@ -250,6 +258,7 @@ int rehearse_trees(const TreeRehearsal& run) {
     }
     const rehearsal::RehearsalResult r = rehearsal::rehearse(*loaded.site, trees, options);
     print_summary(std::cout, r);
+    for (const std::string& f : r.btlogs) std::cout << "wrote " << f << "\n";
     if (wall != nullptr) print_ticks(std::cout, *ticks, wall->speed);
     if (!out.empty()) {
       nlohmann::json j = r.to_json();
@@ -302,6 +311,9 @@ Command add_rehearse(CLI::App& app) {
   add_blackboard_option(*cmd, o->blackboard);
   cmd->add_flag("--no-report", o->no_report,
                 "With -o: write result.json only (no replay.json, frames/ or report.html)");
+  cmd->add_flag("--btlog", o->btlog,
+                "With -o: also btlog/<machine>.btlog beside result.json (BehaviorTree.CPP's "
+                "FileLogger2 format: Groot2 replays each tree)");
   return [o, cmd, sweep]() {
     if (!cmd->parsed()) return -1;
     if (sweep->count() > 0) {
@@ -321,6 +333,7 @@ Command add_rehearse(CLI::App& app) {
     run.vary = o->vary;
     run.report = !o->no_report;
     run.blackboard = o->blackboard;
+    run.btlog = o->btlog;
     return rehearse_trees(run);
   };
 }

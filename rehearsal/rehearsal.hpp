@@ -71,6 +71,10 @@ struct RehearsalOptions {
   /// its own (rehearsal/shared_prefix.hpp). With the in-memory blackboard only.
   const TreeTape* branch_tape = nullptr;
   std::function<const std::vector<TreeSource>*(std::size_t step)> branch;
+  /// Writes each tree's run to `<btlog_dir>/<machine>.btlog` (BehaviorTree.CPP's
+  /// FileLogger2 format, for Groot2; times from the run's start); empty: none. A file
+  /// that cannot be written throws std::runtime_error.
+  std::string btlog_dir;
 };
 
 struct TreeSource {
@@ -129,6 +133,7 @@ struct RehearsalResult {
   std::vector<hal::Overrun> overruns;
   /// The machines' poses and the ground over time, for the renderer (replay.json).
   Replay replay;
+  std::vector<std::string> btlogs;  ///< the .btlog files written (RehearsalOptions::btlog_dir)
 
   [[nodiscard]] double real_time_factor() const { return wall_s > 0 ? sim_time_s / wall_s : 0; }
   [[nodiscard]] nlohmann::json to_json() const;

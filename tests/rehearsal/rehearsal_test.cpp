@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <optional>
+
 #include "common/file_io.hpp"
 #include "planner/compile/bt_compiler.hpp"
 #include "planner/offline/offline_planner.hpp"
@@ -55,6 +58,43 @@ TEST(Rehearsal, SamePlanSiteAndSeedGiveTheSameRun) {
     EXPECT_EQ(a.flags[i].flag, b.flags[i].flag);
   }
   EXPECT_EQ(a.actions.size(), b.actions.size());
+}
+
+// Groot2 replays a rehearsal from one FileLogger2 file per tree (executor/btlog.hpp;
+// the format itself is read back in tests/executor/btlog_test.cpp).
+TEST(Rehearsal, WritesAFileLogger2LogPerTree) {
+  const planner::OfflinePlan plan = planner::plan_offline(
+      "Excavate the soil once and transport it to the dumping site using a dump truck.",
+      paper_site());
+  ASSERT_TRUE(plan.sequence);
+  const planner::PlanCheck check = planner::check_plan(*plan.sequence, paper_site());
+  const planner::CompileResult trees =
+      planner::compile_trees(check.explicit_sequence, paper_site());
+  std::vector<TreeSource> sources;
+  for (const planner::CompiledTree& t : trees.trees) sources.push_back({t.machine + ".xml", t.xml});
+  RehearsalOptions o;
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "tandem_rehearsal_btlog_test";
+  std::filesystem::remove_all(dir);
+  o.btlog_dir = dir.string();
+  const RehearsalResult r = rehearse(paper_site(), sources, o);
+  EXPECT_TRUE(r.success) << r.outcome;
+  ASSERT_EQ(r.btlogs.size(), sources.size());
+  std::uintmax_t transitions = 0;
+  for (const std::string& f : r.btlogs) {
+    const std::optional<std::string> bytes = common::read_text_file(f);
+    ASSERT_TRUE(bytes) << f;
+    EXPECT_EQ(bytes->substr(0, 18), "BTCPP4-FileLogger2") << f;
+    const std::size_t xml =
+        static_cast<unsigned char>((*bytes)[19]) |
+        static_cast<std::size_t>(static_cast<unsigned char>((*bytes)[20])) << 8 |
+        static_cast<std::size_t>(static_cast<unsigned char>((*bytes)[21])) << 16;
+    ASSERT_EQ((bytes->size() - 23 - xml - 8) % 9, 0u) << f;
+    transitions += (bytes->size() - 23 - xml - 8) / 9;
+  }
+  EXPECT_GT(transitions, 0u);
+  EXPECT_LE(transitions, r.trace_events);  // every status change, no halt of its own
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Rehearsal, ABrokenPlanFailsForItsReason) {
