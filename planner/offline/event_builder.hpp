@@ -162,6 +162,7 @@ class EventBuilder {
   std::vector<std::string> order_named_;
   std::size_t order_event_ = 0;
   std::string last_destination_;  // where the last machine was sent
+  Clause verb_clause_;            // the last clause read that had a verb of its own
   // trips told one by one: (event, told) per trip, the total the haul counted, its text
   std::vector<std::pair<std::size_t, bool>> split_;
   std::optional<int> split_total_;

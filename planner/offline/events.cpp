@@ -105,6 +105,7 @@ EventList EventBuilder::build(std::vector<Clause> clauses) {
     next_ = k + 1 < clauses.size() ? &clauses[k + 1] : nullptr;
     const std::size_t first = out_.events.size();
     clause(c, k > 0 ? &clauses[k - 1] : nullptr);
+    if (c.action) verb_clause_ = c;
     if (c.each_time && out_.error.empty()) each_time(c, first);
   }
   finish_trips();
@@ -133,6 +134,20 @@ std::vector<std::string> EventBuilder::named(const Clause& c, bool* distributive
         }
       } else {
         these = last_;
+      }
+    }
+    // "carrier 1 with one bucket, carrier 2 with two, ...; all go to the fill zone":
+    // every truck the work so far names, not only the last ones spoken of.
+    if (m.pronoun) {
+      if (m.distributive && m.words.rfind("all", 0) == 0) {
+        std::vector<std::string> worked;
+        for (const Event& e : out_.events) {
+          if (e.kind == Kind::kForbid) continue;
+          for (const std::string& t : only_trucks(e.machines)) {
+            if (std::find(worked.begin(), worked.end(), t) == worked.end()) worked.push_back(t);
+          }
+        }
+        if (worked.size() > these.size()) these = worked;
       }
     }
     if (!m.pronoun && written != nullptr) *written = true;

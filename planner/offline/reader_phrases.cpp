@@ -17,6 +17,13 @@ bool Reader::multiword() {
   };
   if (w == "after" && text(i_ + 1) == "that") return sequencer(2);
   if (w == "heads" && text(i_ + 1) == "up") return take(2);  // framing: "heads up: ..."
+  // "three buckets between them", "among the three": shared, a total for all of them
+  if ((w == "between" || w == "among") && !cur_.counts.empty() &&
+      (text(i_ + 1) == "them" || text(i_ + 1) == "themselves" ||
+       (text(i_ + 1) == "the" && number_word(text(i_ + 2)) && punct(i_ + 3)))) {
+    cur_.counts.back().total = true;
+    return take(text(i_ + 1) == "the" ? 3 : 2);
+  }
   // "that's all", "that is it", "that's everything": the end of the instruction
   if (w == "that" && text(i_ + 1) == "is" &&
       (text(i_ + 2) == "all" || text(i_ + 2) == "it" || text(i_ + 2) == "everything") &&

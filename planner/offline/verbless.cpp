@@ -253,7 +253,12 @@ void EventBuilder::verbless(const Clause& c, const std::vector<std::string>& ids
     repeat_clause(c, ids, true);
     return;
   }
-  // "then truck 2", "and dump truck 2 once": the verb before, for these machines.
+  // "then truck 2", "and dump truck 2 once": the verb before, for these machines
+  // ("carrier 1 with one bucket, carrier 2 with two, and carrier 3 with three": the verb
+  // of the last clause of the sentence that had one).
+  if (before != nullptr && !before->action && !verb_clause_.text.empty() &&
+      verb_clause_.sentence == c.sentence && before->sentence == c.sentence)
+    before = &verb_clause_;
   if (before != nullptr && before->action && !ids.empty()) {
     Clause again = c;
     again.action = before->action;

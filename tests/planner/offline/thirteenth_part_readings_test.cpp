@@ -115,5 +115,30 @@ TEST(ThirteenthPartReadings, PutInAnother) {
               HasSubstr("trip 1: 3 buckets from mound, dumped at dumping_site"));
 }
 
+// Found by probing after the part's rules.
+TEST(ThirteenthPartReadings, ProbedMisreads) {
+  // "...; the truck carries; two buckets in total" read as a third haul.
+  EXPECT_THAT(
+      understood(kPaper,
+                 "The excavator digs; the truck hauls; three buckets in total to "
+                 "the dumping site."),
+      HasSubstr("dump_truck: 1 trip; trip 1: 3 buckets from mound, dumped at dumping_site"));
+  // A counted haul and a different total are refused, not one of them dropped.
+  EXPECT_THAT(understood(kPaper, "Haul two buckets to the dumping site. Five buckets in total."),
+              HasSubstr("2 buckets, and 5 in total; say how many trips"));
+  // "between them": shared by the trucks named.
+  EXPECT_THAT(understood(kThree,
+                         "Carriers 1 and 3 haul four buckets between them to the fill "
+                         "zone."),
+              HasSubstr("carrier_3: 1 trip; trip 1: 2 buckets"));
+  // A chain of clauses with no verb of their own takes the verb of the last that had one,
+  // and "all" is every truck of the work so far (was the last two).
+  EXPECT_THAT(understood(kThree,
+                         "Load carrier 3 with two buckets, carrier 1 with one, and "
+                         "carrier 2 with one; all go to the fill zone."),
+              HasSubstr("carrier_1: 1 trip; trip 1: 1 bucket from spoil_heap, dumped at "
+                        "fill_zone"));
+}
+
 }  // namespace
 }  // namespace tandem::planner
