@@ -98,6 +98,7 @@ class EventBuilder {
   void verbless(const Clause& c, const std::vector<std::string>& ids, const Clause* before);
 
   void attach_trailing(std::vector<Clause>& clauses, std::size_t k);
+  void join_verbless_parts(std::vector<Clause>& clauses, std::size_t k);
 
   void negated(const Clause& c, Action action, const std::vector<std::string>& ids);
 

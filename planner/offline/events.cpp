@@ -30,6 +30,7 @@ EventList EventBuilder::build(std::vector<Clause> clauses) {
     }
     finish_trips();
     if (!out_.error.empty()) break;
+    join_verbless_parts(clauses, k);
     if (c.sentence != sentence_) {
       sentence_ = c.sentence;
       instruments_.clear();
@@ -264,6 +265,24 @@ void EventBuilder::clause(const Clause& c, const Clause* before) {
          "condition sensing does not report: say how many buckets");
     return;
   }
+  if (c.keeps_soil && c.counts.empty() && !c.action) return;  // "keep the load in the truck"
+  if (c.ability) {
+    // "four buckets have to reach the dumping site; the truck can take two per trip":
+    // how the counted work is done, not more of it.
+    // Anything else it can do is read as the work it says.
+    const bool per_trip =
+        !c.counts.empty() && std::all_of(c.counts.begin(), c.counts.end(),
+                                         [](const Count& n) { return n.per_trip && !n.more; });
+    Event* counted = nullptr;
+    for (auto it = out_.events.rbegin(); it != out_.events.rend() && counted == nullptr; ++it) {
+      if (it->kind == Kind::kCarry || it->kind == Kind::kPut || it->kind == Kind::kDig)
+        counted = &*it;
+    }
+    if (per_trip && counted != nullptr && counted->loads) {
+      apply_counts(*counted, c.counts, counted->kind);
+      return;
+    }
+  }
   if (c.unmade) {
     fail("'" + c.text + "': no work before it loads that bucket; say the loading first");
     return;
@@ -417,7 +436,10 @@ void EventBuilder::clause(const Clause& c, const Clause* before) {
       if (!ids.empty()) remember(ids);
       // "use the two trucks for two trips each", "alternate the trucks for four trips to
       // the dumping site": the trucks used haul.
-      if (!instruments_.empty() && has_unit(c, Unit::kTrips)) carry(c, instruments_, distributive);
+      // "use truck 1 for three buckets to the dumping site": those buckets, by it
+      if (!instruments_.empty() &&
+          (has_unit(c, Unit::kTrips) || (has_unit(c, Unit::kBuckets) && !c.places.empty())))
+        carry(c, instruments_, distributive);
       return;
     case Action::kFinish:
       return;

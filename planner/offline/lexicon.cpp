@@ -74,11 +74,12 @@ const std::map<std::string, Entry, std::less<>>& table() {
     words(C::kSpeaker, {"i", "we", "you", "us", "me", "my", "your", "our"});
     // Framing and the time it is said for: "the goal for this morning", "today's job".
     words(C::kDiscourse,
-          {"job",      "task",    "plan",       "goal",     "aim",       "today",    "instruction",
-           "order",    "mission", "assignment", "morning",  "afternoon", "evening",  "tonight",
-           "tomorrow", "shift",   "meeting",    "briefing", "discussed", "agreed",   "mentioned",
-           "request",  "note",    "reminder",   "update",   "objective", "priority", "agenda",
-           "schedule", "item",    "list",       "operator", "driver",    "staff"});
+          {"job",         "task",      "plan",      "goal",       "aim",     "today",
+           "instruction", "order",     "mission",   "assignment", "morning", "afternoon",
+           "evening",     "tonight",   "tomorrow",  "yesterday",  "shift",   "meeting",
+           "briefing",    "discussed", "agreed",    "mentioned",  "request", "note",
+           "reminder",    "update",    "objective", "priority",   "agenda",  "schedule",
+           "item",        "list",      "operator",  "driver",     "staff"});
     words(C::kSize, {"small", "little", "short", "tiny", "big", "large", "minor", "major"});
     words(C::kDistribute, {"split", "divide", "spread", "distribute"});
     words(C::kGenericWork,

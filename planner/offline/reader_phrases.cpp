@@ -16,7 +16,15 @@ bool Reader::multiword() {
     return true;
   };
   if (w == "after" && text(i_ + 1) == "that") return sequencer(2);
-  if (w == "heads" && text(i_ + 1) == "up") return take(2);  // framing: "heads up: ..."
+  if (w == "heads" && text(i_ + 1) == "up") return take(2);   // framing: "heads up: ..."
+  if (w == "listen" && text(i_ + 1) == "up") return take(2);  // "okay team, listen up:"
+  // "if you don't mind", "if you do not mind": politeness, not a negation
+  if (w == "if" && text(i_ + 1) == "you") {
+    std::size_t k = i_ + 2;
+    if (text(k) == "do" || text(k) == "would") ++k;
+    if (text(k) == "not" || text(k) == "n't") ++k;
+    if (text(k) == "mind" && (punct(k + 1) || k + 1 >= tokens_.size())) return take(k + 1 - i_);
+  }
   // "three buckets between them", "among the three": shared, a total for all of them
   if ((w == "between" || w == "among") && !cur_.counts.empty() &&
       (text(i_ + 1) == "them" || text(i_ + 1) == "themselves" ||

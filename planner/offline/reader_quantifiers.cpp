@@ -1,4 +1,4 @@
-// Quantifiers and ordinals: "each truck", "both", "each of them", "another bucket",
+// Quantifiers, ordinals and pronouns: "each truck", "both", "each of them", "another bucket",
 // "the second truck", "the other one", and ordinals that only order the clauses.
 
 #include <algorithm>
@@ -201,6 +201,48 @@ bool Reader::ordinal_is_a_trip(int k) const {
     if (decides(*c, &trip)) return trip;
   }
   return false;
+}
+
+void Reader::on_pronoun() {
+  const std::string& w = text(i_);
+  if (w == "everything" || w == "anything" || w == "nothing" || w == "none") {
+    if (w == "everything") cur_.soil = true;
+    if (w == "anything" || w == "nothing") cur_.nothing = true;
+    return;
+  }
+  if (w == "that" || w == "this") {
+    cur_.anaphor = true;
+    return;
+  }
+  MachineRef m;
+  m.pronoun = true;
+  m.words = w;
+  m.after_verb = has_predicate();
+  m.instrument = instrument_;
+  m.destination = prep_ == Prep::kInto || prep_ == Prep::kTo;
+  if (w == "one" && quant_.ordinal >= 0) {
+    // "the first one", "the second one": the trucks spoken of
+    const auto all = site_.machines_of_type(site::MachineType::kDumpTruck);
+    if (quant_.ordinal < static_cast<int>(all.size())) {
+      m.ids = {all[static_cast<std::size_t>(quant_.ordinal)]->id};
+      m.pronoun = false;
+    }
+  } else if (w == "one" && quant_.other) {
+    m.ids = other_than(site_.machines_of_type(site::MachineType::kDumpTruck));
+    m.pronoun = m.ids.empty();
+  } else if (w == "one") {
+    return;  // "another one": the count was read
+  }
+  if (negation_ && !has_predicate()) {
+    m.excluded = true;
+    negation_ = false;
+  }
+  cur_.anaphor = cur_.anaphor || (w == "it" && cur_.light_verb);
+  m.excepted = except_;  // "every truck but the first one"
+  except_ = false;
+  cur_.machines.push_back(std::move(m));
+  prep_ = Prep::kNone;
+  quant_ = {};
 }
 
 }  // namespace tandem::planner::offline::reader

@@ -1,5 +1,5 @@
 // The clause reader's handling of each word class: verbs and the nouns spelt like
-// them, pronouns, prepositions and adverbs (quantifiers and ordinals are in
+// them, prepositions and adverbs (quantifiers, ordinals and pronouns are in
 // reader_quantifiers.cpp, conjunctions and subordinators in reader_connectives.cpp).
 
 #include <algorithm>
@@ -100,12 +100,20 @@ void Reader::on_word(const Word& w) {
         stay.word_class = C::kVerb;
         stay.action = Action::kStay;
         on_verb(stay);
+      } else if (w.lemma == "keep" &&
+                 (is(skip_modifiers(i_ + 1), C::kSoil) || text(skip_modifiers(i_ + 1)) == "load")) {
+        cur_.keeps_soil = true;  // "keep the load in the truck": where it is, no work
       }
+      return;
+    case C::kModal:
+      // "the truck can take two per trip": what a machine is able to do, not work
+      // ("can you load it": a request)
+      if ((w.lemma == "can" || w.lemma == "could") && !has_predicate() && !cur_.machines.empty())
+        cur_.ability = true;
       return;
     case C::kManner:
     case C::kCausative:
     case C::kAttitude:
-    case C::kModal:
     case C::kSpeaker:
     case C::kDiscourse:
       return;
@@ -305,6 +313,14 @@ void Reader::on_verb(const Word& w) {
   }
   // "get the excavator to dig": the machine does the verb that follows; "get the truck
   // loaded": the participle after the machine is the work, done to it.
+  // "six buckets must get to the dumping site": they arrive there
+  if (w.lemma == "get" && text(i_ + 1) == "to" && !verb_at(i_ + 2) && cur_.machines.empty()) {
+    Word arrive = w;
+    arrive.action = Action::kArrive;
+    arrive.lemma = "arrive";
+    on_verb(arrive);
+    return;
+  }
   if (*w.action == Action::kReceive) {
     for (std::size_t k = i_ + 1; k < std::min(tokens_.size(), i_ + 7) && !punct(k); ++k) {
       if (text(k) == "to" && verb_at(k + 1)) return;
@@ -353,48 +369,6 @@ void Reader::on_verb(const Word& w) {
     negation_ = negation;
   }
   set_action(w, w.form);
-}
-
-void Reader::on_pronoun() {
-  const std::string& w = text(i_);
-  if (w == "everything" || w == "anything" || w == "nothing" || w == "none") {
-    if (w == "everything") cur_.soil = true;
-    if (w == "anything" || w == "nothing") cur_.nothing = true;
-    return;
-  }
-  if (w == "that" || w == "this") {
-    cur_.anaphor = true;
-    return;
-  }
-  MachineRef m;
-  m.pronoun = true;
-  m.words = w;
-  m.after_verb = has_predicate();
-  m.instrument = instrument_;
-  m.destination = prep_ == Prep::kInto || prep_ == Prep::kTo;
-  if (w == "one" && quant_.ordinal >= 0) {
-    // "the first one", "the second one": the trucks spoken of
-    const auto all = site_.machines_of_type(site::MachineType::kDumpTruck);
-    if (quant_.ordinal < static_cast<int>(all.size())) {
-      m.ids = {all[static_cast<std::size_t>(quant_.ordinal)]->id};
-      m.pronoun = false;
-    }
-  } else if (w == "one" && quant_.other) {
-    m.ids = other_than(site_.machines_of_type(site::MachineType::kDumpTruck));
-    m.pronoun = m.ids.empty();
-  } else if (w == "one") {
-    return;  // "another one": the count was read
-  }
-  if (negation_ && !has_predicate()) {
-    m.excluded = true;
-    negation_ = false;
-  }
-  cur_.anaphor = cur_.anaphor || (w == "it" && cur_.light_verb);
-  m.excepted = except_;  // "every truck but the first one"
-  except_ = false;
-  cur_.machines.push_back(std::move(m));
-  prep_ = Prep::kNone;
-  quant_ = {};
 }
 
 void Reader::on_preposition() {

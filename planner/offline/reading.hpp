@@ -96,6 +96,10 @@ struct Clause {
   /// "when you get a chance": a politeness idiom; with no machine, place or count it is
   /// no work
   bool framing = false;
+  /// "the truck can take two per trip": what a machine can do, said of the work
+  bool ability = false;
+  /// "keep the load in the truck": the soil stays where it is (no work)
+  bool keeps_soil = false;
   /// "after the second bucket": which bucket (from 1) the clause names, 0 for none
   int ordinal_bucket = 0;
   /// "after the second bucket" with no work before it: a moment no work makes

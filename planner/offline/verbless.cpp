@@ -11,6 +11,36 @@ namespace tandem::planner::offline::detail {
 
 using Kind = Event::Kind;
 
+// "one bucket per carrier, all three carriers, to the tipping area": counts, then the
+// machines and the place they are said of, each after a comma, make one clause.
+void EventBuilder::join_verbless_parts(std::vector<Clause>& clauses, std::size_t k) {
+  Clause& c = clauses[k];
+  const bool buckets = std::all_of(c.counts.begin(), c.counts.end(),
+                                   [](const Count& n) { return n.unit == Unit::kBuckets; });
+  if (predicate(c) || !c.machines.empty() || !c.places.empty() || c.counts.empty() || c.negated ||
+      !buckets)
+    return;
+  // The parts that follow, up to the first that is none; joined only if machines are
+  // among them (a count and a place alone are read as they are).
+  std::size_t end = k + 1;
+  bool machines = false;
+  for (; end < clauses.size(); ++end) {
+    const Clause& t = clauses[end];
+    const bool part = !predicate(t) && !t.negated && !t.back && t.counts.empty() && t.comma_start &&
+                      t.sentence == c.sentence && (t.machines.empty() != t.places.empty());
+    if (!part) break;
+    machines = machines || !t.machines.empty();
+  }
+  if (!machines) return;
+  for (std::size_t n = k + 1; n < end; ++n) {
+    c.machines.insert(c.machines.end(), clauses[n].machines.begin(), clauses[n].machines.end());
+    c.places.insert(c.places.end(), clauses[n].places.begin(), clauses[n].places.end());
+    c.text += ", " + clauses[n].text;
+  }
+  clauses.erase(clauses.begin() + static_cast<std::ptrdiff_t>(k + 1),
+                clauses.begin() + static_cast<std::ptrdiff_t>(end));
+}
+
 // What a clause says after a comma about the clause before it, taken into that clause:
 // "carry two loads there, one per trip, with dump truck 2" (the machine doing the work),
 // "we move one bucket, from the mound to the temporary site" (its places).

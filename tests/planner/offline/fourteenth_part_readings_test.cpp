@@ -1,0 +1,62 @@
+// Readings found by the fourteenth held-out part (session 26), each as a general rule
+// and tested on sentences of its own: the held-out entries themselves stay in the corpus.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "tests/planner/offline/understood.hpp"
+
+namespace tandem::planner {
+namespace {
+
+using readings::kPaper;
+using readings::kThree;
+using readings::kTwo;
+using readings::understood;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+TEST(FourteenthPartReadings, WhatATruckCanCarryIsHowTheWorkIsDone) {
+  // "the truck can take two per trip" was a second haul (six buckets for four).
+  EXPECT_THAT(
+      understood(kPaper,
+                 "Six buckets must get to the dumping site; the truck can carry "
+                 "three at a time."),
+      HasSubstr("2 trips; trip 1: 3 buckets from mound, dumped at dumping_site; trip 2: 3"));
+  // Anything else a machine can do is still read as the work it says.
+  EXPECT_THAT(understood(kPaper, "The truck can take one bucket to the dumping site."),
+              HasSubstr("trip 1: 1 bucket from mound, dumped at dumping_site"));
+}
+
+TEST(FourteenthPartReadings, KeepingTheLoadIsNoWork) {
+  // "keep the load in the truck" was a second loading.
+  EXPECT_THAT(understood(kPaper, "Load the truck twice and keep the soil in it."),
+              HasSubstr("dump_truck: 1 trip; trip 1: 2 buckets from mound; ends at loading_site"));
+}
+
+TEST(FourteenthPartReadings, FramingIdioms) {
+  EXPECT_THAT(understood(kPaper, "If you don't mind, put a bucket on the temporary site."),
+              HasSubstr("excavator: 1 bucket from mound to temporary_site"));
+  EXPECT_THAT(
+      understood(kPaper, "Listen up: one bucket to the temporary site, as agreed yesterday."),
+      HasSubstr("excavator: 1 bucket from mound to temporary_site"));
+}
+
+TEST(FourteenthPartReadings, ATruckUsedForCountedBuckets) {
+  EXPECT_THAT(understood(kTwo, "Use truck 2 for two buckets to the dumping site."),
+              HasSubstr("dump_truck_2: 1 trip; trip 1: 2 buckets from mound, dumped at"));
+}
+
+TEST(FourteenthPartReadings, CountsMachinesAndAPlaceSaidApart) {
+  EXPECT_THAT(understood(kThree, "Two buckets per carrier, carriers 1 and 2, to the fill zone."),
+              HasSubstr("carrier_2: 1 trip; trip 1: 2 buckets from spoil_heap, dumped at "
+                        "fill_zone"));
+  // A count and a place alone keep their own reading.
+  EXPECT_THAT(understood(kPaper, "Haul four buckets, in two trips, to the dumping site."),
+              Not(HasSubstr("trip 3")));
+}
+
+}  // namespace
+}  // namespace tandem::planner
