@@ -41,6 +41,19 @@ void EventBuilder::put(const Clause& c, const std::vector<std::string>& ids,
     move(c, ids, false);
     return;
   }
+  // "transport four buckets to the dumping site with the truck, filling it twice": the
+  // fills are the haul's trips, not more soil.
+  const bool times_only =
+      !c.counts.empty() && std::all_of(c.counts.begin(), c.counts.end(), [](const Count& n) {
+        return n.unit == Unit::kTimes && !n.more;
+      });
+  if (times_only && c.form == Word::Form::kGerund && fills_its_object(c.lemma) &&
+      out_.events.size() > sentence_begin_ && out_.events.back().kind == Kind::kCarry &&
+      out_.events.back().loads && !out_.events.back().trips && !out_.events.back().per_trip &&
+      c.places.empty()) {
+    out_.events.back().trips = c.counts.front().n;
+    return;
+  }
   Event e;
   e.kind = Kind::kPut;
   e.text = c.text;

@@ -58,5 +58,19 @@ TEST(FourteenthPartReadings, CountsMachinesAndAPlaceSaidApart) {
               Not(HasSubstr("trip 3")));
 }
 
+// Found by probing after the part's rules.
+TEST(FourteenthPartReadings, FillingItTwiceCountsTheTrips) {
+  // Was a haul of four and two more buckets loaded.
+  EXPECT_THAT(understood(kPaper,
+                         "Take six buckets to the dumping site with the truck, filling it "
+                         "three times."),
+              HasSubstr("3 trips; trip 1: 2 buckets from mound, dumped at dumping_site"));
+  // Loading after the haul, said as more work, is more work.
+  EXPECT_THAT(understood(kPaper,
+                         "Haul two buckets to the dumping site, then load the truck "
+                         "twice."),
+              HasSubstr("trip 2: 2 buckets from mound; ends at loading_site"));
+}
+
 }  // namespace
 }  // namespace tandem::planner
