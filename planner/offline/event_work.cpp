@@ -290,6 +290,19 @@ bool EventBuilder::excavator_releases_at(const std::string& place) const {
 }
 
 void EventBuilder::dump(const Clause& c, const std::vector<std::string>& ids, bool distributive) {
+  // "dump them into the truck", "tip the bucket into it": soil released into a truck
+  // is a loading of it, not the truck's dump.
+  const bool into_truck =
+      std::any_of(c.machines.begin(), c.machines.end(), [](const MachineRef& m) {
+        return m.destination && (m.type == site::MachineType::kDumpTruck || m.pronoun);
+      });
+  const bool truck_subject = std::any_of(
+      c.machines.begin(), c.machines.end(),
+      [](const MachineRef& m) { return !m.destination && !m.after_verb && !m.pronoun; });
+  if (into_truck && !truck_subject) {
+    put(c, ids, true);
+    return;
+  }
   Event e;
   e.kind = Kind::kDump;
   e.text = c.text;

@@ -27,11 +27,11 @@ const std::map<std::string, Entry, std::less<>>& table() {
     const auto words = [&](WordClass c, std::initializer_list<const char*> list) {
       for (const char* w : list) t[w] = {c, std::nullopt, std::nullopt};
     };
-    verbs(A::kDig, {"excavate", "dig", "scoop"});
+    verbs(A::kDig, {"excavate", "dig", "scoop", "grab"});
     verbs(A::kPut, {"load", "put", "drop", "deposit", "release", "place", "pile", "stockpile",
                     "give", "fill", "heap", "stack", "set"});
     verbs(A::kCarry, {"transport", "haul", "carry", "deliver", "ferry", "shift"});
-    verbs(A::kConvey, {"move", "bring", "take", "send", "relocate", "transfer"});
+    verbs(A::kConvey, {"move", "bring", "take", "send", "relocate", "transfer", "dispatch"});
     verbs(A::kDrive,
           {"drive", "go", "travel", "head", "park", "come", "proceed", "reposition", "steer"});
     verbs(A::kDump, {"dump", "unload", "tip", "empty", "discharge", "pour"});

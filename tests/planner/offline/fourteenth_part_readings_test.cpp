@@ -72,5 +72,15 @@ TEST(FourteenthPartReadings, FillingItTwiceCountsTheTrips) {
               HasSubstr("trip 2: 2 buckets from mound; ends at loading_site"));
 }
 
+TEST(FourteenthPartReadings, DumpedIntoATruckIsLoaded) {
+  // Was put on the temporary site, and the empty truck dumped at its parking.
+  EXPECT_THAT(understood(kPaper, "Grab three buckets from the pile and dump them into the truck."),
+              HasSubstr("dump_truck: 1 trip; trip 1: 3 buckets from mound; ends at loading_site"));
+  EXPECT_THAT(understood(kTwo,
+                         "Fill up both trucks, one bucket in each, and dispatch them to the "
+                         "dumping site."),
+              HasSubstr("dump_truck_2: 1 trip; trip 1: 1 bucket from mound, dumped at"));
+}
+
 }  // namespace
 }  // namespace tandem::planner
