@@ -222,6 +222,22 @@ std::vector<Clause> in_work_order(std::vector<Clause> clauses) {
       if (main != nullptr) {
         for (Count& n : c.counts) n.total = true;
         main->counts.insert(main->counts.end(), c.counts.begin(), c.counts.end());
+        // "excavate until two buckets are in the truck", "dig until the truck has three
+        // buckets": into that truck
+        const bool main_goes =
+            std::any_of(main->places.begin(), main->places.end(),
+                        [](const PlaceRef& p) { return p.prep != Prep::kFrom; }) ||
+            std::any_of(main->machines.begin(), main->machines.end(),
+                        [](const MachineRef& m) { return m.destination; });
+        const bool state = !predicate(c);
+        for (MachineRef m : c.machines) {
+          const bool holds =
+              m.destination || (state && !m.pronoun && m.type == site::MachineType::kDumpTruck);
+          if (!holds || main_goes) continue;
+          m.destination = true;
+          m.after_verb = true;
+          main->machines.push_back(m);
+        }
       }
       continue;
     }

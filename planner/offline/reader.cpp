@@ -259,6 +259,21 @@ bool Reader::once_as_conjunction() const {
 }
 
 void Reader::count_phrase(int n, bool times) {
+  // "bucket one goes to the temporary site, bucket two to the truck": the number names
+  // a bucket; it counts one.
+  // ("a bucket three times": a count of the times)
+  const bool named =
+      !times && i_ > 0 && is(i_ - 1, C::kBucket) && word(i_ - 1)->form != Form::kPlural &&
+      !is(i_ + 1, C::kTime) && text(i_ + 1) != "more" &&
+      !(i_ > 1 &&
+        (is(i_ - 2, C::kDeterminer) || number_word(text(i_ - 2)) || is(i_ - 2, C::kQuantifier)));
+  if (named) {
+    Count one;
+    one.unit = Unit::kBuckets;
+    one.words = text(i_ - 1) + " " + text(i_);
+    cur_.counts.push_back(std::move(one));
+    return;
+  }
   Count c;
   c.n = n;
   c.words = text(i_);

@@ -82,5 +82,21 @@ TEST(FourteenthPartReadings, DumpedIntoATruckIsLoaded) {
               HasSubstr("dump_truck_2: 1 trip; trip 1: 1 bucket from mound, dumped at"));
 }
 
+TEST(FourteenthPartReadings, UntilTheTruckHoldsThemAndBucketsByNumber) {
+  // "until two buckets are in the truck" put them on the temporary site and sent the truck
+  // away empty.
+  EXPECT_THAT(understood(kPaper,
+                         "Dig until three buckets are in the truck, then drive it to the "
+                         "dumping site."),
+              HasSubstr("dump_truck: 1 trip; trip 1: 3 buckets from mound, dumped at"));
+  EXPECT_THAT(understood(kPaper, "Keep excavating until the truck has two buckets."),
+              HasSubstr("dump_truck: 1 trip; trip 1: 2 buckets from mound; ends at loading_site"));
+  // "bucket two" names a bucket (it was two of them); "a bucket three times" still counts.
+  EXPECT_THAT(understood(kPaper, "Bucket one into the truck, bucket two onto the temporary site."),
+              HasSubstr("excavator: 1 bucket from mound to temporary_site"));
+  EXPECT_THAT(understood(kPaper, "Dig a bucket three times into the truck."),
+              HasSubstr("trip 1: 3 buckets from mound"));
+}
+
 }  // namespace
 }  // namespace tandem::planner
