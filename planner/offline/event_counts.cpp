@@ -51,6 +51,7 @@ void EventBuilder::apply_counts(Event& e, const std::vector<Count>& counts, Kind
       continue;
     }
     if (n.more) continue;
+    e.part = e.part || n.part;
     // "four buckets to the dumping site, two per truck": a share each, which must make
     // the count before it
     if (n.per_machine) {

@@ -272,6 +272,11 @@ void EventBuilder::move(const Clause& c, const std::vector<std::string>& ids, bo
   }
   e.machines = machines;
   apply_counts(e, c.counts, Kind::kCarry);  // "drive it there in two trips": a haul's
+  // "come back for one more": a bucket counted (what becomes of it is for the
+  // interpreter to say), not "once more"
+  for (const Count& n : c.counts) {
+    if (n.more && n.unit == Unit::kNone && n.words.rfind("one ", 0) == 0) e.loads = n.n;
+  }
   emit(e);
 }
 

@@ -42,6 +42,7 @@ struct Event {
   bool per_trip_each = false;  ///< "trips of one bucket each": the count is per trip
   bool trips_each = false;     ///< "three trips each": per truck
   bool anaphoric = false;      ///< "both buckets": the loads dug before
+  bool part = false;           ///< "two of them": a part of the soil spoken of
   /// "load them into the truck", "that bucket": the soil spoken of, wherever it was put
   bool soil_again = false;
   std::optional<Kind> forbidden;

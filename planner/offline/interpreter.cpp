@@ -182,6 +182,12 @@ void Interpreter::put(const Event& e) {
       h->per_trip = e.per_trip;
       return;
     }
+    if (!h->carry && e.part && !pending_) {
+      // "load three buckets, but only two of them into the truck": they are in it already
+      fail("'" + e.text + "': the " + std::to_string(h->loads.value_or(1)) +
+           " buckets before it are loaded already; say how many the truck takes");
+      return;
+    }
     if (!h->carry && !e.anaphoric) {
       // A load not counted is one bucket more: "load the truck, load it again" is two.
       h->loads = h->loads.value_or(std::max(1, pending_loads())) + e.loads.value_or(1);

@@ -343,6 +343,13 @@ void Reader::count_phrase(int n, bool times) {
     c.more = true;
     eat(j + 1);
   }
+  // "two of them", "one of those": part of the soil spoken of
+  if (!times && text(j) == "of" &&
+      (text(j + 1) == "them" || text(j + 1) == "those" || text(j + 1) == "these")) {
+    c.part = true;
+    if (c.unit == Unit::kNone) c.unit = Unit::kBuckets;
+    eat(j + 2);
+  }
   // "two buckets on board each time": where the buckets are says nothing more
   if (c.unit == Unit::kBuckets && text(j) == "on" && text(j + 1) == "board") eat(j + 2);
   if (c.unit == Unit::kBuckets && text(j) == "aboard") eat(j + 1);

@@ -93,7 +93,8 @@ void Reader::on_quantifier() {
     return;
   }
   if (w == "again") {
-    cur_.counts.push_back({1, Unit::kTimes, false, false, false, true, false, false, false, w});
+    cur_.counts.push_back(
+        {1, Unit::kTimes, false, false, false, true, false, false, false, false, w});
     return;
   }
   if (w == "single" && (is(i_ + 1, C::kTrip) || is(i_ + 1, C::kBucket))) {

@@ -57,6 +57,7 @@ struct Count {
   bool anaphoric = false;    ///< "both buckets", "the two loads": what was dug already
   bool bound = false;        ///< "at most", "up to", "no more than": a limit, not how many
   bool per_machine = false;  ///< "two per truck": each machine's share
+  bool part = false;         ///< "two of them": part of the soil spoken of
   std::string words;
 };
 

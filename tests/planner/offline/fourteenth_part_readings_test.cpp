@@ -98,5 +98,19 @@ TEST(FourteenthPartReadings, UntilTheTruckHoldsThemAndBucketsByNumber) {
               HasSubstr("trip 1: 3 buckets from mound"));
 }
 
+TEST(FourteenthPartReadings, PartsOfWhatWasSaidAndBackForMore) {
+  // "but only two of them into the truck" after loading three was five buckets.
+  EXPECT_THAT(understood(kPaper, "Load four buckets, but only three of them into the truck."),
+              HasSubstr("are loaded already; say how many the truck takes"));
+  // A share of what was dug is still a share.
+  EXPECT_THAT(understood(kPaper,
+                         "Dig three buckets and put one of them into the truck and two on "
+                         "the temporary site."),
+              HasSubstr("excavator: 2 buckets from mound to temporary_site"));
+  // "come back for one more" was dropped.
+  EXPECT_THAT(understood(kPaper, "Haul a bucket to the dumping site and come back for one more."),
+              HasSubstr("say what is done with the buckets counted there"));
+}
+
 }  // namespace
 }  // namespace tandem::planner
