@@ -3,14 +3,13 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <fstream>
-#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
 
 #include "common/suggest.hpp"
+#include "executor/nodes/decorator_nodes.hpp"
 #include "site/site.hpp"
 
 namespace tandem::executor {
@@ -311,37 +310,29 @@ class TreeBuilder {
     }
   }
 
-  // A literal port value of the port's type, as BehaviorTree.CPP's convertFromString
-  // would read it when the tree loads; a {key} (or a bare "=") is read when ticked.
+  // A literal port value of the port's type, read by the conversions the node uses when
+  // it is ticked (BehaviorTree.CPP's convertFromString rules), when the tree loads; a
+  // {key} (or a bare "=") is read when ticked.
   static void check_type(const PortInfo& p, const std::string& value, int line,
                          const std::string& path) {
     if (value.find('{') != std::string::npos || value == "=") return;
-    const auto all = [&](auto pred) {
-      return !value.empty() && std::all_of(value.begin(), value.end(), pred);
-    };
-    const auto digit = [](char c) { return c >= '0' && c <= '9'; };
+    const Value text{value};
     bool ok = true;
-    std::string expected = p.type;
     if (p.type == "int" || p.type == "int64_t" || p.type == "long") {
-      const std::string digits = !value.empty() && value[0] == '-' ? value.substr(1) : value;
-      ok = !digits.empty() && std::all_of(digits.begin(), digits.end(), digit);
+      ok = to_integer(text).has_value();
     } else if (p.type == "unsigned" || p.type == "unsigned int" || p.type == "uint64_t") {
-      ok = all(digit);
+      const auto n = to_integer(text);
+      ok = n && *n >= 0;
     } else if (p.type == "double" || p.type == "float") {
-      char* end = nullptr;
-      std::strtod(value.c_str(), &end);
-      ok = !value.empty() && end == value.c_str() + value.size();
+      ok = to_number(text).has_value();
     } else if (p.type == "bool") {
-      static const char* const kBool[] = {"true", "false", "TRUE", "FALSE",
-                                          "True", "False", "1",    "0"};
-      ok = std::find(std::begin(kBool), std::end(kBool), value) != std::end(kBool);
+      ok = to_bool(text).has_value();
     } else if (p.type == "NodeStatus") {
-      static const char* const kStatus[] = {"SUCCESS", "FAILURE", "RUNNING", "IDLE", "SKIPPED"};
-      ok = std::find(std::begin(kStatus), std::end(kStatus), value) != std::end(kStatus);
+      ok = parse_node_status(value).has_value();
     }
     if (!ok) {
       throw LoadError{line, "a type mismatch at " + path + ", port " + p.name + ": expected " +
-                                expected + ", got \"" + value + "\""};
+                                p.type + ", got \"" + value + "\""};
     }
   }
 
