@@ -6,7 +6,7 @@ tandem_library(executor
           memory_global_blackboard.cpp sqlite_global_blackboard.cpp stored_value.cpp
           postgres_schema.cpp postgres_global_blackboard.cpp open_global_blackboard.cpp
           fresh_flags.cpp flag_writers.cpp
-          builtin_nodes.cpp xml_loader.cpp
+          builtin_nodes.cpp port_types.cpp xml_loader.cpp
           nodes/sequence_node.cpp nodes/switch_node.cpp nodes/try_catch_node.cpp
           nodes/entry_nodes.cpp nodes/queue_loop_node.cpp nodes/blackboard_check_node.cpp
           nodes/parallel_node.cpp nodes/if_then_else_node.cpp nodes/simple_decorators.cpp

@@ -10,6 +10,7 @@
 
 #include "common/suggest.hpp"
 #include "executor/nodes/decorator_nodes.hpp"
+#include "executor/port_types.hpp"
 #include "site/site.hpp"
 
 namespace tandem::executor {
@@ -107,7 +108,10 @@ class TreeBuilder {
   void collect_trees(const XMLElement& root) {
     for (const XMLElement* e = root.FirstChildElement(); e; e = e->NextSiblingElement()) {
       const std::string_view tag = e->Name();
-      if (tag == "TreeNodesModel") continue;
+      if (tag == "TreeNodesModel") {
+        collect_models(*e);
+        continue;
+      }
       if (tag == "include") {
         throw LoadError{e->GetLineNum(), "<include> is not supported: put every tree in one file"};
       }
@@ -124,6 +128,25 @@ class TreeBuilder {
       }
     }
     if (trees_.empty()) throw LoadError{root.GetLineNum(), "no <BehaviorTree> in the document"};
+  }
+
+  // The port types a TreeNodesModel (Groot2's, or a hand-written one) states, by node ID:
+  // checked against literal values as the registered ones are. BehaviorTree.CPP itself
+  // only reads the model in Groot2; stating a type there and writing a value that cannot
+  // be one is a mistake worth failing on before anything runs.
+  void collect_models(const XMLElement& model) {
+    for (const XMLElement* n = model.FirstChildElement(); n; n = n->NextSiblingElement()) {
+      const char* id = n->Attribute("ID");
+      if (id == nullptr) continue;
+      std::vector<ModelPort>& ports = models_[id];
+      for (const XMLElement* p = n->FirstChildElement(); p; p = p->NextSiblingElement()) {
+        const std::string_view kind = p->Name();
+        const char* name = p->Attribute("name");
+        const char* type = p->Attribute("type");
+        if (name == nullptr || type == nullptr || kind == "output_port") continue;
+        ports.push_back({name, type, p->GetLineNum()});
+      }
+    }
   }
 
   static const XMLElement& tree_root(const XMLElement& tree) {
@@ -302,37 +325,30 @@ class TreeBuilder {
     }
     for (const PortInfo& p : m.ports) {
       const auto given = ports.find(p.name);
-      if (given != ports.end()) check_type(p, given->second, line, path);
+      if (given != ports.end()) check_type(p.name, p.type, given->second, line, path, "");
       if (p.required && ports.find(p.name) == ports.end()) {
         throw LoadError{line,
                         path + ": " + m.id + " is missing its required port '" + p.name + "'"};
       }
     }
+    if (const auto model = models_.find(m.id); model != models_.end()) {
+      for (const ModelPort& p : model->second) {
+        const auto given = ports.find(p.name);
+        if (given == ports.end()) continue;
+        check_type(p.name, p.type, given->second, line, path,
+                   " (the type the TreeNodesModel at line " + std::to_string(p.line) + " states)");
+      }
+    }
   }
 
-  // A literal port value of the port's type, read by the conversions the node uses when
-  // it is ticked (BehaviorTree.CPP's convertFromString rules), when the tree loads; a
-  // {key} (or a bare "=") is read when ticked.
-  static void check_type(const PortInfo& p, const std::string& value, int line,
-                         const std::string& path) {
+  // A literal port value of the port's type, read by BehaviorTree.CPP's convertFromString
+  // rules (port_types.hpp) when the tree loads; a {key} (or a bare "=") is read when ticked.
+  static void check_type(const std::string& port, const std::string& type, const std::string& value,
+                         int line, const std::string& path, const std::string& source) {
     if (value.find('{') != std::string::npos || value == "=") return;
-    const Value text{value};
-    bool ok = true;
-    if (p.type == "int" || p.type == "int64_t" || p.type == "long") {
-      ok = to_integer(text).has_value();
-    } else if (p.type == "unsigned" || p.type == "unsigned int" || p.type == "uint64_t") {
-      const auto n = to_integer(text);
-      ok = n && *n >= 0;
-    } else if (p.type == "double" || p.type == "float") {
-      ok = to_number(text).has_value();
-    } else if (p.type == "bool") {
-      ok = to_bool(text).has_value();
-    } else if (p.type == "NodeStatus") {
-      ok = parse_node_status(value).has_value();
-    }
-    if (!ok) {
-      throw LoadError{line, "a type mismatch at " + path + ", port " + p.name + ": expected " +
-                                p.type + ", got \"" + value + "\""};
+    if (const std::optional<std::string> why = literal_type_error(type, value)) {
+      throw LoadError{line, "a type mismatch at " + path + ", port " + port + ": expected " + type +
+                                source + ", got \"" + value + "\": " + *why};
     }
   }
 
@@ -383,6 +399,12 @@ class TreeBuilder {
   const LoadOptions& options_;
   const NodeRegistry& registry_;
   std::map<std::string, const XMLElement*> trees_;
+  struct ModelPort {
+    std::string name;
+    std::string type;
+    int line;
+  };
+  std::map<std::string, std::vector<ModelPort>, std::less<>> models_;
   std::vector<std::string> stack_;
   std::unique_ptr<Tree> tree_;
   int next_uid_ = 1;

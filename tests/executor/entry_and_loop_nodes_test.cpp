@@ -107,7 +107,10 @@ TEST(LoopBoolAndLoopDouble, ConvertTheirElements) {
   TreeRunner d(v4("<LoopDouble queue=\"0.5\" value=\"{v}\"><AlwaysFailure/></LoopDouble>"));
   EXPECT_EQ(d.tick(), NodeStatus::kFailure) << "a failing child fails the loop";
   EXPECT_EQ(d.tree().blackboard().get("v"), Value{0.5});
-  TreeRunner bad(v4("<LoopInt queue=\"1;x\" value=\"{v}\"><AlwaysSuccess/></LoopInt>"));
+  // A literal queue is checked when the tree loads (port_types_test.cpp); one read from an
+  // entry when the node starts.
+  TreeRunner bad(v4("<LoopInt queue=\"{q}\" value=\"{v}\"><AlwaysSuccess/></LoopInt>"));
+  bad.tree().blackboard().set("q", Value{std::string("1;x")});
   try {
     (void)bad.tick();
     FAIL() << "a queue element that is not an integer was taken";
