@@ -298,6 +298,15 @@ std::vector<Clause> in_work_order(std::vector<Clause> clauses) {
                 out.begin() + static_cast<std::ptrdiff_t>(k),
                 out.begin() + static_cast<std::ptrdiff_t>(end));
   }
+  // "dump one bucket there last; first, haul two": after the rest of the work, with the
+  // clauses joined to it by "and".
+  std::vector<std::pair<int, int>> last;  // (sentence, group)
+  for (const Clause& c : out) {
+    if (c.goes_last) last.emplace_back(c.sentence, c.group);
+  }
+  std::stable_partition(out.begin(), out.end(), [&](const Clause& c) {
+    return std::find(last.begin(), last.end(), std::make_pair(c.sentence, c.group)) == last.end();
+  });
   return out;
 }
 

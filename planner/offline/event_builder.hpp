@@ -85,6 +85,8 @@ class EventBuilder {
   // The work "repeat this" and "again" repeat: what was repeated last if nothing came
   // since, else everything before.
   [[nodiscard]] std::pair<std::size_t, std::size_t> repeated_unit() const;
+  [[nodiscard]] std::optional<std::pair<std::size_t, std::size_t>> named_unit(
+      const Clause& c) const;
 
   // --- clauses ---
   void clause(const Clause& c, const Clause* before);
@@ -94,6 +96,7 @@ class EventBuilder {
   /// "all of them going into the truck", "they go into the truck": the soil just dug
   /// (not a machine) goes into a truck.
   [[nodiscard]] bool soil_into_truck(const Clause& c) const;
+  [[nodiscard]] bool counts_soil_dug(const Clause& c) const;
 
   void verbless(const Clause& c, const std::vector<std::string>& ids, const Clause* before);
 

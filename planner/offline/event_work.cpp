@@ -184,6 +184,7 @@ void EventBuilder::convey(const Clause& c, const std::vector<std::string>& ids, 
   const bool elliptic_buckets = subject && has_unit(c, Unit::kNone) && !out_.events.empty() &&
                                 out_.events.back().loads && out_.events.back().kind != Kind::kMove;
   const bool soil_object = c.soil || has_unit(c, Unit::kBuckets) || elliptic_buckets ||
+                           (!subject && counts_soil_dug(c)) ||
                            (!written && last_.empty() && !c.machines.empty()) ||
                            (subject && pronoun_object);
   if (!soil_object) {

@@ -367,7 +367,8 @@ void EventBuilder::clause(const Clause& c, const Clause* before) {
       return;
     case Action::kDrive:
     case Action::kArrive:
-      if (!written && c.machines.empty() && (c.soil || has_unit(c, Unit::kBuckets))) {
+      if (!written && c.machines.empty() &&
+          (c.soil || has_unit(c, Unit::kBuckets) || counts_soil_dug(c))) {
         convey(c, {}, false, false);  // "one bucket goes to the temporary site"
         return;
       }
@@ -451,13 +452,24 @@ bool EventBuilder::soil_into_truck(const Clause& c) const {
     return m.destination && !m.pronoun && m.type == site::MachineType::kDumpTruck;
   };
   const bool soil_subject =
-      c.soil || std::any_of(c.machines.begin(), c.machines.end(), [](const MachineRef& m) {
+      c.soil || counts_soil_dug(c) ||
+      std::any_of(c.machines.begin(), c.machines.end(), [](const MachineRef& m) {
         return m.pronoun && !m.destination && m.words != "it";  // they, all of them
       });
   return soil_subject && !out_.events.empty() && out_.events.back().kind == Kind::kDig &&
          std::any_of(c.machines.begin(), c.machines.end(), into_truck) &&
          std::all_of(c.machines.begin(), c.machines.end(),
                      [&](const MachineRef& m) { return into_truck(m) || m.pronoun; });
+}
+
+// "excavate four buckets; three go into the truck and one onto the temporary site": a
+// count of nothing named, and no machine but where it goes, after soil was dug or put,
+// counts that soil.
+bool EventBuilder::counts_soil_dug(const Clause& c) const {
+  return has_unit(c, Unit::kNone) && !out_.events.empty() &&
+         (out_.events.back().kind == Kind::kDig || out_.events.back().kind == Kind::kPut) &&
+         std::all_of(c.machines.begin(), c.machines.end(),
+                     [](const MachineRef& m) { return m.destination; });
 }
 
 bool EventBuilder::has_unit(const Clause& c, Unit u) {

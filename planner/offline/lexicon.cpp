@@ -73,13 +73,16 @@ const std::map<std::string, Entry, std::less<>>& table() {
            "simply",    "really",      "asap",   "exactly", "precisely", "safety",    "care"});
     words(C::kSpeaker, {"i", "we", "you", "us", "me", "my", "your", "our"});
     // Framing and the time it is said for: "the goal for this morning", "today's job".
-    words(C::kDiscourse,
-          {"job",         "task",      "plan",      "goal",       "aim",     "today",
-           "instruction", "order",     "mission",   "assignment", "morning", "afternoon",
-           "evening",     "tonight",   "tomorrow",  "yesterday",  "shift",   "meeting",
-           "briefing",    "discussed", "agreed",    "mentioned",  "request", "note",
-           "reminder",    "update",    "objective", "priority",   "agenda",  "schedule",
-           "item",        "list",      "operator",  "driver",     "staff"});
+    words(
+        C::kDiscourse,
+        {"job", "task", "plan", "goal", "aim", "today", "instruction", "order", "mission",
+         "assignment", "morning", "afternoon", "evening", "tonight", "tomorrow", "yesterday",
+         "shift", "meeting", "briefing", "discussed", "agreed", "mentioned", "request", "note",
+         "reminder", "update", "objective", "priority", "agenda", "schedule", "item", "list",
+         "operator", "driver", "staff",
+         // times of day: the plan keeps no clock ("before lunch, haul three buckets")
+         "lunch", "lunchtime", "noon", "midday", "breakfast", "dinner", "night", "week", "weekend",
+         "monday", "tuesday", "wednesday", "thursday", "friday", "saturday", "sunday"});
     words(C::kSize, {"small", "little", "short", "tiny", "big", "large", "minor", "major"});
     words(C::kDistribute, {"split", "divide", "spread", "distribute"});
     words(C::kGenericWork,
@@ -97,7 +100,8 @@ const std::map<std::string, Entry, std::less<>>& table() {
     words(C::kTime, {"time"});
     // "place" is a verb here; its noun ("its parking place") is read as a noun use.
     words(C::kPlaceWord,
-          {"site", "area", "zone", "spot", "location", "position", "point", "ground"});
+          {"site", "area", "zone", "spot", "location", "position", "point", "ground", "yard", "lot",
+           "patch", "plot", "field", "pad", "bay", "corner", "storage"});
     words(C::kDeterminer, {"the", "a", "an", "this", "that", "these", "those", "some", "any"});
     words(C::kPossessive, {"its", "their"});
     words(C::kPronoun,
@@ -114,7 +118,7 @@ const std::map<std::string, Entry, std::less<>>& table() {
     words(C::kNegation, {"not", "never", "no", "without", "skip", "omit"});
     words(C::kQuantifier, {"each", "every", "both", "all", "total", "another", "more", "again",
                            "only", "single", "altogether", "per", "either", "else"});
-    words(C::kOrdinal, {"first", "second", "third", "fourth", "fifth", "other"});
+    words(C::kOrdinal, {"first", "second", "third", "fourth", "fifth", "other", "last", "final"});
     words(C::kAdverb,
           {"there",        "here",          "back",     "away",     "out",       "off",
            "up",           "down",          "over",     "anywhere", "elsewhere", "just",

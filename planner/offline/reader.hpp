@@ -131,6 +131,7 @@ class Reader {
   /// "one bucket per trip" to the end of the clause: what each trip carries.
   [[nodiscard]] bool only_load_per_trip_from(std::size_t j) const;
   [[nodiscard]] std::size_t blended_prefix(const SitePhrase& p, std::size_t at) const;
+  std::size_t modified_place_noun();
 
   void on_subordinator();
 
@@ -190,6 +191,9 @@ class Reader {
   std::size_t sentence_begin_ = 0;
   std::string last_place_;
   std::size_t after_place_ = 0;  // the token after the last place name
+  // "the first three ..." was read: the soil is being shared out in the order written, so
+  // "the last one" is a bucket, not a machine
+  bool soil_in_order_ = false;
   std::size_t floating_quantifier_ =
       static_cast<std::size_t>(-1);  ///< "carriers 1 and 3 each take"
   std::vector<std::string> last_machines_;

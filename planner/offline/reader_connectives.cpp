@@ -47,7 +47,10 @@ void Reader::on_conjunction() {
         is(j, C::kCausative) || is(j, C::kModal) || (verb_at(j) && word(j)->form != Form::kGerund);
     // "one onto the temporary area and one into the truck": counted work, and more
     // counted work after it
-    const std::size_t n = is(j, C::kSequencer) ? j + 1 : j;  // "and then two more"
+    std::size_t n = is(j, C::kSequencer) ? j + 1 : j;  // "and then two more"
+    if (text(n) == "the" &&
+        (is(n + 1, C::kOrdinal) || text(n + 1) == "next" || text(n + 1) == "remaining"))
+      n += 2;  // "the first two into the truck and the last one onto the temporary site"
     const bool counted_follows = number_word(text(n)).has_value() || text(n) == "another";
     if (counted_work && (verb_follows || counted_follows)) next_clause(true);
     return;
@@ -87,7 +90,8 @@ void Reader::on_conjunction() {
       is(j, C::kSubordinator) || is(j, C::kAdverb) || is(j, C::kSequencer) || is(j, C::kKeep) ||
       is(j, C::kPronoun) || machine_noun_at(j) || text(j) == "once" || text(j) == "twice" ||
       text(j) == "again" || text(j) == "another" || punct(j) || j >= tokens_.size() ||
-      is(j, C::kOrdinal) || is(j, C::kQuantifier) || is(j, C::kSpeaker);
+      is(j, C::kOrdinal) || is(j, C::kQuantifier) || is(j, C::kSpeaker) ||
+      ((text(j) == "next" || text(j) == "remaining") && number_word(text(j + 1)));
   // "deliver two buckets to the dumping site and 2 to the temporary site": a second count
   // after work that has its own is the same verb's other work (read as verbless).
   const std::size_t k = i_ + 1, unit = i_ + 2;

@@ -134,7 +134,25 @@ std::size_t Reader::site_phrase() {
     after_place_ = i_ + p.words.size();
     return p.words.size();
   }
-  return 0;
+  return modified_place_noun();
+}
+
+// "the temporary yard", "the disposal spot": a word the lexicon does not know that is in
+// the names of one place only, before a noun for a place, names that place.
+std::size_t Reader::modified_place_noun() {
+  if (punct(i_) || word(i_) != nullptr || !is(i_ + 1, C::kPlaceWord)) return 0;
+  std::string id;
+  for (const SitePhrase& p : phrases_) {
+    if (p.kind != SitePhrase::Kind::kPlace ||
+        std::find(p.words.begin(), p.words.end(), text(i_)) == p.words.end())
+      continue;
+    if (!id.empty() && id != p.id) return 0;  // "excavation point": which one?
+    id = p.id;
+  }
+  if (id.empty()) return 0;
+  add_place(id, {text(i_), text(i_ + 1)});
+  after_place_ = i_ + 2;
+  return 2;
 }
 
 std::string Reader::join(const std::vector<std::string>& words) {

@@ -60,11 +60,13 @@ bool Reader::multiword() {
   if (w == "after" && (text(i_ + 1) == "it" || text(i_ + 1) == "them" || text(i_ + 1) == "this") &&
       punct(i_ + 2))
     return sequencer(2);
-  // "last, bring it back", "at last": the last step, as "finally" (elsewhere "last" is
-  // no word the reader knows: "the last truck" is refused by name).
+  // "last, bring it back", "at last": the last step, as "finally" ("the last truck",
+  // "the last two" and "put it there last" are read as ordinals).
   if (w == "at" && text(i_ + 1) == "last" && (punct(i_ + 2) || verb_at(i_ + 2)))
     return sequencer(2);
-  if (w == "last" && empty_clause() && (punct(i_ + 1) || verb_at(i_ + 1))) return sequencer(1);
+  if (w == "last" && empty_clause() && (punct(i_ + 1) || verb_at(i_ + 1)) &&
+      !(i_ > 0 && text(i_ - 1) == "the"))
+    return sequencer(1);
   if (w == "before" &&
       (text(i_ + 1) == "that" || text(i_ + 1) == "this" || text(i_ + 1) == "then")) {
     sequencer(2);
@@ -104,6 +106,10 @@ bool Reader::multiword() {
     return true;
   }
   if (w == "next" && text(i_ + 1) == "to") return relation(2);
+  // "the next two into the truck": the soil after what was spoken of, counted
+  if ((w == "next" || w == "remaining") && i_ > 0 && text(i_ - 1) == "the" &&
+      number_word(text(i_ + 1)).has_value())
+    return take(1);
   if (w == "in" && text(i_ + 1) == "front" && text(i_ + 2) == "of") return relation(3);
   // "don't dig more than that", "no more than needed": the work asked for keeps it.
   if (w == "more" && text(i_ + 1) == "than" && (negation_ || cur_.negated) &&
@@ -231,11 +237,19 @@ bool Reader::multiword() {
       return take(unit + 1 - i_);
     }
   }
+  // "where it is", and "the truck stays where it is (was, gets) loaded": where it is
+  // then, no loading of its own
+  const std::string& be = text(i_ + 2);
+  const Word* done = word(i_ + 3);
+  const bool participle = done != nullptr && done->word_class == C::kVerb &&
+                          done->form == Word::Form::kPast && !punct(i_ + 3);
+  const bool is_now = be == "is" || be == "are" || be == "stands";
+  const bool was = be == "was" || be == "were" || be == "gets" || be == "got";
   if (w == "where" && (text(i_ + 1) == "it" || text(i_ + 1) == "they") &&
-      (text(i_ + 2) == "is" || text(i_ + 2) == "are" || text(i_ + 2) == "stands")) {
+      (is_now || (was && participle))) {
     cur_.places.push_back(
         {"", Prep::kAt, has_predicate(), true, std::nullopt, "where it is", false});
-    return take(3);
+    return take(participle ? 4 : 3);
   }
   // "return the truck to where it started", "to its starting point": the place the
   // machine spoken of started at.

@@ -122,6 +122,33 @@ void Reader::on_ordinal() {
   }
   // "First, ...", "second, load it": the order of the clauses, as written.
   const bool after_the = i_ > 0 && text(i_ - 1) == "the";
+  // "the first three go into the truck and the last one onto the temporary site": which
+  // of the soil goes where is the order written; the count says how much.
+  // ("the first one" is a machine, as "the second one", unless soil is being shared so.)
+  const std::optional<int> n_after = number_word(text(i_ + 1));
+  const bool counted = n_after && (*n_after > 1 || soil_in_order_) && !machine_noun_at(i_ + 2) &&
+                       !is(i_ + 2, C::kTrip) && !is(i_ + 2, C::kMachine);
+  if (after_the && counted) {
+    soil_in_order_ = true;
+    return;
+  }
+  if (w == "last" || w == "final") {
+    // "dump one bucket on the temporary site last": after the rest of the work
+    if (!after_the) {
+      cur_.goes_last = true;
+      return;
+    }
+    // "the last truck": the highest-numbered of them
+    if (const Word* noun = word(i_ + 1);
+        noun != nullptr && noun->word_class == C::kMachine && noun->machine) {
+      quant_.ordinal = static_cast<int>(site_.machines_of_type(*noun->machine).size()) - 1;
+      quant_.words += (quant_.words.empty() ? "" : " ") + w;
+      if (quant_.first_word.empty()) quant_.first_word = w;
+      return;
+    }
+    unplaced(w, "the last of what? say how many (\"the last two buckets\")");
+    return;
+  }
   // ("the first goes to the dumping site": a truck)
   const bool discourse = empty_clause() && !after_the && !machine_noun_at(i_ + 1) &&
                          (punct(i_ + 1) || verb_at(i_ + 1) || is(i_ + 1, C::kLightVerb));

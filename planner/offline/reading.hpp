@@ -82,6 +82,7 @@ struct Clause {
   bool anaphor = false;     ///< it, this, that, the same (as the object of do/repeat)
   bool soil_again = false;  ///< "that bucket", "those buckets", "this soil": soil spoken of
   bool goes_first = false;  ///< "..., truck 2 first": the machines named lead the work
+  bool goes_last = false;   ///< "dump one there last": after the rest of the work
   bool nothing = false;     ///< anything, anywhere, nothing
   /// "anywhere else", "elsewhere", "any other place": a negation of the work at places
   /// other than those named, not of the work

@@ -212,6 +212,44 @@ std::pair<std::size_t, std::size_t> EventBuilder::repeated_unit() const {
   return {0, out_.events.size()};
 }
 
+// "drop one there, then load the truck and haul it; repeat the hauling": the last work
+// of the kind named (a haul with its loading and dump, a loading, a digging), not all of
+// the work before.
+std::optional<std::pair<std::size_t, std::size_t>> EventBuilder::named_unit(const Clause& c) const {
+  const auto named = [&](Action a) {
+    return std::find(c.named_actions.begin(), c.named_actions.end(), a) != c.named_actions.end();
+  };
+  const bool haul = named(Action::kCarry) || named(Action::kDump);
+  const bool load = named(Action::kPut) && !haul;
+  const bool dig = named(Action::kDig) && !haul && !load;
+  if (!haul && !load && !dig) return std::nullopt;
+  const auto matches = [&](const Event& e) {
+    return haul   ? e.kind == Kind::kCarry || e.kind == Kind::kDump
+           : load ? e.kind == Kind::kPut && e.into_trucks
+                  : e.kind == Kind::kDig;
+  };
+  std::size_t k = out_.events.size();
+  while (k > 0 && !matches(out_.events[k - 1])) --k;
+  if (k == 0 && haul) {
+    // "load it and take it there": a drive of a truck just loaded is its haul
+    k = out_.events.size();
+    while (k > 1 && !(out_.events[k - 1].kind == Kind::kMove && out_.events[k - 2].into_trucks))
+      --k;
+    if (k == 1) k = 0;
+  }
+  if (k == 0) return std::nullopt;
+  std::size_t begin = k - 1;
+  std::size_t end = k;
+  if (haul) {
+    // the loads that went into it before, and its dump and drive after
+    while (begin > 0 && out_.events[begin - 1].into_trucks) --begin;
+    while (end < out_.events.size() &&
+           (out_.events[end].kind == Kind::kDump || out_.events[end].kind == Kind::kMove))
+      ++end;
+  }
+  return std::make_pair(begin, end);
+}
+
 void EventBuilder::repeat_clause(const Clause& c, const std::vector<std::string>& ids,
                                  bool written) {
   const bool before = !out_.events.empty();
@@ -256,7 +294,7 @@ void EventBuilder::repeat_clause(const Clause& c, const std::vector<std::string>
     return;
   }
   // "dump truck 2 does the same twice": twice for that truck, not once more.
-  const auto [begin, stop] = repeated_unit();
+  const auto [begin, stop] = named_unit(c).value_or(repeated_unit());
   const auto until = std::find_if(c.counts.begin(), c.counts.end(), [](const Count& n) {
     return n.total && (n.unit == Unit::kBuckets || n.unit == Unit::kTrips);
   });

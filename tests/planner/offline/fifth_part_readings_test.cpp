@@ -127,7 +127,10 @@ TEST(FifthPartReadings, LastAsTheFinalStep) {
                          "First dig a bucket into the truck, then send it to the dumping "
                          "site, and last, bring it back to the parking area."),
               HasSubstr("ends at parking"));
-  EXPECT_THAT(understood(kPaper, "Send the last truck to the dumping site."), HasSubstr("'last'"));
+  // (Since session 27 "the last truck" is the highest-numbered one: on this site, its
+  // only truck; fifteenth_part_readings_test.cpp has the two-truck case.)
+  EXPECT_THAT(understood(kPaper, "Send the last truck to the dumping site."),
+              HasSubstr("dump_truck: drives to dumping_site"));
 }
 
 TEST(FifthPartReadings, TrucksUsedForCountedTripsHaul) {

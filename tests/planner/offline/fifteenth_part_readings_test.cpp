@@ -1,0 +1,95 @@
+// Readings found by the fifteenth held-out part (session 27), each as a general rule
+// and tested on sentences of its own: the held-out entries themselves stay in the corpus.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "tests/planner/offline/understood.hpp"
+
+namespace tandem::planner {
+namespace {
+
+using readings::kPaper;
+using readings::kThree;
+using readings::kTwo;
+using readings::understood;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+TEST(FifteenthPartReadings, ATimeOfDayIsNoWork) {
+  // "lunch" was an unknown word: the plan keeps no clock.
+  EXPECT_THAT(understood(kPaper, "By noon, put two buckets on the temporary site."),
+              HasSubstr("excavator: 2 buckets from mound to temporary_site"));
+  EXPECT_THAT(understood(kPaper, "After breakfast haul one bucket to the dumping site."),
+              HasSubstr("trip 1: 1 bucket from mound, dumped at dumping_site"));
+}
+
+TEST(FifteenthPartReadings, AWordOfOnePlacesNameBeforeAPlaceNoun) {
+  EXPECT_THAT(understood(kPaper, "Put a bucket on the temporary patch."),
+              HasSubstr("excavator: 1 bucket from mound to temporary_site"));
+  EXPECT_THAT(understood(kThree, "Haul two buckets to the tipping spot with carrier 1."),
+              HasSubstr("2 buckets from spoil_heap, dumped at fill_zone"));
+  // A word two places share names neither.
+  EXPECT_THAT(understood(kPaper, "Move the excavator to the excavation spot."),
+              HasSubstr("REFUSED"));
+}
+
+TEST(FifteenthPartReadings, ACountOfTheSoilDugGoesWhereItsClauseSays) {
+  // "three go into the truck" was a move of the truck ("move where?").
+  EXPECT_THAT(understood(kPaper,
+                         "Dig three buckets; two go into the truck and one goes onto the "
+                         "temporary site."),
+              HasSubstr("dump_truck: 1 trip; trip 1: 2 buckets from mound; ends at loading_site"));
+  EXPECT_THAT(understood(kPaper,
+                         "Dig three buckets; one goes onto the temporary site and the next "
+                         "two into the truck."),
+              HasSubstr("excavator: 1 bucket from mound to temporary_site"));
+  EXPECT_THAT(understood(kPaper,
+                         "Excavate three buckets: the first two into the truck and the last "
+                         "one onto the temporary site."),
+              HasSubstr("trip 1: 2 buckets from mound"));
+  // "the first one" is still a machine where no soil is shared out in order.
+  EXPECT_THAT(understood(kTwo,
+                         "Load the second truck twice and send it to the dumping site; leave "
+                         "the first one at its parking."),
+              HasSubstr("dump_truck_2: 1 trip; trip 1: 2 buckets"));
+}
+
+TEST(FifteenthPartReadings, LastPutsAClauseAfterTheRestOfTheWork) {
+  const std::string said =
+      understood(kPaper,
+                 "Level nothing. Put one bucket on the temporary site last, and haul two buckets "
+                 "to the dumping site.");
+  ASSERT_THAT(said, HasSubstr("temporary_site"));
+  EXPECT_LT(said.find("dump_truck"), said.find("excavator: 1 bucket from mound to temporary"))
+      << said;
+  // "the last truck" is the highest-numbered one.
+  EXPECT_THAT(understood(kTwo, "Send the last truck to the dumping site with one bucket."),
+              HasSubstr("dump_truck_2: 1 trip"));
+  // "the last" of nothing said is refused with the reason.
+  EXPECT_THAT(understood(kPaper, "Load the truck and then the last goes to the dumping site."),
+              HasSubstr("REFUSED"));
+}
+
+TEST(FifteenthPartReadings, WhereATruckIsLoadedIsNoLoadingOfItsOwn) {
+  // "stays where it is loaded" was a third bucket.
+  EXPECT_THAT(understood(kPaper, "Load the truck twice; it should stay where it was loaded."),
+              HasSubstr("dump_truck: 1 trip; trip 1: 2 buckets from mound; ends at loading_site"));
+}
+
+TEST(FifteenthPartReadings, RepeatingTheHaulingRepeatsTheHaulOnly) {
+  // "repeat the hauling" repeated the temporary site's bucket too, between the trips.
+  const std::string said =
+      understood(kPaper,
+                 "Put a bucket on the temporary site, then load the truck twice and take it to the "
+                 "dumping site. Repeat the hauling.");
+  EXPECT_THAT(said, HasSubstr("excavator: 1 bucket from mound to temporary_site"));
+  EXPECT_THAT(said, HasSubstr("2 trips; trip 1: 2 buckets from mound, dumped at dumping_site; "
+                              "trip 2: 2 buckets"));
+  EXPECT_THAT(said, Not(HasSubstr("excavator: 2 buckets")));
+}
+
+}  // namespace
+}  // namespace tandem::planner
