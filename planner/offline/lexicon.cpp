@@ -125,7 +125,7 @@ const std::map<std::string, Entry, std::less<>>& table() {
            "also",         "too",           "ahead",    "now",      "around",    "where",
            "instead",      "together",      "directly", "straight", "currently", "alternately",
            "successively", "consecutively", "alone",    "evenly",   "equally",   "yet",
-           "equal"});
+           "equal",        "aside"});
     words(C::kAdjective, {"full", "current", "same", "whole", "entire", "initial", "home", "parked",
                           "done", "ready"});
     t["load"] = {C::kVerb, A::kPut, std::nullopt};  // also a noun: see the reader

@@ -309,8 +309,15 @@ void Reader::count_phrase(int n, bool times) {
       if (quant_.first_word.empty()) quant_.first_word = text(i_);
       return;
     }
+    // "two loads of three buckets": two trips (truckloads) of three buckets each
+    const bool loads_of_buckets = (text(j) == "load" || text(j) == "loads") &&
+                                  text(j + 1) == "of" && number_word(text(j + 2)) &&
+                                  is(j + 3, C::kBucket);
     if (is(j, C::kTime)) {
       c.unit = Unit::kTimes;
+      eat(j + 1);
+    } else if (loads_of_buckets) {
+      c.unit = Unit::kTrips;
       eat(j + 1);
     } else if (is(j, C::kBucket) || text(j) == "load" || text(j) == "loads" || text(j) == "scoop" ||
                text(j) == "scoops") {
@@ -334,7 +341,9 @@ void Reader::count_phrase(int n, bool times) {
   // "in trips of two": each trip's buckets
   if (!times && (c.unit == Unit::kNone || c.unit == Unit::kBuckets)) {
     if (c.unit == Unit::kNone && before == "with") c.unit = Unit::kBuckets;
-    if (before == "of" && i_ >= 2 && is(i_ - 2, C::kTrip)) {
+    const bool after_loads = i_ >= 2 && (text(i_ - 2) == "load" || text(i_ - 2) == "loads") &&
+                             !cur_.counts.empty() && cur_.counts.back().unit == Unit::kTrips;
+    if (before == "of" && i_ >= 2 && (is(i_ - 2, C::kTrip) || after_loads)) {
       c.unit = Unit::kBuckets;
       c.per_trip = true;
     }

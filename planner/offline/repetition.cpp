@@ -191,8 +191,10 @@ void EventBuilder::repeat(const Clause& c, std::size_t begin, std::size_t end, i
         }
         for (std::string& id : e.machines) {
           const auto at = std::find(from.begin(), from.end(), id);
-          if (at != from.end() && !with.empty())
-            id = with[static_cast<std::size_t>(at - from.begin())];
+          if (at == from.end() || with.empty()) continue;
+          const std::string& other = with[static_cast<std::size_t>(at - from.begin())];
+          e.dest = own_place_of(other, id, e.dest);
+          id = other;
         }
         out_.events.push_back(std::move(e));
       }
@@ -210,6 +212,19 @@ std::pair<std::size_t, std::size_t> EventBuilder::repeated_unit() const {
   if (after_repeat_ == out_.events.size() && last_unit_.second > last_unit_.first)
     return last_unit_;
   return {0, out_.events.size()};
+}
+
+// "dump truck 1 ... comes back to its parking; dump truck 2 does the same": where the
+// machine done for started, when `place` is where the machine it stands for started
+// (and the two are places of one kind), else `place`.
+std::string EventBuilder::own_place_of(const std::string& machine, const std::string& instead_of,
+                                       const std::string& place) const {
+  const site::Machine* m = site_.find_machine(machine);
+  const site::Machine* was = site_.find_machine(instead_of);
+  if (m == nullptr || was == nullptr || place.empty() || place != was->initial_place) return place;
+  const site::Place* own = site_.find_place(m->initial_place);
+  const site::Place* old = site_.find_place(place);
+  return own != nullptr && old != nullptr && own->kind == old->kind ? own->name : place;
 }
 
 // "drop one there, then load the truck and haul it; repeat the hauling": the last work

@@ -80,6 +80,16 @@ void Coordinator::leave(const std::string& truck, const std::string& to) {
     }
     clear = clear ? conj(std::move(*clear), std::move(left)) : std::move(left);
   }
+  // One that went there once and was sent on by the instruction itself ("... and comes
+  // back to its parking"): this one waits until it has left.
+  for (const auto& [other, at] : place_) {
+    if (other == truck || at == to || dest == nullptr || dest->kind != PlaceKind::kDumpingSite)
+      continue;
+    const auto seen = visits_.find(other);
+    if (seen == visits_.end() || seen->second.count(to) == 0 || seen->second.at(to) != 1) continue;
+    FlagExpr left = compare(left_flag(other, to), true);
+    clear = clear ? conj(std::move(*clear), std::move(left)) : std::move(left);
+  }
   if (place_[truck] == loading && loaded_[truck]) {
     // SENSING_LOADED_FLG alone is not enough on a second trip: right after the truck
     // comes back it may still hold the last trip's value. The excavator's own flag

@@ -91,5 +91,35 @@ TEST(FifteenthPartReadings, RepeatingTheHaulingRepeatsTheHaulOnly) {
   EXPECT_THAT(said, Not(HasSubstr("excavator: 2 buckets")));
 }
 
+// Found while probing after the part was scored.
+TEST(FifteenthPartReadings, LoadsOfBucketsAreTrips) {
+  // "two loads of three buckets" was refused ("2 and 3 buckets"); then 3 in 2 trips.
+  EXPECT_THAT(understood(kPaper, "Carry two loads of three buckets to the dumping site."),
+              HasSubstr("2 trips; trip 1: 3 buckets from mound, dumped at dumping_site; trip 2: "
+                        "3 buckets"));
+  EXPECT_THAT(understood(kPaper, "The truck takes one load of two buckets to the dumping site."),
+              HasSubstr("1 trip; trip 1: 2 buckets"));
+  // "aside" says nothing of where
+  EXPECT_THAT(understood(kPaper, "Set one bucket aside on the temporary site."),
+              HasSubstr("excavator: 1 bucket from mound to temporary_site"));
+}
+
+TEST(FifteenthPartReadings, TheSameForAnotherTruckGoesToItsOwnPlace) {
+  // "comes back to its parking; dump truck 2 does the same" sent truck 2 to parking_1.
+  const std::string said = understood(
+      kTwo,
+      "Dump truck 1 takes one bucket to the dumping site and comes back to its parking; dump "
+      "truck 2 does the same.");
+  EXPECT_THAT(said, HasSubstr("dump_truck_2: 1 trip; trip 1: 1 bucket from mound, dumped at "
+                              "dumping_site; drives to parking_2; ends at parking_2"));
+  // (That the second waits for the first to leave the dumping site is
+  // coordinator_test.cpp's.)
+  EXPECT_THAT(understood(kThree,
+                         "Carrier 2 hauls one bucket to the fill zone and returns to its "
+                         "depot. Do the same for carrier 1."),
+              HasSubstr("carrier_1: 1 trip; trip 1: 1 bucket from spoil_heap, dumped at "
+                        "fill_zone; drives to depot_1"));
+}
+
 }  // namespace
 }  // namespace tandem::planner

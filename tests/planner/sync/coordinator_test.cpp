@@ -86,6 +86,25 @@ TEST(Coordinator, TwoTrucksTakeTurnsAtTheLoadingSiteOverThreeTrips) {
   EXPECT_TRUE(r.complete);
 }
 
+// A truck the task itself sends from the dumping site to its parking ("comes back to its
+// parking; truck 2 does the same"): the next truck waits until it has left. It drove in
+// while the first still dumped there (a collision every interleaving explorer finds).
+TEST(Coordinator, TheNextTruckWaitsForOneTheTaskSendsAwayFromTheDumpingSite) {
+  const site::Site& site = load("assets/sites/two_trucks.json");
+  Task task;
+  for (const char* truck : {"dump_truck_1", "dump_truck_2"}) {
+    task.steps.push_back({Kind::kLoad, truck, "", 1, ""});
+    task.steps.push_back({Kind::kTransport, truck, "dumping_site", 1, ""});
+    task.steps.push_back({Kind::kMove, truck,
+                          truck == std::string("dump_truck_1") ? "parking_1" : "parking_2", 1, ""});
+  }
+  const CoordinatedPlan plan = coordinate(task, site);
+  ASSERT_TRUE(plan.sequence) << plan.error;
+  const VerifyReport r = verify(*plan.sequence, site);
+  EXPECT_TRUE(r.ok()) << errors_of(r);
+  EXPECT_TRUE(r.complete);
+}
+
 // Three carriers dump in turn at one dumping site, then each drives back to it: on a
 // carrier's second visit its LEFT flag has been true since its first, so the truck after
 // it waits for the move that makes way this time (found by the instruction fuzzer:
