@@ -135,11 +135,38 @@ void resolve_references(std::vector<Clause>& clauses, const site::Site& site) {
   }
 }
 
+namespace {
+
+// Where a clause's work goes: the places it names (but where from), and for soil put
+// into trucks, "truck" (which truck is the references' business).
+std::vector<std::string> destinations(const Clause& c) {
+  std::vector<std::string> out;
+  for (const PlaceRef& p : c.places) {
+    if (p.prep != Prep::kFrom && !p.name.empty()) out.push_back(p.name);
+  }
+  // "into the truck", or the truck a put fills ("load the truck")
+  const bool put = c.action == Action::kPut;
+  const bool truck = std::any_of(c.machines.begin(), c.machines.end(), [&](const MachineRef& m) {
+    return m.type == site::MachineType::kDumpTruck && (m.destination || (put && m.after_verb));
+  });
+  if (out.empty() && truck) out.push_back("truck");
+  return out;
+}
+
+}  // namespace
+
 std::vector<Clause> in_work_order(std::vector<Clause> clauses) {
   std::vector<Clause> out;
   std::vector<Clause> held;  // leading subordinate clauses waiting for their main clause
+  // Work of one kind to other places is other work: "load the truck after putting one
+  // bucket on the temporary site" is two puts (the temporary site's was dropped).
   const auto same_work = [](const Clause& a, const Clause& b) {
-    return a.action && a.action == b.action;
+    if (!a.action || a.action != b.action) return false;
+    const std::vector<std::string> to_a = destinations(a), to_b = destinations(b);
+    if (to_a.empty() || to_b.empty()) return true;
+    return std::any_of(to_a.begin(), to_a.end(), [&](const std::string& d) {
+      return std::find(to_b.begin(), to_b.end(), d) != to_b.end();
+    });
   };
   const auto absorb = [&](Clause& sub, std::vector<Clause>& mains) {
     // The work a subordinate clause names is already in a main one: it only orders.

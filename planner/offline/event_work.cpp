@@ -119,6 +119,10 @@ void EventBuilder::put(const Clause& c, const std::vector<std::string>& ids,
       is([](const MachineRef& m) { return m.pronoun && !m.destination && m.ids.empty(); }) &&
       is([](const MachineRef& m) { return !m.pronoun && m.destination; });
   e.soil_again = c.soil_again || (soil_pronoun && e.into_trucks);
+  if (c.rest) {
+    e.rest = true;
+    e.anaphoric = true;
+  }
   const bool another = std::any_of(c.counts.begin(), c.counts.end(),
                                    [](const Count& n) { return n.more && n.unit != Unit::kTrips; });
   if (e.dest.empty() && !e.into_trucks && (c.anaphor || another)) {

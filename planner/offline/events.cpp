@@ -456,8 +456,10 @@ bool EventBuilder::soil_into_truck(const Clause& c) const {
       std::any_of(c.machines.begin(), c.machines.end(), [](const MachineRef& m) {
         return m.pronoun && !m.destination && m.words != "it";  // they, all of them
       });
-  return soil_subject && !out_.events.empty() && out_.events.back().kind == Kind::kDig &&
-         std::any_of(c.machines.begin(), c.machines.end(), into_truck) &&
+  // (after a put, "the rest" is what it left of the dig)
+  const bool dug = !out_.events.empty() && (out_.events.back().kind == Kind::kDig ||
+                                            (c.rest && out_.events.back().kind == Kind::kPut));
+  return soil_subject && dug && std::any_of(c.machines.begin(), c.machines.end(), into_truck) &&
          std::all_of(c.machines.begin(), c.machines.end(),
                      [&](const MachineRef& m) { return into_truck(m) || m.pronoun; });
 }

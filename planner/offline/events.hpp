@@ -43,6 +43,7 @@ struct Event {
   bool trips_each = false;     ///< "three trips each": per truck
   bool anaphoric = false;      ///< "both buckets": the loads dug before
   bool part = false;           ///< "two of them": a part of the soil spoken of
+  bool rest = false;           ///< "the rest": all that is left of the soil dug before
   /// "load them into the truck", "that bucket": the soil spoken of, wherever it was put
   bool soil_again = false;
   std::optional<Kind> forbidden;

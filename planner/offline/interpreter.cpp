@@ -156,6 +156,11 @@ void Interpreter::release_at(const std::string& place, int loads, const std::str
 }
 
 void Interpreter::put(const Event& e) {
+  if (e.rest && (!pending_ || pending_->loads <= 0)) {
+    // "the rest" with nothing dug and left over: not a bucket guessed
+    fail("'" + e.text + "': the rest of what? no soil dug before it is left over; say how many");
+    return;
+  }
   if (!e.into_trucks) {
     const std::optional<PendingDig> dug = pending_;
     flush_haul();

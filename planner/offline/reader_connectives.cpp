@@ -51,7 +51,11 @@ void Reader::on_conjunction() {
     if (text(n) == "the" &&
         (is(n + 1, C::kOrdinal) || text(n + 1) == "next" || text(n + 1) == "remaining"))
       n += 2;  // "the first two into the truck and the last one onto the temporary site"
-    const bool counted_follows = number_word(text(n)).has_value() || text(n) == "another";
+    const bool rest_follows =
+        text(n) == "the" &&
+        (text(n + 1) == "rest" || text(n + 1) == "remainder" || text(n + 1) == "others");
+    const bool counted_follows =
+        number_word(text(n)).has_value() || text(n) == "another" || rest_follows;
     if (counted_work && (verb_follows || counted_follows)) next_clause(true);
     return;
   }
@@ -91,7 +95,8 @@ void Reader::on_conjunction() {
       is(j, C::kPronoun) || machine_noun_at(j) || text(j) == "once" || text(j) == "twice" ||
       text(j) == "again" || text(j) == "another" || punct(j) || j >= tokens_.size() ||
       is(j, C::kOrdinal) || is(j, C::kQuantifier) || is(j, C::kSpeaker) ||
-      ((text(j) == "next" || text(j) == "remaining") && number_word(text(j + 1)));
+      ((text(j) == "next" || text(j) == "remaining") && number_word(text(j + 1))) ||
+      text(j) == "rest" || text(j) == "remainder" || text(j) == "remaining";
   // "deliver two buckets to the dumping site and 2 to the temporary site": a second count
   // after work that has its own is the same verb's other work (read as verbless).
   const std::size_t k = i_ + 1, unit = i_ + 2;

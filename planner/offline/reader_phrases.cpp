@@ -106,6 +106,23 @@ bool Reader::multiword() {
     return true;
   }
   if (w == "next" && text(i_ + 1) == "to") return relation(2);
+  // "put two in the truck and the rest on the temporary site": what is left of the soil
+  const bool after_the = i_ > 0 && text(i_ - 1) == "the";
+  if (after_the &&
+      (w == "rest" || w == "remainder" || (w == "remaining" && !number_word(text(i_ + 1))))) {
+    cur_.rest = true;
+    cur_.soil = true;
+    std::size_t n = 1;
+    if (w == "remaining" &&
+        (is(i_ + 1, C::kBucket) || is(i_ + 1, C::kSoil) || text(i_ + 1) == "ones"))
+      n = 2;  // "the remaining buckets"
+    else if (text(i_ + 1) == "of" && (is(i_ + 2, C::kPronoun) || is(i_ + 2, C::kSoil)))
+      n = 3;  // "the rest of them", "the rest of soil"
+    else if (text(i_ + 1) == "of" && is(i_ + 2, C::kDeterminer) &&
+             (is(i_ + 3, C::kSoil) || is(i_ + 3, C::kBucket)))
+      n = 4;  // "the rest of the soil"
+    return take(n);
+  }
   // "the next two into the truck": the soil after what was spoken of, counted
   if ((w == "next" || w == "remaining") && i_ > 0 && text(i_ - 1) == "the" &&
       number_word(text(i_ + 1)).has_value())

@@ -81,6 +81,8 @@ struct Clause {
   bool soil = false;        ///< soil, the load, everything, it (as soil)
   bool anaphor = false;     ///< it, this, that, the same (as the object of do/repeat)
   bool soil_again = false;  ///< "that bucket", "those buckets", "this soil": soil spoken of
+  /// "the rest", "the remainder", "the others": what is left of the soil dug before
+  bool rest = false;
   bool goes_first = false;  ///< "..., truck 2 first": the machines named lead the work
   bool goes_last = false;   ///< "dump one there last": after the rest of the work
   bool nothing = false;     ///< anything, anywhere, nothing

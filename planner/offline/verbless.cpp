@@ -149,6 +149,13 @@ void EventBuilder::verbless(const Clause& c, const std::vector<std::string>& ids
     negated(c, *before->action, ids.empty() ? last_ : ids);
     return;
   }
+  // "put two in the truck and the rest on the temporary site": put where it says
+  if (c.rest && c.counts.empty()) {
+    const bool into_truck = std::any_of(c.machines.begin(), c.machines.end(),
+                                        [](const MachineRef& m) { return m.destination; });
+    put(c, ids, into_truck);
+    return;
+  }
   // "haul two buckets and one more to the dumping site": the noun the count leaves out
   // is the buckets the work before it counted.
   const bool elliptic =

@@ -121,5 +121,43 @@ TEST(FifteenthPartReadings, TheSameForAnotherTruckGoesToItsOwnPlace) {
                         "fill_zone; drives to depot_1"));
 }
 
+TEST(FifteenthPartReadings, TheRestIsWhatIsLeftOfTheSoilDug) {
+  const std::string said = understood(
+      kPaper, "Dig five buckets; put two in the truck and the rest on the temporary site.");
+  EXPECT_THAT(said, HasSubstr("dump_truck: 1 trip; trip 1: 2 buckets"));
+  EXPECT_THAT(said, HasSubstr("excavator: 3 buckets from mound to temporary_site"));
+  EXPECT_THAT(understood(kPaper,
+                         "Dig three buckets: one onto the temporary site, the others into the "
+                         "truck."),
+              HasSubstr("dump_truck: 1 trip; trip 1: 2 buckets"));
+  EXPECT_THAT(understood(kPaper,
+                         "Dig four buckets; the remaining ones go into the truck after one goes "
+                         "onto the temporary site."),
+              HasSubstr("dump_truck: 1 trip; trip 1: 3 buckets"));
+  // Nothing left over, or nothing dug: refused, not a bucket guessed.
+  EXPECT_THAT(understood(kPaper,
+                         "Dig two buckets; put two in the truck and the rest on the temporary "
+                         "site."),
+              HasSubstr("REFUSED: 'the rest on the temporary site': the rest of what?"));
+  EXPECT_THAT(understood(kPaper, "Load the rest into the truck."), HasSubstr("REFUSED"));
+}
+
+TEST(FifteenthPartReadings, WorkOfOneKindToAnotherPlaceIsNotTheMainClausesWork) {
+  // The subordinate clause's bucket was dropped as "the same work" (silently).
+  const std::string said =
+      understood(kPaper, "Load the truck after putting one bucket on the temporary site.");
+  EXPECT_THAT(said, HasSubstr("excavator: 1 bucket from mound to temporary_site"));
+  EXPECT_LT(said.find("excavator"), said.find("dump_truck")) << said;
+  EXPECT_THAT(understood(kPaper,
+                         "Put a bucket on the temporary site after loading the truck "
+                         "twice."),
+              HasSubstr("dump_truck: 1 trip; trip 1: 2 buckets"));
+  // The same work named twice still orders only.
+  EXPECT_THAT(understood(kPaper,
+                         "Before loading the truck, put a bucket on the temporary site; "
+                         "then load it once."),
+              HasSubstr("dump_truck: 1 trip; trip 1: 1 bucket from mound; ends"));
+}
+
 }  // namespace
 }  // namespace tandem::planner
