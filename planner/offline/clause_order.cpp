@@ -144,10 +144,12 @@ std::vector<std::string> destinations(const Clause& c) {
   for (const PlaceRef& p : c.places) {
     if (p.prep != Prep::kFrom && !p.name.empty()) out.push_back(p.name);
   }
-  // "into the truck", or the truck a put fills ("load the truck")
+  // "into the truck", or the truck a put fills ("load the truck", "the truck has been
+  // loaded twice")
   const bool put = c.action == Action::kPut;
   const bool truck = std::any_of(c.machines.begin(), c.machines.end(), [&](const MachineRef& m) {
-    return m.type == site::MachineType::kDumpTruck && (m.destination || (put && m.after_verb));
+    return m.type == site::MachineType::kDumpTruck && !m.instrument &&
+           (m.destination || (put && (m.after_verb || c.passive)));
   });
   if (out.empty() && truck) out.push_back("truck");
   return out;
@@ -156,6 +158,22 @@ std::vector<std::string> destinations(const Clause& c) {
 }  // namespace
 
 std::vector<Clause> in_work_order(std::vector<Clause> clauses) {
+  // "send the truck there, but only after it has three buckets": a subordinate clause
+  // that restricts the main clause before it ("but", "only"), with no main clause after
+  // it in its sentence, follows that main clause. ("..., and once that is done load the
+  // truck" leads what it holds.)
+  for (std::size_t k = 0; k < clauses.size(); ++k) {
+    if (!clauses[k].subordinate || !clauses[k].leading || k == 0) continue;
+    const std::string& t = clauses[k].text;
+    if (t.rfind("but ", 0) != 0 && t.rfind("only ", 0) != 0) continue;
+    bool main_after = false;
+    for (std::size_t n = k + 1; n < clauses.size() && clauses[n].sentence == clauses[k].sentence;
+         ++n)
+      main_after = main_after || !clauses[n].subordinate;
+    const Clause& before = clauses[k - 1];
+    if (!main_after && before.sentence == clauses[k].sentence && !before.subordinate)
+      clauses[k].leading = false;
+  }
   std::vector<Clause> out;
   std::vector<Clause> held;  // leading subordinate clauses waiting for their main clause
   // Work of one kind to other places is other work: "load the truck after putting one

@@ -20,6 +20,17 @@ void Coordinator::excavate_to_place(int times, const std::string& dest, const st
       !has_soil(dig_place(source), times)) {
     return;
   }
+  // A truck loaded and waiting at the loading site to leave later: its way out is gated
+  // on the excavator's initial pose, which this work leaves while the truck may already
+  // be setting off (the verifier finds them both moving).
+  const std::string loading = place_of_kind(PlaceKind::kLoadingSite);
+  for (const auto& [truck, at] : place_) {
+    if (at != loading || !loaded_[truck] || !leaves_later(truck)) continue;
+    fail("the excavator's work at " + dest + " while " + truck + " waits loaded at " + loading +
+         " is not coordinated (the truck could set off while "
+         "the excavator swings): put that work before the loading or after the truck has left");
+    return;
+  }
   dug_[dig_place(source)] += times;
   put_[dest] += times;
   for (int k = 0; k < times; ++k) {
@@ -281,6 +292,14 @@ std::optional<FlagExpr> Coordinator::until_loading_clear() {
     return std::nullopt;
   }
   return compare(left_flag(truck, place_of_kind(PlaceKind::kLoadingSite)), true);
+}
+
+bool Coordinator::leaves_later(const std::string& truck) const {
+  return std::any_of(remaining_.begin(), remaining_.end(), [&](const TaskStep& t) {
+    return t.machine == truck &&
+           (t.kind == TaskStep::Kind::kMove || t.kind == TaskStep::Kind::kTransport ||
+            t.kind == TaskStep::Kind::kDumpAt);
+  });
 }
 
 bool Coordinator::loads_after(const std::string& truck) const {

@@ -93,6 +93,8 @@ class Coordinator {
   /// The task's steps still to come, so that a gate can tell a truck's last trip.
   void set_remaining(std::vector<TaskStep> steps) { remaining_ = std::move(steps); }
   bool loads_after(const std::string& truck) const;
+  /// Whether a later step of the task drives `truck` somewhere.
+  bool leaves_later(const std::string& truck) const;
 
   [[nodiscard]] const std::string& excavator();
 

@@ -159,5 +159,33 @@ TEST(FifteenthPartReadings, WorkOfOneKindToAnotherPlaceIsNotTheMainClausesWork) 
               HasSubstr("dump_truck: 1 trip; trip 1: 1 bucket from mound; ends"));
 }
 
+TEST(FifteenthPartReadings, ATrailingButOnlyAfterOrdersTheMainClauseBeforeIt) {
+  // The truck drove to the dumping site empty, then was loaded (silently).
+  EXPECT_THAT(understood(kPaper,
+                         "Take the truck to the dumping site, but only after it holds "
+                         "two buckets."),
+              HasSubstr("dump_truck: 1 trip; trip 1: 2 buckets from mound, dumped at "
+                        "dumping_site"));
+  EXPECT_THAT(understood(kPaper,
+                         "Send the truck to the dumping site, but only after loading it "
+                         "twice."),
+              HasSubstr("trip 1: 2 buckets from mound, dumped at dumping_site"));
+}
+
+TEST(FifteenthPartReadings, APassiveLoadingIsTheTrucksNotThePlaceTheMainClauseNames) {
+  // "when the truck has been loaded twice, put one on the temporary site" put all three
+  // on the temporary site and sent the truck empty (silently); now the truck is loaded
+  // twice, and the excavator's work while it waits to leave is refused with the reason.
+  EXPECT_THAT(understood(kPaper,
+                         "When the truck has been loaded twice, put one bucket on the "
+                         "temporary site and then send the truck to the dumping site."),
+              HasSubstr("REFUSED: the excavator's work at temporary_site while dump_truck waits "
+                        "loaded at loading_site is not coordinated"));
+  EXPECT_THAT(understood(kPaper,
+                         "After the truck has been loaded twice, put a bucket on the "
+                         "temporary site."),
+              HasSubstr("dump_truck: 1 trip; trip 1: 2 buckets from mound; ends at loading_site"));
+}
+
 }  // namespace
 }  // namespace tandem::planner

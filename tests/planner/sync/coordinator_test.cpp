@@ -105,6 +105,25 @@ TEST(Coordinator, TheNextTruckWaitsForOneTheTaskSendsAwayFromTheDumpingSite) {
   EXPECT_TRUE(r.complete);
 }
 
+// The excavator's work elsewhere while a loaded truck waits to leave: the truck's way
+// out opens on the initial pose the work leaves, so both could move at once. Refused.
+TEST(Coordinator, ExcavatorWorkWhileALoadedTruckWaitsToLeaveIsRefused) {
+  const site::Site& site = load("assets/sites/paper_site.json");
+  const CoordinatedPlan plan =
+      coordinate({{{Kind::kLoad, "dump_truck", "", 2, ""},
+                   {Kind::kExcavateTo, "", "temporary_site", 1, ""},
+                   {Kind::kTransport, "dump_truck", "dumping_site", 1, ""}}},
+                 site);
+  EXPECT_FALSE(plan.sequence);
+  EXPECT_THAT(plan.error, HasSubstr("while dump_truck waits loaded at loading_site"));
+  // With the truck staying, the same work is fine.
+  const CoordinatedPlan stays = coordinate(
+      {{{Kind::kLoad, "dump_truck", "", 2, ""}, {Kind::kExcavateTo, "", "temporary_site", 1, ""}}},
+      site);
+  ASSERT_TRUE(stays.sequence) << stays.error;
+  EXPECT_TRUE(verify(*stays.sequence, site).ok());
+}
+
 // Three carriers dump in turn at one dumping site, then each drives back to it: on a
 // carrier's second visit its LEFT flag has been true since its first, so the truck after
 // it waits for the move that makes way this time (found by the instruction fuzzer:
