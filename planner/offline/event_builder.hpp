@@ -85,6 +85,8 @@ class EventBuilder {
   // The work "repeat this" and "again" repeat: what was repeated last if nothing came
   // since, else everything before.
   [[nodiscard]] std::pair<std::size_t, std::size_t> repeated_unit() const;
+  bool per_trip_of_last_haul(const Clause& c, const std::vector<std::string>& ids);
+  bool same_elsewhere(const Clause& c, const std::vector<std::string>& ids);
   [[nodiscard]] std::string own_place_of(const std::string& machine, const std::string& instead_of,
                                          const std::string& place) const;
   [[nodiscard]] std::optional<std::pair<std::size_t, std::size_t>> named_unit(

@@ -143,7 +143,30 @@ void EventBuilder::put(const Clause& c, const std::vector<std::string>& ids,
   emit(e);
 }
 
+// "make two trips to the dumping site, carrying two buckets each time": what each trip of
+// the haul just said carries (it was a second haul: three trips); "haul two buckets
+// there, carrying one each time": two trips of one; "go there twice, carrying two each
+// time": the drives are trips that carry.
+bool EventBuilder::per_trip_of_last_haul(const Clause& c, const std::vector<std::string>& ids) {
+  if (c.form != Word::Form::kGerund || c.counts.size() != 1 ||
+      (!c.counts[0].per_trip && !c.counts[0].each) ||
+      (c.counts[0].unit != Unit::kBuckets && c.counts[0].unit != Unit::kNone) ||
+      !c.places.empty() || out_.events.empty())
+    return false;
+  Event& last = out_.events.back();
+  // ("taking two each" after several trucks: each truck's)
+  if (!c.counts[0].per_trip && last.machines.size() > 1) return false;
+  const bool same_trucks = ids.empty() || only_trucks(ids) == last.machines;
+  const bool haul = last.kind == Kind::kCarry && (last.trips || last.loads);
+  const bool drives = last.kind == Kind::kMove && last.trips && !last.dest.empty();
+  if (!(haul || drives) || last.per_trip || !same_trucks) return false;
+  last.kind = Kind::kCarry;
+  last.per_trip = c.counts[0].n;
+  return true;
+}
+
 void EventBuilder::carry(const Clause& c, const std::vector<std::string>& ids, bool distributive) {
+  if (per_trip_of_last_haul(c, ids)) return;
   // "dig a bucket, carry it over to the temporary site": no truck named, the soil just
   // dug with nowhere to go yet, to a place no truck drives to and the excavator
   // releases at: the excavator takes it there.
@@ -177,6 +200,7 @@ void EventBuilder::carry(const Clause& c, const std::vector<std::string>& ids, b
 // "take soil from the temporary site").
 void EventBuilder::convey(const Clause& c, const std::vector<std::string>& ids, bool distributive,
                           bool written) {
+  if (per_trip_of_last_haul(c, ids)) return;
   // "the truck takes them there": a pronoun object after a machine subject is the soil
   const bool subject = std::any_of(c.machines.begin(), c.machines.end(),
                                    [](const MachineRef& m) { return !m.after_verb && !m.pronoun; });

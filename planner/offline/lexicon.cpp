@@ -67,10 +67,10 @@ const std::map<std::string, Entry, std::less<>>& table() {
            "opportunity", "appreciated", "grateful", "lot",   "cheers",  "folks",  "everyone",
            "guys",        "pls",         "plz",      "thx"});
     // How the work is done, not what it is: "carefully load the truck".
-    words(C::kManner,
-          {"carefully", "slowly",      "safely", "gently",  "quickly",   "promptly",  "smoothly",
-           "properly",  "efficiently", "maybe",  "perhaps", "probably",  "basically", "actually",
-           "simply",    "really",      "asap",   "exactly", "precisely", "safety",    "care"});
+    words(C::kManner, {"carefully", "slowly",   "safely",      "gently", "quickly", "promptly",
+                       "smoothly",  "properly", "efficiently", "maybe",  "perhaps", "probably",
+                       "basically", "actually", "simply",      "really", "asap",    "exactly",
+                       "precisely", "safety",   "care",        "careful"});
     words(C::kSpeaker, {"i", "we", "you", "us", "me", "my", "your", "our"});
     // Framing and the time it is said for: "the goal for this morning", "today's job".
     words(

@@ -82,6 +82,9 @@ class Reader {
   [[nodiscard]] bool once_as_conjunction() const;
 
   std::size_t site_phrase();
+  /// How many words of a place's name (or kind) start at `at`, after any determiner; 0
+  /// when none does.
+  [[nodiscard]] std::size_t place_words_at(std::size_t at) const;
 
   static std::string join(const std::vector<std::string>& words);
 
@@ -194,6 +197,9 @@ class Reader {
   // "the first three ..." was read: the soil is being shared out in the order written, so
   // "the last one" is a bucket, not a machine
   bool soil_in_order_ = false;
+  // "between the loading site and the dumping site": the "and" that leads to the second
+  // place (read as "to"), or npos
+  std::size_t between_and_ = static_cast<std::size_t>(-1);
   std::size_t floating_quantifier_ =
       static_cast<std::size_t>(-1);  ///< "carriers 1 and 3 each take"
   std::vector<std::string> last_machines_;

@@ -7,6 +7,10 @@
 namespace tandem::planner::offline::reader {
 
 void Reader::on_conjunction() {
+  if (i_ == between_and_) {
+    prep_ = Prep::kTo;  // "between A and B": to B
+    return;
+  }
   // "all but truck 2", "every carrier except the first": those named before, less these.
   if (text(i_) == "but" || text(i_) == "except") {
     std::size_t j = i_ + 1;

@@ -137,6 +137,21 @@ std::size_t Reader::site_phrase() {
   return modified_place_noun();
 }
 
+std::size_t Reader::place_words_at(std::size_t at) const {
+  std::size_t start = at;
+  while (start < tokens_.size() && is(start, C::kDeterminer)) ++start;
+  for (const SitePhrase& p : phrases_) {
+    if (p.kind == SitePhrase::Kind::kMachine || p.words.empty() ||
+        start + p.words.size() > tokens_.size())
+      continue;
+    bool match = true;
+    for (std::size_t k = 0; k < p.words.size() && match; ++k)
+      match = !punct(start + k) && text(start + k) == p.words[k];
+    if (match) return start - at + p.words.size();
+  }
+  return 0;
+}
+
 // "the temporary yard", "the disposal spot": a word the lexicon does not know that is in
 // the names of one place only, before a noun for a place, names that place.
 std::size_t Reader::modified_place_noun() {

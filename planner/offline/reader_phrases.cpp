@@ -16,7 +16,33 @@ bool Reader::multiword() {
     return true;
   };
   if (w == "after" && text(i_ + 1) == "that") return sequencer(2);
-  if (w == "heads" && text(i_ + 1) == "up") return take(2);   // framing: "heads up: ..."
+  if (w == "heads" && text(i_ + 1) == "up") return take(2);  // framing: "heads up: ..."
+  // "goes back and forth twice": trips, counted as the times say
+  if (w == "back" && text(i_ + 1) == "and" && text(i_ + 2) == "forth") {
+    cur_.trip_word = true;
+    return take(3);
+  }
+  // "just to be clear", "to be safe": framing
+  if (w == "to" && text(i_ + 1) == "be" &&
+      (text(i_ + 2) == "clear" || text(i_ + 2) == "safe" || text(i_ + 2) == "honest" ||
+       text(i_ + 2) == "sure") &&
+      punct(i_ + 3))
+    return take(3);
+  // "at the end, bring it back", "in the end": the last step, as "finally"
+  if ((w == "at" || w == "in") && text(i_ + 1) == "the" && text(i_ + 2) == "end" &&
+      text(i_ + 3) != "of")
+    return sequencer(3);
+  // "as few trips as possible", "as quickly as you can": how, not what; the fewest
+  // trips is what the plan makes anyway
+  if (w == "as" &&
+      (text(i_ + 1) == "few" || text(i_ + 1) == "little" || text(i_ + 1) == "fast" ||
+       text(i_ + 1) == "quickly" || text(i_ + 1) == "soon" || text(i_ + 1) == "safely")) {
+    std::size_t k = i_ + 2;
+    if (is(k, C::kTrip) || is(k, C::kBucket) || text(k) == "moves") ++k;
+    if (text(k) == "as" && (text(k + 1) == "possible" || text(k + 1) == "needed"))
+      return take(k + 2 - i_);
+    if (text(k) == "as" && text(k + 1) == "you" && text(k + 2) == "can") return take(k + 3 - i_);
+  }
   if (w == "listen" && text(i_ + 1) == "up") return take(2);  // "okay team, listen up:"
   // "if you don't mind", "if you do not mind": politeness, not a negation
   if (w == "if" && text(i_ + 1) == "you") {

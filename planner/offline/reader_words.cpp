@@ -157,6 +157,17 @@ void Reader::on_word(const Word& w) {
     case C::kPlaceWord:
       return;
     case C::kDeterminer:
+      if (text(i_) == "some" || text(i_) == "any") {
+        // "haul some buckets", "a few trips": how many is not said; one is not guessed
+        const Word* noun = word(skip_modifiers(i_ + 1));
+        const bool counted_noun = noun != nullptr && noun->form == Form::kPlural &&
+                                  (noun->word_class == C::kBucket || noun->word_class == C::kTrip ||
+                                   noun->word_class == C::kTime || noun->lemma == "load");
+        if (counted_noun) {
+          unplaced(text(i_), "how many? say the number of " + text(skip_modifiers(i_ + 1)));
+          return;
+        }
+      }
       if (text(i_) == "a" || text(i_) == "an") {
         if (is(i_ + 1, C::kBucket) || is(i_ + 1, C::kTrip) || text(i_ + 1) == "load") {
           count_phrase(1);
@@ -378,6 +389,24 @@ void Reader::on_preposition() {
   if (w == "with" || w == "by") {
     instrument_ = true;
     return;
+  }
+  if (w == "between") {
+    // "back and forth between the loading site and the dumping site": from one to the
+    // other
+    const std::size_t first = place_words_at(i_ + 1);
+    std::size_t at = i_ + 1 + first;
+    while (at < tokens_.size() && is(at, C::kDeterminer)) ++at;
+    // (of a drive or haul only: "put one between the mound and the pit" is a place
+    // relative to others)
+    const bool goes =
+        cur_.trip_word ||
+        (cur_.action && (*cur_.action == Action::kDrive || *cur_.action == Action::kCarry ||
+                         *cur_.action == Action::kConvey || *cur_.action == Action::kArrive));
+    if (goes && first > 0 && text(at) == "and" && place_words_at(at + 1) > 0) {
+      prep_ = Prep::kFrom;
+      between_and_ = at;
+      return;
+    }
   }
   if (w == "between" || w == "near" || w == "beside") {
     relation(1);

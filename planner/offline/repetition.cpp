@@ -265,6 +265,55 @@ std::optional<std::pair<std::size_t, std::size_t>> EventBuilder::named_unit(cons
   return std::make_pair(begin, end);
 }
 
+// "drop two buckets on the temporary site, then do the same at the dumping site with
+// the truck", "haul two there and the same to the temporary site": the soil work before,
+// once more, to that place: released there by the excavator where it releases, else
+// carried there by truck. Work of other kinds in it is not guessed at.
+bool EventBuilder::same_elsewhere(const Clause& c, const std::vector<std::string>& ids) {
+  const std::string to = place(c, {Prep::kTo, Prep::kAt, Prep::kNone, Prep::kInto}, {});
+  if (to.empty() || !c.anaphor) return false;
+  const auto [begin, end] = repeated_unit();
+  if (begin >= end) return false;
+  const std::vector<Event> unit(out_.events.begin() + static_cast<std::ptrdiff_t>(begin),
+                                out_.events.begin() + static_cast<std::ptrdiff_t>(end));
+  const bool elsewhere = std::any_of(
+      unit.begin(), unit.end(), [&](const Event& e) { return !e.dest.empty() && e.dest != to; });
+  if (!elsewhere) return false;  // "... at the dumping site; then the same there"
+  const bool soil_only = std::all_of(unit.begin(), unit.end(), [](const Event& e) {
+    return e.kind == Kind::kPut || e.kind == Kind::kDig || e.kind == Kind::kCarry ||
+           e.kind == Kind::kDump;
+  });
+  const bool by_excavator = excavator_releases_at(to);
+  if (!soil_only || (!by_excavator && !trucks_drive_to(to))) {
+    fail("'" + c.text + "': the same work, but to " + to +
+         (soil_only ? ": neither the excavator nor a truck takes soil there"
+                    : ": the work before is more than soil moved; say it in full"));
+    return true;
+  }
+  std::vector<std::string> trucks = only_trucks(ids);
+  for (const Event& e : unit) {
+    if (trucks.empty() && (e.kind == Kind::kCarry || e.into_trucks)) trucks = e.machines;
+  }
+  for (Event e : unit) {
+    if (e.kind == Kind::kDump) continue;  // a carry to `to` dumps there
+    if (e.into_trucks) continue;          // loaded: its carry says where it goes
+    e.text = c.text;
+    e.dest = to;
+    if (by_excavator) {
+      e.kind = Kind::kPut;
+      e.machines.clear();
+      e.trucks_named = false;
+      e.distributive = false;
+    } else {
+      e.kind = Kind::kCarry;
+      e.machines = trucks_for(trucks);
+      e.trucks_named = true;
+    }
+    emit(std::move(e));
+  }
+  return true;
+}
+
 void EventBuilder::repeat_clause(const Clause& c, const std::vector<std::string>& ids,
                                  bool written) {
   const bool before = !out_.events.empty();
@@ -289,6 +338,7 @@ void EventBuilder::repeat_clause(const Clause& c, const std::vector<std::string>
     repeat(c, start, out_.events.size(), additional(c, false) - 1, {});
     return;
   }
+  if (same_elsewhere(c, ids)) return;
   // "do the same for dump truck 2": the work before, with that truck.
   std::vector<std::string> substitute;
   if (written) {

@@ -231,6 +231,7 @@ void EventBuilder::verbless(const Clause& c, const std::vector<std::string>& ids
     repeat_clause(c, ids, true);  // "then the same with dump truck 1"
     return;
   }
+  if (c.anaphor && !out_.events.empty() && same_elsewhere(c, ids)) return;  // "the same there"
   std::string haul_to;  // a place named, not one of a machine's own ("its depot")
   for (const PlaceRef& p : c.places) {
     if (p.prep == Prep::kTo && !p.name.empty() && haul_to.empty()) haul_to = p.name;

@@ -20,6 +20,11 @@ void Coordinator::excavate_to_place(int times, const std::string& dest, const st
       !has_soil(dig_place(source), times)) {
     return;
   }
+  if (const site::Place* p = site_.find_place(dest);
+      p != nullptr && p->kind == PlaceKind::kLoadingSite) {
+    fail("soil released at " + dest + " goes into a truck's bed: say which truck it loads");
+    return;
+  }
   // A truck loaded and waiting at the loading site to leave later: its way out is gated
   // on the excavator's initial pose, which this work leaves while the truck may already
   // be setting off (the verifier finds them both moving).
