@@ -94,19 +94,6 @@ std::string_view element_type(std::string_view type, std::string_view prefix) {
   return inner;
 }
 
-// BehaviorTree.CPP's splitString: the pieces between ';', a trailing empty one left out.
-std::vector<std::string_view> split(std::string_view text) {
-  std::vector<std::string_view> out;
-  std::size_t at = 0;
-  while (at < text.size()) {
-    std::size_t next = text.find(';', at);
-    if (next == std::string_view::npos) next = text.size();
-    out.push_back(text.substr(at, next - at));
-    at = next + 1;
-  }
-  return out;
-}
-
 std::optional<std::string> elements_error(Scalar s, std::string_view text, bool json_allowed) {
   if (json_allowed && text.substr(0, 5) == "json:") {
     const nlohmann::json j = nlohmann::json::parse(text.substr(5), nullptr, false);
@@ -118,7 +105,7 @@ std::optional<std::string> elements_error(Scalar s, std::string_view text, bool 
     }
     return std::nullopt;
   }
-  const std::vector<std::string_view> parts = split(text);
+  const std::vector<std::string_view> parts = split_semicolons(text);
   for (std::size_t i = 0; i < parts.size(); ++i) {
     if (!scalar_ok(s, parts[i]))
       return "element " + std::to_string(i + 1) + ", '" + std::string(parts[i]) + "', is not " +
@@ -128,6 +115,18 @@ std::optional<std::string> elements_error(Scalar s, std::string_view text, bool 
 }
 
 }  // namespace
+
+std::vector<std::string_view> split_semicolons(std::string_view text) {
+  std::vector<std::string_view> out;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    std::size_t next = text.find(';', at);
+    if (next == std::string_view::npos) next = text.size();
+    out.push_back(text.substr(at, next - at));
+    at = next + 1;
+  }
+  return out;
+}
 
 std::optional<std::string> literal_type_error(std::string_view type, std::string_view text) {
   if (type.empty()) return std::nullopt;

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace tandem::executor {
 
@@ -16,5 +17,9 @@ namespace tandem::executor {
 /// their conversion is the node's business.
 [[nodiscard]] std::optional<std::string> literal_type_error(std::string_view type,
                                                             std::string_view text);
+
+/// BehaviorTree.CPP's splitString on ';': the pieces between them, a trailing empty one
+/// left out ("1;2;" is two pieces, "1;;3" three).
+[[nodiscard]] std::vector<std::string_view> split_semicolons(std::string_view text);
 
 }  // namespace tandem::executor

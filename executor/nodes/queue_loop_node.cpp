@@ -5,24 +5,9 @@
 #include <charconv>
 
 #include "executor/nodes/decorator_nodes.hpp"
+#include "executor/port_types.hpp"
 
 namespace tandem::executor {
-namespace {
-
-// BehaviorTree.CPP's splitString: pieces between ';', a trailing one left out.
-std::vector<std::string_view> pieces(std::string_view text) {
-  std::vector<std::string_view> out;
-  std::size_t at = 0;
-  while (at < text.size()) {
-    std::size_t next = text.find(';', at);
-    if (next == std::string_view::npos) next = text.size();
-    out.push_back(text.substr(at, next - at));
-    at = next + 1;
-  }
-  return out;
-}
-
-}  // namespace
 
 Value LoopNode::element_of(std::string_view text) const {
   const std::string piece(text);
@@ -58,7 +43,7 @@ NodeStatus LoopNode::tick() {
     if (text) {
       const std::string* s = std::get_if<std::string>(&*text);
       if (s == nullptr) fail("port 'queue' must hold text such as \"1;2;3\"");
-      for (const std::string_view p : pieces(*s)) queue_.push_back(element_of(p));
+      for (const std::string_view p : split_semicolons(*s)) queue_.push_back(element_of(p));
     }
   }
   bool popped = false;
