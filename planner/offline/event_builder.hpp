@@ -174,6 +174,7 @@ class EventBuilder {
   // trips told one by one: (event, told) per trip, the total the haul counted, its text
   std::vector<std::pair<std::size_t, bool>> split_;
   std::optional<int> split_total_;
+  bool split_open_ = false;  // trips told with no count of them before: one more per ordinal
   std::string split_text_;
   EventList out_;
 };

@@ -136,6 +136,13 @@ void Reader::on_ordinal() {
   const std::optional<int> n_after = number_word(text(i_ + 1));
   const bool counted = n_after && (*n_after > 1 || soil_in_order_) && !machine_noun_at(i_ + 2) &&
                        !is(i_ + 2, C::kTrip) && !is(i_ + 2, C::kMachine);
+  // "the first trip takes three, the second one": a count after the ordinal of a trip
+  // is that trip's
+  if (const std::optional<int> n = ordinal_word(w);
+      n && after_the && n_after && ordinal_is_a_trip(*n - 1)) {
+    cur_.trip_ordinal = *n - 1;
+    return;
+  }
   if (after_the && counted) {
     soil_in_order_ = true;
     return;
@@ -168,8 +175,9 @@ void Reader::on_ordinal() {
                             is(j, C::kBucket) || is(j, C::kTrip) || is(j, C::kTime) ||
                             is(j, C::kAdjective) || is(j, C::kSoil);
   // "three trips; the first trip takes two buckets": that trip
-  if (const std::optional<int> n = ordinal_word(w);
-      n && after_the && is(j, C::kTrip) && ordinal_is_a_trip(*n - 1)) {
+  // ("haul four buckets; the first trip takes three, the second one": the trip noun says
+  // so, with no count of trips before it)
+  if (const std::optional<int> n = ordinal_word(w); n && after_the && is(j, C::kTrip)) {
     cur_.trip_ordinal = *n - 1;
     append_text(++i_);
     return;
@@ -225,9 +233,12 @@ bool Reader::ordinal_is_a_trip(int k) const {
     const bool machines =
         std::any_of(c.machines.begin(), c.machines.end(),
                     [](const MachineRef& m) { return m.distributive || m.ids.size() > 1; });
-    const bool trips = std::any_of(c.counts.begin(), c.counts.end(), [k](const Count& n) {
-      return n.unit == Unit::kTrips && n.n > k && n.n > 1;
-    });
+    // ("the first trip takes three, the second one": a trip named by its ordinal says
+    // the ordinals after it are trips too)
+    const bool trips = c.trip_ordinal.has_value() ||
+                       std::any_of(c.counts.begin(), c.counts.end(), [k](const Count& n) {
+                         return n.unit == Unit::kTrips && n.n > k && n.n > 1;
+                       });
     *trip = trips && !machines;
     return trips || machines;
   };

@@ -26,8 +26,16 @@ void EventBuilder::trip_of(const Clause& c) {
       return e.kind == Kind::kCarry && e.trips && *e.trips > 1;
     });
     if (it == out_.events.rend()) {
-      fail("'" + c.text + "': " + nth + " of which trips? count the trips before it");
-      return;
+      // "haul four buckets; the first trip takes three, the second one": the trips are
+      // as many as are told, one after the other
+      it = std::find_if(out_.events.rbegin(), out_.events.rend(),
+                        [](const Event& e) { return e.kind == Kind::kCarry; });
+      if (it == out_.events.rend() || k != 0 || it->trips || !it->loads) {
+        fail("'" + c.text + "': " + nth + " of which trips? count the trips before it");
+        return;
+      }
+      split_open_ = true;
+      it->trips = 1;
     }
     if (it->per_trip || it->distributive || it->machines.size() > 1 || it->anaphoric) {
       fail("'" + c.text + "': '" + it->text + "' already says what each trip takes");
@@ -45,6 +53,14 @@ void EventBuilder::trip_of(const Clause& c) {
     out_.events.erase(out_.events.begin() + at);
     out_.events.insert(out_.events.begin() + at, static_cast<std::size_t>(trips), trip);
     for (int n = 0; n < trips; ++n) split_.push_back({static_cast<std::size_t>(at + n), false});
+  }
+  if (split_open_ && k == static_cast<int>(split_.size())) {
+    // the next trip told: one more, after the last
+    Event trip = out_.events[split_.back().first];
+    trip.loads.reset();
+    const std::size_t at = split_.back().first + 1;
+    out_.events.insert(out_.events.begin() + static_cast<std::ptrdiff_t>(at), trip);
+    split_.push_back({at, false});
   }
   if (k >= static_cast<int>(split_.size())) {
     fail("'" + c.text + "': '" + split_text_ + "' counts " + std::to_string(split_.size()) +
@@ -77,6 +93,7 @@ void EventBuilder::finish_trips() {
   }
   split_.clear();
   split_total_.reset();
+  split_open_ = false;
 }
 
 }  // namespace tandem::planner::offline::detail

@@ -105,5 +105,25 @@ TEST(SixteenthPartReadings, BackAndForthBetweenTwoPlacesIsTrips) {
               HasSubstr("REFUSED: soil released at loading_site goes into a truck's bed"));
 }
 
+TEST(SixteenthPartReadings, TripsToldOneByOneWithNoCountOfThemBefore) {
+  // "haul four buckets; the first trip takes three, the second one" was three trips of
+  // 4, 3 and 3 buckets (silently).
+  EXPECT_THAT(understood(kPaper,
+                         "Haul five buckets to the dumping site; the first trip takes "
+                         "two, the second three."),
+              HasSubstr("2 trips; trip 1: 2 buckets from mound, dumped at dumping_site; trip 2: "
+                        "3 buckets"));
+  // Told trips must make the count.
+  EXPECT_THAT(understood(kPaper,
+                         "Haul five buckets to the dumping site; the first trip takes "
+                         "two."),
+              HasSubstr("REFUSED: 'haul five buckets to the dumping site': its trips carry 2 "
+                        "buckets, not 5"));
+  EXPECT_THAT(understood(kPaper,
+                         "Haul five buckets to the dumping site; the second trip takes "
+                         "two."),
+              HasSubstr("REFUSED"));
+}
+
 }  // namespace
 }  // namespace tandem::planner
