@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "executor/node_registry.hpp"
 #include "executor/trace.hpp"
 #include "executor/xml_loader.hpp"
 #include "hal/clock.hpp"
@@ -124,6 +125,29 @@ TEST(Conformance, EveryTreeTracesAsBehaviorTreeCpp410Does) {
         << e.path().filename().string();
   }
   EXPECT_GE(trees, 60) << "the suite covers every control and decorator node";
+}
+
+// Every control and decorator node of the catalog is in at least one tree (by its 4.x
+// element name or its 3.x ID), but SequenceStar (README.md says why) and the authors'
+// own decorator.
+TEST(Conformance, EveryControlAndDecoratorNodeIsTraced) {
+  std::string all;
+  for (const fs::directory_entry& e : fs::directory_iterator(kDir)) {
+    if (e.path().extension() == ".xml") all += read(e.path());
+  }
+  const NodeRegistry& registry = builtin_registry();
+  std::vector<std::string> missing;
+  for (const std::string& id : registry.ids()) {
+    const NodeManifest* m = registry.find(id);
+    if (m->kind != NodeKind::kControl && m->kind != NodeKind::kDecorator) continue;
+    if (id == "SequenceStar") continue;  // not in 4.10's default library
+    // ROS2-TMS's own decorator, not BehaviorTree.CPP's: ros2tms_fixture_test.cpp has it
+    if (id == "KeepRunningUntilFlgup") continue;
+    const bool used = std::regex_search(all, std::regex("<" + id + "[ />]")) ||
+                      all.find("ID=\"" + id + "\"") != std::string::npos;
+    if (!used) missing.push_back(id);
+  }
+  EXPECT_TRUE(missing.empty()) << "no conformance tree uses: " << ::testing::PrintToString(missing);
 }
 
 }  // namespace
