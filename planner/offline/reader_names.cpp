@@ -152,14 +152,19 @@ std::size_t Reader::place_words_at(std::size_t at) const {
   return 0;
 }
 
-// "the temporary yard", "the disposal spot": a word the lexicon does not know that is in
-// the names of one place only, before a noun for a place, names that place.
+// "the temporary yard", "the disposal spot", "the temp site": a word the lexicon does not
+// know that is in the names of one place only (or the start of such a word, four letters
+// or more), before a noun for a place, names that place.
 std::size_t Reader::modified_place_noun() {
   if (punct(i_) || word(i_) != nullptr || !is(i_ + 1, C::kPlaceWord)) return 0;
+  const std::string& w = text(i_);
+  const auto names = [&](const std::string& name_word) {
+    return name_word == w ||
+           (w.size() >= 4 && name_word.size() > w.size() && name_word.compare(0, w.size(), w) == 0);
+  };
   std::string id;
   for (const SitePhrase& p : phrases_) {
-    if (p.kind != SitePhrase::Kind::kPlace ||
-        std::find(p.words.begin(), p.words.end(), text(i_)) == p.words.end())
+    if (p.kind != SitePhrase::Kind::kPlace || std::none_of(p.words.begin(), p.words.end(), names))
       continue;
     if (!id.empty() && id != p.id) return 0;  // "excavation point": which one?
     id = p.id;

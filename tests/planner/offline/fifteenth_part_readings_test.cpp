@@ -31,6 +31,9 @@ TEST(FifteenthPartReadings, AWordOfOnePlacesNameBeforeAPlaceNoun) {
               HasSubstr("excavator: 1 bucket from mound to temporary_site"));
   EXPECT_THAT(understood(kThree, "Haul two buckets to the tipping spot with carrier 1."),
               HasSubstr("2 buckets from spoil_heap, dumped at fill_zone"));
+  // The start of such a word (four letters or more) too.
+  EXPECT_THAT(understood(kPaper, "Take one bucket from the pile to the temp site."),
+              HasSubstr("excavator: 1 bucket from mound to temporary_site"));
   // A word two places share names neither.
   EXPECT_THAT(understood(kPaper, "Move the excavator to the excavation spot."),
               HasSubstr("REFUSED"));
