@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -15,6 +16,7 @@
 #include "apps/commands.hpp"
 #include "apps/diagnostics_output.hpp"
 #include "apps/files.hpp"
+#include "executor/btlog.hpp"
 #include "executor/flag_writers.hpp"
 #include "executor/fresh_flags.hpp"
 #include "executor/global_blackboard.hpp"
@@ -302,6 +304,15 @@ int execute_over_can(const CanExecution& o) {
       return kUsage;
     }
     std::cout << "wrote " << o.out << "\n";
+    if (o.btlog) {
+      const executor::BtlogFiles logs = executor::write_btlogs(
+          runner, (std::filesystem::path(o.out).parent_path() / "btlog").string());
+      if (logs.error) {
+        std::cout << "error: " << *logs.error << "\n";
+        return kUsage;
+      }
+      for (const std::string& f : logs.paths) std::cout << "wrote " << f << "\n";
+    }
   }
   return success ? kOk : kFindings;
 }

@@ -21,6 +21,8 @@ struct CanExecution {
   /// --only: this machine's tree alone (the others run in other processes, sharing the
   /// blackboard; sensing writes its flags there: tandem ecu --blackboard).
   std::string only;
+  /// With `out`: also each tree's run as btlog/<machine>.btlog beside it (Groot2).
+  bool btlog = false;
 };
 
 /// The exit code: 0 when every tree succeeded, 1 when one failed or a link was lost.

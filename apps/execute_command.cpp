@@ -55,7 +55,8 @@ Command add_execute(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Seed of the twin and sensing")->capture_default_str();
   add_blackboard_option(*cmd, o->blackboard);
   cmd->add_flag("--btlog", o->btlog,
-                "On the twin, with -o: also btlog/<machine>.btlog beside result.json for Groot2");
+                "With -o: also btlog/<machine>.btlog beside result.json (BehaviorTree.CPP's "
+                "FileLogger2, for Groot2), on the twin or over CAN");
   cmd->add_option("--only", o->only,
                   "With --hal can: run this machine's tree alone, as its own computer would; the "
                   "other trees run in other processes sharing --blackboard, and sensing writes "
@@ -64,6 +65,10 @@ Command add_execute(CLI::App& app) {
       ->capture_default_str();
   return [o, cmd]() {
     if (!cmd->parsed()) return -1;
+    if (o->btlog && o->out.empty()) {
+      std::cout << "error: --btlog writes beside result.json: give -o too\n";
+      return static_cast<int>(kUsage);
+    }
     if (o->hal == "can") {
       if (o->bus.empty()) {
         std::cout << "error: --hal can needs --bus udp://HOST:PORT[,PEER]\n";
@@ -78,12 +83,8 @@ Command add_execute(CLI::App& app) {
       c.time_limit_s = o->time_limit;
       c.blackboard = o->blackboard;
       c.only = o->only;
+      c.btlog = o->btlog;
       return execute_over_can(c);
-    }
-    if (o->btlog) {
-      std::cout << "error: --btlog goes with --hal twin (over CAN the trees run in the ECUs' "
-                   "schedule and no FileLogger2 log is written)\n";
-      return static_cast<int>(kUsage);
     }
     if (!o->bus.empty() || !o->only.empty()) {
       std::cout << "error: --bus and --only go with --hal can\n";

@@ -4,8 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <filesystem>
 
+#include "common/file_io.hpp"
 namespace tandem::executor {
 namespace {
 
@@ -101,11 +102,32 @@ std::optional<std::string> write_btlog(const Tree& tree, const std::vector<Trace
     put(out, static_cast<std::uint16_t>(e.uid), 2);
     put(out, status_byte(e.to), 1);
   }
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  if (!file) return path + ": cannot be written";
-  file.write(out.data(), static_cast<std::streamsize>(out.size()));
-  if (!file) return path + ": writing failed";
+  // Atomically: a log from an earlier run is replaced whole or left as it was.
+  if (!common::write_file_atomically(path, out)) return path + ": cannot be written";
   return std::nullopt;
+}
+
+BtlogFiles write_btlogs(const MultiTreeRunner& runner, const std::string& dir) {
+  BtlogFiles out;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) {
+    out.error = dir + ": cannot be created (" + ec.message() + ")";
+    return out;
+  }
+  for (std::size_t i = 0; i < runner.size(); ++i) {
+    std::vector<TraceEvent> events;
+    for (const TraceEvent& e : runner.trace()) {
+      if (e.tree == runner.machine(i)) events.push_back(e);
+    }
+    const std::string path = (std::filesystem::path(dir) / (runner.machine(i) + ".btlog")).string();
+    if (auto error = write_btlog(runner.tree(i), events, path, 0)) {
+      out.error = *error;
+      return out;
+    }
+    out.paths.push_back(path);
+  }
+  return out;
 }
 
 }  // namespace tandem::executor

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "executor/multi_tree_runner.hpp"
 #include "executor/trace.hpp"
 #include "executor/tree.hpp"
 
@@ -27,5 +28,13 @@ namespace tandem::executor {
                                                      const std::vector<TraceEvent>& events,
                                                      const std::string& path,
                                                      std::int64_t start_epoch_us);
+
+/// One FileLogger2 log per tree of `runner`, `<dir>/<machine>.btlog` (the directory made
+/// if need be): the files written, or the first error.
+struct BtlogFiles {
+  std::vector<std::string> paths;
+  std::optional<std::string> error;
+};
+[[nodiscard]] BtlogFiles write_btlogs(const MultiTreeRunner& runner, const std::string& dir);
 
 }  // namespace tandem::executor

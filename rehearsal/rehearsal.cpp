@@ -32,25 +32,6 @@ std::string file_stem(const std::string& file) {
 }
 
 // Which trees wait, at which node: the last RUNNING node each still-running tree reached.
-// One FileLogger2 file per tree, for Groot2 to replay.
-std::vector<std::string> write_btlogs(const executor::MultiTreeRunner& runner,
-                                      const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  std::vector<std::string> written;
-  for (std::size_t i = 0; i < runner.size(); ++i) {
-    std::vector<executor::TraceEvent> events;
-    for (const executor::TraceEvent& e : runner.trace()) {
-      if (e.tree == runner.machine(i)) events.push_back(e);
-    }
-    const std::string path = (std::filesystem::path(dir) / (runner.machine(i) + ".btlog")).string();
-    if (auto error = executor::write_btlog(runner.tree(i), events, path, 0))
-      throw std::runtime_error(*error);
-    written.push_back(path);
-  }
-  return written;
-}
-
 std::string waiting(const executor::MultiTreeRunner& runner) {
   std::string out;
   for (std::size_t i = 0; i < runner.size(); ++i) {
@@ -361,7 +342,11 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
     result.outcome = "every tree succeeded, but with " + what + " on the twin";
   }
   result.trace_events = runner.trace().size();
-  if (!o.btlog_dir.empty()) result.btlogs = write_btlogs(runner, o.btlog_dir);
+  if (!o.btlog_dir.empty()) {
+    executor::BtlogFiles logs = executor::write_btlogs(runner, o.btlog_dir);
+    if (logs.error) throw std::runtime_error(*logs.error);
+    result.btlogs = std::move(logs.paths);
+  }
   result.tick_steps = ticking_steps;
   result.scans = sensing.scans();
   result.rays_aimed = sensing.rays_aimed();

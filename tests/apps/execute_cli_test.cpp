@@ -29,6 +29,24 @@ using namespace tandem::execute_test;
 using tandem::execute_test::tandem;  // the function, not the namespace
 using ::testing::HasSubstr;
 
+// Each tree's FileLogger2 log (the format is read back in tests/executor/btlog_test.cpp):
+// the header, the tree's XML, and the transitions of a whole run after it.
+void expect_btlogs(const std::string& dir, const std::vector<std::string>& machines) {
+  for (const std::string& m : machines) {
+    const std::string bytes = read_text(dir + "/" + m + ".btlog");
+    ASSERT_EQ(bytes.rfind("BTCPP4-FileLogger2", 0), 0u) << m;
+    ASSERT_GT(bytes.size(), 19u + 4u);
+    const auto u = [&](std::size_t at) {
+      return static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[at]));
+    };
+    const std::uint32_t xml = u(19) | u(20) << 8 | u(21) << 16 | u(22) << 24;
+    const std::size_t transitions = bytes.size() - 23 - xml - 8;
+    EXPECT_EQ(transitions % 9, 0u) << m;
+    EXPECT_GT(transitions / 9, 10u) << m << ": a whole run has many status changes";
+    EXPECT_NE(bytes.find("<root", 23), std::string::npos) << m;
+  }
+}
+
 // The paper's scenario 6 on the wall clock gives the rehearsal's outcome: the same
 // flag changes in the same order, the same load delivered; and it reports how well it
 // kept its ticks.
@@ -39,10 +57,11 @@ TEST(ExecuteCli, TheTwinOnTheWallClockDoesWhatTheRehearsalDoes) {
   const CliRun rehearsed = tandem("rehearse " + dir + " -o " + dir + "/rehearsal.json");
   ASSERT_EQ(rehearsed.exit_code, 0) << rehearsed.output;
   const CliRun executed =
-      tandem("execute " + dir + " --hal twin --speed 10 -o " + dir + "/execution.json");
+      tandem("execute " + dir + " --hal twin --speed 10 --btlog -o " + dir + "/execution.json");
   ASSERT_EQ(executed.exit_code, 0) << executed.output;
   EXPECT_THAT(executed.output, HasSubstr("SUCCESS: every tree succeeded"));
   EXPECT_THAT(executed.output, HasSubstr("wall clock at 10x"));
+  expect_btlogs(dir + "/btlog", {"dump_truck", "excavator"});
   const nlohmann::json r = read_json(dir + "/rehearsal.json"),
                        e = read_json(dir + "/execution.json");
   EXPECT_EQ(accepted_changes(e), accepted_changes(r));
@@ -98,11 +117,12 @@ TEST(ExecuteCli, ScenarioSixOverUdpCanThroughEcusInAnotherProcess) {
   ASSERT_TRUE(bus.ok());
   TandemProcess ecu("ecu", {"--bus", bus.ecu, "--speed", "10"}, dir + "/ecu.log");
   const CliRun executed = tandem("execute " + dir + " --hal can --bus " + bus.controller +
-                                 " --speed 10 -o " + dir + "/execution.json");
+                                 " --speed 10 --btlog -o " + dir + "/execution.json");
   EXPECT_EQ(ecu.stop(), 0);
   const std::string log = read_text(dir + "/ecu.log");
   ASSERT_EQ(executed.exit_code, 0) << executed.output << log;
   EXPECT_THAT(executed.output, HasSubstr("SUCCESS: every tree succeeded"));
+  expect_btlogs(dir + "/btlog", {"dump_truck", "excavator"});
   std::smatch m;
   ASSERT_TRUE(std::regex_search(log, m, std::regex("soil at dumping_site: ([0-9.]+) m3"))) << log;
   EXPECT_GT(std::stod(m[1]), 0.5);
@@ -154,6 +174,9 @@ TEST(ExecuteCli, BadOptionsAreUsageErrors) {
   EXPECT_EQ(tandem("execute assets --hal twin --bus udp://127.0.0.1:1").exit_code, 2);
   EXPECT_EQ(tandem("execute assets --speed 0").exit_code, 2);
   EXPECT_EQ(tandem("execute assets --hal bogus").exit_code, 2);
+  const CliRun btlog = tandem("execute assets --btlog");
+  EXPECT_EQ(btlog.exit_code, 2);
+  EXPECT_THAT(btlog.output, HasSubstr("--btlog writes beside result.json: give -o too"));
   const CliRun none = tandem("execute " + temp_path("no_such_dir"));
   EXPECT_NE(none.exit_code, 0);
 }
