@@ -128,9 +128,15 @@ void Interpreter::dig(const Event& e) {
     h->loads = h->loads.value_or(0) + e.loads.value_or(1);
     return;
   }
+  const std::string source = dig_source(e.source);
+  // "dig a bucket, then another, and drop both there": more of the soil not put yet
+  if (!e.into_trucks && e.dest.empty() && pending_ && pending_->dug == 0 &&
+      pending_->source == source && hauls_.empty()) {
+    pending_->loads += e.loads.value_or(1);
+    return;
+  }
   // Soil dug before this and not all put anywhere yet is not this dig's soil.
   if (!e.into_trucks || (pending_ && pending_->dug > 0)) flush();
-  const std::string source = dig_source(e.source);
   if (!e.dest.empty()) {
     release_at(e.dest, e.loads.value_or(1), source, e.text);
   } else if (e.into_trucks) {

@@ -49,6 +49,16 @@ void Reader::on_quantifier() {
       floating_quantifier_ = i_;  // the verb after it is a verb, not a noun
       return;
     }
+    // "dig two and put both into the truck", "drop all on the temporary site": after a
+    // verb that puts soil, before where it goes, the soil spoken of
+    const std::string& to = text(i_ + 1);
+    const bool where_to = to == "into" || to == "onto" || to == "on" || to == "in" || to == "at" ||
+                          to == "to" || to == "inside";
+    if (w != "each" && has_predicate() && cur_.action == Action::kPut && where_to &&
+        cur_.machines.empty()) {
+      cur_.soil = true;
+      return;
+    }
     // "send both", "both go", "load each once": the trucks spoken of, each of them.
     MachineRef m;
     m.pronoun = true;

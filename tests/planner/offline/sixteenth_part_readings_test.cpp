@@ -125,5 +125,18 @@ TEST(SixteenthPartReadings, TripsToldOneByOneWithNoCountOfThemBefore) {
               HasSubstr("REFUSED"));
 }
 
+TEST(SixteenthPartReadings, DigsOneAfterAnotherAreOneHeapOfSoil) {
+  // "dig a bucket, then another, then another, and drop all three there" was refused
+  // (the first two were left on the temporary site as soil nobody placed).
+  EXPECT_THAT(understood(kPaper,
+                         "Dig one bucket, then another one, and put both into the "
+                         "truck."),
+              HasSubstr("dump_truck: 1 trip; trip 1: 2 buckets from mound; ends"));
+  EXPECT_THAT(understood(kPaper,
+                         "Dig once. Dig twice more. Put the three buckets on the "
+                         "temporary site."),
+              HasSubstr("excavator: 3 buckets from mound to temporary_site"));
+}
+
 }  // namespace
 }  // namespace tandem::planner
