@@ -67,22 +67,13 @@ void Interpreter::dump(const Event& e) {
       }
       continue;
     }
-    const bool dug_before = pending_ && pending_->loads > 0 && e.machines.size() == 1;
-    if (dug_before && !e.loads && !emptied_.count(t)) {
-      // "dig two buckets and tip them at the dumping site with the truck": the truck
-      // dumps the soil just dug (it was left on the temporary site, the truck empty)
-      Event haul = e;
-      haul.kind = Kind::kCarry;
-      haul.machines = {t};
-      haul.trucks_named = true;
-      carry(haul);
-      if (!ok()) return;
-      hauls_.back().dump_said = true;
-      continue;
-    }
-    if (e.loads && !e.trips && !e.per_trip && !emptied_.count(t)) {
-      // "dump one bucket at the dumping site with the truck", nothing loaded before: a
-      // haul of that many there.
+    // "dig two buckets and tip them at the dumping site with the truck": the truck dumps
+    // the soil just dug (it was left on the temporary site, the truck empty); "dump one
+    // bucket at the dumping site with the truck", nothing loaded before: a haul of that
+    // many there.
+    const bool dug_before = pending_ && pending_->loads > 0 && e.machines.size() == 1 && !e.loads;
+    const bool counted_haul = e.loads && !e.trips && !e.per_trip;
+    if ((dug_before || counted_haul) && !emptied_.count(t)) {
       Event haul = e;
       haul.kind = Kind::kCarry;
       haul.machines = {t};
