@@ -312,11 +312,13 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
     if (e.accepted && site.is_allowed_reset(e.writer, e.flag, e.value))
       result.resets.push_back(result.flags.back());
     if (!e.accepted) {
-      result.violations.push_back(
-          {e.sim_time,
-           "refused_flag_write",
-           e.writer + " may not write " + e.flag + " = " + result.flags.back().value,
-           {e.writer}});
+      // Why, with what the site would have to say to allow it (a default flag's reset).
+      const std::optional<std::string> why = site.default_flag_refusal(e.writer, e.flag, e.value);
+      result.violations.push_back({e.sim_time,
+                                   "refused_flag_write",
+                                   e.writer + " may not write " + e.flag + " = " +
+                                       result.flags.back().value + (why ? ": " + *why : ""),
+                                   {e.writer}});
     }
   }
   // Trees that all succeeded are not yet a safe run: a collision, a machine off the

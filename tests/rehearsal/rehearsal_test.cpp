@@ -137,6 +137,11 @@ TEST(Rehearsal, TreesThatResetDefaultFlagsNeedTheSitesLeave) {
   EXPECT_FALSE(refused.success);
   EXPECT_EQ(refused.tree_results.at("excavator"), "FAILURE");
   EXPECT_TRUE(refused.resets.empty());
+  // The refusal says what the site would have to state to allow it.
+  bool said = false;
+  for (const auto& v : refused.violations)
+    said = said || v.detail.find("\"default_flag_resets\": \"allow_false\"") != std::string::npos;
+  EXPECT_TRUE(said);
   site::Site lenient = paper_site();
   lenient.machines_reset_default_flags = true;
   const RehearsalResult allowed = rehearse(lenient, trees);
