@@ -116,7 +116,6 @@ void Reader::on_quantifier() {
 
 void Reader::on_ordinal() {
   const std::string& w = text(i_);
-  // "the others stay in their depots": the trucks other than those spoken of last.
   // "dig three buckets: one onto the temporary site, the others into the truck": with no
   // machines spoken of, the rest of the soil.
   if (w == "others" && i_ > 0 && text(i_ - 1) == "the" && last_machines_.empty() &&
@@ -125,6 +124,7 @@ void Reader::on_ordinal() {
     cur_.soil = true;
     return;
   }
+  // "the others stay in their depots": the trucks other than those spoken of last.
   if (w == "others" && i_ > 0 && text(i_ - 1) == "the") {
     std::vector<std::string> ids;
     for (const site::Machine* m : site_.machines_of_type(site::MachineType::kDumpTruck)) {
