@@ -147,7 +147,11 @@ void Reader::on_word(const Word& w) {
       return;
     case C::kBucket:
       cur_.soil = true;  // "the bucket", "every bucket", "that bucket"
-      if (quant_.ordinal >= 0) cur_.ordinal_bucket = quant_.ordinal + 1;  // "the second bucket"
+      if (quant_.ordinal >= 0) {
+        cur_.ordinal_bucket = quant_.ordinal + 1;  // "the second bucket"
+        // "put the first bucket there and the second one in the truck": buckets in order
+        soil_in_order_ = true;
+      }
       cur_.soil_again = cur_.soil_again || demonstrative_before();
       return;
     case C::kTrip:

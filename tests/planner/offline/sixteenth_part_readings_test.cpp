@@ -138,5 +138,14 @@ TEST(SixteenthPartReadings, DigsOneAfterAnotherAreOneHeapOfSoil) {
               HasSubstr("excavator: 3 buckets from mound to temporary_site"));
 }
 
+TEST(SixteenthPartReadings, TheSecondOneAfterTheFirstBucketIsABucket) {
+  // "the second one in the truck" was read as a truck, and both buckets went to the
+  // temporary site (silently).
+  const std::string said = understood(
+      kPaper, "Drop the first bucket onto the temporary site and the second one into the truck.");
+  EXPECT_THAT(said, HasSubstr("excavator: 1 bucket from mound to temporary_site; ends"));
+  EXPECT_THAT(said, HasSubstr("dump_truck: 1 trip; trip 1: 1 bucket"));
+}
+
 }  // namespace
 }  // namespace tandem::planner
