@@ -83,9 +83,10 @@ double Bed::pour(double volume) {
   return before - volume_;
 }
 
-double Bed::cut(double ax, double ay, double az, double bx, double by, double bz,
-                double half_width) {
-  const double cut = surface_.cut(ax, ay, std::max(az, 0.0), bx, by, std::max(bz, 0.0), half_width);
+double Bed::cut(double ax, double ay, double az, double bx, double by, double bz, double half_width,
+                double max_volume) {
+  const double cut =
+      surface_.cut(ax, ay, std::max(az, 0.0), bx, by, std::max(bz, 0.0), half_width, max_volume);
   volume_ = surface_.volume();
   return cut;
 }

@@ -44,8 +44,10 @@ class Bed {
   double pour(double volume);
 
   /// A bucket edge from a to b (bed frame, z above the floor; the floor stops it):
-  /// every cell it passes above is cut down to it. Returns the volume cut.
-  double cut(double ax, double ay, double az, double bx, double by, double bz, double half_width);
+  /// every cell it passes above is cut down to it, taking at most `max_volume` (the
+  /// top of what it passes under, as Heightfield::cut). Returns the volume cut.
+  double cut(double ax, double ay, double az, double bx, double by, double bz, double half_width,
+             double max_volume = std::numeric_limits<double>::infinity());
   /// Height of the soil above the floor at (x, y) in the bed frame (0 off the bed).
   [[nodiscard]] double height_at(double x, double y) const { return surface_.height_at(x, y, 0); }
 

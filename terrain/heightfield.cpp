@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cassert>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 
 namespace tandem::terrain {
@@ -128,7 +129,7 @@ double Heightfield::deposit(double x, double y, double radius, double volume) {
 }
 
 double Heightfield::cut(double ax, double ay, double az, double bx, double by, double bz,
-                        double half_width) {
+                        double half_width, double max_volume) {
   const double minx = std::min(ax, bx) - half_width, maxx = std::max(ax, bx) + half_width;
   const double miny = std::min(ay, by) - half_width, maxy = std::max(ay, by) + half_width;
   const int i0 = std::max(0, static_cast<int>(std::floor((minx - x0_) / cell_)));
@@ -137,8 +138,15 @@ double Heightfield::cut(double ax, double ay, double az, double bx, double by, d
   const int j1 = std::min(ny_ - 1, static_cast<int>(std::floor((maxy - y0_) / cell_)));
   const double dx = bx - ax, dy = by - ay;
   const double length2 = dx * dx + dy * dy;
-  double removed = 0;
-  CellWindow changed;
+  const double area = cell_ * cell_;
+  // The cells above the edge and the edge's height over each.
+  struct Above {
+    std::size_t at;
+    int i, j;
+    double edge;
+  };
+  std::vector<Above> above;
+  double excess = 0;
   for (int j = j0; j <= j1; ++j) {
     for (int i = i0; i <= i1; ++i) {
       const double px = cell_x(i), py = cell_y(j);
@@ -147,12 +155,44 @@ double Heightfield::cut(double ax, double ay, double az, double bx, double by, d
           length2 > 0 ? std::clamp(((px - ax) * dx + (py - ay) * dy) / length2, 0.0, 1.0) : 0.0;
       if (std::hypot(px - (ax + t * dx), py - (ay + t * dy)) > half_width) continue;
       const double edge = az + t * (bz - az);
-      double& h = h_[index(i, j)];
-      if (h > edge) {
-        removed += (h - edge) * cell_ * cell_;
-        h = edge;
-        changed.include(i, j);
+      const std::size_t at = index(i, j);
+      if (h_[at] > edge) {
+        above.push_back({at, i, j, edge});
+        excess += (h_[at] - edge) * area;
       }
+    }
+  }
+  if (above.empty() || !(max_volume > 0)) return 0;
+  // The offset over the edge that leaves max_volume above it: the excesses sorted high
+  // to low, the offset lies between the m-th and the (m+1)-th, where the top m cells
+  // alone hold more than max_volume over it.
+  double raise = 0;
+  if (excess > max_volume) {
+    std::vector<double> depth;
+    depth.reserve(above.size());
+    for (const Above& a : above) depth.push_back(h_[a.at] - a.edge);
+    std::sort(depth.begin(), depth.end(), std::greater<>());
+    const double wanted = max_volume / area;
+    double sum = 0;
+    for (std::size_t m = 0; m < depth.size(); ++m) {
+      sum += depth[m];
+      const double offset = (sum - wanted) / static_cast<double>(m + 1);
+      const double next = m + 1 < depth.size() ? depth[m + 1] : 0.0;
+      if (offset >= next) {
+        raise = offset;
+        break;
+      }
+    }
+  }
+  double removed = 0;
+  CellWindow changed;
+  for (const Above& a : above) {
+    double& h = h_[a.at];
+    const double to = a.edge + raise;
+    if (h > to) {
+      removed += (h - to) * area;
+      h = to;
+      changed.include(a.i, a.j);
     }
   }
   dirty_.include(changed);

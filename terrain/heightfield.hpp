@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -48,8 +49,12 @@ class Heightfield {
 
   /// A straight bucket edge from (ax, ay, az) to (bx, by, bz): every cell whose centre
   /// lies within `half_width` of the edge's ground track is lowered to the edge height
-  /// there, if it is above it. Returns the volume removed (>= 0).
-  double cut(double ax, double ay, double az, double bx, double by, double bz, double half_width);
+  /// there, if it is above it. Where that would remove more than `max_volume` (what the
+  /// bucket can still take), the edge rides higher by the one offset that removes
+  /// exactly that much: it takes the top of what it passes under. Returns the volume
+  /// removed (>= 0, <= max_volume up to rounding).
+  double cut(double ax, double ay, double az, double bx, double by, double bz, double half_width,
+             double max_volume = std::numeric_limits<double>::infinity());
 
   /// Relaxes slopes steeper than `repose_rad` between the 8 neighbours of each cell by
   /// mass-conserving transfer, only within the cells changed since the last relax (and

@@ -228,12 +228,14 @@ bool step_dig(const ExcavatorSpec& spec, ExcavatorState& st, DigMotion& m, doubl
   const bool last = m.index + 1 == m.segments.size();
   const bool full = st.soil.volume() >= spec.dig.full_share * st.soil.capacity();
   if (g.ends_when_full && full && m.s < 1) {
-    // Curl out where the bucket filled: the lift starts from here.
+    // Curl out where the bucket filled: the lift starts from here and curls on to the
+    // drag's end angle, so that the full bucket is not tipped by the joints' lag.
     const double theta = g.theta_from + (g.theta_to - g.theta_from) * m.s;
     TipSegment& lift = m.segments[m.index + 1];
     lift.from = lerp(g.from, g.to, m.s);
-    lift.theta_from = lift.theta_to = theta;
-    m.segments[m.index + 2].theta_from = theta;
+    lift.theta_from = theta;
+    lift.theta_to = std::max(theta, g.theta_to);
+    m.segments[m.index + 2].theta_from = lift.theta_to;
     ++m.index;
     m.s = 0;
     return false;
@@ -258,23 +260,46 @@ bool step_dig(const ExcavatorSpec& spec, ExcavatorState& st, DigMotion& m, doubl
   return false;
 }
 
-// Soil follows the bucket: its edge cuts what it passes under, it holds what its angle
-// lets it hold, and the rest falls from its mouth.
-void move_soil(const ExcavatorSpec& spec, ExcavatorState& st, SoilContext& soil,
-               const Vec3& tip_before) {
+// Soil follows the bucket: its edge cuts what it passes under, up to what the bucket
+// can still hold at its angle (it takes the top of the soil it meets, as an operator
+// keeps the cut to a bucketful), and once it is out of the soil, what its angle no
+// longer holds falls from its mouth: meant in a release, a spill in any other motion.
+void move_soil(const std::string& id, const ExcavatorSpec& spec, ExcavatorState& st,
+               SoilContext& soil, const Vec3& tip_before) {
   const Base base = base_of(st);
   const hal::JointTargets q = joints_of(st);
   const Vec3 tip = to_site(base, q.swing, bucket_tip(spec, q));
   const Vec3 pin = to_site(base, q.swing, arm_pin(spec, q));
   const Vec3 mouth{0.5 * (pin.x + tip.x), 0.5 * (pin.y + tip.y), 0.5 * (pin.z + tip.z)};
-  if (tip.z < soil.soil_height(tip.x, tip.y) ||
-      tip_before.z < soil.soil_height(tip_before.x, tip_before.y)) {
-    const double cut = soil.cut(tip_before, tip, spec.bucket_width_m / 2);
-    const double pushed = cut - st.soil.fill(cut);
-    if (pushed > 0) soil.drop(tip, pushed);
+  const double theta = bucket_angle(q);
+  const double holds = st.soil.capacity() * bucket_retention(spec, theta);
+  const double room = holds - st.soil.volume();
+  if (room > 0 && (tip.z < soil.soil_height(tip.x, tip.y) ||
+                   tip_before.z < soil.soil_height(tip_before.x, tip_before.y))) {
+    const double cut = soil.cut(tip_before, tip, spec.bucket_width_m / 2, room);
+    // What rounding leaves over the capacity goes back where it was cut.
+    if (const double over = cut - st.soil.fill(cut); over > 0) soil.drop(tip, over);
   }
-  const double keep = st.soil.capacity() * bucket_retention(spec, bucket_angle(q));
-  if (st.soil.volume() > keep) soil.drop(mouth, st.soil.take_above(keep));
+  if (st.soil.volume() <= holds) return;
+  const auto* joints = std::get_if<JointMotion>(&st.motion);
+  if (joints != nullptr && joints->releases) {
+    soil.drop(mouth, st.soil.take_above(holds));
+    return;
+  }
+  // While its edge or mouth is in the soil, the soil around the bucket holds what it took.
+  if (tip.z < soil.soil_height(tip.x, tip.y) || mouth.z < soil.soil_height(mouth.x, mouth.y))
+    return;
+  const double falls = st.soil.take_above(holds);
+  constexpr double kRounding = 1e-9;  // m³: what a cut's rounding leaves over `room`
+  if (falls < kRounding) {
+    soil.drop(mouth, falls);
+    return;
+  }
+  char why[120];
+  std::snprintf(why, sizeof why,
+                "the bucket opened to %.2f rad, where it holds %.0f%% of its %.2f m3 heap", theta,
+                100 * holds / st.soil.capacity(), st.soil.capacity());
+  soil.spill(id + "/bucket", mouth, falls, why);
 }
 
 }  // namespace
@@ -304,7 +329,7 @@ Planned plan_excavator(const ExcavatorSpec& spec, const ExcavatorState& st,
     hal::JointTargets t = joints_of(st);
     t.bucket = r->bucket_angle;
     if (auto why = limit_violation(spec, t)) return *why;
-    return ExcavatorMotion{JointMotion{{t}, 0}};
+    return ExcavatorMotion{JointMotion{{t}, 0, true}};
   }
   if (const auto* e = std::get_if<hal::Excavate>(&body)) {
     if (e->search_m > 0) {
@@ -327,8 +352,9 @@ Planned plan_excavator(const ExcavatorSpec& spec, const ExcavatorState& st,
   return std::string("an excavator cannot ") + std::string(hal::command_name(body));
 }
 
-bool step_excavator(const ExcavatorSpec& spec, ExcavatorState& st, SoilContext& soil, double dt,
-                    double slip, std::mt19937_64& rng, std::string& failure) {
+bool step_excavator(const std::string& id, const ExcavatorSpec& spec, ExcavatorState& st,
+                    SoilContext& soil, double dt, double slip, std::mt19937_64& rng,
+                    std::string& failure) {
   const hal::JointTargets before = joints_of(st);
   const Vec3 tip_before = to_site(base_of(st), before.swing, bucket_tip(spec, before));
   bool done = false;
@@ -354,7 +380,7 @@ bool step_excavator(const ExcavatorSpec& spec, ExcavatorState& st, SoilContext& 
   } else {
     done = brake_on_ground(st.tracks, spec.tracks, soil, dt);
   }
-  move_soil(spec, st, soil, tip_before);
+  move_soil(id, spec, st, soil, tip_before);
   return done && failure.empty();
 }
 

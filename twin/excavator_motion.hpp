@@ -22,10 +22,20 @@ class SoilContext {
   /// Height of the soil under (x, y): the ground, or the soil in a bed over it.
   [[nodiscard]] virtual double soil_height(double x, double y) const { return ground_height(x, y); }
   /// Cuts the soil along a bucket edge moving from a to b (the ground, or a bed's soil
-  /// where the edge passes over a bed: leveling it); returns the volume cut.
-  virtual double cut(const Vec3& a, const Vec3& b, double half_width) = 0;
+  /// where the edge passes over a bed: leveling it), at most `max_volume` (what the
+  /// bucket can still take: the edge takes the top of what it passes under); returns
+  /// the volume cut.
+  virtual double cut(const Vec3& a, const Vec3& b, double half_width, double max_volume) = 0;
   /// Soil falling from `at`: into a bed below it, else onto the ground.
   virtual void drop(const Vec3& at, double volume) = 0;
+  /// Soil a machine's `part` lost where it should not have (a bucket opening before it is
+  /// over a bed): dropped as drop() does, and reported, `why` saying what let it fall.
+  virtual void spill(const std::string& part, const Vec3& at, double volume,
+                     const std::string& why) {
+    (void)part;
+    (void)why;
+    drop(at, volume);
+  }
   /// Why `(x, y)` is no place for a machine (off the site), or empty.
   [[nodiscard]] virtual std::string off_site(double x, double y) const = 0;
 };
@@ -38,8 +48,10 @@ using Planned = std::variant<ExcavatorMotion, std::string>;
 
 /// Steps the motion by `dt`. Returns true when it is complete; `failure` is set when it
 /// cannot go on (the motion is then dropped).
-bool step_excavator(const ExcavatorSpec& spec, ExcavatorState& state, SoilContext& soil, double dt,
-                    double slip, std::mt19937_64& rng, std::string& failure);
+/// `id` names the machine in what it reports (spills).
+bool step_excavator(const std::string& id, const ExcavatorSpec& spec, ExcavatorState& state,
+                    SoilContext& soil, double dt, double slip, std::mt19937_64& rng,
+                    std::string& failure);
 
 /// The joints as hal reports them.
 [[nodiscard]] hal::JointTargets joints_of(const ExcavatorState& state);

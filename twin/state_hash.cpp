@@ -54,6 +54,7 @@ void hash_motion(Fnv& h, const ExcavatorMotion& m) {
   h.u(m.index());
   if (const auto* j = std::get_if<JointMotion>(&m)) {
     h.u(j->index);
+    h.u(j->releases);
     for (const hal::JointTargets& t : j->stages) {
       for (double v : {t.swing, t.boom, t.arm, t.bucket}) h.f(v);
     }
@@ -114,6 +115,8 @@ std::uint64_t World::state_hash() const {
   for (const Event& e : state_.events) {
     h.f(e.time);
     for (const std::string* s : {&e.kind, &e.part_a, &e.part_b, &e.detail}) h.s(*s);
+    h.f(e.m3);
+    h.f(e.until);
   }
   for (const auto& [a, b] : state_.contacts) {
     h.s(a);

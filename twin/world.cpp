@@ -263,8 +263,8 @@ void World::step() {
   for (std::size_t k = 0; k < state_.excavators.size(); ++k) {
     ExcavatorState& s = state_.excavators[k];
     std::string failure;
-    const bool done = step_excavator(excavator_specs_[k], s, *soil_, dt, options_.track_slip,
-                                     state_.rng, failure);
+    const bool done = step_excavator(excavator_id(k), excavator_specs_[k], s, *soil_, dt,
+                                     options_.track_slip, state_.rng, failure);
     if (!failure.empty()) {
       blocked(excavator_id(k), failure);
       finish(s.command, hal::CommandState::kFailed, failure);

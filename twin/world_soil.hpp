@@ -41,16 +41,16 @@ class World::Soil final : public SoilContext {
     return soil > 0 ? std::max(ground, floor + soil) : ground;
   }
 
-  double cut(const Vec3& a, const Vec3& b, double half_width) override {
+  double cut(const Vec3& a, const Vec3& b, double half_width, double max_volume) override {
     // Over a bed (the edge's middle above it), the bed's soil: leveling a load.
     const std::optional<OverBed> over = over_bed(0.5 * (a.x + b.x), 0.5 * (a.y + b.y));
     if (over) {
       const double floor = w_.carrier_specs_[over->k].bed_floor_height_m;
       const OverBed from = to_bed(over->k, a.x, a.y), to = to_bed(over->k, b.x, b.y);
       return w_.state_.carriers[over->k].bed.cut(from.lx, from.ly, a.z - floor, to.lx, to.ly,
-                                                 b.z - floor, half_width);
+                                                 b.z - floor, half_width, max_volume);
     }
-    const double v = w_.state_.ground.cut(a.x, a.y, a.z, b.x, b.y, b.z, half_width);
+    const double v = w_.state_.ground.cut(a.x, a.y, a.z, b.x, b.y, b.z, half_width, max_volume);
     if (v > 0) w_.scene_->ground_changed();
     return v;
   }
@@ -71,14 +71,25 @@ class World::Soil final : public SoilContext {
         ground({b.x + lx * std::cos(b.heading) - side * std::sin(b.heading),
                 b.y + lx * std::sin(b.heading) + side * std::cos(b.heading)},
                spilled);
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "%.3f m3 over the bed walls", spilled);
-        w_.state_.events.push_back(
-            {w_.state_.time, "spill", w_.carrier_ids_[k] + "/vessel", "", buf});
+        report_spill(w_.carrier_ids_[k] + "/vessel", spilled, "over the bed walls");
       }
       return;
     }
     ground({at.x, at.y}, volume);
+  }
+
+  void spill(const std::string& part, const Vec3& at, double volume,
+             const std::string& why) override {
+    if (!(volume > 0)) return;
+    const std::optional<OverBed> over = over_bed(at.x, at.y);
+    char where[96];
+    if (over && at.z >= w_.carrier_specs_[over->k].bed_floor_height_m) {
+      std::snprintf(where, sizeof where, "into the bed of %s", w_.carrier_ids_[over->k].c_str());
+    } else {
+      std::snprintf(where, sizeof where, "onto the ground at (%.1f, %.1f)", at.x, at.y);
+    }
+    report_spill(part, volume, std::string("fell from the bucket ") + where + ": " + why);
+    drop(at, volume);
   }
 
   /// A point in a carrier's bed frame.
@@ -119,6 +130,28 @@ class World::Soil final : public SoilContext {
   }
 
  private:
+  /// One "spill" event per part and cause while it keeps spilling: a part that spilled
+  /// within the last kSpillGap seconds adds to its event (and the detail says the last
+  /// place and angle), so a slow overflow reads as one spill of its whole volume.
+  void report_spill(const std::string& part, double m3, const std::string& what) {
+    constexpr double kSpillGap = 0.5;
+    std::vector<Event>& events = w_.state_.events;
+    const double now = w_.state_.time;
+    for (auto e = events.rbegin(); e != events.rend() && now - e->until <= kSpillGap; ++e) {
+      if (e->kind != "spill" || e->part_a != part) continue;
+      e->m3 += m3;
+      e->until = now;
+      e->detail = format_spill(e->m3, what);
+      return;
+    }
+    events.push_back({now, "spill", part, "", format_spill(m3, what), m3, now});
+  }
+  static std::string format_spill(double m3, const std::string& what) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3f m3 ", m3);
+    return buf + what;
+  }
+
   // Clamped onto the grid: soil is never lost off its edge.
   void ground(site::Point2 p, double volume) {
     const terrain::Heightfield& g = w_.state_.ground;

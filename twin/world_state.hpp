@@ -29,6 +29,10 @@ struct Event {
   std::string kind;            ///< "collision", "self_collision", "left_site", "spill"
   std::string part_a, part_b;  ///< "excavator/bucket", "dump_truck/wall_left"; b may be empty
   std::string detail;
+  /// A spill's volume, m³, and when its last part fell: what one cause spills over a
+  /// few tenths of a second is one event, not one per physics step.
+  double m3 = 0;
+  double until = 0;
 };
 
 /// Joints (and swing) to targets, in stages: a pose change that swings raises the
@@ -36,6 +40,7 @@ struct Event {
 struct JointMotion {
   std::vector<hal::JointTargets> stages;
   std::size_t index = 0;
+  bool releases = false;  ///< release_bucket: the soil is meant to fall (no spill)
 };
 
 /// A bucket-tip point about the swing axis: site-frame heading, radius, height.

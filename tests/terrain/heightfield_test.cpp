@@ -2,6 +2,7 @@
 
 #include "terrain/heightfield.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -37,6 +38,44 @@ TEST(Heightfield, CutRemovesTheVolumeSweptUnderTheSurface) {
   EXPECT_NEAR(field.height_at(4, 5.8), 1.0, 1e-12);  // outside the track
   // An edge above the surface cuts nothing.
   EXPECT_DOUBLE_EQ(field.cut(3, 5, 1.2, 5, 5, 1.2, 0.5), 0.0);
+}
+
+// A bucket that can take less than the edge sweeps takes the top of it: on a level
+// surface the edge rides at the one height that removes exactly what it may.
+TEST(Heightfield, ACutCappedAtAVolumeTakesTheTopOfWhatItSweeps) {
+  Heightfield field(0, 0, 200, 200, 0.05, 1.0);
+  const double uncapped = Heightfield(field).cut(3, 5, 0.6, 5, 5, 0.6, 0.5);
+  const double removed = field.cut(3, 5, 0.6, 5, 5, 0.6, 0.5, uncapped / 4);
+  EXPECT_NEAR(removed, uncapped / 4, 1e-9 * uncapped);
+  // A quarter of the 0.4 m swept depth: the surface stands 0.1 m lower over the track.
+  EXPECT_NEAR(field.height_at(4, 5), 0.9, 1e-9);
+  EXPECT_NEAR(field.height_at(4, 5.8), 1.0, 1e-12);
+  // A cap above what the edge sweeps changes nothing; a cap of nothing cuts nothing.
+  Heightfield again(0, 0, 200, 200, 0.05, 1.0);
+  EXPECT_DOUBLE_EQ(again.cut(3, 5, 0.6, 5, 5, 0.6, 0.5, 10 * uncapped), uncapped);
+  EXPECT_DOUBLE_EQ(again.cut(3, 5, 0.2, 5, 5, 0.2, 0.5, 0), 0.0);
+}
+
+// On a sloping surface the capped cut takes the highest soil first: cells whose
+// excess over the edge is below the offset are left whole.
+TEST(Heightfield, ACappedCutOnASlopeLeavesTheLowCellsWhole) {
+  Heightfield field(0, 0, 40, 4, 0.1, 0.0);
+  for (int i = 0; i < 40; ++i) {
+    for (int j = 0; j < 4; ++j) field.set_height(i, j, 0.02 * i);  // 0 .. 0.78 m
+  }
+  const double volume = field.volume();
+  const double removed = field.cut(0, 0.2, 0, 4, 0.2, 0, 0.5, 0.05);
+  EXPECT_NEAR(removed, 0.05, 1e-12);
+  EXPECT_NEAR(volume - field.volume(), removed, 1e-12);
+  // Every cut cell ends at one height h: the 4 rows of cells above it give
+  // sum over cells (0.02 i - h) * 0.01 = 0.05.
+  const double top = field.height(39, 0);
+  EXPECT_LT(top, 0.78);
+  EXPECT_DOUBLE_EQ(field.height(0, 0), 0.0);
+  double check = 0;
+  for (int i = 0; i < 40; ++i) check += 4 * std::max(0.0, 0.02 * i - top) * 0.01;
+  EXPECT_NEAR(check, 0.05, 1e-9);
+  for (int i = 0; i < 40; ++i) EXPECT_LE(field.height(i, 1), top + 1e-12);
 }
 
 TEST(Heightfield, SlopingEdgeCutsAWedge) {

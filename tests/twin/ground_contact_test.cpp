@@ -31,7 +31,7 @@ class Ground final : public SoilContext {
     }
   }
   double ground_height(double x, double y) const override { return field_.height_at(x, y); }
-  double cut(const Vec3&, const Vec3&, double) override { return 0; }
+  double cut(const Vec3&, const Vec3&, double, double) override { return 0; }
   void drop(const Vec3&, double) override {}
   std::string off_site(double, double) const override { return ""; }
 

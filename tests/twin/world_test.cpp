@@ -38,9 +38,8 @@ TEST(World, FullCycleMovesSoilFromTheMoundIntoTheBedAndOntoTheDumpingSite) {
   const double in_bucket = w.machine("zx200").state().bucket_soil_m3;
   EXPECT_GT(in_bucket, 0.7);  // 0.8 m3 heaped
   EXPECT_LE(in_bucket, 0.8 + 1e-12);
-  // What the edge cut beyond what the bucket held was pushed off the flank nearby.
-  EXPECT_LE(w.ground_soil_in("mound"), mound - in_bucket + 1e-9);
-  EXPECT_GT(w.ground_soil_in("mound"), mound - 2 * in_bucket);
+  // The edge cut only what the bucket took.
+  EXPECT_NEAR(w.ground_soil_in("mound"), mound - in_bucket, 1e-9 * mound);
   EXPECT_LT(relative_change(total, w.soil().total()), kConserved);
 
   run.expect_ok(run.run("zx200", run.pose("hold_soil_while_elevating_pose")));
