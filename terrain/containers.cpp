@@ -30,23 +30,40 @@ Bed::Bed(double length, double width, double wall_height, double cell_size, doub
       surface_(-length / 2, -width / 2, static_cast<int>(std::lround(length / cell_size)),
                static_cast<int>(std::lround(width / cell_size)), cell_size, 0.0) {}
 
-double Bed::receive(double x, double y, double radius, double volume) {
+double Bed::receive(double x, double y, double radius, double volume, std::vector<Overflow>* over) {
   if (std::abs(x) > length_ / 2 || std::abs(y) > width_ / 2) return volume;  // missed the bed
   surface_.deposit(x, y, radius, volume);
+  const std::size_t first = over != nullptr ? over->size() : 0;
   double spilled = 0;
   // Settle, take off what stands above the walls at the rim, and settle again, until
   // nothing more falls over.
   for (int round = 0; round < 100; ++round) {
     surface_.relax(repose_);
-    const double over = spill_over_walls();
-    spilled += over;
-    if (over <= 1e-12) break;
+    const double off = spill_over_walls(over);
+    spilled += off;
+    if (off <= 1e-12) break;
+  }
+  if (over != nullptr) {
+    // One entry per rim cell over all the rounds, in the cells' order.
+    std::sort(
+        over->begin() + static_cast<std::ptrdiff_t>(first), over->end(),
+        [](const Overflow& a, const Overflow& b) { return a.y != b.y ? a.y < b.y : a.x < b.x; });
+    std::vector<Overflow>& v = *over;
+    std::size_t kept = first;
+    for (std::size_t k = first; k < v.size(); ++k) {
+      if (kept > first && v[kept - 1].x == v[k].x && v[kept - 1].y == v[k].y) {
+        v[kept - 1].m3 += v[k].m3;
+      } else {
+        v[kept++] = v[k];
+      }
+    }
+    v.resize(kept);
   }
   volume_ = surface_.volume();
   return spilled;
 }
 
-double Bed::spill_over_walls() {
+double Bed::spill_over_walls(std::vector<Overflow>* out) {
   const double area = surface_.cell_size() * surface_.cell_size();
   double over = 0;
   const int nx = surface_.nx(), ny = surface_.ny();
@@ -55,7 +72,9 @@ double Bed::spill_over_walls() {
       const bool rim = i == 0 || j == 0 || i == nx - 1 || j == ny - 1;
       const double h = surface_.height(i, j);
       if (rim && h > wall_) {
-        over += (h - wall_) * area;
+        const double off = (h - wall_) * area;
+        over += off;
+        if (out != nullptr) out->push_back({surface_.cell_x(i), surface_.cell_y(j), off});
         surface_.set_height(i, j, wall_);
       }
     }

@@ -4,6 +4,8 @@
 // operation returns the volume it moved so that the caller can put it somewhere:
 // soil is never created or lost here.
 
+#include <vector>
+
 #include "terrain/heightfield.hpp"
 
 namespace tandem::terrain {
@@ -33,10 +35,17 @@ class Bed {
   Bed(double length, double width, double wall_height, double cell_size = 0.1,
       double repose_rad = 0.61);
 
+  /// Soil that went over a wall: the rim cell it left from (bed frame) and how much.
+  struct Overflow {
+    double x = 0, y = 0, m3 = 0;
+  };
   /// Drops `volume` around (x, y) in the bed frame. It settles at the angle of repose;
   /// what would stand above the walls at the rim falls over them, and what lands off
-  /// the bed falls beside it. Returns the volume that did not stay in the bed.
-  double receive(double x, double y, double radius, double volume);
+  /// the bed falls beside it. Returns the volume that did not stay in the bed; `over`,
+  /// when given, gets where along the walls it went over (one entry per rim cell), so
+  /// that it lands along the side it overflowed and not in one heap.
+  double receive(double x, double y, double radius, double volume,
+                 std::vector<Overflow>* over = nullptr);
   /// Tips everything out (the vessel raised past the angle of repose); returns it.
   double pour_all();
   /// Pours `volume` m³ (at most what it holds) off the surface, evenly thinned;
@@ -57,7 +66,7 @@ class Bed {
   [[nodiscard]] double wall_height() const { return wall_; }
 
  private:
-  double spill_over_walls();
+  double spill_over_walls(std::vector<Overflow>* over);
 
   double length_, width_, wall_, repose_;
   Heightfield surface_;

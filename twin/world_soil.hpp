@@ -20,6 +20,7 @@ namespace soil_detail {
 
 constexpr double kDropRadius = 0.4;       // soil falling from a bucket lands over this radius
 constexpr double kFootprintMargin = 2.5;  // half a machine: waypoints keep this off the edge
+constexpr double kOverWall = 0.4;         // soil over a bed wall lands this far beyond it
 
 }  // namespace soil_detail
 
@@ -64,13 +65,23 @@ class World::Soil final : public SoilContext {
       const CarrierSpec& spec = w_.carrier_specs_[k];
       CarrierState& c = w_.state_.carriers[k];
       const BedPose b = bed_pose(spec, c);
-      const double spilled = c.bed.receive(lx, ly, soil_detail::kDropRadius, volume);
+      overflow_.clear();
+      const double spilled = c.bed.receive(lx, ly, soil_detail::kDropRadius, volume, &overflow_);
       if (spilled > 0) {
-        // Over the side wall nearest to where it landed.
-        const double side = (ly >= 0 ? 1 : -1) * (spec.bed_width_m / 2 + 0.4);
-        ground({b.x + lx * std::cos(b.heading) - side * std::sin(b.heading),
-                b.y + lx * std::sin(b.heading) + side * std::cos(b.heading)},
-               spilled);
+        // Each rim cell's share lands beyond the wall it went over, along the bed.
+        const double cell = c.bed.surface().cell_size();
+        for (const terrain::Bed::Overflow& o : overflow_) {
+          const double out_x = std::abs(o.x) > spec.bed_length_m / 2 - cell
+                                   ? std::copysign(soil_detail::kOverWall, o.x)
+                                   : 0.0;
+          const double out_y = std::abs(o.y) > spec.bed_width_m / 2 - cell
+                                   ? std::copysign(soil_detail::kOverWall, o.y)
+                                   : 0.0;
+          const double fx = o.x + out_x, fy = o.y + out_y;
+          ground({b.x + fx * std::cos(b.heading) - fy * std::sin(b.heading),
+                  b.y + fx * std::sin(b.heading) + fy * std::cos(b.heading)},
+                 o.m3);
+        }
         report_spill(w_.carrier_ids_[k] + "/vessel", spilled, "over the bed walls");
       }
       return;
@@ -163,6 +174,7 @@ class World::Soil final : public SoilContext {
   }
 
   World& w_;
+  std::vector<terrain::Bed::Overflow> overflow_;  // receive()'s, kept to reuse its buffer
 };
 
 }  // namespace tandem::twin

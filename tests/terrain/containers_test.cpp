@@ -1,5 +1,9 @@
 #include "terrain/containers.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 namespace tandem::terrain {
@@ -27,6 +31,35 @@ TEST(Bed, KeepsALoadThatFitsAndSpillsTheRest) {
   for (int i = 0; i < bed.surface().nx(); ++i) {
     EXPECT_LE(bed.surface().height(i, 0), bed.wall_height() + 1e-12);
   }
+}
+
+// Soil heaped against one wall goes over that wall, along the stretch where it stands
+// above the rim: each rim cell's share is reported where it left, none elsewhere.
+TEST(Bed, AnOverflowSaysWhereAlongTheWallsItWentOver) {
+  Bed bed(3.6, 2.1, 0.85);  // the MST-110CR's bed
+  double spilled = 0, reported = 0, min_x = 1e9, max_x = -1e9;
+  for (int bucket = 0; bucket < 6; ++bucket) {
+    std::vector<Bed::Overflow> over;
+    spilled += bed.receive(0.2, 0.7, 0.4, 0.8, &over);
+    for (std::size_t a = 0; a < over.size(); ++a) {
+      const Bed::Overflow& o = over[a];
+      reported += o.m3;
+      EXPECT_GT(o.m3, 0);
+      // On the rim: within a cell of a wall.
+      EXPECT_TRUE(std::abs(o.x) > 1.8 - 0.1 || std::abs(o.y) > 1.05 - 0.1) << o.x << " " << o.y;
+      if (o.y > 0.9) {
+        min_x = std::min(min_x, o.x);
+        max_x = std::max(max_x, o.x);
+      }
+      for (std::size_t b = a + 1; b < over.size(); ++b) {
+        EXPECT_FALSE(o.x == over[b].x && o.y == over[b].y) << "one entry per cell and drop";
+      }
+    }
+  }
+  ASSERT_GT(spilled, 0.05) << "six buckets against the left wall must overflow it";
+  EXPECT_NEAR(bed.volume() + spilled, 4.8, 1e-9);
+  EXPECT_NEAR(reported, spilled, 1e-12);
+  EXPECT_GT(max_x - min_x, 1.0) << "over the left wall along a stretch, not at one cell";
 }
 
 TEST(Bed, SoilDroppedBesideTheBedFallsBesideIt) {
