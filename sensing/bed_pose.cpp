@@ -13,6 +13,11 @@ struct LineModel {
   double half_u, half_v, band, reach;
 };
 
+// A return in a bed's frame: u along it, v across, z over the stated tops.
+struct BedPoint {
+  double u, v, z;
+};
+
 struct Alignment {
   double heading, cu, cv;  ///< centre in the frame at the cluster's centroid
   int score;               ///< returns on the lines
@@ -80,6 +85,125 @@ Alignment align(const Cloud& cloud, const std::vector<std::size_t>& points, cons
   return best;
 }
 
+// Cramer's rule on a 3 x 3 system a x = g.
+void solve3(const double a[3][3], const double g[3], double x[3]) {
+  auto det = [](const double m[3][3]) {
+    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+           m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+           m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  };
+  const double d = det(a);
+  for (int col = 0; col < 3; ++col) {
+    double m[3][3];
+    for (int row = 0; row < 3; ++row) {
+      for (int n = 0; n < 3; ++n) m[row][n] = n == col ? g[row] : a[row][n];
+    }
+    x[col] = det(m) / d;
+  }
+}
+
+// How high the walls' tops stand over their stated height `top` (a truck resting on
+// soil spilled under its tracks), from each side wall apart: the points at either
+// extreme across `heading` of those within 0.5 m of the top (0.15 m in; soil stays
+// inside the walls), from 5 cm under the top to 0.5 m over it. On each side its top is
+// the highest 1 cm bin with at least 30% of the most points any bin has within 3 cm
+// (taken at its peak): the tops are the highest flat face there, and a scan ring across
+// a wall's face, as dense, lies under it. Both sides must agree within
+// 10 cm (a roll of 2.5 degrees), or something else stands at a side (an arm reaching
+// over the bed): then 0, as for tops within kLevelWithin of their height, which leaves
+// a level bed's reading as it was. A bed lower than stated is not looked for.
+constexpr double kLevelWithin = 0.03;
+double tops_lift(const Cloud& cloud, const std::vector<std::size_t>& points, double heading,
+                 double top) {
+  constexpr double kBin = 0.01, kBelow = 0.05, kAbove = 0.5, kSide = 0.15, kAgree = 0.15;
+  constexpr double kTopShare = 0.3;  // of the most: a flat face, not a stray return
+  constexpr int kBins = static_cast<int>((kBelow + kAbove) / kBin), kHalf = 3;
+  const double c = std::cos(heading), s = std::sin(heading);
+  double lo = 1e18, hi = -1e18;
+  for (std::size_t k : points) {
+    const Point& p = cloud.points[k];
+    if (std::abs(p.z - top) > kAbove) continue;
+    const double v = -p.x * s + p.y * c;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  std::vector<int> counts[2] = {std::vector<int>(kBins, 0), std::vector<int>(kBins, 0)};
+  int sides[2] = {0, 0};
+  for (std::size_t k : points) {
+    const Point& p = cloud.points[k];
+    const double v = -p.x * s + p.y * c;
+    if (std::abs(p.z - top) > kAbove || (v > lo + kSide && v < hi - kSide)) continue;
+    const int side = v <= lo + kSide ? 0 : 1;
+    const int b = static_cast<int>(std::floor((p.z - top + kBelow) / kBin));
+    if (b >= 0 && b < kBins) ++counts[side][static_cast<std::size_t>(b)], ++sides[side];
+  }
+  double lift[2] = {0, 0};
+  bool seen[2] = {false, false};
+  for (int side = 0; side < 2; ++side) {
+    if (sides[side] < 20) continue;
+    seen[side] = true;
+    std::vector<int> within(kBins, 0);
+    int best = 0;
+    for (int b = kHalf; b < kBins - kHalf; ++b) {
+      for (int d = -kHalf; d <= kHalf; ++d)
+        within[static_cast<std::size_t>(b)] += counts[side][static_cast<std::size_t>(b + d)];
+      best = std::max(best, within[static_cast<std::size_t>(b)]);
+    }
+    int at = kBins - kHalf - 1;
+    while (at > kHalf && within[static_cast<std::size_t>(at)] < kTopShare * best) --at;
+    // The peak at or just under that height: the top's own bin.
+    while (at > kHalf &&
+           within[static_cast<std::size_t>(at - 1)] > within[static_cast<std::size_t>(at)])
+      --at;
+    lift[side] = (at + 0.5) * kBin - kBelow;
+  }
+  if (!seen[0] || !seen[1]) return 0;
+  const double both = 0.5 * (lift[0] + lift[1]);
+  return std::abs(lift[0] - lift[1]) > kAgree || both < kLevelWithin ? 0.0 : both;
+}
+
+// The plane of a raised bed's tops about their stated height `top`, by least squares
+// on the returns on the tops' strips of the bed at `pose`, in a window about the plane
+// that shrinks from 15 to 2 cm: returns off the walls' faces just under a top's edge,
+// never above it, would otherwise pull the plane down (2 cm here reads a bed's soil
+// 0.15 m3 high).
+void fit_tops_plane(const Cloud& cloud, const std::vector<std::size_t>& members,
+                    const site::ContainerGeometry& bed, double top, BedPose& pose) {
+  const double c = std::cos(pose.heading), s = std::sin(pose.heading);
+  const double half_l = bed.length_m / 2, half_w = bed.width_m / 2;
+  std::vector<BedPoint> on_tops;
+  for (std::size_t k : members) {
+    const Point& p = cloud.points[k];
+    const double dx = p.x - pose.x, dy = p.y - pose.y;
+    const double u = dx * c + dy * s, v = -dx * s + dy * c;
+    const double au = std::abs(u), av = std::abs(v);
+    if (au <= half_l + kBedWallThickness && av <= half_w + kBedWallThickness &&
+        (au >= half_l || av >= half_w))
+      on_tops.push_back({u, v, p.z - top});
+  }
+  constexpr double kWindows[] = {0.15, 0.08, 0.05, 0.03, 0.02, 0.02};
+  for (const double window : kWindows) {
+    double a[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, g[3] = {0, 0, 0};
+    int used = 0;
+    for (const BedPoint& q : on_tops) {
+      if (std::abs(q.z - pose.raised(q.u, q.v)) > window) continue;
+      const double j[3] = {1, q.u, q.v};
+      for (int m = 0; m < 3; ++m) {
+        g[m] += j[m] * q.z;
+        for (int n = 0; n < 3; ++n) a[m][n] += j[m] * j[n];
+      }
+      ++used;
+    }
+    if (used < 30) return;
+    double x[3];
+    solve3(a, g, x);
+    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2])) return;
+    pose.lift = x[0];
+    pose.rise_u = x[1];
+    pose.rise_v = x[2];
+  }
+}
+
 // The wall search leaves the pose within its 0.15-degree step and +-5 cm bands: a few
 // centimetres at the bed's corners, more than the margin volumes keep from the walls.
 // The walls' inner faces are planes the bed's size apart; where the sensor sees them
@@ -90,7 +214,7 @@ Alignment align(const Cloud& cloud, const std::vector<std::size_t>& points, cons
 // bed seen along one wall only) stays where the search put it.
 BedPose fit_inner_faces(const Cloud& cloud, const std::vector<std::size_t>& members,
                         const site::ContainerGeometry& bed, BedPose pose) {
-  const double top = bed.floor_m + bed.wall_m;
+  const double floor = bed.floor_m + pose.lift, top = floor + bed.wall_m;
   const double half_l = bed.length_m / 2, half_w = bed.width_m / 2;
   constexpr double kWindows[] = {0.05, 0.04, 0.03, 0.03, 0.03, 0.03};
   for (const double window : kWindows) {
@@ -101,7 +225,7 @@ BedPose fit_inner_faces(const Cloud& cloud, const std::vector<std::size_t>& memb
     int used = 0;
     for (std::size_t k : members) {
       const Point& p = cloud.points[k];
-      if (p.z < bed.floor_m + 0.03 || p.z > top - 0.02) continue;  // the floor, the tops
+      if (p.z < floor + 0.03 || p.z > top - 0.02) continue;  // the floor, the tops
       const double dx = p.x - pose.x, dy = p.y - pose.y;
       const double u = dx * c + dy * s, v = -dx * s + dy * c;
       // The nearest inner face along whose length the return lies.
@@ -122,21 +246,8 @@ BedPose fit_inner_faces(const Cloud& cloud, const std::vector<std::size_t>& memb
       ++used;
     }
     if (used < 20) break;
-    // Cramer's rule on the 3 x 3 system.
-    auto det = [](const double m[3][3]) {
-      return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-             m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-             m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-    };
-    const double d = det(a);
     double step[3];
-    for (int col = 0; col < 3; ++col) {
-      double m[3][3];
-      for (int row = 0; row < 3; ++row) {
-        for (int n = 0; n < 3; ++n) m[row][n] = n == col ? g[row] : a[row][n];
-      }
-      step[col] = det(m) / d;
-    }
+    solve3(a, g, step);
     pose.x += step[0];
     pose.y += step[1];
     pose.heading += step[2];
@@ -177,25 +288,42 @@ BedPose estimate_bed(const Cloud& cloud, const Cluster& c, const site::Container
   // The tops of the walls outline the bed (walls of equal thickness all round, so the
   // outline's middle is the bed's): the points at wall height from the tailgate to
   // just past the bed's length, which leaves the cab out.
-  const double wall_top = bed.floor_m + bed.wall_m;
-  std::vector<std::size_t> rim;
+  const double stated_top = bed.floor_m + bed.wall_m;
+  std::vector<std::size_t> bed_end;
   for (std::size_t k : c.members) {
-    if (std::abs(cloud.points[k].z - wall_top) <= 0.12 &&
-        along(k, heading) <= rear + bed.length_m + 0.3)
-      rim.push_back(k);
+    if (along(k, heading) <= rear + bed.length_m + 0.3) bed_end.push_back(k);
   }
+  const auto rim_at = [&](double wall_top) {
+    std::vector<std::size_t> rim;
+    for (std::size_t k : bed_end) {
+      if (std::abs(cloud.points[k].z - wall_top) <= 0.12) rim.push_back(k);
+    }
+    return rim;
+  };
   // The walls are straight lines a known distance apart: for each heading near the
   // points' axis, the centre that puts the most wall-top points on the four wall lines;
   // the heading and centre that explain the most win. Points of soil heaped to wall
   // height fall between the lines and do not count. Coarse then fine: 2 degree steps
   // over +-17 degrees, then 0.15 degree steps.
   constexpr double kWallHalf = kBedWallThickness / 2;  // the tops' centre lines
-  Alignment tops{heading, rear + bed.length_m / 2, 0, -1};
-  if (rim.size() >= 20) {
-    const LineModel model{bed.length_m / 2 + kWallHalf, bed.width_m / 2 + kWallHalf, 0.05, 2.0};
-    tops = align(cloud, rim, c, model, trials(heading, 0.3, 0.03), tops);
-    tops = align(cloud, rim, c, model, trials(tops.heading, 0.03, 0.0025), tops);
+  const auto align_tops = [&](const std::vector<std::size_t>& rim) {
+    Alignment tops{heading, rear + bed.length_m / 2, 0, -1};
+    if (rim.size() >= 20) {
+      const LineModel model{bed.length_m / 2 + kWallHalf, bed.width_m / 2 + kWallHalf, 0.05, 2.0};
+      tops = align(cloud, rim, c, model, trials(heading, 0.3, 0.03), tops);
+      tops = align(cloud, rim, c, model, trials(tops.heading, 0.03, 0.0025), tops);
+    }
+    return tops;
+  };
+  Alignment tops = align_tops(rim_at(stated_top));
+  // A raised bed: its outline from the tops at their height where they line up better
+  // there (a bed raised less than the band is found at the stated height as well).
+  const double lift = tops_lift(cloud, bed_end, heading, stated_top);
+  if (lift != 0) {
+    const Alignment raised = align_tops(rim_at(stated_top + lift));
+    if (raised.score > tops.score) tops = raised;
   }
+  const double wall_top = stated_top + lift;
   // Then the inner faces, where seen: sharper lines than the tops' 10 cm (their returns
   // scatter by the range noise only), so a narrower band and finer steps near the tops'
   // answer. The band is wider than a face's noise would need so that a pose still a
@@ -203,7 +331,7 @@ BedPose estimate_bed(const Cloud& cloud, const Cluster& c, const site::Container
   std::vector<std::size_t> faces;
   for (std::size_t k : c.members) {
     const double z = cloud.points[k].z;
-    if (z > bed.floor_m + 0.03 && z < wall_top - 0.02) faces.push_back(k);
+    if (z > bed.floor_m + lift + 0.03 && z < wall_top - 0.02) faces.push_back(k);
   }
   Alignment best = tops;
   if (faces.size() >= 20) {
@@ -212,9 +340,11 @@ BedPose estimate_bed(const Cloud& cloud, const Cluster& c, const site::Container
     if (inner.score >= 40) best = inner;
   }
   const double ux = std::cos(best.heading), uy = std::sin(best.heading);
-  return fit_inner_faces(
+  BedPose pose = fit_inner_faces(
       cloud, c.members, bed,
-      {c.cx + best.cu * ux - best.cv * uy, c.cy + best.cu * uy + best.cv * ux, best.heading});
+      {c.cx + best.cu * ux - best.cv * uy, c.cy + best.cu * uy + best.cv * ux, best.heading, lift});
+  if (lift != 0) fit_tops_plane(cloud, c.members, bed, stated_top, pose);
+  return pose;
 }
 
 }  // namespace tandem::sensing

@@ -27,6 +27,18 @@ std::string format(const char* fmt, double a, double b = 0) {
   return buf;
 }
 
+// Where the bed was found: "bed at (1.50, -6.50) heading 3.14 rad", and how it stood
+// when raised (", raised 0.20 m, tilted 0.6 degrees").
+std::string describe(const BedPose& pose) {
+  std::string out =
+      format("bed at (%.2f, %.2f)", pose.x, pose.y) + format(" heading %.2f rad", pose.heading);
+  if (pose.lift != 0 || pose.rise_u != 0 || pose.rise_v != 0) {
+    const double tilt = std::atan(std::hypot(pose.rise_u, pose.rise_v)) * 180 / M_PI;
+    out += format(", raised %.2f m, tilted %.1f degrees", pose.lift, tilt);
+  }
+  return out;
+}
+
 // What a volume reading saw, and why it may not update its flag ("" when it may): the
 // view hidden (`hidden`, a format of the share seen), or less seen than the rule asks.
 std::string record_view(FlagReading& r, const Volume& v, const site::SensingRule& rule,
@@ -160,15 +172,13 @@ FlagReading FlagEvaluator::evaluate_rule(const site::DefaultFlag& flag, const Cl
           r, v, rule, "bed",
           "the bed is hidden (%.0f%% of it seen, or something over it): the last value stands");
       if (!why.empty()) {
-        r.detail = why + format(" [bed at (%.2f, %.2f)", pose.x, pose.y) +
-                   format(" heading %.2f rad]", pose.heading);
+        r.detail = why + " [" + describe(pose) + "]";
         return r;
       }
       r.updated = true;
       r.value = with_hysteresis(last, v.m3, rule);
-      r.detail = format("%.3f m3 in the bed, %.0f%% seen", v.m3, v.seen * 100) +
-                 format(", bed at (%.2f, %.2f)", pose.x, pose.y) +
-                 format(" heading %.2f rad", pose.heading);
+      r.detail =
+          format("%.3f m3 in the bed, %.0f%% seen", v.m3, v.seen * 100) + ", " + describe(pose);
       return r;
     }
     case site::SensingRuleKind::kPileVolume: {

@@ -29,18 +29,24 @@ struct BedReturn {
 };
 
 // The returns over the bed (up to the widest rim past its walls, from 0.3 m under its
-// floor to 1.2 m over its walls: nothing heaps higher), in its frame.
+// floor to 1.2 m over its walls: nothing heaps higher), in its frame, their heights as
+// if the bed stood at its stated height (BedPose::raised).
 std::vector<BedReturn> over_bed(const Cloud& cloud, const BedPose& pose,
                                 const site::ContainerGeometry& bed) {
   const double c = std::cos(pose.heading), s = std::sin(pose.heading);
   const double reach_u = bed.length_m / 2 + kWidestRim, reach_v = bed.width_m / 2 + kWidestRim;
   const double low = bed.floor_m - 0.3, high = bed.floor_m + bed.wall_m + 1.2;
   std::vector<BedReturn> out;
+  // The most the bed's plane stands off its stated one over the returns kept.
+  const double off =
+      std::abs(pose.lift) + std::abs(pose.rise_u) * reach_u + std::abs(pose.rise_v) * reach_v;
   for (const Point& p : cloud.points) {
-    if (p.z < low || p.z > high) continue;
+    if (p.z < low - off || p.z > high + off) continue;
     const double dx = p.x - pose.x, dy = p.y - pose.y;
     const double u = dx * c + dy * s, v = -dx * s + dy * c;
-    if (std::abs(u) <= reach_u && std::abs(v) <= reach_v) out.push_back({u, v, p.z});
+    const double z = p.z - pose.raised(u, v);
+    if (z < low || z > high) continue;
+    if (std::abs(u) <= reach_u && std::abs(v) <= reach_v) out.push_back({u, v, z});
   }
   return out;
 }

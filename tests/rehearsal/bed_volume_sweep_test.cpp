@@ -26,9 +26,11 @@ struct Reading {
 };
 
 // Where the truck stands: at the end of its LOAD_PATH, or moved from there by up to
-// `reach` m each way and turned by up to `turn` rad.
+// `reach` m each way and turned by up to `turn` rad; raised by `lift_min` to `lift_max`
+// m and pitched and rolled by up to `tilt` rad (resting on soil spilled under it).
 struct Placement {
   double reach = 0, turn = 0;
+  double lift_min = 0, lift_max = 0, tilt = 0;
 };
 
 // `scenes` loads of 1-6 heaps (0.1-0.9 m3 each, anywhere in the bed), the noises and
@@ -60,6 +62,12 @@ std::vector<Reading> read_random_loads(const std::vector<double>& noises,
           turn(-placed.turn, placed.turn);
       twin::TrackState& t = s.carriers.at(0).tracks;
       t.x += shift(rng), t.y += shift(rng), t.yaw += turn(rng);
+    }
+    if (placed.lift_max > 0) {
+      std::uniform_real_distribution<double> lift(placed.lift_min, placed.lift_max),
+          tilt(-placed.tilt, placed.tilt);
+      twin::TrackState& t = s.carriers.at(0).tracks;
+      t.z = lift(rng), t.pitch = tilt(rng), t.roll = tilt(rng);
     }
     r.heaps = 1 + static_cast<int>(rng() % 6);
     for (int h = 0; h < r.heaps; ++h)
@@ -150,6 +158,24 @@ TEST(BedVolume, WithinTwoPercentWhereverTheTruckStandsInTheZone) {
   EXPECT_LT(s.rms, 0.02);
   EXPECT_LT(s.worst_corner, 0.03);
   for (const Reading& x : r) EXPECT_TRUE(within(x, 0.08, 0.03)) << x.read << " vs " << x.truth;
+}
+
+// A truck resting on soil spilled under its tracks stands 0.1-0.3 m higher, tilted up
+// to 1.5 degrees each way: the bed's tops are found at their height and their plane
+// taken as the bed's. 23 of these 24 read within 2% (-2.1% to +2.8%, the two over 2%
+// loads under 0.2 m3). The 24th (scene 21, raised 0.13 m) is seen along one side wall
+// only, so its height is not read (an arm over a wall looks the same) and the bed is
+// read at its stated height, -50% as before. Read so (before), 17 of the 24 read
+// nothing and the rest -61% to +14% (rms 83%).
+TEST(BedVolume, WithinTwoPercentOnATruckRaisedAndTiltedBySpill) {
+  const std::vector<Reading> r = read_random_loads({0.01, 0.02}, {0.01, 0.2}, 24, 2040,
+                                                   Placement{0, 0, 0.1, 0.3, 1.5 * M_PI / 180});
+  const Summary s = report(r, 0.02, 0.03);
+  EXPECT_GE(s.within, 23);
+  EXPECT_LT(s.worst_corner, 0.03);
+  const auto near =
+      std::count_if(r.begin(), r.end(), [](const Reading& x) { return within(x, 0.04, 0.03); });
+  EXPECT_GE(near, 23);
 }
 
 // 5 cm of range noise (a poor sensor, or rain): the strips along the walls left out
