@@ -27,10 +27,9 @@ struct TwinOptions {
   double track_slip = 0.02;  ///< yaw-rate noise of the tracks, relative
   int collision_every = 5;   ///< steps between contact checks (20 Hz at 100 Hz)
   /// Machines rest on the ground under their tracks (tilting with it) and stop at slopes
-  /// and steps past their machine files' limits (twin/ground_contact.hpp). Off by
-  /// default until sensing fits a tilted bed: a truck tilted by the soil spilled over its
-  /// own bed walls reads as unloaded and back (session 25's closing note).
-  bool ground_contact = false;
+  /// and steps past their machine files' limits (twin/ground_contact.hpp). Sensing finds
+  /// a bed raised or tilted by what it rests on (sensing::BedPose::lift).
+  bool ground_contact = true;
   /// Steps between slope relaxations (10 Hz at 100 Hz): soil slumps over tenths of a
   /// second, and relaxing after every step mostly re-levels what the edge cuts next.
   int relax_every = 10;
