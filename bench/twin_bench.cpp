@@ -152,6 +152,31 @@ void BM_Scan32x1024(benchmark::State& state) {
 }
 BENCHMARK(BM_Scan32x1024)->Unit(benchmark::kMillisecond);
 
+// A scan every 0.5 s of the truck driving its LOAD_PATH (as sensing scans in a
+// rehearsal), cast whole (Arg 0) or again only where the scene changed since the last
+// (Arg 1, twin::LidarMemory; the points are the same bit for bit, tests/twin/lidar_test).
+// Read the ratio of the two times; the world's steps between scans are not timed.
+void BM_ScanWhileATruckDrives(benchmark::State& state) {
+  World world(paper_site(), {});
+  hal::Machine& truck = world.machine("mst110cr_2");
+  (void)truck.send({path_command(record<site::Waypoints>("mst110cr_2", "LOAD_PATH")), false});
+  site::LidarSpec spec = paper_site().sensors.at(0);
+  spec.channels = 32;
+  spec.columns = 1024;
+  std::mt19937_64 rng(1);
+  LidarMemory memory;
+  for (auto _ : state) {
+    state.PauseTiming();
+    world.run_until(world.time() + 0.5);
+    state.ResumeTiming();
+    const RayCaster caster(world.scene_view());
+    benchmark::DoNotOptimize(
+        scan(world, caster, spec, rng, nullptr, state.range(0) == 1 ? &memory : nullptr)
+            .points.size());
+  }
+}
+BENCHMARK(BM_ScanWhileATruckDrives)->Arg(0)->Arg(1)->Iterations(40)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 }  // namespace tandem::twin
 
