@@ -105,10 +105,15 @@ std::size_t Reader::site_phrase() {
     // "the second excavator": an id that is also a machine noun, with an ordinal or a
     // count before it, is read as the noun (which checks how many the site has).
     const bool quantified = quant_.ordinal >= 0 || quant_.other || quant_.count > 0;
-    if (p.kind == SitePhrase::Kind::kMachine && quantified &&
+    const std::size_t after = i_ + p.words.size();
+    // So is one with a number after it ("dump truck 3" where the site's one truck is
+    // "dump_truck"): the number names a truck, not a count of the work.
+    const bool numbered = !punct(after) && number_word(text(after)) && !is(after + 1, C::kTime) &&
+                          !is(after + 1, C::kBucket) && !is(after + 1, C::kTrip) &&
+                          text(after + 1) != "loads" && text(after + 1) != "more";
+    if (p.kind == SitePhrase::Kind::kMachine && (quantified || numbered) &&
         is(i_ + p.words.size() - 1, C::kMachine))
       continue;
-    const std::size_t after = i_ + p.words.size();
     switch (p.kind) {
       case SitePhrase::Kind::kPlace:
         add_place(p.id, p.words);
