@@ -137,11 +137,9 @@ double tops_lift(const Cloud& cloud, const std::vector<std::size_t>& points, dou
     const int b = static_cast<int>(std::floor((p.z - top + kBelow) / kBin));
     if (b >= 0 && b < kBins) ++counts[side][static_cast<std::size_t>(b)], ++sides[side];
   }
+  if (sides[0] < 20 || sides[1] < 20) return 0;
   double lift[2] = {0, 0};
-  bool seen[2] = {false, false};
   for (int side = 0; side < 2; ++side) {
-    if (sides[side] < 20) continue;
-    seen[side] = true;
     std::vector<int> within(kBins, 0);
     int best = 0;
     for (int b = kHalf; b < kBins - kHalf; ++b) {
@@ -157,7 +155,6 @@ double tops_lift(const Cloud& cloud, const std::vector<std::size_t>& points, dou
       --at;
     lift[side] = (at + 0.5) * kBin - kBelow;
   }
-  if (!seen[0] || !seen[1]) return 0;
   const double both = 0.5 * (lift[0] + lift[1]);
   return std::abs(lift[0] - lift[1]) > kAgree || both < kLevelWithin ? 0.0 : both;
 }

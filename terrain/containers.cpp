@@ -33,37 +33,30 @@ Bed::Bed(double length, double width, double wall_height, double cell_size, doub
 double Bed::receive(double x, double y, double radius, double volume, std::vector<Overflow>* over) {
   if (std::abs(x) > length_ / 2 || std::abs(y) > width_ / 2) return volume;  // missed the bed
   surface_.deposit(x, y, radius, volume);
-  const std::size_t first = over != nullptr ? over->size() : 0;
+  // What went over at each cell, over all the rounds (only when asked where).
+  std::vector<double> per_cell;
+  if (over != nullptr)
+    per_cell.assign(static_cast<std::size_t>(surface_.nx()) * surface_.ny(), 0.0);
   double spilled = 0;
   // Settle, take off what stands above the walls at the rim, and settle again, until
   // nothing more falls over.
   for (int round = 0; round < 100; ++round) {
     surface_.relax(repose_);
-    const double off = spill_over_walls(over);
+    const double off = spill_over_walls(over != nullptr ? &per_cell : nullptr);
     spilled += off;
     if (off <= 1e-12) break;
   }
-  if (over != nullptr) {
-    // One entry per rim cell over all the rounds, in the cells' order.
-    std::sort(
-        over->begin() + static_cast<std::ptrdiff_t>(first), over->end(),
-        [](const Overflow& a, const Overflow& b) { return a.y != b.y ? a.y < b.y : a.x < b.x; });
-    std::vector<Overflow>& v = *over;
-    std::size_t kept = first;
-    for (std::size_t k = first; k < v.size(); ++k) {
-      if (kept > first && v[kept - 1].x == v[k].x && v[kept - 1].y == v[k].y) {
-        v[kept - 1].m3 += v[k].m3;
-      } else {
-        v[kept++] = v[k];
-      }
-    }
-    v.resize(kept);
+  for (std::size_t k = 0; k < per_cell.size(); ++k) {
+    if (per_cell[k] <= 0) continue;
+    const int i = static_cast<int>(k % static_cast<std::size_t>(surface_.nx()));
+    const int j = static_cast<int>(k / static_cast<std::size_t>(surface_.nx()));
+    over->push_back({surface_.cell_x(i), surface_.cell_y(j), per_cell[k]});
   }
   volume_ = surface_.volume();
   return spilled;
 }
 
-double Bed::spill_over_walls(std::vector<Overflow>* out) {
+double Bed::spill_over_walls(std::vector<double>* per_cell) {
   const double area = surface_.cell_size() * surface_.cell_size();
   double over = 0;
   const int nx = surface_.nx(), ny = surface_.ny();
@@ -74,7 +67,7 @@ double Bed::spill_over_walls(std::vector<Overflow>* out) {
       if (rim && h > wall_) {
         const double off = (h - wall_) * area;
         over += off;
-        if (out != nullptr) out->push_back({surface_.cell_x(i), surface_.cell_y(j), off});
+        if (per_cell != nullptr) (*per_cell)[static_cast<std::size_t>(j * nx + i)] += off;
         surface_.set_height(i, j, wall_);
       }
     }

@@ -66,7 +66,9 @@ class Bed {
   [[nodiscard]] double wall_height() const { return wall_; }
 
  private:
-  double spill_over_walls(std::vector<Overflow>* over);
+  /// Cuts the rim down to the walls' height; what it took, per cell (row-major), is added
+  /// to `per_cell` when given.
+  double spill_over_walls(std::vector<double>* per_cell);
 
   double length_, width_, wall_, repose_;
   Heightfield surface_;

@@ -139,38 +139,30 @@ double Heightfield::cut(double ax, double ay, double az, double bx, double by, d
   const double dx = bx - ax, dy = by - ay;
   const double length2 = dx * dx + dy * dy;
   const double area = cell_ * cell_;
-  // The cells above the edge and the edge's height over each.
-  struct Above {
-    std::size_t at;
-    int i, j;
-    double edge;
-  };
-  std::vector<Above> above;
-  double excess = 0;
-  for (int j = j0; j <= j1; ++j) {
-    for (int i = i0; i <= i1; ++i) {
-      const double px = cell_x(i), py = cell_y(j);
-      // Closest point of the edge's ground track to the cell centre.
-      const double t =
-          length2 > 0 ? std::clamp(((px - ax) * dx + (py - ay) * dy) / length2, 0.0, 1.0) : 0.0;
-      if (std::hypot(px - (ax + t * dx), py - (ay + t * dy)) > half_width) continue;
-      const double edge = az + t * (bz - az);
-      const std::size_t at = index(i, j);
-      if (h_[at] > edge) {
-        above.push_back({at, i, j, edge});
-        excess += (h_[at] - edge) * area;
+  // Calls f(i, j, edge) for every cell under the edge's ground track standing above it.
+  const auto for_each_above = [&](auto&& f) {
+    for (int j = j0; j <= j1; ++j) {
+      for (int i = i0; i <= i1; ++i) {
+        const double px = cell_x(i), py = cell_y(j);
+        // Closest point of the edge's ground track to the cell centre.
+        const double t =
+            length2 > 0 ? std::clamp(((px - ax) * dx + (py - ay) * dy) / length2, 0.0, 1.0) : 0.0;
+        if (std::hypot(px - (ax + t * dx), py - (ay + t * dy)) > half_width) continue;
+        const double edge = az + t * (bz - az);
+        if (h_[index(i, j)] > edge) f(i, j, edge);
       }
     }
-  }
-  if (above.empty() || !(max_volume > 0)) return 0;
-  // The offset over the edge that leaves max_volume above it: the excesses sorted high
-  // to low, the offset lies between the m-th and the (m+1)-th, where the top m cells
+  };
+  if (!(max_volume > 0)) return 0;
+  double excess = 0;
+  for_each_above([&](int i, int j, double edge) { excess += (h_[index(i, j)] - edge) * area; });
+  // Over the cap, the offset over the edge that leaves max_volume above it: the excesses
+  // sorted high to low, it lies between the m-th and the (m+1)-th, where the top m cells
   // alone hold more than max_volume over it.
   double raise = 0;
   if (excess > max_volume) {
     std::vector<double> depth;
-    depth.reserve(above.size());
-    for (const Above& a : above) depth.push_back(h_[a.at] - a.edge);
+    for_each_above([&](int i, int j, double edge) { depth.push_back(h_[index(i, j)] - edge); });
     std::sort(depth.begin(), depth.end(), std::greater<>());
     const double wanted = max_volume / area;
     double sum = 0;
@@ -186,15 +178,15 @@ double Heightfield::cut(double ax, double ay, double az, double bx, double by, d
   }
   double removed = 0;
   CellWindow changed;
-  for (const Above& a : above) {
-    double& h = h_[a.at];
-    const double to = a.edge + raise;
+  for_each_above([&](int i, int j, double edge) {
+    double& h = h_[index(i, j)];
+    const double to = edge + raise;
     if (h > to) {
       removed += (h - to) * area;
       h = to;
-      changed.include(a.i, a.j);
+      changed.include(i, j);
     }
-  }
+  });
   dirty_.include(changed);
   record(changed);
   return removed;

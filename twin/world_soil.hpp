@@ -148,7 +148,9 @@ class World::Soil final : public SoilContext {
     constexpr double kSpillGap = 0.5;
     std::vector<Event>& events = w_.state_.events;
     const double now = w_.state_.time;
-    for (auto e = events.rbegin(); e != events.rend() && now - e->until <= kSpillGap; ++e) {
+    // Back over the recent events only (a collision between spills does not end one).
+    for (auto e = events.rbegin();
+         e != events.rend() && now - std::max(e->time, e->until) <= kSpillGap; ++e) {
       if (e->kind != "spill" || e->part_a != part) continue;
       e->m3 += m3;
       e->until = now;

@@ -54,6 +54,11 @@ bool Reader::machine_noun_at(std::size_t i) const {
   return (text(i) == "dump" || text(i) == "crawler") && is(i + 1, C::kMachine);
 }
 
+bool Reader::machine_number_at(std::size_t i) const {
+  return !punct(i) && number_word(text(i)) && !is(i + 1, C::kTime) && !is(i + 1, C::kBucket) &&
+         !is(i + 1, C::kTrip) && text(i + 1) != "loads" && text(i + 1) != "more";
+}
+
 bool Reader::empty_clause() const {
   return !cur_.action && !cur_.light_verb && cur_.machines.empty() && cur_.places.empty() &&
          cur_.counts.empty() && cur_.named_actions.empty() && !cur_.initial_pose && !cur_.back &&

@@ -48,6 +48,9 @@ class Reader {
   // The first index from i that is not a determiner, possessive or adjective.
   [[nodiscard]] std::size_t skip_modifiers(std::size_t i) const;
   [[nodiscard]] bool machine_noun_at(std::size_t i) const;
+  // Whether the number at i, after a machine's name, numbers the machine ("truck 2")
+  // rather than counting the work that follows ("the truck 3 times", "2 buckets").
+  [[nodiscard]] bool machine_number_at(std::size_t i) const;
 
   // --- clauses -----------------------------------------------------------------------
   [[nodiscard]] bool has_predicate() const { return cur_.action || cur_.light_verb; }

@@ -108,10 +108,7 @@ std::size_t Reader::site_phrase() {
     const std::size_t after = i_ + p.words.size();
     // So is one with a number after it ("dump truck 3" where the site's one truck is
     // "dump_truck"): the number names a truck, not a count of the work.
-    const bool numbered = !punct(after) && number_word(text(after)) && !is(after + 1, C::kTime) &&
-                          !is(after + 1, C::kBucket) && !is(after + 1, C::kTrip) &&
-                          text(after + 1) != "loads" && text(after + 1) != "more";
-    if (p.kind == SitePhrase::Kind::kMachine && (quantified || numbered) &&
+    if (p.kind == SitePhrase::Kind::kMachine && (quantified || machine_number_at(after)) &&
         is(i_ + p.words.size() - 1, C::kMachine))
       continue;
     switch (p.kind) {
@@ -257,11 +254,9 @@ void Reader::machine_phrase() {
     const bool number_noun = text(j) == "number" || text(j) == "numbers" || text(j) == "no" ||
                              text(j) == "nos" || text(j) == "#";
     if (number_noun && number_word(text(j + 1))) ++j;
-    const auto n = punct(j) ? std::nullopt : number_word(text(j));
     // A number followed by a count noun counts something else: "the truck 3 times".
-    if (!n || is(j + 1, C::kTime) || is(j + 1, C::kBucket) || is(j + 1, C::kTrip) ||
-        text(j + 1) == "loads" || text(j + 1) == "more")
-      break;
+    if (!machine_number_at(j)) break;
+    const int n = *number_word(text(j));
     if (!numbers.empty() && j == i_ + 1 + (number_noun ? 1 : 0)) break;
     // "three buckets into truck 1 and two into truck 2": a count of the work that follows
     const bool into_machine =
@@ -270,7 +265,7 @@ void Reader::machine_phrase() {
     if (!numbers.empty() && !cur_.counts.empty() && into_machine) break;
     for (std::size_t k = i_ + 1; k <= j; ++k) append_text(k);
     words += " " + text(j);
-    numbers.push_back(*n);
+    numbers.push_back(n);
     i_ = j;
   }
   const bool from_ordinals = numbers.empty() && !quant_.coordinated.empty();
