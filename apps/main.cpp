@@ -1,5 +1,7 @@
 // tandem: plan, verify, rehearse and run coordinated work of construction machines.
 
+#include <malloc.h>
+
 #include <iostream>
 #include <vector>
 
@@ -13,6 +15,12 @@
 
 int main(int argc, char** argv) {
   using namespace tandem::apps;
+  // A rehearsal allocates and frees buffers of a few hundred kB at every scan (rays,
+  // points, grids). glibc would map each afresh and return freed heap to the kernel,
+  // so that every scan faulted its pages in again (12,000 faults, 8% of scenario 6's
+  // rehearsal): memory freed is kept for the next scan instead.
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   CLI::App app{"tandem: behavior trees for coordinated construction machines"};
   app.set_version_flag("--version", std::string("tandem ") + TANDEM_VERSION);
   app.require_subcommand(1);

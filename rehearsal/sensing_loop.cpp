@@ -10,8 +10,10 @@ namespace tandem::rehearsal {
 
 void add_scan(sensing::Cloud& cloud, const twin::Scan& scan) {
   if (!cloud.sensor) cloud.sensor = sensing::Origin{scan.origin.x, scan.origin.y, scan.origin.z};
-  cloud.points.reserve(cloud.points.size() + scan.points.size());
-  for (const twin::ScanPoint& p : scan.points) cloud.points.push_back({p.x, p.y, p.z});
+  const std::size_t at = cloud.points.size();
+  cloud.points.resize(at + scan.points.size());
+  sensing::Point* out = cloud.points.data() + at;
+  for (const twin::ScanPoint& p : scan.points) *out++ = {p.x, p.y, p.z};
 }
 
 sensing::Cloud scan_all(twin::World& world, const std::vector<site::LidarSpec>& lidars,
@@ -55,7 +57,12 @@ SensingLoop::SensingLoop(const site::Site& site, twin::World& world,
       throw std::invalid_argument(f.name + ": the rule's place '" + f.rule->place +
                                   "' is not on the site");
     const sensing::Box2 b = sensing::reading_bounds(*f.rule, *place);
-    for (const site::LidarSpec* l : lidars) regions_[l].push_back({b.x0, b.y0, b.x1, b.y1});
+    for (const site::LidarSpec* l : lidars) {
+      // Rules that read the same ground share its region: each point is tested once.
+      std::vector<twin::ScanRegion>& regions = regions_[l];
+      const twin::ScanRegion r{b.x0, b.y0, b.x1, b.y1};
+      if (std::find(regions.begin(), regions.end(), r) == regions.end()) regions.push_back(r);
+    }
     const auto t = timing.find(f.name);
     rules_.push_back({f.name, lidars, 1.0 / f.rule->rate_hz,
                       t == timing.end() ? f.rule->latency_s : t->second.latency_s,
@@ -90,14 +97,18 @@ twin::Scan SensingLoop::scan(const site::LidarSpec& lidar) {
 
 void SensingLoop::update() {
   const double now = world_.time();
-  // Rules due now share one scan per LiDAR.
+  // Rules due now share one scan per LiDAR, and rules that read the same LiDARs one
+  // cloud.
   std::map<const site::LidarSpec*, twin::Scan> scans;
+  std::map<std::vector<const site::LidarSpec*>, sensing::Cloud> clouds;
   bool scene_taken = false;
   for (Rule& r : rules_) {
     if (now + 1e-9 < r.next) continue;
     r.next += r.period * std::max(1.0, std::floor((now - r.next) / r.period + 1e-9) + 1);
-    sensing::Cloud cloud;
+    const auto [joined, fresh] = clouds.try_emplace(r.lidars);
+    sensing::Cloud& cloud = joined->second;
     for (const site::LidarSpec* lidar : r.lidars) {
+      if (!fresh) break;
       auto it = scans.find(lidar);
       if (it == scans.end()) {
         if (!caster_) {

@@ -66,12 +66,17 @@ Alignment align(const Cloud& cloud, const std::vector<std::size_t>& points, cons
   Alignment best = from;
   best.score = -1;
   std::vector<double> us(points.size()), vs(points.size());
+  // The points' offsets from the centroid once; each heading only turns them.
+  std::vector<double> dxs(points.size()), dys(points.size());
+  for (std::size_t n = 0; n < points.size(); ++n) {
+    dxs[n] = cloud.points[points[n]].x - c.cx;
+    dys[n] = cloud.points[points[n]].y - c.cy;
+  }
   for (const double h : headings) {
     const double ch = std::cos(h), sh = std::sin(h);
     for (std::size_t n = 0; n < points.size(); ++n) {
-      const double dx = cloud.points[points[n]].x - c.cx, dy = cloud.points[points[n]].y - c.cy;
-      us[n] = dx * ch + dy * sh;
-      vs[n] = -dx * sh + dy * ch;
+      us[n] = dxs[n] * ch + dys[n] * sh;
+      vs[n] = -dxs[n] * sh + dys[n] * ch;
     }
     // The centre's coordinates in this heading's frame, from the starting pose's.
     const double turn = h - from.heading;

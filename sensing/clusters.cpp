@@ -3,7 +3,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "site/polygon_cells.hpp"
+
 namespace tandem::sensing {
+namespace {
+
+// The cells over a zone whose returns are tested against it cell by cell, not one by
+// one (only where an edge crosses a cell): a few hundred over a loading zone.
+constexpr double kZoneCell_m = 0.25;
+
+}  // namespace
 
 Box2 zone_bounds(const std::vector<site::Point2>& zone, double margin) {
   Box2 b{1e18, 1e18, -1e18, -1e18};
@@ -21,34 +30,47 @@ std::vector<Cluster> clusters_near(const Cloud& cloud, const std::vector<site::P
   const auto at = [nx](int i, int j) {
     return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i);
   };
-  std::vector<std::vector<std::size_t>> cells(static_cast<std::size_t>(nx) *
-                                              static_cast<std::size_t>(ny));
+  // Each cell's points in one array, in cloud order (cell c's from start[c] to
+  // start[c + 1]): a counting sort, not a vector per cell.
+  const std::size_t n_cells = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
+  std::vector<std::pair<std::size_t, std::size_t>> in_band;  // (cell, point)
   for (std::size_t k = 0; k < cloud.points.size(); ++k) {
     const Point& p = cloud.points[k];
     if (p.z < min_z || p.z > max_z || p.x < b.x0 || p.y < b.y0 || p.x >= b.x1 || p.y >= b.y1)
       continue;
     const int i = std::min(nx - 1, static_cast<int>((p.x - b.x0) / cell));
     const int j = std::min(ny - 1, static_cast<int>((p.y - b.y0) / cell));
-    cells[at(i, j)].push_back(k);
+    in_band.push_back({at(i, j), k});
   }
-  std::vector<char> seen(cells.size(), 0);
+  std::vector<std::size_t> start(n_cells + 1, 0);
+  for (const auto& [c, k] : in_band) ++start[c + 1];
+  for (std::size_t c = 0; c < n_cells; ++c) start[c + 1] += start[c];
+  std::vector<std::size_t> points(in_band.size());
+  {
+    std::vector<std::size_t> next(start.begin(), start.end() - 1);
+    for (const auto& [c, k] : in_band) points[next[c]++] = k;
+  }
+  const auto empty = [&](std::size_t c) { return start[c] == start[c + 1]; };
+  // Returns are tested against the zone cell-wise.
+  const site::PolygonCells in_zone = site::PolygonCells::covering(zone, kZoneCell_m);
+  std::vector<char> seen(n_cells, 0);
   std::vector<Cluster> out;
   for (int sj = 0; sj < ny; ++sj) {
     for (int si = 0; si < nx; ++si) {
-      if (seen[at(si, sj)] || cells[at(si, sj)].empty()) continue;
+      if (seen[at(si, sj)] || empty(at(si, sj))) continue;
       Cluster c;
       std::vector<std::pair<int, int>> stack{{si, sj}};
       seen[at(si, sj)] = 1;
       while (!stack.empty()) {
         const auto [i, j] = stack.back();
         stack.pop_back();
-        const std::vector<std::size_t>& here = cells[at(i, j)];
-        c.members.insert(c.members.end(), here.begin(), here.end());
+        const std::size_t here = at(i, j);
+        c.members.insert(c.members.end(), points.begin() + static_cast<std::ptrdiff_t>(start[here]),
+                         points.begin() + static_cast<std::ptrdiff_t>(start[here + 1]));
         for (int dj = -1; dj <= 1; ++dj) {
           for (int di = -1; di <= 1; ++di) {
             const int a = i + di, bb = j + dj;
-            if (a < 0 || bb < 0 || a >= nx || bb >= ny || seen[at(a, bb)] ||
-                cells[at(a, bb)].empty())
+            if (a < 0 || bb < 0 || a >= nx || bb >= ny || seen[at(a, bb)] || empty(at(a, bb)))
               continue;
             seen[at(a, bb)] = 1;
             stack.push_back({a, bb});
@@ -63,7 +85,7 @@ std::vector<Cluster> clusters_near(const Cloud& cloud, const std::vector<site::P
         sx += p.x;
         sy += p.y;
         c.top = std::max(c.top, double(p.z));
-        c.points_in_zone += site::point_in_polygon(zone, {p.x, p.y});
+        c.points_in_zone += in_zone.contains({p.x, p.y});
       }
       c.cx = sx / static_cast<double>(c.points);
       c.cy = sy / static_cast<double>(c.points);
@@ -106,6 +128,7 @@ Presence machine_in_zone(const Cloud& cloud, const site::Place& zone,
   // truck would join the two into one cluster higher up.
   constexpr double kBody = 2.2;
   Presence out;
+  const site::PolygonCells cells = site::PolygonCells::covering(zone.zone, kZoneCell_m);
   for (Cluster& c : clusters_near(cloud, zone.zone, kGroundClearance, kBody)) {
     if (c.points_in_zone < static_cast<std::size_t>(std::max(1, rule.min_points)) / 2) continue;
     if (!site::point_in_polygon(zone.zone, footprint_middle(cloud, c))) continue;
@@ -125,7 +148,7 @@ Presence machine_in_zone(const Cloud& cloud, const site::Place& zone,
       if (p.x < x0 || p.x > x1 || p.y < y0 || p.y > y1 || p.z < kGroundClearance || p.z > top_max)
         continue;
       top = std::max(top, double(p.z));
-      in_zone += site::point_in_polygon(zone.zone, {p.x, p.y});
+      in_zone += cells.contains({p.x, p.y});
       members.push_back(k);
     }
     if (in_zone < static_cast<std::size_t>(std::max(1, rule.min_points))) continue;

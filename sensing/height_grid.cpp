@@ -10,18 +10,37 @@
 
 namespace tandem::sensing {
 
-HeightGrid::HeightGrid(int nx, int ny) : nx_(nx), ny_(ny), returns_(cells()) {}
+HeightGrid::HeightGrid(int nx, int ny) : nx_(nx), ny_(ny), start_(cells(), 0), end_(cells(), 0) {}
 
 void HeightGrid::add(int i, int j, double fx, double fy, double z) {
   if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return;
-  returns_[index(i, j)].push_back(
-      {static_cast<float>(fx), static_cast<float>(fy), static_cast<float>(z)});
+  added_.push_back({static_cast<std::uint32_t>(index(i, j)),
+                    {static_cast<float>(fx), static_cast<float>(fy), static_cast<float>(z)}});
+}
+
+void HeightGrid::pack() const {
+  // Counting sort: each cell's kept returns, then those added since, in their order.
+  std::vector<std::uint32_t> count(cells() + 1, 0);
+  for (std::size_t k = 0; k < cells(); ++k) count[k + 1] = end_[k] - start_[k];
+  for (const auto& [k, r] : added_) ++count[k + 1];
+  for (std::size_t k = 0; k < cells(); ++k) count[k + 1] += count[k];
+  std::vector<Return> flat(count[cells()]);
+  std::vector<std::uint32_t> at(count.begin(), count.end() - 1);
+  for (std::size_t k = 0; k < cells(); ++k) {
+    for (std::uint32_t n = start_[k]; n < end_[k]; ++n) flat[at[k]++] = flat_[n];
+  }
+  for (const auto& [k, r] : added_) flat[at[k]++] = r;
+  flat_ = std::move(flat);
+  start_.assign(count.begin(), count.end() - 1);
+  end_ = std::move(at);
+  added_.clear();
 }
 
 double HeightGrid::median(std::size_t k) const {
   std::vector<float> v;
-  v.reserve(returns_[k].size());
-  for (const Return& r : returns_[k]) v.push_back(r.z);
+  const std::span<const Return> here = cell(k);
+  v.reserve(here.size());
+  for (const Return& r : here) v.push_back(r.z);
   const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
   std::nth_element(v.begin(), mid, v.end());
   if (v.size() % 2 == 1) return *mid;
@@ -33,7 +52,7 @@ std::vector<double> HeightGrid::medians(std::vector<char>& known,
   std::vector<double> h(cells(), 0.0);
   known.assign(cells(), 0);
   for (std::size_t k = 0; k < cells(); ++k) {
-    if (!counts(inside, k) || returns_[k].empty()) continue;
+    if (!counts(inside, k) || cell(k).empty()) continue;
     h[k] = median(k);
     known[k] = 1;
   }
@@ -102,13 +121,37 @@ void weigh(const std::vector<PlaneSample>& near, double radius, std::vector<Plan
 
 void HeightGrid::returns_around(int i, int j, double radius, std::vector<PlaneSample>& out) const {
   out.clear();
-  const double cx = i + 0.5, cy = j + 0.5;
+  const double cx = i + 0.5, cy = j + 0.5, r2 = radius * radius;
   const int reach = static_cast<int>(std::ceil(radius));
+  // The returns of the cell `k` cells off the centre lie from |k| - 0.5 to |k| + 0.5 of
+  // it (0 to 0.5 for k = 0): a cell all of whose returns are out of reach is passed
+  // over, and one all of whose are within reach is taken whole (rounding is monotonic,
+  // so no return's distance computed exceeds its far corner's).
+  const auto nearest = [](int k) { return k == 0 ? 0.0 : std::abs(k) - 0.5; };
+  const auto farthest = [](int k) { return std::abs(k) + 0.5; };
+  if (!added_.empty()) pack();
+  const Return* flat = flat_.data();
   for (int b = std::max(0, j - reach); b <= std::min(ny_ - 1, j + reach); ++b) {
-    for (int a = std::max(0, i - reach); a <= std::min(nx_ - 1, i + reach); ++a) {
-      for (const Return& r : returns_[index(a, b)]) {
-        const double x = a + r.fx - cx, y = b + r.fy - cy;
-        if (x * x + y * y < radius * radius) out.push_back({x, y, r.z, x * x + y * y});
+    const double dy = nearest(b - j), fy = farthest(b - j);
+    if (dy * dy >= r2) continue;
+    // The columns whose nearest point may be in reach (one more each way than the
+    // circle needs: each is still tested), and none when the row holds no returns there.
+    const int across = static_cast<int>(std::sqrt(r2 - dy * dy)) + 2;
+    const int a0 = std::max(0, std::max(i - reach, i - across)),
+              a1 = std::min(nx_ - 1, std::min(i + reach, i + across));
+    const std::size_t row = index(0, b);
+    if (a0 > a1 ||
+        start_[row + static_cast<std::size_t>(a0)] == end_[row + static_cast<std::size_t>(a1)])
+      continue;
+    for (int a = a0; a <= a1; ++a) {
+      const double dx = nearest(a - i), fx = farthest(a - i);
+      if (dx * dx + dy * dy >= r2) continue;
+      const bool whole = fx * fx + fy * fy < r2;
+      const std::size_t k = row + static_cast<std::size_t>(a);
+      for (const Return* r = flat + start_[k]; r != flat + end_[k]; ++r) {
+        const double x = a + r->fx - cx, y = b + r->fy - cy;
+        const double d2 = x * x + y * y;
+        if (whole || d2 < r2) out.push_back({x, y, r->z, d2});
       }
     }
   }
@@ -247,14 +290,14 @@ std::vector<double> HeightGrid::surface_over_floor(double floor, double noise,
   for (int j = 0; j < ny_; ++j) {
     for (int i = 0; i < nx_; ++i) {
       double z = 0;
-      for (const Return& r : returns_[index(i, j)]) z += r.z;
+      const std::span<const Return> here = cell(index(i, j));
+      for (const Return& r : here) z += r.z;
       const std::size_t at =
           static_cast<std::size_t>(j + 1) * stride + static_cast<std::size_t>(i + 1);
       scratch.height_sums[at] = z + scratch.height_sums[at - 1] + scratch.height_sums[at - stride] -
                                 scratch.height_sums[at - stride - 1];
-      scratch.counts[at] = static_cast<double>(returns_[index(i, j)].size()) +
-                           scratch.counts[at - 1] + scratch.counts[at - stride] -
-                           scratch.counts[at - stride - 1];
+      scratch.counts[at] = static_cast<double>(here.size()) + scratch.counts[at - 1] +
+                           scratch.counts[at - stride] - scratch.counts[at - stride - 1];
     }
   }
   for (int j = 0; j < ny_; ++j) {
@@ -316,7 +359,7 @@ void HeightGrid::drop_spikes(double max_rise_per_cell, double tolerance) {
         spikes.push_back(index(i, j));
     }
   }
-  for (std::size_t k : spikes) returns_[k].clear();
+  for (std::size_t k : spikes) clear_cell(k);
 }
 
 double HeightGrid::coarse_seen(int n) const {
@@ -364,7 +407,7 @@ void HeightGrid::keep_connected_to_ground(const std::vector<char>& inside, doubl
     }
   }
   for (std::size_t k = 0; k < cells(); ++k) {
-    if (!reach[k]) returns_[k].clear();
+    if (!reach[k]) clear_cell(k);
   }
 }
 

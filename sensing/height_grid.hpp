@@ -5,6 +5,9 @@
 // over its cells.
 
 #include <cstddef>
+#include <cstdint>
+#include <span>
+#include <utility>
 #include <vector>
 
 namespace tandem::sensing {
@@ -80,12 +83,23 @@ class HeightGrid {
     return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) +
            static_cast<std::size_t>(i);
   }
-  [[nodiscard]] bool known(int i, int j) const { return !returns_[index(i, j)].empty(); }
+  [[nodiscard]] bool known(int i, int j) const { return !cell(index(i, j)).empty(); }
 
  private:
   struct Return {
     float fx, fy, z;
   };
+  // The returns of cell k, in the order added.
+  [[nodiscard]] std::span<const Return> cell(std::size_t k) const {
+    if (!added_.empty()) pack();
+    return {flat_.data() + start_[k], flat_.data() + end_[k]};
+  }
+  // Moves the returns added since into `flat_`, cell by cell, each cell's in order.
+  void pack() const;
+  void clear_cell(std::size_t k) {
+    if (!added_.empty()) pack();
+    end_[k] = start_[k];
+  }
 
   [[nodiscard]] std::size_t cells() const {
     return static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
@@ -119,7 +133,12 @@ class HeightGrid {
                                        double& h) const;
 
   int nx_, ny_;
-  std::vector<std::vector<Return>> returns_;
+  // Every cell's returns in one array (cell k's in [start_[k], end_[k])): a plane fit
+  // reads up to 17 x 17 cells around each cell, and one vector per cell scattered them
+  // over the heap. Returns are added to `added_` and packed when first read.
+  mutable std::vector<Return> flat_;
+  mutable std::vector<std::uint32_t> start_, end_;
+  mutable std::vector<std::pair<std::uint32_t, Return>> added_;
 };
 
 }  // namespace tandem::sensing

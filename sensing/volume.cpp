@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "sensing/height_grid.hpp"
+#include "site/polygon_cells.hpp"
 
 namespace tandem::sensing {
 namespace {
@@ -166,11 +167,12 @@ Volume pile_volume(const Cloud& cloud, const site::Place& zone, const Cloud* ref
   const int nx = static_cast<int>(std::ceil((b.x1 - b.x0) / kCell)),
             ny = static_cast<int>(std::ceil((b.y1 - b.y0) / kCell));
   HeightGrid grid(nx, ny);
+  const site::PolygonCells cells(zone.zone, b.x0, b.y0, kCell, nx, ny);
   std::vector<char> inside(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), 0);
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) {
       inside[grid.index(i, j)] =
-          site::point_in_polygon(zone.zone, {b.x0 + (i + 0.5) * kCell, b.y0 + (j + 0.5) * kCell});
+          cells.contains({b.x0 + (i + 0.5) * kCell, b.y0 + (j + 0.5) * kCell});
     }
   }
   // `below`, when given, collects the depths of the returns under the datum.
@@ -210,11 +212,16 @@ Volume pile_volume(const Cloud& cloud, const site::Place& zone, const Cloud* ref
   // the zone's edge would otherwise add or drop whole cells of ground.
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) {
+      // A cell no edge of the zone comes near is in or out whole.
       int in = 0;
-      for (int sj = 0; sj < 4; ++sj) {
-        for (int si = 0; si < 4; ++si) {
-          in += site::point_in_polygon(zone.zone, {b.x0 + (i + (si + 0.5) / 4) * kCell,
-                                                   b.y0 + (j + (sj + 0.5) / 4) * kCell});
+      if (cells.cover(i, j) != site::PolygonCells::Cover::kCrossed) {
+        in = cells.cover(i, j) == site::PolygonCells::Cover::kInside ? 16 : 0;
+      } else {
+        for (int sj = 0; sj < 4; ++sj) {
+          for (int si = 0; si < 4; ++si) {
+            in += site::point_in_polygon(zone.zone, {b.x0 + (i + (si + 0.5) / 4) * kCell,
+                                                     b.y0 + (j + (sj + 0.5) / 4) * kCell});
+          }
         }
       }
       if (in > 0) out.m3 += (h[grid.index(i, j)] - ref[grid.index(i, j)]) * kCell * kCell * in / 16;

@@ -47,16 +47,40 @@ Frame sensor_frame(const World& world, const site::LidarSpec& s) {
 
 namespace {
 
-// How far along `d` from `o` the ray runs over any of `regions` (in the ground plane),
-// within `range`; 0 when it crosses none.
-double extent_over(const std::vector<ScanRegion>& regions, const Vec3& o, const Vec3& d,
-                   double range) {
+// Far enough inside or outside a region that a point's rounding to float cannot move
+// it across the region's edge: 1 mm, and more far from the site's origin (a float's
+// rounding there, sixteen times over).
+double sure_of(const ScanRegion& r) {
+  return 1e-3 + 1e-6 * std::max({std::abs(r.x0), std::abs(r.x1), std::abs(r.y0), std::abs(r.y1)});
+}
+
+// Where the ray from `o` along `d` runs over `regions` (in the ground plane), within
+// `range`: how far it runs over any (0 when it crosses none), where it first comes
+// within sure_of() of one, and a stretch where it is that far inside one.
+struct Extent {
   double far = 0;
+  double enters = std::numeric_limits<double>::infinity();
+  double inside_from = 1, inside_to = 0;  // empty
+};
+Extent extent_over(const std::vector<ScanRegion>& regions, const Vec3& o, const Vec3& d,
+                   double range) {
+  Extent e;
   for (const ScanRegion& r : regions) {
     double t0 = 0, t1 = range;
-    if (clip_xy(o, d, r.x0, r.x1, r.y0, r.y1, t0, t1)) far = std::max(far, t1);
+    if (clip_xy(o, d, r.x0, r.x1, r.y0, r.y1, t0, t1)) e.far = std::max(e.far, t1);
+    const double sure = sure_of(r);
+    double g0 = 0, g1 = range;
+    if (clip_xy(o, d, r.x0 - sure, r.x1 + sure, r.y0 - sure, r.y1 + sure, g0, g1))
+      e.enters = std::min(e.enters, g0);
+    double s0 = 0, s1 = range;
+    if (r.x1 - r.x0 > 2 * sure && r.y1 - r.y0 > 2 * sure &&
+        clip_xy(o, d, r.x0 + sure, r.x1 - sure, r.y0 + sure, r.y1 - sure, s0, s1) &&
+        s1 - s0 > e.inside_to - e.inside_from) {
+      e.inside_from = s0;
+      e.inside_to = s1;
+    }
   }
-  return far;
+  return e;
 }
 
 }  // namespace
@@ -91,7 +115,16 @@ void aim(LidarMemory& m, const Frame& f, const site::LidarSpec& s,
   m.directions.reserve(n);
   m.ranges.clear();
   m.ranges.reserve(n);
+  m.enters.clear();
+  m.inside_from.clear();
+  m.inside_to.clear();
+  if (regions) {
+    m.enters.reserve(n);
+    m.inside_from.reserve(n);
+    m.inside_to.reserve(n);
+  }
   m.hits.assign(n, std::numeric_limits<double>::quiet_NaN());
+  m.near.assign(n, 0);
   std::vector<Vec3> columns(static_cast<std::size_t>(std::max(0, s.columns)));
   for (int k = 0; k < s.columns; ++k) {
     const Vec3 l = ray_direction(s, 0, k);
@@ -108,19 +141,28 @@ void aim(LidarMemory& m, const Frame& f, const site::LidarSpec& s,
                    f.axis[0].z * l.x + f.axis[1].z * l.y + f.axis[2].z * l.z};
       m.directions.push_back(d);
       // Past the last region along it, a ray can only return a point outside them all.
-      m.ranges.push_back(regions ? extent_over(*regions, f.origin, d, s.range_m) : s.range_m);
+      if (!regions) {
+        m.ranges.push_back(s.range_m);
+        continue;
+      }
+      const Extent over = extent_over(*regions, f.origin, d, s.range_m);
+      m.ranges.push_back(over.far);
+      m.enters.push_back(over.enters);
+      m.inside_from.push_back(over.inside_from);
+      m.inside_to.push_back(over.inside_to);
     }
   }
 }
 
-// Marks the rays whose direction lies within the cone one of `balls` subtends from the
-// sensor: only those can cross a change. Elevations and azimuths are the ray pattern's
-// own (ray_direction), in the sensor's frame; a ray of margin is kept on every side.
-std::vector<std::uint8_t> rays_toward(const site::LidarSpec& s, const Frame& f,
-                                      const std::vector<Sphere>& balls) {
+// Marks in `mark` (one per ray, all zero) the balls within whose cone from the sensor
+// each ray's direction lies (bit k for balls[k], bit 63 for it and every one past it):
+// only those changes can it cross. Elevations and azimuths are the ray pattern's own
+// (ray_direction), in the sensor's frame; a ray of margin is kept on every side.
+void rays_toward(const site::LidarSpec& s, const Frame& f, const std::vector<Sphere>& balls,
+                 std::vector<std::uint64_t>& mark) {
   const std::size_t channels = static_cast<std::size_t>(s.channels),
                     columns = static_cast<std::size_t>(s.columns);
-  std::vector<std::uint8_t> mark(channels * columns, 0);
+  std::uint64_t bit = 0;
   const bool around = s.hfov_deg >= 360;
   const double span = around ? 360.0 : s.hfov_deg;
   const double column_step = around ? span / s.columns : span / std::max(1, s.columns - 1);
@@ -130,23 +172,24 @@ std::vector<std::uint8_t> rays_toward(const site::LidarSpec& s, const Frame& f,
   // Marks columns [k0, k1] of channel `ch` (indices may run past either end: around,
   // they wrap; otherwise they are clipped), as at most two contiguous runs.
   const auto mark_run = [&](std::size_t ch, long k0, long k1) {
-    std::uint8_t* row = mark.data() + ch * columns;
+    std::uint64_t* row = mark.data() + ch * columns;
+    const auto set = [&](long from, long to) {  // [from, to)
+      for (long k = from; k < to; ++k) row[k] |= bit;
+    };
     if (!around) {
-      k0 = std::max(k0, 0L);
-      k1 = std::min(k1, n - 1);
-      if (k0 <= k1) std::fill(row + k0, row + k1 + 1, std::uint8_t{1});
+      set(std::max(k0, 0L), std::min(k1, n - 1) + 1);
       return;
     }
     if (k1 - k0 + 1 >= n) {
-      std::fill(row, row + n, std::uint8_t{1});
+      set(0, n);
       return;
     }
     const long c0 = ((k0 % n) + n) % n, c1 = ((k1 % n) + n) % n;
     if (c0 <= c1) {
-      std::fill(row + c0, row + c1 + 1, std::uint8_t{1});
+      set(c0, c1 + 1);
     } else {
-      std::fill(row + c0, row + n, std::uint8_t{1});
-      std::fill(row, row + c1 + 1, std::uint8_t{1});
+      set(c0, n);
+      set(0, c1 + 1);
     }
   };
   const auto mark_columns = [&](std::size_t ch, double lo, double hi) {
@@ -160,13 +203,15 @@ std::vector<std::uint8_t> rays_toward(const site::LidarSpec& s, const Frame& f,
       mark_run(ch, static_cast<long>(std::floor(a)) - 1, static_cast<long>(std::ceil(b)) + 1);
     }
   };
-  for (const Sphere& b : balls) {
+  for (std::size_t k = 0; k < balls.size(); ++k) {
+    const Sphere& b = balls[k];
+    bit = std::uint64_t{1} << std::min<std::size_t>(k, 63);
     const Vec3 v{b.centre.x - f.origin.x, b.centre.y - f.origin.y, b.centre.z - f.origin.z};
     const double dist = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
     const double r = b.radius + 1e-6;
     if (dist <= r) {
-      std::fill(mark.begin(), mark.end(), 1);
-      return mark;
+      for (std::uint64_t& m : mark) m |= bit;
+      continue;
     }
     const double lx = (v.x * f.axis[0].x + v.y * f.axis[0].y + v.z * f.axis[0].z) / dist,
                  ly = (v.x * f.axis[1].x + v.y * f.axis[1].y + v.z * f.axis[1].z) / dist,
@@ -193,7 +238,6 @@ std::vector<std::uint8_t> rays_toward(const site::LidarSpec& s, const Frame& f,
       mark_columns(ch, az - spread, az + spread);
     }
   }
-  return mark;
 }
 
 }  // namespace
@@ -209,39 +253,67 @@ Scan scan(const World& world, const RayCaster& caster, const site::LidarSpec& s,
   std::optional<SceneChanges> changes;
   if (fits(m, f, s, regions)) changes = caster.changes_since(m.scene);
   if (!changes) aim(m, f, s, regions);
-  const std::vector<std::uint8_t> near =
-      changes ? rays_toward(s, f, changes->bounds()) : std::vector<std::uint8_t>{};
-  out.points.reserve(m.directions.size());
+  if (changes) rays_toward(s, f, changes->bounds(), m.near);
   // One draw per scan; each ray's numbers come from it and the ray's index alone.
   const std::uint64_t key = rng();
-  for (std::size_t r = 0; r < m.directions.size(); ++r) {
-    ++out.rays;
-    const Vec3& d = m.directions[r];
-    const double range = m.ranges[r];
-    double& hit = m.hits[r];
+  // No noise reaches past this: a hit nearer than a region's edge by more returns a
+  // point outside it whatever its draws, and its draws are not made.
+  const double noise_reach = s.noise_m > 0 ? s.noise_m * RayStream::kNormalBound : 0.0;
+  // The loop runs over every ray of every scan: the arrays are read through plain
+  // pointers (a store through the points' vector would otherwise reload them all), and
+  // the points are written to a buffer of one per ray, cut to size at the end.
+  const std::size_t n_rays = m.directions.size();
+  const Vec3* directions = m.directions.data();
+  const double* ranges = m.ranges.data();
+  double* hits = m.hits.data();
+  std::uint64_t* near_marks = m.near.data();
+  const double* enters = regions ? m.enters.data() : nullptr;
+  const double* inside_from = regions ? m.inside_from.data() : nullptr;
+  const double* inside_to = regions ? m.inside_to.data() : nullptr;
+  std::vector<ScanPoint> points(n_rays);
+  std::size_t n_points = 0;
+  int skipped = 0, reused = 0;
+  // In locals too: a double stored through `hits` might otherwise be one of them.
+  const double ox = f.origin.x, oy = f.origin.y, oz = f.origin.z;
+  const double noise_m = s.noise_m, dropout = s.dropout;
+  const SceneChanges* changed = changes ? &*changes : nullptr;
+  for (std::size_t r = 0; r < n_rays; ++r) {
+    const Vec3& d = directions[r];
+    const double range = ranges[r];
+    double& hit = hits[r];
+    const std::uint64_t near = near_marks[r];
+    if (near != 0) near_marks[r] = 0;
     if (range <= 0) {
-      ++out.skipped;
-    } else if (changes &&
-               (!near[r] || !changes->crosses(f.origin, d, std::isnan(hit) ? range : hit))) {
-      ++out.reused;
+      ++skipped;
+      continue;
+    }
+    if (changed &&
+        (near == 0 || !changed->crosses(f.origin, d, std::isnan(hit) ? range : hit, near))) {
+      ++reused;
     } else {
       const std::optional<double> t = caster.cast(f.origin, d, range);
       hit = t ? *t : std::numeric_limits<double>::quiet_NaN();
     }
-    if (range <= 0 || std::isnan(hit)) continue;
+    if (std::isnan(hit)) continue;
+    if (enters && hit + noise_reach < enters[r]) continue;  // short of every region
     RayStream numbers(key, r);
-    if (numbers.uniform() < s.dropout) continue;
-    const double n = s.noise_m > 0 ? s.noise_m * numbers.normal() : 0.0;
+    if (numbers.uniform() < dropout) continue;
+    const double n = noise_m > 0 ? noise_m * numbers.normal() : 0.0;
     const double t = hit + n;
-    const ScanPoint p{static_cast<float>(f.origin.x + d.x * t),
-                      static_cast<float>(f.origin.y + d.y * t),
-                      static_cast<float>(f.origin.z + d.z * t)};
-    if (regions && !std::any_of(regions->begin(), regions->end(), [&](const ScanRegion& g) {
+    const ScanPoint p{static_cast<float>(ox + d.x * t), static_cast<float>(oy + d.y * t),
+                      static_cast<float>(oz + d.z * t)};
+    if (regions && !(t >= inside_from[r] && t <= inside_to[r]) &&
+        !std::any_of(regions->begin(), regions->end(), [&](const ScanRegion& g) {
           return p.x >= g.x0 && p.x <= g.x1 && p.y >= g.y0 && p.y <= g.y1;
         }))
       continue;  // it hit something before it reached a region
-    out.points.push_back(p);
+    points[n_points++] = p;
   }
+  points.resize(n_points);
+  out.points = std::move(points);
+  out.rays = static_cast<int>(n_rays);
+  out.skipped = skipped;
+  out.reused = reused;
   m.scene = caster.mark();
   return out;
 }

@@ -48,8 +48,16 @@ struct LidarMemory {
   bool limited = false;          ///< whether `regions` limited the scan
   std::vector<Vec3> directions;  ///< per ray, in the site frame
   std::vector<double> ranges;    ///< how far each ray is cast; 0: not at all
-  std::vector<double> hits;      ///< distance to what each ray met, or NaN for nothing
-  SceneMark scene;               ///< the scene the hits were cast in
+  /// With regions, per ray: before `enters` its path is at least 1 mm outside every
+  /// region (infinity: it never comes that near), and within [inside_from, inside_to]
+  /// at least 1 mm inside one (more, far from the origin, where floats round coarser).
+  /// A point is tested against the regions only between.
+  std::vector<double> enters, inside_from, inside_to;
+  std::vector<double> hits;  ///< distance to what each ray met, or NaN for nothing
+  /// Per ray, the changes it comes near (see scan()); all zero between scans, so that
+  /// a scan clears only what it marked.
+  std::vector<std::uint64_t> near;
+  SceneMark scene;  ///< the scene the hits were cast in
 };
 
 /// The sensor's position and axes now (a mounted sensor follows its machine).

@@ -4,33 +4,15 @@
 #include <cmath>
 #include <limits>
 
+#include "twin/ray_box.hpp"
+
 namespace tandem::twin {
+
+using namespace ray_box;
 namespace {
 
 constexpr int kBlock = 16;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-
-// Slab test of a ray against a box; the entry distance if it enters within range.
-std::optional<double> hit_box(const OrientedBox& b, const Vec3& o, const Vec3& d, double range) {
-  const Vec3 rel = sub(o, b.centre);
-  double t0 = 0, t1 = range;
-  for (int k = 0; k < 3; ++k) {
-    const double p = dot(rel, b.axis[k]), v = dot(d, b.axis[k]);
-    if (std::abs(v) < 1e-12) {
-      if (std::abs(p) > b.half[k]) return std::nullopt;
-      continue;
-    }
-    double a = (-b.half[k] - p) / v, c = (b.half[k] - p) / v;
-    if (a > c) std::swap(a, c);
-    t0 = std::max(t0, a);
-    t1 = std::min(t1, c);
-    if (t0 > t1) return std::nullopt;
-  }
-  return t0;
-}
 
 // 2D DDA over cells of size `cell` from t0 to t1; calls visit(i, j, t_enter, t_exit)
 // until it returns true (a hit).
@@ -120,50 +102,6 @@ bool clip_xy(const Vec3& o, const Vec3& d, double x0, double x1, double y0, doub
     t1 = std::min(t1, b);
   }
   return t0 <= t1;
-}
-
-bool SceneChanges::crosses(const Vec3& o, const Vec3& d, double length) const {
-  constexpr double kMargin = 1e-6;
-  const auto meets = [&](const Sphere& s) {
-    const Vec3 rel = sub(s.centre, o);
-    const double along = dot(rel, d), r = s.radius + kMargin;
-    return along >= -r && along - r <= length && dot(rel, rel) - along * along <= r * r;
-  };
-  for (const Moved& m : machines) {
-    if (!meets(m.before) && !meets(m.after)) continue;
-    for (const OrientedBox& b : m.boxes) {
-      OrientedBox grown = b;
-      for (double& h : grown.half) h += kMargin;
-      if (hit_box(grown, o, d, length + kMargin)) return true;
-    }
-  }
-  for (const Sphere& s : volumes) {
-    if (meets(s)) return true;
-  }
-  for (const GroundRect& g : ground) {
-    double t0 = 0, t1 = length + kMargin;
-    if (!clip_xy(o, d, g.x0, g.x1, g.y0, g.y1, t0, t1)) continue;
-    // Over the rectangle, the ray must come within the heights the ground had there.
-    const double za = o.z + d.z * t0, zb = o.z + d.z * t1;
-    if (std::min(za, zb) <= g.z1 + kMargin && std::max(za, zb) >= g.z0 - kMargin) return true;
-  }
-  return false;
-}
-
-std::vector<Sphere> SceneChanges::bounds() const {
-  std::vector<Sphere> out;
-  for (const Moved& m : machines) {
-    for (const OrientedBox& b : m.boxes) {
-      out.push_back({b.centre, std::sqrt(b.half[0] * b.half[0] + b.half[1] * b.half[1] +
-                                         b.half[2] * b.half[2])});
-    }
-  }
-  out.insert(out.end(), volumes.begin(), volumes.end());
-  for (const GroundRect& g : ground) {
-    const double hx = (g.x1 - g.x0) / 2, hy = (g.y1 - g.y0) / 2, hz = (g.z1 - g.z0) / 2;
-    out.push_back({{g.x0 + hx, g.y0 + hy, g.z0 + hz}, std::sqrt(hx * hx + hy * hy + hz * hz)});
-  }
-  return out;
 }
 
 RayCaster::RayCaster(const SceneView& scene) : scene_(scene) {
@@ -354,8 +292,10 @@ std::optional<SceneChanges> RayCaster::changes_since(const SceneMark& m) const {
     if (m.boxes[k].machine != scene_.boxes[k].machine) return std::nullopt;
     if (m.boxes[k] == scene_.boxes[k]) continue;
     std::vector<OrientedBox>& boxes = moved[static_cast<std::size_t>(m.boxes[k].machine)].boxes;
-    boxes.push_back(m.boxes[k]);
-    boxes.push_back(scene_.boxes[k]);
+    for (const OrientedBox* b : {&m.boxes[k], &scene_.boxes[k]}) {
+      boxes.push_back(*b);
+      for (double& h : boxes.back().half) h += SceneChanges::kMargin;
+    }
   }
   for (std::size_t k = 0; k < machines; ++k) {
     if (moved[k].boxes.empty()) continue;
@@ -461,6 +401,7 @@ std::optional<double> RayCaster::cast(const Vec3& o, const Vec3& d, double range
     if (along < -bound.radius || along - bound.radius > best) continue;
     if (dot(rel, rel) - along * along > bound.radius * bound.radius) continue;
     for (std::size_t k : bound.boxes) {
+      if (!may_hit_box(scene_.boxes[k], o, d, best)) continue;
       if (auto t = hit_box(scene_.boxes[k], o, d, best)) {
         best = *t;
         any = true;

@@ -59,9 +59,11 @@ struct SceneMark {
 /// Where a scene may differ from a mark. A ray whose path crosses none of these meets
 /// the same things, and the caster returns for it the same distance, to the bit.
 struct SceneChanges {
+  /// How far every change is grown on each side, against rounding.
+  static constexpr double kMargin = 1e-6;
   /// A machine some of whose boxes moved: its bound before and after, and the old and
-  /// new place of each box that moved (a ray is tested against them only when it
-  /// crosses one of the bounds).
+  /// new place of each box that moved, grown by kMargin (a ray is tested against them
+  /// only when it crosses one of the bounds).
   struct Moved {
     Sphere before, after;
     std::vector<OrientedBox> boxes;
@@ -69,10 +71,15 @@ struct SceneChanges {
   std::vector<Moved> machines;
   std::vector<Sphere> volumes;     ///< old and new bound of each bed that changed
   std::vector<GroundRect> ground;  ///< ground whose heights or block bounds changed
-  /// Whether the path from `o` along the unit `d` for `length` crosses a change.
-  [[nodiscard]] bool crosses(const Vec3& o, const Vec3& d, double length) const;
-  /// A ball around each change (each place of a moved box), for culling whole sets of
-  /// rays at once.
+  /// Whether the path from `o` along the unit `d` for `length` crosses a change. With
+  /// `which`, only the changes of bounds() whose bit is set are tested (bit k for
+  /// bounds()[k], bit 63 for it and every one past it): those whose balls the path
+  /// comes near (a ray that meets a change meets its ball).
+  [[nodiscard]] bool crosses(const Vec3& o, const Vec3& d, double length,
+                             std::uint64_t which = ~std::uint64_t{0}) const;
+  /// A ball around each change (each place of a moved box, each bed's old and new
+  /// bound, each ground rectangle, in that order), for culling whole sets of rays at
+  /// once.
   [[nodiscard]] std::vector<Sphere> bounds() const;
   [[nodiscard]] bool empty() const { return machines.empty() && volumes.empty() && ground.empty(); }
 };

@@ -376,9 +376,22 @@ double World::ground_soil_in(std::string_view place_name) const {
   if (place == nullptr) throw std::out_of_range("no place '" + std::string(place_name) + "'");
   const terrain::Heightfield& g = state_.ground;
   const double area = g.cell_size() * g.cell_size();
+  // Only the cells over the zone's bounds (and one more on every side) can lie inside
+  // it: the sum runs over those, in the same order as over the whole grid.
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (const site::Point2& p : place->zone) {
+    x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  }
+  const auto cell_index = [&](double at, double origin, int n) {
+    return std::clamp(static_cast<int>(std::floor((at - origin) / g.cell_size())), 0, n - 1);
+  };
+  const int i0 = cell_index(x0, g.cell_x(0), g.nx()) - 1,
+            i1 = cell_index(x1, g.cell_x(0), g.nx()) + 1;
+  const int j0 = cell_index(y0, g.cell_y(0), g.ny()) - 1,
+            j1 = cell_index(y1, g.cell_y(0), g.ny()) + 1;
   double v = 0;
-  for (int j = 0; j < g.ny(); ++j) {
-    for (int i = 0; i < g.nx(); ++i) {
+  for (int j = std::max(0, j0); j <= std::min(g.ny() - 1, j1); ++j) {
+    for (int i = std::max(0, i0); i <= std::min(g.nx() - 1, i1); ++i) {
       if (g.height(i, j) != 0 && site::point_in_polygon(place->zone, {g.cell_x(i), g.cell_y(j)})) {
         v += g.height(i, j) * area;
       }

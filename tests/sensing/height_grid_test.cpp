@@ -187,5 +187,37 @@ TEST(HeightGrid, DropsAStrayReturnStandingOffTheSurface) {
   EXPECT_TRUE(grid.known(4, 5));
 }
 
+// Cells are kept in one array, packed when read: returns added after some cells were
+// cleared read as if the grid had been filled with what survived, in the same order.
+TEST(HeightGrid, ReturnsAddedAfterACellIsClearedReadAsAFreshGridWithTheSurvivors) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> at(0.0, 1.0), z(0.95, 1.05);
+  struct Return {
+    int i, j;
+    double fx, fy, z;
+  };
+  std::vector<Return> first, second;
+  for (int n = 0; n < 600; ++n) {
+    if (n % 12 == 6 && (n / 12) % 12 == 6) continue;
+    first.push_back({n % 12, (n / 12) % 12, at(rng), at(rng), z(rng)});
+  }
+  first.push_back({6, 6, 0.5, 0.5, 2.5});  // a cell of one spike, dropped below
+  for (int n = 0; n < 300; ++n)
+    second.push_back({(n * 7) % 12, (n * 5) % 12, at(rng), at(rng), z(rng)});
+  HeightGrid grid(12, 12);
+  for (const Return& r : first) grid.add(r.i, r.j, r.fx, r.fy, r.z);
+  grid.drop_spikes(0.1, 0.05);
+  ASSERT_FALSE(grid.known(6, 6));
+  for (const Return& r : second) grid.add(r.i, r.j, r.fx, r.fy, r.z);
+  HeightGrid fresh(12, 12);
+  for (const Return& r : first) {
+    if (r.i != 6 || r.j != 6) fresh.add(r.i, r.j, r.fx, r.fy, r.z);
+  }
+  for (const Return& r : second) fresh.add(r.i, r.j, r.fx, r.fy, r.z);
+  EXPECT_TRUE(grid.known(6, 6));  // cell (6, 6) has returns of the second batch
+  EXPECT_EQ(grid.surface(), fresh.surface());
+  EXPECT_EQ(grid.surface_over_floor(0.9, 0.02, 0.2), fresh.surface_over_floor(0.9, 0.02, 0.2));
+}
+
 }  // namespace
 }  // namespace tandem::sensing
