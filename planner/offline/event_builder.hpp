@@ -77,7 +77,7 @@ class EventBuilder {
 
   // How many more times: "N more", "again", "once more" add N; "N times" in all ("repeat
   // once" after the work is once more).
-  static int additional(const Clause& c, bool has_work_before);
+  int additional(const Clause& c, bool has_work_before);
 
   void repeat(const Clause& c, std::size_t begin, std::size_t end, int times,
               const std::vector<std::string>& substitute);

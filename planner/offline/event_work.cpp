@@ -69,6 +69,14 @@ void EventBuilder::put(const Clause& c, const std::vector<std::string>& ids,
     trucks.clear();
   e.dest = place(c, {Prep::kAt, Prep::kTo, Prep::kInto, Prep::kNone}, trucks);
   const site::Place* dest = site_.find_place(e.dest);
+  if (trucks.empty() && !into_pronoun && dest != nullptr && dest->kind != PlaceKind::kLoadingSite &&
+      !excavator_releases_at(e.dest) && trucks_drive_to(e.dest)) {
+    // "put two buckets on the dumping site", "get them to the dump site": a place the
+    // excavator cannot reach from where it works but the trucks drive to: the soil
+    // goes there by truck.
+    carry(c, trucks, false);
+    return;
+  }
   if (!trucks.empty() && dest != nullptr && dest->kind != PlaceKind::kLoadingSite &&
       trucks_drive_to(e.dest) && !excavator_releases_at(e.dest)) {
     // "load four buckets into the truck in two trips to the dumping site": the place is

@@ -44,6 +44,9 @@ struct Event {
   bool anaphoric = false;      ///< "both buckets": the loads dug before
   bool part = false;           ///< "two of them": a part of the soil spoken of
   bool rest = false;           ///< "the rest": all that is left of the soil dug before
+  /// kCarry: soil counted on its own ("one in the truck and one on the dumping site"),
+  /// never the load of a truck already being loaded
+  bool own_soil = false;
   /// "load them into the truck", "that bucket": the soil spoken of, wherever it was put
   bool soil_again = false;
   std::optional<Kind> forbidden;

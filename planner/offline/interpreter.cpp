@@ -272,6 +272,19 @@ void Interpreter::carry(const Event& e) {
     if (!e.loads && !e.trips && !e.per_trip && !h->loads && pending_loads() > 0)
       h->loads = pending_loads();
   } else {
+    if (e.own_soil) {
+      fail("'" + e.text +
+           "': more soil than the truck is being loaded with, to a place only a "
+           "truck takes soil to; say which truck takes it, and when");
+      return;
+    }
+    if (e.loads && h->loads && *e.loads != *h->loads && !e.anaphoric && !e.part) {
+      // "load one bucket into the truck and haul three to the dumping site"
+      fail("'" + e.text + "': " + std::to_string(*e.loads) +
+           " buckets, but the truck is loaded with " + std::to_string(*h->loads) +
+           "; say how many it takes");
+      return;
+    }
     if (e.loads && !h->loads) h->loads = e.loads;
     if (e.trips) {
       h->trips = e.trips;

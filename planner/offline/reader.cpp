@@ -4,6 +4,8 @@
 // words, subordinating words and at "and" where a new predicate begins.
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 
 #include "planner/offline/reader.hpp"
 
@@ -217,9 +219,53 @@ void Reader::drop_framing_heading() {
   sentence_ended_ = true;
 }
 
-bool Reader::relation(std::size_t n) {
+namespace {
+
+// How far apart two places' zones lie (between their bounding boxes; 0 when they meet).
+double gap_between(const site::Place& a, const site::Place& b) {
+  const auto bounds = [](const site::Place& p) {
+    std::array<double, 4> box{1e300, 1e300, -1e300, -1e300};
+    for (const site::Point2& q : p.zone) {
+      box = {std::min(box[0], q.x), std::min(box[1], q.y), std::max(box[2], q.x),
+             std::max(box[3], q.y)};
+    }
+    return box;
+  };
+  const std::array<double, 4> u = bounds(a), v = bounds(b);
+  const double dx = std::max({0.0, v[0] - u[2], u[0] - v[2]});
+  const double dy = std::max({0.0, v[1] - u[3], u[1] - v[3]});
+  return std::hypot(dx, dy);
+}
+
+}  // namespace
+
+bool Reader::relation(std::size_t n, bool appended) {
   std::string words;
   for (std::size_t k = 0; k < n; ++k) words += (k ? " " : "") + text(i_ + k);
+  // "the temporary area next to the mound": right after a place named, the relation
+  // describes that place. It is read as such when the two lie that near each other
+  // (within kNear_m), and refused when they do not: the words then say something the
+  // site contradicts.
+  constexpr double kNear_m = 5.0;
+  const auto other = place_named_at(i_ + n);
+  const site::Place* named = after_place_ == i_ && !cur_.places.empty()
+                                 ? site_.find_place(cur_.places.back().name)
+                                 : nullptr;
+  const site::Place* relative = other ? site_.find_place(other->first) : nullptr;
+  if (named != nullptr && relative != nullptr && named != relative) {
+    const double gap = gap_between(*named, *relative);
+    if (gap <= kNear_m) {
+      for (std::size_t k = appended ? 1 : 0; k < n + other->second; ++k) append_text(i_ + k);
+      i_ += n + other->second - 1;
+      after_place_ = i_ + 1;
+      return true;
+    }
+    unplaced(words, named->name + " is not " + words + " " + relative->name + " (" +
+                        std::to_string(static_cast<int>(std::lround(gap))) +
+                        " m apart on this site)");
+    i_ += n - 1;
+    return true;
+  }
   unplaced(words,
            "a place relative to another is not a place of the site; name the place the soil "
            "goes to");

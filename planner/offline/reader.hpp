@@ -73,7 +73,8 @@ class Reader {
   // Fixed expressions: read as one unit.
   bool multiword();
 
-  bool relation(std::size_t n);
+  /// `appended`: the first word's text is in the clause already.
+  bool relation(std::size_t n, bool appended = false);
 
   /// `appended`: the word's text is in the clause already.
   bool sequencer(std::size_t n, bool appended = false);
@@ -88,6 +89,10 @@ class Reader {
   /// How many words of a place's name (or kind) start at `at`, after any determiner; 0
   /// when none does.
   [[nodiscard]] std::size_t place_words_at(std::size_t at) const;
+  /// The site place named at `at` (after any determiner: by a name, or by a kind the
+  /// site has one place of), with the words it takes; nullopt when none is.
+  [[nodiscard]] std::optional<std::pair<std::string, std::size_t>> place_named_at(
+      std::size_t at) const;
 
   static std::string join(const std::vector<std::string>& words);
 

@@ -139,6 +139,31 @@ std::size_t Reader::site_phrase() {
   return modified_place_noun();
 }
 
+std::optional<std::pair<std::string, std::size_t>> Reader::place_named_at(std::size_t at) const {
+  std::size_t start = at;
+  while (start < tokens_.size() && is(start, C::kDeterminer)) ++start;
+  for (const SitePhrase& p : phrases_) {
+    if (p.kind == SitePhrase::Kind::kMachine || p.words.empty() ||
+        start + p.words.size() > tokens_.size())
+      continue;
+    bool match = true;
+    for (std::size_t k = 0; k < p.words.size() && match; ++k)
+      match = !punct(start + k) && text(start + k) == p.words[k];
+    if (!match) continue;
+    std::string id = p.id;
+    if (p.kind == SitePhrase::Kind::kPlaceKind) {
+      std::vector<std::string> of_kind;
+      for (const site::Place& pl : site_.places) {
+        if (pl.kind == p.place_kind) of_kind.push_back(pl.name);
+      }
+      if (of_kind.size() != 1) return std::nullopt;
+      id = of_kind.front();
+    }
+    return std::pair{id, start - at + p.words.size()};
+  }
+  return std::nullopt;
+}
+
 std::size_t Reader::place_words_at(std::size_t at) const {
   std::size_t start = at;
   while (start < tokens_.size() && is(start, C::kDeterminer)) ++start;

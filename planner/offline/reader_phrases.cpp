@@ -105,9 +105,10 @@ bool Reader::multiword() {
     return true;
   }
   if (w == "as" && text(i_ + 1) == "well") return take(2);
-  if (w == "one" && text(i_ + 1) == "after" && text(i_ + 2) == "the" &&
-      (text(i_ + 3) == "other" || text(i_ + 3) == "another")) {
-    return take(4);  // the order is the order written
+  // "one after the other", "one after another": the order is the order written
+  if (w == "one" && text(i_ + 1) == "after") {
+    const std::size_t k = text(i_ + 2) == "the" ? i_ + 3 : i_ + 2;
+    if (text(k) == "other" || text(k) == "another") return take(k + 1 - i_);
   }
   if (w == "one" && text(i_ + 1) == "by" && text(i_ + 2) == "one") return take(3);
   if (w == "in" && (text(i_ + 1) == "turn" || text(i_ + 1) == "turns")) return take(2);

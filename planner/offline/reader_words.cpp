@@ -413,7 +413,7 @@ void Reader::on_preposition() {
     }
   }
   if (w == "between" || w == "near" || w == "beside") {
-    relation(1);
+    relation(1, true);
     return;
   }
   if (w == "in" && is(i_ + 1, C::kTrip)) return;

@@ -103,11 +103,14 @@ void EventBuilder::each_time(const Clause& c, std::size_t first) {
   repeat(c, at - 1, out_.events.size(), times - 1, {});
 }
 
-// How many more times: "N more", "again", "once more" add N; "N times" in all ("repeat
-// once" after the work is once more).
+// How many more times: "N more", "again", "once more" add N; "do it N times" is N in
+// all, and "repeat once" after the work is once more. "Repeat it twice" after the work
+// is refused: people mean twice in all as often as twice more, and either reading
+// would do the wrong amount of work for the other half.
 int EventBuilder::additional(const Clause& c, bool has_work_before) {
   int more = 0;
   std::optional<int> in_all;
+  std::string in_all_words;
   bool again = false;
   for (const Count& n : c.counts) {
     if (n.more) {
@@ -115,6 +118,7 @@ int EventBuilder::additional(const Clause& c, bool has_work_before) {
       again = again || n.words == "again";
     } else if (n.unit == Unit::kTimes || n.unit == Unit::kNone) {
       in_all = n.n;
+      in_all_words = n.words;
     }
   }
   // "do the same again twice": twice more
@@ -125,6 +129,12 @@ int EventBuilder::additional(const Clause& c, bool has_work_before) {
   const bool total =
       std::any_of(c.counts.begin(), c.counts.end(), [](const Count& n) { return n.total; });
   if (*in_all == 1 && !total) return 1;
+  if (!total && (c.lemma == "repeat" || c.lemma == "redo")) {
+    const std::string w = in_all_words.empty() ? std::to_string(*in_all) + " times" : in_all_words;
+    fail("'" + c.text + "': " + w + " more (" + std::to_string(*in_all + 1) + " times in all) or " +
+         w + " in all? say '" + w + " more' or '" + w + " in all'");
+    return 0;
+  }
   return *in_all - 1;
 }
 

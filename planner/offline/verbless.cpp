@@ -46,6 +46,22 @@ void EventBuilder::join_verbless_parts(std::vector<Clause>& clauses, std::size_t
 // "we move one bucket, from the mound to the temporary site" (its places).
 void EventBuilder::attach_trailing(std::vector<Clause>& clauses, std::size_t k) {
   Clause& c = clauses[k];
+  // "do it once more, but with one bucket", "repeat it, with two buckets this time": the
+  // buckets the work is done with again, said after the repetition.
+  if ((c.action == Action::kRepeat || (c.light_verb && c.anaphor)) && k + 1 < clauses.size()) {
+    const Clause& t = clauses[k + 1];
+    const bool with = t.text.rfind("with ", 0) == 0 || t.text.rfind("but with ", 0) == 0;
+    const bool buckets_only =
+        !t.counts.empty() && std::all_of(t.counts.begin(), t.counts.end(), [](const Count& n) {
+          return n.unit == Unit::kBuckets && !n.more && !n.total;
+        });
+    if (with && buckets_only && !predicate(t) && t.sentence == c.sentence && t.places.empty() &&
+        t.machines.empty() && !t.negated) {
+      c.counts.insert(c.counts.end(), t.counts.begin(), t.counts.end());
+      c.text += ", " + t.text;
+      clauses.erase(clauses.begin() + static_cast<std::ptrdiff_t>(k + 1));
+    }
+  }
   // "carry two loads there, one per trip, with dump truck 2": the machine that does the
   // work, said after it.
   for (std::size_t n = k + 1; predicate(c) && n < clauses.size(); ++n) {
@@ -218,9 +234,15 @@ void EventBuilder::verbless(const Clause& c, const std::vector<std::string>& ids
     const std::vector<std::string> trucks = only_trucks(!ids.empty()            ? ids
                                                         : !instruments_.empty() ? instruments_
                                                                                 : last_);
+    const std::size_t events_before = out_.events.size();
     carry(c, trucks, std::any_of(c.machines.begin(), c.machines.end(), [](const MachineRef& m) {
             return m.distributive;
           }));
+    // "put one in the truck and one on the dumping site": a count of its own, after
+    // other work, is more soil.
+    if (buckets && events_before > sentence_begin_ && out_.events.size() > events_before &&
+        out_.events.back().kind == Kind::kCarry && !out_.events.back().anaphoric)
+      out_.events.back().own_soil = true;
     return;
   }
   if (buckets && !c.places.empty() && c.machines.empty()) {
