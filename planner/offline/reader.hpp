@@ -86,6 +86,9 @@ class Reader {
   [[nodiscard]] bool once_as_conjunction() const;
 
   std::size_t site_phrase();
+  /// The phrase of a place's name (or kind) that starts at `at`, after any determiner,
+  /// and the words it takes with them (`taken`); nullptr when none does.
+  [[nodiscard]] const SitePhrase* place_phrase_at(std::size_t at, std::size_t& taken) const;
   /// How many words of a place's name (or kind) start at `at`, after any determiner; 0
   /// when none does.
   [[nodiscard]] std::size_t place_words_at(std::size_t at) const;

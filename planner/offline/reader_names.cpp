@@ -139,7 +139,7 @@ std::size_t Reader::site_phrase() {
   return modified_place_noun();
 }
 
-std::optional<std::pair<std::string, std::size_t>> Reader::place_named_at(std::size_t at) const {
+const SitePhrase* Reader::place_phrase_at(std::size_t at, std::size_t& taken) const {
   std::size_t start = at;
   while (start < tokens_.size() && is(start, C::kDeterminer)) ++start;
   for (const SitePhrase& p : phrases_) {
@@ -150,33 +150,28 @@ std::optional<std::pair<std::string, std::size_t>> Reader::place_named_at(std::s
     for (std::size_t k = 0; k < p.words.size() && match; ++k)
       match = !punct(start + k) && text(start + k) == p.words[k];
     if (!match) continue;
-    std::string id = p.id;
-    if (p.kind == SitePhrase::Kind::kPlaceKind) {
-      std::vector<std::string> of_kind;
-      for (const site::Place& pl : site_.places) {
-        if (pl.kind == p.place_kind) of_kind.push_back(pl.name);
-      }
-      if (of_kind.size() != 1) return std::nullopt;
-      id = of_kind.front();
-    }
-    return std::pair{id, start - at + p.words.size()};
+    taken = start - at + p.words.size();
+    return &p;
   }
-  return std::nullopt;
+  return nullptr;
+}
+
+std::optional<std::pair<std::string, std::size_t>> Reader::place_named_at(std::size_t at) const {
+  std::size_t taken = 0;
+  const SitePhrase* p = place_phrase_at(at, taken);
+  if (p == nullptr) return std::nullopt;
+  if (p->kind != SitePhrase::Kind::kPlaceKind) return std::pair{p->id, taken};
+  std::vector<std::string> of_kind;
+  for (const site::Place& pl : site_.places) {
+    if (pl.kind == p->place_kind) of_kind.push_back(pl.name);
+  }
+  if (of_kind.size() != 1) return std::nullopt;
+  return std::pair{of_kind.front(), taken};
 }
 
 std::size_t Reader::place_words_at(std::size_t at) const {
-  std::size_t start = at;
-  while (start < tokens_.size() && is(start, C::kDeterminer)) ++start;
-  for (const SitePhrase& p : phrases_) {
-    if (p.kind == SitePhrase::Kind::kMachine || p.words.empty() ||
-        start + p.words.size() > tokens_.size())
-      continue;
-    bool match = true;
-    for (std::size_t k = 0; k < p.words.size() && match; ++k)
-      match = !punct(start + k) && text(start + k) == p.words[k];
-    if (match) return start - at + p.words.size();
-  }
-  return 0;
+  std::size_t taken = 0;
+  return place_phrase_at(at, taken) != nullptr ? taken : 0;
 }
 
 // "the temporary yard", "the disposal spot", "the temp site": a word the lexicon does not
