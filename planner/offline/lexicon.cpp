@@ -32,8 +32,8 @@ const std::map<std::string, Entry, std::less<>>& table() {
                     "give", "fill", "heap", "stack", "set"});
     verbs(A::kCarry, {"transport", "haul", "carry", "deliver", "ferry", "shift"});
     verbs(A::kConvey, {"move", "bring", "take", "send", "relocate", "transfer", "dispatch"});
-    verbs(A::kDrive,
-          {"drive", "go", "travel", "head", "park", "come", "proceed", "reposition", "steer"});
+    verbs(A::kDrive, {"drive", "go", "travel", "head", "park", "come", "proceed", "reposition",
+                      "steer", "stop"});
     verbs(A::kDump, {"dump", "unload", "tip", "empty", "discharge", "pour"});
     verbs(A::kLevel, {"level", "flatten", "smooth", "grade", "even"});
     verbs(A::kGather, {"gather", "collect"});

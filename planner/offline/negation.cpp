@@ -75,8 +75,13 @@ void EventBuilder::negated(const Clause& c, Action action, const std::vector<std
       return;
     }
     case Action::kStay:
-    case Action::kLeave:
-      if (action == Action::kLeave && (c.soil || c.machines.empty())) {
+    case Action::kLeave: {
+      // "never leave the loading site": a place as its object, the machine spoken of
+      // departs from it (not soil left there).
+      const bool place_object =
+          std::any_of(c.places.begin(), c.places.end(),
+                      [](const PlaceRef& p) { return p.prep == Prep::kNone; });
+      if (action == Action::kLeave && (c.soil || (c.machines.empty() && !place_object))) {
         // "don't leave any soil at the temporary site": no soil put there
         e.forbidden = Kind::kPut;
         e.machines.clear();
@@ -100,6 +105,7 @@ void EventBuilder::negated(const Clause& c, Action action, const std::vector<std
         return;
       }
       break;
+    }
     default:
       e.forbidden = Kind::kMove;
       // "don't bring the truck back", "don't return the truck": only the way back

@@ -111,8 +111,20 @@ std::size_t Reader::site_phrase() {
     if (p.kind == SitePhrase::Kind::kMachine && (quantified || machine_number_at(after)) &&
         is(i_ + p.words.size() - 1, C::kMachine))
       continue;
+    // "dumping site 2" where the site has one: a number right after a place's name, and
+    // the phrase ending there, names a place (not "the dumping site 2 times", "the
+    // loading site one after the other").
+    const bool ends_after = after + 1 >= tokens_.size() || punct(after + 1) ||
+                            is(after + 1, C::kConjunction) || is(after + 1, C::kSequencer);
+    const bool numbered = p.kind != SitePhrase::Kind::kMachine && !punct(after) &&
+                          number_word(text(after)).has_value() && ends_after;
     switch (p.kind) {
       case SitePhrase::Kind::kPlace:
+        if (numbered) {
+          unplaced(text(after), "the site has no " + join(p.words) + " " + text(after) + " (" +
+                                    join(p.words) + " is " + p.id + ")");
+          return p.words.size() + 1;
+        }
         add_place(p.id, p.words);
         break;
       case SitePhrase::Kind::kMachine: {
@@ -121,7 +133,7 @@ std::size_t Reader::site_phrase() {
         break;
       }
       case SitePhrase::Kind::kPlaceKind:
-        if (const auto n = number_word(text(after)); n && !punct(after)) {
+        if (numbered) {
           std::vector<std::string> names;
           for (const site::Place& pl : site_.places) {
             if (pl.kind == p.place_kind) names.push_back(pl.name);

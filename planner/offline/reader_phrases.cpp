@@ -186,6 +186,16 @@ bool Reader::multiword() {
       return take(k);
     }
   }
+  // "a dozen buckets", "half a dozen buckets": twelve, six
+  if ((w == "a" && text(i_ + 1) == "dozen") ||
+      (w == "half" && text(i_ + 1) == "a" && text(i_ + 2) == "dozen")) {
+    const bool half = w == "half";
+    take(half ? 3 : 2);  // now at "dozen"
+    count_phrase(half ? 6 : 12);
+    cur_.counts.back().words = half ? "half a dozen" : "a dozen";
+    if (text(i_ + 1) == "of") ++i_;  // "a dozen of them"
+    return true;
+  }
   // "a couple of buckets", "a pair of buckets": two of them
   if (w == "a" && (text(i_ + 1) == "couple" || text(i_ + 1) == "pair") && text(i_ + 2) == "of") {
     const std::string noun = text(i_ + 1);

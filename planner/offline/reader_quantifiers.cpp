@@ -54,8 +54,14 @@ void Reader::on_quantifier() {
     const std::string& to = text(i_ + 1);
     const bool where_to = to == "into" || to == "onto" || to == "on" || to == "in" || to == "at" ||
                           to == "to" || to == "inside";
-    if (w != "each" && has_predicate() && cur_.action == Action::kPut && where_to &&
-        cur_.machines.empty()) {
+    // (and "haul both to the dumping site" where the site has one truck: the buckets)
+    const bool hauls = cur_.action == Action::kCarry || cur_.action == Action::kConvey;
+    const bool one_truck = site_.machines_of_type(site::MachineType::kDumpTruck).size() < 2;
+    const bool soil_before =
+        std::any_of(out_.clauses.begin(), out_.clauses.end(),
+                    [](const Clause& c) { return !c.counts.empty() || c.soil; });
+    if (w != "each" && has_predicate() && where_to && cur_.machines.empty() &&
+        (cur_.action == Action::kPut || (hauls && w == "both" && one_truck && soil_before))) {
       cur_.soil = true;
       return;
     }
@@ -265,6 +271,19 @@ void Reader::on_pronoun() {
   if (w == "everything" || w == "anything" || w == "nothing" || w == "none") {
     if (w == "everything") cur_.soil = true;
     if (w == "anything" || w == "nothing") cur_.nothing = true;
+    // "put nothing in the truck", "... and none for the truck": no soil there, as "do
+    // not put any" would say (not a bucket, as a noun phrase alone would be read);
+    // "nothing else", "do nothing" and "nothing goes there" (a subject, its verb after
+    // it) keep their own readings.
+    const std::string& next = text(i_ + 1);
+    const bool subject =
+        !has_predicate() && (verb_at(i_ + 1) || is(i_ + 1, C::kModal) || is(i_ + 1, C::kAuxiliary));
+    const bool object_of_work = !subject && next != "else" && next != "more" && next != "further" &&
+                                !(cur_.light_verb && !cur_.action);
+    if ((w == "nothing" || w == "none") && object_of_work) {
+      cur_.negated = true;
+      cur_.soil = true;
+    }
     return;
   }
   if (w == "that" || w == "this") {

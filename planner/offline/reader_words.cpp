@@ -482,6 +482,8 @@ void Reader::on_adverb() {
     cur_.places.push_back({"", Prep::kAt, has_predicate(), true, std::nullopt, "here", false});
   } else if (w == "back") {
     cur_.back = true;
+    // "and back again": back, not the work once more
+    if (text(i_ + 1) == "again") append_text(++i_);
   } else if (w == "anywhere") {
     cur_.nothing = true;
     if (text(i_ + 1) == "else") cur_.elsewhere = true;
