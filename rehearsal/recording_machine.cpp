@@ -33,6 +33,7 @@ void RecordingMachine::poll() {
     }
     ActionRecord& r = log_[it->second];
     r.end = clock_.now();
+    if (r.command == "set_vessel_angle") r.bed_soil_end_m3 = inner_.state().bed_soil_m3;
     r.status = std::string(hal::to_string(s.state));
     r.reason = s.reason;
     it = open_.erase(it);

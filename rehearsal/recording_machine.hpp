@@ -18,7 +18,9 @@ struct ActionRecord {
   double start = 0, end = -1;  ///< end < 0 while it runs
   std::string status = "running";
   std::string reason;
-  double bed_soil_m3 = 0;  ///< for a carrier's vessel raise: what it carried
+  double bed_soil_m3 = 0;  ///< for a carrier's vessel command: the soil in its bed at the start
+  /// and when it ended (negative while it runs)
+  double bed_soil_end_m3 = -1;
 };
 
 class RecordingMachine final : public hal::Machine {

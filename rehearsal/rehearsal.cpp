@@ -4,8 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <stdexcept>
+#include <utility>
 
 #include "executor/btlog.hpp"
 #include "executor/flag_writers.hpp"
@@ -288,10 +290,29 @@ RehearsalResult rehearse(const site::Site& site, const std::vector<TreeSource>& 
   for (const site::Place& p : site.places)
     result.soil_change_m3[p.name] = world.ground_soil_in(p.name) - soil_start[p.name];
   result.soil_total_end = world.soil().total();
+  // A load dumped: one truck's vessel commands in a row (a raise cancelled and sent
+  // again, the lowering after it: one dump), counted when soil left the bed, with what
+  // left it. Counting each raise that began with soil in the bed counted a retried dump
+  // twice, and a raise that poured nothing as a load.
+  std::map<std::string, std::pair<double, double>> tipping;  // truck: soil before, after
+  const auto tipped = [&](const std::string& truck, const std::pair<double, double>& soil) {
+    const double after = soil.second >= 0 ? soil.second : world.machine(truck).state().bed_soil_m3;
+    if (soil.first - after > 1e-6) result.loads_m3[truck].push_back(soil.first - after);
+  };
   for (const ActionRecord& a : result.actions) {
-    if (a.command == "set_vessel_angle" && a.bed_soil_m3 > 1e-6)
-      result.loads_m3[a.machine].push_back(a.bed_soil_m3);
+    const auto run = tipping.find(a.machine);
+    if (a.command == "set_vessel_angle") {
+      if (run == tipping.end()) {
+        tipping[a.machine] = {a.bed_soil_m3, a.bed_soil_end_m3};
+      } else {
+        run->second.second = a.bed_soil_end_m3;
+      }
+    } else if (run != tipping.end() && !a.plan_only) {
+      tipped(run->first, run->second);
+      tipping.erase(run);
+    }
   }
+  for (const auto& [truck, soil] : tipping) tipped(truck, soil);
   for (const site::Machine& m : site.machines) {
     const twin::Base b = world.machine_base(m.id);
     FinalMachine f{b.x, b.y, b.yaw, "", world.machine(m.id).state().bed_soil_m3};

@@ -145,6 +145,36 @@ TEST(Scenario, AWrongPlaceFailsOnTheMeasuredSoil) {
   EXPECT_TRUE(fs::exists(out / "bt" / "dump_truck.xml"));
 }
 
+// The heap tipped at the loading site: the raise is halted once by its own gate and
+// sent again, and the truck driving off is stopped by the heap. One load was tipped,
+// and it is counted once (each raise that began with soil in the bed was counted as a
+// load, and the judge passed "2 loads dumped" for one).
+TEST(Scenario, ATippingRaisedAgainIsOneLoadDumped) {
+  const ScenarioLoadResult loaded =
+      load_scenario_file("scenarios/broken/b3_heap_on_the_way_out.json");
+  ASSERT_TRUE(loaded.scenario) << messages(loaded);
+  ASSERT_TRUE(loaded.site);
+  const fs::path out = fs::temp_directory_path() / "tandem_scenario_test_b3";
+  fs::remove_all(out);
+  const ScenarioOutcome o = run_scenario(*loaded.scenario, *loaded.site, out);
+  EXPECT_TRUE(o.failed_as_expected) << o.reason;
+  int raises = 0;
+  for (const ActionRecord& a : o.rehearsal.actions)
+    raises += a.machine == "dump_truck" && a.command == "set_vessel_angle" && a.bed_soil_m3 > 0.1;
+  EXPECT_GE(raises, 2);  // the case this is about: more than one raise with soil in the bed
+  ASSERT_EQ(o.rehearsal.loads_m3.at("dump_truck").size(), 1u);
+  EXPECT_NEAR(o.rehearsal.loads_m3.at("dump_truck")[0], 0.8, 0.01);
+  EXPECT_NEAR(o.rehearsal.soil_change_m3.at("loading_site"), 0.8, 0.01);
+  bool judged = false;
+  for (const CriterionResult& c : o.criteria) {
+    if (c.name.rfind("loads dumped by dump_truck", 0) != 0) continue;
+    judged = true;
+    EXPECT_FALSE(c.passed) << c.measured;
+    EXPECT_THAT(c.measured, HasSubstr("1 (0.800 m3)"));
+  }
+  EXPECT_TRUE(judged);
+}
+
 // A scenario planned by the offline planner carries what it understood into its outcome.
 TEST(Scenario, ThePlanSaysWhatWasUnderstood) {
   const ScenarioLoadResult loaded =
