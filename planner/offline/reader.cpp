@@ -179,6 +179,19 @@ void Reader::step() {
 }
 
 void Reader::on_punct(char mark) {
+  if (mark == ',' && i_ == aside_end_) return;  // the comma closing an aside (below)
+  if (mark == ',' && has_predicate()) {
+    // "place three buckets, one by one, on the temporary site": how the work is done,
+    // set off by commas inside its clause, which goes on after it.
+    // (Only asides that count nothing: "one at a time" counts a trip's buckets.)
+    std::size_t n = 0;
+    if (text(i_ + 1) == "one" && text(i_ + 2) == "by" && text(i_ + 3) == "one") n = 3;
+    if (text(i_ + 1) == "in" && text(i_ + 2) == "turn") n = 2;
+    if (n > 0 && text(i_ + n + 1) == ",") {
+      aside_end_ = i_ + n + 1;
+      return;
+    }
+  }
   if (mark == ':') {
     // "Your job: ...", "Okay, so: ...": a heading with no work in it frames what follows.
     drop_framing_heading();
@@ -360,10 +373,14 @@ void Reader::count_phrase(int n, bool times) {
       if (quant_.first_word.empty()) quant_.first_word = text(i_);
       return;
     }
-    // "two loads of three buckets": two trips (truckloads) of three buckets each
-    const bool loads_of_buckets = (text(j) == "load" || text(j) == "loads") &&
-                                  text(j + 1) == "of" && number_word(text(j + 2)) &&
-                                  is(j + 3, C::kBucket);
+    // "two loads of three buckets", "three loads of three": trips (truckloads) of that
+    // many buckets each
+    const std::size_t after_n = j + 3;
+    const bool loads_of_buckets =
+        (text(j) == "load" || text(j) == "loads") && text(j + 1) == "of" &&
+        number_word(text(j + 2)) &&
+        (is(after_n, C::kBucket) || after_n >= tokens_.size() || punct(after_n) ||
+         text(after_n) == "each" || is(after_n, C::kConjunction) || is(after_n, C::kSequencer));
     if (is(j, C::kTime)) {
       c.unit = Unit::kTimes;
       eat(j + 1);

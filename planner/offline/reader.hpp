@@ -204,7 +204,8 @@ class Reader {
   int group_ = 0;
   std::size_t sentence_begin_ = 0;
   std::string last_place_;
-  std::size_t after_place_ = 0;  // the token after the last place name
+  std::size_t after_place_ = 0;                           // the token after the last place name
+  std::size_t aside_end_ = static_cast<std::size_t>(-1);  // the comma closing an aside
   // "the first three ..." was read: the soil is being shared out in the order written, so
   // "the last one" is a bucket, not a machine
   bool soil_in_order_ = false;

@@ -152,6 +152,30 @@ void EventBuilder::repeat(const Clause& c, std::size_t begin, std::size_t end, i
       if (std::find(from.begin(), from.end(), id) == from.end()) from.push_back(id);
     }
   }
+  // "put a bucket on the temporary site; do the same for the truck": soil the excavator
+  // put on the ground, the same again into that truck.
+  const bool onto_ground =
+      std::all_of(unit.begin(), unit.end(),
+                  [](const Event& e) {
+                    return (e.kind == Kind::kDig || e.kind == Kind::kPut) && !e.into_trucks;
+                  }) &&
+      std::any_of(unit.begin(), unit.end(), [](const Event& e) { return !e.dest.empty(); });
+  if (from.empty() && substitute.size() == 1 && onto_ground) {
+    for (int n = 0; n < times; ++n) {
+      for (Event e : unit) {
+        if (!e.dest.empty()) {
+          e.into_trucks = true;
+          e.machines = substitute;
+          e.dest.clear();
+        }
+        e.text = c.text;
+        out_.events.push_back(std::move(e));
+      }
+    }
+    remember(substitute);
+    last_unit_ = {begin, end};
+    return;
+  }
   if (!substitute.empty() && from.size() != 1 && from.size() != substitute.size()) {
     fail("'" + c.text + "': the work before it is for " + std::to_string(from.size()) +
          " trucks; do the same for which?");
