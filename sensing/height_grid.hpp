@@ -135,7 +135,8 @@ class HeightGrid {
   int nx_, ny_;
   // Every cell's returns in one array (cell k's in [start_[k], end_[k])): a plane fit
   // reads up to 17 x 17 cells around each cell, and one vector per cell scattered them
-  // over the heap. Returns are added to `added_` and packed when first read.
+  // over the heap. Returns are added to `added_` and packed when first read (so a grid
+  // is read from one thread at a time, as every grid sensing builds is its own).
   mutable std::vector<Return> flat_;
   mutable std::vector<std::uint32_t> start_, end_;
   mutable std::vector<std::pair<std::uint32_t, Return>> added_;
