@@ -51,7 +51,7 @@ const std::map<std::string, Entry, std::less<>>& table() {
     words(C::kLightVerb, {"perform", "do", "make", "execute", "conduct"});
     words(C::kCausative, {"have", "let"});
     words(C::kAttitude, {"need", "want", "like", "wish", "require", "know", "think", "hope",
-                         "believe", "suppose", "guess", "appreciate", "prefer", "help"});
+                         "believe", "suppose", "guess", "appreciate", "prefer", "help", "ask"});
     words(C::kKeep, {"keep", "continue", "start", "begin"});
     words(C::kModal,
           {"should", "could", "would", "can", "must", "will", "shall", "may", "might", "ought"});
@@ -71,15 +71,17 @@ const std::map<std::string, Entry, std::less<>>& table() {
                        "smoothly",  "properly", "efficiently", "maybe",  "perhaps", "probably",
                        "basically", "actually", "simply",      "really", "asap",    "exactly",
                        "precisely", "safety",   "care",        "careful"});
-    words(C::kSpeaker, {"i", "we", "you", "us", "me", "my", "your", "our"});
+    // Who asks for the work: "the site manager asks for two buckets ...".
+    words(C::kSpeaker, {"i", "we", "you", "us", "me", "my", "your", "our", "manager", "foreman",
+                        "supervisor", "client", "boss", "engineer"});
     // Framing and the time it is said for: "the goal for this morning", "today's job".
     words(
         C::kDiscourse,
         {"job", "task", "plan", "goal", "aim", "today", "instruction", "order", "mission",
          "assignment", "morning", "afternoon", "evening", "tonight", "tomorrow", "yesterday",
          "shift", "meeting", "briefing", "discussed", "agreed", "mentioned", "request", "note",
-         "reminder", "update", "objective", "priority", "agenda", "schedule", "item", "list",
-         "operator", "driver", "staff",
+         "available", "reminder", "update", "objective", "priority", "agenda", "schedule", "item",
+         "list", "operator", "driver", "staff",
          // times of day: the plan keeps no clock ("before lunch, haul three buckets")
          "lunch", "lunchtime", "noon", "midday", "breakfast", "dinner", "night", "week", "weekend",
          "monday", "tuesday", "wednesday", "thursday", "friday", "saturday", "sunday"});

@@ -18,6 +18,13 @@ void Reader::on_quantifier() {
   }
   if (w == "each" || w == "every" || w == "both" || w == "all") {
     std::size_t j = i_ + 1;
+    // "repeat both steps", "do all the steps again": the work spoken of
+    const std::size_t step = text(i_ + 1) == "the" ? i_ + 2 : i_ + 1;
+    if (text(step) == "step" || text(step) == "steps") {
+      cur_.anaphor = true;
+      while (i_ < step) append_text(++i_);
+      return;
+    }
     if (text(j) == "of") j = skip_modifiers(j + 1);
     if (number_word(text(j)) && machine_noun_at(j + 1)) ++j;
     if (machine_noun_at(skip_modifiers(j))) {
@@ -178,6 +185,19 @@ void Reader::on_ordinal() {
       return;
     }
     unplaced(w, "the last of what? say how many (\"the last two buckets\")");
+    return;
+  }
+  // "a second bucket", "a third one": one bucket more, as "another" is (not the second
+  // truck)
+  if (ordinal_word(w) && i_ > 0 && text(i_ - 1) == "a" &&
+      (is(i_ + 1, C::kBucket) || text(i_ + 1) == "one" || text(i_ + 1) == "load")) {
+    Count c;
+    c.n = 1;
+    c.more = true;
+    c.unit = Unit::kBuckets;
+    c.words = "a " + w + " " + text(i_ + 1);
+    append_text(++i_);
+    cur_.counts.push_back(c);
     return;
   }
   // ("the first goes to the dumping site": a truck)

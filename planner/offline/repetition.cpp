@@ -121,8 +121,10 @@ int EventBuilder::additional(const Clause& c, bool has_work_before) {
       in_all_words = n.words;
     }
   }
-  // "do the same again twice": twice more
+  // "do the same again twice": twice more; "do that again twice more": twice more, not
+  // three times
   if (again && more == 1 && in_all) return *in_all;
+  if (again && more > 1) return more - 1;
   if (more > 0) return more;
   if (!in_all) return 1;
   if (!has_work_before) return *in_all;

@@ -142,7 +142,8 @@ TEST(Corpus, TheOfflinePlannersStandingDoesNotGetWorse) {
                                    std::pair{"tests/planner/corpus/held_out_17", 42},
                                    std::pair{"tests/planner/corpus/held_out_18", 45},
                                    std::pair{"tests/planner/corpus/held_out_19", 45},
-                                   std::pair{"tests/planner/corpus/held_out_20", 45}}) {
+                                   std::pair{"tests/planner/corpus/held_out_20", 45},
+                                   std::pair{"tests/planner/corpus/held_out_21", 45}}) {
     const CorpusTable t = judge_directory(dir);
     EXPECT_GE(count(t, CorpusVerdict::kRight), right) << dir << "\n" << t.to_markdown();
     EXPECT_EQ(count(t, CorpusVerdict::kSilentMisread), 0) << dir << "\n" << t.to_markdown();
