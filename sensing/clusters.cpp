@@ -15,11 +15,8 @@ constexpr double kZoneCell_m = 0.25;
 }  // namespace
 
 Box2 zone_bounds(const std::vector<site::Point2>& zone, double margin) {
-  Box2 b{1e18, 1e18, -1e18, -1e18};
-  for (const site::Point2& p : zone) {
-    b = {std::min(b.x0, p.x), std::min(b.y0, p.y), std::max(b.x1, p.x), std::max(b.y1, p.y)};
-  }
-  return {b.x0 - margin, b.y0 - margin, b.x1 + margin, b.y1 + margin};
+  const site::PolygonBounds b = site::polygon_bounds(zone);
+  return {b.lo.x - margin, b.lo.y - margin, b.hi.x + margin, b.hi.y + margin};
 }
 
 std::vector<Cluster> clusters_near(const Cloud& cloud, const std::vector<site::Point2>& zone,

@@ -5,19 +5,25 @@
 
 namespace tandem::site {
 
+PolygonBounds polygon_bounds(const std::vector<Point2>& polygon) {
+  PolygonBounds b;
+  for (const Point2& p : polygon) {
+    b.lo = {std::min(b.lo.x, p.x), std::min(b.lo.y, p.y)};
+    b.hi = {std::max(b.hi.x, p.x), std::max(b.hi.y, p.y)};
+  }
+  return b;
+}
+
 PolygonCells::PolygonCells(const std::vector<Point2>& polygon, double x0, double y0, double cell,
                            int nx, int ny)
     : polygon_(polygon),
+      bounds_(polygon_bounds(polygon)),
       x0_(x0),
       y0_(y0),
       cell_(cell),
       nx_(std::max(0, nx)),
       ny_(std::max(0, ny)),
       covers_(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), Cover::kCrossed) {
-  for (const Point2& p : polygon) {
-    lo_ = {std::min(lo_.x, p.x), std::min(lo_.y, p.y)};
-    hi_ = {std::max(hi_.x, p.x), std::max(hi_.y, p.y)};
-  }
   // An edge can cross a cell only where its bounding box meets the cell's: cells
   // outside every edge's box are decided by their centre.
   struct Span {
@@ -54,19 +60,18 @@ PolygonCells::PolygonCells(const std::vector<Point2>& polygon, double x0, double
 }
 
 PolygonCells PolygonCells::covering(const std::vector<Point2>& polygon, double cell) {
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (const Point2& p : polygon) {
-    x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
-  }
   if (polygon.empty()) return PolygonCells(polygon, 0, 0, cell, 0, 0);
-  return PolygonCells(polygon, x0, y0, cell, static_cast<int>(std::ceil((x1 - x0) / cell)),
-                      static_cast<int>(std::ceil((y1 - y0) / cell)));
+  const PolygonBounds b = polygon_bounds(polygon);
+  return PolygonCells(polygon, b.lo.x, b.lo.y, cell,
+                      static_cast<int>(std::ceil((b.hi.x - b.lo.x) / cell)),
+                      static_cast<int>(std::ceil((b.hi.y - b.lo.y) / cell)));
 }
 
 bool PolygonCells::contains(Point2 p) const {
   // Off the polygon's bounds the even-odd count is even: no edge spans the point's
   // height, or every edge that does lies on one side of it.
-  if (p.x < lo_.x - kNear || p.y < lo_.y - kNear || p.x > hi_.x + kNear || p.y > hi_.y + kNear)
+  if (p.x < bounds_.lo.x - kNear || p.y < bounds_.lo.y - kNear || p.x > bounds_.hi.x + kNear ||
+      p.y > bounds_.hi.y + kNear)
     return false;
   const double fi = std::floor((p.x - x0_) / cell_), fj = std::floor((p.y - y0_) / cell_);
   if (fi >= 0 && fj >= 0 && fi < nx_ && fj < ny_) {

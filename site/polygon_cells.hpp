@@ -1,8 +1,8 @@
 #pragma once
-// point_in_polygon over a grid, answered per cell where it can be: a cell that no edge
-// of the polygon comes near is inside or outside as a whole, and only the cells an edge
-// crosses test their points one by one. Sensing tests every return of a cloud against
-// a place's zone; most lie far from its edges.
+// A polygon's bounds, and point_in_polygon over a grid, answered per cell where it can be: a cell
+// that no edge of the polygon comes near is inside or outside as a whole, and only the cells an
+// edge crosses test their points one by one. Sensing tests every return of a cloud against a
+// place's zone; most lie far from its edges.
 
 #include <cstdint>
 #include <vector>
@@ -10,6 +10,12 @@
 #include "site/site.hpp"
 
 namespace tandem::site {
+
+/// A polygon's bounding box: lowest and highest corners (lo > hi for no vertex).
+struct PolygonBounds {
+  Point2 lo{1e300, 1e300}, hi{-1e300, -1e300};
+};
+[[nodiscard]] PolygonBounds polygon_bounds(const std::vector<Point2>& polygon);
 
 class PolygonCells {
  public:
@@ -38,7 +44,7 @@ class PolygonCells {
 
  private:
   const std::vector<Point2>& polygon_;
-  Point2 lo_{1e300, 1e300}, hi_{-1e300, -1e300};  ///< the polygon's bounds
+  PolygonBounds bounds_;
   double x0_, y0_, cell_;
   int nx_, ny_;
   std::vector<Cover> covers_;

@@ -6,6 +6,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "site/polygon_cells.hpp"
 #include "twin/carrier_motion.hpp"
 #include "twin/collision_scene.hpp"
 #include "twin/excavator_motion.hpp"
@@ -378,17 +379,14 @@ double World::ground_soil_in(std::string_view place_name) const {
   const double area = g.cell_size() * g.cell_size();
   // Only the cells over the zone's bounds (and one more on every side) can lie inside
   // it: the sum runs over those, in the same order as over the whole grid.
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (const site::Point2& p : place->zone) {
-    x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
-  }
+  const site::PolygonBounds zone = site::polygon_bounds(place->zone);
   const auto cell_index = [&](double at, double origin, int n) {
     return std::clamp(static_cast<int>(std::floor((at - origin) / g.cell_size())), 0, n - 1);
   };
-  const int i0 = cell_index(x0, g.cell_x(0), g.nx()) - 1,
-            i1 = cell_index(x1, g.cell_x(0), g.nx()) + 1;
-  const int j0 = cell_index(y0, g.cell_y(0), g.ny()) - 1,
-            j1 = cell_index(y1, g.cell_y(0), g.ny()) + 1;
+  const int i0 = cell_index(zone.lo.x, g.cell_x(0), g.nx()) - 1,
+            i1 = cell_index(zone.hi.x, g.cell_x(0), g.nx()) + 1;
+  const int j0 = cell_index(zone.lo.y, g.cell_y(0), g.ny()) - 1,
+            j1 = cell_index(zone.hi.y, g.cell_y(0), g.ny()) + 1;
   double v = 0;
   for (int j = std::max(0, j0); j <= std::min(g.ny() - 1, j1); ++j) {
     for (int i = std::max(0, i0); i <= std::min(g.nx() - 1, i1); ++i) {

@@ -4,10 +4,10 @@
 // words, subordinating words and at "and" where a new predicate begins.
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 #include "planner/offline/reader.hpp"
+#include "site/polygon_cells.hpp"
 
 namespace tandem::planner::offline {
 namespace reader {
@@ -236,17 +236,9 @@ namespace {
 
 // How far apart two places' zones lie (between their bounding boxes; 0 when they meet).
 double gap_between(const site::Place& a, const site::Place& b) {
-  const auto bounds = [](const site::Place& p) {
-    std::array<double, 4> box{1e300, 1e300, -1e300, -1e300};
-    for (const site::Point2& q : p.zone) {
-      box = {std::min(box[0], q.x), std::min(box[1], q.y), std::max(box[2], q.x),
-             std::max(box[3], q.y)};
-    }
-    return box;
-  };
-  const std::array<double, 4> u = bounds(a), v = bounds(b);
-  const double dx = std::max({0.0, v[0] - u[2], u[0] - v[2]});
-  const double dy = std::max({0.0, v[1] - u[3], u[1] - v[3]});
+  const site::PolygonBounds u = site::polygon_bounds(a.zone), v = site::polygon_bounds(b.zone);
+  const double dx = std::max({0.0, v.lo.x - u.hi.x, u.lo.x - v.hi.x});
+  const double dy = std::max({0.0, v.lo.y - u.hi.y, u.lo.y - v.hi.y});
   return std::hypot(dx, dy);
 }
 
